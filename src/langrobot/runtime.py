@@ -1,0 +1,80 @@
+"""The contracts between the layers that run as services.
+
+The bus (Redis services) only knows these two roles; the concrete planner
+(rules or LLM) and the concrete executor (one simulated cell) implement them.
+Everything crossing them is plain JSON-able data, so it can travel through Redis.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+JSON = dict[str, Any]
+
+
+@dataclass
+class PlanResult:
+    """What a planner returns for one instruction."""
+
+    plan: JSON
+    """The thesis's plan JSON (``{"children": [...]}``) or a refusal (``{"warning": ...}``)."""
+    planner: JSON
+    """``{"name": "rules" | "llm", "model": str | None}`` (run record field ``planner``)."""
+    planning: JSON
+    """``{"attempts", "seconds", "prompt_tokens", "completion_tokens"}`` (run record field)."""
+    program: JSON | None = None
+    """The task program the plan was compiled from, when there is one."""
+    validation: JSON | None = None
+    """The validator's verdict: ``{"ok": bool, "errors": [...], "predicted_final": {...}}``."""
+
+    @property
+    def refused(self) -> bool:
+        return "warning" in self.plan
+
+
+class InstructionPlanner(Protocol):
+    """Turns an instruction into a validated plan, given what the cell looks like now."""
+
+    def plan(self, instruction: str, scene_map: JSON | None) -> PlanResult: ...
+
+
+def _noop(_: JSON) -> None:
+    return None
+
+
+@dataclass
+class ExecutionHooks:
+    """How a caller watches and controls one execution. All callbacks are optional."""
+
+    on_event: Callable[[JSON], None] = _noop
+    """Called with each execution event: ``{"type": "step_started" | "step_ended" |
+    "tick" | "move" | "recovery" | "error", ...}``."""
+    on_tick: Callable[[JSON], None] = _noop
+    """Called after every tree tick with ``{"tick": n, "nodes": [...], "blackboard": {...}}``."""
+    should_stop: Callable[[], bool] = field(default=lambda: False)
+    """Polled once per tick; True halts the tree at that tick (status ``failed``, reason ``stopped``)."""
+
+
+class PlanExecutor(Protocol):
+    """Owns one robot cell; executes plans one at a time and returns the run record."""
+
+    def execute(
+        self,
+        plan: JSON,
+        *,
+        instruction: str | None = None,
+        planning: PlanResult | None = None,
+        hooks: ExecutionHooks | None = None,
+    ) -> JSON:
+        """Validate and run ``plan``; return the run record (DESIGN.md "The run record").
+
+        A refusal or an invalid plan returns a record with status ``rejected`` and
+        moves nothing.
+        """
+        ...
+
+    def scene_map(self) -> JSON:
+        """The persisted scene map (perception + memory) in its JSON form."""
+        ...
