@@ -34,6 +34,7 @@ class ExitCode(IntEnum):
 
 SUBCOMMANDS: list[str] = [
     "langrobot.cli.scene_cmd",
+    "langrobot.cli.plan_cmd",
 ]
 """Modules that register subcommands, in help order."""
 
