@@ -1,0 +1,171 @@
+"""What the layers above may use of a robot cell: operations, camera frames, the cell.
+
+Skills drive the arm only through this interface, so that another backend
+(CoppeliaSim, a real robot) can replace the MuJoCo cell. Nothing here imports
+MuJoCo. An :class:`Operation` is one multi-step arm action (pick, place, go
+home) that the caller advances tick by tick; simulated time only passes while
+the caller advances an operation or calls :meth:`Cell.idle`.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from langrobot.world.layout import CellLayout
+
+
+class OpStatus(Enum):
+    """State of an :class:`Operation` after a call to :meth:`Operation.advance`."""
+
+    RUNNING = "running"
+    """The operation has not finished yet; call ``advance`` again."""
+    SUCCEEDED = "succeeded"
+    """The operation finished and its sensor check passed."""
+    FAILED = "failed"
+    """The operation stopped without reaching its goal; ``OpResult.reason`` says why."""
+
+
+@dataclass(frozen=True)
+class OpResult:
+    """Outcome of one ``advance`` call: the status and, for failures, a reason."""
+
+    status: OpStatus
+    reason: str | None = None
+
+    @property
+    def done(self) -> bool:
+        """True once the operation has ended (succeeded or failed)."""
+        return self.status is not OpStatus.RUNNING
+
+
+class Operation(ABC):
+    """One multi-step arm action, advanced by the caller (a BT skill) tick by tick."""
+
+    @abstractmethod
+    def advance(self, sim_seconds: float) -> OpResult:
+        """Step physics for up to ``sim_seconds`` of simulated time.
+
+        Returns early, as soon as the operation has finished. Calling it again
+        after the end returns the final result without stepping.
+        """
+
+    @abstractmethod
+    def cancel(self) -> None:
+        """Stop the arm where it is; the vacuum stays as it is. The result becomes FAILED."""
+
+    @property
+    @abstractmethod
+    def result(self) -> OpResult:
+        """The latest result (RUNNING before the first ``advance``)."""
+
+
+@dataclass(frozen=True)
+class CameraFrame:
+    """One overhead camera image with depth and the camera's calibration.
+
+    Pixel ``(u, v)`` is column ``u``, row ``v`` of the arrays (row 0 is the image
+    top, which faces +x, the far side of the table; column 0 faces +y). The
+    principal point uses pixel-index coordinates: the centre of the image is
+    ``((W - 1) / 2, (H - 1) / 2)``.
+    """
+
+    rgb: np.ndarray
+    """(H, W, 3) uint8 colour image."""
+    depth: np.ndarray
+    """(H, W) float32 depth in metres along the optical axis (not along the ray)."""
+    fx: float
+    """Focal length in pixels, horizontal."""
+    fy: float
+    """Focal length in pixels, vertical."""
+    cx: float
+    """Principal point, column (pixel index coordinates)."""
+    cy: float
+    """Principal point, row (pixel index coordinates)."""
+    cam_pos: np.ndarray = field(repr=False)
+    """(3,) camera position in the world frame."""
+    cam_rot: np.ndarray = field(repr=False)
+    """(3, 3) world_from_camera rotation, MuJoCo convention: the camera looks along
+    its -z axis, the image's up direction is its +y axis, right is +x."""
+    time: float = 0.0
+    """Simulated time at which the frame was taken."""
+
+    def pixel_to_camera(self, u: float, v: float, depth: float) -> np.ndarray:
+        """3D point in the camera frame (MuJoCo convention) of pixel (u, v) at ``depth``."""
+        xc = (u - self.cx) / self.fx * depth
+        yc = -(v - self.cy) / self.fy * depth
+        return np.array([xc, yc, -depth])
+
+    def pixel_to_world(self, u: float, v: float, depth: float) -> np.ndarray:
+        """World point (3,) seen at pixel (u, v) (column, row) at ``depth`` metres."""
+        return self.cam_pos + self.cam_rot @ self.pixel_to_camera(u, v, depth)
+
+    def world_to_pixel(self, point: np.ndarray) -> tuple[float, float, float]:
+        """(u, v, depth) of a world point: the inverse of :meth:`pixel_to_world`."""
+        pc = self.cam_rot.T @ (np.asarray(point, dtype=float) - self.cam_pos)
+        depth = -pc[2]
+        u = self.cx + self.fx * pc[0] / depth
+        v = self.cy - self.fy * pc[1] / depth
+        return (float(u), float(v), float(depth))
+
+    def point_cloud(self) -> np.ndarray:
+        """(H, W, 3) world coordinates of every pixel (vectorised ``pixel_to_world``)."""
+        h, w = self.depth.shape
+        u = np.arange(w, dtype=np.float64)[None, :]
+        v = np.arange(h, dtype=np.float64)[:, None]
+        d = self.depth.astype(np.float64)
+        pc = np.stack([(u - self.cx) / self.fx * d, -(v - self.cy) / self.fy * d, -d], axis=-1)
+        return pc @ self.cam_rot.T + self.cam_pos
+
+
+class Cell(ABC):
+    """A robot cell as the skills see it: operations, sensors, camera, time."""
+
+    layout: CellLayout
+    """Geometry of the work area (grid, plates, cube size)."""
+
+    @abstractmethod
+    def time(self) -> float:
+        """Simulated seconds since the last reset."""
+
+    @abstractmethod
+    def pick(self, x: float, y: float) -> Operation:
+        """Sensor-guided vacuum pick of whatever is under world point (x, y).
+
+        FAILED reasons: ``"nothing sensed under the cup"``, ``"cube not attached after lift"``.
+        """
+
+    @abstractmethod
+    def place(self, x: float, y: float, release_z: float) -> Operation:
+        """Put the held cube down at (x, y) with its bottom face at ``release_z``, then release."""
+
+    @abstractmethod
+    def go_home(self) -> Operation:
+        """Move the arm to its home pose, out of the overhead camera's view."""
+
+    @abstractmethod
+    def holding(self) -> bool:
+        """True when the vacuum is on and the proximity sensor sees a cube against the cup."""
+
+    @abstractmethod
+    def proximity(self) -> float | None:
+        """Distance (m) the tool-axis proximity sensor reads; None when nothing is in range."""
+
+    @abstractmethod
+    def set_vacuum(self, on: bool) -> None:
+        """Switch the suction on or off directly."""
+
+    @abstractmethod
+    def vacuum(self) -> bool:
+        """Whether the suction is switched on."""
+
+    @abstractmethod
+    def capture(self) -> CameraFrame:
+        """Take an overhead RGB + depth image now (no simulated time passes)."""
+
+    @abstractmethod
+    def idle(self, sim_seconds: float) -> None:
+        """Let ``sim_seconds`` of simulated time pass with the arm holding still."""

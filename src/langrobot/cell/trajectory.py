@@ -1,0 +1,153 @@
+"""Time-optimal trajectories under speed, acceleration and jerk limits (ruckig).
+
+Two kinds of segments:
+
+* :class:`JointMove`: free-space point-to-point motion in joint space, rest to
+  rest, all joints synchronised (ruckig's time-optimal profile for the slowest
+  joint; the others are stretched to finish together).
+* :class:`LineMove`: a straight vertical Cartesian move of the tool (approach,
+  retreat, guarded descent), a 1-D time-optimal profile of the tool height
+  mapped through the closed-form IK at every control tick.
+
+Also the lower bound used by the benchmark: per segment, the slowest joint's
+minimum time with a trapezoidal velocity profile (infinite jerk).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
+
+from langrobot.cell.kinematics import DEFAULT_ARM, ArmGeometry, solve_ik
+from langrobot.errors import CellError
+
+
+@dataclass(frozen=True)
+class CartesianLimits:
+    """Limits of straight-line tool moves (vertical approach, retreat, descent)."""
+
+    v_max: float = 1.0
+    """Fast vertical approach/retreat speed (m/s)."""
+    a_max: float = 5.0
+    """Vertical acceleration (m/s^2)."""
+    j_max: float = 60.0
+    """Vertical jerk (m/s^3)."""
+    v_guarded: float = 0.05
+    """Speed of the guarded (sensor-watched) final descent and the first lift (m/s)."""
+    a_guarded: float = 1.0
+    """Acceleration of the guarded moves (m/s^2)."""
+
+
+DEFAULT_CARTESIAN = CartesianLimits()
+"""The default straight-line move limits."""
+
+
+def _solve(inp: InputParameter, dofs: int) -> Trajectory:
+    traj = Trajectory(dofs)
+    result = Ruckig(dofs).calculate(inp, traj)
+    if result not in (Result.Working, Result.Finished):
+        raise CellError(f"trajectory generation failed ({result.name})")
+    return traj
+
+
+class JointMove:
+    """Rest-to-rest, time-optimal, synchronised joint-space move."""
+
+    def __init__(self, q0: Sequence[float], q1: Sequence[float], arm: ArmGeometry = DEFAULT_ARM):
+        self.q0 = np.asarray(q0, dtype=float).copy()
+        self.q1 = np.asarray(q1, dtype=float).copy()
+        n = len(self.q0)
+        if np.allclose(self.q0, self.q1, atol=1e-9):
+            self._traj = None
+            self.duration = 0.0
+            return
+        inp = InputParameter(n)
+        inp.current_position = self.q0.tolist()
+        inp.current_velocity = [0.0] * n
+        inp.current_acceleration = [0.0] * n
+        inp.target_position = self.q1.tolist()
+        inp.target_velocity = [0.0] * n
+        inp.target_acceleration = [0.0] * n
+        inp.max_velocity = list(arm.v_max)
+        inp.max_acceleration = list(arm.a_max)
+        inp.max_jerk = list(arm.j_max)
+        inp.synchronization = Synchronization.Time
+        self._traj = _solve(inp, n)
+        self.duration = float(self._traj.duration)
+
+    def at(self, t: float) -> np.ndarray:
+        """Joint positions at time ``t`` (clamped to the segment)."""
+        if self._traj is None or t >= self.duration:
+            return self.q1.copy()
+        if t <= 0.0:
+            return self.q0.copy()
+        pos, _vel, _acc = self._traj.at_time(t)
+        return np.asarray(pos)
+
+
+class LineMove:
+    """Vertical straight-line tool move from ``z0`` to ``z1`` above (x, y), rest to rest."""
+
+    def __init__(
+        self,
+        x: float,
+        y: float,
+        z0: float,
+        z1: float,
+        yaw: float,
+        v_max: float,
+        a_max: float,
+        j_max: float,
+        arm: ArmGeometry = DEFAULT_ARM,
+    ):
+        self.x, self.y, self.z0, self.z1, self.yaw = x, y, z0, z1, yaw
+        self.arm = arm
+        solve_ik(x, y, z0, yaw, arm)  # both ends must be reachable
+        solve_ik(x, y, z1, yaw, arm)
+        if abs(z1 - z0) < 1e-9:
+            self._traj = None
+            self.duration = 0.0
+            return
+        inp = InputParameter(1)
+        inp.current_position = [z0]
+        inp.target_position = [z1]
+        inp.max_velocity = [v_max]
+        inp.max_acceleration = [a_max]
+        inp.max_jerk = [j_max]
+        self._traj = _solve(inp, 1)
+        self.duration = float(self._traj.duration)
+
+    def z_at(self, t: float) -> float:
+        """Tool height at time ``t``."""
+        if self._traj is None or t >= self.duration:
+            return self.z1
+        if t <= 0.0:
+            return self.z0
+        pos, _vel, _acc = self._traj.at_time(t)
+        return float(pos[0])
+
+    def at(self, t: float) -> np.ndarray:
+        """Joint positions at time ``t`` (IK of the tool point on the line)."""
+        return solve_ik(self.x, self.y, self.z_at(t), self.yaw, self.arm)
+
+
+def trapezoid_min_time(distance: float, v_max: float, a_max: float) -> float:
+    """Minimum rest-to-rest time over ``distance`` with a trapezoidal velocity profile."""
+    d = abs(distance)
+    if d <= v_max * v_max / a_max:
+        return 2.0 * math.sqrt(d / a_max)
+    return d / v_max + v_max / a_max
+
+
+def joint_move_lower_bound(
+    q0: Sequence[float], q1: Sequence[float], arm: ArmGeometry = DEFAULT_ARM
+) -> float:
+    """Lower bound on a joint move's duration: the slowest joint's trapezoidal minimum time."""
+    return max(
+        trapezoid_min_time(b - a, v, acc)
+        for a, b, v, acc in zip(q0, q1, arm.v_max, arm.a_max, strict=True)
+    )
