@@ -13,7 +13,9 @@ Rules, in order:
    the seen colour. A remembered top of the same colour at that level keeps its
    id; otherwise the disagreement is reported, remembered cubes above the seen
    height are taken to be gone, and the seen top gets an id (rule 5).
-4. Remembered piles with no visible top are gone; reported.
+4. Remembered piles with no visible top are gone, unless something hides the
+   spot from the camera (the arm above it): then they are kept as remembered.
+   Both cases are reported.
 5. A seen top that needs an id takes the id of a cube of its colour the memory
    knows but that is not in any pile any more (lowest id first), else a new id
    ``<colour>-<n>`` after the highest number of that colour. With no memory,
@@ -144,8 +146,18 @@ def merge(
             )
             gone.extend(lost)
 
+    kept: list[Pile] = []
     for pile in remembered:
-        if id(pile) not in matched_piles:
+        if id(pile) in matched_piles:
+            continue
+        top_z = layout.support_z(pile.location) + len(pile.cubes) * layout.cube_size
+        if observation.hidden((pile.xy[0], pile.xy[1], top_z), layout.cube_size / 2):
+            notes.append(
+                f"{pile.location.value}: {', '.join(pile.cubes)} at {_fmt_xy(pile.xy)} "
+                "hidden from the camera; kept as remembered"
+            )
+            kept.append(Pile(pile.location, pile.xy, list(pile.cubes)))
+        else:
             notes.append(
                 f"{pile.location.value}: remembered {', '.join(pile.cubes)} at "
                 f"{_fmt_xy(pile.xy)}, not seen"
@@ -154,6 +166,7 @@ def merge(
 
     # rule 5: ids for the tops that need one
     placed = {c for d in drafts for c in [*d.below, d.top] if c is not None}
+    placed.update(c for p in kept for c in p.cubes)
     pool = sorted(
         (
             c
@@ -192,6 +205,7 @@ def merge(
         piles.append(
             Pile(d.seen.location, (d.seen.position[0], d.seen.position[1]), [*d.below, d.top])
         )
+    piles.extend(kept)
     for seen_plate in observation.plates:
         if not any(p.location == seen_plate.plate for p in piles):
             piles.append(Pile(seen_plate.plate, seen_plate.position[:2], []))

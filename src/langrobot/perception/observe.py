@@ -129,6 +129,21 @@ class Observation:
     """Plates, in the order red, green, blue, storage."""
     rejected: list[str] = field(default_factory=list)
     """Coloured blobs that were not taken to be a cube top, with the reason."""
+    frame: CameraFrame | None = field(default=None, repr=False)
+    """The frame the observation came from (for :meth:`hidden`)."""
+
+    def hidden(self, point: tuple[float, float, float], margin: float) -> bool:
+        """True when the camera cannot see world ``point``: off the image, or something
+        stands more than ``margin`` metres in front of it (the arm, for instance)."""
+        if self.frame is None:
+            return False
+        u, v, d = self.frame.world_to_pixel(np.asarray(point, dtype=float))
+        hgt, wid = self.frame.depth.shape
+        ui, vi = round(u), round(v)
+        if not (0 <= ui < wid and 0 <= vi < hgt) or d <= 0:
+            return True
+        win = self.frame.depth[max(vi - 2, 0) : vi + 3, max(ui - 2, 0) : ui + 3]
+        return float(np.median(win)) < d - margin
 
 
 def _hue_mask(h: np.ndarray, band: HueBand) -> np.ndarray:
@@ -266,7 +281,7 @@ def observe(
             )
             for p in plates
         ]
-    return Observation(cubes=cubes, plates=plates, rejected=rejected)
+    return Observation(cubes=cubes, plates=plates, rejected=rejected, frame=frame)
 
 
 def _replace_xy(c: SeenCube, x: float, y: float) -> SeenCube:
