@@ -35,6 +35,10 @@ class ExitCode(IntEnum):
 SUBCOMMANDS: list[str] = [
     "langrobot.cli.scene_cmd",
     "langrobot.cli.plan_cmd",
+    "langrobot.cli.planner_cmd",
+    "langrobot.cli.executor_cmd",
+    "langrobot.cli.submit_cmd",
+    "langrobot.cli.stop_cmd",
 ]
 """Modules that register subcommands, in help order."""
 

@@ -1,0 +1,178 @@
+"""Client side of the bus: submit work, wait for run records, stop, read the cell's state."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import redis
+
+from langrobot.bus import messages as m
+from langrobot.bus.connection import CONNECTION_ERRORS, Connection
+from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
+from langrobot.bus.services import STOP_TTL_S, ensure_groups
+from langrobot.errors import BusError
+from langrobot.runtime import JSON
+
+
+class BusTimeout(BusError):
+    """No run record arrived in time (the job stays queued)."""
+
+
+def submit(conn: Connection, instruction: str, *, client: str | None = None) -> str:
+    """Queue an instruction for the planner; returns its job id (also the plan's and
+    the run record's id)."""
+    ensure_groups(conn)
+    k, c = conn.keys, conn.client
+    job_id = m.new_id()
+    pipe = c.pipeline(transaction=True)
+    pipe.hset(
+        k.job(job_id),
+        mapping={
+            "status": "queued",
+            "source": "instruction",
+            "instruction": instruction,
+            "client": client or "",
+            "submitted_at": f"{time.time():.6f}",
+        },
+    )
+    pipe.xadd(k.instructions, {"id": job_id, "instruction": instruction, "client": client or ""})
+    pipe.execute()
+    return job_id
+
+
+def submit_plan(conn: Connection, plan: JSON | str, *, instruction: str | None = None) -> str:
+    """Queue a plan JSON for the executor directly (the durable form of publishing on
+    ``json_commands``); it is validated by the executor like any other."""
+    ensure_groups(conn)
+    k, c = conn.keys, conn.client
+    job_id = m.new_id()
+    raw = plan if isinstance(plan, str) else m.dumps(plan)
+    pipe = c.pipeline(transaction=True)
+    pipe.hset(
+        k.job(job_id),
+        mapping={"status": "queued", "source": "plan", "submitted_at": f"{time.time():.6f}"},
+    )
+    pipe.xadd(
+        k.plans,
+        {"id": job_id, "source": "plan", "data": m.dumps({"raw": raw, "instruction": instruction})},
+    )
+    pipe.execute()
+    return job_id
+
+
+def get_record(conn: Connection, job_id: str) -> JSON | None:
+    return m.loads(conn.client.get(conn.keys.record(job_id)))
+
+
+def wait_record(conn: Connection, job_id: str, timeout: float | None = None) -> JSON:
+    """Block until the run record of ``job_id`` is stored; survives Redis restarts.
+
+    Raises :class:`BusTimeout` after ``timeout`` seconds (None: wait forever).
+    """
+    deadline = None if timeout is None else time.monotonic() + timeout
+    delay = 0.05
+    while True:
+        try:
+            record = get_record(conn, job_id)
+            if record is not None:
+                return record
+            remaining = 5.0 if deadline is None else deadline - time.monotonic()
+            if remaining <= 0:
+                raise BusTimeout(
+                    f"no run record for job {job_id} after {timeout:g} s; it stays queued "
+                    f"(is `langrobot executor` running for prefix {conn.prefix!r}?)"
+                )
+            conn.client.blpop([conn.keys.reply(job_id)], timeout=min(remaining, 5.0))
+            delay = 0.05
+        except CONNECTION_ERRORS:
+            if deadline is not None and time.monotonic() >= deadline:
+                raise BusError(f"Redis at {conn.display_url} went away while waiting") from None
+            time.sleep(delay)
+            delay = min(delay * 2, 2.0)
+            try:
+                conn.reconnect()
+            except CONNECTION_ERRORS:
+                pass
+
+
+def request_stop(conn: Connection, job_id: str | None = None) -> str | None:
+    """Ask the executor to halt the running plan (or ``job_id``) at its next tick.
+
+    Returns the id of the plan asked to stop, or None when nothing is running.
+    """
+    k, c = conn.keys, conn.client
+    target = job_id or c.get(k.current)
+    if not target:
+        return None
+    c.set(k.stop(target), f"{time.time():.6f}", ex=STOP_TTL_S)
+    return target
+
+
+def current(conn: Connection) -> str | None:
+    """Id of the plan the executor is running now."""
+    return conn.client.get(conn.keys.current)
+
+
+def scene_map(conn: Connection) -> JSON | None:
+    """The executor's latest scene map."""
+    return m.loads(conn.client.get(conn.keys.scene))
+
+
+def blackboard(conn: Connection) -> dict[str, Any]:
+    """The running tree's blackboard as of its last tick."""
+    return {k: m.loads(v) for k, v in conn.client.hgetall(conn.keys.blackboard).items()}
+
+
+def tree(conn: Connection) -> JSON | None:
+    """``{"id", "tick", "nodes"}`` of the running tree's last tick."""
+    return m.loads(conn.client.get(conn.keys.tree))
+
+
+def moves(conn: Connection, count: int | None = None) -> list[JSON]:
+    """The cell's move history, oldest first (``count``: only the last ones)."""
+    k, c = conn.keys, conn.client
+    if count is None:
+        items = c.xrange(k.moves)
+    else:
+        items = list(reversed(c.xrevrange(k.moves, count=count)))
+    return [{**m.loads(f["move"]), "id": f["id"]} for _, f in items]
+
+
+def records(conn: Connection, count: int | None = None) -> list[JSON]:
+    """Run records in the order they were stored."""
+    items = conn.client.xrange(conn.keys.records, count=count)
+    return [m.loads(f["record"]) for _, f in items]
+
+
+def events(conn: Connection, job_id: str | None = None) -> list[JSON]:
+    """Execution events (of one job), oldest first: ``{"id", "type", ...event}``."""
+    out = []
+    for entry_id, f in conn.client.xrange(conn.keys.events):
+        if job_id is None or f.get("id") == job_id:
+            out.append(
+                {"entry": entry_id, "id": f.get("id"), "type": f.get("type"), **_obj(f.get("data"))}
+            )
+    return out
+
+
+def _obj(text: str | None) -> dict[str, Any]:
+    value = m.loads(text)
+    return value if isinstance(value, dict) else {"data": value}
+
+
+def status(conn: Connection) -> JSON:
+    """Queue lengths and who is serving (for ``submit`` warnings and dashboards)."""
+    k, c = conn.keys, conn.client
+    out: JSON = {"executor": m.loads(c.get(k.executor_lock)), "current": c.get(k.current)}
+    out["planners"] = [key.rsplit(":", 1)[-1] for key in c.scan_iter(k.planner_alive("*"))]
+    for stream, group, name in (
+        (k.instructions, PLANNER_GROUP, "instructions"),
+        (k.plans, EXECUTOR_GROUP, "plans"),
+    ):
+        try:
+            pending = [g for g in c.xinfo_groups(stream) if g["name"] == group]
+            out[f"{name}_pending"] = int(pending[0]["pending"]) if pending else 0
+        except redis.ResponseError:
+            out[f"{name}_pending"] = 0
+    return out

@@ -1,0 +1,90 @@
+"""The Redis key layout (docs/redis.md "Key layout"). Every key starts with the prefix."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+PLANNER_GROUP = "planners"
+"""Consumer group on the instructions stream."""
+EXECUTOR_GROUP = "executors"
+"""Consumer group on the plans stream."""
+JSON_COMMANDS = "json_commands"
+"""The thesis's pub/sub channel for plan JSON (not prefixed, as in the thesis)."""
+
+
+@dataclass(frozen=True)
+class Keys:
+    prefix: str = "langrobot:"
+
+    def _k(self, name: str) -> str:
+        return f"{self.prefix}{name}"
+
+    # streams (durable work, consumer groups)
+    @property
+    def instructions(self) -> str:
+        return self._k("instructions")
+
+    @property
+    def plans(self) -> str:
+        return self._k("plans")
+
+    @property
+    def events(self) -> str:
+        return self._k("events")
+
+    @property
+    def records(self) -> str:
+        return self._k("records")
+
+    @property
+    def moves(self) -> str:
+        return self._k("moves")
+
+    # per job (one instruction or one published plan)
+    def job(self, job_id: str) -> str:
+        return self._k(f"job:{job_id}")
+
+    def plan(self, job_id: str) -> str:
+        return self._k(f"plan:{job_id}")
+
+    def record(self, job_id: str) -> str:
+        return self._k(f"record:{job_id}")
+
+    def running(self, job_id: str) -> str:
+        return self._k(f"running:{job_id}")
+
+    def reply(self, job_id: str) -> str:
+        return self._k(f"reply:{job_id}")
+
+    def stop(self, job_id: str) -> str:
+        return self._k(f"stop:{job_id}")
+
+    # the cell's live state
+    @property
+    def scene(self) -> str:
+        return self._k("scene")
+
+    @property
+    def blackboard(self) -> str:
+        return self._k("blackboard")
+
+    @property
+    def tree(self) -> str:
+        return self._k("tree")
+
+    @property
+    def current(self) -> str:
+        return self._k("current")
+
+    # services
+    @property
+    def executor_lock(self) -> str:
+        return self._k("executor:lock")
+
+    def planner_alive(self, name: str) -> str:
+        return self._k(f"planner:alive:{name}")
+
+    @property
+    def notify(self) -> str:
+        """Pub/sub channel: ``{"type": "record", "id": ...}`` etc. (notifications only)."""
+        return self._k("notify")

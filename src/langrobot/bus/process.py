@@ -1,0 +1,66 @@
+"""Running a bus service as a process: signal handling and the pluggable pipeline."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import os
+import signal
+import threading
+from types import ModuleType
+from typing import Any
+
+log = logging.getLogger(__name__)
+
+ENV_PIPELINE = "LANGROBOT_PIPELINE"
+DEFAULT_PIPELINE = "langrobot.pipeline"
+
+
+def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--scene", metavar="FILE", help="scene file (YAML or JSON); default: the thesis's scene"
+    )
+    parser.add_argument("--seed", type=int, help="override the scene's seed")
+    parser.add_argument(
+        "--pipeline",
+        metavar="MODULE",
+        default=os.environ.get(ENV_PIPELINE, DEFAULT_PIPELINE),
+        help="module providing default_planner(scene) and default_executor(scene, viewer=...) "
+        f"(default ${ENV_PIPELINE} or {DEFAULT_PIPELINE})",
+    )
+
+
+def pipeline_module(args: argparse.Namespace) -> ModuleType:
+    return importlib.import_module(getattr(args, "pipeline", None) or DEFAULT_PIPELINE)
+
+
+def scene_of(args: argparse.Namespace, module: ModuleType) -> Any:
+    resolve = getattr(module, "resolve_scene", None)
+    if resolve is None:
+        from langrobot.pipeline import resolve_scene as resolve
+    return resolve(getattr(args, "scene", None), getattr(args, "seed", None))
+
+
+def serve_until_signal(service: Any) -> None:
+    """``service.serve(stop)`` in this (main) thread; SIGTERM or SIGINT sets ``stop``.
+
+    The executor halts a running plan at its next tick and stores its record first.
+    A second signal exits at once.
+    """
+    stop = threading.Event()
+    previous: dict[int, Any] = {}
+
+    def handler(signum: int, _frame: Any) -> None:
+        if stop.is_set():
+            raise KeyboardInterrupt
+        log.warning("%s: %s received, shutting down", service.name, signal.Signals(signum).name)
+        stop.set()
+
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        previous[sig] = signal.signal(sig, handler)
+    try:
+        service.serve(stop)
+    finally:
+        for sig, h in previous.items():
+            signal.signal(sig, h)

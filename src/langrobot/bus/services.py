@@ -1,0 +1,678 @@
+"""The bus services: the planner loop, the executor loop and the ``json_commands`` bridge.
+
+Each service is a class with ``run_once()`` (do at most one unit of work, blocking at
+most ``block_ms`` for it: tests drive this deterministically) and ``serve(stop_event)``
+(loop until the event is set, reconnecting with backoff when Redis goes away).
+They are written against :mod:`langrobot.runtime` only: the planner and executor
+objects are passed in.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+import threading
+import time
+from collections.abc import Callable
+from typing import Any
+
+import redis
+
+from langrobot.bus import messages as m
+from langrobot.bus.connection import CONNECTION_ERRORS, Connection
+from langrobot.bus.keys import EXECUTOR_GROUP, JSON_COMMANDS, PLANNER_GROUP
+from langrobot.errors import BusError, PlanningError
+from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanExecutor, PlanResult
+
+log = logging.getLogger(__name__)
+
+EVENTS_MAXLEN = 100_000
+"""The events stream is trimmed (approximately) to this many entries."""
+REPLY_TTL_S = 24 * 3600
+STOP_TTL_S = 3600
+
+
+def ensure_groups(conn: Connection) -> None:
+    """Create the streams and their consumer groups (idempotent)."""
+    k = conn.keys
+    for stream, group in ((k.instructions, PLANNER_GROUP), (k.plans, EXECUTOR_GROUP)):
+        try:
+            conn.client.xgroup_create(stream, group, id="0", mkstream=True)
+        except redis.ResponseError as exc:
+            if "BUSYGROUP" not in str(exc):
+                raise
+
+
+def executor_idle(conn: Connection) -> bool:
+    """True when every plan in the plans stream has been delivered and acknowledged
+    (so its run record is stored and the scene map is up to date)."""
+    k = conn.keys
+    try:
+        groups = conn.client.xinfo_groups(k.plans)
+        info = conn.client.xinfo_stream(k.plans)
+    except redis.ResponseError:  # no stream yet
+        return True
+    for g in groups:
+        if g["name"] == EXECUTOR_GROUP:
+            return int(g["pending"]) == 0 and g["last-delivered-id"] == info["last-generated-id"]
+    return info["length"] == 0
+
+
+def _entries(reply: Any) -> list[tuple[str, dict[str, str]]]:
+    """XREADGROUP reply -> ``[(entry_id, fields)]`` (deleted entries skipped)."""
+    out: list[tuple[str, dict[str, str]]] = []
+    for _stream, items in reply or []:
+        for item in items:
+            if item and item[1] is not None:
+                out.append((item[0], item[1]))
+    return out
+
+
+class _Service:
+    """Backoff and reconnection shared by the services."""
+
+    backoff_initial = 0.05
+    backoff_max = 2.0
+
+    def __init__(self, conn: Connection, name: str, block_ms: int) -> None:
+        self.conn = conn
+        self.name = name
+        self.block_ms = block_ms
+        self._stop_event: threading.Event | None = None
+        self._recover = True
+        """Re-read this consumer's pending entries before new ones (at start, after a reconnect)."""
+
+    def run_once(self, block_ms: int | None = None) -> int:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def serve(self, stop_event: threading.Event) -> None:
+        """Work until ``stop_event`` is set; survive Redis restarts."""
+        self._stop_event = stop_event
+        delay = self.backoff_initial
+        while not stop_event.is_set():
+            try:
+                self.run_once()
+                delay = self.backoff_initial
+            except CONNECTION_ERRORS as exc:
+                log.warning("%s: Redis unreachable (%s); retrying in %.2f s", self.name, exc, delay)
+                if stop_event.wait(delay):
+                    break
+                delay = min(delay * 2, self.backoff_max)
+                self._reconnect()
+        self.close()
+
+    def _reconnect(self) -> None:
+        try:
+            self.conn.reconnect()
+        except CONNECTION_ERRORS as exc:
+            log.debug("%s: reconnect failed: %s", self.name, exc)
+            return
+        log.info("%s: reconnected to %s", self.name, self.conn.display_url)
+        self._recover = True
+
+    def close(self) -> None:
+        pass
+
+    def _retry(self, what: str, fn: Callable[[], Any]) -> Any:
+        """Run ``fn`` until it succeeds (Redis may be restarting); give up only when the
+        service is asked to stop."""
+        delay = self.backoff_initial
+        while True:
+            try:
+                return fn()
+            except CONNECTION_ERRORS as exc:
+                if self._stop_event is not None and self._stop_event.is_set():
+                    raise
+                log.warning("%s: cannot %s (%s); retrying in %.2f s", self.name, what, exc, delay)
+                time.sleep(delay)
+                delay = min(delay * 2, self.backoff_max)
+                self._reconnect()
+
+    def _read(
+        self, stream: str, group: str, block_ms: int, claim_from_others: bool
+    ) -> list[tuple[str, dict[str, str]]]:
+        c = self.conn.client
+        if self._recover:
+            if claim_from_others:
+                self._claim_all(stream, group)
+            got = _entries(c.xreadgroup(group, self.name, {stream: "0"}, count=1))
+            if got:
+                return got
+            self._recover = False
+        block = block_ms if block_ms > 0 else None  # BLOCK 0 would wait forever
+        return _entries(c.xreadgroup(group, self.name, {stream: ">"}, count=1, block=block))
+
+    def _claim_all(self, stream: str, group: str, min_idle_ms: int = 0) -> int:
+        """XAUTOCLAIM every pending entry of other consumers idle >= ``min_idle_ms``."""
+        c = self.conn.client
+        start, claimed = "0-0", 0
+        while True:
+            reply = c.xautoclaim(stream, group, self.name, min_idle_ms, start_id=start, count=100)
+            start, items = reply[0], reply[1]
+            claimed += sum(1 for i in items if i)
+            if start in ("0-0", b"0-0"):
+                return claimed
+
+
+class PlannerService(_Service):
+    """Consumes instructions, calls the planner, publishes plans (refusals too).
+
+    By default an instruction is planned only when the executor has finished every
+    plan before it, so that the planner sees the scene as that instruction will find
+    it; ``plan_ahead=True`` plans as soon as instructions arrive.
+    """
+
+    def __init__(
+        self,
+        conn: Connection,
+        planner: InstructionPlanner,
+        *,
+        name: str = "planner",
+        block_ms: int = 1000,
+        plan_ahead: bool = False,
+        claim_idle_ms: int = 60_000,
+    ) -> None:
+        super().__init__(conn, name, block_ms)
+        self.planner = planner
+        self.plan_ahead = plan_ahead
+        self.claim_idle_ms = claim_idle_ms
+        self._setup = False
+        self._last_claim = 0.0
+
+    def setup(self) -> None:
+        ensure_groups(self.conn)
+        self._setup = True
+        self._recover = True
+
+    def run_once(self, block_ms: int | None = None) -> int:
+        """Plan at most one instruction; returns how many were handled (0 or 1)."""
+        block = self.block_ms if block_ms is None else block_ms
+        if not self._setup or self._recover:
+            self.setup()
+        k, c = self.conn.keys, self.conn.client
+        c.set(k.planner_alive(self.name), str(os.getpid()), px=max(3 * block, 5000))
+        if not self.plan_ahead and not executor_idle(self.conn):
+            self._wait_for_record(block)
+            return 0
+        now = time.monotonic()
+        if now - self._last_claim > self.claim_idle_ms / 2000:
+            self._last_claim = now
+            self._claim_all(k.instructions, PLANNER_GROUP, self.claim_idle_ms)
+        entries = self._read(k.instructions, PLANNER_GROUP, block, claim_from_others=False)
+        for entry_id, fields in entries:
+            self.handle(entry_id, fields)
+        return len(entries)
+
+    def _wait_for_record(self, block_ms: int) -> None:
+        """Block until a run record is stored (or ``block_ms``), then re-check."""
+        k, c = self.conn.keys, self.conn.client
+        last = c.xrevrange(k.records, count=1)
+        last_id = last[0][0] if last else "0-0"
+        if executor_idle(self.conn) or block_ms <= 0:
+            return
+        c.xread({k.records: last_id}, count=1, block=block_ms)
+
+    def handle(self, entry_id: str, fields: dict[str, str]) -> None:
+        k, c = self.conn.keys, self.conn.client
+        job_id = fields.get("id") or m.new_id()
+        instruction = fields.get("instruction", "")
+        if c.exists(k.plan(job_id)):  # planned before a crash, not yet acknowledged
+            c.xack(k.instructions, PLANNER_GROUP, entry_id)
+            return
+        scene = m.loads(c.get(k.scene))
+        result = self._plan(instruction, scene)
+        payload = {"instruction": instruction, **m.result_to_json(result)}
+        data = m.dumps(payload)
+        pipe = c.pipeline(transaction=True)
+        pipe.set(k.plan(job_id), data)
+        pipe.xadd(k.plans, {"id": job_id, "source": "instruction", "data": data})
+        pipe.hset(
+            k.job(job_id),
+            mapping={
+                "status": "planned",
+                "planned_at": f"{time.time():.6f}",
+                "refused": int(result.refused),
+            },
+        )
+        pipe.xack(k.instructions, PLANNER_GROUP, entry_id)
+        pipe.execute()
+        log.info("%s: planned %s (%s)", self.name, job_id, "refused" if result.refused else "ok")
+
+    def _plan(self, instruction: str, scene: JSON | None) -> PlanResult:
+        t0 = time.perf_counter()
+        try:
+            result = self.planner.plan(instruction, scene)
+            if not isinstance(result, PlanResult):
+                raise TypeError(f"planner returned {type(result).__name__}, not PlanResult")
+            return result
+        except PlanningError as exc:
+            reason = str(exc)
+        except Exception as exc:  # a planner bug must not kill the service
+            log.exception("%s: planner raised", self.name)
+            reason = f"the planner failed: {type(exc).__name__}: {exc}"
+        return PlanResult(
+            plan=m.refusal(reason),
+            planner={"name": type(self.planner).__name__, "model": None},
+            planning={
+                "attempts": 1,
+                "seconds": round(time.perf_counter() - t0, 6),
+                "prompt_tokens": 0,
+                "completion_tokens": 0,
+            },
+        )
+
+
+class ExecutorService(_Service):
+    """Owns one cell: executes plans one at a time, in arrival order, exactly once.
+
+    Only one executor runs per prefix (a lock key with a heartbeat). A plan is marked
+    "running" before it starts; its run record, the scene map, the move history and
+    the acknowledgement are written in one transaction. A plan found still marked
+    running at start-up was interrupted (the executor died): it is reported as
+    failed with ``failure_reason`` "interrupted" and not executed again.
+    """
+
+    lock_ttl_ms = 10_000
+
+    def __init__(
+        self,
+        conn: Connection,
+        executor: PlanExecutor,
+        *,
+        name: str = "executor",
+        block_ms: int = 1000,
+        json_channel: str | None = JSON_COMMANDS,
+        stop_poll_s: float = 0.02,
+        lock_wait_s: float | None = None,
+        halt_on_shutdown: bool = True,
+        hooks: ExecutionHooks | None = None,
+    ) -> None:
+        super().__init__(conn, name, block_ms)
+        self.executor = executor
+        self.json_channel = json_channel
+        self.stop_poll_s = stop_poll_s
+        self.lock_wait_s = (self.lock_ttl_ms / 1000 + 1) if lock_wait_s is None else lock_wait_s
+        self.halt_on_shutdown = halt_on_shutdown
+        self.extra_hooks = hooks
+        self.bridge = JsonCommandsBridge(conn, json_channel) if json_channel else None
+        self._started = False
+        self._token = m.new_id()
+        self._lock_lost = threading.Event()
+        self._heartbeat_stop = threading.Event()
+        self._threads: list[threading.Thread] = []
+        self.dropped_events = 0
+        self._refresh = conn.client.register_script(
+            "local v = redis.call('get', KEYS[1]) "
+            "if v and cjson.decode(v)['token'] == ARGV[1] then "
+            "return redis.call('pexpire', KEYS[1], ARGV[2]) else return 0 end"
+        )
+        self._release = conn.client.register_script(
+            "local v = redis.call('get', KEYS[1]) "
+            "if v and cjson.decode(v)['token'] == ARGV[1] then "
+            "return redis.call('del', KEYS[1]) else return 0 end"
+        )
+
+    # -- start-up -----------------------------------------------------------------
+
+    def start(self) -> None:
+        """Take the cell's lock, create the groups, publish the scene map, take over
+        any plan left pending by a previous executor, start heartbeat and bridge."""
+        if self._started:
+            return
+        self._acquire_lock()
+        ensure_groups(self.conn)
+        self._publish_scene()
+        self._claim_all(self.conn.keys.plans, EXECUTOR_GROUP)
+        self._recover = True
+        self._started = True
+        t = threading.Thread(target=self._heartbeat, name=f"{self.name}-heartbeat", daemon=True)
+        t.start()
+        self._threads.append(t)
+
+    def start_bridge(self, stop_event: threading.Event) -> threading.Thread | None:
+        """Listen on ``json_commands`` in a thread until ``stop_event``."""
+        if not self.bridge:
+            return None
+        t = threading.Thread(
+            target=self.bridge.serve, args=(stop_event,), name=f"{self.name}-json", daemon=True
+        )
+        t.start()
+        self._threads.append(t)
+        return t
+
+    def _lock_value(self) -> str:
+        return m.dumps(
+            {
+                "token": self._token,
+                "name": self.name,
+                "host": socket.gethostname(),
+                "pid": os.getpid(),
+                "since": time.time(),
+            }
+        )
+
+    def _acquire_lock(self) -> None:
+        k, c = self.conn.keys, self.conn.client
+        deadline = time.monotonic() + self.lock_wait_s
+        value = self._lock_value()
+        while True:
+            if c.set(k.executor_lock, value, nx=True, px=self.lock_ttl_ms):
+                return
+            with c.pipeline(transaction=True) as pipe:
+                try:
+                    pipe.watch(k.executor_lock)
+                    held = m.loads(pipe.get(k.executor_lock)) or {}
+                    dead = held.get("host") == socket.gethostname() and not m.pid_alive(
+                        int(held.get("pid", 0))
+                    )
+                    if dead or not held:
+                        pipe.multi()
+                        pipe.set(k.executor_lock, value, px=self.lock_ttl_ms)
+                        pipe.execute()
+                        log.info("%s: took over the lock of dead executor %s", self.name, held)
+                        return
+                    pipe.unwatch()
+                except redis.WatchError:
+                    continue
+            if time.monotonic() >= deadline:
+                raise BusError(
+                    f"another executor ({held.get('name')}, pid {held.get('pid')} on "
+                    f"{held.get('host')}) owns the cell for prefix {self.conn.prefix!r} at "
+                    f"{self.conn.display_url}; stop it, or use another --prefix"
+                )
+            time.sleep(0.2)
+
+    def _heartbeat(self) -> None:
+        k = self.conn.keys
+        while not self._heartbeat_stop.wait(self.lock_ttl_ms / 3000):
+            try:
+                ok = self._refresh(keys=[k.executor_lock], args=[self._token, self.lock_ttl_ms])
+                if not ok:
+                    # the key expired (e.g. Redis restarted without it): take it back if free
+                    if not self.conn.client.set(
+                        k.executor_lock, self._lock_value(), nx=True, px=self.lock_ttl_ms
+                    ):
+                        log.error("%s: another executor took the cell's lock", self.name)
+                        self._lock_lost.set()
+            except CONNECTION_ERRORS:
+                pass
+            except redis.RedisError as exc:  # pragma: no cover
+                log.warning("%s: heartbeat: %s", self.name, exc)
+
+    def _publish_scene(self) -> None:
+        try:
+            scene = self.executor.scene_map()
+        except Exception:  # pragma: no cover - the executor's problem, keep serving
+            log.exception("%s: scene_map() failed", self.name)
+            return
+        self.conn.client.set(self.conn.keys.scene, m.dumps(scene))
+
+    # -- the loop -------------------------------------------------------------------
+
+    def serve(self, stop_event: threading.Event) -> None:
+        self._stop_event = stop_event
+        self._retry("start", self.start)
+        self.start_bridge(stop_event)
+        super().serve(stop_event)
+
+    def run_once(self, block_ms: int | None = None) -> int:
+        """Execute at most one plan; returns how many were handled (0 or 1)."""
+        if not self._started:
+            self.start()
+        if self._lock_lost.is_set():
+            raise BusError(f"{self.name}: lost the cell's lock to another executor")
+        if self._recover:
+            ensure_groups(self.conn)
+        block = self.block_ms if block_ms is None else block_ms
+        entries = self._read(self.conn.keys.plans, EXECUTOR_GROUP, block, claim_from_others=False)
+        for entry_id, fields in entries:
+            self.handle(entry_id, fields)
+        return len(entries)
+
+    def handle(self, entry_id: str, fields: dict[str, str]) -> JSON | None:
+        """Execute one plans-stream entry (or report it interrupted); returns the record."""
+        k, c = self.conn.keys, self.conn.client
+        job_id = fields.get("id") or m.new_id()
+        if c.exists(k.record(job_id)):  # already done: acknowledge, never run twice
+            c.xack(k.plans, EXECUTOR_GROUP, entry_id)
+            return None
+        source = fields.get("source", "instruction")
+        data = m.loads(fields.get("data")) or {}
+        instruction = data.get("instruction")
+        result, plan = self._plan_of(source, data)
+        bus = {"id": job_id, "source": source, "executor": self.name}
+        running = c.get(k.running(job_id))
+        if running is not None:
+            info = m.loads(running) or {}
+            log.warning("%s: plan %s was interrupted (%s)", self.name, job_id, info)
+            record = m.bus_record(
+                instruction=instruction,
+                result=result,
+                plan=plan,
+                message=(
+                    f"interrupted: executor {info.get('executor')} (pid {info.get('pid')}) "
+                    "stopped while running this plan; the cell's state is unknown"
+                ),
+                failure_reason=m.INTERRUPTED,
+            )
+            record["bus"] = {**bus, "interrupted": info}
+            self._finish(entry_id, job_id, record, publish_scene=False)
+            return record
+
+        started = {
+            "executor": self.name,
+            "pid": os.getpid(),
+            "host": socket.gethostname(),
+            "started_at": time.time(),
+        }
+        pipe = c.pipeline(transaction=True)
+        pipe.set(k.running(job_id), m.dumps(started))
+        pipe.set(k.current, job_id)
+        pipe.hset(k.job(job_id), mapping={"status": "running", "started_at": f"{time.time():.6f}"})
+        pipe.xadd(
+            k.events,
+            {"id": job_id, "type": "plan_started", "data": m.dumps(bus)},
+            maxlen=EVENTS_MAXLEN,
+            approximate=True,
+        )
+        pipe.execute()
+
+        hooks = self._hooks(job_id)
+        t0 = time.perf_counter()
+        try:
+            record = self.executor.execute(
+                plan, instruction=instruction, planning=result, hooks=hooks
+            )
+        except Exception as exc:
+            log.exception("%s: the executor raised on plan %s", self.name, job_id)
+            record = m.bus_record(
+                instruction=instruction,
+                result=result,
+                plan=plan,
+                message=f"the executor failed: {type(exc).__name__}: {exc}",
+                failure_reason=f"error: {type(exc).__name__}: {exc}",
+            )
+        record = dict(record)
+        record["bus"] = {**bus, "seconds": round(time.perf_counter() - t0, 6)}
+        self._finish(entry_id, job_id, record, publish_scene=True)
+        return record
+
+    def _plan_of(self, source: str, data: JSON) -> tuple[PlanResult, JSON]:
+        if source == "json_commands" or "raw" in data:
+            plan, reason = m.parse_plan_text(data.get("raw", ""))
+            if plan is None:
+                plan = m.refusal(f"plan from {JSON_COMMANDS} refused: {reason}")
+            result = PlanResult(
+                plan=plan,
+                planner={"name": source, "model": None},
+                planning={
+                    "attempts": 0,
+                    "seconds": 0.0,
+                    "prompt_tokens": 0,
+                    "completion_tokens": 0,
+                },
+            )
+            return result, plan
+        result = m.result_from_json(data)
+        return result, result.plan
+
+    def _hooks(self, job_id: str) -> ExecutionHooks:
+        k, c = self.conn.keys, self.conn.client
+        extra = self.extra_hooks
+        state = {"last_poll": 0.0, "stop": False, "bb": None}
+
+        def on_event(event: JSON) -> None:
+            if extra:
+                extra.on_event(event)
+            try:
+                c.xadd(
+                    k.events,
+                    {"id": job_id, "type": str(event.get("type", "")), "data": m.dumps(event)},
+                    maxlen=EVENTS_MAXLEN,
+                    approximate=True,
+                )
+            except CONNECTION_ERRORS:
+                self.dropped_events += 1
+
+        def on_tick(tick: JSON) -> None:
+            if extra:
+                extra.on_tick(tick)
+            bb = tick.get("blackboard") or {}
+            bb_json = {str(key): m.dumps(v) for key, v in bb.items()}
+            try:
+                pipe = c.pipeline(transaction=True)
+                if bb_json != state["bb"]:
+                    pipe.delete(k.blackboard)
+                    if bb_json:
+                        pipe.hset(k.blackboard, mapping=bb_json)
+                    state["bb"] = bb_json
+                pipe.set(
+                    k.tree,
+                    m.dumps({"id": job_id, "tick": tick.get("tick"), "nodes": tick.get("nodes")}),
+                )
+                pipe.execute()
+            except CONNECTION_ERRORS:
+                self.dropped_events += 1
+
+        def should_stop() -> bool:
+            if extra and extra.should_stop():
+                return True
+            ev = self._stop_event
+            if self.halt_on_shutdown and ev is not None and ev.is_set():
+                return True
+            if state["stop"]:
+                return True
+            now = time.monotonic()
+            if now - state["last_poll"] >= self.stop_poll_s:
+                state["last_poll"] = now
+                try:
+                    state["stop"] = bool(c.exists(k.stop(job_id)))
+                except CONNECTION_ERRORS:
+                    pass
+            return state["stop"]
+
+        return ExecutionHooks(on_event=on_event, on_tick=on_tick, should_stop=should_stop)
+
+    def _finish(self, entry_id: str, job_id: str, record: JSON, *, publish_scene: bool) -> None:
+        k = self.conn.keys
+        scene = None
+        if publish_scene:
+            try:
+                scene = self.executor.scene_map()
+            except Exception:  # pragma: no cover
+                log.exception("%s: scene_map() failed", self.name)
+        text = m.dumps(record)
+        status = str(record.get("status"))
+
+        def write() -> None:
+            c = self.conn.client
+            pipe = c.pipeline(transaction=True)
+            pipe.set(k.record(job_id), text)
+            pipe.xadd(k.records, {"id": job_id, "status": status, "record": text})
+            for move in record.get("moves") or []:
+                pipe.xadd(k.moves, {"id": job_id, "move": m.dumps(move)})
+            if scene is not None:
+                pipe.set(k.scene, m.dumps(scene))
+            pipe.delete(k.running(job_id), k.stop(job_id))
+            pipe.delete(k.current)
+            pipe.hset(k.job(job_id), mapping={"status": status, "ended_at": f"{time.time():.6f}"})
+            pipe.rpush(k.reply(job_id), status)
+            pipe.expire(k.reply(job_id), REPLY_TTL_S)
+            pipe.xadd(
+                k.events,
+                {"id": job_id, "type": "plan_ended", "data": m.dumps({"status": status})},
+                maxlen=EVENTS_MAXLEN,
+                approximate=True,
+            )
+            pipe.xack(k.plans, EXECUTOR_GROUP, entry_id)
+            pipe.publish(k.notify, m.dumps({"type": "record", "id": job_id, "status": status}))
+            pipe.execute()
+
+        self._retry(f"store the record of {job_id}", write)
+        log.info("%s: %s -> %s", self.name, job_id, status)
+
+    def close(self) -> None:
+        self._heartbeat_stop.set()
+        if self._started:
+            try:
+                self._release(keys=[self.conn.keys.executor_lock], args=[self._token])
+            except (*CONNECTION_ERRORS, redis.RedisError):
+                pass
+            self._started = False
+
+
+class JsonCommandsBridge:
+    """The thesis's ``json_commands`` channel: each message (a plan JSON, as the
+    thesis's planner publishes it) goes into the plans stream with a fresh id, where
+    the executor validates and executes it like any other plan."""
+
+    def __init__(self, conn: Connection, channel: str = JSON_COMMANDS) -> None:
+        self.conn = conn
+        self.channel = channel
+        self.ready = threading.Event()
+        """Set while subscribed (messages published now will be received)."""
+
+    def handle(self, raw: str) -> str:
+        """Queue one published message; returns its job id."""
+        k, c = self.conn.keys, self.conn.client
+        job_id = m.new_id()
+        pipe = c.pipeline(transaction=True)
+        pipe.hset(
+            k.job(job_id),
+            mapping={"status": "queued", "source": "json_commands", "submitted_at": time.time()},
+        )
+        pipe.xadd(k.plans, {"id": job_id, "source": "json_commands", "data": m.dumps({"raw": raw})})
+        pipe.execute()
+        log.info("json_commands: queued plan %s", job_id)
+        return job_id
+
+    def serve(self, stop_event: threading.Event) -> None:
+        delay = 0.05
+        while not stop_event.is_set():
+            pubsub = self.conn.client.pubsub(ignore_subscribe_messages=True)
+            try:
+                pubsub.subscribe(self.channel)
+                while not stop_event.is_set():
+                    msg = pubsub.get_message(timeout=0.2)
+                    if msg is None:
+                        if pubsub.subscribed:
+                            self.ready.set()
+                        continue
+                    if msg.get("type") == "message":
+                        data = msg["data"]
+                        raw = data.decode() if isinstance(data, bytes) else str(data)
+                        self.handle(raw)
+                    delay = 0.05
+            except CONNECTION_ERRORS as exc:
+                self.ready.clear()
+                log.warning("json_commands: Redis unreachable (%s); retrying", exc)
+                if stop_event.wait(delay):
+                    break
+                delay = min(delay * 2, 2.0)
+            finally:
+                self.ready.clear()
+                try:
+                    pubsub.close()
+                except Exception:  # pragma: no cover
+                    pass

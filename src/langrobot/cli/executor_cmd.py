@@ -1,0 +1,68 @@
+"""``langrobot executor``: the execution service; owns one cell (plans stream -> run records)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from langrobot.bus.connection import add_arguments, from_args
+from langrobot.bus.keys import JSON_COMMANDS
+from langrobot.bus.process import (
+    add_pipeline_arguments,
+    pipeline_module,
+    scene_of,
+    serve_until_signal,
+)
+from langrobot.cli.main import ExitCode
+from langrobot.errors import BusError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "executor", help="serve: execute the plans queued in Redis on one cell, in order"
+    )
+    add_pipeline_arguments(p)
+    p.add_argument("--name", default="executor", help="consumer name (default: executor)")
+    p.add_argument("--viewer", action="store_true", help="open the MuJoCo viewer")
+    p.add_argument(
+        "--json-channel",
+        default=JSON_COMMANDS,
+        metavar="CHANNEL",
+        help=f"pub/sub channel for plan JSON (default: the thesis's {JSON_COMMANDS!r})",
+    )
+    p.add_argument(
+        "--no-json-commands", action="store_true", help="do not listen on the pub/sub channel"
+    )
+    add_arguments(p)
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from langrobot.bus.services import ExecutorService
+
+    try:
+        conn = from_args(args, role="executor")
+    except BusError as exc:
+        print(f"langrobot executor: error: {exc}", file=sys.stderr)
+        return ExitCode.UNAVAILABLE
+    try:
+        module = pipeline_module(args)
+        executor = module.default_executor(scene_of(args, module), viewer=args.viewer)
+        service = ExecutorService(
+            conn,
+            executor,
+            name=args.name,
+            json_channel=None if args.no_json_commands else args.json_channel,
+        )
+        service.start()
+        print(
+            f"executor {args.name}: serving {conn.display_url}, prefix {conn.prefix!r}",
+            flush=True,
+        )
+        serve_until_signal(service)
+    except BusError as exc:
+        print(f"langrobot executor: error: {exc}", file=sys.stderr)
+        return ExitCode.UNAVAILABLE
+    finally:
+        conn.close()
+    return ExitCode.OK

@@ -1,0 +1,51 @@
+"""``langrobot planner``: the planning service (instructions stream -> plans stream)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from langrobot.bus.connection import add_arguments, from_args
+from langrobot.bus.process import (
+    add_pipeline_arguments,
+    pipeline_module,
+    scene_of,
+    serve_until_signal,
+)
+from langrobot.cli.main import ExitCode
+from langrobot.errors import BusError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "planner", help="serve: plan the instructions queued in Redis and publish the plans"
+    )
+    add_pipeline_arguments(p)
+    p.add_argument("--name", default="planner", help="consumer name (default: planner)")
+    p.add_argument(
+        "--plan-ahead",
+        action="store_true",
+        help="plan queued instructions at once instead of waiting for the executor to "
+        "finish the previous plan (the planner then sees an older scene map)",
+    )
+    add_arguments(p)
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from langrobot.bus.services import PlannerService
+
+    try:
+        conn = from_args(args, role="planner")
+    except BusError as exc:
+        print(f"langrobot planner: error: {exc}", file=sys.stderr)
+        return ExitCode.UNAVAILABLE
+    module = pipeline_module(args)
+    planner = module.default_planner(scene_of(args, module))
+    service = PlannerService(conn, planner, name=args.name, plan_ahead=args.plan_ahead)
+    print(f"planner {args.name}: serving {conn.display_url}, prefix {conn.prefix!r}", flush=True)
+    try:
+        serve_until_signal(service)
+    finally:
+        conn.close()
+    return ExitCode.OK

@@ -1,0 +1,174 @@
+"""The services driven step by step with run_once() (no threads, no sleeps)."""
+
+from __future__ import annotations
+
+import json
+import threading
+
+from conftest import GOOD, make_executor, make_planner, wait_until
+
+from langrobot.bus import client
+from langrobot.bus.keys import EXECUTOR_GROUP
+from langrobot.bus.services import ExecutorService, PlannerService, executor_idle
+
+
+def services(conn, **kw):
+    planner = PlannerService(conn, make_planner(), block_ms=0)
+    executor = ExecutorService(
+        conn, make_executor(**kw), block_ms=0, json_channel=None, lock_wait_s=0
+    )
+    return planner, executor
+
+
+def test_instruction_is_planned_executed_and_recorded(conn):
+    planner, executor = services(conn)
+    job = client.submit(conn, GOOD.format("green", "red"))
+    assert planner.run_once() == 1
+    assert planner.run_once() == 0  # waits for the executor (plan-ahead off)
+    assert executor.run_once() == 1
+    record = client.wait_record(conn, job, timeout=5)
+    assert record["status"] == "succeeded"
+    assert record["instruction"] == GOOD.format("green", "red")
+    assert record["bus"]["id"] == job
+    assert record["moves"][0]["to"] == "red plane"
+    # readable by any process: scene map, moves, records, blackboard, tree, events
+    assert client.scene_map(conn) is not None
+    assert [mv["cube"] for mv in client.moves(conn)] == [record["moves"][0]["cube"]]
+    assert client.records(conn)[0]["bus"]["id"] == job
+    assert client.tree(conn)["id"] == job
+    assert client.blackboard(conn)  # mirrored after the last tick
+    types = [e["type"] for e in client.events(conn, job)]
+    assert types[0] == "plan_started" and types[-1] == "plan_ended"
+    assert "step_started" in types and "step_ended" in types
+    assert conn.client.hget(conn.keys.job(job), "status") == "succeeded"
+    assert executor_idle(conn)
+    executor.close()
+
+
+def test_refusal_produces_rejected_record_and_moves_nothing(conn):
+    planner, executor = services(conn)
+    job = client.submit(conn, "make me a sandwich")
+    planner.run_once()
+    executor.run_once()
+    record = client.get_record(conn, job)
+    assert record["status"] == "rejected"
+    assert "instruction unclear or invalid" in record["message"]
+    assert record["moves"] == []
+    assert client.moves(conn) == []
+    executor.close()
+
+
+def test_bad_behaviour_is_rejected(conn):
+    _, executor = services(conn)
+    job = client.submit_plan(conn, {"children": [{"behaviour": "FlyAway"}]})
+    executor.run_once()
+    record = client.get_record(conn, job)
+    assert record["status"] == "rejected"
+    assert "FlyAway" in record["message"]
+    executor.close()
+
+
+def test_a_plan_is_never_executed_twice(conn):
+    _, executor = services(conn)
+    job = client.submit_plan(conn, {"children": [{"behaviour": "ScanSearchArea"}]})
+    executor.run_once()
+    n = len(executor.executor.executed)
+    # the same plan delivered again (e.g. re-queued by hand or a duplicate)
+    conn.client.xadd(
+        conn.keys.plans, {"id": job, "source": "plan", "data": json.dumps({"raw": "{}"})}
+    )
+    executor.run_once()
+    assert len(executor.executor.executed) == n
+    assert len(client.records(conn)) == 1
+    assert conn.client.xpending(conn.keys.plans, EXECUTOR_GROUP)["pending"] == 0
+    executor.close()
+
+
+def test_pending_plan_with_running_marker_is_reported_interrupted(conn):
+    """What a restarted executor finds after being killed mid-plan (see also the
+    SIGKILL test in test_bus_processes.py)."""
+    _, first = services(conn)
+    first.start()
+    job = client.submit_plan(conn, {"children": [{"behaviour": "ScanSearchArea"}]})
+    nxt = client.submit_plan(conn, {"children": [{"behaviour": "ScanSearchArea"}]})
+    # deliver the plan to the first executor and mark it running, then "die"
+    conn.client.xreadgroup(EXECUTOR_GROUP, "executor", {conn.keys.plans: ">"}, count=1)
+    conn.client.set(conn.keys.running(job), json.dumps({"executor": "executor", "pid": 1}))
+    first.close()
+    _, second = services(conn)
+    assert second.run_once() == 1
+    record = client.get_record(conn, job)
+    assert record["status"] == "failed"
+    assert record["execution"]["failure_reason"] == "interrupted"
+    assert record["final"] is None and record["moves"] is None
+    assert second.executor.executed == []  # not executed again
+    assert second.run_once() == 1
+    assert client.get_record(conn, nxt)["status"] == "succeeded"
+    second.close()
+
+
+def test_stop_halts_the_running_plan_at_the_next_step(conn):
+    planner, executor = services(conn, step_seconds=0.05)
+    job = client.submit(conn, GOOD.format("blue", "green"))
+    planner.run_once()
+    done = threading.Event()
+    t = threading.Thread(target=lambda: (executor.run_once(), done.set()))
+    t.start()
+    wait_until(lambda: client.current(conn) == job, what="the plan to start")
+    assert client.request_stop(conn) == job
+    record = client.wait_record(conn, job, timeout=10)
+    t.join(10)
+    assert record["status"] == "failed"
+    assert record["execution"]["failure_reason"] == "stopped"
+    assert client.current(conn) is None
+    assert client.request_stop(conn) is None  # nothing running now
+    executor.close()
+
+
+def test_json_commands_message_is_validated_and_executed(conn):
+    _, executor = services(conn)
+    bridge_exec = ExecutorService(conn, executor.executor, json_channel="json_commands")
+    good = bridge_exec.bridge.handle(json.dumps({"children": [{"behaviour": "ScanSearchArea"}]}))
+    fenced = bridge_exec.bridge.handle('```json\n{"children": [{"behaviour": "PickUpCube"}]}\n```')
+    bad_json = bridge_exec.bridge.handle("{not json")
+    bad_skill = bridge_exec.bridge.handle(json.dumps({"children": [{"behaviour": "Teleport"}]}))
+    for _ in range(4):
+        executor.run_once()
+    assert client.get_record(conn, good)["status"] == "succeeded"
+    assert client.get_record(conn, fenced)["status"] == "failed"  # ran: nothing to pick
+    for job, word in ((bad_json, "not valid JSON"), (bad_skill, "Teleport")):
+        record = client.get_record(conn, job)
+        assert record["status"] == "rejected"
+        assert word in record["message"]
+        assert record["moves"] == []
+    executor.close()
+
+
+def test_planner_waits_for_executor_unless_plan_ahead(conn):
+    planner, executor = services(conn)
+    ahead = PlannerService(conn, make_planner(), name="ahead", block_ms=0, plan_ahead=True)
+    a = client.submit(conn, GOOD.format("red", "blue"))
+    b = client.submit(conn, GOOD.format("red", "blue"))
+    assert planner.run_once() == 1
+    assert planner.run_once() == 0
+    assert ahead.run_once() == 1  # plans b although a is not executed yet
+    assert executor.run_once() == 1 and executor.run_once() == 1
+    assert client.get_record(conn, a)["status"] == "succeeded"
+    assert client.get_record(conn, b)["status"] == "succeeded"
+    executor.close()
+
+
+def test_second_executor_on_the_same_cell_is_refused(conn):
+    import pytest
+
+    from langrobot.errors import BusError
+
+    _, first = services(conn)
+    first.start()
+    _, second = services(conn)
+    second.lock_wait_s = 0
+    with pytest.raises(BusError, match="owns the cell"):
+        second.start()
+    first.close()
+    second.start()
+    second.close()
