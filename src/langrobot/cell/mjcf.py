@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import Enum
 
 import numpy as np
 
@@ -42,11 +43,21 @@ TABLE_RGBA = (0.78, 0.78, 0.76)
 """Table top colour (light grey)."""
 
 
+class Suction(Enum):
+    """How the vacuum cup holds a cube."""
+
+    WELD = "weld"
+    """A weld equality per cube, activated with the cube's current relative pose when
+    a cube face lies flat within a few mm under the cup (the default: no slip)."""
+    ADHESION = "adhesion"
+    """A MuJoCo adhesion actuator on the cup: contact-based attraction (kept for comparison)."""
+
+
 @dataclass(frozen=True)
 class SimParams:
     """Physics, contact and camera parameters of the generated scene (see docs/cell.md)."""
 
-    timestep: float = 0.002
+    timestep: float = 0.004
     """Physics step (s)."""
     cube_mass: float = 0.10
     """Mass of one cube (kg): 5 cm of hardwood."""
@@ -56,8 +67,8 @@ class SimParams:
     """Contact time constant (s) and damping ratio."""
     solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
     """Contact impedance."""
-    condim: int = 4
-    """Contact dimensionality (4: sliding + torsional friction)."""
+    condim: int = 3
+    """Contact dimensionality (3: sliding friction; 4 adds torsional friction, 2x slower)."""
     weld_solref: tuple[float, float] = (0.004, 1.0)
     """Vacuum weld stiffness (must stay >= 2 timesteps)."""
     arm_armature: float = 1000.0
@@ -66,6 +77,12 @@ class SimParams:
     """Height of the overhead camera above the floor (m)."""
     camera_fovy: float = 40.0
     """Vertical field of view of the overhead camera (deg)."""
+    suction: Suction = Suction.WELD
+    """Vacuum model."""
+    adhesion_gain: float = 30.0
+    """Pull of the adhesion actuator (N), for ``Suction.ADHESION``."""
+    adhesion_reach: float = 0.006
+    """Distance at which the adhesion actuator starts pulling (geom margin = gap, m)."""
     proximity_range: float = 1.0
     """Range of the proximity sensor (m); beyond it the reading is None."""
 
@@ -121,6 +138,9 @@ def _arm_xml(arm: ArmGeometry, p: SimParams) -> str:
     orange = "0.95 0.45 0.05 1"
     dark = "0.2 0.2 0.2 1"
     fa = arm.d4 - 0.45  # where the axis-4 body starts along the forearm
+    cup_margin = ""
+    if p.suction is Suction.ADHESION:
+        cup_margin = f' margin="{p.adhesion_reach:g}" gap="{p.adhesion_reach:g}"'
 
     def j(name: str, axis: str, rng: tuple[float, float]) -> str:
         return (
@@ -161,7 +181,7 @@ def _arm_xml(arm: ArmGeometry, p: SimParams) -> str:
                     <geom class="vis" type="cylinder" size="0.015 {holder / 2:g}" pos="0 0 {holder / 2:g}" rgba="0.6 0.6 0.6 1"/>
                     <geom name="cup" type="cylinder" size="{cup_r:g} {cup_h / 2:g}" pos="0 0 {holder + cup_h / 2:g}"
                           rgba="0.1 0.1 0.1 1" contype="2" conaffinity="1" friction="{_f(*p.friction)}"
-                          solref="{_f(*p.solref)}" solimp="{_f(*p.solimp)}" condim="{p.condim}"/>
+                          solref="{_f(*p.solref)}" solimp="{_f(*p.solimp)}" condim="{p.condim}"{cup_margin}/>
                     <site name="tool" pos="0 0 {arm.tool_length:g}" size="0.004" rgba="1 0 1 1"/>
                   </body>
                 </body>
@@ -211,9 +231,16 @@ def build_mjcf(
             f'<geom name="cube:{spec.id}" type="box" size="{_f(hc, hc, hc)}" mass="{p.cube_mass:g}" '
             f'rgba="{_f(*rgb)} 1" {contact}/></body>'
         )
-        welds.append(
-            f'<weld name="vacuum:{spec.id}" body1="cup" body2="cube:{spec.id}" active="false" '
-            f'solref="{_f(*p.weld_solref)}" torquescale="1"/>'
+        if p.suction is Suction.WELD:
+            welds.append(
+                f'<weld name="vacuum:{spec.id}" body1="cup" body2="cube:{spec.id}" '
+                f'active="false" solref="{_f(*p.weld_solref)}" torquescale="1"/>'
+            )
+    actuators = ""
+    if p.suction is Suction.ADHESION:
+        actuators = (
+            f'<actuator><adhesion name="suction" body="cup" ctrlrange="0 1" '
+            f'gain="{p.adhesion_gain:g}"/></actuator>'
         )
     w, h = render_size
     off = max(w, h, 640)
@@ -249,6 +276,7 @@ def build_mjcf(
   <equality>
     {"".join(welds)}
   </equality>
+  {actuators}
   <sensor>
     <rangefinder name="proximity" site="tool" cutoff="{p.proximity_range:g}"/>
   </sensor>

@@ -31,7 +31,13 @@ import mujoco  # noqa: E402
 
 from langrobot.cell.interface import CameraFrame, Cell, Operation  # noqa: E402
 from langrobot.cell.kinematics import DEFAULT_ARM, ArmGeometry, forward, home_q  # noqa: E402
-from langrobot.cell.mjcf import DEFAULT_PARAMS, SimParams, build_mjcf, cube_start_poses  # noqa: E402
+from langrobot.cell.mjcf import (  # noqa: E402
+    DEFAULT_PARAMS,
+    SimParams,
+    Suction,
+    build_mjcf,
+    cube_start_poses,
+)
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout  # noqa: E402
 from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone  # noqa: E402
 from langrobot.world.scene import MAX_STACK_HEIGHT, SceneSpec  # noqa: E402
@@ -48,7 +54,7 @@ HELD = "held"
 class MotionParams:
     """Heights, thresholds and timing of the pick and place operations (see docs/cell.md)."""
 
-    control_steps: int = 4
+    control_steps: int = 2
     """Physics steps per control tick (the trajectory is sampled once per tick)."""
     travel_margin: float = 0.10
     """Clearance of the travel height above the tallest stack plus a held cube (m)."""
@@ -137,8 +143,9 @@ class MujocoCell(Cell):
             self._cube_sig = sig
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
-        m.eq_data[:] = self._eq_data0
-        d.eq_active[:] = 0
+        if m.neq:
+            m.eq_data[:] = self._eq_data0
+            d.eq_active[:] = 0
         starts = cube_start_poses(scene, self.layout)
         for cid, (x, y, z) in starts.items():
             adr = self._cube_qadr[cid]
@@ -173,7 +180,13 @@ class MujocoCell(Cell):
         self._cube_colors = {c.id: c.color.value for c in scene.cube_specs()}
         self._cube_body = {cid: m.body(f"cube:{cid}").id for cid in self._cube_ids}
         self._cube_qadr = {cid: m.jnt_qposadr[m.joint(f"cube:{cid}").id] for cid in self._cube_ids}
-        self._weld = {cid: m.equality(f"vacuum:{cid}").id for cid in self._cube_ids}
+        self._suction = self.params.suction
+        self._weld = (
+            {cid: m.equality(f"vacuum:{cid}").id for cid in self._cube_ids}
+            if self._suction is Suction.WELD
+            else {}
+        )
+        self._suction_act = m.actuator("suction").id if self._suction is Suction.ADHESION else None
         self._eq_data0 = m.eq_data.copy()
         self._cup_body = m.body("cup").id
         self._tool_site = m.site("tool").id
@@ -300,6 +313,8 @@ class MujocoCell(Cell):
     def set_vacuum(self, on: bool) -> None:
         """Switch the suction. On: grabs a cube face lying flat within a few mm under the cup."""
         on = bool(on)
+        if self._suction_act is not None:
+            self.data.ctrl[self._suction_act] = 1.0 if on else 0.0
         if on and not self._vacuum:
             self._vacuum = True
             self._hold_gap = None
@@ -307,7 +322,8 @@ class MujocoCell(Cell):
         elif not on and self._vacuum:
             self._vacuum = False
             if self._attached is not None:
-                self.data.eq_active[self._weld[self._attached]] = 0
+                if self._weld:
+                    self.data.eq_active[self._weld[self._attached]] = 0
                 log.debug("released %s at t=%.3f", self._attached, self.time())
                 for rec in reversed(self._move_log):
                     if rec["cube"] == self._attached and rec["released"] is None:
@@ -353,11 +369,12 @@ class MujocoCell(Cell):
         rel_quat = np.zeros(4)
         mujoco.mju_mulQuat(rel_quat, inv, d.xquat[b])
         picked_from = self._location_name(cid)
-        e = self._weld[cid]
-        m.eq_data[e, 0:3] = 0.0
-        m.eq_data[e, 3:6] = rel_pos
-        m.eq_data[e, 6:10] = rel_quat
-        d.eq_active[e] = 1
+        if self._weld:
+            e = self._weld[cid]
+            m.eq_data[e, 0:3] = 0.0
+            m.eq_data[e, 3:6] = rel_pos
+            m.eq_data[e, 6:10] = rel_quat
+            d.eq_active[e] = 1
         self._attached = cid
         self._hold_gap = gap
         self._move_log.append({"cube": cid, "from": picked_from, "released": None, "to": None})
