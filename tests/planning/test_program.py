@@ -1,0 +1,166 @@
+"""Task program structures: JSON round trip, schema agreement, actionable errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import jsonschema
+import pytest
+
+from langrobot.planning.program import (
+    AlternateConstraint,
+    ContiguousConstraint,
+    CubeSet,
+    MoveSet,
+    MoveStep,
+    OrderConstraint,
+    Pick,
+    Position,
+    ProgramError,
+    RefOrder,
+    ReturnStep,
+    SortStep,
+    Source,
+    StackStep,
+    StartsWithConstraint,
+    Target,
+    TaskProgram,
+    UnstackStep,
+    program_schema,
+)
+from langrobot.world.locations import Color, Plate, Zone
+
+ROOT = Path(__file__).resolve().parents[2]
+
+FULL = TaskProgram(
+    steps=(
+        MoveStep(
+            Target.RANDOM,
+            1,
+            CubeSet((Color.GREEN,), (Source.GREEN_PLANE,)),
+            bind="it",
+        ),
+        ReturnStep("it", Target.ORIGIN),
+        SortStep(CubeSet(sources=(Source.CENTER,)), id="sort"),
+        StackStep(Plate.STORAGE, (Color.RED, Color.GREEN)),
+        UnstackStep((Plate.RED, Plate.BLUE), to=Target.STORAGE, bind="both"),
+        MoveStep(Target.MATCHING, "all", CubeSet(ref="both"), order=RefOrder.REVERSE),
+    ),
+    constraints=(
+        OrderConstraint(
+            (MoveSet(colors=(Color.GREEN,)), MoveSet(colors=(Color.RED,), pick=Pick.NTH, n=2))
+        ),
+        StartsWithConstraint((MoveSet(colors=(Color.RED,), to=(Plate.RED,)),), within="sort"),
+        ContiguousConstraint(MoveSet(sources=(Source.RIGHT,)), Position.MIDDLE),
+        AlternateConstraint(),
+    ),
+    text="an instruction",
+)
+
+
+def test_round_trip_through_json_keeps_every_field():
+    text = FULL.to_json()
+    again = TaskProgram.from_json(text)
+    assert again == FULL
+    assert again.to_dict() == json.loads(text)
+
+
+def test_json_form_matches_the_published_schema():
+    schema = program_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    jsonschema.validate(FULL.to_dict(), schema)
+    minimal = TaskProgram((SortStep(),)).to_dict()
+    assert minimal == {"version": 1, "steps": [{"op": "sort"}]}
+    jsonschema.validate(minimal, schema)
+
+
+def test_schema_rejects_what_from_dict_rejects():
+    schema = program_schema()
+    bad = {"steps": [{"op": "move", "to": "center"}]}
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(bad, schema)
+    with pytest.raises(ProgramError, match="allowed: .*'matching'"):
+        TaskProgram.from_dict(bad)
+
+
+def test_synonyms_are_accepted_in_json():
+    program = TaskProgram.from_dict(
+        {
+            "steps": [
+                {"op": "move", "cubes": {"colors": ["R"], "from": ["centre"]}, "to": "storage"},
+                {"op": "stack", "at": "yellow plate", "order": ["b", "g"]},
+            ]
+        }
+    )
+    move, stack = program.steps
+    assert isinstance(move, MoveStep) and isinstance(stack, StackStep)
+    assert move.cubes == CubeSet((Color.RED,), (Source.CENTER,))
+    assert move.to == Target.STORAGE
+    assert stack.at == Plate.STORAGE and stack.order == (Color.BLUE, Color.GREEN)
+    assert stack.sources == (Source.SURFACE,)
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"steps": []}, "non-empty list"),
+        ({"steps": [{"op": "shuffle"}]}, "unknown op 'shuffle'; allowed: 'sort', 'move'"),
+        ({"steps": [{"op": "return", "ref": "it"}]}, "reference 'it' is not bound"),
+        ({"steps": [{"op": "stack", "at": "center", "order": ["red"]}]}, "'center' is not a plate"),
+        ({"steps": [{"op": "stack", "at": "red plane", "order": []}]}, "at least one colour"),
+        ({"steps": [{"op": "move", "count": 0, "to": "random"}]}, "positive integer or 'all'"),
+        ({"steps": [{"op": "sort", "cubes": {"colors": ["yellow"]}}]}, "unknown colour 'yellow'"),
+        ({"steps": [{"op": "sort", "colour": "red"}]}, "unknown key"),
+        (
+            {"steps": [{"op": "sort"}, {"op": "sort", "id": "a"}, {"op": "sort", "id": "a"}]},
+            "duplicate step id",
+        ),
+        (
+            {
+                "steps": [{"op": "sort"}],
+                "constraints": [{"kind": "order", "groups": [{"step": "x"}, {}]}],
+            },
+            "no step has id 'x'",
+        ),
+        (
+            {
+                "steps": [{"op": "sort"}],
+                "constraints": [{"kind": "order", "groups": [{"pick": "nth"}, {}]}],
+            },
+            "needs n",
+        ),
+        (
+            {"steps": [{"op": "sort"}], "constraints": [{"kind": "order", "groups": [{}]}]},
+            "at least two",
+        ),
+        ({"version": 7, "steps": [{"op": "sort"}]}, "version 7"),
+    ],
+)
+def test_malformed_programs_are_refused_with_an_actionable_message(data, message):
+    with pytest.raises(ProgramError, match=message):
+        TaskProgram.from_dict(data)
+
+
+def test_invalid_json_text_names_the_position():
+    with pytest.raises(ProgramError, match="line 1 column"):
+        TaskProgram.from_json("{steps: ")
+
+
+def test_source_coverage():
+    assert Source.SURFACE.covers(Zone.RIGHT) and not Source.SURFACE.covers(Plate.RED)
+    assert Source.STACKS.covers(Plate.BLUE) and not Source.STACKS.covers(Plate.STORAGE)
+    assert Source.PLATES.covers(Plate.STORAGE) and not Source.PLATES.covers(Zone.CENTER)
+    assert Source.CENTER.covers(Zone.CENTER) and not Source.CENTER.covers(Zone.LEFT)
+    assert Source.STORAGE.covers(Plate.STORAGE)
+
+
+def test_published_schema_file_is_up_to_date():
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "export_program_schema.py"), "--check"],
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 0, result.stderr
