@@ -14,6 +14,7 @@ test uses its own key prefix and deletes only keys under it.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import os
 import re
@@ -410,10 +411,8 @@ class Procs:
         for p in self.procs:
             if p.poll() is None:
                 p.kill()
-            try:
+            with contextlib.suppress(Exception):
                 p.communicate(timeout=10)
-            except Exception:
-                pass
 
 
 @pytest.fixture

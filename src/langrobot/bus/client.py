@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import time
 from typing import Any
 
@@ -90,10 +91,8 @@ def wait_record(conn: Connection, job_id: str, timeout: float | None = None) -> 
                 raise BusError(f"Redis at {conn.display_url} went away while waiting") from None
             time.sleep(delay)
             delay = min(delay * 2, 2.0)
-            try:
+            with contextlib.suppress(CONNECTION_ERRORS):
                 conn.reconnect()
-            except CONNECTION_ERRORS:
-                pass
 
 
 def request_stop(conn: Connection, job_id: str | None = None) -> str | None:

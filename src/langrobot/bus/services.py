@@ -9,6 +9,7 @@ objects are passed in.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import socket
@@ -388,13 +389,12 @@ class ExecutorService(_Service):
         while not self._heartbeat_stop.wait(self.lock_ttl_ms / 3000):
             try:
                 ok = self._refresh(keys=[k.executor_lock], args=[self._token, self.lock_ttl_ms])
-                if not ok:
-                    # the key expired (e.g. Redis restarted without it): take it back if free
-                    if not self.conn.client.set(
-                        k.executor_lock, self._lock_value(), nx=True, px=self.lock_ttl_ms
-                    ):
-                        log.error("%s: another executor took the cell's lock", self.name)
-                        self._lock_lost.set()
+                # the key expired (e.g. Redis restarted without it): take it back if free
+                if not ok and not self.conn.client.set(
+                    k.executor_lock, self._lock_value(), nx=True, px=self.lock_ttl_ms
+                ):
+                    log.error("%s: another executor took the cell's lock", self.name)
+                    self._lock_lost.set()
             except CONNECTION_ERRORS:
                 pass
             except redis.RedisError as exc:  # pragma: no cover
@@ -566,10 +566,8 @@ class ExecutorService(_Service):
             now = time.monotonic()
             if now - state["last_poll"] >= self.stop_poll_s:
                 state["last_poll"] = now
-                try:
+                with contextlib.suppress(CONNECTION_ERRORS):
                     state["stop"] = bool(c.exists(k.stop(job_id)))
-                except CONNECTION_ERRORS:
-                    pass
             return state["stop"]
 
         return ExecutionHooks(on_event=on_event, on_tick=on_tick, should_stop=should_stop)
@@ -672,7 +670,5 @@ class JsonCommandsBridge:
                 delay = min(delay * 2, 2.0)
             finally:
                 self.ready.clear()
-                try:
+                with contextlib.suppress(Exception):
                     pubsub.close()
-                except Exception:  # pragma: no cover
-                    pass
