@@ -19,7 +19,7 @@ import re
 from dataclasses import dataclass
 from enum import StrEnum
 
-from langrobot.errors import WorldError, choices
+from langrobot.errors import SceneError, WorldError, choices
 from langrobot.world.locations import (
     COLOR_PLATES,
     Color,
@@ -171,7 +171,10 @@ def select_target(
     state: WorldState, color: Color | str | None, zone: SearchZone | str | None
 ) -> str:
     """Which cube a TargetedSearch selects, by the documented rule; raises when none."""
-    col = parse_color(color) if isinstance(color, str) else color
+    try:
+        col = parse_color(color) if isinstance(color, str) else color
+    except SceneError as exc:
+        raise SkillFailure(FailureReason.TARGET_NOT_FOUND, str(exc)) from None
     if col is None:
         col = sequence_color(state)
     zn = parse_search_zone(zone) if isinstance(zone, str) else zone
@@ -223,7 +226,7 @@ def stacking_init(
         raise SkillFailure(FailureReason.SEQUENCE_INVALID, "stack_color_order is empty")
     try:
         colors = [parse_color(c) if isinstance(c, str) else c for c in items]
-    except WorldError as exc:
+    except (WorldError, SceneError) as exc:
         raise SkillFailure(FailureReason.SEQUENCE_INVALID, str(exc)) from None
     if target_loc is not None:
         resolve_destination_name(target_loc)  # validates the name
@@ -290,7 +293,7 @@ def resolve_destination_name(target_loc: str) -> str:
         return key
     try:
         loc = parse_location(key)
-    except WorldError:
+    except (WorldError, SceneError):
         loc = None
     if isinstance(loc, Plate):
         return loc.value
@@ -321,7 +324,7 @@ def resolve_destination(state: WorldState, target_loc: str | None) -> Destinatio
         rng = random.Random(f"{state.seed}:random:{state.random_placements}")
         try:
             zone, xy = random_free_spot(rng, state.occupied_xy(), state.layout)
-        except WorldError as exc:
+        except (WorldError, SceneError) as exc:
             raise SkillFailure(FailureReason.PLACE_INVALID, str(exc)) from None
         return Destination(zone, xy, 0)
     m = _COLOR_CUBE.match(key)
