@@ -1,0 +1,371 @@
+"""``SimExecutor``: validated plans -> Behaviour Tree -> ticks on one simulated cell -> run record.
+
+The executor owns one cell for its lifetime and keeps, between executions, the
+memory (the world model state the skills decide with, merged with every scan),
+the scene map, and the move history. One execution:
+
+1. parse and validate the plan against the memory (:func:`validate_plan`:
+   structure + a dry run). A refusal or an invalid plan returns a ``rejected``
+   record; nothing moves.
+2. build the tree (root ``Sequence(memory=True)``, one skill per step) in a fresh
+   blackboard namespace seeded from the memory.
+3. tick the root until SUCCESS or FAILURE, each tick advancing the running arm
+   operation by ``tick_seconds`` of simulated time; after every tick
+   ``hooks.on_tick`` gets every node's status and the blackboard;
+   ``hooks.should_stop`` is polled before every tick.
+4. write the run record: ``moves`` and ``final`` from the cell's ground truth,
+   never from the plan or perception.
+
+See docs/execution.md.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import random
+import time
+from pathlib import Path
+from typing import Any
+
+import py_trees
+from py_trees.common import Status
+
+from langrobot.bt.blackboard import RunBlackboard
+from langrobot.bt.builder import build_tree, shutdown_tree, skills_of
+from langrobot.bt.record import (
+    RunStatus,
+    moves_since,
+    new_record,
+    node_statuses,
+    placed_message,
+    scene_of_final,
+    tree_text,
+)
+from langrobot.cell.interface import Cell
+from langrobot.errors import PlanError
+from langrobot.planning.validator import ValidationResult, parse_plan, validate_plan
+from langrobot.runtime import ExecutionHooks, PlanResult
+from langrobot.skills.context import Memory, RecoveryPolicy, SkillContext
+from langrobot.skills.perceive import scene_map_json
+from langrobot.skills.registry import Registry, load_registry
+from langrobot.world.effects import FailureReason
+from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout
+from langrobot.world.scene import SceneSpec
+from langrobot.world.state import WorldState
+
+log = logging.getLogger(__name__)
+
+JSON = dict[str, Any]
+
+SCENE_MAP_VERSION = 1
+"""Version of the scene map file this executor writes."""
+
+
+class SimExecutor:
+    """Executes plans one at a time on one simulated cell (implements ``PlanExecutor``).
+
+    Args:
+        scene: the cubes and the seed the cell starts with.
+        layout: grid geometry.
+        viewer: open MuJoCo's viewer (ignored when ``cell`` is given).
+        recovery: allow the recoveries of docs/execution.md (False: fail at once).
+        noise_mm: perception noise (standard deviation of x/y, mm).
+        tick_seconds: simulated seconds one tick advances a running arm operation.
+        cell: use this cell instead of building a ``MujocoCell`` (its state is taken as is).
+        registry: the skill registry (default: the packaged one).
+        scene_map_path: write the scene map JSON there after every execution.
+        history_path: write the move history (``history.json``) there after every execution.
+        max_sim_seconds: safety limit on one execution's simulated time.
+    """
+
+    def __init__(
+        self,
+        scene: SceneSpec,
+        *,
+        layout: CellLayout = DEFAULT_LAYOUT,
+        viewer: bool = False,
+        recovery: bool = True,
+        noise_mm: float = 0.0,
+        tick_seconds: float = 0.1,
+        cell: Cell | None = None,
+        registry: Registry | None = None,
+        scene_map_path: str | Path | None = None,
+        history_path: str | Path | None = None,
+        max_sim_seconds: float = 3600.0,
+    ) -> None:
+        if tick_seconds <= 0:
+            raise ValueError(f"tick_seconds must be positive, got {tick_seconds}")
+        if cell is None:
+            from langrobot.cell.sim import MujocoCell
+
+            cell = MujocoCell(scene, layout=layout, viewer=viewer)
+        self.cell = cell
+        self.scene = scene
+        self.layout = layout
+        self.registry = registry or load_registry()
+        self.recovery = RecoveryPolicy(enabled=recovery)
+        self.noise_mm = float(noise_mm)
+        self.tick_seconds = float(tick_seconds)
+        self.scene_map_path = Path(scene_map_path) if scene_map_path else None
+        self.history_path = Path(history_path) if history_path else None
+        self.max_sim_seconds = float(max_sim_seconds)
+        self.memory = Memory(WorldState.from_scene(scene, layout))
+        self.history: list[JSON] = []
+        """Every placement of every execution (the thesis's ``history.json``)."""
+        self.runs = 0
+        self.rng = random.Random(f"{scene.seed}:perception")
+        self.last_tree: py_trees.behaviour.Behaviour | None = None
+        """The tree of the last execution, with its final node statuses."""
+        self.last_tree_text = ""
+        """``unicode_tree`` of the last execution as it ended (or was halted)."""
+
+    # --- PlanExecutor -------------------------------------------------------------------
+
+    def reset(self, scene: SceneSpec | None = None) -> None:
+        """Start over: the cell back to ``scene`` (default: the executor's), memory and history cleared."""
+        scene = scene or self.scene
+        reset = getattr(self.cell, "reset", None)
+        if reset is None:
+            raise TypeError(f"{type(self.cell).__name__} cannot be reset")
+        reset(scene)
+        self.scene = scene
+        self.memory = Memory(WorldState.from_scene(scene, self.layout))
+        self.history = []
+        self.runs = 0
+        self.rng = random.Random(f"{scene.seed}:perception")
+
+    def scene_map(self) -> JSON:
+        """The scene map (perception + memory) in its persisted JSON form."""
+        data = scene_map_json(self.memory)
+        data["version"] = SCENE_MAP_VERSION
+        data["discrepancies"] = list(self.memory.discrepancies)
+        data["state"] = self.memory.state.to_dict()
+        return data
+
+    def execute(
+        self,
+        plan: JSON | str,
+        *,
+        instruction: str | None = None,
+        planning: PlanResult | None = None,
+        hooks: ExecutionHooks | None = None,
+    ) -> JSON:
+        """Validate and run ``plan``; return the run record (DESIGN.md "The run record")."""
+        hooks = hooks or ExecutionHooks()
+        wall0 = time.perf_counter()
+        sim0 = self.cell.time()
+        moves0 = self._gt_moves()
+        start_scene = (
+            self.scene.to_dict()
+            if self.runs == 0
+            else scene_of_final(self._gt_final(), self.scene.seed)
+        )
+        self.runs += 1
+        record = new_record(
+            instruction=instruction, scene=start_scene, plan=plan, planning=planning
+        )
+        events: list[JSON] = []
+
+        def emit(event: JSON) -> None:
+            events.append(event)
+            try:
+                hooks.on_event(event)
+            except Exception:  # a watcher must not break the run
+                log.exception("on_event hook failed")
+
+        try:
+            if not isinstance(plan, dict):
+                try:
+                    plan = parse_plan(plan)
+                except ValueError as exc:
+                    return self._rejected(record, str(exc), None, wall0, sim0, moves0)
+                record["plan"] = plan
+            validation = validate_plan(plan, self.memory.state, self.registry)
+            if planning is not None and planning.program is not None:
+                record["program"] = planning.program
+            record["validation"] = validation.to_dict()
+            if not validation.ok:
+                return self._rejected(record, validation.message, validation, wall0, sim0, moves0)
+            self._run(plan, record, hooks, emit, wall0, sim0)
+        finally:
+            record["events"] = events
+        record["execution"]["bt_steps"] = sum(
+            1
+            for e in events
+            if e.get("type") == "step_ended" and e.get("status") in ("success", "failure")
+        )
+        record["moves"] = moves_since(moves0, self._gt_moves())
+        record["final"] = self._gt_final()
+        record["execution"]["sim_seconds"] = round(self.cell.time() - sim0, 3)
+        record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
+        self._persist()
+        return record
+
+    # --- running ----------------------------------------------------------------------
+
+    def _run(self, plan: JSON, record: JSON, hooks: ExecutionHooks, emit, wall0, sim0) -> None:
+        bb = RunBlackboard(self.registry)
+        ctx = SkillContext(
+            cell=self.cell,
+            memory=self.memory,
+            namespace=bb.namespace,
+            registry=self.registry,
+            tick_seconds=self.tick_seconds,
+            recovery=self.recovery,
+            noise_mm=self.noise_mm,
+            rng=self.rng,
+            emit=emit,
+        )
+        execution = record["execution"]
+        root = None
+        try:
+            bb.seed(self._blackboard_seed())
+            try:
+                root = build_tree(plan, ctx)
+            except PlanError as exc:
+                self._fill_rejected(record, str(exc), None)
+                return
+            self.last_tree = root
+            tick = 0
+            stopped = False
+            while True:
+                if hooks.should_stop():
+                    stopped = True
+                    break
+                root.tick_once()
+                tick += 1
+                try:
+                    hooks.on_tick(
+                        {"tick": tick, "nodes": node_statuses(root), "blackboard": bb.snapshot()}
+                    )
+                except Exception:
+                    log.exception("on_tick hook failed")
+                if root.status in (Status.SUCCESS, Status.FAILURE):
+                    break
+                if self.cell.time() - sim0 > self.max_sim_seconds:
+                    break
+            execution["ticks"] = tick
+            self.last_tree_text = tree_text(root)
+            skills = skills_of(root)
+            failed = next((s for s in skills if s.status == Status.FAILURE), None)
+            running = next((s for s in skills if s.status == Status.RUNNING), None)
+            if root.status == Status.SUCCESS:
+                record["status"] = RunStatus.SUCCEEDED.value
+                record["message"] = placed_message(len(ctx.stack_history))
+            elif stopped or root.status == Status.RUNNING:
+                why = FailureReason.STOPPED if stopped else FailureReason.TIMEOUT
+                where = running.name if running is not None else "between steps"
+                record["status"] = RunStatus.FAILED.value
+                execution["failure_reason"] = why.value
+                if running is not None:
+                    execution["failed_behaviour"] = running.skill_name
+                    execution["failed_step"] = running.index
+                record["message"] = (
+                    f"stopped at step {where}"
+                    if stopped
+                    else f"the run exceeded {self.max_sim_seconds:g} s of simulated time at {where}"
+                )
+                root.stop(Status.INVALID)  # halt: the arm stops where it is, the vacuum stays
+                emit({"type": "halted", "reason": why.value, "step": execution["failed_step"]})
+            else:
+                record["status"] = RunStatus.FAILED.value
+                if failed is not None and failed.failure is not None:
+                    execution["failed_behaviour"] = failed.skill_name
+                    execution["failed_step"] = failed.index
+                    execution["failure_reason"] = failed.failure.reason.value
+                    record["message"] = (
+                        f"step {failed.index} {failed.skill_name} failed: {failed.failure.message}"
+                    )
+                else:  # pragma: no cover - a FAILURE always comes from a skill
+                    record["message"] = "the tree ended in FAILURE"
+        except Exception as exc:  # anything unexpected: report it, keep the executor usable
+            log.exception("execution failed")
+            emit({"type": "error", "message": f"{type(exc).__name__}: {exc}"})
+            record["status"] = RunStatus.FAILED.value
+            execution["failure_reason"] = FailureReason.INTERRUPTED.value
+            record["message"] = f"execution error: {type(exc).__name__}: {exc}"
+            if root is not None:
+                root.stop(Status.INVALID)
+        finally:
+            execution["recoveries"] = list(ctx.recoveries)
+            held = self.memory.state.held
+            execution["holding"] = (
+                held if held is not None else ("unknown cube" if self.cell.holding() else None)
+            )
+            record["history"] = list(ctx.stack_history)
+            for entry in ctx.stack_history:
+                self.history.append(
+                    {"run": self.runs, "instruction": record["instruction"], **entry}
+                )
+            if root is not None:
+                shutdown_tree(root)
+            bb.close()
+
+    def _blackboard_seed(self) -> JSON:
+        sm = scene_map_json(self.memory)
+        s = self.memory.state
+        return {
+            "scene_map": sm["scene_map"],
+            "plane_pos": sm["plane_pos"],
+            "color_pos_dict": sm["color_pos_dict"],
+            "current_color_pos": None,
+            "current_color_source": None,
+            "stack_target_color": None,
+            "stack_pick_required": False,
+            "color_order": [c.value for c in s.color_order] if s.color_order else None,
+            "in_sequence": s.color_order is not None,
+            "stack_index": s.stack_index,
+            "stack_target_loc": s.stack_target_loc,
+            "picked_up": s.held is not None,
+            "pickup_history": [],
+            "stack_history": [],
+        }
+
+    # --- rejected plans ---------------------------------------------------------------
+
+    def _fill_rejected(
+        self, record: JSON, message: str, validation: ValidationResult | None
+    ) -> None:
+        record["status"] = RunStatus.REJECTED.value
+        execution = record["execution"]
+        if validation is not None and validation.refusal is not None:
+            record["message"] = message
+            return
+        record["message"] = f"invalid plan: {message}"
+        execution["failure_reason"] = FailureReason.INVALID_PLAN.value
+        if validation is not None and validation.errors:
+            first = validation.errors[0]
+            execution["failed_behaviour"] = first.behaviour
+            execution["failed_step"] = first.step
+
+    def _rejected(self, record, message, validation, wall0, sim0, moves0) -> JSON:
+        self._fill_rejected(record, message, validation)
+        record["moves"] = moves_since(moves0, self._gt_moves())
+        record["final"] = self._gt_final()
+        record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
+        record["execution"]["holding"] = self.memory.state.held
+        return record
+
+    # --- ground truth and persistence ---------------------------------------------------
+
+    def _gt_final(self) -> dict[str, list[str]]:
+        fn = getattr(self.cell, "ground_truth_final", None)
+        return fn() if fn is not None else self.memory.state.final()
+
+    def _gt_moves(self) -> list[JSON]:
+        fn = getattr(self.cell, "ground_truth_moves", None)
+        return fn() if fn is not None else []
+
+    def _persist(self) -> None:
+        if self.scene_map_path is not None:
+            _write_json(self.scene_map_path, self.scene_map())
+        if self.history_path is not None:
+            _write_json(self.history_path, self.history)
+
+
+def _write_json(path: Path, data: Any) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
+    tmp.replace(path)

@@ -1,0 +1,104 @@
+"""The run record (DESIGN.md "The run record") and the tree views used while running.
+
+The defined fields keep their names and meaning: ``instruction, scene, planner,
+status, message, plan, planning, execution{bt_steps, sim_seconds, wall_seconds,
+failed_behaviour, failure_reason}, moves, final``. The executor adds
+``execution.recoveries``, ``execution.ticks``, ``execution.failed_step``,
+``execution.holding``, ``validation``, ``history`` (this run's placements) and
+``events``.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from enum import StrEnum
+from typing import Any
+
+import py_trees
+
+from langrobot.runtime import PlanResult
+
+JSON = dict[str, Any]
+
+
+class RunStatus(StrEnum):
+    """The run record's ``status``."""
+
+    SUCCEEDED = "succeeded"
+    """The tree ended in SUCCESS."""
+    FAILED = "failed"
+    """The tree ran and ended in FAILURE, or was stopped."""
+    REJECTED = "rejected"
+    """The plan was refused or invalid: nothing moved."""
+
+
+MANUAL_PLANNER: JSON = {"name": "manual", "model": None}
+"""``planner`` of a hand-written plan (``langrobot execute``)."""
+
+NO_PLANNING: JSON = {"attempts": 0, "seconds": 0.0, "prompt_tokens": 0, "completion_tokens": 0}
+"""``planning`` of a hand-written plan."""
+
+
+def new_record(
+    *,
+    instruction: str | None,
+    scene: JSON,
+    plan: Any,
+    planning: PlanResult | None,
+) -> JSON:
+    """A record with every defined field, filled in as far as known before running."""
+    return {
+        "instruction": instruction,
+        "scene": scene,
+        "planner": dict(planning.planner) if planning is not None else dict(MANUAL_PLANNER),
+        "status": RunStatus.REJECTED.value,
+        "message": "",
+        "plan": plan,
+        "planning": dict(planning.planning) if planning is not None else dict(NO_PLANNING),
+        "execution": {
+            "bt_steps": 0,
+            "sim_seconds": 0.0,
+            "wall_seconds": 0.0,
+            "failed_behaviour": None,
+            "failure_reason": None,
+            "failed_step": None,
+            "ticks": 0,
+            "recoveries": [],
+            "holding": None,
+        },
+        "moves": [],
+        "final": {},
+    }
+
+
+def moves_since(before: list[JSON], after: list[JSON]) -> list[JSON]:
+    """The ground-truth moves in ``after`` that were not already in ``before`` (multiset)."""
+    seen = Counter(tuple(sorted(m.items())) for m in before)
+    out = []
+    for move in after:
+        key = tuple(sorted(move.items()))
+        if seen[key] > 0:
+            seen[key] -= 1
+            continue
+        out.append(dict(move))
+    return out
+
+
+def node_statuses(root: py_trees.behaviour.Behaviour) -> list[JSON]:
+    """Name and status of every node, root first then the steps in order."""
+    nodes = [root, *(n for n in root.iterate() if n is not root)]
+    return [{"name": n.name, "status": n.status.value} for n in nodes]
+
+
+def tree_text(root: py_trees.behaviour.Behaviour) -> str:
+    """The tree with each node's status (py_trees' unicode rendering)."""
+    return py_trees.display.unicode_tree(root, show_status=True)
+
+
+def scene_of_final(final: dict[str, list[str]], seed: int) -> JSON:
+    """A ``scene``-shaped dict (``seed``, ``cubes``) from a ground-truth ``final``."""
+    return {"seed": seed, "cubes": {loc: list(c) for loc, c in final.items() if c}}
+
+
+def placed_message(placements: int) -> str:
+    return f"placed {placements} cube" + ("" if placements == 1 else "s")

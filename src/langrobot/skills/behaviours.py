@@ -1,0 +1,720 @@
+"""The six skills of the registry as py_trees behaviours (thesis Table 1).
+
+Every skill is a leaf :class:`py_trees.behaviour.Behaviour` built from one plan
+step. ``setup()`` checks the step's parameters against the registry and opens a
+blackboard client in the execution's namespace with the registry's ``reads``
+(READ) and ``writes`` (WRITE) keys. ``update()`` acts on the cell only through
+its interface and decides with the world model (:mod:`langrobot.world.effects`):
+the target of a search is :func:`~langrobot.world.effects.select_target` on the
+memory state, the destination of a place is
+:func:`~langrobot.world.effects.resolve_destination`; the memory is changed with
+:func:`~langrobot.world.effects.pick` / :func:`~langrobot.world.effects.place`
+only after the physical action succeeded and the sensor agrees.
+
+Arm motions (pick, place, going home before a scan) are multi-tick: each tick
+advances the current :class:`~langrobot.cell.interface.Operation` by
+``ctx.tick_seconds`` of simulated time and returns RUNNING, so a stop request or
+a time limit is honoured within one tick. Recoveries (docs/execution.md) are
+tried inside the skill and recorded in ``ctx.recoveries``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import jsonschema
+import py_trees
+from py_trees.common import Access, Status
+
+from langrobot.cell.interface import Operation, OpResult, OpStatus
+from langrobot.errors import LangrobotError, PlanError
+from langrobot.skills.context import SkillContext, StepFailure
+from langrobot.skills.perceive import cube_xyz, perceive, scene_map_json, source_of
+from langrobot.world import effects
+from langrobot.world.effects import FailureReason, SkillFailure
+from langrobot.world.locations import Color, parse_color
+from langrobot.world.state import Pile, WorldState
+
+JSON = dict[str, Any]
+
+
+def step_params(step: JSON) -> JSON:
+    """The parameters of a plan step (everything but ``behaviour``)."""
+    return {k: v for k, v in step.items() if k != "behaviour"}
+
+
+def node_name(index: int, step: JSON) -> str:
+    """The tree node's name: ``3 PlaceCube(target_loc=red plane)`` (1-based step number)."""
+    params = step_params(step)
+    args = ", ".join(
+        f"{k}={'/'.join(map(str, v)) if isinstance(v, list) else v}" for k, v in params.items()
+    )
+    return f"{index} {step.get('behaviour')}" + (f"({args})" if args else "")
+
+
+class Skill(py_trees.behaviour.Behaviour):
+    """Common frame of the six skills: parameters, blackboard, time limit, failure, events."""
+
+    skill_name: ClassVar[str] = ""
+    """The registry name this class implements."""
+    default_reason: ClassVar[FailureReason] = FailureReason.INVALID_PLAN
+    """Failure reason when the cell or perception raises an error during this skill."""
+
+    def __init__(self, step: JSON, *, index: int, ctx: SkillContext) -> None:
+        super().__init__(node_name(index, step))
+        self.step = dict(step)
+        self.params = step_params(step)
+        self.index = index
+        self.ctx = ctx
+        self.spec = ctx.registry.skill(self.skill_name)
+        self.bb: py_trees.blackboard.Client | None = None
+        self.failure: StepFailure | None = None
+        """Why the last run of this node ended in FAILURE (None otherwise)."""
+        self.op: Operation | None = None
+        self.phase = "start"
+        self._t0 = 0.0
+        self._budget = 0.0
+        self._active = False
+
+    # --- lifecycle ------------------------------------------------------------------
+
+    def setup(self, **kwargs: Any) -> None:
+        """Check the parameters against the registry and open the blackboard client."""
+        problem = check_step(self.ctx.registry.skill(self.skill_name), self.step)
+        if problem:
+            raise PlanError(f"step {self.index} {self.skill_name}: {problem}")
+        if self.bb is None:
+            self.bb = self.attach_blackboard_client(name=self.name, namespace=self.ctx.namespace)
+            for key in self.spec.reads:
+                if key not in self.spec.writes:  # WRITE access reads too
+                    self.bb.register_key(key, access=Access.READ)
+            for key in self.spec.writes:
+                self.bb.register_key(key, access=Access.WRITE)
+
+    def initialise(self) -> None:
+        self.failure = None
+        self.op = None
+        self.phase = "start"
+        self._t0 = self.ctx.cell.time()
+        self._budget = self.spec.time_limit_s
+        self._active = True
+        self.ctx.emit(
+            {
+                "type": "step_started",
+                "step": self.index,
+                "behaviour": self.skill_name,
+                "params": self.params,
+                "sim_time": round(self._t0, 3),
+            }
+        )
+        self.start()
+
+    def update(self) -> Status:
+        try:
+            if self.ctx.cell.time() - self._t0 > self._budget + 1e-9:
+                return self.fail(self.timeout_reason(), self.timeout_message())
+            return self.tick_skill()
+        except SkillFailure as exc:
+            return self.fail(exc.reason, str(exc))
+        except LangrobotError as exc:  # the cell or perception could not do what was asked
+            return self.fail(self.default_reason, f"{type(exc).__name__}: {exc}")
+
+    def terminate(self, new_status: Status) -> None:
+        if self.op is not None and not self.op.result.done:
+            self.op.cancel()
+        if not self._active:
+            return
+        self._active = False
+        event: JSON = {
+            "type": "step_ended",
+            "step": self.index,
+            "behaviour": self.skill_name,
+            "status": "halted" if new_status == Status.INVALID else new_status.value.lower(),
+            "sim_time": round(self.ctx.cell.time(), 3),
+        }
+        if new_status == Status.FAILURE and self.failure is not None:
+            event["reason"] = self.failure.reason.value
+            event["message"] = self.failure.message
+        self.ctx.emit(event)
+
+    def shutdown(self) -> None:
+        """Release the blackboard client (its keys are cleared with the namespace)."""
+        if self.bb is not None:
+            self.bb.unregister(clear=True)
+            self.blackboards.remove(self.bb)
+            self.bb = None
+
+    # --- for subclasses -------------------------------------------------------------
+
+    def start(self) -> None:
+        """Reset the skill's own state at the start of a run (initialise)."""
+
+    def tick_skill(self) -> Status:
+        """One tick of the skill's work."""
+        raise NotImplementedError
+
+    def timeout_reason(self) -> FailureReason:
+        return FailureReason.TIMEOUT
+
+    def timeout_message(self) -> str:
+        return (
+            f"{self.skill_name} exceeded its time limit of {self._budget:g} s simulated time"
+            f" (phase {self.phase})"
+        )
+
+    def fail(self, reason: FailureReason, message: str) -> Status:
+        """End this run in FAILURE with a reason (``execution.failure_reason``)."""
+        if self.op is not None and not self.op.result.done:
+            self.op.cancel()
+        self.failure = StepFailure(reason, message)
+        return Status.FAILURE
+
+    def extend_budget(self, seconds: float) -> None:
+        """Give the running skill more simulated time (a recovery takes its own time)."""
+        self._budget += seconds
+
+    @property
+    def state(self) -> WorldState:
+        return self.ctx.memory.state
+
+    def advance(self) -> OpResult:
+        assert self.op is not None
+        return self.op.advance(self.ctx.tick_seconds)
+
+    def write(self, key: str, value: Any) -> None:
+        assert self.bb is not None
+        self.bb.set(key, value)
+
+    def read(self, key: str) -> Any:
+        assert self.bb is not None
+        return self.bb.get(key)
+
+    def write_map(self) -> None:
+        """Refresh the scene map keys this skill writes from the memory."""
+        sm = scene_map_json(self.ctx.memory)
+        if "scene_map" in self.spec.writes:
+            self.write("scene_map", sm["scene_map"])
+        if "plane_pos" in self.spec.writes:
+            self.write("plane_pos", sm["plane_pos"])
+        if "color_pos_dict" in self.spec.writes:
+            self.write("color_pos_dict", sm["color_pos_dict"])
+
+    # --- the rescan used by the recoveries --------------------------------------------
+
+    def begin_rescan(self, then: str) -> None:
+        """Move the arm out of the camera's view, then scan, then continue with ``then``."""
+        self.op = self.ctx.cell.go_home()
+        self.phase = "rescan"
+        self._after_rescan = then
+        self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
+
+    def tick_rescan(self) -> bool:
+        """Advance a rescan; True once the scan is done (memory refreshed)."""
+        result = self.advance()
+        if not result.done:
+            return False
+        perceive(self.ctx)
+        self.phase = self._after_rescan
+        return True
+
+
+def check_step(spec, step: JSON) -> str | None:
+    """What is wrong with a step's parameters by the registry, or None."""
+    for key in step:
+        if key != "behaviour" and key not in spec.params:
+            allowed = ", ".join(spec.params) or "none"
+            return f"unknown parameter {key!r}; {spec.name} takes: {allowed}"
+    for pname, pspec in spec.params.items():
+        if pname not in step:
+            if pspec.required:
+                return f"missing required parameter {pname!r}"
+            continue
+        try:
+            jsonschema.validate(step[pname], pspec.json_schema())
+        except jsonschema.ValidationError:
+            return (
+                f"{pname}={step[pname]!r} is not allowed; allowed values: "
+                f"{', '.join(pspec.allowed_values)} (type {pspec.type})"
+            )
+    return None
+
+
+def _colors(value: Any) -> list[Color] | None:
+    if value is None:
+        return None
+    items = [value] if isinstance(value, str) else list(value)
+    return [parse_color(c) for c in items]
+
+
+class ScanSearchArea(Skill):
+    """Scan the work area with the overhead camera and rebuild the scene map.
+
+    The arm first moves home (out of the camera's view): RUNNING. Then every tick
+    takes an image and runs perception; SUCCESS once something is detected,
+    RUNNING while nothing is (simulated time passes), FAILURE
+    ``nothing_detected`` at the time limit.
+    """
+
+    skill_name = "ScanSearchArea"
+    default_reason = FailureReason.NOTHING_DETECTED
+
+    def start(self) -> None:
+        self.op = self.ctx.cell.go_home()
+        self.phase = "home"
+
+    def tick_skill(self) -> Status:
+        if self.phase == "home":
+            result = self.advance()
+            if not result.done:
+                return Status.RUNNING
+            if result.status is OpStatus.FAILED:
+                return self.fail(
+                    FailureReason.NOTHING_DETECTED,
+                    f"could not move the arm out of the camera's view: {result.reason}",
+                )
+            self.phase = "look"
+        outcome = perceive(self.ctx)
+        if outcome.detected <= 0:
+            self.ctx.cell.idle(self.ctx.tick_seconds)
+            return Status.RUNNING
+        effects.scan(self.state)
+        colors = _colors(self.params.get("colors"))
+        sm = scene_map_json(self.ctx.memory, colors)
+        self.write("scene_map", sm["scene_map"])
+        self.write("plane_pos", sm["plane_pos"])
+        self.write("color_pos_dict", sm["color_pos_dict"])
+        self.write("current_color_pos", None)
+        self.write("stack_target_color", None)
+        self.write("stack_pick_required", False)
+        self.ctx.emit(
+            {
+                "type": "scan",
+                "step": self.index,
+                "detected": outcome.detected,
+                "discrepancies": outcome.discrepancies,
+            }
+        )
+        return Status.SUCCESS
+
+    def timeout_reason(self) -> FailureReason:
+        return FailureReason.NOTHING_DETECTED
+
+    def timeout_message(self) -> str:
+        return f"nothing was detected within the scan's time limit of {self._budget:g} s"
+
+
+class StackingInit(Skill):
+    """Start a colour sequence for stacking (no motion): SUCCESS at once, or FAILURE."""
+
+    skill_name = "StackingInit"
+    default_reason = FailureReason.SEQUENCE_INVALID
+
+    def tick_skill(self) -> Status:
+        effects.stacking_init(
+            self.state, self.params.get("stack_color_order"), self.params.get("target_loc")
+        )
+        s = self.state
+        self.write("color_order", [c.value for c in s.color_order or []])
+        self.write("in_sequence", True)
+        self.write("stack_index", s.stack_index)
+        self.write("stack_target_loc", s.stack_target_loc)
+        self.write("current_color_pos", None)
+        self.write("picked_up", s.held is not None)
+        self.write("current_color_source", None)
+        self.write("stack_pick_required", False)
+        self.write("stack_target_color", None)
+        return Status.SUCCESS
+
+
+class StackingAdvance(Skill):
+    """Advance the stacking sequence pointer: SUCCESS, or FAILURE without a sequence."""
+
+    skill_name = "StackingAdvance"
+    default_reason = FailureReason.SEQUENCE_INVALID
+
+    def tick_skill(self) -> Status:
+        if not self.read("in_sequence") or self.read("color_order") is None:
+            raise SkillFailure(
+                FailureReason.SEQUENCE_INVALID, "StackingAdvance needs a StackingInit first"
+            )
+        effects.stacking_advance(self.state)
+        self.write("stack_index", self.state.stack_index)
+        return Status.SUCCESS
+
+
+class TargetedSearch(Skill):
+    """Select the next cube to pick from the scene map (by colour and zone).
+
+    SUCCESS: a pickable cube matches (``current_color_pos``). With recovery on, a
+    search that finds nothing rescans once (RUNNING while the arm moves out of
+    view) before it fails with ``target_not_found``. If nothing was ever
+    perceived, it scans first: no position is used before a scan.
+    """
+
+    skill_name = "TargetedSearch"
+    default_reason = FailureReason.TARGET_NOT_FOUND
+
+    def start(self) -> None:
+        self.rescans = 0
+        self.phase = "select" if self.ctx.memory.perceived else "first_scan"
+
+    def tick_skill(self) -> Status:
+        if self.phase == "first_scan":
+            self.ctx.emit({"type": "scan", "step": self.index, "why": "no scan yet"})
+            self.begin_rescan(then="select")
+        if self.phase == "rescan" and not self.tick_rescan():
+            return Status.RUNNING
+        color = self.params.get("target_color")
+        zone = self.params.get("zone")
+        try:
+            cube = effects.targeted_search(self.state, color, zone)
+        except SkillFailure as exc:
+            policy = self.ctx.recovery
+            if (
+                exc.reason is FailureReason.TARGET_NOT_FOUND
+                and policy.enabled
+                and self.rescans < policy.search_rescans
+            ):
+                self.rescans += 1
+                self.ctx.record_recovery(
+                    "rescan_search", self.index, self.skill_name, problem=str(exc)
+                )
+                self.begin_rescan(then="select")
+                return Status.RUNNING
+            raise
+        self.ctx.last_search = {
+            "color": self.state.color_of(cube).value,
+            "zone": zone,
+            "cube": cube,
+            "location": self.state.location_of(cube).value,
+        }
+        self.write(
+            "current_color_pos", [self.state.color_of(cube).value, cube_xyz(self.state, cube)]
+        )
+        self.write("current_color_source", source_of(self.state, cube))
+        return Status.SUCCESS
+
+
+class PickUpCube(Skill):
+    """Pick the targeted cube: travel, guarded descent, suction, lift, sensor check.
+
+    RUNNING while the arm moves; SUCCESS when the proximity sensor confirms the
+    cube on the cup; FAILURE ``pick_failed`` when no cube is targeted, one is
+    already held, or the cube did not attach (after the bounded retries: rescan,
+    select the same colour in the same zone, pick again).
+    """
+
+    skill_name = "PickUpCube"
+    default_reason = FailureReason.PICK_FAILED
+
+    def start(self) -> None:
+        self.attempts = 0
+        self._retarget: list[float] | None = None
+        self._last_reason = ""
+
+    def tick_skill(self) -> Status:
+        if self.phase == "rescan" and not self.tick_rescan():
+            return Status.RUNNING
+        if self.phase == "reselect":
+            search = self.ctx.last_search or {}
+            try:
+                cube = effects.targeted_search(self.state, search.get("color"), search.get("zone"))
+            except SkillFailure as exc:
+                return self.fail(
+                    FailureReason.PICK_FAILED,
+                    f"{self._last_reason}; after a rescan: {exc}",
+                )
+            self.ctx.last_search = {**search, "cube": cube}
+            self._retarget = cube_xyz(self.state, cube)
+            self.phase = "start"
+        if self.phase == "start":
+            if self.state.held is not None or self.ctx.cell.holding():
+                held = self.state.held or "a cube"
+                return self.fail(
+                    FailureReason.PICK_FAILED, f"the tool already holds {held}; place it first"
+                )
+            if self.state.selected is None:
+                return self.fail(
+                    FailureReason.PICK_FAILED,
+                    "no cube is selected: a TargetedSearch must come first",
+                )
+            target = self.read("current_color_pos")
+            xyz = self._retarget or (target[1] if target else None)
+            if not xyz:
+                return self.fail(FailureReason.PICK_FAILED, "current_color_pos is empty")
+            x, y = float(xyz[0]), float(xyz[1])
+            self.op = self.ctx.cell.pick(x, y)
+            self.phase = "pick"
+        result = self.advance()
+        if not result.done:
+            return Status.RUNNING
+        if result.status is OpStatus.SUCCEEDED and self.ctx.cell.holding():
+            return self.picked()
+        reason = result.reason or "the proximity sensor does not see a cube on the cup"
+        self._last_reason = f"pick of {self.state.selected} failed: {reason}"
+        if self.ctx.cell.vacuum() and not self.ctx.cell.holding():
+            self.ctx.cell.set_vacuum(False)
+        policy = self.ctx.recovery
+        if policy.enabled and self.attempts < policy.pick_retries:
+            self.attempts += 1
+            self.ctx.record_recovery(
+                "retry_pick",
+                self.index,
+                self.skill_name,
+                attempt=self.attempts,
+                cube=self.state.selected,
+                problem=reason,
+            )
+            self.extend_budget(self.spec.time_limit_s)
+            self.begin_rescan(then="reselect")
+            return Status.RUNNING
+        return self.fail(FailureReason.PICK_FAILED, self._last_reason)
+
+    def picked(self) -> Status:
+        cube = self.state.selected
+        source = self.state.location_of(cube)
+        xyz = cube_xyz(self.state, cube)
+        effects.pick(self.state)
+        entry = {
+            "cube": cube,
+            "color": self.state.color_of(cube).value,
+            "from": source.value if source else None,
+            "pos": xyz,
+            "sim_time": round(self.ctx.cell.time(), 3),
+        }
+        history = list(self.read("pickup_history") or [])
+        history.append(entry)
+        self.ctx.pickup_history.append(entry)
+        self.write("pickup_history", history)
+        self.write("picked_up", True)
+        self.write_map()
+        return Status.SUCCESS
+
+
+class PlaceCube(Skill):
+    """Place the held cube at ``target_loc`` (or the active StackingInit target).
+
+    RUNNING while the cube is carried and put down; SUCCESS once it is released
+    and the sensor sees the cup empty; FAILURE ``place_invalid`` when nothing is
+    held or the destination is unknown or full. A cube dropped in transport is,
+    with recovery on, found again by a rescan where it fell (same colour only)
+    and picked again; otherwise the step fails with ``dropped``.
+    """
+
+    skill_name = "PlaceCube"
+    default_reason = FailureReason.PLACE_INVALID
+
+    def start(self) -> None:
+        self.drops = 0
+        self.dest: effects.Destination | None = None
+        self._released = False
+        self._drop: JSON = {}
+
+    def tick_skill(self) -> Status:
+        if self.phase == "rescan" and not self.tick_rescan():
+            return Status.RUNNING
+        if self.phase == "refind":
+            status = self.refind()
+            if status is not None:
+                return status
+        if self.phase == "repick":
+            result = self.advance()
+            if not result.done:
+                return Status.RUNNING
+            if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
+                return self.fail(
+                    FailureReason.DROPPED,
+                    f"the dropped {self._drop['color']} cube could not be picked again: "
+                    f"{result.reason or 'not attached'}",
+                )
+            effects.pick(self.state)
+            self.state.held_from = self._drop["held_from"]
+            self.phase = "start"
+        if self.phase == "start":
+            if self.state.held is None:
+                return self.fail(
+                    FailureReason.PLACE_INVALID, "nothing is held: a PickUpCube must come first"
+                )
+            if not self.ctx.cell.holding():
+                return self.dropped()
+            self.dest = effects.resolve_destination(self.state, self.params.get("target_loc"))
+            layout = self.ctx.cell.layout
+            release_z = layout.support_z(self.dest.location) + self.dest.level * layout.cube_size
+            self.op = self.ctx.cell.place(self.dest.xy[0], self.dest.xy[1], release_z)
+            self._released = False
+            self.phase = "transport"
+        cell = self.ctx.cell
+        if not self._released and not cell.vacuum():
+            return self.dropped()  # the suction went off between ticks: not our release
+        suction_before = cell.vacuum()
+        result = self.advance()
+        if suction_before and not cell.vacuum():
+            self._released = True  # the place operation let go at the release height
+        if not self._released and not cell.holding():
+            return self.dropped()
+        if not result.done:
+            return Status.RUNNING
+        if result.status is OpStatus.SUCCEEDED and not cell.holding():
+            return self.placed()
+        return self.fail(
+            FailureReason.PLACE_INVALID,
+            f"placing {self.state.held} at {self.dest.location.value} failed: {result.reason}",
+        )
+
+    def placed(self) -> Status:
+        cube = self.state.held
+        source = self.state.held_from
+        dest = effects.place(self.state, self.params.get("target_loc"))
+        entry = {
+            "cube": cube,
+            "color": self.state.color_of(cube).value,
+            "from": source.value if source else None,
+            "to": dest.location.value,
+            "level": dest.level,
+            "on_cube": dest.on_cube,
+            "pos": cube_xyz(self.state, cube),
+            "target_loc": self.params.get("target_loc") or self.state.stack_target_loc,
+            "sim_time": round(self.ctx.cell.time(), 3),
+        }
+        history = list(self.read("stack_history") if "stack_history" in self.spec.reads else [])
+        history.append(entry)
+        self.ctx.stack_history.append(entry)
+        self.write("stack_history", self.ctx.stack_history)
+        self.write("picked_up", False)
+        self.write_map()
+        if source != dest.location:
+            self.ctx.emit(
+                {
+                    "type": "move",
+                    "step": self.index,
+                    "cube": cube,
+                    "color": entry["color"],
+                    "from": entry["from"],
+                    "to": entry["to"],
+                }
+            )
+        return Status.SUCCESS
+
+    # --- drop recovery ------------------------------------------------------------------
+
+    def dropped(self) -> Status:
+        if self.op is not None and not self.op.result.done:
+            self.op.cancel()
+        cube = self.state.held
+        color = self.state.color_of(cube)
+        policy = self.ctx.recovery
+        if not policy.enabled or self.drops >= policy.drop_recoveries:
+            # the memory no longer knows where the cube is: the next scan finds it
+            self.state.held, self.state.held_from = None, None
+            self.write("picked_up", False)
+            return self.fail(
+                FailureReason.DROPPED,
+                f"{cube} ({color.value}) fell off the suction cup in transport"
+                + ("" if not policy.enabled else f" {self.drops + 1} times"),
+            )
+        self.drops += 1
+        self._drop = {
+            "cube": cube,
+            "color": color.value,
+            "held_from": self.state.held_from,
+            "before": [(p.xy, p.top) for p in self.state.piles if p.cubes],
+            "known": {c for p in self.state.piles for c in p.cubes},
+        }
+        self.ctx.record_recovery(
+            "dropped", self.index, self.skill_name, cube=cube, color=color.value, attempt=self.drops
+        )
+        self.extend_budget(
+            self.spec.time_limit_s + self.ctx.registry.skill("PickUpCube").time_limit_s
+        )
+        self.begin_rescan(then="refind")
+        return Status.RUNNING
+
+    def refind(self) -> Status | None:
+        """Find the dropped cube in the fresh scan (same colour, where it fell) and pick it."""
+        drop = self._drop
+        found = find_dropped(
+            self.state, drop["cube"], Color(drop["color"]), drop["before"], drop["known"]
+        )
+        if found is None:
+            self.state.held, self.state.held_from = None, None
+            self.write("picked_up", False)
+            return self.fail(
+                FailureReason.DROPPED,
+                f"{drop['cube']} ({drop['color']}) fell off the suction cup and a rescan did not "
+                "find a cube of that colour where it fell",
+            )
+        cube, pile = found
+        adopt_dropped(self.state, drop["cube"], cube, pile)
+        self.ctx.recoveries[-1]["found_at"] = pile.location.value
+        x, y = pile.xy
+        self.op = self.ctx.cell.pick(x, y)
+        self.phase = "repick"
+        return None
+
+
+def find_dropped(
+    state: WorldState,
+    held: str,
+    color: Color,
+    before: list[tuple[tuple[float, float], str | None]],
+    known: set[str],
+) -> tuple[str, Pile] | None:
+    """The exposed cube of ``color`` that appeared since the drop (not one the plan did not ask for).
+
+    A candidate is the held cube itself (if perception identified it), or a cube
+    of the same colour that is new to the memory or lies on a pile that was not
+    there (or had another top) before the drop.
+    """
+    tol = state.layout.cube_size * 0.8
+    candidates = []
+    for cube, pile in state.exposed():
+        if state.color_of(cube) != color:
+            continue
+        if cube == held or cube not in known:
+            candidates.append((cube, pile))
+            continue
+        same = [top for xy, top in before if math.dist(xy, pile.xy) < tol]
+        if not same or cube not in same:
+            candidates.append((cube, pile))
+    if not candidates:
+        return None
+    candidates.sort(key=lambda cp: (cp[0] != held, cp[0] in known, cp[0]))
+    return candidates[0]
+
+
+def adopt_dropped(state: WorldState, held: str, cube: str, pile: Pile) -> None:
+    """Make the memory say the dropped cube ``held`` rests on ``pile`` and is selected."""
+    if cube != held:
+        pile.cubes[pile.cubes.index(cube)] = held
+        if cube not in {c for p in state.piles for c in p.cubes}:
+            state.cubes.pop(cube, None)
+    state.held = None
+    state.selected = held
+
+
+SKILLS: dict[str, type[Skill]] = {
+    cls.skill_name: cls
+    for cls in (
+        ScanSearchArea,
+        StackingInit,
+        StackingAdvance,
+        TargetedSearch,
+        PickUpCube,
+        PlaceCube,
+    )
+}
+"""The behaviour class of each registry skill."""
+
+__all__ = [
+    "SKILLS",
+    "Skill",
+    "ScanSearchArea",
+    "StackingInit",
+    "StackingAdvance",
+    "TargetedSearch",
+    "PickUpCube",
+    "PlaceCube",
+    "check_step",
+    "node_name",
+]
