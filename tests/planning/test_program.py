@@ -13,7 +13,9 @@ import pytest
 from langrobot.planning.program import (
     AlternateConstraint,
     ContiguousConstraint,
+    CountGoal,
     CubeSet,
+    GroupStep,
     MoveSet,
     MoveStep,
     OrderConstraint,
@@ -164,3 +166,45 @@ def test_published_schema_file_is_up_to_date():
         text=True,
     )
     assert result.returncode == 0, result.stderr
+
+
+def test_groups_goals_and_unmoved_round_trip():
+    data = {
+        "steps": [
+            {
+                "op": "move",
+                "count": 1,
+                "cubes": {"colors": ["red"]},
+                "to": "storage area",
+                "bind": "r",
+            },
+            {
+                "op": "move",
+                "count": 1,
+                "cubes": {"colors": ["blue"]},
+                "to": "storage area",
+                "bind": "b",
+            },
+            {"op": "group", "steps": [{"op": "return", "ref": "r"}, {"op": "return", "ref": "b"}]},
+            {"op": "sort", "cubes": {"unmoved": True}},
+        ],
+        "goals": [{"at": "red plane", "count": 2, "colors": ["red"]}],
+    }
+    program = TaskProgram.from_dict(data)
+    assert program.goals == (CountGoal(Plate.RED, 2, (Color.RED,)),)
+    assert isinstance(program.steps[2], GroupStep) and not program.steps[2].ordered
+    assert program.steps[3] == SortStep(CubeSet(unmoved=True))
+    jsonschema.validate(program.to_dict(), program_schema())
+    assert TaskProgram.from_dict(program.to_dict()) == program
+
+
+def test_a_reference_bound_inside_an_unordered_group_cannot_be_used_in_it():
+    steps = [{"op": "sort", "bind": "x"}, {"op": "return", "ref": "x"}]
+    with pytest.raises(ProgramError, match="same unordered group"):
+        TaskProgram.from_dict({"steps": [{"op": "group", "steps": steps}]})
+    ordered = TaskProgram.from_dict({"steps": [{"op": "group", "steps": steps, "ordered": True}]})
+    assert isinstance(ordered.steps[0], GroupStep)
+    with pytest.raises(ProgramError, match="do not nest"):
+        TaskProgram.from_dict(
+            {"steps": [{"op": "group", "steps": [{"op": "group", "steps": steps}]}]}
+        )

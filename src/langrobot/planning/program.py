@@ -248,23 +248,29 @@ class CubeSet:
     """Only cubes resting at one of these sources when taken (JSON ``from``; empty: anywhere)."""
     ref: str | None = None
     """Only the cubes bound to this label by an earlier step."""
+    unmoved: bool = False
+    """Only cubes that no earlier step of this program moved ("the cubes not yet touched")."""
 
     def to_dict(self) -> dict[str, Any]:
-        return _drop_empty(
+        out = _drop_empty(
             {
                 "colors": [c.value for c in self.colors],
                 "from": [s.value for s in self.sources],
                 "ref": self.ref,
             }
         )
+        if self.unmoved:
+            out["unmoved"] = True
+        return out
 
     @classmethod
     def from_dict(cls, data: Any, what: str = "cubes") -> CubeSet:
-        data = _keys(data or {}, {"colors", "from", "ref"}, what)
+        data = _keys(data or {}, {"colors", "from", "ref", "unmoved"}, what)
         return cls(
             colors=_colors(data.get("colors"), f"{what}.colors"),
             sources=_sources(data.get("from"), f"{what}.from"),
             ref=_label(data.get("ref"), f"{what}.ref"),
+            unmoved=bool(data.get("unmoved", False)),
         )
 
 
@@ -450,10 +456,31 @@ class ReturnStep:
     op: Literal["return"] = "return"
 
 
-Step = SortStep | MoveStep | StackStep | UnstackStep | ReturnStep
+SimpleStep = SortStep | MoveStep | StackStep | UnstackStep | ReturnStep
+"""A step that moves cubes itself."""
+
+
+@dataclass(frozen=True)
+class GroupStep:
+    """Several steps whose order the instruction leaves open ("move red to red plane and
+    blue to blue plane"): the compiler tries the written order first, then the others.
+    The sub-steps are not interleaved."""
+
+    steps: tuple[SimpleStep, ...]
+    """The sub-steps (no nested groups)."""
+    ordered: bool = False
+    """True: keep the written order (then the group is only a grouping)."""
+    id: str | None = None
+    """Name for constraints (``MoveSet.step``): all transfers of the sub-steps."""
+    bind: str | None = None
+    """Label bound to every cube the group moves, in move order."""
+    op: Literal["group"] = "group"
+
+
+Step = SimpleStep | GroupStep
 """One step of a task program (JSON: an object with ``op``)."""
 
-STEP_OPS: tuple[str, ...] = ("sort", "move", "stack", "unstack", "return")
+STEP_OPS: tuple[str, ...] = ("sort", "move", "stack", "unstack", "return", "group")
 
 
 def step_to_dict(step: Step) -> dict[str, Any]:
@@ -490,6 +517,10 @@ def step_to_dict(step: Step) -> dict[str, Any]:
             out["order"] = step.order.value
         if step.colors:
             out["colors"] = [c.value for c in step.colors]
+    elif isinstance(step, GroupStep):
+        out["steps"] = [step_to_dict(s) for s in step.steps]
+        if step.ordered:
+            out["ordered"] = True
     if step.id is not None:
         out["id"] = step.id
     if step.bind is not None:
@@ -509,6 +540,18 @@ def step_from_dict(data: Any, what: str = "step") -> Step:
         raise ProgramError(f"{what}: unknown op {op!r}; allowed: {choices(STEP_OPS)}")
     ident = _label(data.get("id"), f"{what}.id")
     bind = _label(data.get("bind"), f"{what}.bind")
+    if op == "group":
+        _keys(data, _COMMON | {"steps", "ordered"}, what)
+        subs = data.get("steps")
+        if not isinstance(subs, list) or not subs:
+            raise ProgramError(f"{what}: a group needs 'steps', a non-empty list of steps")
+        parsed = []
+        for i, sub in enumerate(subs):
+            one = step_from_dict(sub, f"{what}.steps[{i}]")
+            if isinstance(one, GroupStep):
+                raise ProgramError(f"{what}.steps[{i}]: groups do not nest")
+            parsed.append(one)
+        return GroupStep(tuple(parsed), bool(data.get("ordered", False)), ident, bind)
     if op == "sort":
         _keys(data, _COMMON | {"cubes"}, what)
         return SortStep(CubeSet.from_dict(data.get("cubes"), f"{what}.cubes"), ident, bind)
@@ -707,6 +750,49 @@ def constraint_from_dict(data: Any, what: str = "constraint") -> Constraint:
     )
 
 
+# --- goals -------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class CountGoal:
+    """After the program, ``at`` holds exactly ``count`` cubes (of ``colors``, when given).
+
+    "so that each colour plane ends with two cubes": one goal per plate.
+    """
+
+    at: Plate | Zone
+    """The location checked in the predicted final state."""
+    count: int
+    """How many cubes it must hold."""
+    colors: tuple[Color, ...] = ()
+    """Count only cubes of these colours (empty: every cube)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"at": self.at.value, "count": self.count}
+        if self.colors:
+            out["colors"] = [c.value for c in self.colors]
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Any, what: str = "goal") -> CountGoal:
+        data = _keys(data, {"at", "count", "colors"}, what)
+        try:
+            at = parse_location(data.get("at"))
+        except LangrobotError:
+            raise ProgramError(
+                f"{what}.at: unknown location {data.get('at')!r}; allowed: "
+                f"{choices([p.value for p in Plate] + [z.value for z in Zone])}"
+            ) from None
+        count = data.get("count")
+        if isinstance(count, bool) or not isinstance(count, int) or count < 0:
+            raise ProgramError(f"{what}.count must be a non-negative integer, got {count!r}")
+        return cls(at, count, _colors(data.get("colors"), f"{what}.colors"))
+
+    def describe(self) -> str:
+        what = "/".join(c.value for c in self.colors) + " " if self.colors else ""
+        return f"{self.at.value} ends with {self.count} {what}cube(s)"
+
+
 # --- the program -------------------------------------------------------------------------------
 
 
@@ -718,6 +804,8 @@ class TaskProgram:
     """The steps, executed in this order."""
     constraints: tuple[Constraint, ...] = ()
     """Ordering constraints over all transfers of the program."""
+    goals: tuple[CountGoal, ...] = ()
+    """Conditions on the final state the plan must meet (checked by the compiler)."""
     text: str | None = None
     """The instruction the program was made from (informational)."""
 
@@ -731,6 +819,8 @@ class TaskProgram:
         out["steps"] = [step_to_dict(s) for s in self.steps]
         if self.constraints:
             out["constraints"] = [constraint_to_dict(c) for c in self.constraints]
+        if self.goals:
+            out["goals"] = [g.to_dict() for g in self.goals]
         return out
 
     def to_json(self, indent: int | None = None) -> str:
@@ -739,7 +829,7 @@ class TaskProgram:
     @classmethod
     def from_dict(cls, data: Any) -> TaskProgram:
         """Parse the JSON form; raises :class:`ProgramError` with an actionable message."""
-        data = _keys(data, {"version", "text", "steps", "constraints"}, "program")
+        data = _keys(data, {"version", "text", "steps", "constraints", "goals"}, "program")
         version = data.get("version", PROGRAM_VERSION)
         if version != PROGRAM_VERSION:
             raise ProgramError(
@@ -751,6 +841,9 @@ class TaskProgram:
         constraints = data.get("constraints") or []
         if not isinstance(constraints, list):
             raise ProgramError("program: 'constraints' must be a list")
+        goals = data.get("goals") or []
+        if not isinstance(goals, list):
+            raise ProgramError("program: 'goals' must be a list")
         text = data.get("text")
         if text is not None and not isinstance(text, str):
             raise ProgramError("program: 'text' must be a string")
@@ -759,6 +852,7 @@ class TaskProgram:
             constraints=tuple(
                 constraint_from_dict(c, f"constraints[{i}]") for i, c in enumerate(constraints)
             ),
+            goals=tuple(CountGoal.from_dict(g, f"goals[{i}]") for i, g in enumerate(goals)),
             text=text,
         )
 
@@ -773,6 +867,15 @@ class TaskProgram:
         return cls.from_dict(data)
 
 
+def _walk(steps: tuple[Step, ...]):
+    """(1-based index, step, name) for every step, sub-steps of groups after their group."""
+    for i, step in enumerate(steps, start=1):
+        if isinstance(step, GroupStep):
+            for j, sub in enumerate(step.steps, start=1):
+                yield i, sub, f"step {i}.{j} ({sub.op})"
+        yield i, step, f"step {i} ({step.op})"
+
+
 def check_program(program: TaskProgram) -> None:
     """Checks that need the whole program: ids unique, references bound before use.
 
@@ -783,8 +886,11 @@ def check_program(program: TaskProgram) -> None:
         raise ProgramError("a task program needs at least one step")
     ids: set[str] = set()
     labels: set[str] = set()
-    for i, step in enumerate(program.steps, start=1):
-        where = f"step {i} ({step.op})"
+    group_labels: set[str] = set()
+    group_at = 0
+    for i, step, where in _walk(program.steps):
+        if i != group_at:
+            group_at, group_labels = i, set()
         refs = []
         if isinstance(step, (SortStep, MoveStep)):
             refs.append(step.cubes.ref)
@@ -797,6 +903,11 @@ def check_program(program: TaskProgram) -> None:
                     f"{where}: reference {ref!r} is not bound by an earlier step "
                     f'(give that step "bind": {ref!r}); bound labels: {known}'
                 )
+            if ref is not None and ref in group_labels:
+                raise ProgramError(
+                    f"{where}: reference {ref!r} is bound inside the same unordered group; "
+                    "put the binding step before the group, or make the group ordered"
+                )
         if isinstance(step, MoveStep) and step.order != RefOrder.ANY and step.cubes.ref is None:
             raise ProgramError(f"{where}: 'order' {step.order.value!r} needs cubes.ref")
         if step.id is not None:
@@ -805,6 +916,9 @@ def check_program(program: TaskProgram) -> None:
             ids.add(step.id)
         if step.bind is not None:
             labels.add(step.bind)
+            parent = program.steps[i - 1]
+            if isinstance(parent, GroupStep) and not parent.ordered and step is not parent:
+                group_labels.add(step.bind)
     for j, c in enumerate(program.constraints, start=1):
         sets: list[MoveSet] = []
         if isinstance(c, OrderConstraint):
@@ -886,6 +1000,7 @@ def program_schema() -> dict[str, Any]:
             "text": {"type": "string", "description": "the instruction (informational)"},
             "steps": {"type": "array", "items": {"$ref": "#/$defs/step"}, "minItems": 1},
             "constraints": {"type": "array", "items": {"$ref": "#/$defs/constraint"}},
+            "goals": {"type": "array", "items": {"$ref": "#/$defs/goal"}},
         },
         "required": ["steps"],
         "additionalProperties": False,
@@ -903,6 +1018,10 @@ def program_schema() -> dict[str, Any]:
                     "colors": colors,
                     "from": {"type": "array", "items": {"$ref": "#/$defs/source"}, "minItems": 1},
                     "ref": {**label, "description": "label bound by an earlier step"},
+                    "unmoved": {
+                        "type": "boolean",
+                        "description": "only cubes no earlier step moved",
+                    },
                 },
                 "additionalProperties": False,
             },
@@ -912,7 +1031,39 @@ def program_schema() -> dict[str, Any]:
                 "properties": moves_props,
                 "additionalProperties": False,
             },
+            "goal": {
+                "type": "object",
+                "description": "after the program, 'at' holds exactly 'count' cubes (of 'colors')",
+                "properties": {
+                    "at": {
+                        "type": "string",
+                        "enum": [p.value for p in Plate] + [z.value for z in Zone],
+                    },
+                    "count": {"type": "integer", "minimum": 0},
+                    "colors": colors,
+                },
+                "required": ["at", "count"],
+                "additionalProperties": False,
+            },
             "step": {
+                "oneOf": [
+                    {"$ref": "#/$defs/simple_step"},
+                    step(
+                        "group",
+                        {
+                            "steps": {
+                                "type": "array",
+                                "items": {"$ref": "#/$defs/simple_step"},
+                                "minItems": 1,
+                            },
+                            "ordered": {"type": "boolean"},
+                        },
+                        ["steps"],
+                        "steps whose order is left open (tried in the written order first)",
+                    ),
+                ]
+            },
+            "simple_step": {
                 "oneOf": [
                     step(
                         "sort",
