@@ -39,6 +39,7 @@ SUBCOMMANDS: list[str] = [
     "langrobot.cli.executor_cmd",
     "langrobot.cli.submit_cmd",
     "langrobot.cli.stop_cmd",
+    "langrobot.cli.execute_cmd",
 ]
 """Modules that register subcommands, in help order."""
 
