@@ -143,6 +143,10 @@ class Cell(ABC):
         """Put the held cube down at (x, y) with its bottom face at ``release_z``, then release."""
 
     @abstractmethod
+    def move_tool(self, x: float, y: float, z: float) -> Operation:
+        """Move the tool point (cup face) to (x, y, z), pointing down, via the travel height."""
+
+    @abstractmethod
     def go_home(self) -> Operation:
         """Move the arm to its home pose, out of the overhead camera's view."""
 

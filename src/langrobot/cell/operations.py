@@ -266,6 +266,25 @@ class PlaceOp(CellOperation):
         return OpResult(OpStatus.SUCCEEDED)
 
 
+class MoveToolOp(CellOperation):
+    """Move the tool point to (x, y, z), pointing down: travel above, then vertical."""
+
+    def __init__(self, cell: MujocoCell, x: float, y: float, z: float, **kw: object):
+        super().__init__(cell, **kw)  # type: ignore[arg-type]
+        self.x, self.y, self.z = float(x), float(y), float(z)
+
+    def _run(self) -> Ticks:
+        cell = self.cell
+        target = solve_ik(self.x, self.y, self.z, self.yaw, cell.arm)  # reachable, else CellError
+        if self.z >= cell.travel_z:
+            yield from self._to_travel_height()
+            yield from self._travel_to(target)
+        else:
+            yield from self._travel_above(self.x, self.y)
+            yield from self._follow(self._vertical(self.z), "vertical")
+        return OpResult(OpStatus.SUCCEEDED)
+
+
 class HomeOp(CellOperation):
     """Retreat to travel height (if low) and move to the home pose."""
 

@@ -300,11 +300,20 @@ class MujocoCell(Cell):
         return r
 
     def holding(self) -> bool:
-        """Vacuum on and the proximity sensor sees something against the cup."""
+        """Vacuum on and the proximity sensor sees a cube against the cup.
+
+        "A cube" means the surface the sensor sees, at the tool height minus the
+        reading, is higher than a bare table or plate (known table geometry).
+        """
         if not self._vacuum:
             return False
         r = self.proximity()
-        return r is not None and r <= self.motion.hold_threshold
+        if r is None or r > self.motion.hold_threshold:
+            return False
+        # what the sensor sees right at the cup must be higher than a bare table or plate
+        tool_z = float(self.tool_pose()[0][2])
+        lay = self.layout
+        return tool_z - r > lay.table_top_z + lay.plate_thickness + lay.cube_size / 2
 
     def vacuum(self) -> bool:
         """Whether the suction is on."""
@@ -404,6 +413,12 @@ class MujocoCell(Cell):
         from langrobot.cell.operations import PlaceOp
 
         return PlaceOp(self, x, y, release_z)
+
+    def move_tool(self, x: float, y: float, z: float) -> Operation:
+        """Move the cup face to (x, y, z), tool down: travel height, above, vertical descent."""
+        from langrobot.cell.operations import MoveToolOp
+
+        return MoveToolOp(self, x, y, z)
 
     def go_home(self) -> Operation:
         """Move to the home pose (arm turned to -y, out of the camera's view)."""

@@ -1,0 +1,116 @@
+"""Closed-form IK against forward kinematics and MuJoCo; trajectory limits."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from langrobot.cell.kinematics import DEFAULT_ARM, check_limits, forward, home_q, solve_ik, tool_yaw
+from langrobot.cell.sim import MujocoCell
+from langrobot.cell.trajectory import (
+    JointMove,
+    LineMove,
+    joint_move_lower_bound,
+    trapezoid_min_time,
+)
+from langrobot.errors import CellError
+from langrobot.world.layout import DEFAULT_LAYOUT as L
+from langrobot.world.locations import ALL_LOCATIONS
+
+
+def _grid_points() -> list[tuple[float, float]]:
+    pts = []
+    for loc in ALL_LOCATIONS:
+        xmin, xmax, ymin, ymax = L.bounds_of(loc)
+        pts += [(x, y) for x in (xmin, xmax) for y in (ymin, ymax)]
+        pts.append(L.center_of(loc))
+    return pts
+
+
+@pytest.mark.parametrize("z", [0.44, 0.6, 0.86, 1.2])
+def test_ik_round_trip_over_the_whole_grid(z: float) -> None:
+    for x, y in _grid_points():
+        for yaw in (0.0, 0.7, -2.0):
+            q = solve_ik(x, y, z, yaw)
+            p, r = forward(q)
+            np.testing.assert_allclose(p, [x, y, z], atol=1e-9)
+            np.testing.assert_allclose(r[:, 2], [0, 0, -1], atol=1e-9)
+            assert abs(math.remainder(tool_yaw(r) - yaw, 2 * math.pi)) < 1e-9
+
+
+def test_forward_kinematics_matches_mujoco(cell: MujocoCell) -> None:
+    rng = np.random.default_rng(0)
+    d = cell.data
+    for _ in range(20):
+        q = rng.uniform(np.array(DEFAULT_ARM.q_min) / 2, np.array(DEFAULT_ARM.q_max) / 2)
+        d.qpos[cell._arm_qadr] = q
+        import mujoco
+
+        mujoco.mj_kinematics(cell.model, d)
+        p, r = forward(q)
+        sp, sr = cell.tool_site_pose()
+        np.testing.assert_allclose(sp, p, atol=1e-9)
+        np.testing.assert_allclose(sr, r, atol=1e-9)
+    cell.reset()
+
+
+def test_unreachable_and_limits_raise_cell_error() -> None:
+    with pytest.raises(CellError, match="out of the arm's reach"):
+        solve_ik(4.0, 0.0, 0.5)
+    with pytest.raises(CellError, match="out of the arm's reach"):
+        solve_ik(1.0, 0.0, 3.5)
+    with pytest.raises(CellError, match="joint 2"):
+        check_limits(np.array([0.0, 3.0, 0.0, 0.0, 0.0, 0.0]))
+
+
+def test_home_is_outside_the_grid_and_above_travel(cell: MujocoCell) -> None:
+    p, r = forward(home_q())
+    assert L.location_at(float(p[0]), float(p[1])) is None
+    assert p[2] > cell.travel_z
+    np.testing.assert_allclose(r[:, 2], [0, 0, -1], atol=1e-9)
+
+
+def test_joint_move_respects_limits_and_is_near_time_optimal() -> None:
+    arm = DEFAULT_ARM
+    q0 = solve_ik(0.85, 0.6, 0.86)
+    q1 = solve_ik(2.05, -0.6, 0.86)
+    move = JointMove(q0, q1)
+    dt = 0.001
+    ts = np.arange(0, move.duration + dt, dt)
+    qs = np.array([move.at(t) for t in ts])
+    v = np.diff(qs, axis=0) / dt
+    a = np.diff(v, axis=0) / dt
+    assert np.all(np.abs(v) <= np.array(arm.v_max) * 1.001)
+    assert np.all(np.abs(a) <= np.array(arm.a_max) * 1.01)
+    np.testing.assert_allclose(qs[0], q0)
+    np.testing.assert_allclose(qs[-1], q1)
+    lb = joint_move_lower_bound(q0, q1)
+    assert lb <= move.duration < 1.3 * lb
+
+
+def test_trapezoid_min_time() -> None:
+    assert trapezoid_min_time(1.0, 1.0, 1.0) == pytest.approx(2.0)  # triangle
+    assert trapezoid_min_time(3.0, 1.0, 1.0) == pytest.approx(4.0)  # cruise
+    assert trapezoid_min_time(-3.0, 1.0, 1.0) == pytest.approx(4.0)
+
+
+def test_travel_between_grid_points_keeps_height() -> None:
+    """Joint-space travel between travel-height poses never dips towards the stacks."""
+    travel = 0.86
+    worst = 0.0
+    pts = _grid_points()
+    for i, (x0, y0) in enumerate(pts):
+        for x1, y1 in pts[i + 1 :: 5]:
+            m = JointMove(solve_ik(x0, y0, travel), solve_ik(x1, y1, travel))
+            for t in np.linspace(0, m.duration, 25):
+                worst = max(worst, travel - float(forward(m.at(t))[0][2]))
+    assert worst < 0.03
+
+
+def test_line_move_is_vertical() -> None:
+    m = LineMove(1.2, 0.3, 0.86, 0.47, 0.0, 1.0, 5.0, 60.0)
+    for t in np.linspace(0, m.duration, 30):
+        p, _ = forward(m.at(t))
+        assert abs(p[0] - 1.2) < 1e-9 and abs(p[1] - 0.3) < 1e-9
