@@ -1,0 +1,189 @@
+"""Task suites: load and validate the YAML files that ``langrobot bench`` runs.
+
+A suite is a YAML list of tasks (DESIGN.md "Benchmarks")::
+
+    - id: T32
+      class: C1
+      text: Sort all cubes by color. Complete the blue plane first, ...
+      scene: {cubes: {center: [red, green]}}   # optional, default: the thesis scene
+      note: why the expectation reads the text this way   # optional
+      expect: {final: ..., moves: 6, order: [...]}        # docs/suites.md
+
+Everything is checked on load, and every error names the suite and the task.
+The suites shipped with langrobot (``thesis``, ``paraphrases``, ``refusals``)
+can be loaded by name.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from langrobot.errors import LangrobotError, choices
+from langrobot.eval.expect import Expectation, SuiteError, parse_expectation, selectors_of
+from langrobot.world.locations import Color, Plate, Zone
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
+from langrobot.world.state import WorldState
+
+SUITES_DIR = Path(__file__).with_name("suites")
+"""Where the shipped suites live."""
+BUILTIN_SUITES = ("thesis", "paraphrases", "refusals")
+"""Names accepted by :func:`load_suite` instead of a path."""
+TASK_KEYS = ("id", "text", "class", "scene", "note", "expect")
+"""The keys a task may have."""
+
+
+@dataclass(frozen=True)
+class SuiteTask:
+    """One task of a suite."""
+
+    id: str
+    """Unique within the suite; the bench writes ``<id>.json``."""
+    text: str
+    """The instruction, as a person would type it."""
+    task_class: str | None
+    """The task class (``C1`` ... ``C4`` in the thesis suite), YAML key ``class``."""
+    scene: SceneSpec
+    """The scene the task starts from (the thesis scene when the task names none)."""
+    expect: Expectation | None
+    """What the outcome must satisfy; None means the task is only run, not judged."""
+    note: str | None = None
+    """Why the expectation reads the text the way it does, where the text is ambiguous."""
+
+    def initial_state(self) -> WorldState:
+        """The world state the task starts in."""
+        return WorldState.from_scene(self.scene)
+
+
+@dataclass(frozen=True)
+class Suite:
+    """A named, validated list of tasks."""
+
+    name: str
+    tasks: tuple[SuiteTask, ...]
+    path: Path | None = None
+    """The file it was read from, if any."""
+
+    def task(self, task_id: str) -> SuiteTask:
+        """The task with this id; raises :class:`SuiteError` listing the ids."""
+        for t in self.tasks:
+            if t.id == task_id:
+                return t
+        raise SuiteError(f"suite {self.name!r} has no task {task_id!r}; ids: {choices(self.ids())}")
+
+    def ids(self) -> list[str]:
+        return [t.id for t in self.tasks]
+
+    def __len__(self) -> int:
+        return len(self.tasks)
+
+
+def _check_against_scene(expect: Expectation, scene: SceneSpec, where: str) -> None:
+    """Expectations that cannot hold on the scene are typos: reject them on load."""
+    have = Counter({c: n for c, n in scene.color_counts().items() if n})
+    on_plates: Counter[Color] = Counter()
+    on_zones: Counter[Color] = Counter()
+    for loc, colors in expect.final.items():
+        (on_plates if isinstance(loc, Plate) else on_zones).update(colors)
+    if expect.surface is not None:
+        surface = Counter(expect.surface)
+        if on_zones - surface:
+            raise SuiteError(f"{where}: the zones named in 'final' hold cubes 'surface' lacks")
+        on_zones = surface
+    named = on_plates + on_zones
+    for color, n in named.items():
+        if n > have[color]:
+            raise SuiteError(
+                f"{where}: 'final' places {n} {color.value} cube(s), the scene has {have[color]}"
+            )
+    every_plate = all(plate in expect.final for plate in Plate)
+    every_zone = expect.surface is not None or all(zone in expect.final for zone in Zone)
+    if every_plate and every_zone and named != have:
+        raise SuiteError(
+            f"{where}: 'final' covers every location but does not hold the scene's cubes "
+            f"({_counts(named)} vs {_counts(have)})"
+        )
+    ids = {spec.id for spec in scene.cube_specs()}
+    for sel in selectors_of(expect):
+        if sel.cube is not None and sel.cube not in ids:
+            raise SuiteError(
+                f"{where}: selector {sel} names cube {sel.cube!r}; the scene has "
+                f"{choices(sorted(ids))}"
+            )
+
+
+def _counts(counter: Counter[Color]) -> str:
+    return ", ".join(f"{n} {c.value}" for c, n in sorted(counter.items())) or "no cubes"
+
+
+def _task(data: Any, where: str) -> SuiteTask:
+    if not isinstance(data, Mapping):
+        raise SuiteError(f"{where}: a task is a mapping with keys {choices(TASK_KEYS)}")
+    task_id = data.get("id")
+    if not isinstance(task_id, str | int) or not str(task_id).strip():
+        raise SuiteError(f"{where}: every task needs an 'id'")
+    where = f"{where} ({task_id})"
+    unknown = sorted(set(map(str, data)) - set(TASK_KEYS))
+    if unknown:
+        raise SuiteError(f"{where}: unknown key(s) {unknown}; allowed: {choices(TASK_KEYS)}")
+    text = data.get("text")
+    if not isinstance(text, str) or not text.strip():
+        raise SuiteError(f"{where}: 'text' must be a non-empty instruction")
+    klass = data.get("class")
+    note = data.get("note")
+    for key, value in (("class", klass), ("note", note)):
+        if value is not None and not isinstance(value, str):
+            raise SuiteError(f"{where}: '{key}' must be a string, got {value!r}")
+    scene = DEFAULT_SCENE
+    if data.get("scene") is not None:
+        try:
+            scene = scene_from_dict(data["scene"])
+        except LangrobotError as exc:
+            raise SuiteError(f"{where}: scene: {exc}") from None
+    expect = None
+    if "expect" in data:
+        expect = parse_expectation(data["expect"], f"{where} expect")
+        _check_against_scene(expect, scene, f"{where} expect")
+    return SuiteTask(str(task_id), " ".join(text.split()), klass, scene, expect, note)
+
+
+def suite_from_data(data: Any, name: str, path: Path | None = None) -> Suite:
+    """Validate parsed YAML (a list of tasks) into a :class:`Suite`."""
+    if not isinstance(data, list) or not data:
+        raise SuiteError(f"suite {name!r}: a suite is a non-empty YAML list of tasks")
+    tasks = tuple(_task(item, f"suite {name!r} task {i + 1}") for i, item in enumerate(data))
+    seen: set[str] = set()
+    for t in tasks:
+        if t.id in seen:
+            raise SuiteError(f"suite {name!r}: task id {t.id!r} is used twice")
+        seen.add(t.id)
+    return Suite(name, tasks, path)
+
+
+def suite_path(name_or_path: str | Path) -> Path:
+    """The file of a shipped suite name, or the given path."""
+    if str(name_or_path) in BUILTIN_SUITES:
+        return SUITES_DIR / f"{name_or_path}.yaml"
+    return Path(name_or_path)
+
+
+def load_suite(name_or_path: str | Path) -> Suite:
+    """Read and validate a suite file (or a shipped suite by name)."""
+    path = suite_path(name_or_path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise SuiteError(
+            f"cannot read suite {str(path)!r}: {exc.strerror}; "
+            f"shipped suites: {choices(BUILTIN_SUITES)}"
+        ) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise SuiteError(f"suite {str(path)!r} is not valid YAML: {exc}") from None
+    return suite_from_data(data, path.stem, path)
