@@ -61,6 +61,8 @@ def serve_until_signal(service: Any) -> None:
         previous[sig] = signal.signal(sig, handler)
     try:
         service.serve(stop)
+    except KeyboardInterrupt:
+        log.warning("%s: second signal, exiting at once", service.name)
     finally:
         for sig, h in previous.items():
             signal.signal(sig, h)

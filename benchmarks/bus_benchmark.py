@@ -1,0 +1,155 @@
+"""Overhead of the Redis path (docs/redis.md "Measures").
+
+For each Redis (the embedded server, and the one at ``--redis-url`` /
+``$LANGROBOT_TEST_REDIS_URL`` when given) it measures, with a planner and an
+executor that take no time themselves, so only the bus is timed:
+
+- submit -> first tick: from just before ``submit()`` to the executor's first
+  ``on_tick`` (instruction stream, planner wake-up, plan publication, executor
+  wake-up, "running" marker);
+- submit -> record: until ``wait_record()`` returns (adds the record transaction);
+- per event: one ``on_event`` (XADD to the events stream) and one ``on_tick``
+  (blackboard mirror + tree status, one transaction), as the executor sees them.
+
+Planner and executor run as threads of this process (``InProcessBus``), which
+goes through the same streams as separate processes do.
+
+    python benchmarks/bus_benchmark.py [--runs 200] [--events 20] [--redis-url URL] [--json OUT]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import tempfile
+import time
+import uuid
+
+from langrobot.bus import client
+from langrobot.bus.connection import BusConfig, Connection
+from langrobot.bus.inprocess import InProcessBus
+from langrobot.runtime import ExecutionHooks, PlanResult
+
+PLAN = {"children": [{"behaviour": "ScanSearchArea"}]}
+
+
+class InstantPlanner:
+    def plan(self, instruction, scene_map):
+        return PlanResult(
+            plan=PLAN,
+            planner={"name": "instant", "model": None},
+            planning={"attempts": 1, "seconds": 0.0, "prompt_tokens": 0, "completion_tokens": 0},
+        )
+
+
+class ProbeExecutor:
+    """Ticks ``events`` times, each tick with one event and a small blackboard."""
+
+    def __init__(self, events: int) -> None:
+        self.events = events
+        self.first_tick: float | None = None
+        self.event_s: list[float] = []
+        self.tick_s: list[float] = []
+
+    def scene_map(self):
+        return {"cubes": []}
+
+    def execute(self, plan, *, instruction=None, planning=None, hooks=None):
+        hooks = hooks or ExecutionHooks()
+        for i in range(self.events):
+            t = time.perf_counter()
+            hooks.on_tick(
+                {
+                    "tick": i,
+                    "nodes": [{"name": "ScanSearchArea", "status": "RUNNING"}],
+                    "blackboard": {"tick": i, "target": None, "held": None},
+                }
+            )
+            t1 = time.perf_counter()
+            if self.first_tick is None:
+                self.first_tick = t
+            self.tick_s.append(t1 - t)
+            hooks.on_event({"type": "tick", "tick": i, "nodes": [{"status": "RUNNING"}]})
+            self.event_s.append(time.perf_counter() - t1)
+            if hooks.should_stop():
+                break
+        return {
+            "instruction": instruction,
+            "status": "succeeded",
+            "message": "",
+            "plan": plan,
+            "execution": {"bt_steps": 1, "failure_reason": None},
+            "moves": [],
+            "final": {},
+        }
+
+
+def pct(values: list[float], q: float) -> float:
+    values = sorted(values)
+    return values[min(len(values) - 1, round(q * (len(values) - 1)))]
+
+
+def summary(values: list[float]) -> dict:
+    ms = [v * 1000 for v in values]
+    return {"n": len(ms), "median_ms": statistics.median(ms), "p95_ms": pct(ms, 0.95)}
+
+
+def measure(config: BusConfig, runs: int, events: int) -> dict:
+    conn = Connection(config, role="bench").open()
+    executor = ProbeExecutor(events)
+    first, done = [], []
+    try:
+        with InProcessBus(conn, InstantPlanner(), executor, block_ms=1000) as bus:
+            for i in range(runs + 5):
+                executor.first_tick = None
+                t0 = time.perf_counter()
+                job = bus.submit("benchmark")
+                client.wait_record(conn, job, timeout=30)
+                t1 = time.perf_counter()
+                if i >= 5:  # warm-up
+                    first.append(executor.first_tick - t0)
+                    done.append(t1 - t0)
+    finally:
+        keys = list(conn.client.scan_iter(f"{config.prefix}*", count=1000))
+        for i in range(0, len(keys), 500):
+            conn.client.delete(*keys[i : i + 500])
+        conn.close()
+    return {
+        "submit_to_first_tick": summary(first),
+        "submit_to_record": summary(done),
+        "on_event": summary(executor.event_s[5 * events :]),
+        "on_tick": summary(executor.tick_s[5 * events :]),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--runs", type=int, default=200, help="instructions per Redis")
+    p.add_argument("--events", type=int, default=20, help="ticks (and events) per plan")
+    p.add_argument("--redis-url", default=os.environ.get("LANGROBOT_TEST_REDIS_URL"))
+    p.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    args = p.parse_args(argv)
+    prefix = f"lrbench:{uuid.uuid4().hex[:8]}:"
+    targets = {"embedded": BusConfig(redis_dir=tempfile.mkdtemp(prefix="lrbench-"), prefix=prefix)}
+    if args.redis_url:
+        targets["external"] = BusConfig(url=args.redis_url, prefix=prefix)
+    results = {name: measure(cfg, args.runs, args.events) for name, cfg in targets.items()}
+    print(
+        f"{args.runs} instructions, {args.events} ticks + events each; python {sys.version.split()[0]}"
+    )
+    print("| Redis | measure | median (ms) | p95 (ms) |\n|---|---|---|---|")
+    for name, res in results.items():
+        where = "embedded (unix socket)" if name == "embedded" else f"external ({args.redis_url})"
+        for measure_name, s in res.items():
+            print(f"| {where} | {measure_name} | {s['median_ms']:.3f} | {s['p95_ms']:.3f} |")
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(results, fh, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
