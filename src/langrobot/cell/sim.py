@@ -29,6 +29,7 @@ if not os.environ.get("DISPLAY"):
 
 import mujoco  # noqa: E402
 
+from langrobot.cell.camera import OverheadRenderer  # noqa: E402
 from langrobot.cell.interface import CameraFrame, Cell, Operation  # noqa: E402
 from langrobot.cell.kinematics import DEFAULT_ARM, ArmGeometry, forward, home_q  # noqa: E402
 from langrobot.cell.mjcf import (  # noqa: E402
@@ -111,7 +112,7 @@ class MujocoCell(Cell):
         self._want_viewer = viewer
         self._viewer = None
         self._viewer_last_sync = 0.0
-        self._renderer: mujoco.Renderer | None = None
+        self._renderer: OverheadRenderer | None = None
         self._model: mujoco.MjModel | None = None
         self._cube_sig: list[tuple[str, str]] | None = None
         self.travel_z = (
@@ -431,31 +432,11 @@ class MujocoCell(Cell):
     def capture(self) -> CameraFrame:
         """Render the overhead camera: RGB and metric depth, with the intrinsics."""
         m, d = self.model, self.data
-        w, h = self.render_size
         if self._renderer is None:
-            self._renderer = mujoco.Renderer(m, height=h, width=w)
-            self._scene_opt = mujoco.MjvOption()
-            self._scene_opt.sitegroup[:] = 0
+            w, h = self.render_size
+            self._renderer = OverheadRenderer(m, self._cam, w, h)
         mujoco.mj_forward(m, d)
-        r = self._renderer
-        r.update_scene(d, camera=self._cam, scene_option=self._scene_opt)
-        rgb = r.render().copy()
-        r.enable_depth_rendering()
-        depth = r.render().astype(np.float32).copy()
-        r.disable_depth_rendering()
-        fovy = math.radians(float(m.cam_fovy[self._cam]))
-        f = (h / 2) / math.tan(fovy / 2)
-        return CameraFrame(
-            rgb=rgb,
-            depth=depth,
-            fx=f,
-            fy=f,
-            cx=(w - 1) / 2,
-            cy=(h - 1) / 2,
-            cam_pos=d.cam_xpos[self._cam].copy(),
-            cam_rot=d.cam_xmat[self._cam].reshape(3, 3).copy(),
-            time=self.time(),
-        )
+        return self._renderer.render(d, self.time())
 
     # ----------------------------------------------------------- ground truth
 
