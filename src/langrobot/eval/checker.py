@@ -209,7 +209,8 @@ def _edge(c: Edge, moves: Sequence[Move]) -> list[str]:
         # an index inside first/last counts over the whole record
         ok = i in sel.positions(moves) if sel.index is not None else sel.matches_fields(moves[i])
         if not ok:
-            return [f"{kind}: {_describe(moves, i)} should match {sel} (expected {wanted})"]
+            also = f" (expected {wanted})" if n > 1 else ""
+            return [f"{kind}: {_describe(moves, i)} should match {sel}{also}"]
     return []
 
 

@@ -106,7 +106,7 @@ def _check_against_scene(expect: Expectation, scene: SceneSpec, where: str) -> N
     if every_plate and every_zone and named != have:
         raise SuiteError(
             f"{where}: 'final' covers every location but does not hold the scene's cubes "
-            f"({_counts(named)} vs {_counts(have)})"
+            f"(it names {_counts(named)}; the scene has {_counts(have)})"
         )
     ids = {spec.id for spec in scene.cube_specs()}
     for sel in selectors_of(expect):

@@ -1,0 +1,96 @@
+"""The suite loader: shipped suites load, and malformed suites fail naming the task."""
+
+from __future__ import annotations
+
+import pytest
+import yaml
+
+from langrobot.eval.expect import SuiteError
+from langrobot.eval.suite import BUILTIN_SUITES, load_suite, suite_from_data
+from langrobot.world.scene import DEFAULT_SCENE
+
+
+def test_thesis_suite_has_the_88_tasks_in_four_classes():
+    suite = load_suite("thesis")
+    assert len(suite) == 88
+    assert sorted(suite.ids()) == [f"T{i:02d}" for i in range(1, 89)]
+    for klass in ("C1", "C2", "C3", "C4"):
+        assert sum(t.task_class == klass for t in suite.tasks) == 22
+    assert all(t.scene == DEFAULT_SCENE and t.expect is not None for t in suite.tasks)
+
+
+def test_paraphrase_suite_uses_other_scenes():
+    suite = load_suite("paraphrases")
+    assert len(suite) >= 40
+    assert all(t.expect is not None and not t.expect.refused for t in suite.tasks)
+    scenes = {tuple(sorted((k.value, v) for k, v in t.scene.cubes.items())) for t in suite.tasks}
+    assert len(scenes) >= 4
+    assert sum(t.scene != DEFAULT_SCENE for t in suite.tasks) >= 30
+    texts = set(load_suite("thesis").task(i).text for i in load_suite("thesis").ids())
+    assert not texts & {t.text for t in suite.tasks}
+
+
+def test_refusal_suite_expects_refusals_with_reasons():
+    suite = load_suite("refusals")
+    assert len(suite) >= 30
+    assert all(t.expect is not None and t.expect.refused for t in suite.tasks)
+    assert all(t.expect.reason_contains for t in suite.tasks)
+
+
+@pytest.mark.parametrize("name", BUILTIN_SUITES)
+def test_shipped_suite_loads_from_its_path(name, tmp_path):
+    a = load_suite(name)
+    copy = tmp_path / f"{name}.yaml"
+    copy.write_text(a.path.read_text())
+    assert load_suite(copy).ids() == a.ids()
+
+
+def load(yaml_text: str):
+    return suite_from_data(yaml.safe_load(yaml_text), "demo")
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("{a: 1}", ["suite 'demo'", "non-empty YAML list"]),
+        ("- {text: hi}", ["task 1", "needs an 'id'"]),
+        ("- {id: A, text: hi, colour: x}", ["task 1 (A)", "'colour'", "'class'"]),
+        ("- {id: A}", ["(A)", "'text'"]),
+        ("- {id: A, text: hi}\n- {id: A, text: ho}", ["'A' is used twice"]),
+        ("- {id: A, text: hi, scene: {cubes: {kitchen: [red]}}}", ["(A)", "scene", "'kitchen'"]),
+        ("- {id: A, text: hi, expect: {final: {red plane: [red, red, red]}}}", ["(A)", "3 red", "has 2"]),
+        (
+            "- {id: A, text: hi, expect: {order: [{first: [{to: attic}]}]}}",
+            ["(A) expect.order[0].first[0].to", "'attic'"],
+        ),
+        (
+            "- {id: A, text: hi, expect: {order: [{first: [{cube: red-3}]}]}}",
+            ["(A)", "'red-3'", "'red-2'"],
+        ),
+        (
+            "- id: A\n  text: hi\n  expect:\n    final: {red plane: [red], green plane: [], blue plane: [],"
+            " storage area: [], surface: [red]}",
+            ["(A)", "covers every location", "names 2 red; the scene has 2 blue"],
+        ),
+        ("- {id: A, text: hi, class: 3}", ["(A)", "'class' must be a string"]),
+    ],
+)
+def test_malformed_suites_fail_naming_the_task(text, words):
+    with pytest.raises(SuiteError) as info:
+        load(text)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_missing_file_lists_the_shipped_suites(tmp_path):
+    with pytest.raises(SuiteError) as info:
+        load_suite(tmp_path / "nope.yaml")
+    assert "thesis" in str(info.value)
+
+
+def test_a_task_without_expect_is_only_run():
+    suite = load("- {id: A, text: Sort the cubes, scene: {cubes: {left: [blue]}}}")
+    task = suite.task("A")
+    assert task.expect is None and task.initial_state().final()["left"] == ["blue"]
+    with pytest.raises(SuiteError, match="ids: 'A'"):
+        suite.task("B")
