@@ -150,8 +150,14 @@ class SimExecutor:
         instruction: str | None = None,
         planning: PlanResult | None = None,
         hooks: ExecutionHooks | None = None,
+        validate: bool = True,
     ) -> JSON:
-        """Validate and run ``plan``; return the run record (DESIGN.md "The run record")."""
+        """Validate and run ``plan``; return the run record (DESIGN.md "The run record").
+
+        ``validate=False`` skips the validator's dry run (the registry check of
+        each step's parameters still applies): only for exercising the skills' own
+        failure paths in tests; a plan from a planner is always validated.
+        """
         hooks = hooks or ExecutionHooks()
         wall0 = time.perf_counter()
         sim0 = self.cell.time()
@@ -181,12 +187,16 @@ class SimExecutor:
                 except ValueError as exc:
                     return self._rejected(record, str(exc), None, wall0, sim0, moves0)
                 record["plan"] = plan
-            validation = validate_plan(plan, self.memory.state, self.registry)
             if planning is not None and planning.program is not None:
                 record["program"] = planning.program
-            record["validation"] = validation.to_dict()
-            if not validation.ok:
-                return self._rejected(record, validation.message, validation, wall0, sim0, moves0)
+            record["validation"] = None
+            if validate or "warning" in plan:
+                validation = validate_plan(plan, self.memory.state, self.registry)
+                record["validation"] = validation.to_dict()
+                if not validation.ok:
+                    return self._rejected(
+                        record, validation.message, validation, wall0, sim0, moves0
+                    )
             self._run(plan, record, hooks, emit, wall0, sim0)
         finally:
             record["events"] = events

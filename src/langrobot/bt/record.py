@@ -17,6 +17,7 @@ from typing import Any
 import py_trees
 
 from langrobot.runtime import PlanResult
+from langrobot.world.locations import ALL_LOCATIONS, is_plate
 
 JSON = dict[str, Any]
 
@@ -102,3 +103,18 @@ def scene_of_final(final: dict[str, list[str]], seed: int) -> JSON:
 
 def placed_message(placements: int) -> str:
     return f"placed {placements} cube" + ("" if placements == 1 else "s")
+
+
+def finals_agree(actual: dict[str, list[str]], predicted: dict[str, list[str]]) -> bool:
+    """Whether a ground-truth ``final`` matches a predicted one.
+
+    Plates must match bottom -> top exactly; a surface zone's cubes stand side by
+    side, so zones compare as multisets of colours. A cube held or off the table
+    (extra keys of the ground truth) is a mismatch.
+    """
+    names = {loc.value for loc in ALL_LOCATIONS}
+    for loc in ALL_LOCATIONS:
+        a, p = actual.get(loc.value, []), predicted.get(loc.value, [])
+        if (a != p) if is_plate(loc) else (sorted(a) != sorted(p)):
+            return False
+    return not any(v for k, v in actual.items() if k not in names)
