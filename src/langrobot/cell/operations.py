@@ -20,6 +20,7 @@ confirm the cube stayed behind (the reading grows), fast retreat.
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Generator
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -147,7 +148,7 @@ class CellOperation(Operation):
 
     def _wait(self, seconds: float) -> Ticks:
         q = self.cell.commanded_q()
-        n = max(1, round(seconds / self.cell.control_dt))
+        n = max(1, math.ceil(seconds / self.cell.control_dt - 1e-9))
         for _ in range(n):
             self.cell.tick(q)
             self._add("dwell", self.cell.control_dt)

@@ -230,28 +230,31 @@ class MujocoCell(Cell):
 
     # --------------------------------------------------------------- stepping
 
-    def tick(self, q_next: np.ndarray) -> None:
+    def tick(self, q_next: np.ndarray, steps: int | None = None) -> None:
         """One control tick: move the arm from the current command to ``q_next``.
 
-        Used by the operations; steps ``control_steps`` physics steps.
+        Used by the operations; steps ``control_steps`` physics steps (or ``steps``).
         """
         m, d = self.model, self.data
-        dt = self.control_dt
+        n = self.motion.control_steps if steps is None else steps
         d.qpos[self._arm_qadr] = self._q_cmd
-        d.qvel[self._arm_vadr] = (q_next - self._q_cmd) / dt
-        mujoco.mj_step(m, d, self.motion.control_steps)
+        d.qvel[self._arm_vadr] = (q_next - self._q_cmd) / (n * self.params.timestep)
+        mujoco.mj_step(m, d, n)
         self._q_cmd = np.array(q_next, dtype=float)
         if self._vacuum and self._attached is None:
             self._try_attach()
         self._sync_viewer()
 
     def _settle(self, seconds: float) -> None:
-        n = max(1, round(seconds / self.control_dt))
-        for _ in range(n):
+        steps = max(1, math.ceil(seconds / self.params.timestep - 1e-6))
+        full, rest = divmod(steps, self.motion.control_steps)
+        for _ in range(full):
             self.tick(self._q_cmd)
+        if rest:
+            self.tick(self._q_cmd, rest)
 
     def idle(self, sim_seconds: float) -> None:
-        """Let time pass with the arm holding its commanded pose (whole ticks, at least one)."""
+        """Let time pass with the arm holding its commanded pose (whole physics steps, >= 1)."""
         self._settle(sim_seconds)
 
     def time(self) -> float:
