@@ -372,22 +372,30 @@ def conn(make_conn) -> Connection:
     return make_conn()
 
 
-@pytest.fixture
-def bus_env(bus_config) -> dict[str, str]:
-    """Environment for subprocesses: same Redis, same prefix, the test pipeline."""
+def service_env(
+    prefix: str, url: str | None = None, redis_dir: str | None = None
+) -> dict[str, str]:
+    """Environment for subprocesses: this Redis, this prefix, the test pipeline."""
     env = dict(os.environ)
     env.pop("LANGROBOT_REDIS_URL", None)
-    if bus_config.url:
-        env["LANGROBOT_REDIS_URL"] = bus_config.url
-    else:
-        env["LANGROBOT_REDIS_DIR"] = str(bus_config.redis_dir)
-    env["LANGROBOT_REDIS_PREFIX"] = bus_config.prefix
+    env.pop("LANGROBOT_REDIS_DIR", None)
+    if url:
+        env["LANGROBOT_REDIS_URL"] = url
+    if redis_dir:
+        env["LANGROBOT_REDIS_DIR"] = str(redis_dir)
+    env["LANGROBOT_REDIS_PREFIX"] = prefix
     env["LANGROBOT_PIPELINE"] = PIPELINE
     env["PYTHONPATH"] = os.pathsep.join(
         p for p in (str(HERE), str(REPO / "src"), env.get("PYTHONPATH", "")) if p
     )
     env.setdefault("MUJOCO_GL", "egl")
     return env
+
+
+@pytest.fixture
+def bus_env(bus_config) -> dict[str, str]:
+    """Environment for subprocesses: the test's Redis and prefix, the test pipeline."""
+    return service_env(bus_config.prefix, bus_config.url, bus_config.redis_dir)
 
 
 def langrobot(*args: str) -> list[str]:

@@ -13,7 +13,7 @@ import threading
 from collections import Counter
 
 import pytest
-from conftest import GOOD, STEP_SECONDS_ENV, langrobot, wait_until
+from conftest import GOOD, STEP_SECONDS_ENV, langrobot, service_env, wait_until
 
 from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
@@ -199,11 +199,9 @@ def own_redis(tmp_path):
         server.proc.wait(10)
 
 
-def test_redis_restart_loses_nothing(own_redis, procs, bus_env):
-    env = dict(bus_env)
-    env["LANGROBOT_REDIS_URL"] = own_redis.url
-    env.pop("LANGROBOT_REDIS_DIR", None)
-    conn = Connection(BusConfig(url=own_redis.url, prefix=env["LANGROBOT_REDIS_PREFIX"])).open()
+def test_redis_restart_loses_nothing(own_redis, procs):
+    env = service_env("restart:", url=own_redis.url)
+    conn = Connection(BusConfig(url=own_redis.url, prefix="restart:")).open()
     start_services(procs, env, step_seconds=0.05)
     first = client.submit(conn, GOOD.format("green", "red"))
     assert client.wait_record(conn, first, timeout=60)["status"] == "succeeded"

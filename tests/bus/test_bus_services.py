@@ -8,7 +8,8 @@ import threading
 from conftest import GOOD, make_executor, make_planner, wait_until
 
 from langrobot.bus import client
-from langrobot.bus.keys import EXECUTOR_GROUP
+from langrobot.bus.inprocess import InProcessBus, run_instruction
+from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
 from langrobot.bus.services import ExecutorService, PlannerService, executor_idle
 
 
@@ -172,3 +173,32 @@ def test_second_executor_on_the_same_cell_is_refused(conn):
     first.close()
     second.start()
     second.close()
+
+
+def test_instruction_of_a_crashed_planner_is_planned_again(conn):
+    planner, executor = services(conn)
+    job = client.submit(conn, GOOD.format("green", "blue"))
+    # a planner read it and died before publishing
+    conn.client.xreadgroup(PLANNER_GROUP, "planner", {conn.keys.instructions: ">"}, count=1)
+    assert client.get_record(conn, job) is None
+    assert planner.run_once() == 1  # a new planner with the same name re-reads its pending entry
+    assert executor.run_once() == 1
+    assert client.get_record(conn, job)["status"] == "succeeded"
+    assert conn.client.xpending(conn.keys.instructions, PLANNER_GROUP)["pending"] == 0
+    executor.close()
+
+
+def test_in_process_runner_goes_through_the_streams(conn):
+    record = run_instruction(
+        conn, make_planner(), make_executor(), GOOD.format("red", "green"), timeout=30
+    )
+    assert record["status"] == "succeeded"
+    job = record["bus"]["id"]
+    assert conn.client.hget(conn.keys.job(job), "status") == "succeeded"
+    assert [r["bus"]["id"] for r in client.records(conn)] == [job]
+    assert conn.client.xlen(conn.keys.instructions) == 1  # it went through the stream
+    assert conn.client.get(conn.keys.executor_lock) is None  # released at the end
+    with InProcessBus(conn, make_planner(), make_executor()) as bus:
+        a, b = bus.submit(GOOD.format("red", "blue")), bus.submit("nonsense")
+        assert bus.wait(a, 30)["status"] == "succeeded"
+        assert bus.wait(b, 30)["status"] == "rejected"

@@ -30,8 +30,8 @@ def submit(conn: Connection, instruction: str, *, client: str | None = None) -> 
     pipe.hset(
         k.job(job_id),
         mapping={
-            "status": "queued",
-            "source": "instruction",
+            "status": m.JobStatus.QUEUED.value,
+            "source": m.Source.INSTRUCTION.value,
             "instruction": instruction,
             "client": client or "",
             "submitted_at": f"{time.time():.6f}",
@@ -52,11 +52,19 @@ def submit_plan(conn: Connection, plan: JSON | str, *, instruction: str | None =
     pipe = c.pipeline(transaction=True)
     pipe.hset(
         k.job(job_id),
-        mapping={"status": "queued", "source": "plan", "submitted_at": f"{time.time():.6f}"},
+        mapping={
+            "status": m.JobStatus.QUEUED.value,
+            "source": m.Source.PLAN.value,
+            "submitted_at": f"{time.time():.6f}",
+        },
     )
     pipe.xadd(
         k.plans,
-        {"id": job_id, "source": "plan", "data": m.dumps({"raw": raw, "instruction": instruction})},
+        {
+            "id": job_id,
+            "source": m.Source.PLAN.value,
+            "data": m.dumps({"raw": raw, "instruction": instruction}),
+        },
     )
     pipe.execute()
     return job_id

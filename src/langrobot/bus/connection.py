@@ -32,12 +32,12 @@ import argparse
 import contextlib
 import fcntl
 import hashlib
-import itertools
 import logging
 import os
 import subprocess
 import threading
 import time
+import uuid
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -68,7 +68,6 @@ CONNECTION_ERRORS: tuple[type[BaseException], ...] = (
 """Errors that mean "Redis is (temporarily) not reachable": retry after a backoff."""
 
 _CLIENT_NAME_PREFIX = "langrobot-"
-_counter = itertools.count(1)
 
 
 def default_redis_dir() -> Path:
@@ -277,7 +276,7 @@ class Connection:
         )
         self.url = config.url or self.embedded.url  # type: ignore[union-attr]
         self.role = role
-        self._client_name = f"{_CLIENT_NAME_PREFIX}{role}-{os.getpid()}-{next(_counter)}"
+        self._client_name = f"{_CLIENT_NAME_PREFIX}{role}-{os.getpid()}-{uuid.uuid4().hex[:8]}"
         self._lock = threading.Lock()
         self._closed = False
         self.client: redis.Redis = self._make_client()

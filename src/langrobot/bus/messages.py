@@ -7,9 +7,39 @@ import os
 import re
 import time
 import uuid
+from enum import StrEnum
 from typing import Any
 
 from langrobot.runtime import JSON, PlanResult
+
+
+class JobStatus(StrEnum):
+    """Where a job is (``P job:<id>`` field ``status``); the last three are run record statuses."""
+
+    QUEUED = "queued"
+    """Submitted, not planned yet (or a plan not executed yet)."""
+    PLANNED = "planned"
+    """The planner published its plan (or refusal)."""
+    RUNNING = "running"
+    """The executor is running it."""
+    SUCCEEDED = "succeeded"
+    """Record stored: the tree ended in SUCCESS."""
+    FAILED = "failed"
+    """Record stored: FAILURE, stopped or interrupted."""
+    REJECTED = "rejected"
+    """Record stored: refused or invalid, nothing moved."""
+
+
+class Source(StrEnum):
+    """Where a plan in the plans stream came from (field ``source``)."""
+
+    INSTRUCTION = "instruction"
+    """Planned by the planner service from a submitted instruction."""
+    JSON_COMMANDS = "json_commands"
+    """Published on the thesis's pub/sub channel."""
+    PLAN = "plan"
+    """Queued directly as plan JSON (``langrobot submit --plan``)."""
+
 
 REFUSAL_PREFIX = "instruction unclear or invalid: "
 INTERRUPTED = "interrupted"

@@ -60,13 +60,18 @@ def executor_idle(conn: Connection) -> bool:
     return info["length"] == 0
 
 
-def _entries(reply: Any) -> list[tuple[str, dict[str, str]]]:
-    """XREADGROUP reply -> ``[(entry_id, fields)]`` (deleted entries skipped)."""
+def _entries(
+    reply: Any, conn: Connection | None = None, group: str | None = None
+) -> list[tuple[str, dict[str, str]]]:
+    """XREADGROUP reply -> ``[(entry_id, fields)]``. Pending entries whose message was
+    trimmed away come back empty: they are acknowledged (there is nothing to do)."""
     out: list[tuple[str, dict[str, str]]] = []
-    for _stream, items in reply or []:
+    for stream, items in reply or []:
         for item in items:
-            if item and item[1] is not None:
+            if item and item[1]:
                 out.append((item[0], item[1]))
+            elif item and conn is not None and group is not None:
+                conn.client.xack(stream, group, item[0])
     return out
 
 
@@ -137,9 +142,12 @@ class _Service:
         if self._recover:
             if claim_from_others:
                 self._claim_all(stream, group)
-            got = _entries(c.xreadgroup(group, self.name, {stream: "0"}, count=1))
+            reply = c.xreadgroup(group, self.name, {stream: "0"}, count=1)
+            got = _entries(reply, self.conn, group)
             if got:
                 return got
+            if any(items for _s, items in reply or []):
+                return []  # a trimmed entry was acknowledged; look again next time
             self._recover = False
         block = block_ms if block_ms > 0 else None  # BLOCK 0 would wait forever
         return _entries(c.xreadgroup(group, self.name, {stream: ">"}, count=1, block=block))
@@ -227,11 +235,11 @@ class PlannerService(_Service):
         data = m.dumps(payload)
         pipe = c.pipeline(transaction=True)
         pipe.set(k.plan(job_id), data)
-        pipe.xadd(k.plans, {"id": job_id, "source": "instruction", "data": data})
+        pipe.xadd(k.plans, {"id": job_id, "source": m.Source.INSTRUCTION.value, "data": data})
         pipe.hset(
             k.job(job_id),
             mapping={
-                "status": "planned",
+                "status": m.JobStatus.PLANNED.value,
                 "planned_at": f"{time.time():.6f}",
                 "refused": int(result.refused),
             },
@@ -437,7 +445,7 @@ class ExecutorService(_Service):
         if c.exists(k.record(job_id)):  # already done: acknowledge, never run twice
             c.xack(k.plans, EXECUTOR_GROUP, entry_id)
             return None
-        source = fields.get("source", "instruction")
+        source = fields.get("source", m.Source.INSTRUCTION.value)
         data = m.loads(fields.get("data")) or {}
         instruction = data.get("instruction")
         result, plan = self._plan_of(source, data)
@@ -469,7 +477,10 @@ class ExecutorService(_Service):
         pipe = c.pipeline(transaction=True)
         pipe.set(k.running(job_id), m.dumps(started))
         pipe.set(k.current, job_id)
-        pipe.hset(k.job(job_id), mapping={"status": "running", "started_at": f"{time.time():.6f}"})
+        pipe.hset(
+            k.job(job_id),
+            mapping={"status": m.JobStatus.RUNNING.value, "started_at": f"{time.time():.6f}"},
+        )
         pipe.xadd(
             k.events,
             {"id": job_id, "type": "plan_started", "data": m.dumps(bus)},
@@ -499,7 +510,7 @@ class ExecutorService(_Service):
         return record
 
     def _plan_of(self, source: str, data: JSON) -> tuple[PlanResult, JSON]:
-        if source == "json_commands" or "raw" in data:
+        if "raw" in data:
             plan, reason = m.parse_plan_text(data.get("raw", ""))
             if plan is None:
                 plan = m.refusal(f"plan from {JSON_COMMANDS} refused: {reason}")
@@ -638,9 +649,16 @@ class JsonCommandsBridge:
         pipe = c.pipeline(transaction=True)
         pipe.hset(
             k.job(job_id),
-            mapping={"status": "queued", "source": "json_commands", "submitted_at": time.time()},
+            mapping={
+                "status": m.JobStatus.QUEUED.value,
+                "source": m.Source.JSON_COMMANDS.value,
+                "submitted_at": f"{time.time():.6f}",
+            },
         )
-        pipe.xadd(k.plans, {"id": job_id, "source": "json_commands", "data": m.dumps({"raw": raw})})
+        pipe.xadd(
+            k.plans,
+            {"id": job_id, "source": m.Source.JSON_COMMANDS.value, "data": m.dumps({"raw": raw})},
+        )
         pipe.execute()
         log.info("json_commands: queued plan %s", job_id)
         return job_id
