@@ -115,3 +115,16 @@ def test_time_only_advances_when_stepped() -> None:
         assert cell.time() == 0.0
         cell.idle(0.5)
         assert abs(cell.time() - 0.5) < 1e-9
+
+
+def test_viewer_without_display_is_a_clear_error(monkeypatch) -> None:
+    import os
+
+    import pytest
+
+    from langrobot.errors import CellError
+
+    if os.environ.get("DISPLAY"):
+        pytest.skip("a display is available")
+    with pytest.raises(CellError, match="needs a display"):
+        MujocoCell(DEFAULT_SCENE, viewer=True)

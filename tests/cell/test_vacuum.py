@@ -95,3 +95,24 @@ def test_forced_drop_mid_transport() -> None:
         final = cell.ground_truth_final()
         assert sum(len(v) for v in final.values()) == 3
         assert "held" not in final
+
+
+def test_place_too_low_stops_on_contact_and_releases_there() -> None:
+    from langrobot.cell.operations import BLOCKED
+
+    scene = scene_from_dict(
+        {"seed": 0, "cubes": {"center": ["red", "blue"], "blue plane": ["green"]}}
+    )
+    with MujocoCell(scene) as cell:
+        x, y = L.center_of(Plate.BLUE)
+        for cid, error in (("red-1", 0.02), ("blue-1", 0.05)):
+            level = len(cell.cube_locations()[Plate.BLUE])
+            p = _pos(cell, cid)
+            assert cell.pick(p[0], p[1]).run().status is OpStatus.SUCCEEDED
+            res = cell.place(x, y, L.support_z(Plate.BLUE) + level * L.cube_size - error).run()
+            assert res.status is OpStatus.SUCCEEDED and res.reason.startswith(BLOCKED)
+            cell.idle(0.5)
+            end = _pos(cell, cid)
+            assert abs(end[2] - L.cube_center_z(Plate.BLUE, level)) < 0.002
+            assert np.linalg.norm(end[:2] - np.array([x, y])) < 0.015
+        assert cell.ground_truth_final()["blue plane"] == ["green", "red", "blue"]

@@ -31,7 +31,11 @@ class OpStatus(Enum):
 
 @dataclass(frozen=True)
 class OpResult:
-    """Outcome of one ``advance`` call: the status and, for failures, a reason."""
+    """Outcome of one ``advance`` call: the status and, for failures, a reason.
+
+    A SUCCEEDED result may carry a note in ``reason`` (e.g. a place that met an
+    obstacle above the release height and let go there).
+    """
 
     status: OpStatus
     reason: str | None = None

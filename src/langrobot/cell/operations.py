@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Generator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -45,6 +45,11 @@ NOT_HOLDING = "no cube held"
 """Place failure: the sensor sees no cube on the cup at the start."""
 STILL_ATTACHED = "cube still attached after release"
 """Place failure: the cube did not stay behind after the suction went off."""
+LOST = "cube lost during transport"
+"""Place failure: the sensor no longer sees the cube on the cup when above the target."""
+BLOCKED = "blocked above the release height"
+"""Place note (on success): the held cube touched something before the release height
+and was released there."""
 CANCELLED = "cancelled"
 """Failure reason of a cancelled operation."""
 
@@ -143,6 +148,21 @@ class CellOperation(Operation):
             yield
         return None
 
+    def _follow_until(
+        self, seg: JointMove | LineMove, phase: str, stop: Callable[[], bool]
+    ) -> Generator[None, None, bool]:
+        """Follow ``seg`` but halt at the first tick where ``stop()`` is true; return whether."""
+        dt = self.cell.control_dt
+        t = 0.0
+        while t < seg.duration - 1e-12:
+            if stop():
+                return True
+            t = min(t + dt, seg.duration)
+            self.cell.tick(seg.at(t))
+            self._add(phase, dt)
+            yield
+        return stop()
+
     def _add(self, phase: str, seconds: float) -> None:
         setattr(self.stats, phase, getattr(self.stats, phase) + seconds)
 
@@ -205,23 +225,14 @@ class PickOp(CellOperation):
             return OpResult(OpStatus.FAILED, NOTHING_SENSED)
         z_guard = max(surface + mp.approach_clearance, cell.pick_floor_z)
         yield from self._follow(self._vertical(z_guard), "vertical")
+
         # guarded descent: stop as soon as the sensor reads the threshold
+        def close_enough() -> bool:
+            r = cell.proximity()
+            return r is not None and r <= mp.pick_threshold
+
         seg = self._vertical(cell.pick_floor_z, guarded=True)
-        dt = cell.control_dt
-        t = 0.0
-        sensed = False
-        while t < seg.duration:
-            r = cell.proximity()
-            if r is not None and r <= mp.pick_threshold:
-                sensed = True
-                break
-            t = min(t + dt, seg.duration)
-            cell.tick(seg.at(t))
-            self._add("guarded", dt)
-            yield
-        if not sensed:
-            r = cell.proximity()
-            sensed = r is not None and r <= mp.pick_threshold
+        sensed = yield from self._follow_until(seg, "guarded", close_enough)
         if not sensed:
             yield from self._to_travel_height()
             return OpResult(OpStatus.FAILED, NOTHING_SENSED)
@@ -255,16 +266,33 @@ class PlaceOp(CellOperation):
             )
         solve_ik(self.x, self.y, z_tool, self.yaw, cell.arm)  # reachable, else CellError
         yield from self._travel_above(self.x, self.y)
-        yield from self._follow(self._vertical(z_tool + mp.approach_clearance), "vertical")
-        yield from self._follow(self._vertical(z_tool, guarded=True), "guarded")
+        if not cell.holding():
+            return OpResult(OpStatus.FAILED, LOST)
+
+        def contact() -> bool:
+            # the held cube touching something shifts it on the cup: the reading changes
+            r = cell.proximity()
+            return r is None or abs(r - gap) > mp.contact_shift
+
+        z_low = z_tool + mp.approach_clearance
+        early = yield from self._follow_until(self._vertical(z_low), "vertical", contact)
+        if not early:
+            seg = self._vertical(z_tool, guarded=True)
+            early = yield from self._follow_until(seg, "guarded", contact)
+        note = None
+        if early:
+            _, _, z = self._tool_xyz()
+            note = f"{BLOCKED}: released {1000 * (z - z_tool):.0f} mm above the release height"
+            log.info("place at (%.3f, %.3f): %s", self.x, self.y, note)
         cell.set_vacuum(False)
         yield from self._wait(mp.release_settle)
-        yield from self._follow(self._vertical(z_tool + mp.guarded_lift, guarded=True), "guarded")
+        _, _, z = self._tool_xyz()
+        yield from self._follow(self._vertical(z + mp.guarded_lift, guarded=True), "guarded")
         r = cell.proximity()
         if r is not None and r <= mp.hold_threshold:
             return OpResult(OpStatus.FAILED, STILL_ATTACHED)
         yield from self._to_travel_height()
-        return OpResult(OpStatus.SUCCEEDED)
+        return OpResult(OpStatus.SUCCEEDED, note)
 
 
 class MoveToolOp(CellOperation):

@@ -67,6 +67,8 @@ class MotionParams:
     """The vacuum grabs a cube whose face is at most this far under the cup (m)."""
     hold_threshold: float = 0.008
     """A reading at or below this with the vacuum on means a cube is on the cup (m)."""
+    contact_shift: float = 0.0015
+    """While placing, a change of the cup-to-cube reading by this much means contact (m)."""
     release_clearance: float = 0.0015
     """The held cube is released this far above the requested height (m)."""
     guarded_lift: float = 0.02
@@ -194,6 +196,11 @@ class MujocoCell(Cell):
         self._prox_adr = m.sensor_adr[m.sensor("proximity").id]
         self._cam = m.camera("overhead").id
         if self._want_viewer:
+            if not os.environ.get("DISPLAY") and os.environ.get("MUJOCO_GL") == "egl":
+                raise CellError(
+                    "the live viewer needs a display: DISPLAY is not set "
+                    "(run without --viewer, or from a desktop session)"
+                )
             from mujoco import viewer as mj_viewer
 
             self._viewer = mj_viewer.launch_passive(m, self.data)
