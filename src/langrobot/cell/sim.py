@@ -39,6 +39,7 @@ from langrobot.cell.mjcf import (  # noqa: E402
     build_mjcf,
     cube_start_poses,
 )
+from langrobot.errors import CellError  # noqa: E402
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout  # noqa: E402
 from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone  # noqa: E402
 from langrobot.world.scene import MAX_STACK_HEIGHT, SceneSpec  # noqa: E402
@@ -111,6 +112,11 @@ class MujocoCell(Cell):
         self.motion = motion
         self.arm = arm
         self.render_size = render_size
+        if viewer and not os.environ.get("DISPLAY") and os.environ.get("MUJOCO_GL") == "egl":
+            raise CellError(
+                "the live viewer needs a display: DISPLAY is not set "
+                "(run without --viewer, or from a desktop session)"
+            )
         self._want_viewer = viewer
         self._viewer = None
         self._viewer_last_sync = 0.0
@@ -196,11 +202,6 @@ class MujocoCell(Cell):
         self._prox_adr = m.sensor_adr[m.sensor("proximity").id]
         self._cam = m.camera("overhead").id
         if self._want_viewer:
-            if not os.environ.get("DISPLAY") and os.environ.get("MUJOCO_GL") == "egl":
-                raise CellError(
-                    "the live viewer needs a display: DISPLAY is not set "
-                    "(run without --viewer, or from a desktop session)"
-                )
             from mujoco import viewer as mj_viewer
 
             self._viewer = mj_viewer.launch_passive(m, self.data)
