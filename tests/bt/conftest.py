@@ -1,0 +1,27 @@
+"""Fixtures of the skill tests: one real MuJoCo cell per module, reset per test."""
+
+from __future__ import annotations
+
+import pytest
+
+from langrobot.bt.executor import SimExecutor
+from langrobot.cell.sim import MujocoCell
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
+
+
+@pytest.fixture(scope="module")
+def cell() -> MujocoCell:
+    c = MujocoCell(DEFAULT_SCENE)
+    yield c
+    c.close()
+
+
+@pytest.fixture
+def make_executor(cell):
+    """``make_executor(scene=DEFAULT_SCENE, **kw)``: the module's cell reset to ``scene``."""
+
+    def make(scene: SceneSpec = DEFAULT_SCENE, **kw) -> SimExecutor:
+        cell.reset(scene)
+        return SimExecutor(scene, cell=cell, **kw)
+
+    return make
