@@ -4,12 +4,11 @@ with a readable message, on one that does not."""
 from __future__ import annotations
 
 import pytest
+from eval_helpers import record
 
 from langrobot.eval.checker import check, min_adjacent_repeats
 from langrobot.eval.expect import SuiteError, parse_expectation
 from langrobot.world.scene import DEFAULT_SCENE
-
-from eval_helpers import record
 
 SORT_MOVES = [
     ("red-1", "center", "red plane"),
@@ -19,7 +18,11 @@ SORT_MOVES = [
     ("green-1", "center", "green plane"),
     ("blue-2", "right", "blue plane"),
 ]
-SORTED = {"red plane": ["red", "red"], "green plane": ["green", "green"], "blue plane": ["blue", "blue"]}
+SORTED = {
+    "red plane": ["red", "red"],
+    "green plane": ["green", "green"],
+    "blue plane": ["blue", "blue"],
+}
 
 
 def sorted_record(moves=None):
@@ -62,7 +65,9 @@ def test_surface_is_the_multiset_over_all_zones():
 
 
 def test_unchanged_compares_with_the_records_scene():
-    rec = record({"center": ["red", "red", "green", "blue"], "red plane": ["green"], "right": ["blue"]}, [])
+    rec = record(
+        {"center": ["red", "red", "green", "blue"], "red plane": ["green"], "right": ["blue"]}, []
+    )
     rec["scene"] = DEFAULT_SCENE.to_dict()
     assert failures({"unchanged": ["center"]}, rec) == []
     (msg,) = failures({"unchanged": ["center", "right"]}, rec)
@@ -91,20 +96,32 @@ def test_moves_exact_and_range():
 
 def test_before():
     rec = sorted_record()
-    assert failures({"order": [{"before": [{"from": "center", "index": 1}, {"from": "right"}]}]}, rec) == []
+    assert (
+        failures({"order": [{"before": [{"from": "center", "index": 1}, {"from": "right"}]}]}, rec)
+        == []
+    )
     (msg,) = failures({"order": [{"before": [{"to": "red plane"}, {"to": "green plane"}]}]}, rec)
     assert "move 4 (red-2 center -> red plane)" in msg
     assert "move 2 (green-2 right -> green plane)" in msg
 
 
 def test_before_needs_both_sides_to_occur():
-    (msg,) = failures({"order": [{"before": [{"to": "storage area"}, {"to": "red plane"}]}]}, sorted_record())
+    (msg,) = failures(
+        {"order": [{"before": [{"to": "storage area"}, {"to": "red plane"}]}]}, sorted_record()
+    )
     assert msg == "before: no move matches {to: storage area}"
 
 
 def test_selector_lists_and_groups():
     rec = sorted_record()
-    ok = {"order": [{"count": {"color": ["green", "blue"], "from": "surface", "to": "any plate"}, "equals": 4}]}
+    ok = {
+        "order": [
+            {
+                "count": {"color": ["green", "blue"], "from": "surface", "to": "any plate"},
+                "equals": 4,
+            }
+        ]
+    }
     assert failures(ok, rec) == []
     bad = {"order": [{"count": {"from": "any plate"}, "equals": 1}]}
     assert failures(bad, rec) == ["count: expected 1 moves matching {from: any plate}, got 0"]
@@ -131,7 +148,12 @@ def test_first_in_order_and_any_order():
 
 def test_last():
     rec = sorted_record()
-    assert failures({"order": [{"last": [{"color": "green"}, {"from": "right", "to": "blue plane"}]}]}, rec) == []
+    assert (
+        failures(
+            {"order": [{"last": [{"color": "green"}, {"from": "right", "to": "blue plane"}]}]}, rec
+        )
+        == []
+    )
     (msg,) = failures({"order": [{"last": [{"color": "red"}]}]}, rec)
     assert msg.startswith("last: move 6 (blue-2 right -> blue plane) should match {color: red}")
     (msg,) = failures({"order": [{"last": [{}] * 7}]}, rec)
@@ -149,7 +171,14 @@ def test_sequence_is_exactly_the_matching_moves_in_order():
 
 
 def test_consecutive_with_not_first_and_not_last():
-    moves = [SORT_MOVES[0], SORT_MOVES[1], SORT_MOVES[5], SORT_MOVES[2], SORT_MOVES[3], SORT_MOVES[4]]
+    moves = [
+        SORT_MOVES[0],
+        SORT_MOVES[1],
+        SORT_MOVES[5],
+        SORT_MOVES[2],
+        SORT_MOVES[3],
+        SORT_MOVES[4],
+    ]
     rec = sorted_record(moves)
     spec = {"order": [{"consecutive": {"from": "right"}, "not_first": True, "not_last": True}]}
     assert failures(spec, rec) == []
@@ -157,7 +186,9 @@ def test_consecutive_with_not_first_and_not_last():
     assert "one run" in gap and "move 3 (blue-1" in gap
     assert "should not end with the last move" in at_end
     last = sorted_record(SORT_MOVES[:1] + SORT_MOVES[2:5] + [SORT_MOVES[1], SORT_MOVES[5]])
-    assert failures(spec, last) == ["consecutive: the run of {from: right} should not end with the last move"]
+    assert failures(spec, last) == [
+        "consecutive: the run of {from: right} should not end with the last move"
+    ]
 
 
 def test_no_repeat_allows_only_unavoidable_repeats():
@@ -192,7 +223,9 @@ def test_same_cube():
     rec = sorted_record(moves)
     spec = {"order": [{"same_cube": [{"from": "green plane"}, {"to": "green plane", "index": -1}]}]}
     assert failures(spec, rec) == []
-    other = sorted_record(SORT_MOVES + [("green-1", "green plane", "top"), ("green-2", "top", "green plane")])
+    other = sorted_record(
+        SORT_MOVES + [("green-1", "green plane", "top"), ("green-2", "top", "green plane")]
+    )
     (msg,) = failures(spec, other)
     assert "move different cubes" in msg
     (msg,) = failures({"order": [{"same_cube": [{"to": "green plane"}, {"from": "top"}]}]}, rec)
@@ -240,7 +273,10 @@ def test_predicted_keys_are_accepted():
         ({"finale": {}}, ["unknown key", "'finale'", "'final'"]),
         ({"final": {"kitchen": []}}, ["unknown location 'kitchen'", "'surface'"]),
         ({"final": {"red plane": ["yellow"]}}, ["unknown cube colour 'yellow'"]),
-        ({"order": [{"before": [{"colour": "red"}, {}]}]}, ["order[0].before[0]", "'colour'", "'color'"]),
+        (
+            {"order": [{"before": [{"colour": "red"}, {}]}]},
+            ["order[0].before[0]", "'colour'", "'color'"],
+        ),
         ({"order": [{"before": [{}]}]}, ["exactly 2 selectors"]),
         ({"order": [{"after": []}]}, ["exactly one of", "'before'"]),
         ({"order": [{"first": [{}], "not_last": True}]}, ["'not_last'", "'any_order'"]),

@@ -26,8 +26,8 @@ def test_paraphrase_suite_uses_other_scenes():
     scenes = {tuple(sorted((k.value, v) for k, v in t.scene.cubes.items())) for t in suite.tasks}
     assert len(scenes) >= 4
     assert sum(t.scene != DEFAULT_SCENE for t in suite.tasks) >= 30
-    texts = set(load_suite("thesis").task(i).text for i in load_suite("thesis").ids())
-    assert not texts & {t.text for t in suite.tasks}
+    thesis_texts = {t.text for t in load_suite("thesis").tasks}
+    assert not thesis_texts & {t.text for t in suite.tasks}
 
 
 def test_refusal_suite_expects_refusals_with_reasons():
@@ -58,7 +58,10 @@ def load(yaml_text: str):
         ("- {id: A}", ["(A)", "'text'"]),
         ("- {id: A, text: hi}\n- {id: A, text: ho}", ["'A' is used twice"]),
         ("- {id: A, text: hi, scene: {cubes: {kitchen: [red]}}}", ["(A)", "scene", "'kitchen'"]),
-        ("- {id: A, text: hi, expect: {final: {red plane: [red, red, red]}}}", ["(A)", "3 red", "has 2"]),
+        (
+            "- {id: A, text: hi, expect: {final: {red plane: [red, red, red]}}}",
+            ["(A)", "3 red", "has 2"],
+        ),
         (
             "- {id: A, text: hi, expect: {order: [{first: [{to: attic}]}]}}",
             ["(A) expect.order[0].first[0].to", "'attic'"],

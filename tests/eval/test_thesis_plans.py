@@ -97,7 +97,11 @@ GOOD: dict[str, list[tuple[str, str, str]]] = {
     "T65": SORT_CENTER_FIRST + [("blue", "stack", "red plane"), ("green", "stack", "red plane")],
     "T68": SORT_CENTER_FIRST
     + [("green", "stack", "random"), ("red", "stack", "random"), ("green", "any", "green plane")],
-    "T04": [("red", "any", "red plane"), ("green", "any", "red plane"), ("blue", "any", "red plane")],
+    "T04": [
+        ("red", "any", "red plane"),
+        ("green", "any", "red plane"),
+        ("blue", "any", "red plane"),
+    ],
     "T05": [
         ("red", "any", "red plane"),
         ("green", "any", "red plane"),
