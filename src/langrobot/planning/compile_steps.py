@@ -1,0 +1,487 @@
+"""What each task program step may do next: the compiler's step semantics.
+
+A step is started with :func:`begin` (which fixes what the step works on, or
+refuses), then asked repeatedly for its :func:`options` (the transfers it may
+make next, each one a cube that a ``TargetedSearch`` will really select) until
+:func:`done`. The search in :mod:`langrobot.planning.compiler` chooses among the
+options; everything here is a pure function of the world state and the
+:class:`Context` (labels, origins, cubes moved so far).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from typing import Any
+
+from langrobot.planning.compile_constraints import Outline
+from langrobot.planning.program import (
+    CubeSet,
+    MoveStep,
+    RefOrder,
+    ReturnStep,
+    SimpleStep,
+    SortStep,
+    StackStep,
+    Target,
+    UnstackStep,
+)
+from langrobot.world.effects import (
+    SEARCH_ORDER,
+    SearchZone,
+    describe_exposed,
+    select_target,
+)
+from langrobot.world.locations import COLOR_PLATES, Color, Location, Plate, Zone, plate_for
+from langrobot.world.state import WorldState
+
+
+class StepRefusal(Exception):
+    """A step cannot go on from this state; the message says why (for the refusal text)."""
+
+
+@dataclass(frozen=True)
+class Transfer:
+    """One cube moved by the compiled plan: TargetedSearch -> PickUpCube -> PlaceCube."""
+
+    cube: str
+    """Cube id (``red-1``)."""
+    color: Color
+    """Its colour (the TargetedSearch ``target_color``)."""
+    source: Location
+    """Where it is picked."""
+    zone: SearchZone
+    """The TargetedSearch ``zone`` that selects exactly this cube."""
+    target_loc: str
+    """The PlaceCube ``target_loc``."""
+    destination: Location
+    """Where the world model puts it."""
+    step: str
+    """The program step that makes it, as people count ("3", or "3.2" inside a group)."""
+    step_ids: tuple[str, ...] = ()
+    """Ids of that step and of its group, for constraints."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "cube": self.cube,
+            "color": self.color.value,
+            "from": self.source.value,
+            "zone": self.zone.value,
+            "target_loc": self.target_loc,
+            "to": self.destination.value,
+            "step": self.step,
+        }
+
+
+@dataclass(frozen=True)
+class Unit:
+    """A simple step in its place in the program."""
+
+    step: SimpleStep
+    """The step."""
+    name: str
+    """"3" or "3.2" (1-based, as people count)."""
+    step_ids: tuple[str, ...]
+    """Its id and its group's id."""
+
+    @property
+    def where(self) -> str:
+        s = self.step
+        extra = ""
+        if isinstance(s, StackStep):
+            extra = f" on {s.at.value}"
+        elif isinstance(s, (MoveStep, ReturnStep, UnstackStep)):
+            extra = f" to {s.to.value}"
+        return f"step {self.name} ({s.op}{extra})"
+
+
+@dataclass(frozen=True)
+class Context:
+    """What the program has done so far, beyond the world state."""
+
+    labels: Mapping[str, tuple[str, ...]]
+    """Label -> bound cube ids, in binding order."""
+    last_source: Mapping[str, Location]
+    """Cube id -> where its latest transfer picked it (for ``origin``)."""
+    moved: frozenset[str]
+    """Every cube the program moved so far."""
+
+
+@dataclass(frozen=True)
+class Run:
+    """A started step and its progress."""
+
+    unit: Unit
+    """The step."""
+    pending: tuple[str, ...] | None = None
+    """Cubes it still has to move (fixed when it started), if it works on a fixed set."""
+    sequence: tuple[Any, ...] | None = None
+    """Ordered items, one per transfer: cube ids, stack colours or plates to unstack from."""
+    count: int | None = None
+    """How many cubes it moves when it takes "any n matching cubes"."""
+    moved: tuple[str, ...] = ()
+    """Cubes it moved so far, in order."""
+    expected: tuple[Color | None, ...] = ()
+    """Unstack: expected colour per removal (None: any)."""
+
+
+@dataclass(frozen=True)
+class Option:
+    """A transfer a step may make next."""
+
+    cube: str
+    """The cube."""
+    zone: SearchZone
+    """The search zone that selects it."""
+    target_loc: str
+    """Where it goes."""
+
+
+# --- helpers -----------------------------------------------------------------------
+
+_RANK = {loc: i for i, loc in enumerate(SEARCH_ORDER)}
+
+
+def search_zone_for(loc: Location) -> SearchZone:
+    """The narrowest TargetedSearch zone covering a location."""
+    if isinstance(loc, Zone):
+        return SearchZone(loc.value)
+    if loc in COLOR_PLATES:
+        return SearchZone.STACK
+    return SearchZone.STORAGE
+
+
+def _exposed(world: WorldState) -> set[str]:
+    return {cube for cube, _ in world.exposed()}
+
+
+def _matches(cs: CubeSet, cube: str, world: WorldState, ctx: Context) -> bool:
+    loc = world.location_of(cube)
+    if loc is None:
+        return False
+    if cs.colors and world.color_of(cube) not in cs.colors:
+        return False
+    if cs.sources and not any(s.covers(loc) for s in cs.sources):
+        return False
+    if cs.ref is not None and cube not in ctx.labels.get(cs.ref, ()):
+        return False
+    return not (cs.unmoved and cube in ctx.moved)
+
+
+def describe_cubes(cs: CubeSet) -> str:
+    """'green cube(s) from right of "them"' — for messages."""
+    text = ("/".join(c.value for c in cs.colors) + " cube") if cs.colors else "cube"
+    if cs.sources:
+        text += " from " + "/".join(s.value for s in cs.sources)
+    if cs.ref:
+        text += f" of {cs.ref!r}"
+    if cs.unmoved:
+        text += " not yet moved"
+    return text
+
+
+def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where: str) -> str:
+    """The PlaceCube ``target_loc`` that sends ``cube`` to ``to``; refuses when none can."""
+    if to == Target.MATCHING:
+        return plate_for(world.color_of(cube)).value
+    if to == Target.ORIGIN:
+        origin = ctx.last_source.get(cube)
+        if origin is None:
+            raise StepRefusal(
+                f"{where}: {cube} has not been moved by this program, so it has no origin to "
+                "return to; name the destination (a plate, 'matching' or 'random')"
+            )
+        if isinstance(origin, Zone):
+            raise StepRefusal(
+                f"{where}: {cube} came from the {origin.value} surface zone, and PlaceCube cannot "
+                "aim at a zone (only a plate, '<colour> cube' or 'random'); use 'random' or a plate"
+            )
+        return origin.value
+    return to.value
+
+
+def _fixed_destination(target_loc: str) -> Location | None:
+    for plate in Plate:
+        if plate.value == target_loc:
+            return plate
+    return None
+
+
+def _eligible(step: MoveStep, cube: str, world: WorldState, ctx: Context, where: str) -> bool:
+    if not _matches(step.cubes, cube, world, ctx):
+        return False
+    try:
+        dest = _fixed_destination(target_loc_for(step.to, cube, world, ctx, where))
+    except StepRefusal:
+        return True  # it qualifies; placing it will refuse with the reason
+    return dest is None or world.location_of(cube) != dest
+
+
+def as_move(step: ReturnStep) -> MoveStep:
+    """A return is a move of all the reference's cubes."""
+    return MoveStep(
+        to=step.to,
+        count="all",
+        cubes=CubeSet(colors=step.colors, ref=step.ref),
+        order=step.order,
+        id=step.id,
+        bind=step.bind,
+    )
+
+
+# --- begin -------------------------------------------------------------------------
+
+
+def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
+    """Start a step: fix what it works on, or refuse."""
+    step = unit.step
+    where = unit.where
+    if isinstance(step, SortStep):
+        pending = tuple(
+            c
+            for c in sorted(world.cubes)
+            if _matches(step.cubes, c, world, ctx)
+            and world.location_of(c) != plate_for(world.color_of(c))
+        )
+        return Run(unit, pending=pending)
+    if isinstance(step, ReturnStep):
+        if not ctx.labels.get(step.ref):
+            raise StepRefusal(
+                f"{where}: {step.ref!r} names no cube (the step that bound it moved none)"
+            )
+        step = as_move(step)
+    if isinstance(step, MoveStep):
+        eligible = [c for c in sorted(world.cubes) if _eligible(step, c, world, ctx, where)]
+        wanted = len(eligible) if step.count == "all" else step.count
+        if not eligible or len(eligible) < wanted:
+            what = describe_cubes(step.cubes)
+            have = ", ".join(f"{c} at {world.location_of(c).value}" for c in eligible) or "none"
+            raise StepRefusal(
+                f"{where}: needs {'at least one' if step.count == 'all' else wanted} {what}"
+                f" not already there, but {len(eligible)} match ({have}); "
+                f"exposed cubes: {describe_exposed(world, None)}"
+            )
+        sequence = None
+        if step.order != RefOrder.ANY and step.cubes.ref is not None:
+            bound = [c for c in ctx.labels.get(step.cubes.ref, ()) if c in eligible]
+            if step.order == RefOrder.REVERSE:
+                bound.reverse()
+            sequence = tuple(bound[:wanted])
+        if step.count == "all":
+            return Run(unit, pending=tuple(eligible), sequence=sequence)
+        return Run(unit, sequence=sequence, count=wanted)
+    if isinstance(step, StackStep):
+        pile = world.plate_pile(step.at)
+        if pile is not None and pile.cubes and not step.on_top:
+            raise StepRefusal(
+                f"{where}: the {step.at.value} already holds {len(pile.cubes)} cube(s) "
+                f"({', '.join(world.color_of(c).value for c in pile.cubes)}, bottom -> top); "
+                "build on an empty plate, clear it first, or set on_top: true"
+            )
+        for color in set(step.order):
+            need = step.order.count(color)
+            have = [
+                c
+                for c in world.cubes
+                if world.color_of(c) == color
+                and (loc := world.location_of(c)) is not None
+                and loc != step.at
+                and any(s.covers(loc) for s in step.sources)
+            ]
+            if len(have) < need:
+                src = "/".join(s.value for s in step.sources)
+                raise StepRefusal(
+                    f"{where}: the order {[c.value for c in step.order]} needs {need} {color.value} "
+                    f"cube(s) from {src}, but only {len(have)} are there "
+                    f"(exposed {color.value} cubes: {describe_exposed(world, color)})"
+                )
+        return Run(unit, sequence=tuple(step.order))
+    assert isinstance(step, UnstackStep)
+    plates = tuple(p for p in step.sources for _ in range(step.count))
+    if step.colors and len(step.colors) not in (1, len(plates)):
+        raise StepRefusal(
+            f"{where}: colors lists {len(step.colors)} colours for {len(plates)} removals; "
+            "give one colour (for all) or one per removal"
+        )
+    expected = (
+        tuple(step.colors[0] for _ in plates)
+        if len(step.colors) == 1
+        else tuple(step.colors)
+        if step.colors
+        else tuple(None for _ in plates)
+    )
+    return Run(unit, sequence=plates, expected=expected)
+
+
+# --- options -----------------------------------------------------------------------
+
+
+def done(run: Run) -> bool:
+    if run.sequence is not None:
+        return len(run.moved) >= len(run.sequence)
+    if run.pending is not None:
+        return not run.pending
+    return run.count is not None and len(run.moved) >= run.count
+
+
+def advance(run: Run, cube: str) -> Run:
+    pending = run.pending
+    if pending is not None:
+        pending = tuple(c for c in pending if c != cube)
+    return replace(run, pending=pending, moved=(*run.moved, cube))
+
+
+def _step_as_move(run: Run) -> MoveStep | None:
+    step = run.unit.step
+    if isinstance(step, ReturnStep):
+        return as_move(step)
+    return step if isinstance(step, MoveStep) else None
+
+
+def _covered_note(world: WorldState, cube: str) -> str:
+    pile = world.pile_of(cube)
+    if pile is None:
+        return f"{cube} is held"
+    above = pile.cubes[pile.cubes.index(cube) + 1 :]
+    shown = ", ".join(f"{c} ({world.color_of(c).value})" for c in above)
+    return f"{cube} ({world.color_of(cube).value}) at {pile.location.value} is covered by {shown}"
+
+
+def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
+    """The transfers the step may make next, best first; refuses when there is none."""
+    step = run.unit.step
+    where = run.unit.where
+    exposed = _exposed(world)
+    wanted: list[tuple[str, str]] = []  # (cube, target_loc)
+    move = _step_as_move(run)
+    if isinstance(step, SortStep):
+        assert run.pending is not None
+        cands = [c for c in run.pending if c in exposed]
+        if not cands:
+            notes = "; ".join(_covered_note(world, c) for c in run.pending)
+            raise StepRefusal(f"{where}: no cube left to sort can be picked: {notes}")
+        wanted = [(c, plate_for(world.color_of(c)).value) for c in cands]
+    elif move is not None:
+        if run.sequence is not None:
+            cube = run.sequence[len(run.moved)]
+            if cube not in exposed:
+                raise StepRefusal(
+                    f"{where}: in the requested order {cube} comes next, but "
+                    f"{_covered_note(world, cube)}; only the top of a stack can be picked"
+                )
+            cands = [cube]
+        elif run.pending is not None:
+            cands = [c for c in run.pending if c in exposed]
+            if not cands:
+                notes = "; ".join(_covered_note(world, c) for c in run.pending)
+                raise StepRefusal(f"{where}: no remaining cube can be picked: {notes}")
+        else:
+            cands = [
+                c
+                for c in sorted(exposed)
+                if c not in run.moved and _eligible(move, c, world, ctx, where)
+            ]
+            if not cands:
+                what = describe_cubes(move.cubes)
+                covered = [
+                    _covered_note(world, c)
+                    for c in sorted(world.cubes)
+                    if c not in run.moved and _eligible(move, c, world, ctx, where)
+                ]
+                notes = f"; {'; '.join(covered)}" if covered else ""
+                raise StepRefusal(
+                    f"{where}: needs {run.count - len(run.moved)} more {what}, but none is exposed"
+                    f"{notes} (exposed cubes: {describe_exposed(world, None)})"
+                )
+        wanted = [(c, target_loc_for(move.to, c, world, ctx, where)) for c in cands]
+    elif isinstance(step, StackStep):
+        assert run.sequence is not None
+        color = run.sequence[len(run.moved)]
+        cands = [
+            c
+            for c in sorted(exposed)
+            if world.color_of(c) == color
+            and c not in run.moved
+            and (loc := world.location_of(c)) is not None
+            and loc != step.at
+            and any(s.covers(loc) for s in step.sources)
+        ]
+        if not cands:
+            src = "/".join(s.value for s in step.sources)
+            raise StepRefusal(
+                f"{where}: level {len(run.moved) + 1} needs a {color.value} cube from {src}, "
+                f"but none is exposed there (exposed {color.value} cubes: "
+                f"{describe_exposed(world, color)})"
+            )
+        wanted = [(c, step.at.value) for c in cands]
+    else:
+        assert isinstance(step, UnstackStep) and run.sequence is not None
+        k = len(run.moved)
+        plate: Plate = run.sequence[k]
+        pile = world.plate_pile(plate)
+        if pile is None or not pile.cubes:
+            raise StepRefusal(f"{where}: the {plate.value} is empty; there is nothing to unstack")
+        top = pile.cubes[-1]
+        expect = run.expected[k] if k < len(run.expected) else None
+        if expect is not None and world.color_of(top) != expect:
+            raise StepRefusal(
+                f"{where}: the top of the {plate.value} is {world.color_of(top).value} ({top}), "
+                f"not {expect.value}; only the top cube can be taken"
+            )
+        wanted = [(top, target_loc_for(step.to, top, world, ctx, where))]
+    return _targetable(wanted, world, where)
+
+
+def _targetable(wanted: list[tuple[str, str]], world: WorldState, where: str) -> list[Option]:
+    """Keep the candidates a TargetedSearch singles out; order them by the search order."""
+    allowed = {c for c, _ in wanted}
+    target = dict(wanted)
+    out: list[Option] = []
+    seen: set[str] = set()
+    blocked: list[str] = []
+
+    def rank(cube: str) -> tuple[int, str]:
+        loc = world.location_of(cube)
+        return (_RANK[loc] if loc is not None else 99, cube)
+
+    for cube in sorted(allowed, key=rank):
+        loc = world.location_of(cube)
+        assert loc is not None
+        zone = search_zone_for(loc)
+        color = world.color_of(cube)
+        chosen = select_target(world, color, zone)
+        if chosen not in allowed:
+            blocked.append(
+                f"{cube} cannot be singled out: TargetedSearch({color.value}, {zone.value}) "
+                f"selects {chosen} at {world.location_of(chosen).value} first"
+            )
+            continue
+        if chosen not in seen:
+            seen.add(chosen)
+            out.append(Option(chosen, zone, target[chosen]))
+    if not out:
+        raise StepRefusal(f"{where}: " + "; ".join(blocked))
+    return out
+
+
+def future(run: Run, world: WorldState) -> list[Outline]:
+    """Transfers the step will certainly still make (fixed set, fixed destination)."""
+    step = run.unit.step
+    if run.pending is None or not run.pending:
+        return []
+    move = _step_as_move(run)
+    out = []
+    for cube in run.pending:
+        loc = world.location_of(cube)
+        if loc is None:
+            continue
+        color = world.color_of(cube)
+        if isinstance(step, SortStep) or (move is not None and move.to == Target.MATCHING):
+            dest: Location | None = plate_for(color)
+        elif move is not None:
+            dest = _fixed_destination(move.to.value)
+        else:
+            dest = None
+        if dest is not None:
+            out.append(Outline(cube, color, loc, dest, run.unit.step_ids))
+    return out

@@ -1,0 +1,403 @@
+"""The task program compiler: a :class:`TaskProgram` and a world state -> a checked skill plan.
+
+The compiler plans on the world model (:mod:`langrobot.world.effects`). It walks
+the program's steps in order and, within them, searches depth-first over which
+cube to move next (and over the orders of unordered groups), pruning as soon as
+an ordering constraint is definitely broken. Every transfer becomes
+``TargetedSearch(target_color, zone) -> PickUpCube -> PlaceCube(target_loc)``
+after one ``ScanSearchArea``; the zone is the narrowest one that makes the
+selection rule pick exactly the intended cube (checked with ``select_target``).
+The finished plan is run through :func:`validate_plan`; a plan that does not
+validate is never returned.
+
+The result is deterministic (same program and state -> same plan). A program
+that cannot be compiled gives a refusal whose reason names the step or the
+constraint and what would be allowed, so that a person or an LLM can fix it.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field, replace
+from itertools import permutations
+from typing import Any
+
+from langrobot.errors import PlanningError
+from langrobot.planning.compile_constraints import ConstraintChecker, describe
+from langrobot.planning.compile_steps import (
+    Context,
+    Run,
+    StepRefusal,
+    Transfer,
+    Unit,
+    advance,
+    begin,
+    done,
+    future,
+    options,
+)
+from langrobot.planning.program import (
+    AlternateConstraint,
+    CountGoal,
+    GroupStep,
+    TaskProgram,
+)
+from langrobot.planning.validator import validate_plan
+from langrobot.skills.registry import Registry, load_registry
+from langrobot.world.effects import SkillFailure, pick, place, targeted_search
+from langrobot.world.state import WorldState
+
+log = logging.getLogger(__name__)
+
+__all__ = ["CompileResult", "Transfer", "compile_program", "DEFAULT_MAX_NODES"]
+
+DEFAULT_MAX_NODES = 20_000
+"""How many partial plans the search may try before it gives up (a refusal)."""
+
+REFUSAL_PREFIX = "instruction unclear or invalid: "
+
+
+@dataclass
+class CompileResult:
+    """A compiled plan with what the world model predicts it does, or a refusal."""
+
+    ok: bool
+    """True when :attr:`plan` is a validated ``{"children": [...]}`` plan."""
+    plan: dict[str, Any]
+    """The thesis's plan JSON, or ``{"warning": "instruction unclear or invalid: <reason>"}``."""
+    predicted: WorldState
+    """The state after the plan (the input state when refused)."""
+    transfers: list[Transfer] = field(default_factory=list)
+    """The intended transfers, in plan order, with cube ids."""
+    reason: str | None = None
+    """Why the program was refused (None when ok)."""
+    seconds: float = 0.0
+    """Compile time."""
+    nodes: int = 0
+    """How many partial plans the search tried."""
+
+    def raise_if_refused(self) -> None:
+        """Raise :class:`PlanningError` with the reason when the program was refused."""
+        if not self.ok:
+            raise PlanningError(self.reason or "refused")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "ok": self.ok,
+            "plan": self.plan,
+            "reason": self.reason,
+            "transfers": [t.to_dict() for t in self.transfers],
+            "predicted_final": self.predicted.final(),
+            "seconds": round(self.seconds, 6),
+            "nodes": self.nodes,
+        }
+
+
+# --- the search ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _GroupUnit:
+    group: GroupStep
+    units: tuple[Unit, ...]
+
+
+@dataclass(frozen=True)
+class _EndGroup:
+    group: GroupStep
+    start: int
+    """Index of the group's first transfer."""
+
+
+_Item = Unit | _GroupUnit | _EndGroup
+
+
+@dataclass
+class _Node:
+    world: WorldState
+    transfers: tuple[Transfer, ...]
+    ctx: Context
+    items: tuple[_Item, ...]
+    run: Run | None = None
+
+
+class _Budget(Exception):
+    pass
+
+
+def _bind(ctx: Context, label: str | None, cubes: list[str]) -> Context:
+    if label is None:
+        return ctx
+    seen: list[str] = []
+    for c in cubes:
+        if c not in seen:
+            seen.append(c)
+    return replace(ctx, labels={**ctx.labels, label: tuple(seen)})
+
+
+def _goal_failure(goals: tuple[CountGoal, ...], world: WorldState) -> str | None:
+    for g in goals:
+        cubes = [c for c in world.stack(g.at) if not g.colors or world.color_of(c) in g.colors]
+        if len(cubes) != g.count:
+            return f"goal '{g.describe()}' is not met: the plan leaves {len(cubes)} there"
+    return None
+
+
+class _Search:
+    def __init__(
+        self, program: TaskProgram, checker: ConstraintChecker, max_nodes: int, alternate: bool
+    ) -> None:
+        self.program = program
+        self.checker = checker
+        self.max_nodes = max_nodes
+        self.alternate = alternate
+        self.nodes = 0
+        self.best: tuple[int, str] | None = None
+        self.cut_by: dict[int, str] = {}
+        """Constraint number -> description, for every constraint that cut a branch."""
+        self.failed: set[Any] | None = None if program.constraints else set()
+
+    def fail(self, depth: int, message: str, constraint: int | None = None) -> None:
+        if constraint is not None:
+            self.cut_by.setdefault(constraint, describe(self.program.constraints[constraint - 1]))
+        if self.best is None or depth > self.best[0]:
+            self.best = (depth, message)
+
+    def reason(self) -> str:
+        """The refusal text after a failed search."""
+        if self.best is None:
+            return "the program produces no plan"
+        message = self.best[1]
+        if message.startswith("constraint ") and self.cut_by:
+            cuts = "; ".join(f"constraint {i} ({d})" for i, d in sorted(self.cut_by.items()))
+            return (
+                "no order of the transfers satisfies the constraints together "
+                f"(they cut every order: {cuts}); the furthest attempt: {message}"
+            )
+        return message
+
+    def _key(self, node: _Node) -> Any:
+        w = node.world
+        piles = tuple(
+            sorted(
+                (p.location.value, round(p.xy[0], 4), round(p.xy[1], 4), tuple(p.cubes))
+                for p in w.piles
+                if p.cubes
+            )
+        )
+        labels = tuple(sorted(node.ctx.labels.items()))
+        origins = tuple(sorted((k, v.value) for k, v in node.ctx.last_source.items()))
+        return (piles, w.random_placements, labels, origins, node.ctx.moved, node.items, node.run)
+
+    def dfs(self, node: _Node) -> _Node | None:
+        self.nodes += 1
+        if self.nodes > self.max_nodes:
+            raise _Budget
+        key = None
+        if self.failed is not None:
+            key = self._key(node)
+            if key in self.failed:
+                return None
+        found = self._expand(node)
+        if found is None and key is not None:
+            self.failed.add(key)
+        return found
+
+    def _expand(self, node: _Node) -> _Node | None:
+        depth = len(node.transfers)
+        if node.run is None:
+            if not node.items:
+                broken = self.checker.final(node.transfers, node.ctx.labels)
+                if broken:
+                    self.fail(depth, broken.message, broken.index)
+                    return None
+                missed = _goal_failure(self.program.goals, node.world)
+                if missed:
+                    self.fail(depth, missed)
+                    return None
+                return node
+            item, rest = node.items[0], node.items[1:]
+            if isinstance(item, _GroupUnit):
+                orders = (
+                    [item.units]
+                    if item.group.ordered
+                    else [tuple(p) for p in permutations(item.units)]
+                )
+                for order in orders:
+                    found = self.dfs(
+                        replace(node, items=(*order, _EndGroup(item.group, depth), *rest))
+                    )
+                    if found is not None:
+                        return found
+                return None
+            if isinstance(item, _EndGroup):
+                cubes = [t.cube for t in node.transfers[item.start :]]
+                return self.dfs(
+                    replace(node, ctx=_bind(node.ctx, item.group.bind, cubes), items=rest)
+                )
+            try:
+                run = begin(item, node.world, node.ctx)
+            except StepRefusal as exc:
+                self.fail(depth, str(exc))
+                return None
+            node = replace(node, items=rest, run=run)
+        run = node.run
+        assert run is not None
+        if done(run):
+            ctx = _bind(node.ctx, run.unit.step.bind, list(run.moved))
+            return self.dfs(replace(node, ctx=ctx, run=None))
+        try:
+            opts = options(run, node.world, node.ctx)
+        except StepRefusal as exc:
+            self.fail(depth, str(exc))
+            return None
+        if self.alternate and node.transfers:
+            last = node.transfers[-1].destination.value
+            opts = sorted(opts, key=lambda o: o.target_loc == last)  # stable: others first
+        for opt in opts:
+            world = node.world.copy()
+            try:
+                chosen = targeted_search(world, node.world.color_of(opt.cube), opt.zone)
+                assert chosen == opt.cube, (chosen, opt)
+                source = world.location_of(opt.cube)
+                assert source is not None
+                pick(world)
+                dest = place(world, opt.target_loc)
+            except SkillFailure as exc:
+                self.fail(depth, f"{run.unit.where}: {exc}")
+                continue
+            transfer = Transfer(
+                cube=opt.cube,
+                color=world.color_of(opt.cube),
+                source=source,
+                zone=opt.zone,
+                target_loc=opt.target_loc,
+                destination=dest.location,
+                step=run.unit.name,
+                step_ids=run.unit.step_ids,
+            )
+            transfers = (*node.transfers, transfer)
+            ctx = Context(
+                labels=node.ctx.labels,
+                last_source={**node.ctx.last_source, opt.cube: source},
+                moved=node.ctx.moved | {opt.cube},
+            )
+            run2 = advance(run, opt.cube)
+            why = self.checker.partial(transfers, ctx.labels, future(run2, world))
+            if why:
+                self.fail(depth + 1, why.message, why.index)
+                continue
+            found = self.dfs(_Node(world, transfers, ctx, node.items, run2))
+            if found is not None:
+                return found
+        return None
+
+
+def _items(program: TaskProgram) -> tuple[_Item, ...]:
+    out: list[_Item] = []
+    for i, step in enumerate(program.steps, start=1):
+        if isinstance(step, GroupStep):
+            gid = (step.id,) if step.id else ()
+            units = tuple(
+                Unit(sub, f"{i}.{j}", (*gid, *((sub.id,) if sub.id else ())))
+                for j, sub in enumerate(step.steps, start=1)
+            )
+            out.append(_GroupUnit(step, units))
+        else:
+            out.append(Unit(step, str(i), (step.id,) if step.id else ()))
+    return tuple(out)
+
+
+def build_plan(transfers: list[Transfer]) -> dict[str, Any]:
+    """The thesis's plan JSON for a list of transfers (one ScanSearchArea first)."""
+    children: list[dict[str, Any]] = [{"behaviour": "ScanSearchArea"}]
+    for t in transfers:
+        children.append(
+            {"behaviour": "TargetedSearch", "target_color": t.color.value, "zone": t.zone.value}
+        )
+        children.append({"behaviour": "PickUpCube"})
+        children.append({"behaviour": "PlaceCube", "target_loc": t.target_loc})
+    return {"children": children}
+
+
+def _refuse(state: WorldState, reason: str, started: float, nodes: int) -> CompileResult:
+    return CompileResult(
+        ok=False,
+        plan={"warning": REFUSAL_PREFIX + reason},
+        predicted=state.copy(),
+        reason=reason,
+        seconds=time.perf_counter() - started,
+        nodes=nodes,
+    )
+
+
+def compile_program(
+    program: TaskProgram,
+    state: WorldState,
+    registry: Registry | None = None,
+    *,
+    max_nodes: int = DEFAULT_MAX_NODES,
+) -> CompileResult:
+    """Compile a task program on ``state`` (not changed) into a validated plan, or refuse."""
+    started = time.perf_counter()
+    if state.held is not None:
+        return _refuse(state, f"the tool already holds {state.held}; place it first", started, 0)
+    alternates = [c for c in program.constraints if isinstance(c, AlternateConstraint)]
+    soft = any(not c.strict for c in alternates)
+    start = _Node(
+        world=state.copy(),
+        transfers=(),
+        ctx=Context(labels={}, last_source={}, moved=frozenset()),
+        items=_items(program),
+    )
+    start.world.selected = None
+    nodes = 0
+    found: _Node | None = None
+    search: _Search | None = None
+    # a non-strict alternation is relaxed step by step: fewest repeats first
+    for repeats in range(0, 13 if soft else 1):
+        checker = ConstraintChecker(program.constraints, alternate_repeats=repeats)
+        search = _Search(program, checker, max_nodes, alternate=bool(alternates))
+        try:
+            found = search.dfs(start)
+        except _Budget:
+            nodes += search.nodes
+            best = f"; the furthest attempt failed with: {search.best[1]}" if search.best else ""
+            return _refuse(
+                state,
+                f"no plan found within {max_nodes} search steps (the constraints may contradict "
+                f"each other){best}",
+                started,
+                nodes,
+            )
+        nodes += search.nodes
+        if found is not None or not soft:
+            break
+        if search.best and "alternate" not in search.best[1]:
+            break  # the failure is not the alternation's: relaxing it will not help
+    if found is None:
+        assert search is not None
+        return _refuse(state, search.reason(), started, nodes)
+    transfers = list(found.transfers)
+    plan = build_plan(transfers)
+    verdict = validate_plan(plan, state, registry or load_registry())
+    if not verdict.ok or verdict.predicted is None:
+        log.error("compiled plan failed validation: %s", verdict.message)
+        return _refuse(
+            state,
+            f"internal error: the compiled plan failed validation: {verdict.message}",
+            started,
+            nodes,
+        )
+    if verdict.predicted.final() != found.world.final():  # pragma: no cover - defensive
+        log.error("compiler and validator disagree on the final state")
+        return _refuse(state, "internal error: compiler and validator disagree", started, nodes)
+    return CompileResult(
+        ok=True,
+        plan=plan,
+        predicted=verdict.predicted,
+        transfers=transfers,
+        seconds=time.perf_counter() - started,
+        nodes=nodes,
+    )

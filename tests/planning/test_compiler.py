@@ -1,0 +1,334 @@
+"""The task program compiler: plan shape, target selection, refusals, determinism."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from langrobot.planning.compiler import CompileResult, compile_program
+from langrobot.planning.program import TaskProgram
+from langrobot.planning.validator import validate_plan
+from langrobot.world.effects import apply_step
+from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
+from langrobot.world.state import WorldState
+
+
+def state_of(cubes: dict[str, list[str]] | None = None, seed: int = 0) -> WorldState:
+    if cubes is None:
+        return WorldState.from_scene(DEFAULT_SCENE)
+    return WorldState.from_scene(scene_from_dict({"seed": seed, "cubes": cubes}))
+
+
+def compile_json(data: dict[str, Any], state: WorldState | None = None) -> CompileResult:
+    return compile_program(TaskProgram.from_dict(data), state or state_of())
+
+
+def replay_checks_targets(result: CompileResult, state: WorldState) -> None:
+    """Every TargetedSearch selects the transfer's cube; the plan moves exactly those cubes."""
+    sim = state.copy()
+    children = result.plan["children"]
+    assert children[0] == {"behaviour": "ScanSearchArea"}
+    assert len(children) == 1 + 3 * len(result.transfers)
+    for k, t in enumerate(result.transfers):
+        search, pick, place = children[1 + 3 * k : 4 + 3 * k]
+        assert search == {
+            "behaviour": "TargetedSearch",
+            "target_color": t.color.value,
+            "zone": t.zone.value,
+        }
+        assert pick == {"behaviour": "PickUpCube"} and place == {
+            "behaviour": "PlaceCube",
+            "target_loc": t.target_loc,
+        }
+        if k == 0:
+            apply_step(sim, children[0])
+        assert apply_step(sim, search) == t.cube
+        assert sim.location_of(t.cube) == t.source
+        apply_step(sim, pick)
+        apply_step(sim, place)
+        assert sim.location_of(t.cube) == t.destination
+    assert sim.final() == result.predicted.final()
+
+
+def test_sort_all_compiles_to_the_thesis_plan_shape():
+    state = state_of()
+    before = state.to_dict()
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert result.ok, result.reason
+    assert state.to_dict() == before  # the input state is not changed
+    assert validate_plan(result.plan, state).ok
+    replay_checks_targets(result, state)
+    final = result.predicted.final()
+    assert final["red plane"] == ["red", "red"]
+    assert final["green plane"] == ["green", "green"]
+    assert final["blue plane"] == ["blue", "blue"]
+    assert final["center"] == [] and final["right"] == []
+    assert {t.zone.value for t in result.transfers} == {
+        "center",
+        "right",
+    }  # exact zones, never "any"
+
+
+def test_compiling_is_deterministic():
+    data = {
+        "steps": [
+            {"op": "sort"},
+            {"op": "unstack", "from": ["red plane", "blue plane"], "to": "random"},
+        ],
+        "constraints": [{"kind": "alternate"}],
+    }
+    first, second = compile_json(data), compile_json(data)
+    assert first.ok and first.plan == second.plan
+    assert [t.to_dict() for t in first.transfers] == [t.to_dict() for t in second.transfers]
+
+
+def test_unstacking_takes_the_top_and_uses_the_stack_or_storage_zone():
+    state = state_of({"red plane": ["red", "green"], "storage area": ["blue", "red"]})
+    result = compile_json(
+        {"steps": [{"op": "unstack", "from": ["red plane", "storage area", "storage area"]}]}, state
+    )
+    assert result.ok, result.reason
+    assert [(t.cube, t.zone.value) for t in result.transfers] == [
+        ("green-1", "stack"),
+        ("red-2", "storage"),
+        ("blue-1", "storage"),
+    ]
+    replay_checks_targets(result, state)
+    assert result.predicted.final()["storage area"] == [] and result.predicted.final()[
+        "red plane"
+    ] == ["red"]
+
+
+def test_a_covered_cube_is_refused_not_dug_out():
+    state = state_of({"storage area": ["green", "red"], "center": ["blue"]})
+    result = compile_json(
+        {"steps": [{"op": "move", "cubes": {"colors": ["green"]}, "to": "green plane"}]}, state
+    )
+    assert not result.ok
+    assert "green-1" in result.reason and "covered by red-1" in result.reason
+    assert result.plan == {"warning": "instruction unclear or invalid: " + result.reason}
+
+
+def test_not_enough_cubes_of_a_colour_is_refused_with_the_counts():
+    result = compile_json(
+        {
+            "steps": [
+                {"op": "move", "count": 3, "cubes": {"colors": ["green"]}, "to": "storage area"}
+            ]
+        }
+    )
+    assert not result.ok
+    assert "needs 3 green cube" in result.reason and "2 match" in result.reason
+
+
+def test_a_stack_needing_a_colour_that_is_not_exposed_is_refused():
+    state = state_of({"center": ["red", "blue"], "storage area": ["green", "red"]})
+    result = compile_json(
+        {"steps": [{"op": "stack", "at": "red plane", "order": ["red", "green"]}]}, state
+    )
+    assert not result.ok
+    assert "1 green cube(s) from surface" in result.reason and "only 0" in result.reason
+    # from the storage stack too: red comes off first, which exposes the green cube
+    from_storage = {
+        "op": "stack",
+        "at": "blue plane",
+        "order": ["red", "green"],
+        "from": ["surface", "storage area"],
+    }
+    result = compile_json({"steps": [from_storage]}, state)
+    assert result.ok, result.reason
+    assert [t.cube for t in result.transfers] == ["red-1", "green-1"] or [
+        t.source.value for t in result.transfers
+    ][1] == "storage area"
+    replay_checks_targets(result, state)
+
+
+def test_stacking_in_an_order_the_plates_make_impossible_is_refused():
+    # the only blue cube is under the red one on the storage plate
+    state = state_of({"storage area": ["blue", "red"], "center": ["green"]})
+    result = compile_json(
+        {
+            "steps": [
+                {"op": "stack", "at": "red plane", "order": ["blue", "red"], "from": ["plates"]}
+            ]
+        },
+        state,
+    )
+    assert not result.ok and "blue" in result.reason
+    reverse_ok = compile_json(
+        {
+            "steps": [
+                {"op": "stack", "at": "red plane", "order": ["red", "blue"], "from": ["plates"]}
+            ]
+        },
+        state,
+    )
+    assert reverse_ok.ok and reverse_ok.predicted.final()["red plane"] == ["red", "blue"]
+
+
+def test_building_on_a_plate_that_holds_cubes_needs_on_top():
+    state = state_of({"red plane": ["green"], "center": ["red", "blue"]})
+    refused = compile_json({"steps": [{"op": "stack", "at": "red plane", "order": ["red"]}]}, state)
+    assert (
+        not refused.ok and "already holds 1 cube" in refused.reason and "on_top" in refused.reason
+    )
+    allowed = compile_json(
+        {"steps": [{"op": "stack", "at": "red plane", "order": ["red"], "on_top": True}]}, state
+    )
+    assert allowed.ok and allowed.predicted.final()["red plane"] == ["green", "red"]
+
+
+def test_contradictory_constraints_are_refused_naming_both():
+    data = {
+        "steps": [{"op": "sort"}],
+        "constraints": [
+            {"kind": "order", "groups": [{"colors": ["green"]}, {"colors": ["blue"]}]},
+            {"kind": "order", "groups": [{"colors": ["blue"]}, {"colors": ["green"]}]},
+        ],
+    }
+    result = compile_json(data)
+    assert not result.ok
+    assert "constraint 1" in result.reason and "constraint 2" in result.reason
+
+
+def test_a_constraint_no_order_meets_is_refused():
+    # only one cube comes from the right zone in that scene: it cannot be in the middle and also first
+    data = {
+        "steps": [{"op": "sort"}],
+        "constraints": [
+            {"kind": "contiguous", "moves": {"from": ["right"]}, "position": "middle"},
+            {"kind": "starts_with", "moves": [{"from": ["right"]}]},
+        ],
+    }
+    result = compile_json(data)
+    assert not result.ok and "constraint" in result.reason
+
+
+def test_return_to_origin_works_for_plates_and_is_refused_for_zones():
+    ok = compile_json(
+        {
+            "steps": [
+                {"op": "sort"},
+                {
+                    "op": "move",
+                    "cubes": {"colors": ["green"], "from": ["green plane"]},
+                    "to": "random",
+                    "bind": "it",
+                },
+                {"op": "return", "ref": "it", "to": "origin"},
+            ]
+        }
+    )
+    assert ok.ok, ok.reason
+    last = ok.transfers[-1]
+    assert last.cube == ok.transfers[-2].cube and last.destination.value == "green plane"
+    refused = compile_json(
+        {
+            "steps": [
+                {"op": "move", "cubes": {"colors": ["red"]}, "to": "storage area", "bind": "it"},
+                {"op": "return", "ref": "it", "to": "origin"},
+            ]
+        }
+    )
+    assert not refused.ok and "cannot aim at a zone" in refused.reason
+
+
+def test_a_cube_the_selection_rule_cannot_single_out_is_refused():
+    # both the red and the green plate have a green top: zone "stack" selects the red plate's first
+    state = state_of({"red plane": ["green"], "green plane": ["green"]})
+    result = compile_json(
+        {"steps": [{"op": "unstack", "from": ["green plane"], "to": "storage area"}]}, state
+    )
+    assert not result.ok and "cannot be singled out" in result.reason
+    other = compile_json(
+        {"steps": [{"op": "unstack", "from": ["red plane"], "to": "storage area"}]}, state
+    )
+    assert other.ok and other.transfers[0].cube == "green-1"
+
+
+def test_unordered_groups_try_the_written_order_first_then_others():
+    data = {
+        "steps": [
+            {"op": "move", "cubes": {"colors": ["red"]}, "to": "storage area", "bind": "r"},
+            {"op": "move", "cubes": {"colors": ["blue"]}, "to": "storage area", "bind": "b"},
+            {"op": "group", "steps": [{"op": "return", "ref": "r"}, {"op": "return", "ref": "b"}]},
+        ]
+    }
+    result = compile_json(data)
+    assert result.ok, result.reason
+    assert [t.color.value for t in result.transfers[2:]] == ["blue", "red"]  # red was covered
+    data["steps"][2]["ordered"] = True
+    refused = compile_json(data)
+    assert not refused.ok and "covered by blue" in refused.reason
+
+
+def test_goals_are_checked_on_the_predicted_state():
+    ok = compile_json({"steps": [{"op": "sort"}], "goals": [{"at": "red plane", "count": 2}]})
+    assert ok.ok
+    refused = compile_json({"steps": [{"op": "sort"}], "goals": [{"at": "red plane", "count": 3}]})
+    assert not refused.ok and "red plane ends with 3" in refused.reason
+
+
+def test_alternation_is_relaxed_only_when_not_strict():
+    state = state_of({"center": ["red", "red", "blue"]})
+    soft = compile_json({"steps": [{"op": "sort"}], "constraints": [{"kind": "alternate"}]}, state)
+    assert soft.ok
+    dests = [t.destination.value for t in soft.transfers]
+    assert dests[1] == "blue plane"  # red, blue, red: no repeat needed
+    only_red = state_of({"center": ["red", "red"]})
+    relaxed = compile_json(
+        {"steps": [{"op": "sort"}], "constraints": [{"kind": "alternate"}]}, only_red
+    )
+    assert relaxed.ok and len(relaxed.transfers) == 2
+    strict = compile_json(
+        {"steps": [{"op": "sort"}], "constraints": [{"kind": "alternate", "strict": True}]},
+        only_red,
+    )
+    assert not strict.ok and "alternate" in strict.reason
+
+
+def test_a_search_that_runs_out_of_budget_refuses():
+    data = {
+        "steps": [{"op": "sort"}],
+        "constraints": [
+            {
+                "kind": "order",
+                "groups": [
+                    {"colors": ["red"], "pick": "last"},
+                    {"colors": ["red"], "pick": "first"},
+                ],
+            }
+        ],
+    }
+    result = compile_program(TaskProgram.from_dict(data), state_of(), max_nodes=3)
+    assert not result.ok and "within 3 search steps" in result.reason
+
+
+def test_a_held_cube_is_refused():
+    state = state_of()
+    state.held = "red-1"
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert not result.ok and "already holds red-1" in result.reason
+
+
+def test_result_json_form():
+    result = compile_json(
+        {
+            "steps": [
+                {"op": "move", "cubes": {"colors": ["blue"], "from": ["right"]}, "to": "red cube"}
+            ]
+        }
+    )
+    assert result.ok, result.reason
+    data = result.to_dict()
+    assert data["transfers"] == [
+        {
+            "cube": "blue-2",
+            "color": "blue",
+            "from": "right",
+            "zone": "right",
+            "target_loc": "red cube",
+            "to": "center",
+            "step": "1",
+        }
+    ]
+    assert data["predicted_final"]["right"] == ["green"]
