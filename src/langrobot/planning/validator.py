@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import jsonschema
@@ -85,6 +86,22 @@ def parse_plan(text: str | bytes | dict) -> dict[str, Any]:
     return data
 
 
+@lru_cache(maxsize=256)
+def _checker(schema_json: str) -> Any:
+    """A compiled validator per schema (``jsonschema.validate`` re-checks the schema on every call)."""
+    schema = json.loads(schema_json)
+    return jsonschema.validators.validator_for(schema)(schema)
+
+
+def _validate(instance: Any, schema: dict[str, Any]) -> None:
+    """Like ``jsonschema.validate`` (raises ``ValidationError``), without re-checking the schema."""
+    error = jsonschema.exceptions.best_match(
+        _checker(json.dumps(schema, sort_keys=True)).iter_errors(instance)
+    )
+    if error is not None:
+        raise error
+
+
 def _structure_errors(plan: Any, registry: Registry) -> list[StepError]:
     if not isinstance(plan, dict):
         return [
@@ -136,7 +153,7 @@ def _structure_errors(plan: Any, registry: Registry) -> list[StepError]:
                     errors.append(StepError(i, name, f"missing required parameter {pname!r}"))
                 continue
             try:
-                jsonschema.validate(step[pname], pspec.json_schema())
+                _validate(step[pname], pspec.json_schema())
             except jsonschema.ValidationError:
                 errors.append(
                     StepError(
@@ -149,7 +166,7 @@ def _structure_errors(plan: Any, registry: Registry) -> list[StepError]:
     if not errors:
         # the per-step checks above mirror the derived schema; the schema is the final word
         try:
-            jsonschema.validate(plan, registry.plan_schema())
+            _validate(plan, registry.plan_schema())
         except jsonschema.ValidationError as exc:  # pragma: no cover - defensive
             errors.append(
                 StepError(None, None, f"plan does not match the registry schema: {exc.message}")
