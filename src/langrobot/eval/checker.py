@@ -30,6 +30,7 @@ from langrobot.eval.expect import (
     parse_expectation,
 )
 from langrobot.planning.validator import validate_plan
+from langrobot.runtime import PlanResult
 from langrobot.skills.registry import Registry
 from langrobot.world.locations import Location, Plate, Zone, parse_location
 from langrobot.world.scene import SceneSpec, scene_from_dict
@@ -86,6 +87,24 @@ def predicted_record(
     """Dry-run ``plan`` on ``scene`` with the validator and return the predicted record."""
     result = validate_plan(dict(plan), WorldState.from_scene(scene), registry)
     return record_from_validation(result.to_dict(), plan=plan, scene=scene, instruction=instruction)
+
+
+def record_from_plan_result(
+    result: PlanResult, scene: SceneSpec, *, instruction: str | None = None
+) -> dict[str, Any]:
+    """A predicted run record from a planner's :class:`PlanResult`.
+
+    Uses the planner's own validation when it has one, else dry-runs the plan.
+    """
+    if result.validation is None:
+        rec = predicted_record(result.plan, scene, instruction=instruction)
+    else:
+        rec = record_from_validation(
+            result.validation, plan=result.plan, scene=scene, instruction=instruction
+        )
+    rec["planner"] = result.planner
+    rec["planning"] = result.planning
+    return rec
 
 
 # --- helpers ------------------------------------------------------------------------
@@ -358,5 +377,6 @@ __all__ = [
     "check",
     "min_adjacent_repeats",
     "predicted_record",
+    "record_from_plan_result",
     "record_from_validation",
 ]
