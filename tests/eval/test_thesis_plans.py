@@ -161,6 +161,112 @@ GOOD: dict[str, list[tuple[str, str, str]]] = {
     ],
 }
 
+
+CENTER_SORT = SORT_CENTER_FIRST[:4]
+MORE_GOOD: dict[str, list[tuple[str, str, str]]] = {
+    "T03": SORT_CENTER_FIRST + [("red", "stack", "green plane")],
+    "T09": SORT_CENTER_FIRST + [("blue", "stack", "random"), ("red", "stack", "random")],
+    "T14": SORT_CENTER_FIRST
+    + [("blue", "stack", "random"), ("green", "stack", "random"), ("red", "stack", "random")],
+    "T18": [
+        ("green", "right", "storage area"),
+        ("blue", "right", "storage area"),
+        ("blue", "storage", "blue plane"),
+        ("green", "storage", "green plane"),
+        *CENTER_SORT,
+    ],
+    "T19": [
+        ("green", "any", "storage area"),
+        ("blue", "any", "storage area"),
+        ("blue", "storage", "blue plane"),
+        ("green", "storage", "green plane"),
+    ],
+    "T21": [
+        ("green", "center", "storage area"),
+        ("red", "center", "storage area"),
+        ("red", "storage", "red plane"),
+        ("green", "storage", "green plane"),
+        ("red", "center", "red plane"),
+        ("blue", "center", "blue plane"),
+        ("green", "right", "green plane"),
+        ("blue", "right", "blue plane"),
+    ],
+    "T23": SORT_CENTER_FIRST
+    + [
+        ("blue", "stack", "storage area"),
+        ("green", "stack", "storage area"),
+        ("red", "stack", "storage area"),
+    ],
+    "T27": [
+        ("blue", "any", "storage area"),
+        ("green", "any", "storage area"),
+        ("red", "any", "storage area"),
+        ("red", "storage", "red plane"),
+    ],
+    "T47": [
+        ("blue", "center", "storage area"),
+        ("blue", "right", "storage area"),
+        ("blue", "storage", "blue plane"),
+        ("blue", "storage", "blue plane"),
+        ("red", "center", "red plane"),
+        ("red", "center", "red plane"),
+        ("green", "center", "green plane"),
+        ("green", "right", "green plane"),
+    ],
+    "T48": [
+        ("red", "center", "storage area"),
+        ("green", "center", "storage area"),
+        ("green", "storage", "green plane"),
+        ("red", "storage", "red plane"),
+        ("red", "center", "red plane"),
+        ("blue", "center", "blue plane"),
+        ("green", "right", "green plane"),
+        ("blue", "right", "blue plane"),
+    ],
+    "T59": SORT_CENTER_FIRST + [("blue", "stack", "random"), ("green", "stack", "random")],
+    "T63": SORT_CENTER_FIRST + [("red", "stack", "random"), ("blue", "stack", "random")],
+    "T64": SORT_CENTER_FIRST
+    + [
+        ("red", "stack", "storage area"),
+        ("blue", "stack", "storage area"),
+        ("blue", "storage", "blue plane"),
+        ("red", "storage", "red plane"),
+    ],
+    "T66": SORT_CENTER_FIRST + [("red", "stack", "random"), ("red", "any", "red plane")],
+    "T72": [
+        ("red", "any", "red plane"),
+        ("blue", "any", "red plane"),
+        ("green", "any", "red plane"),
+        ("green", "any", "storage area"),
+        ("blue", "any", "storage area"),
+    ],
+    "T76": [
+        ("blue", "any", "blue plane"),
+        ("red", "any", "blue plane"),
+        ("green", "any", "green plane"),
+        ("blue", "any", "green plane"),
+    ],
+    "T78": [
+        ("blue", "any", "storage area"),
+        ("green", "any", "storage area"),
+        ("red", "any", "storage area"),
+        ("red", "any", "blue plane"),
+        ("blue", "any", "blue plane"),
+    ],
+    "T83": [
+        ("blue", "any", "storage area"),
+        ("blue", "storage", "blue plane"),
+        ("green", "any", "storage area"),
+        ("green", "storage", "green plane"),
+        ("red", "center", "red plane"),
+        ("red", "center", "red plane"),
+        ("green", "any", "green plane"),
+        ("blue", "any", "blue plane"),
+    ],
+}
+GOOD.update(MORE_GOOD)
+
+
 BAD: dict[str, tuple[list[tuple[str, str, str]], str]] = {
     "T32": (SORT_CENTER_FIRST, "before:"),
     "T37": (SORT_CENTER_FIRST, "last:"),
@@ -237,3 +343,14 @@ def test_a_refusal_record_passes_only_a_refusal_expectation():
     assert rec["moves"] == [] and rec["status"] == "rejected"
     assert check(task.expect, rec).ok
     assert not check(THESIS.task("T32").expect, rec).ok
+
+
+def test_a_rejected_plan_moves_nothing():
+    """A plan the validator rejects is not executed: the record keeps the starting state."""
+    task = THESIS.task("T10")
+    plan = move_plan(*GOOD["T10"][:3])
+    plan["children"] += [{"behaviour": "TargetedSearch", "target_color": "blue", "zone": "storage"}]
+    plan["children"] += [{"behaviour": "PickUpCube"}]
+    rec = predicted_record(plan, task.scene)
+    assert rec["status"] == "rejected" and "blue" in rec["message"]
+    assert rec["moves"] == [] and rec["final"] == task.initial_state().final()

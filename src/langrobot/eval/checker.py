@@ -61,19 +61,25 @@ def record_from_validation(
     scene: SceneSpec,
     instruction: str | None = None,
 ) -> dict[str, Any]:
-    """A predicted run record from a validator verdict dict (``ValidationResult.to_dict()``)."""
+    """A predicted run record from a validator verdict dict (``ValidationResult.to_dict()``).
+
+    Like a real run record, a refused or rejected plan moves nothing: its record has
+    no moves and the scene's starting state as ``final``.
+    """
     refused = "warning" in plan
+    accepted = bool(validation.get("ok")) and not refused
+    start = WorldState.from_scene(scene).final()
     return {
         "instruction": instruction,
         "scene": scene.to_dict(),
-        "status": "rejected" if refused or not validation.get("ok") else "predicted",
+        "status": "predicted" if accepted else "rejected",
         "message": "; ".join(
             str(e.get("message", e)) if isinstance(e, Mapping) else str(e)
             for e in validation.get("errors", [])
         ),
         "plan": dict(plan),
-        "moves": [] if refused else list(validation.get("predicted_moves", [])),
-        "final": dict(validation.get("predicted_final") or WorldState.from_scene(scene).final()),
+        "moves": list(validation.get("predicted_moves", [])) if accepted else [],
+        "final": dict(validation.get("predicted_final") or start) if accepted else start,
     }
 
 
