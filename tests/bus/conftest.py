@@ -312,7 +312,24 @@ def make_executor(step_seconds: float = 0.0):
     return _pipeline().default_executor(None, viewer=False)
 
 
-GOOD = "pick {} cube and place it on {} plane"
+GOOD = "Pick up {} cube and place it on {} plane"
+"""An instruction every planner should plan (fill in two colours)."""
+
+
+def move_plan(*pairs: tuple[str, str]) -> JSON:
+    """A valid plan moving one cube of each ``(colour, plate colour)`` pair."""
+    steps: list[JSON] = []
+    for color, plate in pairs:
+        steps += [
+            {"behaviour": "TargetedSearch", "target_color": color, "zone": "any"},
+            {"behaviour": "PickUpCube"},
+            {"behaviour": "PlaceCube", "target_loc": f"{plate} plane"},
+        ]
+    return {"children": steps}
+
+
+LONG_PLAN = move_plan(("green", "red"), ("blue", "green"), ("red", "blue"))
+"""Three moves: long enough to be stopped (or killed) while it runs."""
 
 
 # ---------------------------------------------------------------------------------

@@ -13,11 +13,11 @@ import threading
 from collections import Counter
 
 import pytest
-from conftest import GOOD, STEP_SECONDS_ENV, langrobot, service_env, wait_until
+from conftest import GOOD, LONG_PLAN, STEP_SECONDS_ENV, langrobot, service_env, wait_until
 
 from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
-from langrobot.cli.main import ExitCode
+from langrobot.cli.main import ExitCode, main
 
 COLOR_PAIRS = [("green", "red"), ("blue", "green"), ("red", "blue"), ("green", "blue")]
 
@@ -88,7 +88,9 @@ def test_forty_instructions_from_four_concurrent_clients(conn, make_conn, procs,
                 jobs.append(client.submit(c, GOOD.format(a, b), client=f"c{n}"))
             submitted[n] = jobs
             for job in jobs:
-                assert client.wait_record(c, job, timeout=120)["status"] in ("succeeded", "failed")
+                # the outcome depends on the cubes left; the bus must deliver a record
+                status = client.wait_record(c, job, timeout=120)["status"]
+                assert status in ("succeeded", "failed", "rejected")
         except BaseException as exc:  # reported below
             errors.append(exc)
 
@@ -111,7 +113,14 @@ def test_forty_instructions_from_four_concurrent_clients(conn, make_conn, procs,
 
 def test_executor_killed_mid_queue_reports_interrupted_and_continues(conn, procs, bus_env):
     _, executor = start_services(procs, bus_env, step_seconds=0.15)
-    jobs = [client.submit(conn, GOOD.format(*COLOR_PAIRS[i % 4])) for i in range(5)]
+    pairs = [
+        ("green", "red"),
+        ("blue", "green"),
+        ("red", "blue"),
+        ("green", "blue"),
+        ("blue", "red"),
+    ]
+    jobs = [client.submit(conn, GOOD.format(*pair)) for pair in pairs]  # the cubes suffice
     wait_until(lambda: client.current(conn) == jobs[1], timeout=60, what="plan 2 to run")
     executor.send_signal(signal.SIGKILL)
     executor.wait(10)
@@ -205,11 +214,12 @@ def test_redis_restart_loses_nothing(own_redis, procs):
     start_services(procs, env, step_seconds=0.05)
     first = client.submit(conn, GOOD.format("green", "red"))
     assert client.wait_record(conn, first, timeout=60)["status"] == "succeeded"
-    # queue more, then restart Redis while they are being worked on
-    jobs = [client.submit(conn, GOOD.format(*COLOR_PAIRS[i % 4])) for i in range(4)]
+    # queue more, then restart Redis while they are being worked on (the cubes suffice)
+    pairs = [("blue", "green"), ("red", "blue"), ("green", "blue"), ("blue", "red")]
+    jobs = [client.submit(conn, GOOD.format(*pair)) for pair in pairs]
     own_redis.stop()
     own_redis.start()
-    later = client.submit(conn, GOOD.format("blue", "green"))
+    later = client.submit(conn, GOOD.format("red", "green"))
     for job in [*jobs, later]:
         assert client.wait_record(conn, job, timeout=60)["status"] == "succeeded"
     assert all(len(v) == 1 for v in records_by_id(conn).values())
@@ -248,18 +258,20 @@ def test_plan_on_json_commands_is_validated(conn, procs, bus_env):
     assert len(client.moves(conn)) == 1
 
 
-def test_stop_command_halts_the_running_plan(conn, procs, bus_env):
-    start_services(procs, bus_env, step_seconds=0.3)
-    job = client.submit(conn, GOOD.format("blue", "green"))
+def test_stop_command_halts_the_running_plan(conn, procs, bus_env, monkeypatch, capsys):
+    start_services(procs, bus_env, step_seconds=0.2)
+    job = client.submit_plan(conn, LONG_PLAN)
     wait_until(lambda: client.current(conn) == job, timeout=60, what="the plan to start")
-    out = subprocess.run(
-        langrobot("stop", "--json"), env=bus_env, capture_output=True, text=True, timeout=60
-    )
-    assert out.returncode == 0, out.stderr
-    record = json.loads(out.stdout)
-    assert record["bus"]["id"] == job
+    for name in ("LANGROBOT_REDIS_URL", "LANGROBOT_REDIS_DIR", "LANGROBOT_REDIS_PREFIX"):
+        monkeypatch.delenv(name, raising=False)
+        if name in bus_env:
+            monkeypatch.setenv(name, bus_env[name])
+    assert main(["stop", "--json"]) == ExitCode.OK  # in this process: no start-up delay
+    record = json.loads(capsys.readouterr().out)
+    assert record.get("bus", {}).get("id") == job, record
     assert record["status"] == "failed"
     assert record["execution"]["failure_reason"] == "stopped"
+    assert record["execution"]["bt_steps"] < len(LONG_PLAN["children"])
 
 
 def test_unreachable_redis_is_a_clear_error():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import threading
 
-from conftest import GOOD, make_executor, make_planner, wait_until
+from conftest import GOOD, LONG_PLAN, make_executor, make_planner, move_plan, wait_until
 
 from langrobot.bus import client
 from langrobot.bus.inprocess import InProcessBus, run_instruction
@@ -69,17 +69,23 @@ def test_bad_behaviour_is_rejected(conn):
     executor.close()
 
 
+def plan_starts(conn, job):
+    return sum(1 for e in client.events(conn, job) if e["type"] == "plan_started")
+
+
 def test_a_plan_is_never_executed_twice(conn):
     _, executor = services(conn)
-    job = client.submit_plan(conn, {"children": [{"behaviour": "ScanSearchArea"}]})
+    job = client.submit_plan(conn, move_plan(("green", "red")))
     executor.run_once()
-    n = len(executor.executor.executed)
+    moves = client.moves(conn)
+    assert len(moves) == 1
     # the same plan delivered again (e.g. re-queued by hand or a duplicate)
     conn.client.xadd(
         conn.keys.plans, {"id": job, "source": "plan", "data": json.dumps({"raw": "{}"})}
     )
     executor.run_once()
-    assert len(executor.executor.executed) == n
+    assert plan_starts(conn, job) == 1
+    assert client.moves(conn) == moves
     assert len(client.records(conn)) == 1
     assert conn.client.xpending(conn.keys.plans, EXECUTOR_GROUP)["pending"] == 0
     executor.close()
@@ -90,8 +96,8 @@ def test_pending_plan_with_running_marker_is_reported_interrupted(conn):
     SIGKILL test in test_bus_processes.py)."""
     _, first = services(conn)
     first.start()
-    job = client.submit_plan(conn, {"children": [{"behaviour": "ScanSearchArea"}]})
-    nxt = client.submit_plan(conn, {"children": [{"behaviour": "ScanSearchArea"}]})
+    job = client.submit_plan(conn, move_plan(("green", "red")))
+    nxt = client.submit_plan(conn, move_plan(("blue", "green")))
     # deliver the plan to the first executor and mark it running, then "die"
     conn.client.xreadgroup(EXECUTOR_GROUP, "executor", {conn.keys.plans: ">"}, count=1)
     conn.client.set(conn.keys.running(job), json.dumps({"executor": "executor", "pid": 1}))
@@ -102,16 +108,15 @@ def test_pending_plan_with_running_marker_is_reported_interrupted(conn):
     assert record["status"] == "failed"
     assert record["execution"]["failure_reason"] == "interrupted"
     assert record["final"] is None and record["moves"] is None
-    assert second.executor.executed == []  # not executed again
+    assert plan_starts(conn, job) == 0  # not executed again
     assert second.run_once() == 1
     assert client.get_record(conn, nxt)["status"] == "succeeded"
     second.close()
 
 
 def test_stop_halts_the_running_plan_at_the_next_step(conn):
-    planner, executor = services(conn, step_seconds=0.05)
-    job = client.submit(conn, GOOD.format("blue", "green"))
-    planner.run_once()
+    _, executor = services(conn, step_seconds=0.05)
+    job = client.submit_plan(conn, LONG_PLAN)
     done = threading.Event()
     t = threading.Thread(target=lambda: (executor.run_once(), done.set()))
     t.start()
@@ -129,14 +134,14 @@ def test_stop_halts_the_running_plan_at_the_next_step(conn):
 def test_json_commands_message_is_validated_and_executed(conn):
     _, executor = services(conn)
     bridge_exec = ExecutorService(conn, executor.executor, json_channel="json_commands")
-    good = bridge_exec.bridge.handle(json.dumps({"children": [{"behaviour": "ScanSearchArea"}]}))
-    fenced = bridge_exec.bridge.handle('```json\n{"children": [{"behaviour": "PickUpCube"}]}\n```')
+    good = bridge_exec.bridge.handle(json.dumps(move_plan(("green", "red"))))
+    fenced = bridge_exec.bridge.handle(f"```json\n{json.dumps(move_plan(('blue', 'green')))}\n```")
     bad_json = bridge_exec.bridge.handle("{not json")
     bad_skill = bridge_exec.bridge.handle(json.dumps({"children": [{"behaviour": "Teleport"}]}))
     for _ in range(4):
         executor.run_once()
     assert client.get_record(conn, good)["status"] == "succeeded"
-    assert client.get_record(conn, fenced)["status"] == "failed"  # ran: nothing to pick
+    assert client.get_record(conn, fenced)["status"] == "succeeded"  # an LLM's code fence
     for job, word in ((bad_json, "not valid JSON"), (bad_skill, "Teleport")):
         record = client.get_record(conn, job)
         assert record["status"] == "rejected"
