@@ -146,6 +146,17 @@ def test_first_in_order_and_any_order():
     assert "in any order" in msg
 
 
+def test_any_order_gives_each_selector_its_own_move():
+    rec = sorted_record()
+    # both selectors could take move 1, but only one of them can have it
+    two_reds = [{"color": "red"}, {"color": "red"}]
+    assert failures({"order": [{"first": two_reds, "any_order": True}]}, rec) != []
+    either = [{"color": ["red", "green"]}, {"color": "red"}]
+    assert failures({"order": [{"first": either, "any_order": True}]}, rec) == []
+    indexed = [{"from": "right", "index": 1}, {"to": "red plane"}]
+    assert failures({"order": [{"first": indexed, "any_order": True}]}, rec) == []
+
+
 def test_last():
     rec = sorted_record()
     assert (

@@ -12,7 +12,6 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from itertools import permutations
 from typing import Any
 
 from langrobot.errors import LangrobotError
@@ -209,12 +208,25 @@ def _before(c: Before, moves: Sequence[Move]) -> list[str]:
     ]
 
 
-def _one_to_one(selectors: Sequence[Selector], window: Sequence[Move]) -> bool:
-    n = len(selectors)
-    return any(
-        all(selectors[k].matches_fields(window[p[k]]) for k in range(n))
-        for p in permutations(range(n))
-    )
+def _hit(sel: Selector, moves: Sequence[Move], i: int) -> bool:
+    """Does the move at position ``i`` match ``sel`` (``index`` counted over all moves)?"""
+    return i in sel.positions(moves) if sel.index is not None else sel.matches_fields(moves[i])
+
+
+def _one_to_one(selectors: Sequence[Selector], moves: Sequence[Move], slots: range) -> bool:
+    """Can every selector be given its own move among ``slots`` (bipartite matching)?"""
+    owner: dict[int, int] = {}
+
+    def assign(k: int, seen: set[int]) -> bool:
+        for i in slots:
+            if i not in seen and _hit(selectors[k], moves, i):
+                seen.add(i)
+                if i not in owner or assign(owner[i], seen):
+                    owner[i] = k
+                    return True
+        return False
+
+    return all(assign(k, set()) for k in range(len(selectors)))
 
 
 def _edge(c: Edge, moves: Sequence[Move]) -> list[str]:
@@ -222,18 +234,15 @@ def _edge(c: Edge, moves: Sequence[Move]) -> list[str]:
     if len(moves) < n:
         return [f"{kind}: needs {n} moves, the record has {len(moves)}"]
     offset = len(moves) - n if c.at_end else 0
-    window = moves[offset : offset + n]
+    slots = range(offset, offset + n)
     wanted = ", ".join(map(str, c.selectors))
     if c.any_order:
-        if _one_to_one(c.selectors, window):
+        if _one_to_one(c.selectors, moves, slots):
             return []
-        got = ", ".join(_describe(moves, offset + i) for i in range(n))
+        got = ", ".join(_describe(moves, i) for i in slots)
         return [f"{kind}: the {kind} {n} moves should be {wanted} in any order; got {got}"]
-    for k, sel in enumerate(c.selectors):
-        i = offset + k
-        # an index inside first/last counts over the whole record
-        ok = i in sel.positions(moves) if sel.index is not None else sel.matches_fields(moves[i])
-        if not ok:
+    for sel, i in zip(c.selectors, slots, strict=True):
+        if not _hit(sel, moves, i):
             also = f" (expected {wanted})" if n > 1 else ""
             return [f"{kind}: {_describe(moves, i)} should match {sel}{also}"]
     return []
@@ -319,12 +328,9 @@ def _nth(c: Nth, moves: Sequence[Move]) -> list[str]:
     i = c.position - 1 if c.position > 0 else len(moves) + c.position
     if not 0 <= i < len(moves):
         return [f"nth {c.position}: the record has only {len(moves)} moves"]
-    ok = (
-        i in c.selector.positions(moves)
-        if c.selector.index
-        else c.selector.matches_fields(moves[i])
-    )
-    return [] if ok else [f"nth {c.position}: {_describe(moves, i)} should match {c.selector}"]
+    if _hit(c.selector, moves, i):
+        return []
+    return [f"nth {c.position}: {_describe(moves, i)} should match {c.selector}"]
 
 
 _ORDER_CHECKS = {
