@@ -36,7 +36,7 @@ class CartesianLimits:
     """Vertical acceleration (m/s^2)."""
     j_max: float = 60.0
     """Vertical jerk (m/s^3)."""
-    v_guarded: float = 0.05
+    v_guarded: float = 0.10
     """Speed of the guarded (sensor-watched) final descent and the first lift (m/s)."""
     a_guarded: float = 1.0
     """Acceleration of the guarded moves (m/s^2)."""
