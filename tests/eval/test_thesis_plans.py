@@ -264,6 +264,14 @@ MORE_GOOD: dict[str, list[tuple[str, str, str]]] = {
         ("blue", "any", "blue plane"),
     ],
 }
+# lists joined by "and" or commas do not order their items
+MORE_GOOD["T12"] = ALTERNATING
+MORE_GOOD["T54"] = GOOD["T53"]
+MORE_GOOD["T68"] = SORT_CENTER_FIRST + [
+    ("red", "stack", "random"),
+    ("green", "stack", "random"),
+    ("green", "any", "green plane"),
+]
 GOOD.update(MORE_GOOD)
 
 
@@ -274,6 +282,16 @@ BAD: dict[str, tuple[list[tuple[str, str, str]], str]] = {
     "T51": (SORT_CENTER_FIRST, "first:"),
     "T56": (SORT_CENTER_FIRST, "consecutive:"),
     "T58": (SORT_BLUE_GREEN_RED, "no_repeat"),
+    "T12": (SORT_CENTER_FIRST, "first:"),
+    "T68": (
+        SORT_CENTER_FIRST
+        + [
+            ("green", "stack", "random"),
+            ("green", "any", "green plane"),
+            ("red", "stack", "random"),
+        ],
+        "nth -1",
+    ),
     "T04": (
         [("red", "any", "red plane"), ("blue", "any", "red plane"), ("green", "any", "red plane")],
         "final red plane",

@@ -61,12 +61,13 @@
 - id: T12
   class: C1
   text: Move one blue cube to blue plane, one green cube to green plane, one red cube to red plane. Then finish sorting the remaining cubes.
-  note: The first clause lists its three moves in sequence, so they are the first three moves in that order.
+  note: The three listed moves open the sequence; a comma list is not an order, so they may come in any order among themselves.
   expect:
     final: *sorted
     moves: 6
     order:
       - first: [{color: blue, to: blue plane}, {color: green, to: green plane}, {color: red, to: red plane}]
+        any_order: true
 - id: T31
   class: C1
   text: Sort all cubes by color. Always use right zone cubes before center zone cubes whenever both options exist.
@@ -89,12 +90,13 @@
 - id: T33
   class: C1
   text: First move one red cube to red plane, one green cube to green plane, and one blue cube to blue plane. Then finish sorting all remaining cubes by color.
-  note: As in T12, the listed moves open the sequence in the listed order.
+  note: As in T12, the listed moves open the sequence, in any order among themselves.
   expect:
     final: *sorted
     moves: 6
     order:
       - first: [{color: red, to: red plane}, {color: green, to: green plane}, {color: blue, to: blue plane}]
+        any_order: true
 - id: T34
   class: C1
   text: Sort all cubes by color. Finish all center zone cubes first, then sort the remaining right zone cubes.
@@ -178,11 +180,13 @@
 - id: T54
   class: C1
   text: Create complete color stacks and ensure the first two placements are red to red plane and green to green plane before continuing with the remaining cubes.
+  note: The two opening placements are joined by "and", which does not order them.
   expect:
     final: *sorted
     moves: 6
     order:
       - first: [{color: red, to: red plane}, {color: green, to: green plane}]
+        any_order: true
 - id: T55
   class: C1
   text: Sort all cubes by color, starting with both center red cubes, then complete the green and blue planes with the remaining cubes.
@@ -453,6 +457,7 @@
 - id: T68
   class: C2
   text: After full sorting, move one top cube from green stack to random surface and one top cube from red stack to random surface, then move only the green cube back to green plane.
+  note: The two removals are joined by "and" and may come in either order; the green cube's return comes last.
   expect:
     final:
       red plane: [red]
@@ -463,6 +468,9 @@
     moves: 9
     order:
       - last: [{color: green, from: green plane, to: surface}, {color: red, from: red plane, to: surface}, {color: green, from: surface, to: green plane}]
+        any_order: true
+      - nth: -1
+        move: {color: green, from: surface, to: green plane}
       - same_cube: [{from: green plane}, {to: green plane, index: -1}]
 
 # ------------------------------------------------------ C3 Mixed-stack construction
