@@ -174,7 +174,9 @@ class ConstraintChecker:
             for a, b in zip(c.groups, c.groups[1:], strict=False):
                 sa = _selected(a, [k for k, t in enumerate(seq) if matches(a, t, labels)])
                 sb = _selected(b, [k for k, t in enumerate(seq) if matches(b, t, labels)])
-                if sa and sb and max(sa) > min(sb):
+                if sa and sb and max(sa) >= min(sb):
+                    if max(sa) == min(sb):
+                        return f"transfer {max(sa) + 1} ({_show(seq[max(sa)])}) is in both groups"
                     return (
                         f"transfer {max(sa) + 1} ({_show(seq[max(sa)])}) comes after "
                         f"transfer {min(sb) + 1} ({_show(seq[min(sb)])})"
@@ -210,7 +212,9 @@ class ConstraintChecker:
             a_max = a_members[0]
         elif a.pick == Pick.NTH and a.n is not None and len(a_members) >= a.n:
             a_max = a_members[a.n - 1]
-        if a_max is not None and a_max > b_min:
+        if a_max is not None and a_max >= b_min:
+            if a_max == b_min:
+                return f"{_show(seq[a_max])} is in both groups"
             return f"{_show(seq[a_max])} comes after {_show(seq[b_min])}"
         if a.pick in (Pick.ALL, Pick.LAST):
             for f in future:

@@ -628,6 +628,8 @@ class OrderConstraint:
 
     "finish all green before any blue and all blue before the second red":
     groups ``[{colors: [green]}, {colors: [blue]}, {colors: [red], pick: nth, n: 2}]``.
+    Strict: a transfer selected by two consecutive groups breaks the constraint
+    ("a right-zone cube before the last placement on each plate" needs two transfers).
     An empty group (nothing matches) makes the constraint trivially true for it.
     """
 
