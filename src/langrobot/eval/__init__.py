@@ -1,0 +1,1 @@
+"""Benchmarks: task suites, the expectation vocabulary and the checker (docs/suites.md)."""
