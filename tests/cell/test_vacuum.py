@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from langrobot.cell.interface import OpStatus
-from langrobot.cell.operations import NOT_ATTACHED, NOT_HOLDING, NOTHING_SENSED
+from langrobot.cell.operations import ALREADY_HOLDING, NOT_ATTACHED, NOT_HOLDING, NOTHING_SENSED
 from langrobot.cell.sim import DEFAULT_MOTION, MujocoCell
 from langrobot.world.layout import DEFAULT_LAYOUT as L
 from langrobot.world.locations import Plate, Zone
@@ -26,6 +26,9 @@ def test_picked_cube_moves_with_the_tool_and_released_cube_stays() -> None:
         assert cell.pick(p[0], p[1]).run().status is OpStatus.SUCCEEDED
         assert cell.holding() and cell.vacuum()
         assert cell.attached_cube() == "red-1"
+        q = _pos(cell, "blue-1")
+        res = cell.pick(q[0], q[1]).run()
+        assert res.status is OpStatus.FAILED and res.reason == ALREADY_HOLDING
         tool0, _ = cell.tool_site_pose()
         off0 = _pos(cell, "red-1") - tool0
         op = cell.place(*L.center_of(Plate.GREEN), L.support_z(Plate.GREEN))

@@ -41,6 +41,8 @@ NOTHING_SENSED = "nothing sensed under the cup"
 """Pick failure: the sensor found no cube top below the cup."""
 NOT_ATTACHED = "cube not attached after lift"
 """Pick failure: after the lift the sensor no longer sees a cube against the cup."""
+ALREADY_HOLDING = "already holding a cube"
+"""Pick failure: the sensor sees a cube on the cup before the pick starts."""
 NOT_HOLDING = "no cube held"
 """Place failure: the sensor sees no cube on the cup at the start."""
 STILL_ATTACHED = "cube still attached after release"
@@ -215,6 +217,8 @@ class PickOp(CellOperation):
 
     def _run(self) -> Ticks:
         cell, mp, lay = self.cell, self.cell.motion, self.cell.layout
+        if cell.holding():
+            return OpResult(OpStatus.FAILED, ALREADY_HOLDING)
         yield from self._travel_above(self.x, self.y)
         reading = cell.proximity()
         if reading is None:
