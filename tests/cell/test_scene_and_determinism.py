@@ -94,3 +94,21 @@ def test_different_seeds_different_but_valid_scenes() -> None:
         for j in range(i + 1, len(seen)):
             assert not np.allclose(seen[i], seen[j])
     cell.close()
+
+
+def test_sensing_and_capturing_do_not_perturb_the_simulation() -> None:
+    quiet = MujocoCell(BUSY)
+    busy = MujocoCell(BUSY, render_size=(160, 160))
+    for c, look in ((quiet, False), (busy, True)):
+        pos, _ = c.cube_poses()["blue-3"]
+        op = c.pick(float(pos[0]), float(pos[1]))
+        while not op.advance(0.05).done:
+            if look:
+                c.capture()
+                c.proximity()
+                c.holding()
+                c.ground_truth_final()
+    assert quiet.time() == busy.time()
+    assert np.array_equal(_poses(quiet), _poses(busy))
+    quiet.close()
+    busy.close()
