@@ -167,13 +167,12 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
         lambda r: is_sorted(r) and [src for _, src, _ in seq(r)] == ["center"] * 4 + ["right"] * 2,
     ),
     "T12": (
+        # a comma list is not an order: the three moves open the sequence in any order
         prog(
-            move(BP, colors=["blue"]),
-            move(GP, colors=["green"]),
-            move(RP, colors=["red"]),
+            group(move(BP, colors=["blue"]), move(GP, colors=["green"]), move(RP, colors=["red"])),
             sort(),
         ),
-        lambda r: is_sorted(r) and colors(seq(r))[:3] == "bgr",
+        lambda r: is_sorted(r) and sorted(colors(seq(r))[:3]) == ["b", "g", "r"],
     ),
     "T31": (
         prog(sort(), constraints=[order({"from": ["right"]}, {"from": ["center"]})]),
@@ -185,9 +184,10 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
     ),
     "T33": (
         prog(
-            move(RP, colors=["red"]), move(GP, colors=["green"]), move(BP, colors=["blue"]), sort()
+            group(move(RP, colors=["red"]), move(GP, colors=["green"]), move(BP, colors=["blue"])),
+            sort(),
         ),
-        lambda r: is_sorted(r) and colors(seq(r))[:3] == "rgb",
+        lambda r: is_sorted(r) and sorted(colors(seq(r))[:3]) == ["b", "g", "r"],
     ),
     "T34": (
         prog(sort(frm=["center"]), sort(frm=["right"])),
@@ -272,11 +272,12 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
                 {
                     "kind": "starts_with",
                     "moves": [{"colors": ["red"], "to": [RP]}, {"colors": ["green"], "to": [GP]}],
+                    "ordered": False,
                 }
             ],
         ),
         lambda r: (
-            is_sorted(r) and seq(r)[0][::2] == ("red", RP) and seq(r)[1][::2] == ("green", GP)
+            is_sorted(r) and sorted(m[::2] for m in seq(r)[:2]) == [("green", GP), ("red", RP)]
         ),
     ),
     "T55": (
@@ -499,7 +500,7 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
         ),
     ),
     "T68": (
-        prog(sort(), unstack(GP, RP, bind="both"), ret("both", colors=["green"])),
+        prog(sort(), group(unstack(GP), unstack(RP), bind="both"), ret("both", colors=["green"])),
         lambda r: (
             sort_phase_ok(seq(r))
             and plates(r) == {RP: ["red"], GP: ["green"] * 2, BP: ["blue"] * 2, ST: []}
