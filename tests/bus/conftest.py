@@ -162,6 +162,7 @@ class SymbolicExecutor:
                 "wall_seconds": execution.get("wall_seconds", 0.0),
                 "failed_behaviour": execution.get("failed_behaviour"),
                 "failure_reason": execution.get("failure_reason"),
+                "holding": self.held,
             },
             "moves": execution.get("moves", []),
             "final": self._final(),

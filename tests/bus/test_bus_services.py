@@ -207,3 +207,19 @@ def test_in_process_runner_goes_through_the_streams(conn):
         a, b = bus.submit(GOOD.format("red", "blue")), bus.submit("nonsense")
         assert bus.wait(a, 30)["status"] == "succeeded"
         assert bus.wait(b, 30)["status"] == "rejected"
+
+
+def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(tmp_path):
+    from langrobot.bus.connection import BusConfig, Connection
+
+    conn = Connection(BusConfig(redis_dir=str(tmp_path / "r"), prefix="gone:")).open()
+    with InProcessBus(conn, make_planner(), make_executor()) as bus:
+        first = bus.run(GOOD.format("green", "red"), timeout=30)
+        assert first["status"] == "succeeded"
+        queued = client.submit(conn, GOOD.format("blue", "green"))
+        conn.embedded.shutdown()  # e.g. someone stopped it; its data is on disk
+        later = client.submit(conn, GOOD.format("red", "blue"))  # restarts it
+        assert bus.wait(queued, 30)["status"] == "succeeded"
+        assert bus.wait(later, 30)["status"] == "succeeded"
+        assert client.get_record(conn, first["bus"]["id"])["status"] == "succeeded"
+    conn.close()

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import contextlib
 import time
-from typing import Any
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 import redis
 
@@ -15,58 +16,70 @@ from langrobot.bus.services import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
 from langrobot.runtime import JSON
 
+T = TypeVar("T")
+
 
 class BusTimeout(BusError):
     """No run record arrived in time (the job stays queued)."""
 
 
+def _retrying(conn: Connection, fn: Callable[[], T], attempts: int = 6) -> T:
+    """``fn()``, reconnecting (and restarting the embedded server) between attempts.
+    ``fn`` must be idempotent: the job id is chosen before the first attempt."""
+    delay = 0.05
+    for attempt in range(attempts):
+        try:
+            return fn()
+        except CONNECTION_ERRORS:
+            if attempt == attempts - 1:
+                raise
+            time.sleep(delay)
+            delay = min(delay * 2, 1.0)
+            with contextlib.suppress(*CONNECTION_ERRORS):
+                conn.reconnect()
+    raise AssertionError("unreachable")  # pragma: no cover
+
+
+def _enqueue(conn: Connection, stream: str, job_id: str, job: dict, entry: dict) -> None:
+    ensure_groups(conn)
+    pipe = conn.client.pipeline(transaction=True)
+    pipe.hset(conn.keys.job(job_id), mapping=job)
+    pipe.xadd(stream, {"id": job_id, **entry})
+    pipe.execute()
+
+
 def submit(conn: Connection, instruction: str, *, client: str | None = None) -> str:
     """Queue an instruction for the planner; returns its job id (also the plan's and
-    the run record's id)."""
-    ensure_groups(conn)
-    k, c = conn.keys, conn.client
+    the run record's id). Retries across a short Redis outage (should an entry be
+    written twice, the same id is still planned and executed once)."""
     job_id = m.new_id()
-    pipe = c.pipeline(transaction=True)
-    pipe.hset(
-        k.job(job_id),
-        mapping={
-            "status": m.JobStatus.QUEUED.value,
-            "source": m.Source.INSTRUCTION.value,
-            "instruction": instruction,
-            "client": client or "",
-            "submitted_at": f"{time.time():.6f}",
-        },
-    )
-    pipe.xadd(k.instructions, {"id": job_id, "instruction": instruction, "client": client or ""})
-    pipe.execute()
+    job = {
+        "status": m.JobStatus.QUEUED.value,
+        "source": m.Source.INSTRUCTION.value,
+        "instruction": instruction,
+        "client": client or "",
+        "submitted_at": f"{time.time():.6f}",
+    }
+    entry = {"instruction": instruction, "client": client or ""}
+    _retrying(conn, lambda: _enqueue(conn, conn.keys.instructions, job_id, job, entry))
     return job_id
 
 
 def submit_plan(conn: Connection, plan: JSON | str, *, instruction: str | None = None) -> str:
     """Queue a plan JSON for the executor directly (the durable form of publishing on
     ``json_commands``); it is validated by the executor like any other."""
-    ensure_groups(conn)
-    k, c = conn.keys, conn.client
     job_id = m.new_id()
     raw = plan if isinstance(plan, str) else m.dumps(plan)
-    pipe = c.pipeline(transaction=True)
-    pipe.hset(
-        k.job(job_id),
-        mapping={
-            "status": m.JobStatus.QUEUED.value,
-            "source": m.Source.PLAN.value,
-            "submitted_at": f"{time.time():.6f}",
-        },
-    )
-    pipe.xadd(
-        k.plans,
-        {
-            "id": job_id,
-            "source": m.Source.PLAN.value,
-            "data": m.dumps({"raw": raw, "instruction": instruction}),
-        },
-    )
-    pipe.execute()
+    job = {
+        "status": m.JobStatus.QUEUED.value,
+        "source": m.Source.PLAN.value,
+        "submitted_at": f"{time.time():.6f}",
+    }
+    entry = {
+        "source": m.Source.PLAN.value,
+        "data": m.dumps({"raw": raw, "instruction": instruction}),
+    }
+    _retrying(conn, lambda: _enqueue(conn, conn.keys.plans, job_id, job, entry))
     return job_id
 
 

@@ -54,6 +54,10 @@ def format_record(record: dict) -> str:
         lines.append(
             f"  failure: {execution['failure_reason']}" + (f" (in {where})" if where else "")
         )
+    if execution.get("holding"):
+        lines.append(f"  holding: {execution['holding']} (left in the gripper)")
+    if record.get("moves") is None and record.get("status") != "rejected":
+        lines.append("  moves: unknown (the cell's state was not observed)")
     for mv in record.get("moves") or []:
         lines.append(
             f"  moved {mv.get('cube')} ({mv.get('color')}): {mv.get('from')} -> {mv.get('to')}"
