@@ -87,6 +87,89 @@ GOOD: dict[str, list[tuple[str, str, str]]] = {
         ("blue", "any", "blue plane"),
     ],
 }
+DEFAULT_SORT = [
+    ("green", "right", "green plane"),
+    ("blue", "right", "blue plane"),
+    ("red", "center", "red plane"),
+    ("red", "center", "red plane"),
+    ("green", "center", "green plane"),
+    ("blue", "center", "blue plane"),
+]
+GOOD.update(
+    {
+        "P02": [("red", "left", "red plane")],
+        "P04": [("green", "top", "storage area"), ("green", "top", "storage area")],
+        "P06": [GOOD["P01"][i] for i in (0, 1, 4, 2, 3)],
+        "P07": [("blue", "left", "blue plane"), ("blue", "bottom", "blue plane")],
+        "P09": [GOOD["P01"][i] for i in (2, 3, 0, 1, 4)],
+        "P11": [
+            ("red", "storage", "red plane"),
+            ("blue", "storage", "blue plane"),
+            ("green", "left", "green plane"),
+            ("red", "center", "red plane"),
+            ("blue", "center", "blue plane"),
+        ],
+        "P14": [("green", "left", "storage area")],
+        "P18": GOOD["P17"] + [("green", "right", "green plane")],
+        "P20": [("green", "right", "red plane")],
+        "P23": [
+            ("blue", "left", "blue plane"),
+            ("blue", "left", "blue plane"),
+            ("green", "left", "green plane"),
+            ("green", "top", "green plane"),
+            ("red", "center", "red plane"),
+            ("red", "center", "red plane"),
+            ("red", "center", "red plane"),
+        ],
+        "P24": [("red", "center", "red plane")] * 3,
+        "P25": [
+            ("green", "any", "storage area"),
+            ("blue", "any", "storage area"),
+            ("red", "any", "storage area"),
+        ],
+        "P26": [
+            ("green", "left", "green plane"),
+            ("blue", "left", "blue plane"),
+            ("blue", "left", "blue plane"),
+        ],
+        "P29": [
+            ("red", "center", "red plane"),
+            ("red", "center", "storage area"),
+            ("red", "center", "red plane"),
+        ],
+        "P30": [
+            ("red", "any", "green plane"),
+            ("green", "any", "green plane"),
+            ("red", "any", "blue plane"),
+            ("blue", "any", "blue plane"),
+        ],
+        "P31": [("blue", "any", "blue plane")],
+        "P35": [("red", "center", "green plane")],
+        "P38": DEFAULT_SORT,
+        "P39": [
+            ("red", "any", "blue plane"),
+            ("green", "any", "blue plane"),
+            ("blue", "any", "blue plane"),
+        ],
+        "P40": [
+            ("blue", "any", "storage area"),
+            ("blue", "any", "storage area"),
+            ("blue", "storage", "blue plane"),
+            ("blue", "storage", "blue plane"),
+        ],
+        "P41": [DEFAULT_SORT[i] for i in (0, 2, 3, 4)],
+        "P43": [("green", "right", "red plane"), ("green", "center", "red plane")],
+        "P44": [
+            ("blue", "center", "blue plane"),
+            ("blue", "right", "blue plane"),
+            ("red", "center", "red plane"),
+            ("red", "center", "red plane"),
+            ("green", "center", "green plane"),
+            ("green", "right", "green plane"),
+        ],
+    }
+)
+
 
 BAD: dict[str, tuple[list[tuple[str, str, str]], str]] = {
     "P03": ([("blue", "left", "blue plane"), ("blue", "bottom", "blue plane")], "first:"),
@@ -120,6 +203,9 @@ BAD: dict[str, tuple[list[tuple[str, str, str]], str]] = {
         "no_repeat",
     ),
     "P28": ([("green", "left", "green plane"), ("green", "top", "green plane")], "first:"),
+    "P09": (GOOD["P01"], "first:"),
+    "P44": (DEFAULT_SORT, "before:"),
+    "P35": ([("red", "center", "red plane")], "final green plane"),
     # the tidy-up done with a detour: one move more than needed
     "P34": (
         [

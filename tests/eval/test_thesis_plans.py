@@ -275,6 +275,102 @@ MORE_GOOD["T68"] = SORT_CENTER_FIRST + [
 GOOD.update(MORE_GOOD)
 
 
+def stack(target: str, *colors: str) -> list[tuple[str, str, str]]:
+    """Build a stack on ``target`` from surface cubes, bottom first."""
+    return [(c, "any", target) for c in colors]
+
+
+def via_storage(first: tuple[str, str], second: tuple[str, str]) -> list[tuple[str, str, str]]:
+    """Stage two ``(colour, zone)`` cubes in storage, then unload them onto their plates."""
+    return [
+        (first[0], first[1], "storage area"),
+        (second[0], second[1], "storage area"),
+        (second[0], "storage", f"{second[0]} plane"),
+        (first[0], "storage", f"{first[0]} plane"),
+    ]
+
+
+def sort_rest(*colors: str) -> list[tuple[str, str, str]]:
+    return [(c, "any", f"{c} plane") for c in colors]
+
+
+RIGHT_FIRST = [
+    ("green", "right", "green plane"),
+    ("blue", "right", "blue plane"),
+    *SORT_CENTER_FIRST[:4],
+]
+GOOD.update(
+    {
+        "T06": RIGHT_FIRST,
+        "T07": sort_rest("red", "red", "green", "green", "blue", "blue"),
+        "T11": SORT_CENTER_FIRST,
+        "T13": GOOD["T02"],
+        "T16": SORT_CENTER_FIRST + [("red", "stack", "storage area")],
+        "T17": stack("storage area", "red", "blue", "green"),
+        "T22": stack("green plane", "green", "red", "blue"),
+        "T25": GOOD["T18"],
+        "T26": SORT_CENTER_FIRST
+        + [("green", "stack", "storage area"), ("green", "storage", "green plane")],
+        "T30": via_storage(("green", "any"), ("blue", "any"))
+        + sort_rest("red", "red", "green", "blue"),
+        "T31": RIGHT_FIRST,
+        "T33": ALTERNATING,
+        "T35": sort_rest("red", "red", "green", "green", "blue", "blue"),
+        "T36": RIGHT_FIRST,
+        "T38": stack("blue plane", "blue", "red", "green"),
+        "T39": stack("storage area", "green", "red", "blue"),
+        "T41": stack("blue plane", "red", "green", "blue"),
+        "T42": stack("storage area", "blue", "green"),
+        "T43": stack("red plane", "green", "blue", "red"),
+        "T44": via_storage(("red", "center"), ("blue", "right"))
+        + sort_rest("red", "green", "green", "blue"),
+        "T45": via_storage(("green", "center"), ("blue", "center"))
+        + sort_rest("red", "red", "green", "blue"),
+        "T46": via_storage(("red", "any"), ("green", "any"))
+        + sort_rest("red", "green", "blue", "blue"),
+        "T49": SORT_CENTER_FIRST,
+        "T50": SORT_BLUE_GREEN_RED,
+        "T55": SORT_CENTER_FIRST,
+        "T61": SORT_CENTER_FIRST
+        + [("red", "stack", "random"), ("green", "stack", "random"), ("blue", "stack", "random")],
+        "T62": SORT_CENTER_FIRST
+        + [("green", "stack", "storage area"), ("green", "storage", "green plane")],
+        "T67": SORT_CENTER_FIRST
+        + [
+            ("green", "stack", "storage area"),
+            ("blue", "stack", "storage area"),
+            ("blue", "storage", "blue plane"),
+            ("green", "storage", "green plane"),
+        ],
+        "T69": stack("red plane", "blue", "green", "red"),
+        "T70": stack("storage area", "red", "green", "blue"),
+        "T71": stack("blue plane", "green", "red", "blue"),
+        "T73": stack("storage area", "blue", "red"),
+        "T74": stack("green plane", "blue", "green", "red"),
+        "T75": stack("storage area", "green", "blue", "red"),
+        "T77": stack("red plane", "red", "green", "blue"),
+        "T80": via_storage(("green", "center"), ("blue", "right"))
+        + sort_rest("red", "red", "green", "blue"),
+        "T81": GOOD["T18"],
+        "T82": [
+            ("red", "center", "storage area"),
+            ("green", "center", "storage area"),
+            ("blue", "center", "storage area"),
+            ("blue", "storage", "blue plane"),
+            ("green", "storage", "green plane"),
+            ("red", "storage", "red plane"),
+        ],
+        "T84": GOOD["T48"],
+        "T86": via_storage(("red", "center"), ("blue", "center"))
+        + sort_rest("red", "green", "green", "blue"),
+        "T87": via_storage(("green", "right"), ("red", "center"))
+        + sort_rest("red", "green", "blue", "blue"),
+        "T88": via_storage(("blue", "any"), ("green", "any"))
+        + sort_rest("red", "red", "green", "blue"),
+    }
+)
+
+
 BAD: dict[str, tuple[list[tuple[str, str, str]], str]] = {
     "T32": (SORT_CENTER_FIRST, "before:"),
     "T37": (SORT_CENTER_FIRST, "last:"),
@@ -309,18 +405,18 @@ BAD: dict[str, tuple[list[tuple[str, str, str]], str]] = {
     # storage unloaded as if it were a queue: stops at the covered cube
     "T10": (GOOD["T10"][:3] + [("blue", "storage", "blue plane")], "final"),
     # the remaining cubes sorted although the text never asks for it
-    "T82": (
+    "T82": (GOOD["T82"] + [("red", "center", "red plane")], "final red plane"),
+    # the staged cubes unloaded onto each other's plates
+    "T44": (
         [
             ("red", "center", "storage area"),
-            ("green", "center", "storage area"),
-            ("blue", "center", "storage area"),
-            ("blue", "storage", "blue plane"),
-            ("green", "storage", "green plane"),
-            ("red", "storage", "red plane"),
-            ("red", "center", "red plane"),
+            ("blue", "right", "storage area"),
+            ("blue", "storage", "red plane"),
         ],
-        "final red plane",
+        "final",
     ),
+    "T87": (GOOD["T45"], "count:"),
+    "T74": (stack("green plane", "blue", "green", "red") + [("red", "stack", "random")], "moves"),
 }
 
 

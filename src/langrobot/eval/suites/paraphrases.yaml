@@ -368,11 +368,11 @@
       - before: [{cube: green-1, index: 1}, {cube: red-1}]
 - id: P35
   class: single
-  text: Move the green cube off the blue plane onto the green plane.
+  text: Put the red cube from the centre on top of the green plane stack.
   scene: *scene_f
   expect:
-    final: {green plane: [red, green, green], blue plane: []}
-    unchanged: [center]
+    final: {green plane: [red, green, red], center: [blue]}
+    unchanged: [blue plane, red plane, storage area]
     moves: 1
 - id: P36
   class: single
