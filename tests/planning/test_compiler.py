@@ -332,3 +332,20 @@ def test_result_json_form():
         }
     ]
     assert data["predicted_final"]["right"] == ["green"]
+
+
+def test_compile_json_turns_a_malformed_program_into_a_refusal():
+    from langrobot.planning.compiler import compile_json as compile_text
+
+    state = state_of()
+    bad = compile_text('{"steps": [{"op": "move", "to": "left"}]}', state)
+    assert not bad.ok and bad.reason.startswith(
+        "invalid task program: steps[0].to: unknown value 'left'"
+    )
+    assert "'random'" in bad.reason  # the allowed values are listed
+    broken = compile_text("{not json", state)
+    assert not broken.ok and "not valid JSON" in broken.reason
+    good = compile_text(
+        '{"steps": [{"op": "stack", "at": "red plane", "order": ["green", "red"]}]}', state
+    )
+    assert good.ok and good.predicted.final()["red plane"] == ["green", "red"]

@@ -41,6 +41,7 @@ from langrobot.planning.program import (
     AlternateConstraint,
     CountGoal,
     GroupStep,
+    ProgramError,
     TaskProgram,
 )
 from langrobot.planning.validator import validate_plan
@@ -50,10 +51,17 @@ from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
 
-__all__ = ["CompileResult", "Transfer", "compile_program", "DEFAULT_MAX_NODES"]
+__all__ = [
+    "DEFAULT_MAX_NODES",
+    "CompileResult",
+    "Transfer",
+    "build_plan",
+    "compile_json",
+    "compile_program",
+]
 
-DEFAULT_MAX_NODES = 20_000
-"""How many partial plans the search may try before it gives up (a refusal)."""
+DEFAULT_MAX_NODES = 10_000
+"""How many partial plans the search may try in all before it gives up (a refusal)."""
 
 REFUSAL_PREFIX = "instruction unclear or invalid: "
 
@@ -358,7 +366,7 @@ def compile_program(
     # a non-strict alternation is relaxed step by step: fewest repeats first
     for repeats in range(0, 13 if soft else 1):
         checker = ConstraintChecker(program.constraints, alternate_repeats=repeats)
-        search = _Search(program, checker, max_nodes, alternate=bool(alternates))
+        search = _Search(program, checker, max_nodes - nodes, alternate=bool(alternates))
         try:
             found = search.dfs(start)
         except _Budget:
@@ -401,3 +409,25 @@ def compile_program(
         seconds=time.perf_counter() - started,
         nodes=nodes,
     )
+
+
+def compile_json(
+    data: str | bytes | dict[str, Any],
+    state: WorldState,
+    registry: Registry | None = None,
+    *,
+    max_nodes: int = DEFAULT_MAX_NODES,
+) -> CompileResult:
+    """Parse a task program's JSON (text or dict) and compile it; a malformed program is a refusal.
+
+    This is the entry point for programs written by an LLM: it never raises on bad
+    input, and the refusal reason says what was wrong and what is allowed.
+    """
+    started = time.perf_counter()
+    try:
+        program = (
+            TaskProgram.from_dict(data) if isinstance(data, dict) else TaskProgram.from_json(data)
+        )
+    except ProgramError as exc:
+        return _refuse(state, f"invalid task program: {exc}", started, 0)
+    return compile_program(program, state, registry, max_nodes=max_nodes)
