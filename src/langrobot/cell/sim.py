@@ -95,6 +95,8 @@ class MujocoCell(Cell):
         params: physics and contact parameters.
         motion: pick-and-place parameters.
         arm: arm geometry and limits.
+        viewer_speed: with the viewer, pace the simulation at this many simulated
+            seconds per wall second (0: no pacing). Without the viewer time is never paced.
     """
 
     def __init__(
@@ -106,6 +108,7 @@ class MujocoCell(Cell):
         params: SimParams = DEFAULT_PARAMS,
         motion: MotionParams = DEFAULT_MOTION,
         arm: ArmGeometry = DEFAULT_ARM,
+        viewer_speed: float = 1.0,
     ):
         self.layout = layout
         self.params = params
@@ -120,6 +123,9 @@ class MujocoCell(Cell):
         self._want_viewer = viewer
         self._viewer = None
         self._viewer_last_sync = 0.0
+        self._pace_origin: tuple[float, float] | None = None
+        self.viewer_speed = viewer_speed
+        """With the viewer: simulated seconds per wall second (0 = as fast as possible)."""
         self._renderer: OverheadRenderer | None = None
         self._model: mujoco.MjModel | None = None
         self._cube_sig: list[tuple[str, str]] | None = None
@@ -270,9 +276,18 @@ class MujocoCell(Cell):
         return float(self.data.time)
 
     def _sync_viewer(self, force: bool = False) -> None:
+        """Show the state in the viewer (~60 Hz) and pace the simulation to ``viewer_speed``."""
         if self._viewer is None:
             return
         now = _walltime.monotonic()
+        if self._pace_origin is None or force:
+            self._pace_origin = (now, self.time())
+        if self.viewer_speed > 0:
+            wall0, sim0 = self._pace_origin
+            ahead = (self.time() - sim0) / self.viewer_speed - (now - wall0)
+            if ahead > 0:
+                _walltime.sleep(ahead)  # only with a live viewer: watchable motion
+                now = _walltime.monotonic()
         if force or now - self._viewer_last_sync > 1 / 60:
             if not self._viewer.is_running():
                 self._viewer = None
