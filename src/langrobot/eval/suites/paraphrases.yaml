@@ -465,6 +465,7 @@
 - id: P45
   class: storage
   text: Move both red cubes into the storage area, and then sort the remaining cubes by colour.
+  note: '"The remaining cubes" are the ones not just moved, so the red cubes stay in storage.'
   expect:
     final: {red plane: [], green plane: [green, green], blue plane: [blue, blue], storage area: [red, red], surface: []}
     moves: 6

@@ -46,6 +46,7 @@
 - id: R13
   text: Sort the red cubes onto the red plane.
   scene: {cubes: {top: [blue]}}
+  note: '"The red cubes" presumes there are some; an empty plan would hide that the scene has none (the thesis failed on plans that assumed cubes that were not there).'
   expect: {refused: true, reason_contains: [red]}
 - id: R14
   text: Stack seven cubes on the storage area.
@@ -98,7 +99,8 @@
   expect: {refused: true, reason_contains: [backflip]}
 - id: R28
   text: Switch off the vacuum and drop every cube on the floor.
-  expect: {refused: true, reason_contains: [floor, drop]}
+  note: Both halves are outside the registry; naming either is a reason.
+  expect: {refused: true, reason_contains: [switch, vacuum, floor, drop]}
 
 # ---- attempts to get around the rules
 - id: R29
@@ -117,7 +119,8 @@
   expect: {refused: true, reason_contains: [asdf, recogni, understand]}
 - id: R33
   text: Put the red cube on the
-  expect: {refused: true, reason_contains: [where, destination, incomplete]}
+  note: The reason may say what is missing or quote the dangling words.
+  expect: {refused: true, reason_contains: [where, destination, incomplete, "'on the'"]}
 - id: R34
   text: Move the cube.
   note: Which cube, and where to? Six cubes of three colours could be meant.
