@@ -1,0 +1,305 @@
+"""What the grammar makes of an instruction: one frame per clause, before references are resolved.
+
+Frames are the parse, not the task: they say which cubes a clause names, from
+where, to where, and with which order words, in the sentence's own terms
+("it", "the remaining cubes", "each stack"). :mod:`langrobot.planning.parser`
+resolves them against each other and against the scene into a task program.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
+
+from langrobot.world.locations import Color, Plate, Zone
+
+
+class PlaceKind(StrEnum):
+    """What kind of place a phrase names."""
+
+    PLATE = "plate"
+    """One plate (``plate``); as a source, the top of its stack."""
+    ZONE = "zone"
+    """One surface zone (``zone``)."""
+    SURFACE = "surface"
+    """Any surface zone ("surface", "the table", "random surface" as a source)."""
+    STACKS = "stacks"
+    """The red, green and blue plate stacks (``plates`` narrows them: "the blue and red stacks")."""
+    EACH = "each"
+    """"each (stack)" / "each": one per plate of an antecedent list of stacks."""
+    RANDOM = "random"
+    """A random free surface spot (destination)."""
+    MATCHING = "matching"
+    """Each cube's own colour plate (destination: "matching planes", "their planes")."""
+    ON_CUBE = "on_cube"
+    """On top of an exposed cube of ``color`` (destination)."""
+    ORIGIN = "origin"
+    """Back where the cube came from ("put it back" with no place named)."""
+    BUILT = "built"
+    """"that mixed stack", "the stack": the stack an earlier clause built (as a source)."""
+
+
+@dataclass(frozen=True)
+class Place:
+    """A location phrase."""
+
+    kind: PlaceKind
+    """The kind of place."""
+    plate: Plate | None = None
+    """The plate, for ``PLATE``."""
+    zone: Zone | None = None
+    """The zone, for ``ZONE``."""
+    color: Color | None = None
+    """The colour, for ``ON_CUBE``."""
+    plates: tuple[Plate, ...] = ()
+    """The stacks named, for ``STACKS``/``EACH`` ("all three stacks", "the blue and red stacks")."""
+
+    def describe(self) -> str:
+        """A short English name for messages."""
+        if self.kind == PlaceKind.PLATE and self.plate is not None:
+            return self.plate.value
+        if self.kind == PlaceKind.ZONE and self.zone is not None:
+            return f"{self.zone.value} zone"
+        if self.kind == PlaceKind.ON_CUBE and self.color is not None:
+            return f"the {self.color.value} cube"
+        if self.plates:
+            return " and ".join(p.value for p in self.plates)
+        return self.kind.value
+
+
+class RefKind(StrEnum):
+    """How a cube phrase points back to cubes named earlier."""
+
+    IT = "it"
+    """"it", "the same cube", "that same cube", "it again" (one cube)."""
+    THEM = "them"
+    """"them", "those cubes", "those storage cubes", "all three", "each picked cube"."""
+    COLOR = "color"
+    """A bare colour used as a noun ("return blue to blue plane"), or "the green cube" with an antecedent."""
+    STACK = "stack"
+    """"that mixed stack", "it" after a build: the cubes of the stack built last."""
+
+
+@dataclass(frozen=True)
+class Ref:
+    """A back reference."""
+
+    kind: RefKind
+    """How it points back."""
+    color: Color | None = None
+    """For ``COLOR`` (and "the green cube" among "them"): the colour it picks out."""
+    count: int | None = None
+    """A number the antecedent must have ("those two cubes", "all three", "both")."""
+
+
+@dataclass(frozen=True)
+class Cubes:
+    """A phrase naming cubes: how many, which colours, from where, or a reference."""
+
+    text: str
+    """The words of the phrase, for messages."""
+    count: int | None = None
+    """How many; None means all that match."""
+    colors: tuple[Color, ...] = ()
+    """Colours it is limited to (empty: any)."""
+    exclude: tuple[Color, ...] = ()
+    """Colours it excludes ("non-red cubes")."""
+    per_color: bool = False
+    """``count`` cubes of each colour in ``colors`` (or of every colour): "one cube of each color"."""
+    source: Place | None = None
+    """A place written into the phrase ("right-zone cubes", "the storage cubes", "surface cubes")."""
+    top: bool = False
+    """"top cube": the top of a stack."""
+    remaining: bool = False
+    """"the remaining cubes", "all cubes not yet sorted", "any cubes still on the surface"."""
+    exact: bool = False
+    """The count must be every matching cube ("both", "all three"): the scene is checked."""
+    ref: Ref | None = None
+    """Set when the phrase points back instead of selecting."""
+    definite: bool = False
+    """Written with "the" (a candidate for a reference when it has no place)."""
+    split: tuple[tuple[int, Place | None], ...] = ()
+    """A parenthesis splitting the phrase by source: "two green cubes (one from center and one
+    from right)" -> ((1, center), (1, right))."""
+
+    def with_(self, **changes: object) -> Cubes:
+        """A copy with some fields changed."""
+        return replace(self, **changes)
+
+
+class OrderWord(StrEnum):
+    """Order words that qualify a whole clause."""
+
+    IN_THAT_ORDER = "in_that_order"
+    """"in that order", "one after another", "respectively" (the order written)."""
+    REVERSE = "reverse"
+    """"in reverse order" (the reverse of the order the cubes were brought there)."""
+    COLORS = "colors"
+    """"in order blue, green, red" (by colour)."""
+
+
+@dataclass
+class Transfer:
+    """One item of a move-like clause: cubes, and where from / to."""
+
+    cubes: Cubes
+    """Which cubes."""
+    source: Place | None = None
+    """From where ("from the right zone", "from each stack")."""
+    dest: Place | None = None
+    """To where (None: written later in the sentence, or not at all)."""
+    rank: int | None = None
+    """"return blue first and red second": the position written for this item."""
+
+
+@dataclass
+class MoveClause:
+    """Move cubes (move/place/put/stage/unstack/remove/return/pick ... and place)."""
+
+    verb: str
+    """The verb lemma as written (``return`` and ``unstack`` change the defaults)."""
+    items: list[Transfer]
+    """The items, in the order written."""
+    order: OrderWord | None = None
+    """An order word qualifying the clause."""
+    order_colors: tuple[Color, ...] = ()
+    """For ``OrderWord.COLORS``."""
+    immediately: bool = False
+    """"and immediately move it ...": nothing else may come between."""
+    pick_only: bool = False
+    """A pick with no destination ("pick it again from random surface", "unstack one cube
+    from each stack and place ..."): the next clause must say where the cubes go."""
+    put_only: bool = False
+    """A put of cubes already picked ("place it back on red plane", "place each picked cube ...")."""
+    recap: bool = False
+    """Written as "after staging all three, ...": names earlier moves, moves nothing new."""
+    each: tuple[Plate, ...] = ()
+    """The stacks "each" stands for, when the clause names them ("clear the blue and red stacks by ...")."""
+    implicit_dest: bool = False
+    """No destination written and none can follow: in a sorting instruction, the matching plates."""
+
+
+@dataclass
+class SortClause:
+    """Sort cubes onto their colour plates (all of them, or those a phrase names)."""
+
+    cubes: Cubes
+    """Which cubes ("all cubes", "the remaining center cubes", "both red cubes")."""
+    dest: Place | None = None
+    """A destination written ("to matching planes", "to red plane"); must agree with sorting."""
+    plan: list[Clause] = field(default_factory=list)
+    """Clauses that spell out how the sorting goes ("Sort all cubes by color: place two red ...",
+    "..., starting with both center red cubes, then complete ...")."""
+    recap: bool = False
+    """Written as "after sorting, ..." / "after full sorting, ...": a step only if not done yet."""
+
+
+@dataclass
+class StackSpec:
+    """One stack to build."""
+
+    place: Place
+    """Where (a plate)."""
+    colors: tuple[Color, ...]
+    """Bottom -> top."""
+    size: int | None = None
+    """A size written ("a two-cube stack"); checked against ``colors``."""
+
+
+@dataclass
+class BuildClause:
+    """Build one or more stacks in a colour order, one cube per listed colour."""
+
+    stacks: list[StackSpec]
+    """The stacks, in the order written."""
+    count: int | None = None
+    """"Build two mixed stacks:" — checked against ``stacks``."""
+
+
+class NoteKind(StrEnum):
+    """Clauses that restate what the plan does anyway, or forbid more."""
+
+    STOP = "stop"
+    """"stop", "end the plan", "leave all other cubes untouched", "do not perform any unstacking"."""
+    ONE_PER_COLOR = "one_per_color"
+    """"use one cube per color only": what building a stack means here."""
+    SURFACE_ONLY = "surface_only"
+    """"use only surface cubes to build": stacks are built from surface cubes."""
+    GOAL_PER_PLATE = "goal_per_plate"
+    """"finishing with two cubes on each matching color plane": checked on the result."""
+    RESTATE = "restate"
+    """"while keeping final counts correct": says what sorting does anyway."""
+
+
+@dataclass
+class NoteClause:
+    """A clause that adds a check or forbids further moves; it moves nothing itself."""
+
+    kind: NoteKind
+    """Which note."""
+    count: int | None = None
+    """For ``GOAL_PER_PLATE``."""
+
+
+class PickWord(StrEnum):
+    """Which of the matching placements a phrase means."""
+
+    ALL = "all"
+    """"all green placements", "any blue placement", "right-zone cubes"."""
+    FIRST = "first"
+    """"at least one cube from the right zone" (the first such transfer)."""
+    LAST = "last"
+    """"the final placement on each plane"."""
+    NTH = "nth"
+    """"the second red placement" (``n``)."""
+
+
+@dataclass(frozen=True)
+class MoveSel:
+    """A phrase naming some of the placements a plan makes (for order constraints)."""
+
+    colors: tuple[Color, ...] = ()
+    """Placements of cubes of these colours."""
+    source: Place | None = None
+    """Placements of cubes taken from here."""
+    dest: Place | None = None
+    """Placements onto here (``EACH`` with ``plates``: one constraint per plate)."""
+    pick: PickWord = PickWord.ALL
+    """All of them, or the first, last or n-th."""
+    n: int | None = None
+    """For ``NTH``."""
+
+
+@dataclass
+class OrderClause:
+    """ "X before Y": every placement of ``earlier`` precedes every placement of ``later``."""
+
+    earlier: MoveSel
+    """What comes first."""
+    later: MoveSel
+    """What comes after."""
+
+
+class PatternKind(StrEnum):
+    """A shape the sequence of placements must have."""
+
+    ALTERNATE = "alternate"
+    """"alternate destination planes as much as possible"."""
+    MIDDLE = "middle"
+    """"handle all right-zone cubes consecutively in the middle of the sequence, not at the end"."""
+    CONSECUTIVE = "consecutive"
+    """"handle all right-zone cubes consecutively"."""
+
+
+@dataclass
+class PatternClause:
+    """A shape of the placement sequence."""
+
+    kind: PatternKind
+    """Which shape."""
+    moves: MoveSel = field(default_factory=MoveSel)
+    """The placements it is about."""
+
+
+Clause = MoveClause | SortClause | BuildClause | NoteClause | OrderClause | PatternClause
+"""One clause of an instruction."""

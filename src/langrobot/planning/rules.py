@@ -1,0 +1,105 @@
+"""The offline planner: instruction -> task program -> validated plan, with no model and no network.
+
+:class:`RulesPlanner` implements :class:`langrobot.runtime.InstructionPlanner`.
+It parses the instruction with :func:`langrobot.planning.parser.parse_instruction`,
+compiles the program on the current world state, and validates the plan. It
+never raises for a bad instruction: a refusal comes back as the thesis's
+``{"warning": "instruction unclear or invalid: <reason>"}`` plan.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from typing import Any
+
+from langrobot.errors import LangrobotError, PlanningError
+from langrobot.planning.compiler import compile_program
+from langrobot.planning.parser import parse_instruction
+from langrobot.planning.validator import validate_plan
+from langrobot.runtime import JSON, PlanResult
+from langrobot.skills.registry import Registry, load_registry
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
+from langrobot.world.state import WorldState
+
+log = logging.getLogger(__name__)
+
+REFUSAL_PREFIX = "instruction unclear or invalid: "
+"""The thesis's refusal text starts with this."""
+
+
+def refusal_plan(reason: str) -> JSON:
+    """The thesis's refusal plan for a reason (the prefix is added once)."""
+    text = reason if reason.startswith(REFUSAL_PREFIX) else REFUSAL_PREFIX + reason
+    return {"warning": text}
+
+
+def state_from_scene_map(scene_map: JSON) -> WorldState:
+    """A world state from a scene map: a ``WorldState.to_dict()`` form, or a scene file's form."""
+    if "piles" in scene_map:
+        return WorldState.from_dict(scene_map)
+    return WorldState.from_scene(scene_from_dict(scene_map))
+
+
+class RulesPlanner:
+    """Deterministic planner over the cell's vocabulary (see docs/offline-planner.md)."""
+
+    def __init__(self, scene: SceneSpec | None = None, registry: Registry | None = None) -> None:
+        self.scene = scene or DEFAULT_SCENE
+        """The scene planned on when :meth:`plan` gets no scene map."""
+        self.registry = registry or load_registry()
+        """The skill registry plans are checked against."""
+
+    def plan(self, instruction: str, scene_map: JSON | None = None) -> PlanResult:
+        """Plan one instruction on ``scene_map`` (or on the planner's scene)."""
+        started = time.perf_counter()
+        program_json: dict[str, Any] | None = None
+        try:
+            state = (
+                state_from_scene_map(scene_map)
+                if scene_map is not None
+                else WorldState.from_scene(self.scene)
+            )
+        except (LangrobotError, KeyError, TypeError, ValueError) as exc:
+            return self._result(refusal_plan(f"the scene map is invalid: {exc}"), started)
+        try:
+            program = parse_instruction(instruction, state)
+        except PlanningError as exc:
+            log.info("refused %r: %s", instruction, exc)
+            return self._result(refusal_plan(str(exc)), started)
+        program_json = program.to_dict()
+        compiled = compile_program(program, state, self.registry)
+        if not compiled.ok:
+            log.info("refused %r: %s", instruction, compiled.reason)
+            return self._result(
+                refusal_plan(compiled.reason or "the task cannot be planned"), started, program_json
+            )
+        validation = validate_plan(compiled.plan, state, self.registry)
+        if not validation.ok:  # the compiler validates; this is a second, independent check
+            return self._result(
+                refusal_plan(f"the compiled plan does not validate: {validation.message}"),
+                started,
+                program_json,
+                validation.to_dict(),
+            )
+        return self._result(compiled.plan, started, program_json, validation.to_dict())
+
+    @staticmethod
+    def _result(
+        plan: JSON,
+        started: float,
+        program: JSON | None = None,
+        validation: JSON | None = None,
+    ) -> PlanResult:
+        return PlanResult(
+            plan=plan,
+            planner={"name": "rules", "model": None},
+            planning={
+                "attempts": 1,
+                "seconds": round(time.perf_counter() - started, 6),
+                "prompt_tokens": 0,
+                "completion_tokens": 0,
+            },
+            program=program,
+            validation=validation,
+        )
