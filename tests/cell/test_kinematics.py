@@ -114,3 +114,18 @@ def test_line_move_is_vertical() -> None:
     for t in np.linspace(0, m.duration, 30):
         p, _ = forward(m.at(t))
         assert abs(p[0] - 1.2) < 1e-9 and abs(p[1] - 0.3) < 1e-9
+
+
+def test_vertical_moves_respect_joint_limits_everywhere() -> None:
+    from langrobot.cell.trajectory import DEFAULT_CARTESIAN as C
+
+    arm = DEFAULT_ARM
+    for x, y in _grid_points():
+        for z0, z1 in ((0.86, 0.44), (0.44, 0.86)):
+            m = LineMove(x, y, z0, z1, 0.0, C.v_max, C.a_max, C.j_max)
+            dt = 0.002
+            qs = np.array([m.at(t) for t in np.arange(0, m.duration + dt, dt)])
+            v = np.abs(np.diff(qs, axis=0)) / dt
+            a = np.abs(np.diff(qs, 2, axis=0)) / dt**2
+            assert np.all(v <= np.array(arm.v_max) * 1.01)
+            assert np.all(a <= np.array(arm.a_max) * 1.03)

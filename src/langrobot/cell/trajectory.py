@@ -108,18 +108,40 @@ class LineMove:
         self.arm = arm
         solve_ik(x, y, z0, yaw, arm)  # both ends must be reachable
         solve_ik(x, y, z1, yaw, arm)
+        self._traj: Trajectory | None = None
+        self.duration = 0.0
         if abs(z1 - z0) < 1e-9:
-            self._traj = None
-            self.duration = 0.0
             return
+        # plan the height profile; slow it down if a joint would exceed its limits
+        for _ in range(4):
+            self._plan(v_max, a_max, j_max)
+            rv, ra = self._joint_limit_ratios()
+            if rv <= 1.0 and ra <= 1.0:
+                return
+            v_max /= max(rv, 1.0) * 1.02
+            a_max /= max(ra, 1.0) * 1.02
+            j_max /= max(ra, 1.0) * 1.02
+        raise CellError(f"vertical move at ({x:.3f}, {y:.3f}) cannot respect the joint limits")
+
+    def _plan(self, v_max: float, a_max: float, j_max: float) -> None:
         inp = InputParameter(1)
-        inp.current_position = [z0]
-        inp.target_position = [z1]
+        inp.current_position = [self.z0]
+        inp.target_position = [self.z1]
         inp.max_velocity = [v_max]
         inp.max_acceleration = [a_max]
         inp.max_jerk = [j_max]
         self._traj = _solve(inp, 1)
         self.duration = float(self._traj.duration)
+
+    def _joint_limit_ratios(self, samples: int = 120) -> tuple[float, float]:
+        """Largest joint speed and acceleration along the move, as fractions of the limits."""
+        dt = self.duration / samples
+        qs = np.array([self.at(i * dt) for i in range(samples + 1)])
+        v = np.abs(np.diff(qs, axis=0)) / dt
+        a = np.abs(np.diff(qs, 2, axis=0)) / dt**2
+        rv = float((v.max(axis=0) / np.array(self.arm.v_max)).max())
+        ra = float((a.max(axis=0) / np.array(self.arm.a_max)).max())
+        return rv, ra
 
     def z_at(self, t: float) -> float:
         """Tool height at time ``t``."""
