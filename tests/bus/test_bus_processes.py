@@ -45,7 +45,7 @@ def starts(conn) -> Counter:
 def test_planner_executor_and_submit_as_three_processes(conn, procs, bus_env):
     planner, executor = start_services(procs, bus_env)
     ok = subprocess.run(
-        langrobot("submit", GOOD.format("green", "red"), "--json", "--timeout", "60"),
+        langrobot("submit", GOOD.format("green", "red"), "--json", "--follow", "--timeout", "60"),
         env=bus_env,
         capture_output=True,
         text=True,
@@ -55,6 +55,7 @@ def test_planner_executor_and_submit_as_three_processes(conn, procs, bus_env):
     record = json.loads(ok.stdout)
     assert record["status"] == "succeeded"
     assert record["moves"] and record["moves"][0]["to"] == "red plane"
+    assert "step_started 1 TargetedSearch" in ok.stderr  # --follow: live events
 
     refused = subprocess.run(
         langrobot("submit", "dance for me", "--timeout", "60"),

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
 import redis
@@ -196,3 +196,40 @@ def status(conn: Connection) -> JSON:
         except redis.ResponseError:
             out[f"{name}_pending"] = 0
     return out
+
+
+def events_position(conn: Connection) -> str:
+    """The id of the newest event: :func:`follow` from here sees only later ones."""
+    last = conn.client.xrevrange(conn.keys.events, count=1)
+    return last[0][0] if last else "0-0"
+
+
+def follow(
+    conn: Connection, job_id: str, *, after: str = "0-0", timeout: float | None = None
+) -> Iterator[JSON]:
+    """Yield the execution events of ``job_id`` as they arrive, until its
+    ``plan_ended`` event (or ``timeout``; raises :class:`BusTimeout`)."""
+    deadline = None if timeout is None else time.monotonic() + timeout
+    position = after
+    while True:
+        remaining = 1.0 if deadline is None else deadline - time.monotonic()
+        if remaining <= 0:
+            raise BusTimeout(f"job {job_id} did not end within {timeout:g} s")
+        try:
+            reply = conn.client.xread(
+                {conn.keys.events: position}, count=100, block=int(min(remaining, 1.0) * 1000) or 1
+            )
+        except CONNECTION_ERRORS:
+            time.sleep(0.2)
+            with contextlib.suppress(*CONNECTION_ERRORS):
+                conn.reconnect()
+            continue
+        for _stream, items in reply or []:
+            for entry_id, fields in items:
+                position = entry_id
+                if fields.get("id") != job_id:
+                    continue
+                event = {"type": fields.get("type"), **_obj(fields.get("data"))}
+                yield event
+                if fields.get("type") == "plan_ended":
+                    return

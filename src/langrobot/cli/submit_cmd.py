@@ -38,6 +38,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="give up waiting after S seconds (default 600; the job stays queued)",
     )
     p.add_argument("--no-wait", action="store_true", help="print the job id and return")
+    p.add_argument(
+        "--follow", action="store_true", help="print the execution events to stderr as they happen"
+    )
     add_arguments(p)
     p.set_defaults(handler=run)
 
@@ -72,6 +75,17 @@ def format_record(record: dict) -> str:
     return "\n".join(lines)
 
 
+def format_event(event: dict) -> str:
+    kind = event.get("type")
+    if kind in ("step_started", "step_ended"):
+        status = f" {event['status']}" if event.get("status") else ""
+        return f"  {kind} {event.get('step', '')} {event.get('behaviour', '')}{status}"
+    if kind == "move":
+        return f"  move {event.get('cube')}: {event.get('from')} -> {event.get('to')}"
+    detail = {k: v for k, v in event.items() if k not in ("type", "nodes", "blackboard")}
+    return f"  {kind} {json.dumps(detail)}" if detail else f"  {kind}"
+
+
 def run(args: argparse.Namespace) -> int:
     from langrobot.bus import client
 
@@ -91,6 +105,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"langrobot submit: error: {exc}", file=sys.stderr)
         return ExitCode.UNAVAILABLE
     try:
+        position = client.events_position(conn) if args.follow else "0-0"
         job_id = (
             client.submit_plan(conn, raw)
             if raw is not None
@@ -112,6 +127,9 @@ def run(args: argparse.Namespace) -> int:
                 "waiting (start one with `langrobot planner`)",
                 file=sys.stderr,
             )
+        if args.follow:
+            for event in client.follow(conn, job_id, after=position, timeout=args.timeout):
+                print(format_event(event), file=sys.stderr, flush=True)
         record = client.wait_record(conn, job_id, args.timeout)
     except BusError as exc:
         print(f"langrobot submit: error: {exc}", file=sys.stderr)
