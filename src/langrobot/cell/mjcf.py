@@ -135,7 +135,7 @@ def _arm_xml(arm: ArmGeometry, p: SimParams) -> str:
     tq = _mat_to_quat(TOOL_IN_FLANGE)
     cup_r, cup_h = 0.025, 0.03
     holder = arm.tool_length - cup_h
-    orange = "0.95 0.45 0.05 1"
+    white = "0.93 0.93 0.91 1"  # ABB graphite white: never mistaken for a cube colour
     dark = "0.2 0.2 0.2 1"
     fa = arm.d4 - 0.45  # where the axis-4 body starts along the forearm
     cup_margin = ""
@@ -154,20 +154,20 @@ def _arm_xml(arm: ArmGeometry, p: SimParams) -> str:
       <body name="link1" pos="0 0 0" gravcomp="1">
         <inertial pos="0.1 0 0.3" mass="200" diaginertia="10 10 10"/>
         {j("j1", "0 0 1", lim[0])}
-        <geom class="vis" type="cylinder" size="0.28 0.16" pos="0.05 0 0.36" rgba="{orange}"/>
+        <geom class="vis" type="cylinder" size="0.28 0.16" pos="0.05 0 0.36" rgba="{white}"/>
         <body name="link2" pos="{_f(arm.a1, 0, arm.d1)}" gravcomp="1">
           <inertial pos="0 0 0.5" mass="100" diaginertia="10 10 1"/>
           {j("j2", "0 1 0", lim[1])}
-          <geom class="vis" type="capsule" size="0.11" fromto="0 0 0 0 0 {arm.a2:g}" rgba="{orange}"/>
+          <geom class="vis" type="capsule" size="0.11" fromto="0 0 0 0 0 {arm.a2:g}" rgba="{white}"/>
           <body name="link3" pos="0 0 {arm.a2:g}" gravcomp="1">
             <inertial pos="0.3 0 0.15" mass="60" diaginertia="1 5 5"/>
             {j("j3", "0 1 0", lim[2])}
-            <geom class="vis" type="capsule" size="0.10" fromto="0 0 0 0 0 {arm.a3:g}" rgba="{orange}"/>
-            <geom class="vis" type="capsule" size="0.09" fromto="-0.2 0 {arm.a3:g} {fa:g} 0 {arm.a3:g}" rgba="{orange}"/>
+            <geom class="vis" type="capsule" size="0.10" fromto="0 0 0 0 0 {arm.a3:g}" rgba="{white}"/>
+            <geom class="vis" type="capsule" size="0.09" fromto="-0.2 0 {arm.a3:g} {fa:g} 0 {arm.a3:g}" rgba="{white}"/>
             <body name="link4" pos="{_f(fa, 0, arm.a3)}" gravcomp="1">
               <inertial pos="0.2 0 0" mass="20" diaginertia="0.2 1 1"/>
               {j("j4", "1 0 0", lim[3])}
-              <geom class="vis" type="capsule" size="0.07" fromto="0 0 0 {arm.d4 - fa - 0.06:g} 0 0" rgba="{orange}"/>
+              <geom class="vis" type="capsule" size="0.07" fromto="0 0 0 {arm.d4 - fa - 0.06:g} 0 0" rgba="{white}"/>
               <body name="link5" pos="{arm.d4 - fa:g} 0 0" gravcomp="1">
                 <inertial pos="0 0 0" mass="5" diaginertia="0.05 0.05 0.05"/>
                 {j("j5", "0 1 0", lim[4])}
