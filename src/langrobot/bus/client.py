@@ -98,6 +98,7 @@ def wait_record(conn: Connection, job_id: str, timeout: float | None = None) -> 
         try:
             record = get_record(conn, job_id)
             if record is not None:
+                conn.client.delete(conn.keys.reply(job_id))
                 return record
             remaining = 5.0 if deadline is None else deadline - time.monotonic()
             if remaining <= 0:
