@@ -577,10 +577,8 @@ class PlaceCube(Skill):
             "target_loc": self.params.get("target_loc") or self.state.stack_target_loc,
             "sim_time": round(self.ctx.cell.time(), 3),
         }
-        history = list(self.read("stack_history") if "stack_history" in self.spec.reads else [])
-        history.append(entry)
         self.ctx.stack_history.append(entry)
-        self.write("stack_history", self.ctx.stack_history)
+        self.write("stack_history", list(self.ctx.stack_history))
         self.write("picked_up", False)
         self.write_map()
         if source != dest.location:
@@ -601,6 +599,8 @@ class PlaceCube(Skill):
     def dropped(self) -> Status:
         if self.op is not None and not self.op.result.done:
             self.op.cancel()
+        if self.ctx.cell.vacuum():
+            self.ctx.cell.set_vacuum(False)  # a new pick must switch the suction on again
         cube = self.state.held
         color = self.state.color_of(cube)
         policy = self.ctx.recovery
