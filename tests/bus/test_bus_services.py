@@ -223,3 +223,13 @@ def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(tmp_path):
         assert bus.wait(later, 30)["status"] == "succeeded"
         assert client.get_record(conn, first["bus"]["id"])["status"] == "succeeded"
     conn.close()
+
+
+def test_garbage_written_to_the_plans_stream_is_rejected_not_fatal(conn):
+    _, executor = services(conn)
+    executor.start()
+    conn.client.xadd(conn.keys.plans, {"id": "by-hand", "data": "{oops"})
+    assert executor.run_once() == 1
+    record = client.get_record(conn, "by-hand")
+    assert record["status"] == "rejected" and "not valid JSON" in record["message"]
+    executor.close()

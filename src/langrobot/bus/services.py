@@ -106,6 +106,15 @@ class _Service:
                     break
                 delay = min(delay * 2, self.backoff_max)
                 self._reconnect()
+            except redis.ResponseError as exc:
+                if "NOGROUP" not in str(exc):
+                    raise
+                # Redis came back without our streams (no persistence): create them again
+                log.warning("%s: consumer group gone (%s); recreating it", self.name, exc)
+                self._recover = True
+                if stop_event.wait(delay):
+                    break
+                delay = min(delay * 2, self.backoff_max)
         self.close()
 
     def _reconnect(self) -> None:
@@ -446,7 +455,12 @@ class ExecutorService(_Service):
             c.xack(k.plans, EXECUTOR_GROUP, entry_id)
             return None
         source = fields.get("source", m.Source.INSTRUCTION.value)
-        data = m.loads(fields.get("data")) or {}
+        try:
+            data = m.loads(fields.get("data")) or {}
+        except ValueError:
+            data = None
+        if not isinstance(data, dict):  # written by hand? treat it as plan text to validate
+            data = {"raw": fields.get("data") or ""}
         instruction = data.get("instruction")
         result, plan = self._plan_of(source, data)
         bus = {"id": job_id, "source": source, "executor": self.name}
