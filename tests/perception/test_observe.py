@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 from perception_helpers import ground_truth_tops, same_final, stacked_scene
 
+from langrobot.cell.interface import OpStatus
 from langrobot.errors import PerceptionError
 from langrobot.perception import observe, scan
+from langrobot.world.effects import pick, place, resolve_destination, targeted_search
 from langrobot.world.locations import Plate
-from langrobot.world.scene import SceneSpec
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
 from langrobot.world.state import WorldState
 
 N_SCENES = 50
@@ -139,3 +141,36 @@ def test_noise_moves_positions_by_about_the_asked_amount_and_is_seeded(cell):
     assert [c.position for c in observe(frame, cell.layout, rng=random.Random(1)).cubes] == [
         c.position for c in clean.cubes
     ]
+
+
+def test_piles_hidden_by_the_arm_are_kept_and_the_held_cube_is_not_seen(cell):
+    def finish(op) -> None:
+        while op.advance(1.0).status is OpStatus.RUNNING:
+            pass
+        assert op.result.status is OpStatus.SUCCEEDED, op.result.reason
+
+    cell.reset(DEFAULT_SCENE)
+    memory = scan(
+        cell.capture(), WorldState.from_scene(DEFAULT_SCENE, cell.layout), cell.layout
+    ).state
+    cube = targeted_search(memory, None, "right")
+    finish(cell.pick(*memory.pile_of(cube).xy))
+    pick(memory)
+    # the arm holds the cube above the table: the held cube is not taken for a top
+    holding = scan(cell.capture(), memory, cell.layout)
+    assert holding.discrepancies == []
+    assert all(cube not in p.cubes for p in holding.state.piles)
+    dest = resolve_destination(holding.state, "green cube")
+    release = cell.layout.support_z(dest.location) + dest.level * cell.layout.cube_size
+    finish(cell.place(dest.xy[0], dest.xy[1], release))
+    place(holding.state, "green cube")
+    # straight after the place the arm is above the new stack in the center: kept as remembered
+    after = scan(cell.capture(), holding.state, cell.layout)
+    assert f"center: {dest.on_cube}, {cube} at" in " ".join(after.discrepancies)
+    assert all("hidden from the camera; kept as remembered" in n for n in after.discrepancies)
+    assert after.state.pile_of(cube).cubes == [dest.on_cube, cube]
+    finish(cell.go_home())
+    clear = scan(cell.capture(), after.state, cell.layout)
+    assert clear.discrepancies == []
+    assert clear.state.pile_of(cube).cubes == [dest.on_cube, cube]
+    assert same_final(clear.state.final(), cell.ground_truth_final())

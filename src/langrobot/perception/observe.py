@@ -59,11 +59,11 @@ class VisionParams:
     """Hue band of each cube colour (also of the plate of that colour)."""
     storage_hue: HueBand = HueBand(22, 38)
     """Hue band of the yellow storage plate."""
-    cube_min_saturation: int = 150
+    cube_min_saturation: int = 175
     """Cubes are saturated: at least this saturation (0..255)."""
     cube_min_value: int = 60
     """Cube top faces are lit: at least this brightness (0..255)."""
-    plate_saturation: tuple[int, int] = (35, 130)
+    plate_saturation: tuple[int, int] = (30, 165)
     """Saturation range of the pale red, green and blue plates."""
     storage_min_saturation: int = 90
     """The yellow storage plate is at least this saturated."""
