@@ -309,3 +309,16 @@ def test_embedded_server_is_shared_by_processes_and_persists(tmp_path):
         assert c.client.get("p:hello") == "again"
         assert c.embedded.is_running()
     assert not Connection(BusConfig(redis_dir=str(d))).embedded.is_running()
+
+
+def test_sigint_mid_plan_halts_records_and_exits_cleanly(conn, procs, bus_env):
+    _, executor = start_services(procs, bus_env, step_seconds=0.2)
+    job = client.submit_plan(conn, LONG_PLAN)
+    wait_until(lambda: client.current(conn) == job, timeout=60, what="the plan to start")
+    executor.send_signal(signal.SIGINT)
+    assert executor.wait(timeout=20) == 0, executor.stderr.read()
+    record = client.get_record(conn, job)
+    assert record["status"] == "failed"
+    assert record["execution"]["failure_reason"] == "stopped"
+    assert conn.client.get(conn.keys.executor_lock) is None
+    assert conn.client.xpending(conn.keys.plans, "executors")["pending"] == 0
