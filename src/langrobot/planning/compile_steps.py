@@ -33,6 +33,7 @@ from langrobot.world.effects import (
     select_target,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Location, Plate, Zone, plate_for
+from langrobot.world.scene import MAX_STACK_HEIGHT
 from langrobot.world.state import WorldState
 
 
@@ -200,7 +201,7 @@ def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where
     return to.value
 
 
-def _fixed_destination(target_loc: str) -> Location | None:
+def _fixed_destination(target_loc: str) -> Plate | None:
     for plate in Plate:
         if plate.value == target_loc:
             return plate
@@ -229,6 +230,27 @@ def as_move(step: ReturnStep) -> MoveStep:
     )
 
 
+def _check_capacity(world: WorldState, incoming: dict[Plate, int], where: str) -> None:
+    """Refuse early when a step would put more cubes on a plate than it holds."""
+    for plate, n in incoming.items():
+        pile = world.plate_pile(plate)
+        height = len(pile.cubes) if pile else 0
+        if n and height + n > MAX_STACK_HEIGHT:
+            raise StepRefusal(
+                f"{where}: the {plate.value} would hold {height + n} cubes ({height} now, {n} more); "
+                f"a plate stack holds at most {MAX_STACK_HEIGHT}"
+            )
+
+
+def _incoming(world: WorldState, cubes: list[str], target_locs: list[str]) -> dict[Plate, int]:
+    out: dict[Plate, int] = {}
+    for cube, loc in zip(cubes, target_locs, strict=True):
+        plate = _fixed_destination(loc)
+        if plate is not None and world.location_of(cube) != plate:
+            out[plate] = out.get(plate, 0) + 1
+    return out
+
+
 # --- begin -------------------------------------------------------------------------
 
 
@@ -242,6 +264,11 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
             for c in sorted(world.cubes)
             if _matches(step.cubes, c, world, ctx)
             and world.location_of(c) != plate_for(world.color_of(c))
+        )
+        _check_capacity(
+            world,
+            _incoming(world, list(pending), [plate_for(world.color_of(c)).value for c in pending]),
+            where,
         )
         return Run(unit, pending=pending)
     if isinstance(step, ReturnStep):
@@ -267,6 +294,14 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
             if step.order == RefOrder.REVERSE:
                 bound.reverse()
             sequence = tuple(bound[:wanted])
+        if step.count == "all" or step.to not in (Target.MATCHING, Target.ORIGIN):
+            chosen = eligible if step.count == "all" else eligible[:wanted]
+            try:
+                locs = [target_loc_for(step.to, c, world, ctx, where) for c in chosen]
+            except StepRefusal:
+                locs = []
+            if locs:
+                _check_capacity(world, _incoming(world, chosen, locs), where)
         if step.count == "all":
             return Run(unit, pending=tuple(eligible), sequence=sequence)
         return Run(unit, sequence=sequence, count=wanted)
@@ -278,7 +313,8 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
                 f"({', '.join(world.color_of(c).value for c in pile.cubes)}, bottom -> top); "
                 "build on an empty plate, clear it first, or set on_top: true"
             )
-        for color in set(step.order):
+        _check_capacity(world, {step.at: len(step.order)}, where)
+        for color in sorted(set(step.order)):
             need = step.order.count(color)
             have = [
                 c

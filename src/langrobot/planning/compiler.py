@@ -42,6 +42,7 @@ from langrobot.planning.program import (
     CountGoal,
     GroupStep,
     ProgramError,
+    SortStep,
     TaskProgram,
 )
 from langrobot.planning.validator import validate_plan
@@ -60,7 +61,7 @@ __all__ = [
     "compile_program",
 ]
 
-DEFAULT_MAX_NODES = 10_000
+DEFAULT_MAX_NODES = 5_000
 """How many partial plans the search may try in all before it gives up (a refusal)."""
 
 REFUSAL_PREFIX = "instruction unclear or invalid: "
@@ -154,7 +155,11 @@ def _goal_failure(goals: tuple[CountGoal, ...], world: WorldState) -> str | None
 
 class _Search:
     def __init__(
-        self, program: TaskProgram, checker: ConstraintChecker, max_nodes: int, alternate: bool
+        self,
+        program: TaskProgram,
+        checker: ConstraintChecker,
+        max_nodes: int,
+        alternate: bool = False,
     ) -> None:
         self.program = program
         self.checker = checker
@@ -164,7 +169,9 @@ class _Search:
         self.best: tuple[int, str] | None = None
         self.cut_by: dict[int, str] = {}
         """Constraint number -> description, for every constraint that cut a branch."""
-        self.failed: set[Any] | None = None if program.constraints else set()
+        self.constrained = bool(checker.constraints)
+        self.failed: set[Any] | None = None if self.constrained else set()
+        """States known to fail (only without constraints: then the history does not matter)."""
 
     def fail(self, depth: int, message: str, constraint: int | None = None) -> None:
         if constraint is not None:
@@ -260,6 +267,10 @@ class _Search:
         except StepRefusal as exc:
             self.fail(depth, str(exc))
             return None
+        if isinstance(run.unit.step, SortStep) and not self.constrained:
+            # without constraints a sort's order changes nothing that matters: each cube goes
+            # to its own colour's plate, so the plates' colour stacks are the same either way
+            opts = opts[:1]
         if self.alternate and node.transfers:
             last = node.transfers[-1].destination.value
             opts = sorted(opts, key=lambda o: o.target_loc == last)  # stable: others first
@@ -329,6 +340,12 @@ def build_plan(transfers: list[Transfer]) -> dict[str, Any]:
     return {"children": children}
 
 
+def _budget_reason(max_nodes: int, search: _Search) -> str:
+    why = " (the constraints may contradict each other)" if search.constrained else ""
+    best = f"; the furthest attempt failed with: {search.best[1]}" if search.best else ""
+    return f"no plan found within {max_nodes} search steps{why}{best}"
+
+
 def _refuse(state: WorldState, reason: str, started: float, nodes: int) -> CompileResult:
     return CompileResult(
         ok=False,
@@ -361,6 +378,17 @@ def compile_program(
     )
     start.world.selected = None
     nodes = 0
+    if program.constraints:
+        # first without the constraints: a program the world cannot do at all is refused
+        # with the world's reason, without searching every order the constraints allow
+        relaxed = _Search(program, ConstraintChecker(()), max_nodes)
+        try:
+            feasible = relaxed.dfs(start)
+        except _Budget:
+            return _refuse(state, _budget_reason(max_nodes, relaxed), started, relaxed.nodes)
+        nodes += relaxed.nodes
+        if feasible is None:
+            return _refuse(state, relaxed.reason(), started, nodes)
     found: _Node | None = None
     search: _Search | None = None
     # a non-strict alternation is relaxed step by step: fewest repeats first
@@ -370,15 +398,7 @@ def compile_program(
         try:
             found = search.dfs(start)
         except _Budget:
-            nodes += search.nodes
-            best = f"; the furthest attempt failed with: {search.best[1]}" if search.best else ""
-            return _refuse(
-                state,
-                f"no plan found within {max_nodes} search steps (the constraints may contradict "
-                f"each other){best}",
-                started,
-                nodes,
-            )
+            return _refuse(state, _budget_reason(max_nodes, search), started, nodes + search.nodes)
         nodes += search.nodes
         if found is not None or not soft:
             break
