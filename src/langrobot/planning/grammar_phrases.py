@@ -1,0 +1,742 @@
+"""The grammar's phrase rules: primitives, places, cube phrases and transfer items.
+
+:class:`PhraseParser` holds the token list and a cursor and parses the phrases
+clauses are made of; :mod:`langrobot.planning.grammar` adds the clause rules on
+top. Every rule either consumes the words it accounts for and returns a frame,
+or returns None (callers rewind with :meth:`PhraseParser.attempt`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TypeVar
+
+from langrobot.errors import PlanningError
+from langrobot.planning.frames import (
+    Cubes,
+    MoveClause,
+    OrderWord,
+    Place,
+    PlaceKind,
+    Ref,
+    RefKind,
+    Transfer,
+)
+from langrobot.planning.lexicon import Kind, Token
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
+
+T = TypeVar("T")
+
+MOVE_VERBS = frozenset(
+    [
+        "move",
+        "place",
+        "put",
+        "bring",
+        "transfer",
+        "carry",
+        "take",
+        "stage",
+        "return",
+        "unstack",
+        "remove",
+        "unload",
+        "pick",
+        "lift",
+        "grab",
+        "drop",
+        "set",
+        "stack",
+        "restore",
+    ]
+)
+"""Verbs of the move frame: VERB items [from PLACE] [to PLACE]."""
+PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
+"""Verbs that pick without placing unless a destination follows."""
+PUT_VERBS = frozenset({"place", "put", "drop", "set"})
+"""Verbs that may put down cubes picked by the previous clause."""
+UNSTACK_VERBS = frozenset({"unstack", "remove", "unload"})
+"""Verbs that take the top cube of a stack."""
+SORT_VERBS = frozenset({"sort", "organize", "arrange"})
+"""Verbs of the sort frame."""
+DO_VERBS = frozenset({"complete", "perform", "do", "carry", "create", "finish", "make", "start"})
+"""Verbs that take "sorting" as object ("complete full color sorting")."""
+PROCESS_VERBS = frozenset({"finish", "process", "handle", "complete", "do"})
+"""Verbs that, with cubes as object and no destination, mean "sort these"."""
+BUILD_VERBS = frozenset({"build", "create", "make", "construct", "stack"})
+"""Verbs of the build frame."""
+
+_DETS = ("the", "a", "an")
+_POSSESSIVES = ("its", "their", "his", "her")
+LEADS = {
+    "first": "first",
+    "firstly": "first",
+    "then": "then",
+    "next": "then",
+    "finally": "then",
+    "lastly": "then",
+    "afterward": "then",
+    "afterwards": "then",
+    "also": "and",
+    "and": "and",
+    "now": "then",
+}
+_STACK_WORDS = ("stack", "stacks")
+
+
+class GrammarError(PlanningError):
+    """The grammar cannot account for the instruction; ``token`` is where it got stuck."""
+
+    def __init__(self, message: str, token: Token | None = None) -> None:
+        super().__init__(message)
+        self.token = token
+
+
+class PhraseParser:
+    """Phrase rules over one token list (no state survives the parse)."""
+
+    def __init__(self, tokens: list[Token]) -> None:
+        self.t = [tok for tok in tokens if tok.kind != Kind.FILLER]
+        self.i = 0
+        self.stuck = 0
+
+    # --- primitives -------------------------------------------------------------------
+
+    def peek(self, k: int = 0) -> Token | None:
+        j = self.i + k
+        return self.t[j] if j < len(self.t) else None
+
+    def at(self, *words: str, k: int = 0) -> bool:
+        tok = self.peek(k)
+        return tok is not None and tok.text in words
+
+    def take(self, *words: str) -> Token | None:
+        tok = self.peek()
+        if tok is not None and tok.text in words:
+            self.i += 1
+            return tok
+        self.note()
+        return None
+
+    def seq(self, *words: str) -> bool:
+        """Consume exactly this word sequence (each item may be 'a|b' alternatives)."""
+        for k, alts in enumerate(words):
+            if not self.at(*alts.split("|"), k=k):
+                self.stuck = max(self.stuck, self.i + k)
+                return False
+        self.i += len(words)
+        return True
+
+    def opt(self, *words: str) -> bool:
+        return self.take(*words) is not None
+
+    def note(self) -> None:
+        self.stuck = max(self.stuck, self.i)
+
+    def attempt(self, rule: Callable[[], T | None]) -> T | None:
+        """Run a rule; on failure rewind to where it started."""
+        start = self.i
+        out = rule()
+        if out is None:
+            self.note()
+            self.i = start
+        return out
+
+    def end(self) -> bool:
+        return self.i >= len(self.t)
+
+    def kind(self, k: int = 0) -> Kind | None:
+        tok = self.peek(k)
+        return tok.kind if tok else None
+
+    def verb(self, *lemmas: str) -> str | None:
+        tok = self.peek()
+        if tok is not None and tok.verb in lemmas:
+            self.i += 1
+            return tok.verb
+        self.note()
+        return None
+
+    def noun(self, *lemmas: str) -> Token | None:
+        tok = self.peek()
+        if tok is not None and tok.noun in lemmas and tok.kind != Kind.NUMBER:
+            self.i += 1
+            return tok
+        self.note()
+        return None
+
+    def number(self) -> int | None:
+        tok = self.peek()
+        if tok is not None and tok.kind == Kind.NUMBER:
+            self.i += 1
+            return int(tok.value)  # type: ignore[call-overload]
+        self.note()
+        return None
+
+    def color(self) -> Color | None:
+        tok = self.peek()
+        if tok is not None and tok.kind == Kind.COLOR:
+            self.i += 1
+            return tok.value  # type: ignore[return-value]
+        self.note()
+        return None
+
+    def text_from(self, start: int) -> str:
+        return " ".join(tok.text for tok in self.t[start : self.i])
+
+    def stuck_token(self) -> Token | None:
+        return self.t[self.stuck] if self.stuck < len(self.t) else None
+
+    # --- places -------------------------------------------------------------------------
+
+    def plate_noun(self) -> bool:
+        """plane | plate | stack | plane stack | color plane (after a colour word)."""
+        self.opt("color")
+        if self.noun("plane"):
+            self.opt("stack", "stacks")
+            return True
+        return self.take(*_STACK_WORDS) is not None
+
+    def place(self, role: str) -> Place | None:
+        """A location phrase; ``role`` is 'src' or 'dst'."""
+        start = self.i
+        possessive = self.take(*_POSSESSIVES) is not None
+        if not possessive:
+            self.opt(*_DETS)
+        after_det = self.i
+        if self.seq("top", "of"):
+            inner = self.place(role)
+            return inner if inner and inner.kind in (PlaceKind.PLATE, PlaceKind.STACKS) else None
+        if possessive or self.at("matching", "corresponding", "respective", "own"):
+            while self.opt("matching", "corresponding", "respective", "own", "color"):
+                pass
+            if self.noun("plane") or self.take(*_STACK_WORDS):
+                return Place(PlaceKind.MATCHING)
+            return None
+        if self.noun("plane") and self.seq("of", "its|their", "color|own"):
+            return Place(PlaceKind.MATCHING)
+        self.i = after_det
+        if self.opt("random"):
+            self.opt("free")
+            self.opt("surface")
+            self.noun("position")
+            return Place(PlaceKind.RANDOM)
+        if self.at("free") and (self.at("surface", "position", "positions", "spot", "spots", k=1)):
+            self.i += 1
+            self.opt("surface")
+            self.noun("position")
+            return Place(PlaceKind.RANDOM)
+        if self.noun("surface"):
+            if self.at("position", "positions", "spot", "spots"):
+                self.i += 1
+            return Place(PlaceKind.SURFACE)
+        if (
+            self.at("storage")
+            or self.at("yellow")
+            and self.at("plane", "plate", "stack", "area", "planes", k=1)
+        ):
+            self.i += 1
+            if self.at("plane", "plate", "stack", "area", "zone"):
+                self.i += 1
+                self.opt("stack")
+            return Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+        tok = self.peek()
+        if tok is not None and tok.kind == Kind.COLOR:
+            colors = self.color_list()
+            if not colors:
+                return None
+            if len(colors) == 1 and role == "dst" and self.noun("cube"):
+                return Place(PlaceKind.ON_CUBE, color=colors[0])
+            if not self.plate_noun():
+                return None
+            plates = tuple(plate_for(c) for c in colors)
+            if len(plates) == 1:
+                return Place(PlaceKind.PLATE, plate=plates[0])
+            return Place(PlaceKind.STACKS, plates=plates)
+        if tok is not None and tok.kind == Kind.ZONE:
+            self.i += 1
+            self.opt("zone", "area", "side")
+            return Place(PlaceKind.ZONE, zone=tok.value)  # type: ignore[arg-type]
+        if self.at("top", "bottom"):
+            word = self.peek()
+            assert word is not None
+            zone = Zone.TOP if word.text == "top" else Zone.BOTTOM
+            if self.at("zone", "area", k=1):
+                self.i += 2
+                return Place(PlaceKind.ZONE, zone=zone)
+            if role == "src" and (self.peek(1) is None or self.at(",", ".", ";", "to", "and", k=1)):
+                self.i += 1
+                return Place(PlaceKind.ZONE, zone=zone)
+            return None
+        if self.opt("each"):
+            if self.seq("of", "the"):
+                pass
+            self.opt("color")
+            self.take(*_STACK_WORDS, "plane", "planes")
+            return Place(PlaceKind.EACH)
+        if self.at("that", "this", "the") or self.i > start:
+            self.opt("that", "this", "the")
+            if self.opt("mixed", "temporary", "intermediate", "built"):
+                while self.opt("mixed", "temporary", "intermediate", "built"):
+                    pass
+                if self.take("stack"):
+                    if self.at("in", "on") and self.attempt(lambda: self.place_after_in()):
+                        pass
+                    return Place(PlaceKind.BUILT)
+                return None
+        self.i = start
+        self.opt(*_DETS)
+        n = None
+        n = self.number() if self.opt("all") else self.number()
+        self.opt("color", "plate")
+        if self.take("stacks") or (n is None and self.take("stack")):
+            if n is not None and n != 3:
+                return None
+            return Place(PlaceKind.STACKS, plates=COLOR_PLATES)
+        self.i = start
+        return None
+
+    def place_after_in(self) -> Place | None:
+        if not self.take("in", "on"):
+            return None
+        return self.place("src")
+
+    def color_list(self, allow_then: bool = False) -> tuple[Color, ...]:
+        """COLOR ((, | and | , and | then | or) COLOR)*."""
+        first = self.color()
+        if first is None:
+            return ()
+        out = [first]
+        while True:
+            start = self.i
+            seps = 0
+            while self.take(",", "and", "or", *(("then", "followed") if allow_then else ())):
+                seps += 1
+                self.opt("by")
+            nxt = self.color() if seps else None
+            if nxt is None:
+                self.i = start
+                break
+            out.append(nxt)
+        return tuple(out)
+
+    # --- cube phrases -----------------------------------------------------------------
+
+    def cubes(self) -> Cubes | None:
+        """A cube phrase: a reference or a selection."""
+        return self.attempt(self.reference) or self.attempt(self.selection)
+
+    def reference(self) -> Cubes | None:
+        start = self.i
+        if self.opt("it"):
+            return Cubes("it", ref=Ref(RefKind.IT))
+        if self.opt("them"):
+            return Cubes("them", ref=Ref(RefKind.THEM))
+        if self.at("both") and not self.at_noun_phrase(1):
+            self.i += 1
+            self.seq("of", "them")
+            return Cubes("both", ref=Ref(RefKind.THEM, count=2))
+        if self.at("all") and self.kind(1) == Kind.NUMBER and not self.at_noun_phrase(2):
+            self.i += 1
+            n = self.number()
+            self.opt("of")
+            self.opt("them")
+            return Cubes(self.text_from(start), ref=Ref(RefKind.THEM, count=n))
+        if self.seq("all", "of", "them"):
+            return Cubes("all of them", ref=Ref(RefKind.THEM))
+        if self.at("that", "this", "those", "these") or (self.at("the") and self.at("same", k=1)):
+            det = self.peek().text  # type: ignore[union-attr]
+            self.i += 1
+            same = self.opt("same")
+            n = self.number()
+            color = self.color()
+            source = None
+            if self.opt("storage"):
+                source = Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+            while self.opt("picked", "removed", "staged", "unstacked", "moved"):
+                pass
+            head = self.noun("cube", "one")
+            if head is None:
+                return None
+            plural = det in ("those", "these") or head.plural or (n or 1) > 1
+            if det == "the" and not same:
+                return None
+            return Cubes(
+                self.text_from(start),
+                ref=Ref(RefKind.THEM if plural else RefKind.IT, color=color, count=n),
+                source=source,
+            )
+        self.i = start
+        if self.at("each", "every", "all", "the") and self.at(
+            "picked", "removed", "staged", "unstacked", k=1
+        ):
+            self.i += 2
+            self.noun("cube", "one")
+            return Cubes(self.text_from(start), ref=Ref(RefKind.THEM))
+        if (
+            self.at("all", "the")
+            and self.kind(1) == Kind.NUMBER
+            and self.at("picked", "removed", "staged", "unstacked", k=2)
+        ):
+            self.i += 1
+            n = self.number()
+            self.i += 1
+            self.noun("cube", "one")
+            return Cubes(self.text_from(start), ref=Ref(RefKind.THEM, count=n))
+        # a bare colour used as a noun: "return blue to blue plane"
+        self.opt("the")
+        self.opt("only")
+        tok = self.peek()
+        if tok is not None and tok.kind == Kind.COLOR and not self.at_noun_phrase(1):
+            nxt = self.peek(1)
+            if (
+                nxt is None
+                or nxt.kind in (Kind.PUNCT, Kind.ORDINAL)
+                or nxt.text
+                in (
+                    "to",
+                    "onto",
+                    "into",
+                    "back",
+                    "and",
+                    "then",
+                    "from",
+                    "on",
+                    "first",
+                    "last",
+                )
+            ):
+                self.i += 1
+                return Cubes(tok.text, ref=Ref(RefKind.COLOR, color=tok.value))  # type: ignore[arg-type]
+        return None
+
+    def at_noun_phrase(self, k: int) -> bool:
+        """True when the token at offset ``k`` continues a noun phrase (adjective or noun)."""
+        tok = self.peek(k)
+        if tok is None:
+            return False
+        if tok.kind in (Kind.COLOR, Kind.ZONE):
+            nxt = self.peek(k + 1)
+            return nxt is not None and (
+                nxt.noun in ("cube", "zone", "area", "plane", "stack", "one")
+                or nxt.kind in (Kind.COLOR, Kind.ZONE)
+                or nxt.text in ("top", "and", ",", "non")
+            )
+        return tok.noun in ("cube", "one") or tok.text in (
+            "picked",
+            "removed",
+            "staged",
+            "unstacked",
+            "top",
+            "remaining",
+            "non",
+            "storage",
+            "surface",
+            "other",
+            "center",
+        )
+
+    def selection(self) -> Cubes | None:
+        start = self.i
+        count: int | None = None
+        exact = False
+        definite = False
+        remaining = False
+        per_color = False
+        quantified = False
+        self.opt("only")
+        if self.opt("the"):
+            definite = True
+        elif self.opt("a", "an"):
+            count = 1
+        self.opt("only")
+        if self.seq("at", "least"):
+            count = self.number()
+            if count is None:
+                return None
+        elif self.opt("all", "every", "each", "any"):
+            quantified = True
+            word = self.t[self.i - 1].text
+            self.seq("of", "the")
+            self.opt("the")
+            n = self.number()
+            if n is not None:
+                count, exact = n, True
+            elif word == "each":
+                count = None
+        elif self.opt("both"):
+            self.seq("of", "the")
+            count, exact = 2, True
+        else:
+            n = self.number()
+            if n is not None:
+                count = n
+                if definite:
+                    exact = True
+        if self.seq("of", "each|every", "color"):
+            return Cubes(self.text_from(start), count=count or 1, per_color=True)
+        colors: list[Color] = []
+        exclude: list[Color] = []
+        source: Place | None = None
+        top = False
+        has_adj = False
+        while True:
+            tok = self.peek()
+            if tok is None:
+                break
+            if tok.kind == Kind.COLOR:
+                # a colour before plane/stack is a place, not an adjective
+                save = self.i
+                group = self.color_list()
+                if self.at("plane", "planes", "plate", "plates", "stack", "stacks"):
+                    self.i = save
+                    break
+                colors.extend(group)
+                has_adj = True
+                continue
+            if self.seq("non", "color") or tok.text == "non":
+                if tok.text == "non":
+                    self.i += 1
+                    c = self.color()
+                    if c is None:
+                        return None
+                    exclude.append(c)
+                has_adj = True
+                continue
+            if tok.text == "top" and not self.at("zone", "area", k=1):
+                self.i += 1
+                top = True
+                has_adj = True
+                continue
+            if tok.text in ("remaining", "other", "rest"):
+                self.i += 1
+                remaining = True
+                has_adj = True
+                continue
+            if tok.kind == Kind.NUMBER and count is None and has_adj:
+                self.i += 1
+                count = int(tok.value)  # type: ignore[call-overload]
+                exact = definite
+                continue
+            if tok.kind == Kind.ZONE or (tok.text in ("top", "bottom")):
+                self.i += 1
+                zone = tok.value if tok.kind == Kind.ZONE else Zone(tok.text)
+                self.opt("zone", "area")
+                source = Place(PlaceKind.ZONE, zone=zone)  # type: ignore[arg-type]
+                has_adj = True
+                continue
+            if tok.text == "storage":
+                self.i += 1
+                self.opt("area", "plane")
+                source = Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+                has_adj = True
+                continue
+            if tok.text == "surface" and self.at("cube", "cubes", k=1):
+                self.i += 1
+                source = Place(PlaceKind.SURFACE)
+                has_adj = True
+                continue
+            break
+        head = self.noun("cube", "one")
+        # headless: "one from green stack", "one red and one green cube", "two on the left"
+        headless_ok = count is not None and (
+            bool(colors) or self.at("from", "of", "to", "on", "in")
+        )
+        if head is None and not headless_ok:
+            return None
+        if head is not None and head.text == "one" and not has_adj and count is None:
+            return None
+        if self.seq("of", "each|every", "color") or self.seq("per", "color"):
+            per_color = True
+            count = count or 1
+        if (
+            count is None
+            and head is not None
+            and not head.plural
+            and not exact
+            and not quantified
+            and not remaining
+        ):
+            count = 1
+        if self.seq("not", "yet", "sorted") or self.seq("not", "sorted", "yet"):
+            remaining = True
+        elif self.seq("still|left", "on", "the", "surface") or self.seq(
+            "still|left", "on", "surface"
+        ):
+            remaining = True
+            source = Place(PlaceKind.SURFACE)
+        elif self.seq("that", "remain") or self.opt("left"):
+            remaining = True
+        elif self.at("in", "on", "at"):
+            save = self.i
+            self.i += 1
+            where = self.place("src")
+            if where is not None and where.kind in (PlaceKind.ZONE, PlaceKind.SURFACE):
+                source = where
+            else:
+                self.i = save
+        return Cubes(
+            self.text_from(start),
+            count=count,
+            colors=tuple(dict.fromkeys(colors)),
+            exclude=tuple(exclude),
+            per_color=per_color,
+            source=source,
+            top=top,
+            remaining=remaining,
+            exact=exact,
+            definite=definite,
+        )
+
+    def transfer(self, verb: str) -> Transfer | None:
+        cubes = self.cubes()
+        if cubes is None and verb in UNSTACK_VERBS:
+            where = self.attempt(lambda: self.place("src"))
+            if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
+                return None
+            item = Transfer(Cubes(where.describe(), count=1, top=True), source=where)
+        elif cubes is None:
+            return None
+        else:
+            item = Transfer(cubes)
+        self.prepositions(item)
+        if self.at("("):
+            return self.parenthetical(item, verb)
+        return item
+
+    def prepositions(self, item: Transfer) -> None:
+        while True:
+            start = self.i
+            if self.order_words(None):
+                self.i = start
+                return
+            if self.take("from", "off") or self.seq("out", "of"):
+                where = self.place("src")
+                if where is None or item.source is not None:
+                    self.i = start
+                    return
+                item.source = where
+                continue
+            back = self.opt("back")
+            if self.take("to", "onto", "into", "on", "in", "at") or self.seq("on", "top", "of"):
+                where = self.place("dst")
+                if where is None or item.dest is not None:
+                    self.i = start
+                    return
+                item.dest = where
+                continue
+            if back:
+                if item.dest is None:
+                    item.dest = Place(PlaceKind.ORIGIN)
+                continue
+            tok = self.peek()
+            if (
+                tok is not None
+                and tok.kind == Kind.ORDINAL
+                and tok.text != "first"
+                or self.at("first", "last")
+            ):
+                nxt = self.peek(1)
+                if (
+                    nxt is not None
+                    and nxt.kind in (Kind.NOUN, Kind.COLOR, Kind.VERB)
+                    and not (tok and tok.text == "first" and nxt.kind == Kind.VERB)
+                ):
+                    return
+                self.i += 1
+                item.rank = {"first": 1, "second": 2, "third": 3, "last": 99}.get(tok.text, 1)  # type: ignore[union-attr]
+                continue
+            return
+
+    def parenthetical(self, item: Transfer, verb: str) -> Transfer | None:
+        """ "(both from center)" or "(one from center and one from right)"."""
+        start = self.i
+        self.take("(")
+        if self.opt("both", "all", "each"):
+            if not self.take("from"):
+                self.i = start
+                return item
+            where = self.place("src")
+            if where is None or not self.take(")"):
+                return None
+            item.source = where
+            return item
+        subs: list[Transfer] = []
+        while True:
+            n = self.number()
+            if n is None:
+                return None
+            self.noun("cube")
+            sub = Transfer(Cubes(f"{n}", count=n))
+            self.prepositions(sub)
+            subs.append(sub)
+            if self.take(")"):
+                break
+            if not self.take(",", "and"):
+                return None
+            self.opt("and")
+        total = sum(s.cubes.count or 0 for s in subs)
+        if item.cubes.count is not None and total != item.cubes.count:
+            raise GrammarError(
+                f"the parenthesis splits {item.cubes.text!r} into {total} cubes, "
+                f"but the phrase names {item.cubes.count}",
+                self.t[start],
+            )
+        item.cubes = item.cubes.with_(split=tuple((s.cubes.count, s.source) for s in subs))  # type: ignore[call-arg]
+        return item
+
+    def order_words(self, clause: MoveClause | None) -> bool:
+        """ "in that order", "in reverse order", "in order blue, green, red", "one after another"."""
+        start = self.i
+        if (
+            self.seq("in", "that|this|the", "order")
+            and not self.at(":")
+            or self.opt("respectively")
+        ):
+            if self.at("from") or (self.kind() == Kind.COLOR):
+                self.i = start
+            else:
+                if clause:
+                    clause.order = OrderWord.IN_THAT_ORDER
+                return True
+        self.i = start
+        if self.seq("in", "same", "order"):
+            if clause:
+                clause.order = OrderWord.IN_THAT_ORDER
+            return True
+        if self.seq("one", "after", "another") or self.seq("one", "by", "one"):
+            if clause and clause.order is None:
+                clause.order = OrderWord.IN_THAT_ORDER
+            return True
+        self.i = start
+        if self.take("in"):
+            self.opt("the")
+            if self.opt("reverse", "reversed", "opposite") and self.take("order"):
+                if clause:
+                    clause.order = OrderWord.REVERSE
+                return True
+        self.i = start
+        if self.take("in"):
+            self.opt("the")
+            if self.take("order"):
+                self.opt(":")
+                colors = self.color_list(allow_then=True)
+                if len(colors) >= 2:
+                    if clause:
+                        clause.order = OrderWord.COLORS
+                        clause.order_colors = colors
+                    return True
+        self.i = start
+        return False
+
+    @staticmethod
+    def distribute(items: list[Transfer]) -> None:
+        """A source or destination written once at the end applies to earlier items without one."""
+        for attr in ("dest", "source"):
+            later = None
+            for it in reversed(items):
+                value = getattr(it, attr)
+                if value is not None:
+                    later = value
+                elif later is not None and not (attr == "source" and it.cubes.ref is not None):
+                    setattr(it, attr, later)
