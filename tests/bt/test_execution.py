@@ -192,7 +192,9 @@ def test_stop_halts_within_one_tick_and_the_cube_stays_held(make_executor):
     assert record["execution"]["failed_behaviour"] == "PlaceCube"
     assert record["execution"]["holding"] == "green-1"
     assert ex.cell.holding()
-    assert "stopped" in record["message"]
+    assert record["message"] == (
+        "stopped during step 4 PlaceCube(target_loc=red plane); green-1 is still on the suction cup"
+    )
     assert "PlaceCube" in ex.last_tree_text and "[*]" in ex.last_tree_text
     t = ex.cell.time()
     assert record["execution"]["sim_seconds"] == pytest.approx(t, abs=1e-3)
@@ -275,3 +277,22 @@ def test_events_and_ticks_report_every_node(make_executor):
             "to": "red plane",
         }
     ]
+
+
+def test_a_stop_before_the_first_tick_moves_nothing(make_executor):
+    ex = make_executor()
+    t0 = ex.cell.time()
+    watch = Watch(stop_when=lambda info: True)
+    watch.ticks.append({"tick": 0, "nodes": [], "blackboard": {}})  # ask to stop at once
+    record = ex.execute(plan(SCAN, move("green", "center", "red plane")), hooks=watch.hooks())
+    assert record["status"] == "failed" and record["execution"]["failure_reason"] == "stopped"
+    assert record["message"] == "stopped before the first tick"
+    assert record["execution"]["bt_steps"] == 0 and ex.cell.time() == t0
+
+
+def test_plans_run_with_perception_noise(make_executor):
+    ex = make_executor(noise_mm=3.0)
+    p = json.loads((EXAMPLES / "c1_t01_sort_by_color.json").read_text())
+    record = ex.execute(p)
+    assert record["status"] == "succeeded", record["message"]
+    assert finals_agree(record["final"], record["validation"]["predicted_final"])

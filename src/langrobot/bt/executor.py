@@ -271,11 +271,18 @@ class SimExecutor:
                 if running is not None:
                     execution["failed_behaviour"] = running.skill_name
                     execution["failed_step"] = running.index
-                record["message"] = (
-                    f"stopped at step {where}"
-                    if stopped
-                    else f"the run exceeded {self.max_sim_seconds:g} s of simulated time at {where}"
-                )
+                if stopped:
+                    record["message"] = (
+                        f"stopped during step {running.name}"
+                        if running is not None
+                        else "stopped before the first tick"
+                    )
+                else:
+                    record["message"] = (
+                        f"the run exceeded {self.max_sim_seconds:g} s of simulated time at {where}"
+                    )
+                if self.memory.state.held is not None:
+                    record["message"] += f"; {self.memory.state.held} is still on the suction cup"
                 root.stop(Status.INVALID)  # halt: the arm stops where it is, the vacuum stays
                 emit({"type": "halted", "reason": why.value, "step": execution["failed_step"]})
             else:
