@@ -349,3 +349,87 @@ def test_compile_json_turns_a_malformed_program_into_a_refusal():
         '{"steps": [{"op": "stack", "at": "red plane", "order": ["green", "red"]}]}', state
     )
     assert good.ok and good.predicted.final()["red plane"] == ["green", "red"]
+
+
+def test_sorting_a_colour_the_scene_does_not_have_is_refused():
+    state = state_of({"center": ["green", "blue"]})
+    refused = compile_json({"steps": [{"op": "sort", "cubes": {"colors": ["red"]}}]}, state)
+    assert not refused.ok and "no red cube in the scene" in refused.reason
+    assert "green, blue" in refused.reason or "blue, green" in refused.reason
+    # a colour that is there but already sorted is simply nothing to do
+    done = state_of({"green plane": ["green"]})
+    noop = compile_json({"steps": [{"op": "sort", "cubes": {"colors": ["green"]}}]}, done)
+    assert (
+        noop.ok
+        and noop.plan == {"children": [{"behaviour": "ScanSearchArea"}]}
+        and noop.transfers == []
+    )
+
+
+def test_plate_capacity_is_checked_before_searching():
+    state = state_of(
+        {"center": ["red", "red", "red"], "left": ["red", "red"], "red plane": ["red", "green"]}
+    )
+    result = compile_json(
+        {
+            "steps": [
+                {"op": "move", "count": "all", "cubes": {"from": ["surface"]}, "to": "red plane"}
+            ]
+        },
+        state,
+    )
+    assert not result.ok and "would hold 7 cubes" in result.reason and result.nodes <= 2
+
+
+def test_a_program_the_world_cannot_do_is_refused_with_the_worlds_reason_despite_constraints():
+    data = {
+        "steps": [{"op": "sort"}, {"op": "stack", "at": "storage area", "order": ["red"]}],
+        "constraints": [
+            {"kind": "alternate", "strict": True},
+            {"kind": "order", "groups": [{"colors": ["blue"]}, {"colors": ["red"]}]},
+        ],
+    }
+    result = compile_json(data)
+    assert not result.ok
+    assert (
+        result.reason.startswith("step 2 (stack on storage area)") and "red cube" in result.reason
+    )
+    assert result.nodes < 100
+
+
+def test_a_sort_clears_plates_before_placing_on_them():
+    # the red plate holds green under blue: both must leave before a red cube goes there
+    state = state_of(
+        {"red plane": ["green", "blue"], "bottom": ["red", "red"], "right": ["green"]}, seed=3
+    )
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert result.ok, result.reason
+    order = [t.cube for t in result.transfers]
+    assert (
+        order.index("blue-1")
+        < order.index("green-1")
+        < min(order.index("red-1"), order.index("red-2"))
+    )
+    assert result.predicted.final()["red plane"] == ["red", "red"]
+    replay_checks_targets(result, state)
+
+
+def test_a_sort_that_would_bury_a_cube_it_must_sort_is_refused():
+    state = state_of({"red plane": ["blue"], "blue plane": ["red"]})
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert (
+        not result.ok
+        and "would bury" in result.reason
+        and "clear those plates first" in result.reason
+    )
+    # with a plan that clears one plate first it works
+    cleared = compile_json(
+        {
+            "steps": [
+                {"op": "unstack", "from": ["blue plane"], "to": "storage area"},
+                {"op": "sort"},
+            ]
+        },
+        state,
+    )
+    assert cleared.ok and cleared.predicted.final()["red plane"] == ["red"]

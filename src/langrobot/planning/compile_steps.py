@@ -259,6 +259,15 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
     step = unit.step
     where = unit.where
     if isinstance(step, SortStep):
+        missing = [
+            c for c in step.cubes.colors if c not in {world.color_of(x) for x in world.cubes}
+        ]
+        if missing and len(missing) == len(step.cubes.colors):
+            have = sorted({world.color_of(x).value for x in world.cubes})
+            raise StepRefusal(
+                f"{where}: there is no {'/'.join(c.value for c in missing)} cube in the scene "
+                f"(colours present: {', '.join(have) or 'none'})"
+            )
         pending = tuple(
             c
             for c in sorted(world.cubes)
@@ -396,7 +405,23 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
         if not cands:
             notes = "; ".join(_covered_note(world, c) for c in run.pending)
             raise StepRefusal(f"{where}: no cube left to sort can be picked: {notes}")
-        wanted = [(c, plate_for(world.color_of(c)).value) for c in cands]
+        # a cube placed on a plate that still holds a cube to sort would bury that cube for
+        # good (a sort moves each cube once), so only "safe" placements are options
+        burying = {
+            plate: [c for c in world.stack(plate) if c in run.pending] for plate in COLOR_PLATES
+        }
+        safe = [c for c in cands if not burying[plate_for(world.color_of(c))]]
+        if not safe:
+            notes = "; ".join(
+                f"{c} onto the {plate_for(world.color_of(c)).value} would bury "
+                f"{', '.join(burying[plate_for(world.color_of(c))])}"
+                for c in cands
+            )
+            raise StepRefusal(
+                f"{where}: every remaining cube would bury another cube that must be sorted: "
+                f"{notes}; clear those plates first (move the cubes to the storage area or random)"
+            )
+        wanted = [(c, plate_for(world.color_of(c)).value) for c in safe]
     elif move is not None:
         if run.sequence is not None:
             cube = run.sequence[len(run.moved)]
