@@ -7,7 +7,9 @@ the world model resolves a random legal destination, the cell places it there,
 and the memory is updated with the model's pick/place. At the end the memory
 must equal the simulator's ground truth, and a last scan must agree with both.
 
-The default suite runs :data:`DEFAULT_SEQUENCES` sequences; ``LANGROBOT_FULL=1``
+A second test replays :data:`NOISY_SEQUENCES` sequences with 3 mm of added
+position noise (the picks and places then use noisy x/y). The default suite
+runs :data:`DEFAULT_SEQUENCES` sequences; ``LANGROBOT_FULL=1``
 runs all :data:`FULL_SEQUENCES` (see docs/perception.md for both run times).
 """
 
@@ -35,6 +37,7 @@ from langrobot.world.state import WorldState
 
 FULL_SEQUENCES = 100
 DEFAULT_SEQUENCES = 50
+NOISY_SEQUENCES = 5
 MOVES = 10
 SEQUENCES = FULL_SEQUENCES if os.environ.get("LANGROBOT_FULL") == "1" else DEFAULT_SEQUENCES
 
@@ -70,50 +73,61 @@ def run(cell, actor, op) -> None:
     assert op.result.status is OpStatus.SUCCEEDED, f"{actor}: {op.result.reason}"
 
 
-def test_world_model_and_simulator_agree_on_random_move_sequences(cell):
+def play(cell, index: int, noise_mm: float = 0.0) -> None:
+    """Sequence ``index``: MOVES random legal moves in both the model and the simulator."""
     layout = cell.layout
+    scene = sequence_scene(index)
+    cell.reset(scene)
+    rng = random.Random(index)
+    noise = random.Random(f"noise:{index}")
+    memory = WorldState.from_scene(scene, layout)
+    for move in range(MOVES):
+        where = f"sequence {index}, move {move}"
+        run(cell, where, cell.go_home())
+        result = scan(cell.capture(), memory, layout, noise_mm=noise_mm, rng=noise)
+        assert result.discrepancies == [], where
+        state = result.state
+        exposed = sorted(c for c, _ in state.exposed())
+        wanted = rng.choice(exposed)
+        color, zone = state.color_of(wanted), search_zone_of(state.location_of(wanted))
+        cube = select_target(state, color, zone)
+        state.selected = cube
+        x, y = state.pile_of(cube).xy
+        run(cell, f"{where}: pick {cube}", cell.pick(x, y))
+        pick(state)
+        options = DESTINATIONS[:]
+        rng.shuffle(options)
+        for target in options:
+            try:
+                dest = resolve_destination(state, target)
+            except SkillFailure:
+                continue
+            break
+        else:
+            pytest.fail(f"{where}: no legal destination")
+        release_z = layout.support_z(dest.location) + dest.level * layout.cube_size
+        run(
+            cell,
+            f"{where}: place {cube} on {target}",
+            cell.place(dest.xy[0], dest.xy[1], release_z),
+        )
+        place(state, target)
+        memory = state
+        assert same_final(memory.final(), cell.ground_truth_final()), (
+            f"{where}: {cube} to {target}: model {memory.final()} "
+            f"simulator {cell.ground_truth_final()}"
+        )
+    run(cell, f"sequence {index}: home", cell.go_home())
+    last = scan(cell.capture(), memory, layout)
+    assert last.discrepancies == [], index
+    assert same_final(last.state.final(), cell.ground_truth_final()), index
+
+
+def test_world_model_and_simulator_agree_on_random_move_sequences(cell):
     for index in range(SEQUENCES):
-        scene = sequence_scene(index)
-        cell.reset(scene)
-        rng = random.Random(index)
-        memory = WorldState.from_scene(scene, layout)
-        for move in range(MOVES):
-            where = f"sequence {index}, move {move}"
-            run(cell, where, cell.go_home())
-            result = scan(cell.capture(), memory, layout)
-            assert result.discrepancies == [], where
-            state = result.state
-            exposed = sorted(c for c, _ in state.exposed())
-            wanted = rng.choice(exposed)
-            color, zone = state.color_of(wanted), search_zone_of(state.location_of(wanted))
-            cube = select_target(state, color, zone)
-            state.selected = cube
-            x, y = state.pile_of(cube).xy
-            run(cell, f"{where}: pick {cube}", cell.pick(x, y))
-            pick(state)
-            options = DESTINATIONS[:]
-            rng.shuffle(options)
-            for target in options:
-                try:
-                    dest = resolve_destination(state, target)
-                except SkillFailure:
-                    continue
-                break
-            else:
-                pytest.fail(f"{where}: no legal destination")
-            release_z = layout.support_z(dest.location) + dest.level * layout.cube_size
-            run(
-                cell,
-                f"{where}: place {cube} on {target}",
-                cell.place(dest.xy[0], dest.xy[1], release_z),
-            )
-            place(state, target)
-            memory = state
-            assert same_final(memory.final(), cell.ground_truth_final()), (
-                f"{where}: {cube} to {target}: model {memory.final()} "
-                f"simulator {cell.ground_truth_final()}"
-            )
-        run(cell, f"sequence {index}: home", cell.go_home())
-        last = scan(cell.capture(), memory, layout)
-        assert last.discrepancies == [], index
-        assert same_final(last.state.final(), cell.ground_truth_final()), index
+        play(cell, index)
+
+
+def test_they_still_agree_with_3_mm_of_perception_noise(cell):
+    for index in range(NOISY_SEQUENCES):
+        play(cell, index, noise_mm=3.0)
