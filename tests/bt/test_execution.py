@@ -90,6 +90,8 @@ INVALID = [
         ["step 4 PlaceCube", "target_loc='sky'"],
     ),
     ('{"children": [{"behaviour": "ScanSearchArea"},', ["not valid JSON"]),
+    ([{"behaviour": "ScanSearchArea"}], ["a plan is a JSON object"]),
+    ({"children": []}, ["non-empty list"]),
     (
         plan(SCAN, {"behaviour": "PlaceCube", "target_loc": "red plane"}),
         ["step 2 PlaceCube", "nothing is held"],

@@ -183,6 +183,10 @@ class SimExecutor:
         try:
             if not isinstance(plan, dict):
                 try:
+                    if not isinstance(plan, str | bytes):
+                        raise ValueError(
+                            'a plan is a JSON object: {"children": [...]} or {"warning": "..."}'
+                        )
                     plan = parse_plan(plan)
                 except ValueError as exc:
                     return self._rejected(record, str(exc), None, wall0, sim0, moves0)
