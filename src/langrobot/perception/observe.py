@@ -162,14 +162,13 @@ def _components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, np.ndarr
     return cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
 
 
-def _order_key(layout: CellLayout):
-    rank = {loc: i for i, loc in enumerate(ALL_LOCATIONS)}
+_RANK = {loc: i for i, loc in enumerate(ALL_LOCATIONS)}
 
-    def key(c: SeenCube) -> tuple[int, float, float]:
-        x, y, _ = c.position
-        return (rank[c.location], round(math.hypot(x, y), 6), -y)
 
-    return key
+def _order_key(c: SeenCube) -> tuple[int, float, float]:
+    """Plates first (run-record order), then nearest to the robot base, then +y first."""
+    x, y, _ = c.position
+    return (_RANK[c.location], round(math.hypot(x, y), 6), -y)
 
 
 def observe(
@@ -260,7 +259,7 @@ def observe(
         p = frame.pixel_to_world(float(u), float(vv), d)
         plates.append(SeenPlate(plate, (float(p[0]), float(p[1]), float(p[2])), (u, vv), area))
 
-    cubes.sort(key=_order_key(layout))
+    cubes.sort(key=_order_key)
     if noise_mm > 0:
         gen = rng if rng is not None else random.Random(0)
         sigma = noise_mm / 1000.0

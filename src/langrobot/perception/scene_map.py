@@ -23,13 +23,16 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from langrobot.errors import LangrobotError, PerceptionError
 from langrobot.perception.observe import SeenPlate
 from langrobot.world.layout import CellLayout
 from langrobot.world.locations import Color, Plate
 from langrobot.world.state import WorldState
+
+if TYPE_CHECKING:
+    from langrobot.perception.scan import ScanResult
 
 SCENE_MAP_VERSION = 1
 """Version of the file format written by :func:`save_scene_map`."""
@@ -76,8 +79,8 @@ def scene_map_dict(
     return {"scene_map": entries, "plane_pos": plane_pos, "color_pos_dict": exposed}
 
 
-def save_scene_map(path: str | Path, result: Any) -> None:
-    """Write a :class:`~langrobot.perception.scan.ScanResult` to a JSON file (parents created)."""
+def save_scene_map(path: str | Path, result: ScanResult) -> None:
+    """Write a scan's scene map and state to a JSON file (parents created, written atomically)."""
     p = Path(path)
     data = dict(result.scene_map)
     data["version"] = SCENE_MAP_VERSION
