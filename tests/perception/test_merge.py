@@ -86,7 +86,10 @@ def test_a_cube_gone_from_a_stack_reappearing_elsewhere_keeps_its_id():
     state, notes = merge(obs, mem, L)
     assert state.stack(Plate.RED) == ["green-1"]
     assert state.stack(Zone.TOP) == ["blue-1"]
-    assert any("blue-1" in n and "not seen" in n for n in notes)
+    assert (
+        "red plane: remembered a stack of 2 (green-1, blue-1), saw a stack of 1: blue-1 not seen"
+        in notes
+    )
     assert any("top" in n and "taken to be blue-1" in n for n in notes)
 
 

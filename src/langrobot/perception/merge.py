@@ -139,12 +139,12 @@ def merge(
                     f"{where}: remembered a stack of {len(known)} but saw a "
                     f"{top.color.value} cube on top of a stack of {n}"
                 )
-        if lost:
+        if len(known) > n:
             notes.append(
-                f"{where}: remembered {', '.join(lost)} in a stack of {len(known)}, "
-                f"saw a stack of {n}: {', '.join(lost)} not seen"
+                f"{where}: remembered a stack of {len(known)} ({', '.join(known)}), saw a "
+                f"stack of {n}: {', '.join(known[n:])} not seen"
             )
-            gone.extend(lost)
+        gone.extend(lost)
 
     kept: list[Pile] = []
     for pile in remembered:
