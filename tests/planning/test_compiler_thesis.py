@@ -951,9 +951,10 @@ def test_planning_time_over_the_thesis_tasks():
     compile_program(programs[0], state)  # warm the registry and schema caches
     times = []
     for program in programs:
-        started = time.perf_counter()
+        # CPU time, so that other work on a busy machine does not count
+        started = time.process_time()
         compile_program(program, state)
-        times.append(time.perf_counter() - started)
+        times.append(time.process_time() - started)
     times.sort()
     p95 = times[int(0.95 * (len(times) - 1))]
     assert p95 < 0.05, f"95th percentile {p95 * 1000:.1f} ms"
