@@ -37,6 +37,12 @@ class PlaceKind(StrEnum):
     """Back where the cube came from ("put it back" with no place named)."""
     BUILT = "built"
     """"that mixed stack", "the stack": the stack an earlier clause built (as a source)."""
+    REF = "ref"
+    """"onto it", "on top of it": where the cube(s) of the latest clause were put (destination)."""
+    LAST = "last"
+    """"on top" with nothing after it: on the stack the latest clause built or placed onto."""
+    UNDER = "under"
+    """"the blue cube that was under it": where the latest clause took its cube from (source)."""
 
 
 @dataclass(frozen=True)
@@ -118,6 +124,11 @@ class Cubes:
     """Set when the phrase points back instead of selecting."""
     definite: bool = False
     """Written with "the" (a candidate for a reference when it has no place)."""
+    anaphoric: bool = False
+    """"the one in the left zone", "the green one": the head noun (and colour, if none is
+    written) come from the cube phrase before it."""
+    unsorted: bool = False
+    """"all cubes not yet sorted": the cubes not on their own plate (a sort's default)."""
     split: tuple[tuple[int, Place | None], ...] = ()
     """A parenthesis splitting the phrase by source: "two green cubes (one from center and one
     from right)" -> ((1, center), (1, right))."""
@@ -150,6 +161,8 @@ class Transfer:
     """To where (None: written later in the sentence, or not at all)."""
     rank: int | None = None
     """"return blue first and red second": the position written for this item."""
+    over: Color | None = None
+    """"on the blue plane, on top of the green one": the colour of the cube it lands on."""
 
 
 @dataclass
@@ -192,6 +205,10 @@ class SortClause:
     "..., starting with both center red cubes, then complete ...")."""
     recap: bool = False
     """Written as "after sorting, ..." / "after full sorting, ...": a step only if not done yet."""
+    last: bool = False
+    """"... but do the greens last": these cubes after all others of the sorting."""
+    plate_order: tuple[Color, ...] = ()
+    """"sort all cubes by color in the order blue, red, green": plates filled in this order."""
 
 
 @dataclass
@@ -229,6 +246,8 @@ class NoteKind(StrEnum):
     """"finishing with two cubes on each matching color plane": checked on the result."""
     RESTATE = "restate"
     """"while keeping final counts correct": says what sorting does anyway."""
+    KEEP = "keep"
+    """"do not touch the storage stack", "the blue ones stay put": those cubes must not move."""
 
 
 @dataclass
@@ -239,6 +258,10 @@ class NoteClause:
     """Which note."""
     count: int | None = None
     """For ``GOAL_PER_PLATE``."""
+    cubes: Cubes | None = None
+    """For ``KEEP``: the cubes that stay."""
+    place: Place | None = None
+    """For ``KEEP``: the place whose cubes stay."""
 
 
 class PickWord(StrEnum):
@@ -278,6 +301,20 @@ class OrderClause:
     """What comes first."""
     later: MoveSel
     """What comes after."""
+    per_color: bool = False
+    """"for each color take the center cube before the right-zone one": one constraint per colour."""
+
+
+@dataclass
+class DescribeClause:
+    """ "The red plane holds the wrong cubes": names cubes for a later "them"; moves nothing."""
+
+    place: Place
+    """Where the cubes are."""
+    cubes: Cubes
+    """Which of the cubes there (``wrong``: those not of the plate's colour)."""
+    wrong: bool = False
+    """"the wrong cubes": the cubes that are not of the plate's colour."""
 
 
 class PatternKind(StrEnum):
@@ -301,5 +338,13 @@ class PatternClause:
     """The placements it is about."""
 
 
-Clause = MoveClause | SortClause | BuildClause | NoteClause | OrderClause | PatternClause
+Clause = (
+    MoveClause
+    | SortClause
+    | BuildClause
+    | NoteClause
+    | OrderClause
+    | PatternClause
+    | DescribeClause
+)
 """One clause of an instruction."""

@@ -16,7 +16,10 @@ from langrobot.planning.frames import (
     BuildClause,
     Clause,
     Cubes,
+    DescribeClause,
     MoveClause,
+    NoteClause,
+    NoteKind,
     OrderWord,
     Place,
     PlaceKind,
@@ -168,6 +171,9 @@ class _Parser(NoteRules):
             self.unstack_order_clause,
             self.move_clause,
             self.process_clause,
+            self.tidy_clause,
+            self.describe_clause,
+            self.elliptic_clause,
         ):
             got = self.attempt(rule)
             if got is not None:
@@ -339,7 +345,8 @@ class _Parser(NoteRules):
 
     def clear_clause(self) -> MoveClause | None:
         """ "clear (only) the blue and red stacks by moving one top cube from each to random surface"."""
-        if not self.verb("clear", "empty", "unload"):
+        verb = self.verb("clear", "empty", "unload", "unstack")
+        if verb is None:
             return None
         self.opt("only")
         where = self.place("src")
@@ -352,6 +359,8 @@ class _Parser(NoteRules):
                 return None
             inner.each = plates  # type: ignore[assignment]
             return inner
+        if verb == "unstack":
+            return None
         item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
         self.prepositions(item)
         clause = MoveClause("clear", [item], pick_only=item.dest is None)
@@ -364,6 +373,7 @@ class _Parser(NoteRules):
         start = self.i
         self.opt("fully", "completely")
         clause: SortClause | None = None
+        self.opt("color")
         if self.verb(*SORT_VERBS):
             cubes = self.attempt(self.selection) or Cubes("all cubes")
             clause = SortClause(cubes)
@@ -444,6 +454,19 @@ class _Parser(NoteRules):
                 continue
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
+            if self.opt("last"):
+                clause.last = True
+                continue
+            if self.take("in"):
+                self.opt("the")
+                if self.take("order", "sequence"):
+                    self.opt(":")
+                    colors = self.color_list(allow_then=True)
+                    if len(colors) >= 2:
+                        clause.plate_order = colors
+                        continue
+                self.i = start
+                return
             if self.at("with", "using", "following") and self.attempt(self.constraint_intro):
                 plan = self.elaboration()
                 if plan is None:
@@ -562,6 +585,52 @@ class _Parser(NoteRules):
         self.sort_mods(clause)
         return clause
 
+    def tidy_clause(self) -> SortClause | None:
+        """ "Tidy up so that every cube ends on the plate of its own colour"."""
+        if not self.verb("tidy", "clean"):
+            return None
+        self.opt("up")
+        self.opt("the")
+        self.take("cubes", "cell", "table")
+        if not self.seq("so", "that"):
+            return None
+        if self.sorted_goal() is None:
+            return None
+        return SortClause(Cubes("all cubes"))
+
+    def describe_clause(self) -> DescribeClause | None:
+        """ "The red plane holds the wrong cubes": names cubes for a later "them"."""
+        where = self.place("src")
+        if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.ZONE):
+            return None
+        if not self.verb("hold", "have", "contain", "carry", "be"):
+            return None
+        self.opt("the")
+        wrong = self.opt("wrong")
+        cubes = self.selection()
+        if cubes is None:
+            return None
+        return DescribeClause(where, cubes, wrong=wrong)
+
+    def elliptic_clause(self) -> Clause | None:
+        """After a sort: ", the blue ones first", ", the right-hand zone first", ", the cubes in
+        storage included"."""
+        start = self.i
+        cubes = self.attempt(self.selection)
+        if cubes is None:
+            self.i = start
+            where = self.place("src")
+            if where is None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
+                return None
+            cubes = Cubes(where.describe(), source=where)
+        if self.opt("included", "too") or self.seq("as", "well"):
+            return NoteClause(NoteKind.RESTATE)
+        if self.opt("first", "next"):
+            return SortClause(cubes.with_(count=None, anaphoric=False))
+        if self.opt("last"):
+            return SortClause(cubes.with_(count=None, anaphoric=False), last=True)
+        return None
+
     def by_clause(self) -> list[Clause] | None:
         """ "finish by sorting both red cubes to red plane"."""
         if not self.verb("finish", "end", "complete", "start", "begin"):
@@ -582,6 +651,17 @@ class _Parser(NoteRules):
         else:
             n = self.number()
             count = n if n is not None else 1
+        if verb == "stack":
+            on_list = self.attempt(self.stack_on_list)
+            if on_list is not None:
+                return on_list
+            self.opt("the")
+            self.opt("cubes")
+            spec = self.stack_body(None)
+            if spec is None:
+                return None
+            self.build_trail()
+            return BuildClause([spec])
         size = None
         storage = False
         while True:
@@ -627,6 +707,24 @@ class _Parser(NoteRules):
         self.build_trail()
         return BuildClause(specs, count=count if count > 1 else None)
 
+    def stack_on_list(self) -> BuildClause | None:
+        """ "Stack green on red on the blue plate": top first, the plate last."""
+        colors = [self.color()]
+        if colors[0] is None:
+            return None
+        while self.take("on", "onto"):
+            if self.kind() == Kind.COLOR and not self.at(
+                "plane", "plate", "stack", "planes", "plates", k=1
+            ):
+                colors.append(self.color())
+                continue
+            where = self.place("dst")
+            if where is None or where.kind != PlaceKind.PLATE or len(colors) < 2:
+                return None
+            order = tuple(c for c in reversed(colors) if c is not None)
+            return BuildClause([StackSpec(where, order)])
+        return None
+
     def stack_specs(self) -> list[StackSpec] | None:
         specs: list[StackSpec] = []
         while True:
@@ -639,7 +737,9 @@ class _Parser(NoteRules):
                 break
             while self.take(",", ";", "and"):
                 pass
-            if not (self.at("one", "the", "another", "a") or self.kind() == Kind.ORDINAL):
+            if not (
+                self.at("one", "the", "another", "a") or self.kind() in (Kind.ORDINAL, Kind.COLOR)
+            ):
                 self.i = start
                 break
         self.build_trail()
@@ -679,9 +779,33 @@ class _Parser(NoteRules):
         start = self.i
         reverse = False
         if self.take("with"):
+            positions = self.attempt(self.stack_positions)
+            if positions:
+                return positions
             colors = self.color_list(allow_then=True)
             if colors:
                 return colors
+            self.i = start
+            return ()
+        if self.kind() == Kind.COLOR:
+            # "red then green on the green plane"
+            colors = self.color_list(allow_then=True)
+            if len(colors) >= 2 and self.at("on", "onto", "in", "at"):
+                return colors
+            self.i = start
+            return ()
+        if self.seq("from", "the", "bottom", "up") or self.seq("bottom", "up"):
+            self.opt(":")
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
+        if self.seq("from", "the", "top", "down") or self.seq("top", "down"):
+            self.opt(":")
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return tuple(reversed(colors))
             self.i = start
             return ()
         if not self.take("in"):
@@ -711,6 +835,30 @@ class _Parser(NoteRules):
         elif self.seq("from", "top", "to", "bottom") or self.seq("top", "to", "bottom"):
             reverse = not reverse
         return tuple(reversed(colors)) if reverse else colors
+
+    def stack_positions(self) -> tuple[Color, ...] | None:
+        """ "blue at the bottom, red in the middle and green on top"."""
+        bottom: Color | None = None
+        middle: list[Color] = []
+        top: Color | None = None
+        while True:
+            c = self.color()
+            if c is None:
+                return None
+            if self.seq("at", "the", "bottom") or self.seq("on", "the", "bottom"):
+                bottom = c
+            elif self.seq("in", "the", "middle") or self.seq("in", "between"):
+                middle.append(c)
+            elif self.seq("on", "top") or self.seq("at", "the", "top"):
+                top = c
+            else:
+                return None
+            if not self.take(",", "and"):
+                break
+            self.opt("and")
+        if bottom is None or top is None:
+            return None
+        return (bottom, *middle, top)
 
     def build_trail(self) -> None:
         while True:

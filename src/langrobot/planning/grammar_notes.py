@@ -105,6 +105,9 @@ class NoteRules(PhraseParser):
                     return NoteClause(NoteKind.STOP)
                 return None
             if self.verb("move", "touch", "unstack"):
+                keep = self.attempt(self.keep_target)
+                if keep is not None:
+                    return keep
                 self.opt("any")
                 self.opt("the")
                 self.opt("other")
@@ -118,7 +121,57 @@ class NoteRules(PhraseParser):
                 return NoteClause(NoteKind.STOP)
             return None
         self.i = start
+        if self.seq("and", "nothing", "else") or self.seq("nothing", "else"):
+            return NoteClause(NoteKind.STOP)
+        stay = self.attempt(self.stay_words)
+        if stay is not None:
+            return stay
+        self.i = start
+        if self.attempt(self.sorted_goal):
+            return NoteClause(NoteKind.RESTATE)
         return self.attempt(self.goal_words)
+
+    def keep_target(self) -> NoteClause | None:
+        """ "(do not touch) the storage stack" / "(do not move) the blue cubes"."""
+        where = self.attempt(lambda: self.place("src"))
+        if where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.ZONE):
+            return NoteClause(NoteKind.KEEP, place=where)
+        cubes = self.attempt(self.selection)
+        if cubes is not None and (cubes.colors or cubes.exclude) and cubes.ref is None:
+            return NoteClause(NoteKind.KEEP, cubes=cubes)
+        return None
+
+    def stay_words(self) -> NoteClause | None:
+        """ "the blue ones stay put", "the storage stack stays where it is"."""
+        cubes = self.attempt(self.selection)
+        where = None
+        if cubes is None or not (cubes.colors or cubes.exclude):
+            cubes = None
+            where = self.place("src")
+            if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.ZONE):
+                return None
+        if not self.verb("stay", "remain", "be"):
+            return None
+        if not (
+            self.opt("put", "untouched", "unchanged", "alone")
+            or self.seq("in", "place")
+            or self.seq("where", "they|it", "are|is")
+        ):
+            return None
+        return NoteClause(NoteKind.KEEP, cubes=cubes, place=where)
+
+    def sorted_goal(self) -> bool | None:
+        """ "every cube ends (up) on the plate of its own colour" / "... on its matching plate"."""
+        if not self.opt("every", "each", "all"):
+            return None
+        self.take("cube", "cubes")
+        if not self.verb("end", "finish", "be", "sit", "land"):
+            return None
+        self.opt("up")
+        if not self.take("on", "in"):
+            return None
+        where = self.place("dst")
+        return True if where is not None and where.kind == PlaceKind.MATCHING else None
 
     def leave_rest(self) -> bool | None:
         """ "(leave) all other cubes untouched", "the other storage cubes in place", "everything else where it is"."""
@@ -266,6 +319,8 @@ class NoteRules(PhraseParser):
 
     def order_clause(self) -> list[Clause] | None:
         start = self.i
+        per_color = self.seq("for", "each|every", "color")
+        self.opt(",")
         self.opt("always")
         # "use center zone cubes before right zone cubes (whenever both options exist)"
         if self.verb("use", "take", "process", "handle", "sort", "place", "move", "pick"):
@@ -274,7 +329,7 @@ class NoteRules(PhraseParser):
                 later = self.attempt(self.move_sel_cubes)
                 if later is not None:
                     self.order_hedge()
-                    return [OrderClause(earlier, later)]
+                    return [OrderClause(earlier, later, per_color=per_color)]
         self.i = start
         # "prioritize (building) the blue stack before the green stack and the red stack"
         if self.verb("prioritize", "favor"):
@@ -349,6 +404,26 @@ class NoteRules(PhraseParser):
                 break
         return out
 
+    def no_plate_twice(self) -> bool | None:
+        """ "no plate gets two cubes in a row unless it has to"."""
+        if not self.take("no"):
+            return None
+        if not self.take("plate", "plane", "stack", "destination"):
+            return None
+        if not self.verb("get", "receive", "take", "have"):
+            return None
+        self.opt("two")
+        self.take("cubes", "placements")
+        if not self.seq("in", "a", "row") and not self.opt("consecutively"):
+            return None
+        if self.take("unless", "until"):
+            self.opt("it", "this")
+            if self.verb("have") and self.take("to"):
+                return True
+            self.take("is")
+            return True if self.opt("unavoidable", "necessary") else None
+        return True
+
     def pattern_clause(self) -> PatternClause | None:
         start = self.i
         # "alternate destination planes as much as possible so that two consecutive placements
@@ -361,6 +436,10 @@ class NoteRules(PhraseParser):
             self.seq("as", "much", "as", "possible") or self.seq("where", "possible") or self.seq(
                 "whenever", "possible"
             )
+            so_that = self.i
+            if self.seq("so", "that") and self.attempt(self.no_plate_twice):
+                return PatternClause(PatternKind.ALTERNATE)
+            self.i = so_that
             if self.seq("so", "that"):
                 self.opt("no")
                 self.opt("two")

@@ -204,27 +204,34 @@ class PhraseParser:
         if not possessive:
             self.opt(*_DETS)
         after_det = self.i
+        if role == "dst" and not possessive and self.take("it", "them"):
+            return Place(PlaceKind.REF)
         if self.seq("top", "of"):
             inner = self.place(role)
-            return inner if inner and inner.kind in (PlaceKind.PLATE, PlaceKind.STACKS) else None
+            ok = (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.REF)
+            return inner if inner and inner.kind in ok else None
         if possessive or self.at("matching", "corresponding", "respective", "own"):
             while self.opt("matching", "corresponding", "respective", "own", "color"):
                 pass
             if self.noun("plane") or self.take(*_STACK_WORDS):
                 return Place(PlaceKind.MATCHING)
             return None
-        if self.noun("plane") and self.seq("of", "its|their", "color|own"):
-            return Place(PlaceKind.MATCHING)
+        if self.noun("plane") and self.seq("of", "its|their"):
+            self.opt("own")
+            if self.take("color"):
+                return Place(PlaceKind.MATCHING)
         self.i = after_det
         if self.opt("random"):
             self.opt("free")
             self.opt("surface")
             self.noun("position")
+            self.seq("on|in", "the", "table|surface")
             return Place(PlaceKind.RANDOM)
         if self.at("free") and (self.at("surface", "position", "positions", "spot", "spots", k=1)):
             self.i += 1
             self.opt("surface")
             self.noun("position")
+            self.seq("on|in", "the", "table|surface")
             return Place(PlaceKind.RANDOM)
         if self.noun("surface"):
             if self.at("position", "positions", "spot", "spots"):
@@ -331,8 +338,19 @@ class PhraseParser:
         if self.opt("it"):
             return Cubes("it", ref=Ref(RefKind.IT))
         if self.opt("them"):
+            if self.opt("both"):
+                return Cubes("them both", ref=Ref(RefKind.THEM, count=2))
+            if self.opt("all"):
+                return Cubes("them all", ref=Ref(RefKind.THEM))
             return Cubes("them", ref=Ref(RefKind.THEM))
-        if self.at("both") and not self.at_noun_phrase(1):
+        if (
+            self.at("both")
+            and not self.at_noun_phrase(1)
+            and not self.at("of", k=1)
+            or self.seq("both", "of", "them")
+        ):
+            if self.t[self.i - 1].text == "them" and self.i > start:
+                return Cubes("both of them", ref=Ref(RefKind.THEM, count=2))
             self.i += 1
             self.seq("of", "them")
             return Cubes("both", ref=Ref(RefKind.THEM, count=2))
@@ -437,16 +455,21 @@ class PhraseParser:
         )
 
     def selection(self) -> Cubes | None:
+        """Quantity, adjectives, head noun and post-modifiers: "both center red cubes",
+        "the other blue cube", "two of the red cubes", "the one in the left zone", "the reds"."""
         start = self.i
         count: int | None = None
-        exact = False
-        definite = False
-        remaining = False
-        per_color = False
-        quantified = False
+        exact = definite = remaining = per_color = quantified = anaphoric = False
+        source: Place | None = None
         self.opt("only")
-        if self.opt("the"):
+        if self.opt("everything"):
+            return Cubes("everything")
+        if self.take(*_POSSESSIVES):
+            source = Place(PlaceKind.EACH)
+        elif self.opt("the"):
             definite = True
+            if self.opt("only"):
+                count, exact = 1, True
         elif self.opt("a", "an"):
             count = 1
         self.opt("only")
@@ -456,35 +479,52 @@ class PhraseParser:
                 return None
         elif self.opt("all", "every", "each", "any"):
             quantified = True
-            word = self.t[self.i - 1].text
             self.seq("of", "the")
             self.opt("the")
             n = self.number()
             if n is not None:
                 count, exact = n, True
-            elif word == "each":
-                count = None
         elif self.opt("both"):
-            self.seq("of", "the")
             count, exact = 2, True
         else:
             n = self.number()
             if n is not None:
                 count = n
-                if definite:
-                    exact = True
+                exact = definite
+            else:
+                tok = self.peek()
+                if definite and tok is not None and tok.kind == Kind.ORDINAL:
+                    # "the third one": one more of the cubes named before
+                    self.i += 1
+                    count, remaining = 1, True
+        if self.seq("of", "its|their"):
+            source = Place(PlaceKind.EACH)
+        elif self.seq("of", "the"):
+            definite = True
         if self.seq("of", "each|every", "color"):
             return Cubes(self.text_from(start), count=count or 1, per_color=True)
         colors: list[Color] = []
         exclude: list[Color] = []
-        source: Place | None = None
         top = False
         has_adj = False
+        plural_color = False
         while True:
             tok = self.peek()
             if tok is None:
                 break
             if tok.kind == Kind.COLOR:
+                if tok.text.endswith("s"):
+                    # "the reds and the greens": plural colour nouns
+                    self.i += 1
+                    colors.append(tok.value)  # type: ignore[arg-type]
+                    plural_color = has_adj = True
+                    save = self.i
+                    if self.take(",", "and") and (self.opt("the") or True):
+                        nxt = self.peek()
+                        if nxt is not None and nxt.kind == Kind.COLOR and nxt.text.endswith("s"):
+                            continue
+                    self.i = save
+                    break
                 # a colour before plane/stack is a place, not an adjective
                 save = self.i
                 group = self.color_list()
@@ -494,26 +534,23 @@ class PhraseParser:
                 colors.extend(group)
                 has_adj = True
                 continue
-            if self.seq("non", "color") or tok.text == "non":
-                if tok.text == "non":
-                    self.i += 1
-                    c = self.color()
-                    if c is None:
-                        return None
-                    exclude.append(c)
+            if tok.text == "non":
+                self.i += 1
+                c = self.color()
+                if c is None:
+                    return None
+                exclude.append(c)
                 has_adj = True
                 continue
             if tok.text == "top" and not self.at("zone", "area", k=1):
                 self.i += 1
-                top = True
-                has_adj = True
+                top = has_adj = True
                 continue
             if tok.text in ("remaining", "other", "rest"):
                 self.i += 1
-                remaining = True
-                has_adj = True
+                remaining = has_adj = True
                 continue
-            if tok.kind == Kind.NUMBER and count is None and has_adj:
+            if tok.kind == Kind.NUMBER and count is None and has_adj and tok.text != "one":
                 self.i += 1
                 count = int(tok.value)  # type: ignore[call-overload]
                 exact = definite
@@ -537,44 +574,46 @@ class PhraseParser:
                 has_adj = True
                 continue
             break
-        head = self.noun("cube", "one")
-        # headless: "one from green stack", "one red and one green cube", "two on the left"
+        head = None if plural_color else self.noun("cube", "one")
+        if head is None and not plural_color and self.at("one", "ones") and (has_adj or definite):
+            # "the green one", "the right-zone one", "the one in the left zone"
+            self.i += 1
+            anaphoric = True
+            count = count if count is not None else 1
+        elif head is not None and head.text == "ones":
+            anaphoric = not colors
+        # headless: "one from green stack", "one red and one green cube"
         headless_ok = count is not None and (
-            bool(colors) or self.at("from", "of", "to", "on", "in")
+            bool(colors)
+            or self.at("from", "of", "to", "on", "in", "beneath", "under", "below", "underneath")
+            or self.at("lying", "that", "which")
         )
-        if head is None and not headless_ok:
+        if head is None and not plural_color and not anaphoric and not headless_ok:
             return None
-        if head is not None and head.text == "one" and not has_adj and count is None:
-            return None
+        if head is None and not plural_color and definite and not colors:
+            anaphoric = True
         if self.seq("of", "each|every", "color") or self.seq("per", "color"):
             per_color = True
             count = count or 1
-        if (
-            count is None
-            and head is not None
-            and not head.plural
-            and not exact
-            and not quantified
-            and not remaining
-        ):
+        singular = head is not None and not head.plural
+        if count is None and singular and not exact and not quantified and not remaining:
             count = 1
+        unsorted = False
         if self.seq("not", "yet", "sorted") or self.seq("not", "sorted", "yet"):
-            remaining = True
+            unsorted = True
         elif self.seq("still|left", "on", "the", "surface") or self.seq(
             "still|left", "on", "surface"
         ):
-            remaining = True
+            unsorted = True
             source = Place(PlaceKind.SURFACE)
         elif self.seq("that", "remain") or self.opt("left"):
             remaining = True
-        elif self.at("in", "on", "at"):
-            save = self.i
-            self.i += 1
-            where = self.place("src")
-            if where is not None and where.kind in (PlaceKind.ZONE, PlaceKind.SURFACE):
+        else:
+            where = self.attempt(self.postmodifier)
+            if where is not None:
                 source = where
-            else:
-                self.i = save
+        if anaphoric:
+            exact = False
         return Cubes(
             self.text_from(start),
             count=count,
@@ -586,7 +625,36 @@ class PhraseParser:
             remaining=remaining,
             exact=exact,
             definite=definite,
+            anaphoric=anaphoric,
+            unsorted=unsorted,
         )
+
+    def postmodifier(self) -> Place | None:
+        """Where a cube phrase's cubes lie: "in the left zone", "lying on the table",
+        "of the storage stack", "that was under it", "in storage (to ...)"."""
+        self.opt("lying", "sitting", "standing")
+        self.seq("that|which", "was|is|were|are")
+        if self.take("under", "beneath", "below", "underneath"):
+            return Place(PlaceKind.UNDER) if self.take("it", "them") else None
+        if self.take("of"):
+            where = self.place("src")
+            if where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.STACKS):
+                return where
+            return None
+        if not self.take("in", "on", "at"):
+            return None
+        where = self.place("src")
+        if where is None:
+            return None
+        if where.kind in (PlaceKind.ZONE, PlaceKind.SURFACE):
+            return where
+        # "the cubes in storage included", "the cube on the red plane to ...": only when
+        # the phrase goes on, so that "stage one red cube in storage area" keeps its destination
+        if where.kind == PlaceKind.PLATE and self.at(
+            "to", "onto", "into", "included", "too", "first", "last", "back"
+        ):
+            return where
+        return None
 
     def transfer(self, verb: str) -> Transfer | None:
         cubes = self.cubes()
@@ -617,13 +685,28 @@ class PhraseParser:
                     return
                 item.source = where
                 continue
-            back = self.opt("back")
-            if self.take("to", "onto", "into", "on", "in", "at") or self.seq("on", "top", "of"):
+            back = False
+            while self.at("back", "out", "down", "over", "away"):
+                back = back or self.at("back")
+                self.i += 1
+            if self.at("on") and self.at("top", k=1) and not self.at("of", k=2):
+                if item.dest is not None:
+                    self.i = start
+                    return
+                self.i += 2
+                item.dest = Place(PlaceKind.LAST)
+                continue
+            if (
+                self.seq("on", "top", "of")
+                or self.seq("on", "to")
+                or self.take("to", "onto", "into", "on", "in", "at")
+            ):
                 where = self.place("dst")
                 if where is None or item.dest is not None:
                     self.i = start
                     return
                 item.dest = where
+                self.appositive(item)
                 continue
             if back:
                 if item.dest is None:
@@ -647,6 +730,17 @@ class PhraseParser:
                 item.rank = {"first": 1, "second": 2, "third": 3, "last": 99}.get(tok.text, 1)  # type: ignore[union-attr]
                 continue
             return
+
+    def appositive(self, item: Transfer) -> None:
+        """ ", on top of the green one" after a plate: the colour the cube will land on."""
+        start = self.i
+        if self.seq(",", "on", "top", "of") or self.seq("on", "top", "of"):
+            self.opt("the")
+            color = self.color()
+            if color is not None and (self.noun("cube", "one") or self.take("one")):
+                item.over = color
+                return
+        self.i = start
 
     def parenthetical(self, item: Transfer, verb: str) -> Transfer | None:
         """ "(both from center)" or "(one from center and one from right)"."""
@@ -704,7 +798,11 @@ class PhraseParser:
             if clause:
                 clause.order = OrderWord.IN_THAT_ORDER
             return True
-        if self.seq("one", "after", "another") or self.seq("one", "by", "one"):
+        if (
+            self.seq("one", "after", "another")
+            or self.seq("one", "by", "one")
+            or self.seq("one", "after", "the", "other")
+        ):
             if clause and clause.order is None:
                 clause.order = OrderWord.IN_THAT_ORDER
             return True

@@ -195,6 +195,12 @@ NOUNS: dict[str, str] = {
     "end": "end",
     "rest": "rest",
     "others": "other",
+    "tower": "stack",
+    "towers": "stack",
+    "pile": "stack",
+    "piles": "stack",
+    "row": "row",
+    "everything": "everything",
 }
 """Nouns; ``one`` doubles as a number, ``end`` as a verb: the grammar decides by position."""
 
@@ -253,6 +259,13 @@ _VERB_FORMS: dict[str, str] = {
     "drop": "drops dropped dropping",
     "set": "sets setting",
     "restore": "restores restored restoring",
+    "hold": "holds held holding",
+    "have": "has had having",
+    "contain": "contains contained containing",
+    "get": "gets got getting",
+    "stay": "stays stayed staying",
+    "remain": "remains remained",
+    "tidy": "tidies tidied tidying",
 }
 for _lemma, _forms in _VERB_FORMS.items():
     VERBS[_lemma] = _lemma
@@ -264,6 +277,17 @@ del VERBS["left"]
 
 WORDS: frozenset[str] = frozenset(
     [
+        "included",
+        "forever",
+        "too",
+        "lying",
+        "under",
+        "beneath",
+        "below",
+        "underneath",
+        "wrong",
+        "nothing",
+        "row",
         "the",
         "a",
         "an",
@@ -607,6 +631,7 @@ _SPLIT = re.compile(r"\d+|[a-z]+(?:'[a-z]+)?|[,;.:()!?]|\S")
 def normalize(text: str) -> str:
     """Lower-case, American spelling, hyphens and slashes as spaces, one space between words."""
     low = text.lower().replace("\u2019", "'").replace("\u2013", " ").replace("\u2014", " ")
+    low = re.sub(r"\b(left|right)[- ]hand(ed)?\b", r"\1", low)
     low = re.sub(r"[-_/]", " ", low)
     words = [BRITISH_SPELLINGS.get(w, w) for w in re.findall(r"[a-z]+|[^a-z\s]+", low)]
     return " ".join(words)
@@ -630,6 +655,8 @@ def classify(word: str) -> tuple[Kind, object]:
         return Kind.NUMBER, int(word)
     if word in COLORS:
         return Kind.COLOR, COLORS[word]
+    if word.endswith("s") and word[:-1] in COLORS:
+        return Kind.COLOR, COLORS[word[:-1]]
     if word in ZONES:
         return Kind.ZONE, ZONES[word]
     if word in NUMBERS and word != "one":

@@ -26,6 +26,7 @@ from langrobot.planning.frames import (
     BuildClause,
     Clause,
     Cubes,
+    DescribeClause,
     MoveClause,
     MoveSel,
     NoteClause,
@@ -168,13 +169,27 @@ def refine(clauses: list[Clause]) -> list[Clause]:
             parts = flat[i + 1 : j]
             if any(isinstance(p, SortClause | MoveClause) for p in parts):
                 assert isinstance(c, SortClause)
-                out.extend(parts)
-                out.append(replace(c, cubes=c.cubes.with_(remaining=True)))
+                firsts = [p for p in parts if not (isinstance(p, SortClause) and p.last)]
+                lasts = [p for p in parts if isinstance(p, SortClause) and p.last]
+                out.extend(firsts)
+                whole = replace(c, cubes=c.cubes.with_(remaining=False, unsorted=True))
+                for last in lasts:
+                    whole = replace(whole, cubes=_without(whole.cubes, last.cubes))
+                out.append(whole)
+                out.extend(lasts)
                 i = j
                 continue
         out.append(c)
         i += 1
     return out
+
+
+def _without(cubes: Cubes, later: Cubes) -> Cubes:
+    """The cubes of ``cubes`` that ``later`` does not name ("do the greens last")."""
+    if later.colors:
+        keep = [col for col in (cubes.colors or tuple(Color)) if col not in later.colors]
+        return cubes.with_(colors=tuple(keep))
+    raise refuse(f"'{later.text} last' can only name colours")
 
 
 # --- stage 4: building ----------------------------------------------------------------------
@@ -194,6 +209,12 @@ class Binding:
     """For a built stack: its plate."""
     text: str = ""
     """The clause's words, for messages."""
+    dest: Place | None = None
+    """Where the clause put its cubes (for "onto it")."""
+    source: Place | None = None
+    """Where the clause took its cube from (for "the cube that was under it")."""
+    selection: CubeSet | None = None
+    """For a description ("the red plane holds the wrong cubes"): the cubes it names."""
 
     def count_of(self, color: Color) -> int | None:
         if self.colors is None or None in self.colors:
@@ -255,6 +276,22 @@ def target_of(place: Place) -> Target:
     raise refuse(f"{place.describe()!r} is not a place a cube can be put")
 
 
+def place_of(target: Target) -> Place:
+    """The place a program target puts cubes (inverse of :func:`target_of`)."""
+    for plate, t in _TARGET_OF_PLATE.items():
+        if t == target:
+            return Place(PlaceKind.PLATE, plate=plate)
+    for color, t in _ON_CUBE.items():
+        if t == target:
+            return Place(PlaceKind.ON_CUBE, color=color)
+    kinds = {
+        Target.MATCHING: PlaceKind.MATCHING,
+        Target.RANDOM: PlaceKind.RANDOM,
+        Target.ORIGIN: PlaceKind.ORIGIN,
+    }
+    return Place(kinds[target])
+
+
 @dataclass
 class _Builder:
     state: WorldState
@@ -270,6 +307,8 @@ class _Builder:
     sort_ids: int = 0
     last_sort: int | None = None
     """Index in ``steps`` of the latest sort step (for constraints that qualify it)."""
+    last_cubes: Cubes | None = None
+    """The latest cube phrase (for "the one in the left zone")."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -396,8 +435,26 @@ class _Builder:
             self.note(c)
         elif isinstance(c, OrderClause):
             self.order(c)
+        elif isinstance(c, DescribeClause):
+            self.describe(c)
         else:
             self.pattern(c)
+
+    def describe(self, c: DescribeClause) -> None:
+        """ "The red plane holds the wrong cubes": a later "them" means those cubes."""
+        colors = c.cubes.colors
+        if c.wrong:
+            if c.place.plate is None or c.place.plate == Plate.STORAGE:
+                raise refuse(f"'the wrong cubes' on {c.place.describe()}: no colour is right there")
+            right = Color(c.place.plate.value.split()[0])
+            colors = tuple(col for col in Color if col != right)
+        cs = CubeSet(colors=colors, sources=self.sources(c.place))
+        have = self.at_source(colors, cs.sources) if not self.steps else None
+        if have == 0:
+            raise refuse(f"{c.place.describe()} holds no such cubes")
+        self.bindings.append(
+            Binding(f"described{len(self.bindings)}", have, None, text=c.cubes.text, selection=cs)
+        )
 
     def sort(self, c: SortClause) -> None:
         if c.recap and any(self._is_sort(s) for s in self.steps):
@@ -417,14 +474,18 @@ class _Builder:
                     f"sorting puts each cube on the plate of its own colour; "
                     f"{c.dest.describe()!r} contradicts that"
                 )
-        sources = source_of(cubes.source) if cubes.source else ()
+        sources = self.sources(cubes.source) if cubes.source else ()
         ref = None
         if cubes.ref is not None:
             ref = self.resolve(cubes).label
+        if colors and self.color_total(colors) == 0:
+            raise refuse(
+                f"{cubes.text!r}: the scene has no {' or '.join(c.value for c in colors)} cube"
+            )
         self.check_counts(cubes, colors, sources)
         label = self._label()
-        binding = Binding(label, cubes.count, None, text=cubes.text)
-        cs = CubeSet(colors=colors, sources=sources, ref=ref)
+        binding = Binding(label, cubes.count, None, text=cubes.text, dest=Place(PlaceKind.MATCHING))
+        cs = CubeSet(colors=colors, sources=sources, ref=ref, unmoved=cubes.remaining)
         if cubes.per_color:
             self.per_color_group(cubes, cs, Target.MATCHING, ordered=False, label=label)
         elif cubes.count is not None:
@@ -434,6 +495,11 @@ class _Builder:
             self._add(SortStep(cs), binding)
         self.last_sort = len(self.steps) - 1
         self.last_dest = Place(PlaceKind.MATCHING)
+        self.last_cubes = cubes
+        if c.plate_order:
+            sid = self._sort_step_id()
+            groups = tuple(MoveSet(to=(plate_for(col),), step=sid) for col in c.plate_order)
+            self.constraints.append(OrderConstraint(groups))
 
     @staticmethod
     def _is_sort(step: Step) -> bool:
@@ -505,10 +571,27 @@ class _Builder:
             c = self.merge(self.pending, c)
             self.pending = None
         items = self.expand(c)
+        prev = self.last_cubes
+        for k, it in enumerate(items):
+            if it.cubes.anaphoric and not it.cubes.colors and prev is not None:
+                items[k] = it = replace(it, cubes=it.cubes.with_(colors=prev.colors))
+            if k > 0 and it.dest is not None and it.dest.kind in (PlaceKind.REF, PlaceKind.LAST):
+                # "..., and the green one from the center on top of it": the item before
+                before = items[k - 1]
+                dest = before.dest
+                one_color = len(before.cubes.colors) == 1
+                if dest is not None and dest.kind != PlaceKind.PLATE and one_color:
+                    dest = Place(PlaceKind.ON_CUBE, color=before.cubes.colors[0])
+                items[k] = it = replace(it, dest=dest)
+            if k > 0 and it.source is not None and it.source.kind == PlaceKind.UNDER:
+                before_src = items[k - 1].source
+                if before_src is not None and before_src.kind == PlaceKind.PLATE:
+                    items[k] = it = replace(it, source=before_src)
+            prev = it.cubes
+        self.last_cubes = items[-1].cubes
         steps: list[SimpleStep] = []
         colors: list[Color | None] = []
         count: int | None = 0
-        built: Plate | None = None
         for it in items:
             step, n, cols = self.transfer_step(c, it)
             steps.append(step)
@@ -517,18 +600,16 @@ class _Builder:
             else:
                 count += n
             colors.extend(cols if cols is not None else [None] * (n or 1))
-            if isinstance(step, MoveStep | ReturnStep) and it.cubes.ref is not None:
-                ref_b = self.resolve(it.cubes)
-                built = ref_b.built if ref_b.built and len(items) == 1 else None
         label = self._label()
         text = " / ".join(it.cubes.text for it in c.items)
         binding = Binding(label, count, tuple(colors) if count is not None else None, text=text)
+        binding.dest = place_of(self.target(items[-1].dest)) if items[-1].dest else None
+        binding.source = items[-1].source or items[-1].cubes.source
         if len(steps) == 1:
             self._add(steps[0], binding)
         else:
             ordered = c.order is not None or any(it.rank is not None for it in c.items[1:])
             self._add(GroupStep(tuple(steps), ordered=ordered), binding)
-        del built
         self.last_dest = items[-1].dest
 
     def merge(self, pick: MoveClause, put: MoveClause) -> MoveClause:
@@ -550,6 +631,13 @@ class _Builder:
         for it in c.items:
             if it.dest is None:
                 it = replace(it, dest=self.default_dest(c, it))
+            cube_src = it.cubes.source
+            if (
+                it.source is None
+                and cube_src
+                and cube_src.kind in (PlaceKind.EACH, PlaceKind.UNDER)
+            ):
+                it = replace(it, source=cube_src, cubes=it.cubes.with_(source=None))
             if it.cubes.split:
                 for n, src in it.cubes.split:
                     out.append(
@@ -621,71 +709,46 @@ class _Builder:
     ) -> tuple[SimpleStep, int | None, list[Color | None] | None]:
         """One item -> one step, its cube count and colours (as far as the text says)."""
         assert it.dest is not None
-        to = target_of(it.dest)
+        to = self.target(it.dest)
         cubes = it.cubes
-        if cubes.ref is not None:
-            if cubes.ref.kind == RefKind.IT and self.bindings and self.bindings[-1].built:
-                cubes = cubes.with_(ref=replace(cubes.ref, kind=RefKind.STACK))
-            b = self.resolve(cubes)
+        if cubes.ref is not None and cubes.ref.kind == RefKind.COLOR:
             color = cubes.ref.color
-            colors = (color,) if color else cubes.colors
-            n = b.count_of(colors[0]) if len(colors) == 1 else (b.count if not colors else None)
-            if cubes.ref.count is not None:
-                n = cubes.ref.count
-            order = RefOrder.ANY
-            if c.order == OrderWord.REVERSE:
-                order = RefOrder.REVERSE
-            elif c.order == OrderWord.IN_THAT_ORDER and len(c.items) == 1:
-                order = RefOrder.AS_BOUND
-            src = it.source or cubes.source
-            if src is not None and src.kind == PlaceKind.BUILT:
-                src = None
-            if src is None:
-                step: SimpleStep = ReturnStep(b.label, to=to, order=order, colors=colors)
-            else:
-                step = MoveStep(
-                    to,
-                    n if n is not None else "all",
-                    CubeSet(colors=colors, sources=source_of(src), ref=b.label),
-                    order=order,
-                )
-            cols: list[Color | None] | None = None
-            if n is not None:
-                cols = [colors[0] if len(colors) == 1 else None] * n
-            return step, n, cols
+            assert color is not None
+            if not any(b.may_hold(color) for b in self.bindings if b.selection is None):
+                # "then put blue on top": no earlier clause moved a blue cube, so a blue cube
+                cubes = Cubes(cubes.text, count=1, colors=(color,))
+        if cubes.ref is not None:
+            return self.ref_step(c, it, cubes, to)
         src = it.source or cubes.source
         if src is not None and src.kind == PlaceKind.BUILT:
-            b = self.resolve(cubes.with_(ref=_stack_ref()))
-            step = MoveStep(
-                to,
-                cubes.count or "all",
-                CubeSet(colors=cubes.colors, ref=b.label),
-                order=RefOrder.ANY,
-            )
+            b = self.resolve(cubes.with_(ref=Ref(RefKind.STACK)))
             if cubes.count is None and not cubes.colors:
-                step = (
-                    ReturnStep(b.label, to=to)
-                    if to != Target.ORIGIN
-                    else ReturnStep(b.label, to=to)
-                )
-            return step, cubes.count or b.count, None
+                return ReturnStep(b.label, to=to), b.count, None
+            cs = CubeSet(colors=cubes.colors, ref=b.label)
+            return MoveStep(to, cubes.count or "all", cs), cubes.count, None
         if src is None and cubes.top:
             src = Place(PlaceKind.STACKS, plates=COLOR_PLATES)
-        sources = source_of(src) if src is not None else ()
+        sources = self.sources(src) if src is not None else ()
         colors = cubes.colors or tuple(col for col in Color if col not in cubes.exclude)
         if not cubes.colors and not cubes.exclude:
             colors = ()
-        if cubes.definite and cubes.count == 1 and not sources and not cubes.top:
+        plain = not (cubes.remaining or cubes.anaphoric or cubes.top or sources)
+        if cubes.definite and cubes.count == 1 and plain:
             if len(colors) == 1 and any(b.may_hold(colors[0]) for b in self.bindings):
                 ref = Cubes(cubes.text, ref=Ref(RefKind.COLOR, color=colors[0]))
-                return self.transfer_step(c, replace(it, cubes=ref))
+                return self.ref_step(c, it, ref, to)
             have = self.color_total(colors)
-            if have > 1:
+            if have > 1 and not cubes.exact:
                 raise refuse(
                     f"{cubes.text!r} is ambiguous: the scene has {have} such cubes; "
                     "say which one (by zone or stack) or say 'one'"
                 )
+        if colors and self.color_total(colors) == 0:
+            raise refuse(
+                f"{cubes.text!r}: the scene has no {' or '.join(col.value for col in colors)} cube"
+            )
         self.check_counts(cubes, colors, sources)
+        self.check_over(it)
         n = cubes.count
         if (
             src is not None
@@ -694,14 +757,92 @@ class _Builder:
             and n == 1
             and len(colors) <= 1
         ):
-            step = UnstackStep((src.plate,), 1, to, colors)
-            return step, 1, [colors[0] if colors else None]
-        cs = CubeSet(
-            colors=colors, sources=sources, unmoved=cubes.remaining and not self.sorting_to(to)
-        )
+            return UnstackStep((src.plate,), 1, to, colors), 1, [colors[0] if colors else None]
+        cs = CubeSet(colors=colors, sources=sources, unmoved=cubes.remaining)
         step = MoveStep(to, n if n is not None else "all", cs)
-        cols = [colors[0]] * n if (n is not None and len(colors) == 1) else None
+        cols: list[Color | None] | None = None
+        if n is not None and len(colors) == 1:
+            cols = [colors[0]] * n
         return step, n, cols
+
+    def ref_step(
+        self, c: MoveClause, it: Transfer, cubes: Cubes, to: Target
+    ) -> tuple[SimpleStep, int | None, list[Color | None] | None]:
+        """A step moving cubes an earlier clause named ("it", "them", "blue", "those cubes")."""
+        ref = cubes.ref
+        assert ref is not None
+        if ref.kind == RefKind.IT and self.bindings and self.bindings[-1].built:
+            cubes = cubes.with_(ref=replace(ref, kind=RefKind.STACK))
+        b = self.resolve(cubes)
+        colors = (ref.color,) if ref.color else cubes.colors
+        n = b.count_of(colors[0]) if len(colors) == 1 else (b.count if not colors else None)
+        if ref.count is not None:
+            n = ref.count
+        src = it.source or cubes.source
+        if src is not None and src.kind == PlaceKind.BUILT:
+            src = None
+        if b.selection is not None:
+            cs = replace(b.selection, colors=colors or b.selection.colors)
+            if src is not None:
+                cs = replace(cs, sources=self.sources(src))
+            return MoveStep(to, n if n is not None else "all", cs), n, None
+        order = RefOrder.ANY
+        if c.order == OrderWord.REVERSE:
+            order = RefOrder.REVERSE
+        elif c.order == OrderWord.IN_THAT_ORDER and len(c.items) == 1:
+            order = RefOrder.AS_BOUND
+        if src is None:
+            step: SimpleStep = ReturnStep(b.label, to=to, order=order, colors=colors)
+        else:
+            cs = CubeSet(colors=colors, sources=self.sources(src), ref=b.label)
+            step = MoveStep(to, n if n is not None else "all", cs, order=order)
+        cols: list[Color | None] | None = None
+        if n is not None:
+            cols = [colors[0] if len(colors) == 1 else None] * n
+        return step, n, cols
+
+    def target(self, place: Place) -> Target:
+        """A destination phrase -> program target ("onto it" uses the latest clause)."""
+        if place.kind not in (PlaceKind.REF, PlaceKind.LAST):
+            return target_of(place)
+        for b in reversed(self.bindings):
+            if b.selection is not None:
+                continue
+            if b.built is not None:
+                return target_of(Place(PlaceKind.PLATE, plate=b.built))
+            dest = b.dest
+            if dest is not None and dest.kind == PlaceKind.PLATE:
+                return target_of(dest)
+            known = {col for col in (b.colors or ()) if col is not None}
+            if b.count == 1 and len(known) == 1:
+                color = known.pop()
+                if dest is not None and dest.kind == PlaceKind.MATCHING:
+                    return target_of(Place(PlaceKind.PLATE, plate=plate_for(color)))
+                return target_of(Place(PlaceKind.ON_CUBE, color=color))
+            break
+        raise refuse("cannot tell where 'on top of it' is: the clause before has no single place")
+
+    def sources(self, place: Place) -> tuple[Source, ...]:
+        """A source phrase -> program sources ("that was under it" uses the latest clause)."""
+        if place.kind == PlaceKind.UNDER:
+            for b in reversed(self.bindings):
+                if b.source is not None and b.source.kind == PlaceKind.PLATE:
+                    return source_of(b.source)
+                break
+            raise refuse("'under it' only makes sense after taking a cube off a plate's stack")
+        return source_of(place)
+
+    def check_over(self, it: Transfer) -> None:
+        """ "on the blue plane, on top of the green one": checkable while nothing has moved."""
+        if it.over is None or it.dest is None or it.dest.plate is None or self.steps:
+            return
+        stack = self.state.stack(it.dest.plate)
+        top = self.state.color_of(stack[-1]) if stack else None
+        if top != it.over:
+            found = f"a {top.value} cube" if top else "nothing"
+            raise refuse(
+                f"the {it.dest.plate.value} has {found} on top, not a {it.over.value} cube"
+            )
 
     @staticmethod
     def sorting_to(to: Target) -> bool:
@@ -746,6 +887,8 @@ class _Builder:
     def note(self, c: NoteClause) -> None:
         if c.kind == NoteKind.STOP:
             self.stopped = "stop"
+        elif c.kind == NoteKind.KEEP:
+            self.keep(c)
         elif c.kind == NoteKind.GOAL_PER_PLATE:
             assert c.count is not None
             for plate in COLOR_PLATES:
@@ -758,6 +901,39 @@ class _Builder:
                         raise refuse(
                             "the stack lists a colour twice, but the instruction says one cube per colour"
                         )
+
+    def keep(self, c: NoteClause) -> None:
+        """ "do not touch the storage stack", "the blue ones stay put": earlier steps that could
+        move those cubes are narrowed; steps that name them are a contradiction."""
+        if c.cubes is not None:
+            kept = set(c.cubes.colors or [col for col in Color if col not in c.cubes.exclude])
+            for k, step in enumerate(self.steps):
+                if isinstance(step, SortStep | MoveStep):
+                    named = set(step.cubes.colors)
+                    if named & kept:
+                        raise refuse(f"the instruction moves {c.cubes.text!r} and also keeps them")
+                    if not named and step.cubes.ref is None:
+                        others = tuple(col for col in Color if col not in kept)
+                        self.steps[k] = replace(step, cubes=replace(step.cubes, colors=others))
+            return
+        place = c.place
+        assert place is not None
+        if place.kind != PlaceKind.PLATE or place.plate is None:
+            return
+        plate = place.plate
+        for k, step in enumerate(self.steps):
+            if isinstance(step, SortStep | MoveStep):
+                if any(src.covers(plate) for src in step.cubes.sources) or (
+                    isinstance(step, MoveStep) and step.to.value == plate.value
+                ):
+                    raise refuse(f"the instruction uses the {plate.value} and also keeps it")
+                if not step.cubes.sources and step.cubes.ref is None:
+                    sources = (Source.SURFACE,) + tuple(
+                        Source(p.value) for p in Plate if p != plate
+                    )
+                    self.steps[k] = replace(step, cubes=replace(step.cubes, sources=sources))
+            elif isinstance(step, UnstackStep) and plate in step.sources:
+                raise refuse(f"the instruction uses the {plate.value} and also keeps it")
 
     def _sort_step_id(self) -> str | None:
         if self.last_sort is None:
@@ -796,10 +972,14 @@ class _Builder:
         plates: tuple[Plate | None, ...] = (None,)
         if c.later.dest is not None and c.later.dest.kind == PlaceKind.EACH:
             plates = c.later.dest.plates or COLOR_PLATES
-        for plate in plates:
-            self.constraints.append(
-                OrderConstraint((self.move_set(c.earlier), self.move_set(c.later, plate)))
-            )
+        colors: tuple[Color | None, ...] = tuple(Color) if c.per_color else (None,)
+        for color in colors:
+            for plate in plates:
+                earlier, later = self.move_set(c.earlier), self.move_set(c.later, plate)
+                if color is not None:
+                    earlier = replace(earlier, colors=(color,))
+                    later = replace(later, colors=(color,))
+                self.constraints.append(OrderConstraint((earlier, later)))
 
     def pattern(self, c: PatternClause) -> None:
         within = self._sort_step_id()
@@ -823,10 +1003,6 @@ class _Builder:
             goals=tuple(self.goals),
             text=self.text,
         )
-
-
-def _stack_ref() -> Ref:
-    return Ref(RefKind.STACK)
 
 
 def _has_sort(clauses: list[Clause]) -> bool:
