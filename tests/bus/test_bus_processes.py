@@ -13,7 +13,7 @@ import threading
 from collections import Counter
 
 import pytest
-from conftest import GOOD, LONG_PLAN, STEP_SECONDS_ENV, langrobot, service_env, wait_until
+from bus_support import GOOD, LONG_PLAN, STEP_SECONDS_ENV, langrobot, wait_until
 
 from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
@@ -209,8 +209,8 @@ def own_redis(tmp_path):
         server.proc.wait(10)
 
 
-def test_redis_restart_loses_nothing(own_redis, procs):
-    env = service_env("restart:", url=own_redis.url)
+def test_redis_restart_loses_nothing(own_redis, procs, make_env):
+    env = make_env("restart:", url=own_redis.url)
     conn = Connection(BusConfig(url=own_redis.url, prefix="restart:")).open()
     start_services(procs, env, step_seconds=0.05)
     first = client.submit(conn, GOOD.format("green", "red"))

@@ -5,7 +5,8 @@ from __future__ import annotations
 import json
 import threading
 
-from conftest import GOOD, LONG_PLAN, make_executor, make_planner, move_plan, wait_until
+import pytest
+from bus_support import GOOD, LONG_PLAN, move_plan, wait_until
 
 from langrobot.bus import client
 from langrobot.bus.inprocess import InProcessBus, run_instruction
@@ -13,15 +14,22 @@ from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
 from langrobot.bus.services import ExecutorService, PlannerService, executor_idle
 
 
-def services(conn, **kw):
-    planner = PlannerService(conn, make_planner(), block_ms=0)
-    executor = ExecutorService(
-        conn, make_executor(**kw), block_ms=0, json_channel=None, lock_wait_s=0
-    )
-    return planner, executor
+@pytest.fixture
+def services(make_planner, make_executor):
+    """``services(conn, **executor_kw)`` -> a planner and an executor service, driven
+    by the test with ``run_once()``."""
+
+    def make(conn, **kw):
+        planner = PlannerService(conn, make_planner(), block_ms=0)
+        executor = ExecutorService(
+            conn, make_executor(**kw), block_ms=0, json_channel=None, lock_wait_s=0
+        )
+        return planner, executor
+
+    return make
 
 
-def test_instruction_is_planned_executed_and_recorded(conn):
+def test_instruction_is_planned_executed_and_recorded(conn, services):
     planner, executor = services(conn)
     job = client.submit(conn, GOOD.format("green", "red"))
     assert planner.run_once() == 1
@@ -46,7 +54,7 @@ def test_instruction_is_planned_executed_and_recorded(conn):
     executor.close()
 
 
-def test_refusal_produces_rejected_record_and_moves_nothing(conn):
+def test_refusal_produces_rejected_record_and_moves_nothing(conn, services):
     planner, executor = services(conn)
     job = client.submit(conn, "make me a sandwich")
     planner.run_once()
@@ -59,7 +67,7 @@ def test_refusal_produces_rejected_record_and_moves_nothing(conn):
     executor.close()
 
 
-def test_bad_behaviour_is_rejected(conn):
+def test_bad_behaviour_is_rejected(conn, services):
     _, executor = services(conn)
     job = client.submit_plan(conn, {"children": [{"behaviour": "FlyAway"}]})
     executor.run_once()
@@ -73,7 +81,7 @@ def plan_starts(conn, job):
     return sum(1 for e in client.events(conn, job) if e["type"] == "plan_started")
 
 
-def test_a_plan_is_never_executed_twice(conn):
+def test_a_plan_is_never_executed_twice(conn, services):
     _, executor = services(conn)
     job = client.submit_plan(conn, move_plan(("green", "red")))
     executor.run_once()
@@ -91,7 +99,7 @@ def test_a_plan_is_never_executed_twice(conn):
     executor.close()
 
 
-def test_pending_plan_with_running_marker_is_reported_interrupted(conn):
+def test_pending_plan_with_running_marker_is_reported_interrupted(conn, services):
     """What a restarted executor finds after being killed mid-plan (see also the
     SIGKILL test in test_bus_processes.py)."""
     _, first = services(conn)
@@ -114,7 +122,7 @@ def test_pending_plan_with_running_marker_is_reported_interrupted(conn):
     second.close()
 
 
-def test_stop_halts_the_running_plan_at_the_next_step(conn):
+def test_stop_halts_the_running_plan_at_the_next_step(conn, services):
     _, executor = services(conn, step_seconds=0.05)
     job = client.submit_plan(conn, LONG_PLAN)
     done = threading.Event()
@@ -131,7 +139,7 @@ def test_stop_halts_the_running_plan_at_the_next_step(conn):
     executor.close()
 
 
-def test_json_commands_message_is_validated_and_executed(conn):
+def test_json_commands_message_is_validated_and_executed(conn, services):
     _, executor = services(conn)
     bridge_exec = ExecutorService(conn, executor.executor, json_channel="json_commands")
     good = bridge_exec.bridge.handle(json.dumps(move_plan(("green", "red"))))
@@ -150,7 +158,7 @@ def test_json_commands_message_is_validated_and_executed(conn):
     executor.close()
 
 
-def test_planner_waits_for_executor_unless_plan_ahead(conn):
+def test_planner_waits_for_executor_unless_plan_ahead(conn, services, make_planner):
     planner, executor = services(conn)
     ahead = PlannerService(conn, make_planner(), name="ahead", block_ms=0, plan_ahead=True)
     a = client.submit(conn, GOOD.format("red", "blue"))
@@ -164,9 +172,7 @@ def test_planner_waits_for_executor_unless_plan_ahead(conn):
     executor.close()
 
 
-def test_second_executor_on_the_same_cell_is_refused(conn):
-    import pytest
-
+def test_second_executor_on_the_same_cell_is_refused(conn, services):
     from langrobot.errors import BusError
 
     _, first = services(conn)
@@ -180,7 +186,7 @@ def test_second_executor_on_the_same_cell_is_refused(conn):
     second.close()
 
 
-def test_instruction_of_a_crashed_planner_is_planned_again(conn):
+def test_instruction_of_a_crashed_planner_is_planned_again(conn, services):
     planner, executor = services(conn)
     job = client.submit(conn, GOOD.format("green", "blue"))
     # a planner read it and died before publishing
@@ -193,7 +199,7 @@ def test_instruction_of_a_crashed_planner_is_planned_again(conn):
     executor.close()
 
 
-def test_in_process_runner_goes_through_the_streams(conn):
+def test_in_process_runner_goes_through_the_streams(conn, make_planner, make_executor):
     record = run_instruction(
         conn, make_planner(), make_executor(), GOOD.format("red", "green"), timeout=30
     )
@@ -209,7 +215,9 @@ def test_in_process_runner_goes_through_the_streams(conn):
         assert bus.wait(b, 30)["status"] == "rejected"
 
 
-def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(tmp_path):
+def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(
+    tmp_path, make_planner, make_executor
+):
     from langrobot.bus.connection import BusConfig, Connection
 
     conn = Connection(BusConfig(redis_dir=str(tmp_path / "r"), prefix="gone:")).open()
@@ -225,7 +233,7 @@ def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(tmp_path):
     conn.close()
 
 
-def test_garbage_written_to_the_plans_stream_is_rejected_not_fatal(conn):
+def test_garbage_written_to_the_plans_stream_is_rejected_not_fatal(conn, services):
     _, executor = services(conn)
     executor.start()
     conn.client.xadd(conn.keys.plans, {"id": "by-hand", "data": "{oops"})
