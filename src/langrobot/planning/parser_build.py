@@ -1,0 +1,885 @@
+"""Stage 4 of the offline parser: clause frames -> task program steps, constraints and goals.
+
+:class:`ProgramBuilder` walks the (refined) clauses in order. It binds every
+cube-moving clause to a label so that later references ("it", "them", "both",
+"blue", "that mixed stack", "onto it", "the one under it") resolve to it, checks
+counts against the scene ("three blue cubes" when there are two is a refusal),
+expands "one of each colour", "from each stack" and parenthesised splits, and
+emits :mod:`langrobot.planning.program` steps.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from langrobot.errors import PlanningError
+from langrobot.planning.frames import (
+    BuildClause,
+    Clause,
+    Cubes,
+    DescribeClause,
+    MoveClause,
+    MoveSel,
+    NoteClause,
+    NoteKind,
+    OrderClause,
+    OrderWord,
+    PatternClause,
+    PatternKind,
+    PickWord,
+    Place,
+    PlaceKind,
+    Ref,
+    RefKind,
+    SortClause,
+    Transfer,
+)
+from langrobot.planning.program import (
+    AlternateConstraint,
+    Constraint,
+    ContiguousConstraint,
+    CountGoal,
+    CubeSet,
+    GroupStep,
+    MoveSet,
+    MoveStep,
+    OrderConstraint,
+    Pick,
+    Position,
+    RefOrder,
+    ReturnStep,
+    SimpleStep,
+    SortStep,
+    Source,
+    StackStep,
+    Step,
+    Target,
+    TaskProgram,
+    UnstackStep,
+)
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
+from langrobot.world.state import WorldState
+
+SKILL_SUMMARY = (
+    "the cell can only pick cubes up and place them on plates, on other cubes or on free "
+    "surface spots (sort, move, stack, unstack, return, stage in storage)"
+)
+"""Said when an instruction asks for an action outside the registry."""
+
+
+def refuse(reason: str) -> PlanningError:
+    """The error a refusal is raised with (the planner turns it into a ``warning`` plan)."""
+    return PlanningError(reason)
+
+
+# --- stage 4: building ----------------------------------------------------------------------
+
+
+@dataclass
+class Binding:
+    """Cubes an earlier clause moved, as far as the text says."""
+
+    label: str
+    """The program label the clause's step binds."""
+    count: int | None
+    """How many cubes (None: not known from the text, e.g. a sort)."""
+    colors: tuple[Color | None, ...] | None
+    """Their colours when the text says (None entries: not said)."""
+    built: Plate | None = None
+    """For a built stack: its plate."""
+    text: str = ""
+    """The clause's words, for messages."""
+    dest: Place | None = None
+    """Where the clause put its cubes (for "onto it")."""
+    source: Place | None = None
+    """Where the clause took its cube from (for "the cube that was under it")."""
+    selection: CubeSet | None = None
+    """For a description ("the red plane holds the wrong cubes"): the cubes it names."""
+
+    def count_of(self, color: Color) -> int | None:
+        if self.colors is None or None in self.colors:
+            return None
+        return sum(1 for c in self.colors if c == color)
+
+    def may_hold(self, color: Color) -> bool:
+        return self.colors is None or color in self.colors or None in self.colors
+
+
+_SOURCE_OF_ZONE = {
+    Zone.LEFT: Source.LEFT,
+    Zone.RIGHT: Source.RIGHT,
+    Zone.TOP: Source.TOP,
+    Zone.BOTTOM: Source.BOTTOM,
+    Zone.CENTER: Source.CENTER,
+}
+_TARGET_OF_PLATE = {
+    Plate.RED: Target.RED_PLANE,
+    Plate.GREEN: Target.GREEN_PLANE,
+    Plate.BLUE: Target.BLUE_PLANE,
+    Plate.STORAGE: Target.STORAGE,
+}
+_ON_CUBE = {Color.RED: Target.ON_RED, Color.GREEN: Target.ON_GREEN, Color.BLUE: Target.ON_BLUE}
+
+
+def source_of(place: Place) -> tuple[Source, ...]:
+    """The program sources a source phrase stands for."""
+    if place.kind == PlaceKind.ZONE and place.zone is not None:
+        return (_SOURCE_OF_ZONE[place.zone],)
+    if place.kind == PlaceKind.PLATE and place.plate is not None:
+        return (Source(place.plate.value),)
+    if place.kind in (PlaceKind.SURFACE, PlaceKind.RANDOM):
+        return (Source.SURFACE,)
+    if place.kind == PlaceKind.STACKS:
+        if place.plates and set(place.plates) != set(COLOR_PLATES):
+            return tuple(Source(p.value) for p in place.plates)
+        return (Source.STACKS,)
+    raise refuse(f"{place.describe()!r} cannot be a place to take cubes from")
+
+
+def target_of(place: Place) -> Target:
+    """The program target a destination phrase stands for."""
+    if place.kind == PlaceKind.PLATE and place.plate is not None:
+        return _TARGET_OF_PLATE[place.plate]
+    if place.kind in (PlaceKind.RANDOM, PlaceKind.SURFACE):
+        return Target.RANDOM
+    if place.kind == PlaceKind.MATCHING:
+        return Target.MATCHING
+    if place.kind == PlaceKind.ON_CUBE and place.color is not None:
+        return _ON_CUBE[place.color]
+    if place.kind == PlaceKind.ORIGIN:
+        return Target.ORIGIN
+    if place.kind == PlaceKind.ZONE:
+        raise refuse(
+            f"a cube cannot be put in a chosen zone ({place.describe()}): the cell places "
+            "cubes on plates, on other cubes or on a random free surface spot"
+        )
+    raise refuse(f"{place.describe()!r} is not a place a cube can be put")
+
+
+def place_of(target: Target) -> Place:
+    """The place a program target puts cubes (inverse of :func:`target_of`)."""
+    for plate, t in _TARGET_OF_PLATE.items():
+        if t == target:
+            return Place(PlaceKind.PLATE, plate=plate)
+    for color, t in _ON_CUBE.items():
+        if t == target:
+            return Place(PlaceKind.ON_CUBE, color=color)
+    kinds = {
+        Target.MATCHING: PlaceKind.MATCHING,
+        Target.RANDOM: PlaceKind.RANDOM,
+        Target.ORIGIN: PlaceKind.ORIGIN,
+    }
+    return Place(kinds[target])
+
+
+@dataclass
+class ProgramBuilder:
+    state: WorldState
+    text: str
+    sorting: bool
+    steps: list[Step] = field(default_factory=list)
+    constraints: list[Constraint] = field(default_factory=list)
+    goals: list[CountGoal] = field(default_factory=list)
+    bindings: list[Binding] = field(default_factory=list)
+    pending: MoveClause | None = None
+    stopped: str | None = None
+    last_dest: Place | None = None
+    sort_ids: int = 0
+    last_sort: int | None = None
+    """Index in ``steps`` of the latest sort step (for constraints that qualify it)."""
+    last_cubes: Cubes | None = None
+    """The latest cube phrase (for "the one in the left zone")."""
+
+    # --- bookkeeping ---------------------------------------------------------------
+
+    def _label(self) -> str:
+        return f"c{len(self.steps) + 1}"
+
+    def _add(self, step: Step, binding: Binding | None) -> None:
+        if self.stopped is not None:
+            raise refuse(
+                f"the instruction says {self.stopped!r} but then asks for more moves; "
+                "drop one of the two"
+            )
+        if binding is not None:
+            step = replace(step, bind=binding.label)
+            self.bindings.append(binding)
+        self.steps.append(step)
+
+    def color_total(self, colors: tuple[Color, ...]) -> int:
+        return sum(1 for c in self.state.cubes.values() if not colors or c.color in colors)
+
+    def at_source(self, colors: tuple[Color, ...], sources: tuple[Source, ...]) -> int:
+        n = 0
+        for cube in self.state.cubes.values():
+            if colors and cube.color not in colors:
+                continue
+            loc = self.state.location_of(cube.id)
+            if loc is None:
+                continue
+            if sources and not any(s.covers(loc) for s in sources):
+                continue
+            n += 1
+        return n
+
+    # --- references -------------------------------------------------------------------
+
+    def resolve(self, cubes: Cubes) -> Binding:
+        ref = cubes.ref
+        assert ref is not None
+        if not self.bindings:
+            raise refuse(f"{cubes.text!r} refers to cubes, but no earlier clause moved any")
+        if ref.kind == RefKind.STACK:
+            for b in reversed(self.bindings):
+                if b.built is not None:
+                    return b
+            raise refuse(f"{cubes.text!r} refers to a stack, but no earlier clause built one")
+        if ref.kind == RefKind.COLOR or (ref.kind == RefKind.IT and ref.color is not None):
+            color = ref.color
+            assert color is not None
+            for b in reversed(self.bindings):
+                if b.may_hold(color):
+                    return b
+            raise refuse(f"{cubes.text!r}: no earlier clause moved a {color.value} cube")
+        last = self.bindings[-1]
+        if ref.kind == RefKind.IT:
+            if last.built is not None or last.count == 1:
+                return last
+            how_many = "an unknown number of" if last.count is None else str(last.count)
+            raise refuse(
+                f"{cubes.text!r} is ambiguous: the clause before ({last.text!r}) moved "
+                f"{how_many} cubes"
+            )
+        if (
+            ref.kind == RefKind.THEM
+            and last.count is not None
+            and last.built is None
+            and (ref.count is None and last.count == 1 or (ref.count or 0) > last.count)
+        ):
+            union = self.union(ref.count)
+            if union is not None:
+                return union
+        if ref.count is not None and last.count is not None and ref.count != last.count:
+            raise refuse(
+                f"{cubes.text!r} names {ref.count} cubes, but the clause before "
+                f"({last.text!r}) moved {last.count}"
+            )
+        if ref.count is not None and ref.count == 2 and last.count is None:
+            raise refuse(f"{cubes.text!r}: the clause before does not say how many cubes it moved")
+        return last
+
+    def union(self, want: int | None) -> Binding | None:
+        """ "both" after two one-cube clauses: group the latest move steps under one label."""
+        total, k = 0, 0
+        for b in reversed(self.bindings):
+            if b.count is None or b.built is not None:
+                break
+            total += b.count
+            k += 1
+            if want is not None and total >= want:
+                break
+        if k < 2 or (want is not None and total != want):
+            return None
+        popped = self.steps[-k:]
+        bound = self.bindings[-k:]
+        del self.steps[-k:]
+        del self.bindings[-k:]
+        subs: list[SimpleStep] = []
+        for step in popped:
+            subs.extend(step.steps if isinstance(step, GroupStep) else (step,))
+        colors: list[Color | None] = []
+        for b in bound:
+            colors.extend(b.colors if b.colors is not None else [None] * (b.count or 0))
+        label = self._label()
+        binding = Binding(label, total, tuple(colors), text=" / ".join(b.text for b in bound))
+        if self.last_sort is not None and self.last_sort >= len(self.steps):
+            self.last_sort = None
+        self._add(GroupStep(tuple(subs), ordered=True), binding)
+        return binding
+
+    # --- clauses ------------------------------------------------------------------------
+
+    def clause(self, c: Clause) -> None:
+        if self.pending is not None and not (isinstance(c, MoveClause) and c.put_only):
+            raise refuse(
+                f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
+                "but not where to put it"
+            )
+        if isinstance(c, SortClause):
+            self.sort(c)
+        elif isinstance(c, MoveClause):
+            self.move(c)
+        elif isinstance(c, BuildClause):
+            self.build(c)
+        elif isinstance(c, NoteClause):
+            self.note(c)
+        elif isinstance(c, OrderClause):
+            self.order(c)
+        elif isinstance(c, DescribeClause):
+            self.describe(c)
+        else:
+            self.pattern(c)
+
+    def describe(self, c: DescribeClause) -> None:
+        """ "The red plane holds the wrong cubes": a later "them" means those cubes."""
+        colors = c.cubes.colors
+        if c.wrong:
+            if c.place.plate is None or c.place.plate == Plate.STORAGE:
+                raise refuse(f"'the wrong cubes' on {c.place.describe()}: no colour is right there")
+            right = Color(c.place.plate.value.split()[0])
+            colors = tuple(col for col in Color if col != right)
+        cs = CubeSet(colors=colors, sources=self.sources(c.place))
+        have = self.at_source(colors, cs.sources) if not self.steps else None
+        if have == 0:
+            raise refuse(f"{c.place.describe()} holds no such cubes")
+        self.bindings.append(
+            Binding(f"described{len(self.bindings)}", have, None, text=c.cubes.text, selection=cs)
+        )
+
+    def sort(self, c: SortClause) -> None:
+        if c.recap and any(self._is_sort(s) for s in self.steps):
+            return
+        cubes = c.cubes
+        colors = cubes.colors or tuple(col for col in Color if col not in cubes.exclude)
+        if not cubes.exclude and not cubes.colors:
+            colors = ()
+        if c.dest is not None and c.dest.kind != PlaceKind.MATCHING:
+            ok = (
+                c.dest.kind == PlaceKind.PLATE
+                and colors
+                and all(plate_for(col) == c.dest.plate for col in colors)
+            )
+            if not ok:
+                raise refuse(
+                    f"sorting puts each cube on the plate of its own colour; "
+                    f"{c.dest.describe()!r} contradicts that"
+                )
+        sources = self.sources(cubes.source) if cubes.source else ()
+        ref = None
+        if cubes.ref is not None:
+            ref = self.resolve(cubes).label
+        if colors and self.color_total(colors) == 0:
+            raise refuse(
+                f"{cubes.text!r}: the scene has no {' or '.join(c.value for c in colors)} cube"
+            )
+        self.check_counts(cubes, colors, sources)
+        label = self._label()
+        binding = Binding(label, cubes.count, None, text=cubes.text, dest=Place(PlaceKind.MATCHING))
+        cs = CubeSet(colors=colors, sources=sources, ref=ref, unmoved=cubes.remaining)
+        if cubes.per_color:
+            self.per_color_group(cubes, cs, Target.MATCHING, ordered=False, label=label)
+        elif cubes.count is not None:
+            binding.colors = colors * cubes.count if len(colors) == 1 else None
+            self._add(MoveStep(Target.MATCHING, cubes.count, cs), binding)
+        else:
+            self._add(SortStep(cs), binding)
+        self.last_sort = len(self.steps) - 1
+        self.last_dest = Place(PlaceKind.MATCHING)
+        self.last_cubes = cubes
+        if c.plate_order:
+            sid = self._sort_step_id()
+            groups = tuple(MoveSet(to=(plate_for(col),), step=sid) for col in c.plate_order)
+            self.constraints.append(OrderConstraint(groups))
+
+    @staticmethod
+    def _is_sort(step: Step) -> bool:
+        if isinstance(step, SortStep):
+            return True
+        return isinstance(step, GroupStep) and any(isinstance(s, SortStep) for s in step.steps)
+
+    def per_color_group(
+        self, cubes: Cubes, cs: CubeSet, to: Target, ordered: bool, label: str
+    ) -> None:
+        colors = cubes.colors or tuple(Color)
+        n = cubes.count or 1
+        subs = tuple(MoveStep(to, n, replace(cs, colors=(col,))) for col in colors)
+        binding = Binding(label, n * len(colors), tuple(c for c in colors for _ in range(n)))
+        binding.text = cubes.text
+        self._add(GroupStep(subs, ordered=ordered), binding)
+
+    def check_counts(
+        self, cubes: Cubes, colors: tuple[Color, ...], sources: tuple[Source, ...]
+    ) -> None:
+        """Refuse counts the scene cannot meet ("three blue cubes" with two blue cubes)."""
+        if cubes.ref is not None:
+            return
+        what = f"{'/'.join(c.value for c in colors)} " if colors else ""
+        if cubes.per_color:
+            for col in colors or tuple(Color):
+                have = self.color_total((col,))
+                if have < (cubes.count or 1):
+                    raise refuse(
+                        f"{cubes.text!r}: the scene has {have} {col.value} cube(s), "
+                        f"{cubes.count or 1} needed"
+                    )
+            return
+        if cubes.count is None:
+            return
+        total = self.color_total(colors)
+        if cubes.count > total:
+            raise refuse(
+                f"{cubes.text!r} asks for {cubes.count} {what}cube(s), but the scene has only {total}"
+            )
+        untouched = not self.steps
+        if untouched and sources:
+            here = self.at_source(colors, sources)
+            if cubes.count > here:
+                where = "/".join(s.value for s in sources)
+                raise refuse(
+                    f"{cubes.text!r} asks for {cubes.count} {what}cube(s) from {where}, "
+                    f"but there {'is' if here == 1 else 'are'} only {here} there"
+                )
+        if cubes.exact and not cubes.remaining:
+            have = self.at_source(colors, sources) if (untouched and sources) else total
+            if sources and not untouched:
+                return
+            if have != cubes.count:
+                raise refuse(
+                    f"{cubes.text!r} means {cubes.count} {what}cube(s), but the scene has {have}"
+                )
+
+    def move(self, c: MoveClause) -> None:
+        if c.recap:
+            for it in c.items:
+                if it.cubes.ref is not None:
+                    self.resolve(it.cubes)
+            return
+        if c.pick_only:
+            self.pending = c
+            return
+        if c.put_only and self.pending is not None:
+            c = self.merge(self.pending, c)
+            self.pending = None
+        items = self.expand(c)
+        prev = self.last_cubes
+        for k, it in enumerate(items):
+            if it.cubes.anaphoric and not it.cubes.colors and prev is not None:
+                items[k] = it = replace(it, cubes=it.cubes.with_(colors=prev.colors))
+            if k > 0 and it.dest is not None and it.dest.kind in (PlaceKind.REF, PlaceKind.LAST):
+                # "..., and the green one from the center on top of it": the item before
+                before = items[k - 1]
+                dest = before.dest
+                one_color = len(before.cubes.colors) == 1
+                if dest is not None and dest.kind != PlaceKind.PLATE and one_color:
+                    dest = Place(PlaceKind.ON_CUBE, color=before.cubes.colors[0])
+                items[k] = it = replace(it, dest=dest)
+            if k > 0 and it.source is not None and it.source.kind == PlaceKind.UNDER:
+                before_src = items[k - 1].source
+                if before_src is not None and before_src.kind == PlaceKind.PLATE:
+                    items[k] = it = replace(it, source=before_src)
+            prev = it.cubes
+        self.last_cubes = items[-1].cubes
+        steps: list[SimpleStep] = []
+        colors: list[Color | None] = []
+        count: int | None = 0
+        for it in items:
+            step, n, cols = self.transfer_step(c, it)
+            steps.append(step)
+            if n is None or count is None:
+                count = None
+            else:
+                count += n
+            colors.extend(cols if cols is not None else [None] * (n or 1))
+        label = self._label()
+        text = " / ".join(it.cubes.text for it in c.items)
+        binding = Binding(label, count, tuple(colors) if count is not None else None, text=text)
+        binding.dest = place_of(self.target(items[-1].dest)) if items[-1].dest else None
+        binding.source = items[-1].source or items[-1].cubes.source
+        if len(steps) == 1:
+            self._add(steps[0], binding)
+        else:
+            ordered = c.order is not None or any(it.rank is not None for it in c.items[1:])
+            self._add(GroupStep(tuple(steps), ordered=ordered), binding)
+        self.last_dest = items[-1].dest
+
+    def merge(self, pick: MoveClause, put: MoveClause) -> MoveClause:
+        """ "unstack one cube from each stack" + "and place each picked cube on random"."""
+        if len(put.items) != 1:
+            raise refuse("cannot tell which picked cube goes where")
+        dest = put.items[0].dest
+        if dest is None:
+            raise refuse(f"{put.items[0].cubes.text!r}: no destination")
+        items = [replace(it, dest=dest) for it in pick.items]
+        order, colors = pick.order, pick.order_colors
+        if put.order is not None:
+            order, colors = put.order, put.order_colors
+        return replace(pick, items=items, pick_only=False, order=order, order_colors=colors)
+
+    def expand(self, c: MoveClause) -> list[Transfer]:
+        """Split items by parenthesis, "one of each color", "from each stack", colour orders."""
+        out: list[Transfer] = []
+        for it in c.items:
+            if it.dest is None:
+                it = replace(it, dest=self.default_dest(c, it))
+            cube_src = it.cubes.source
+            if (
+                it.source is None
+                and cube_src
+                and cube_src.kind in (PlaceKind.EACH, PlaceKind.UNDER)
+            ):
+                it = replace(it, source=cube_src, cubes=it.cubes.with_(source=None))
+            if it.cubes.split:
+                for n, src in it.cubes.split:
+                    out.append(
+                        replace(
+                            it,
+                            cubes=it.cubes.with_(count=n, split=(), text=f"{n} of {it.cubes.text}"),
+                            source=src or it.source,
+                        )
+                    )
+                continue
+            if it.source is not None and it.source.kind == PlaceKind.EACH:
+                plates = c.each or it.source.plates or COLOR_PLATES
+                if c.order == OrderWord.COLORS:
+                    plates = tuple(plate_for(col) for col in c.order_colors)
+                    if not set(plates) <= set(c.each or it.source.plates or COLOR_PLATES):
+                        raise refuse("the colour order names a stack that 'each' does not cover")
+                for p in plates:
+                    out.append(replace(it, source=Place(PlaceKind.PLATE, plate=p)))
+                continue
+            if it.cubes.per_color:
+                cols = it.cubes.colors or tuple(Color)
+                if c.order == OrderWord.COLORS:
+                    cols = c.order_colors
+                for col in cols:
+                    out.append(
+                        replace(
+                            it,
+                            cubes=it.cubes.with_(
+                                per_color=False, colors=(col,), count=it.cubes.count or 1
+                            ),
+                        )
+                    )
+                continue
+            if it.cubes.ref is not None and c.order == OrderWord.COLORS:
+                for col in c.order_colors:
+                    out.append(
+                        replace(
+                            it,
+                            cubes=it.cubes.with_(
+                                ref=replace(
+                                    it.cubes.ref,
+                                    color=col,
+                                    kind=RefKind.COLOR
+                                    if it.cubes.ref.kind != RefKind.STACK
+                                    else RefKind.STACK,
+                                )
+                            ),
+                        )
+                    )
+                continue
+            out.append(it)
+        if any(it.rank is not None for it in out) and sum(it.rank is not None for it in out) > 1:
+            out.sort(key=lambda it: it.rank if it.rank is not None else 50)
+        return out
+
+    def default_dest(self, c: MoveClause, it: Transfer) -> Place:
+        if c.verb == "stage":
+            return Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+        if c.verb in ("return", "restore") and it.cubes.ref is not None:
+            return Place(PlaceKind.ORIGIN)
+        if self.sorting or (
+            self.last_dest is not None and self.last_dest.kind == PlaceKind.MATCHING
+        ):
+            return Place(PlaceKind.MATCHING)
+        raise refuse(f"the instruction does not say where {it.cubes.text!r} should go")
+
+    def transfer_step(
+        self, c: MoveClause, it: Transfer
+    ) -> tuple[SimpleStep, int | None, list[Color | None] | None]:
+        """One item -> one step, its cube count and colours (as far as the text says)."""
+        assert it.dest is not None
+        to = self.target(it.dest)
+        cubes = it.cubes
+        if cubes.ref is not None and cubes.ref.kind == RefKind.COLOR:
+            color = cubes.ref.color
+            assert color is not None
+            if not any(b.may_hold(color) for b in self.bindings if b.selection is None):
+                # "then put blue on top": no earlier clause moved a blue cube, so a blue cube
+                cubes = Cubes(cubes.text, count=1, colors=(color,))
+        if cubes.ref is not None:
+            return self.ref_step(c, it, cubes, to)
+        src = it.source or cubes.source
+        if src is not None and src.kind == PlaceKind.BUILT:
+            b = self.resolve(cubes.with_(ref=Ref(RefKind.STACK)))
+            if cubes.count is None and not cubes.colors:
+                return ReturnStep(b.label, to=to), b.count, None
+            cs = CubeSet(colors=cubes.colors, ref=b.label)
+            return MoveStep(to, cubes.count or "all", cs), cubes.count, None
+        if src is None and cubes.top:
+            src = Place(PlaceKind.STACKS, plates=COLOR_PLATES)
+        sources = self.sources(src) if src is not None else ()
+        colors = cubes.colors or tuple(col for col in Color if col not in cubes.exclude)
+        if not cubes.colors and not cubes.exclude:
+            colors = ()
+        plain = not (cubes.remaining or cubes.anaphoric or cubes.top or sources)
+        if cubes.definite and cubes.count == 1 and plain:
+            if len(colors) == 1 and any(b.may_hold(colors[0]) for b in self.bindings):
+                ref = Cubes(cubes.text, ref=Ref(RefKind.COLOR, color=colors[0]))
+                return self.ref_step(c, it, ref, to)
+            have = self.color_total(colors)
+            if have > 1 and not cubes.exact:
+                raise refuse(
+                    f"{cubes.text!r} is ambiguous: the scene has {have} such cubes; "
+                    "say which one (by zone or stack) or say 'one'"
+                )
+        if colors and self.color_total(colors) == 0:
+            raise refuse(
+                f"{cubes.text!r}: the scene has no {' or '.join(col.value for col in colors)} cube"
+            )
+        self.check_counts(cubes, colors, sources)
+        self.check_over(it)
+        n = cubes.count
+        if (
+            src is not None
+            and src.kind == PlaceKind.PLATE
+            and src.plate is not None
+            and n == 1
+            and len(colors) <= 1
+        ):
+            return UnstackStep((src.plate,), 1, to, colors), 1, [colors[0] if colors else None]
+        cs = CubeSet(colors=colors, sources=sources, unmoved=cubes.remaining)
+        step = MoveStep(to, n if n is not None else "all", cs)
+        cols: list[Color | None] | None = None
+        if n is not None and len(colors) == 1:
+            cols = [colors[0]] * n
+        return step, n, cols
+
+    def ref_step(
+        self, c: MoveClause, it: Transfer, cubes: Cubes, to: Target
+    ) -> tuple[SimpleStep, int | None, list[Color | None] | None]:
+        """A step moving cubes an earlier clause named ("it", "them", "blue", "those cubes")."""
+        ref = cubes.ref
+        assert ref is not None
+        if ref.kind == RefKind.IT and self.bindings and self.bindings[-1].built:
+            cubes = cubes.with_(ref=replace(ref, kind=RefKind.STACK))
+        b = self.resolve(cubes)
+        colors = (ref.color,) if ref.color else cubes.colors
+        n = b.count_of(colors[0]) if len(colors) == 1 else (b.count if not colors else None)
+        if ref.count is not None:
+            n = ref.count
+        src = it.source or cubes.source
+        if src is not None and src.kind == PlaceKind.BUILT:
+            src = None
+        if b.selection is not None:
+            cs = replace(b.selection, colors=colors or b.selection.colors)
+            if src is not None:
+                cs = replace(cs, sources=self.sources(src))
+            return MoveStep(to, n if n is not None else "all", cs), n, None
+        order = RefOrder.ANY
+        if c.order == OrderWord.REVERSE:
+            order = RefOrder.REVERSE
+        elif c.order == OrderWord.IN_THAT_ORDER and len(c.items) == 1:
+            order = RefOrder.AS_BOUND
+        if src is None:
+            step: SimpleStep = ReturnStep(b.label, to=to, order=order, colors=colors)
+        else:
+            cs = CubeSet(colors=colors, sources=self.sources(src), ref=b.label)
+            step = MoveStep(to, n if n is not None else "all", cs, order=order)
+        cols: list[Color | None] | None = None
+        if n is not None:
+            cols = [colors[0] if len(colors) == 1 else None] * n
+        return step, n, cols
+
+    def target(self, place: Place) -> Target:
+        """A destination phrase -> program target ("onto it" uses the latest clause)."""
+        if place.kind not in (PlaceKind.REF, PlaceKind.LAST):
+            return target_of(place)
+        for b in reversed(self.bindings):
+            if b.selection is not None:
+                continue
+            if b.built is not None:
+                return target_of(Place(PlaceKind.PLATE, plate=b.built))
+            dest = b.dest
+            if dest is not None and dest.kind == PlaceKind.PLATE:
+                return target_of(dest)
+            known = {col for col in (b.colors or ()) if col is not None}
+            if b.count == 1 and len(known) == 1:
+                color = known.pop()
+                if dest is not None and dest.kind == PlaceKind.MATCHING:
+                    return target_of(Place(PlaceKind.PLATE, plate=plate_for(color)))
+                return target_of(Place(PlaceKind.ON_CUBE, color=color))
+            break
+        raise refuse("cannot tell where 'on top of it' is: the clause before has no single place")
+
+    def sources(self, place: Place) -> tuple[Source, ...]:
+        """A source phrase -> program sources ("that was under it" uses the latest clause)."""
+        if place.kind == PlaceKind.UNDER:
+            for b in reversed(self.bindings):
+                if b.source is not None and b.source.kind == PlaceKind.PLATE:
+                    return source_of(b.source)
+                break
+            raise refuse("'under it' only makes sense after taking a cube off a plate's stack")
+        return source_of(place)
+
+    def check_over(self, it: Transfer) -> None:
+        """ "on the blue plane, on top of the green one": checkable while nothing has moved."""
+        if it.over is None or it.dest is None or it.dest.plate is None or self.steps:
+            return
+        stack = self.state.stack(it.dest.plate)
+        top = self.state.color_of(stack[-1]) if stack else None
+        if top != it.over:
+            found = f"a {top.value} cube" if top else "nothing"
+            raise refuse(
+                f"the {it.dest.plate.value} has {found} on top, not a {it.over.value} cube"
+            )
+
+    @staticmethod
+    def sorting_to(to: Target) -> bool:
+        return to == Target.MATCHING
+
+    def build(self, c: BuildClause) -> None:
+        specs = c.stacks
+        steps = []
+        for spec in specs:
+            assert spec.place.plate is not None
+            if spec.size is not None and spec.size != len(spec.colors):
+                raise refuse(
+                    f"a {spec.size}-cube stack cannot have the {len(spec.colors)} colours "
+                    f"{', '.join(col.value for col in spec.colors)}"
+                )
+            for col in set(spec.colors):
+                need = sum(1 for x in specs for y in x.colors if y == col)
+                have = self.color_total((col,))
+                if need > have:
+                    raise refuse(
+                        f"the stacks need {need} {col.value} cube(s), but the scene has {have}"
+                    )
+            steps.append(StackStep(spec.place.plate, spec.colors))
+        if len(steps) == 1:
+            label = self._label()
+            spec = specs[0]
+            self._add(
+                steps[0],
+                Binding(
+                    label, len(spec.colors), spec.colors, built=spec.place.plate, text="the stack"
+                ),
+            )
+        else:
+            label = self._label()
+            colors = tuple(col for spec in specs for col in spec.colors)
+            self._add(
+                GroupStep(tuple(steps), ordered=True),
+                Binding(label, len(colors), colors, text="the stacks"),
+            )
+        self.last_dest = None
+
+    def note(self, c: NoteClause) -> None:
+        if c.kind == NoteKind.STOP:
+            self.stopped = "stop"
+        elif c.kind == NoteKind.KEEP:
+            self.keep(c)
+        elif c.kind == NoteKind.GOAL_PER_PLATE:
+            assert c.count is not None
+            for plate in COLOR_PLATES:
+                self.goals.append(CountGoal(plate, c.count))
+        elif c.kind == NoteKind.ONE_PER_COLOR:
+            for step in self.steps:
+                subs = step.steps if isinstance(step, GroupStep) else (step,)
+                for s in subs:
+                    if isinstance(s, StackStep) and len(set(s.order)) != len(s.order):
+                        raise refuse(
+                            "the stack lists a colour twice, but the instruction says one cube per colour"
+                        )
+
+    def keep(self, c: NoteClause) -> None:
+        """ "do not touch the storage stack", "the blue ones stay put": earlier steps that could
+        move those cubes are narrowed; steps that name them are a contradiction."""
+        if c.cubes is not None:
+            kept = set(c.cubes.colors or [col for col in Color if col not in c.cubes.exclude])
+            for k, step in enumerate(self.steps):
+                if isinstance(step, SortStep | MoveStep):
+                    named = set(step.cubes.colors)
+                    if named & kept:
+                        raise refuse(f"the instruction moves {c.cubes.text!r} and also keeps them")
+                    if not named and step.cubes.ref is None:
+                        others = tuple(col for col in Color if col not in kept)
+                        self.steps[k] = replace(step, cubes=replace(step.cubes, colors=others))
+            return
+        place = c.place
+        assert place is not None
+        if place.kind != PlaceKind.PLATE or place.plate is None:
+            return
+        plate = place.plate
+        for k, step in enumerate(self.steps):
+            if isinstance(step, SortStep | MoveStep):
+                if any(src.covers(plate) for src in step.cubes.sources) or (
+                    isinstance(step, MoveStep) and step.to.value == plate.value
+                ):
+                    raise refuse(f"the instruction uses the {plate.value} and also keeps it")
+                if not step.cubes.sources and step.cubes.ref is None:
+                    sources = (Source.SURFACE,) + tuple(
+                        Source(p.value) for p in Plate if p != plate
+                    )
+                    self.steps[k] = replace(step, cubes=replace(step.cubes, sources=sources))
+            elif isinstance(step, UnstackStep) and plate in step.sources:
+                raise refuse(f"the instruction uses the {plate.value} and also keeps it")
+
+    def _sort_step_id(self) -> str | None:
+        if self.last_sort is None:
+            return None
+        step = self.steps[self.last_sort]
+        if step.id is None:
+            self.sort_ids += 1
+            step = replace(step, id=f"sort{self.sort_ids}" if self.sort_ids > 1 else "sort")
+            self.steps[self.last_sort] = step
+        return step.id
+
+    def move_set(self, sel: MoveSel, plate: Plate | None = None) -> MoveSet:
+        to: tuple[Plate | Zone, ...] = ()
+        if plate is not None:
+            to = (plate,)
+        elif sel.dest is not None:
+            if sel.dest.kind == PlaceKind.PLATE and sel.dest.plate is not None:
+                to = (sel.dest.plate,)
+            elif sel.dest.kind == PlaceKind.STACKS:
+                to = sel.dest.plates or COLOR_PLATES
+        pick = {
+            PickWord.ALL: Pick.ALL,
+            PickWord.FIRST: Pick.FIRST,
+            PickWord.LAST: Pick.LAST,
+            PickWord.NTH: Pick.NTH,
+        }[sel.pick]
+        return MoveSet(
+            colors=sel.colors,
+            sources=source_of(sel.source) if sel.source else (),
+            to=to,
+            pick=pick,
+            n=sel.n,
+        )
+
+    def order(self, c: OrderClause) -> None:
+        plates: tuple[Plate | None, ...] = (None,)
+        if c.later.dest is not None and c.later.dest.kind == PlaceKind.EACH:
+            plates = c.later.dest.plates or COLOR_PLATES
+        colors: tuple[Color | None, ...] = tuple(Color) if c.per_color else (None,)
+        for color in colors:
+            for plate in plates:
+                earlier, later = self.move_set(c.earlier), self.move_set(c.later, plate)
+                if color is not None:
+                    earlier = replace(earlier, colors=(color,))
+                    later = replace(later, colors=(color,))
+                self.constraints.append(OrderConstraint((earlier, later)))
+
+    def pattern(self, c: PatternClause) -> None:
+        within = self._sort_step_id()
+        if c.kind == PatternKind.ALTERNATE:
+            self.constraints.append(AlternateConstraint(strict=False, within=within))
+            return
+        position = Position.MIDDLE if c.kind == PatternKind.MIDDLE else Position.ANY
+        self.constraints.append(ContiguousConstraint(self.move_set(c.moves), position, within))
+
+    def finish(self) -> TaskProgram:
+        if self.pending is not None:
+            raise refuse(
+                f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
+                "but not where to put it"
+            )
+        if not self.steps:
+            raise refuse("the instruction does not ask to move any cube")
+        return TaskProgram(
+            steps=tuple(self.steps),
+            constraints=tuple(self.constraints),
+            goals=tuple(self.goals),
+            text=self.text,
+        )
