@@ -414,22 +414,47 @@ def test_a_sort_clears_plates_before_placing_on_them():
     replay_checks_targets(result, state)
 
 
-def test_a_sort_that_would_bury_a_cube_it_must_sort_is_refused():
+def test_a_sort_takes_a_detour_when_no_direct_move_is_safe():
+    # each plate holds the other's cube: one of them must wait on a free spot
     state = state_of({"red plane": ["blue"], "blue plane": ["red"]})
     result = compile_json({"steps": [{"op": "sort"}]}, state)
-    assert (
-        not result.ok
-        and "would bury" in result.reason
-        and "clear those plates first" in result.reason
+    assert result.ok, result.reason
+    assert [t.target_loc for t in result.transfers] == ["random", "red plane", "blue plane"]
+    assert result.predicted.final()["red plane"] == ["red"] and result.predicted.final()[
+        "blue plane"
+    ] == ["blue"]
+    replay_checks_targets(result, state)
+
+
+def test_a_sorted_cube_above_one_to_sort_comes_off_and_goes_back():
+    state = state_of({"red plane": ["green", "red"], "center": ["red"]})
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert result.ok, result.reason
+    moves = [(t.cube, t.target_loc) for t in result.transfers]
+    assert moves[:2] == [("red-1", "random"), ("green-1", "green plane")]
+    assert sorted(moves[2:]) == [("red-1", "red plane"), ("red-2", "red plane")]
+    assert result.predicted.final()["red plane"] == ["red", "red"]
+
+
+def test_a_sort_refuses_when_a_cube_outside_it_covers_one_inside():
+    state = state_of({"red plane": ["blue", "green"]})
+    result = compile_json({"steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}]}, state)
+    assert not result.ok
+    assert "blue-1 (blue) at red plane is covered by green-1" in result.reason
+    assert "not part of this sort" in result.reason
+
+
+def test_a_sort_picks_same_coloured_cubes_off_later_plates_before_topping_their_plate():
+    # once a red cube tops the red plate, TargetedSearch(red, stack) can never reach red-1
+    # on the green plate; so red-1 (under green-1) must reach the red plate first
+    state = state_of(
+        {"green plane": ["red", "green"], "blue plane": ["green"], "center": ["blue", "red"]},
+        seed=6,
     )
-    # with a plan that clears one plate first it works
-    cleared = compile_json(
-        {
-            "steps": [
-                {"op": "unstack", "from": ["blue plane"], "to": "storage area"},
-                {"op": "sort"},
-            ]
-        },
-        state,
-    )
-    assert cleared.ok and cleared.predicted.final()["red plane"] == ["red"]
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert result.ok, result.reason
+    order = [(t.cube, t.target_loc) for t in result.transfers]
+    assert len(order) == 6
+    assert order[0] == ("green-1", "random")
+    assert order.index(("red-1", "red plane")) < order.index(("red-2", "red plane"))
+    replay_checks_targets(result, state)

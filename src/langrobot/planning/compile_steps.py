@@ -251,6 +251,27 @@ def _incoming(world: WorldState, cubes: list[str], target_locs: list[str]) -> di
     return out
 
 
+def unsettled(cubes: set[str] | frozenset[str] | tuple[str, ...], world: WorldState) -> list[str]:
+    """Which of a sort's cubes are not yet where the sort leaves them.
+
+    A cube is settled when it is on its own colour's plate with no unsettled cube of the
+    sort below it; a cube on its plate above an unsettled one must come off and go back.
+    """
+    chosen = set(cubes)
+    out: list[str] = []
+    for pile in world.piles:
+        own = pile.location if pile.location in COLOR_PLATES else None
+        ok = True
+        for c in pile.cubes:
+            if c not in chosen:
+                continue
+            if ok and own is not None and plate_for(world.color_of(c)) == own:
+                continue
+            ok = False
+            out.append(c)
+    return out
+
+
 # --- begin -------------------------------------------------------------------------
 
 
@@ -268,17 +289,16 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
                 f"{where}: there is no {'/'.join(c.value for c in missing)} cube in the scene "
                 f"(colours present: {', '.join(have) or 'none'})"
             )
-        pending = tuple(
-            c
-            for c in sorted(world.cubes)
-            if _matches(step.cubes, c, world, ctx)
-            and world.location_of(c) != plate_for(world.color_of(c))
-        )
-        _check_capacity(
-            world,
-            _incoming(world, list(pending), [plate_for(world.color_of(c)).value for c in pending]),
-            where,
-        )
+        selected = {c for c in world.cubes if _matches(step.cubes, c, world, ctx)}
+        pending = tuple(sorted(unsettled(selected, world)))
+        for plate in COLOR_PLATES:
+            kept = [c for c in world.stack(plate) if c not in pending]
+            coming = [c for c in pending if plate_for(world.color_of(c)) == plate]
+            if len(kept) + len(coming) > MAX_STACK_HEIGHT:
+                raise StepRefusal(
+                    f"{where}: the {plate.value} would end with {len(kept) + len(coming)} cubes; "
+                    f"a plate stack holds at most {MAX_STACK_HEIGHT}"
+                )
         return Run(unit, pending=pending)
     if isinstance(step, ReturnStep):
         if not ctx.labels.get(step.ref):
@@ -361,7 +381,10 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
 # --- options -----------------------------------------------------------------------
 
 
-def done(run: Run) -> bool:
+def done(run: Run, world: WorldState) -> bool:
+    """Whether the step has nothing left to do."""
+    if isinstance(run.unit.step, SortStep):
+        return not unsettled(run.pending or (), world)
     if run.sequence is not None:
         return len(run.moved) >= len(run.sequence)
     if run.pending is not None:
@@ -370,8 +393,9 @@ def done(run: Run) -> bool:
 
 
 def advance(run: Run, cube: str) -> Run:
+    """The run after the step moved ``cube``."""
     pending = run.pending
-    if pending is not None:
+    if pending is not None and not isinstance(run.unit.step, SortStep):
         pending = tuple(c for c in pending if c != cube)
     return replace(run, pending=pending, moved=(*run.moved, cube))
 
@@ -397,31 +421,10 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
     step = run.unit.step
     where = run.unit.where
     exposed = _exposed(world)
-    wanted: list[tuple[str, str]] = []  # (cube, target_loc)
+    wanted: list[tuple[str, str, int]] = []  # (cube, target_loc, priority: lower first)
     move = _step_as_move(run)
     if isinstance(step, SortStep):
-        assert run.pending is not None
-        cands = [c for c in run.pending if c in exposed]
-        if not cands:
-            notes = "; ".join(_covered_note(world, c) for c in run.pending)
-            raise StepRefusal(f"{where}: no cube left to sort can be picked: {notes}")
-        # a cube placed on a plate that still holds a cube to sort would bury that cube for
-        # good (a sort moves each cube once), so only "safe" placements are options
-        burying = {
-            plate: [c for c in world.stack(plate) if c in run.pending] for plate in COLOR_PLATES
-        }
-        safe = [c for c in cands if not burying[plate_for(world.color_of(c))]]
-        if not safe:
-            notes = "; ".join(
-                f"{c} onto the {plate_for(world.color_of(c)).value} would bury "
-                f"{', '.join(burying[plate_for(world.color_of(c))])}"
-                for c in cands
-            )
-            raise StepRefusal(
-                f"{where}: every remaining cube would bury another cube that must be sorted: "
-                f"{notes}; clear those plates first (move the cubes to the storage area or random)"
-            )
-        wanted = [(c, plate_for(world.color_of(c)).value) for c in safe]
+        wanted = _sort_options(run, world, exposed, where)
     elif move is not None:
         if run.sequence is not None:
             cube = run.sequence[len(run.moved)]
@@ -454,7 +457,7 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
                     f"{where}: needs {run.count - len(run.moved)} more {what}, but none is exposed"
                     f"{notes} (exposed cubes: {describe_exposed(world, None)})"
                 )
-        wanted = [(c, target_loc_for(move.to, c, world, ctx, where)) for c in cands]
+        wanted = [(c, target_loc_for(move.to, c, world, ctx, where), 0) for c in cands]
     elif isinstance(step, StackStep):
         assert run.sequence is not None
         color = run.sequence[len(run.moved)]
@@ -474,7 +477,7 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
                 f"but none is exposed there (exposed {color.value} cubes: "
                 f"{describe_exposed(world, color)})"
             )
-        wanted = [(c, step.at.value) for c in cands]
+        wanted = [(c, step.at.value, 0) for c in cands]
     else:
         assert isinstance(step, UnstackStep) and run.sequence is not None
         k = len(run.moved)
@@ -489,21 +492,72 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
                 f"{where}: the top of the {plate.value} is {world.color_of(top).value} ({top}), "
                 f"not {expect.value}; only the top cube can be taken"
             )
-        wanted = [(top, target_loc_for(step.to, top, world, ctx, where))]
+        wanted = [(top, target_loc_for(step.to, top, world, ctx, where), 0)]
     return _targetable(wanted, world, where)
 
 
-def _targetable(wanted: list[tuple[str, str]], world: WorldState, where: str) -> list[Option]:
-    """Keep the candidates a TargetedSearch singles out; order them by the search order."""
-    allowed = {c for c, _ in wanted}
-    target = dict(wanted)
+def _sort_options(
+    run: Run, world: WorldState, exposed: set[str], where: str
+) -> list[tuple[str, str, int]]:
+    """A sort's next transfers: straight to a plate that buries nothing still to sort (first);
+    a cube on its plate above one still to sort, to a free spot (it comes back later); a cube
+    on another colour's plate that no direct move can free, to a free spot (last resort)."""
+    todo = unsettled(run.pending or (), world)
+    cands = [c for c in todo if c in exposed]
+    if not cands:
+        notes = "; ".join(_covered_note(world, c) for c in todo)
+        raise StepRefusal(
+            f"{where}: no cube left to sort can be picked: {notes}; "
+            "the covering cubes are not part of this sort"
+        )
+    blocked_plates = {p for p in COLOR_PLATES if any(c in todo for c in world.stack(p))}
+    plate_rank = {p: i for i, p in enumerate(COLOR_PLATES)}
+
+    def hides_another(c: str, own: Plate) -> bool:
+        # once a cube of this colour tops its plate, TargetedSearch(colour, stack) always
+        # selects it first, so same-coloured cubes on later plates could never be picked
+        color = world.color_of(c)
+        return any(
+            x != c
+            and world.color_of(x) == color
+            and (loc := world.location_of(x)) in COLOR_PLATES
+            and plate_rank[loc] > plate_rank[own]
+            for x in todo
+        )
+
+    out: list[tuple[str, str, int]] = []
+    for c in cands:
+        own = plate_for(world.color_of(c))
+        loc = world.location_of(c)
+        if loc == own:
+            out.append((c, "random", 1))
+        elif own not in blocked_plates and not hides_another(c, own):
+            out.append((c, own.value, 0))
+        elif loc in COLOR_PLATES:
+            out.append((c, "random", 2))
+    if not out:
+        notes = "; ".join(
+            f"{c} cannot go onto the {plate_for(world.color_of(c)).value}, which holds "
+            + ", ".join(x for x in world.stack(plate_for(world.color_of(c))) if x in todo)
+            for c in cands
+        )
+        raise StepRefusal(f"{where}: {notes}")
+    return out
+
+
+def _targetable(wanted: list[tuple[str, str, int]], world: WorldState, where: str) -> list[Option]:
+    """Keep the candidates a TargetedSearch singles out; order them by priority, then by the
+    search order."""
+    allowed = {c for c, _, _ in wanted}
+    target = {c: t for c, t, _ in wanted}
+    priority = {c: p for c, _, p in wanted}
     out: list[Option] = []
     seen: set[str] = set()
     blocked: list[str] = []
 
-    def rank(cube: str) -> tuple[int, str]:
+    def rank(cube: str) -> tuple[int, int, str]:
         loc = world.location_of(cube)
-        return (_RANK[loc] if loc is not None else 99, cube)
+        return (priority[cube], _RANK[loc] if loc is not None else 99, cube)
 
     for cube in sorted(allowed, key=rank):
         loc = world.location_of(cube)
@@ -532,12 +586,21 @@ def future(run: Run, world: WorldState) -> list[Outline]:
         return []
     move = _step_as_move(run)
     out = []
+    if isinstance(step, SortStep):
+        # a surface or storage cube goes straight to its plate: source and destination are
+        # certain; a cube on a colour plate may take a detour, so its source is not
+        for cube in unsettled(run.pending, world):
+            loc = world.location_of(cube)
+            if loc is not None and loc not in COLOR_PLATES:
+                color = world.color_of(cube)
+                out.append(Outline(cube, color, loc, plate_for(color), run.unit.step_ids))
+        return out
     for cube in run.pending:
         loc = world.location_of(cube)
         if loc is None:
             continue
         color = world.color_of(cube)
-        if isinstance(step, SortStep) or (move is not None and move.to == Target.MATCHING):
+        if move is not None and move.to == Target.MATCHING:
             dest: Location | None = plate_for(color)
         elif move is not None:
             dest = _fixed_destination(move.to.value)

@@ -259,7 +259,7 @@ class _Search:
             node = replace(node, items=rest, run=run)
         run = node.run
         assert run is not None
-        if done(run):
+        if done(run, node.world):
             ctx = _bind(node.ctx, run.unit.step.bind, list(run.moved))
             return self.dfs(replace(node, ctx=ctx, run=None))
         try:
@@ -268,8 +268,9 @@ class _Search:
             self.fail(depth, str(exc))
             return None
         if isinstance(run.unit.step, SortStep) and not self.constrained:
-            # without constraints a sort's order changes nothing that matters: each cube goes
-            # to its own colour's plate, so the plates' colour stacks are the same either way
+            # without constraints a sort need not branch: its options come best first (direct
+            # moves that bury nothing, then detours), and taking the first always finishes it
+            # when anything does; every plate ends with the same colours whatever the order
             opts = opts[:1]
         if self.alternate and node.transfers:
             last = node.transfers[-1].destination.value
