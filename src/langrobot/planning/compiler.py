@@ -169,6 +169,8 @@ class _Search:
         self.best: tuple[int, str] | None = None
         self.cut_by: dict[int, str] = {}
         """Constraint number -> description, for every constraint that cut a branch."""
+        self.sorts_done = 0
+        """How many sort steps finished so far (in any branch)."""
         self.constrained = bool(checker.constraints)
         self.failed: set[Any] | None = None if self.constrained else set()
         """States known to fail (only without constraints: then the history does not matter)."""
@@ -260,6 +262,8 @@ class _Search:
         run = node.run
         assert run is not None
         if done(run, node.world):
+            if isinstance(run.unit.step, SortStep):
+                self.sorts_done += 1
             ctx = _bind(node.ctx, run.unit.step.bind, list(run.moved))
             return self.dfs(replace(node, ctx=ctx, run=None))
         try:
@@ -267,11 +271,10 @@ class _Search:
         except StepRefusal as exc:
             self.fail(depth, str(exc))
             return None
-        if isinstance(run.unit.step, SortStep) and not self.constrained:
-            # without constraints a sort need not branch: its options come best first (direct
-            # moves that bury nothing, then detours), and taking the first always finishes it
-            # when anything does; every plate ends with the same colours whatever the order
-            opts = opts[:1]
+        # without constraints, once a sort is finished its order does not matter: every plate
+        # ends with the same colours. So when a later step fails, other orders of the sort are
+        # not tried; only a failure inside the sort itself makes it try its next option.
+        settle = isinstance(run.unit.step, SortStep) and not self.constrained
         if self.alternate and node.transfers:
             last = node.transfers[-1].destination.value
             opts = sorted(opts, key=lambda o: o.target_loc == last)  # stable: others first
@@ -308,9 +311,12 @@ class _Search:
             if why:
                 self.fail(depth + 1, why.message, why.index)
                 continue
+            sorts_before = self.sorts_done
             found = self.dfs(_Node(world, transfers, ctx, node.items, run2))
             if found is not None:
                 return found
+            if settle and self.sorts_done > sorts_before:
+                return None
         return None
 
 
