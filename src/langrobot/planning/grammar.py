@@ -62,10 +62,10 @@ class _Parser(NoteRules):
                 and not had_sep
                 and not self.at(*LEADS, "after", "only", "immediately", "first")
             ):
-                raise GrammarError("a new clause starts without a separator", self.peek())
+                raise GrammarError("a new clause starts without a separator", self.peek(), True)
             got = self.clause()
             if got is None:
-                raise GrammarError("no rule of the grammar fits", self.stuck_token())
+                raise GrammarError("no rule of the grammar fits", self.peek(), True)
             clauses.extend(got)
         return clauses
 

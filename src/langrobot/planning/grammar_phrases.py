@@ -87,9 +87,11 @@ _STACK_WORDS = ("stack", "stacks")
 class GrammarError(PlanningError):
     """The grammar cannot account for the instruction; ``token`` is where it got stuck."""
 
-    def __init__(self, message: str, token: Token | None = None) -> None:
+    def __init__(self, message: str, token: Token | None = None, generic: bool = False) -> None:
         super().__init__(message)
         self.token = token
+        self.generic = generic
+        """True when no rule fitted; False when a rule found a specific contradiction."""
 
 
 class PhraseParser:

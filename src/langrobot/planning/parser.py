@@ -175,13 +175,16 @@ def parse_clauses_of(text: str) -> list[Clause]:
     try:
         return parse_clauses(tokens)
     except GrammarError as exc:
-        words = [t.text for t in tokens if t.kind != Kind.FILLER]
+        if not exc.generic:
+            raise refuse(str(exc)) from None
         at = exc.token
-        if at is None:
-            raise refuse(f"the instruction ends too early ({exc})") from None
-        where = " ".join(words[at.index : at.index + 6]) if at.index < len(words) else at.text
+        if at is None or all(t.kind == Kind.PUNCT for t in tokens[at.index :]):
+            raise refuse("the instruction stops before its last clause is complete") from None
         near = " ".join(tok.text for tok in tokens[at.index : at.index + 6])
-        raise refuse(f"could not understand the instruction from {near or where!r} on") from None
+        raise refuse(
+            f"could not understand the instruction from {near!r} on "
+            "(no rule of the offline grammar accounts for these words)"
+        ) from None
 
 
 def parse_instruction(text: str, state: WorldState) -> TaskProgram:

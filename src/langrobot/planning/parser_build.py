@@ -363,6 +363,9 @@ class ProgramBuilder:
                 f"{cubes.text!r}: the scene has no {' or '.join(c.value for c in colors)} cube"
             )
         self.check_counts(cubes, colors, sources)
+        if sources and not self.steps and ref is None and self.at_source(colors, sources) == 0:
+            where = "/".join(s.value for s in sources)
+            raise refuse(f"{cubes.text!r}: there is no such cube at {where}")
         label = self._label()
         binding = Binding(label, cubes.count, None, text=cubes.text, dest=Place(PlaceKind.MATCHING))
         cs = CubeSet(colors=colors, sources=sources, ref=ref, unmoved=cubes.remaining)
@@ -425,6 +428,8 @@ class ProgramBuilder:
             here = self.at_source(colors, sources)
             if cubes.count > here:
                 where = "/".join(s.value for s in sources)
+                if here == 0:
+                    raise refuse(f"{cubes.text!r}: there is no {what}cube at {where}")
                 raise refuse(
                     f"{cubes.text!r} asks for {cubes.count} {what}cube(s) from {where}, "
                     f"but there {'is' if here == 1 else 'are'} only {here} there"

@@ -74,6 +74,14 @@ class RulesPlanner:
             return self._result(
                 refusal_plan(compiled.reason or "the task cannot be planned"), started, program_json
             )
+        if not compiled.transfers:
+            return self._result(
+                refusal_plan(
+                    "nothing to do: no cube in the scene matches what the instruction names"
+                ),
+                started,
+                program_json,
+            )
         validation = validate_plan(compiled.plan, state, self.registry)
         if not validation.ok:  # the compiler validates; this is a second, independent check
             return self._result(

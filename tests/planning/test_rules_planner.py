@@ -1,0 +1,200 @@
+"""RulesPlanner: the InstructionPlanner contract, and what its plans do on the world model."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from langrobot.planning.lexicon import FILLERS, NOUNS, VERBS, WORDS
+from langrobot.planning.rules import RulesPlanner
+from langrobot.planning.validator import validate_plan
+from langrobot.runtime import InstructionPlanner, PlanResult
+from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
+from langrobot.world.state import WorldState
+
+PREFIX = "instruction unclear or invalid: "
+
+
+def planner(cubes: dict | None = None) -> RulesPlanner:
+    return RulesPlanner(scene_from_dict({"cubes": cubes}) if cubes is not None else None)
+
+
+def planned(text: str, cubes: dict | None = None) -> PlanResult:
+    result = planner(cubes).plan(text, None)
+    assert "children" in result.plan, result.plan
+    return result
+
+
+def final(result: PlanResult) -> dict[str, list[str]]:
+    assert result.validation is not None
+    return result.validation["predicted_final"]
+
+
+def moves(result: PlanResult) -> list[tuple[str, str, str]]:
+    assert result.validation is not None
+    return [(m["color"], m["from"], m["to"]) for m in result.validation["predicted_moves"]]
+
+
+def surface(fin: dict[str, list[str]]) -> list[str]:
+    return sorted(c for z in ("left", "right", "top", "bottom", "center") for c in fin[z])
+
+
+# --- the contract ----------------------------------------------------------------------------
+
+
+def test_it_is_an_instruction_planner_and_fills_every_field():
+    p: InstructionPlanner = RulesPlanner()
+    result = p.plan("Pick up green cube and place it on red plane", None)
+    assert result.planner == {"name": "rules", "model": None}
+    assert result.planning["attempts"] == 1
+    assert result.planning["prompt_tokens"] == result.planning["completion_tokens"] == 0
+    assert 0 <= result.planning["seconds"] < 1
+    assert result.program is not None and result.program["steps"][0]["op"] == "move"
+    assert result.validation is not None and result.validation["ok"]
+    assert result.plan["children"][0] == {"behaviour": "ScanSearchArea"}
+    steps = [s["behaviour"] for s in result.plan["children"]]
+    assert steps == ["ScanSearchArea", "TargetedSearch", "PickUpCube", "PlaceCube"]
+    assert result.plan["children"][3]["target_loc"] == "red plane"
+    assert not result.refused
+
+
+def test_refusals_use_the_thesis_form_and_keep_nothing_half_done():
+    result = RulesPlanner().plan("Sort all cubes and then paint the storage area", None)
+    assert set(result.plan) == {"warning"} and result.plan["warning"].startswith(PREFIX)
+    assert "paint" in result.plan["warning"]
+    assert result.refused and result.validation is None
+
+
+def test_plans_validate_independently_of_the_planner():
+    result = planned(
+        "Sort all cubes by colour, then move one top red cube from the red stack to storage."
+    )
+    check = validate_plan(result.plan, WorldState.from_scene(DEFAULT_SCENE))
+    assert check.ok and check.predicted is not None
+    assert check.predicted.final() == final(result)
+
+
+def test_scene_map_overrides_the_scene_in_both_forms():
+    state = WorldState.from_scene(scene_from_dict({"cubes": {"top": ["blue"]}}))
+    for scene_map in (state.to_dict(), {"cubes": {"top": ["blue"]}}):
+        result = RulesPlanner().plan("Put the only cube on its matching plate.", scene_map)
+        assert final(result)["blue plane"] == ["blue"]
+
+
+def test_a_broken_scene_map_is_a_refusal_not_an_exception():
+    result = RulesPlanner().plan("Sort all cubes.", {"piles": "nonsense"})
+    assert result.refused and "scene map" in result.plan["warning"]
+
+
+def test_the_same_instruction_gives_the_same_plan():
+    text = "Sort all cubes by color, alternating plates so that no plate gets two cubes in a row unless it has to."
+    assert planned(text).plan == planned(text).plan
+
+
+def test_it_never_raises_on_word_salad():
+    rng = random.Random(7)
+    vocab = sorted(set(WORDS) | set(VERBS) | set(NOUNS) | set(FILLERS)) + [
+        "red", "green", "blue", ",", ".", "two", "storage", "left", "center", "sphere",
+    ]  # fmt: skip
+    p = RulesPlanner()
+    for _ in range(150):
+        text = " ".join(rng.choice(vocab) for _ in range(rng.randint(1, 14)))
+        result = p.plan(text, None)
+        assert set(result.plan) in ({"children"}, {"warning"}), text
+        if "children" in result.plan:
+            assert result.validation is not None and result.validation["ok"], text
+
+
+# --- what the plans do: new wordings and other scenes ------------------------------------
+
+
+def test_sort_then_unstack_with_references_on_the_default_scene():
+    result = planned(
+        "Colour-sort everything. Afterwards take the top cube off the green stack, put it on "
+        "a random free spot, then bring it back to the green plane."
+    )
+    fin = final(result)
+    assert fin["green plane"] == ["green", "green"] and surface(fin) == []
+    assert moves(result)[-2:] == [
+        ("green", "green plane", moves(result)[-2][2]),
+        ("green", moves(result)[-2][2], "green plane"),
+    ]
+
+
+def test_staging_then_returning_in_reverse_order_on_another_scene():
+    scene = {"left": ["red", "green"], "bottom": ["blue"]}
+    result = planned(
+        "Stage the blue cube and then the red cube in storage, then return both to their "
+        "matching planes in reverse order.",
+        scene,
+    )
+    assert moves(result) == [
+        ("blue", "bottom", "storage area"),
+        ("red", "left", "storage area"),
+        ("red", "storage area", "red plane"),
+        ("blue", "storage area", "blue plane"),
+    ]
+    assert final(result)["left"] == ["green"]
+
+
+def test_stack_built_on_a_scene_with_cubes_on_plates():
+    scene = {"storage area": ["green"], "top": ["red", "blue", "blue"]}
+    result = planned(
+        "Take the green cube out of storage and put it on the green plane, then build a stack "
+        "on the storage plate with blue at the bottom and red on top.",
+        scene,
+    )
+    fin = final(result)
+    assert fin["green plane"] == ["green"] and fin["storage area"] == ["blue", "red"]
+    assert fin["top"] == ["blue"]
+
+
+def test_counts_follow_the_scene():
+    scene = {"center": ["blue", "blue", "blue"], "right": ["red"]}
+    result = planned("Move three blue cubes to the blue plane and nothing else.", scene)
+    assert final(result)["blue plane"] == ["blue", "blue", "blue"]
+    refused = planner(scene).plan("Move three red cubes to the red plane.", None)
+    assert refused.refused and "only 1" in refused.plan["warning"]
+
+
+def test_one_anaphora_and_on_top_of_it():
+    scene = {"left": ["green"], "right": ["green", "blue"]}
+    result = planned(
+        "Put the green cube from the left zone on the storage plate, and the green one from "
+        "the right zone on top of it.",
+        scene,
+    )
+    assert final(result)["storage area"] == ["green", "green"]
+
+
+def test_sorting_with_a_colour_last():
+    result = planned("Sort the cubes by color, but do the reds last.")
+    order = [color for color, _, _ in moves(result)]
+    assert order[-2:] == ["red", "red"] and "red" not in order[:-2]
+
+
+def test_order_before_across_zones():
+    result = planned("Sort everything. Use right zone cubes before center zone cubes.")
+    sources = [src for _, src, _ in moves(result)]
+    assert sources[:2] == ["right", "right"]
+
+
+def test_an_empty_source_is_refused_with_the_place():
+    result = planner({"left": ["red"]}).plan("Sort the cubes in the top zone.", None)
+    assert result.refused and "top" in result.plan["warning"]
+    result = planner({"left": ["red"]}).plan("Sort all cubes not yet sorted.", None)
+    assert result.plan["children"][-1]["target_loc"] == "red plane"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Sort all cubes by color.",
+        "Build one mixed stack on red plane in order blue, green, red.",
+        "Move one red cube and one green cube to storage area first. Then move them to matching planes in reverse order. Finally, sort the remaining cubes by color.",
+    ],
+)
+def test_planning_is_fast(text):
+    result = planned(text)
+    assert result.planning["seconds"] < 0.25
