@@ -98,7 +98,7 @@ def describe(c: Constraint) -> str:
         return "order: " + " before ".join(g.describe() for g in c.groups)
     if isinstance(c, StartsWithConstraint):
         how = "in this order" if c.ordered else "in any order"
-        pats = "; ".join(m.describe().removeprefix("all ") for m in c.moves)
+        pats = "; ".join(_pattern(m) for m in c.moves)
         return f"starts_with ({how}): {pats}"
     if isinstance(c, ContiguousConstraint):
         return f"contiguous ({c.position.value}): {c.moves.describe()}"
@@ -228,9 +228,7 @@ class ConstraintChecker:
         if c.ordered:
             for k, (t, m) in enumerate(zip(head, pats, strict=False)):
                 if not matches(m, t, labels):
-                    return (
-                        f"transfer {k + 1} is {_show(t)}, not {m.describe().removeprefix('all ')}"
-                    )
+                    return f"transfer {k + 1} is {_show(t)}, not a {_pattern(m)}"
             return None
         for perm in permutations(range(len(c.moves)), len(head)):
             if all(matches(c.moves[p], t, labels) for p, t in zip(perm, head, strict=True)):
@@ -269,6 +267,11 @@ class ConstraintChecker:
         if repeats > allowed:
             return f"{repeats} consecutive transfers to the same place (allowed {allowed})"
         return None
+
+
+def _pattern(m: MoveSet) -> str:
+    """A move set read as a pattern for one transfer: 'red transfer to red plane'."""
+    return m.describe().removeprefix("all ").replace("transfers", "transfer")
 
 
 def _show(t: TransferLike) -> str:

@@ -345,7 +345,7 @@ class MoveSet:
         parts = []
         if self.colors:
             parts.append("/".join(c.value for c in self.colors))
-        parts.append("transfers" if self.pick == Pick.ALL else "transfer")
+        parts.append("transfer" if self.pick in (Pick.FIRST, Pick.LAST) else "transfers")
         if self.sources:
             parts.append("from " + "/".join(s.value for s in self.sources))
         if self.to:
@@ -358,7 +358,7 @@ class MoveSet:
             Pick.ALL: "all",
             Pick.FIRST: "the first",
             Pick.LAST: "the last",
-            Pick.NTH: f"transfer no. {self.n} of the",
+            Pick.NTH: f"transfer no. {self.n} of the",  # "... of the red transfers"
         }[self.pick]
         return f"{head} {' '.join(parts)}"
 
