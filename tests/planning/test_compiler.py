@@ -136,9 +136,11 @@ def test_a_stack_needing_a_colour_that_is_not_exposed_is_refused():
     }
     result = compile_json({"steps": [from_storage]}, state)
     assert result.ok, result.reason
-    assert [t.cube for t in result.transfers] == ["red-1", "green-1"] or [
-        t.source.value for t in result.transfers
-    ][1] == "storage area"
+    # the center red would come first by the search order, but then the green stays covered
+    assert [(t.cube, t.source.value) for t in result.transfers] == [
+        ("red-2", "storage area"),
+        ("green-1", "storage area"),
+    ]
     replay_checks_targets(result, state)
 
 
