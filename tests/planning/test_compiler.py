@@ -460,3 +460,20 @@ def test_a_sort_picks_same_coloured_cubes_off_later_plates_before_topping_their_
     assert order[0] == ("green-1", "random")
     assert order.index(("red-1", "red plane")) < order.index(("red-2", "red plane"))
     replay_checks_targets(result, state)
+
+
+def test_returning_cubes_that_are_already_home_is_nothing_to_do():
+    data = {
+        "steps": [
+            {
+                "op": "move",
+                "cubes": {"colors": ["green"], "from": ["right"]},
+                "to": "green plane",
+                "bind": "it",
+            },
+            {"op": "return", "ref": "it"},
+        ]
+    }
+    result = compile_json(data)
+    assert result.ok, result.reason
+    assert [t.cube for t in result.transfers] == ["green-2"]

@@ -309,6 +309,10 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
     if isinstance(step, MoveStep):
         eligible = [c for c in sorted(world.cubes) if _eligible(step, c, world, ctx, where)]
         wanted = len(eligible) if step.count == "all" else step.count
+        if not eligible and step.count == "all" and step.cubes.ref is not None:
+            named = [c for c in world.cubes if _matches(step.cubes, c, world, ctx)]
+            if named:  # the reference's cubes are all there already: nothing to do
+                return Run(unit, pending=())
         if not eligible or len(eligible) < wanted:
             what = describe_cubes(step.cubes)
             have = ", ".join(f"{c} at {world.location_of(c).value}" for c in eligible) or "none"
