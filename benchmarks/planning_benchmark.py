@@ -1,0 +1,80 @@
+"""Planning time of the offline planner (RulesPlanner) over a task suite.
+
+Plans every task of a suite (default: the thesis's 88 tasks) several times with
+:class:`langrobot.planning.rules.RulesPlanner` and reports, per task class and
+overall, the median and the 95th percentile of the time per instruction (parse +
+compile + validate, as ``PlanResult.planning["seconds"]`` measures it), and the
+slowest tasks. Prints a Markdown table that docs/offline-planner.md quotes.
+
+    python benchmarks/planning_benchmark.py [--suite thesis] [--repeat 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import statistics
+import sys
+import time
+from collections import defaultdict
+
+from langrobot.eval.suite import load_suite
+from langrobot.planning.rules import RulesPlanner
+
+
+def percentile(values: list[float], q: float) -> float:
+    """The ``q``-quantile (0..1) by linear interpolation between closest ranks."""
+    ordered = sorted(values)
+    if not ordered:
+        return float("nan")
+    pos = (len(ordered) - 1) * q
+    lo = int(pos)
+    hi = min(lo + 1, len(ordered) - 1)
+    return ordered[lo] + (ordered[hi] - ordered[lo]) * (pos - lo)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suite", default="thesis", help="suite name or YAML path")
+    parser.add_argument("--repeat", type=int, default=5, help="plans per task (the median is kept)")
+    args = parser.parse_args(argv)
+
+    suite = load_suite(args.suite)
+    per_task: dict[str, float] = {}
+    classes: dict[str, list[float]] = defaultdict(list)
+    refused: list[str] = []
+    started = time.perf_counter()
+    for task in suite.tasks:
+        planner = RulesPlanner(task.scene)
+        times = []
+        for _ in range(max(1, args.repeat)):
+            result = planner.plan(task.text, None)
+            times.append(float(result.planning["seconds"]))
+        if result.refused:
+            refused.append(task.id)
+        seconds = statistics.median(times)
+        per_task[task.id] = seconds
+        classes[task.task_class or "-"].append(seconds)
+    wall = time.perf_counter() - started
+
+    def row(name: str, values: list[float]) -> str:
+        return (
+            f"| {name} | {len(values)} | {statistics.median(values) * 1000:.1f} | "
+            f"{percentile(values, 0.95) * 1000:.1f} | {max(values) * 1000:.1f} |"
+        )
+
+    print(f"Suite `{args.suite}`: {len(per_task)} tasks, median of {args.repeat} runs per task")
+    print(f"(Python {platform.python_version()}, {platform.machine()}; total {wall:.1f} s)\n")
+    print("| class | tasks | median ms | p95 ms | max ms |")
+    print("|---|---|---|---|---|")
+    for name in sorted(classes):
+        print(row(name, classes[name]))
+    print(row("all", list(per_task.values())))
+    slowest = sorted(per_task.items(), key=lambda kv: -kv[1])[:5]
+    print("\nSlowest: " + ", ".join(f"{tid} {s * 1000:.1f} ms" for tid, s in slowest))
+    print(f"Refused: {', '.join(refused) if refused else 'none'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
