@@ -13,10 +13,11 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+import jsonschema
 import pytest
 
 from langrobot.planning.compiler import CompileResult, compile_program
-from langrobot.planning.program import TaskProgram
+from langrobot.planning.program import TaskProgram, program_schema
 from langrobot.planning.validator import validate_plan
 from langrobot.world.effects import apply_step
 from langrobot.world.scene import DEFAULT_SCENE
@@ -899,6 +900,7 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
 # green cube is on top of the green stack: the world model cannot do the text; it must be refused.
 T60 = prog(sort(), unstack(RP, to=GP, colors=["red"]), unstack(GP, to=BP, colors=["green"]))
 
+SCHEMA = program_schema()
 THESIS_IDS = sorted([*TASKS, "T60"], key=lambda t: int(t[1:]))
 
 
@@ -929,6 +931,7 @@ def test_thesis_task_compiles_and_meets_its_text(task_id):
     state = initial()
     program = TaskProgram.from_dict(data)
     assert TaskProgram.from_dict(program.to_dict()) == program
+    jsonschema.validate(program.to_dict(), SCHEMA)
     result = compile_program(program, state)
     assert result.ok, result.reason
     verdict = validate_plan(result.plan, state)
