@@ -900,7 +900,7 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
 # green cube is on top of the green stack: the world model cannot do the text; it must be refused.
 T60 = prog(sort(), unstack(RP, to=GP, colors=["red"]), unstack(GP, to=BP, colors=["green"]))
 
-SCHEMA = program_schema()
+SCHEMA = jsonschema.Draft202012Validator(program_schema())
 THESIS_IDS = sorted([*TASKS, "T60"], key=lambda t: int(t[1:]))
 
 
@@ -931,7 +931,7 @@ def test_thesis_task_compiles_and_meets_its_text(task_id):
     state = initial()
     program = TaskProgram.from_dict(data)
     assert TaskProgram.from_dict(program.to_dict()) == program
-    jsonschema.validate(program.to_dict(), SCHEMA)
+    SCHEMA.validate(program.to_dict())
     result = compile_program(program, state)
     assert result.ok, result.reason
     verdict = validate_plan(result.plan, state)
