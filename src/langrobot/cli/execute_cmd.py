@@ -42,14 +42,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
-def _progress(event: dict[str, Any], total: int) -> None:
+def print_progress(event: dict[str, Any], total: int | None) -> None:
+    """Print one execution event as a progress line (steps, recoveries, moves)."""
     kind = event.get("type")
+    of = f"/{total}" if total else ""
     if kind == "step_started":
         params = event.get("params") or {}
         args = ", ".join(f"{k}={v}" for k, v in params.items())
-        print(f"[{event['step']}/{total}] {event['behaviour']}({args}) ...", flush=True)
+        print(f"[{event['step']}{of}] {event['behaviour']}({args}) ...", flush=True)
     elif kind == "step_ended":
-        line = f"[{event['step']}/{total}] {event['behaviour']}: {event['status']}"
+        line = f"[{event['step']}{of}] {event['behaviour']}: {event['status']}"
         line += f" at t={event['sim_time']:.1f} s"
         if event.get("message"):
             line += f" ({event['reason']}: {event['message']})"
@@ -90,7 +92,9 @@ def run(args: argparse.Namespace) -> int:
     )
     total = len(plan.get("children") or []) if isinstance(plan.get("children"), list) else 0
     hooks = (
-        ExecutionHooks() if args.json else ExecutionHooks(on_event=lambda e: _progress(e, total))
+        ExecutionHooks()
+        if args.json
+        else ExecutionHooks(on_event=lambda e: print_progress(e, total))
     )
     try:
         record = executor.execute(plan, instruction=None, hooks=hooks)

@@ -35,6 +35,7 @@ class ExitCode(IntEnum):
 SUBCOMMANDS: list[str] = [
     "langrobot.cli.scene_cmd",
     "langrobot.cli.plan_cmd",
+    "langrobot.cli.run_cmd",
     "langrobot.cli.planner_cmd",
     "langrobot.cli.executor_cmd",
     "langrobot.cli.submit_cmd",

@@ -35,7 +35,10 @@ def refusal_plan(reason: str) -> JSON:
 
 
 def state_from_scene_map(scene_map: JSON) -> WorldState:
-    """A world state from a scene map: a ``WorldState.to_dict()`` form, or a scene file's form."""
+    """A world state from a scene map: the executor's persisted scene map (with ``state``),
+    a ``WorldState.to_dict()`` form, or a scene file's form."""
+    if isinstance(scene_map.get("state"), dict):
+        scene_map = scene_map["state"]
     if "piles" in scene_map:
         return WorldState.from_dict(scene_map)
     return WorldState.from_scene(scene_from_dict(scene_map))
