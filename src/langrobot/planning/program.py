@@ -23,6 +23,7 @@ means exactly those cubes. Labels are free text chosen by the writer ("it",
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any, Literal
@@ -869,7 +870,7 @@ class TaskProgram:
         return cls.from_dict(data)
 
 
-def _walk(steps: tuple[Step, ...]):
+def _walk(steps: tuple[Step, ...]) -> Iterator[tuple[int, Step, str]]:
     """(1-based index, step, name) for every step, sub-steps of groups after their group."""
     for i, step in enumerate(steps, start=1):
         if isinstance(step, GroupStep):
