@@ -14,7 +14,8 @@ Three runs of the same task, each from a fresh reset:
 * ``capture_10hz``: operations advanced in 0.1 s BT ticks with a capture after
   every tick.
 
-Reported per run: simulated seconds, wall seconds, real-time factor. Per
+Reported per mode (best and median of ``--repeat`` runs, because the machine
+is shared): simulated seconds, wall seconds, real-time factor. Per
 pick-and-place (from the physics run): simulated seconds split into free-space
 travel, fast vertical approach/retreat, guarded descent/lift and vacuum dwell,
 and the ratio of the free-space travel time to its lower bound (per joint move
@@ -120,6 +121,7 @@ def main() -> None:
     ap.add_argument("--condim", type=int, default=DEFAULT_PARAMS.condim)
     ap.add_argument("--control-steps", type=int, default=None)
     ap.add_argument("--size", type=int, default=480, help="render width = height (px)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per mode (best and median)")
     args = ap.parse_args()
     params = replace(DEFAULT_PARAMS, timestep=args.timestep, condim=args.condim)
     motion = DEFAULT_MOTION
@@ -137,10 +139,12 @@ def main() -> None:
     }
     runs = {}
     for mode in ("none", "per_move", "10hz"):
-        r = sort_run(cell, mode)
-        runs[mode] = r
-        out[f"rtf_{mode}"] = round(r["rtf"], 1)
-        out[f"wall_s_{mode}"] = round(r["wall_s"], 3)
+        tries = [sort_run(cell, mode) for _ in range(args.repeat)]
+        rtfs = sorted(r["rtf"] for r in tries)
+        runs[mode] = tries[0]
+        out[f"rtf_{mode}"] = round(rtfs[-1], 1)  # best of the repeats
+        out[f"rtf_{mode}_median"] = round(float(np.median(rtfs)), 1)
+        out[f"wall_s_{mode}"] = round(min(r["wall_s"] for r in tries), 3)
     out["sim_s"] = round(runs["none"]["sim_s"], 3)
     out["max_place_error_mm"] = round(1000 * max(runs["none"]["errors"]), 2)
     s = summarize(runs["none"]["moves"])
