@@ -23,6 +23,18 @@ def test_final_lists_every_location_and_default_scene() -> None:
         assert cell.ground_truth_moves() == []
         levels = cell.cube_levels()
         assert levels["red-1"][0] == "center"
+        import json
+
+        cubes = json.loads(json.dumps(cell.ground_truth_cubes()))
+        assert [c["id"] for c in cubes] == [
+            "red-1",
+            "red-2",
+            "green-1",
+            "blue-1",
+            "green-2",
+            "blue-2",
+        ]
+        assert all(c["level"] == 0 and abs(c["pos"][2] - 0.425) < 1e-3 for c in cubes)
 
 
 def test_moves_record_from_and_to_and_skip_put_backs() -> None:

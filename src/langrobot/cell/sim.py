@@ -515,6 +515,24 @@ class MujocoCell(Cell):
                 out[cid] = (location_key(loc), i)
         return out
 
+    def ground_truth_cubes(self) -> list[dict]:
+        """Ground truth, JSON-able: per cube id, colour, location name, level, pos, quat."""
+        levels = self.cube_levels()
+        out = []
+        for cid, (pos, quat) in self.cube_poses().items():
+            loc, level = levels[cid]
+            out.append(
+                {
+                    "id": cid,
+                    "color": self._cube_colors[cid],
+                    "location": loc,
+                    "level": level,
+                    "pos": [round(float(v), 5) for v in pos],
+                    "quat": [round(float(v), 5) for v in quat],
+                }
+            )
+        return out
+
     def ground_truth_final(self) -> dict[str, list[str]]:
         """Run record ``final``: every location name -> colours (plates bottom -> top)."""
         return {
