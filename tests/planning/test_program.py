@@ -208,3 +208,39 @@ def test_a_reference_bound_inside_an_unordered_group_cannot_be_used_in_it():
         TaskProgram.from_dict(
             {"steps": [{"op": "group", "steps": [{"op": "group", "steps": steps}]}]}
         )
+
+
+def test_describe_reads_as_one_line_per_step_constraint_and_goal():
+    program = TaskProgram.from_dict(
+        {
+            "steps": [
+                {
+                    "op": "unstack",
+                    "from": ["red plane"],
+                    "to": "storage area",
+                    "colors": ["red"],
+                    "bind": "r",
+                },
+                {
+                    "op": "group",
+                    "steps": [
+                        {"op": "return", "ref": "r"},
+                        {"op": "sort", "cubes": {"colors": ["blue"]}},
+                    ],
+                },
+            ],
+            "constraints": [
+                {
+                    "kind": "order",
+                    "groups": [{"colors": ["green"]}, {"colors": ["red"], "pick": "nth", "n": 2}],
+                }
+            ],
+            "goals": [{"at": "red plane", "count": 2}],
+        }
+    )
+    assert program.describe().splitlines() == [
+        "1. take the top cube off the red plane to storage area (expected: red) [bind 'r']",
+        "2. in any order: return every cube of 'r' to matching; sort every blue cube",
+        "constraint: order: all green transfers before transfer no. 2 of the red transfers",
+        "goal: red plane ends with 2 cube(s)",
+    ]

@@ -27,6 +27,7 @@ from langrobot.planning.program import (
     Pick,
     Position,
     StartsWithConstraint,
+    describe_constraint,
 )
 from langrobot.world.locations import Color, Location
 
@@ -92,17 +93,8 @@ def _selected(ms: MoveSet, members: list[int]) -> list[int]:
     return [members[ms.n - 1]] if len(members) >= ms.n else []
 
 
-def describe(c: Constraint) -> str:
-    """Human text of a constraint, for refusal messages."""
-    if isinstance(c, OrderConstraint):
-        return "order: " + " before ".join(g.describe() for g in c.groups)
-    if isinstance(c, StartsWithConstraint):
-        how = "in this order" if c.ordered else "in any order"
-        pats = "; ".join(_pattern(m) for m in c.moves)
-        return f"starts_with ({how}): {pats}"
-    if isinstance(c, ContiguousConstraint):
-        return f"contiguous ({c.position.value}): {c.moves.describe()}"
-    return "alternate: no two consecutive transfers to the same place"
+describe = describe_constraint
+"""Human text of a constraint (``program.describe_constraint``)."""
 
 
 class ConstraintChecker:
@@ -228,7 +220,7 @@ class ConstraintChecker:
         if c.ordered:
             for k, (t, m) in enumerate(zip(head, pats, strict=False)):
                 if not matches(m, t, labels):
-                    return f"transfer {k + 1} is {_show(t)}, not a {_pattern(m)}"
+                    return f"transfer {k + 1} is {_show(t)}, not a {m.pattern()}"
             return None
         for perm in permutations(range(len(c.moves)), len(head)):
             if all(matches(c.moves[p], t, labels) for p, t in zip(perm, head, strict=True)):
@@ -267,11 +259,6 @@ class ConstraintChecker:
         if repeats > allowed:
             return f"{repeats} consecutive transfers to the same place (allowed {allowed})"
         return None
-
-
-def _pattern(m: MoveSet) -> str:
-    """A move set read as a pattern for one transfer: 'red transfer to red plane'."""
-    return m.describe().removeprefix("all ").replace("transfers", "transfer")
 
 
 def _show(t: TransferLike) -> str:

@@ -169,18 +169,6 @@ def _matches(cs: CubeSet, cube: str, world: WorldState, ctx: Context) -> bool:
     return not (cs.unmoved and cube in ctx.moved)
 
 
-def describe_cubes(cs: CubeSet) -> str:
-    """'green cube(s) from right of "them"' — for messages."""
-    text = ("/".join(c.value for c in cs.colors) + " cube") if cs.colors else "cube"
-    if cs.sources:
-        text += " from " + "/".join(s.value for s in cs.sources)
-    if cs.ref:
-        text += f" of {cs.ref!r}"
-    if cs.unmoved:
-        text += " not yet moved"
-    return text
-
-
 def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where: str) -> str:
     """The PlaceCube ``target_loc`` that sends ``cube`` to ``to``; refuses when none can."""
     if to == Target.MATCHING:
@@ -314,7 +302,7 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
             if named:  # the reference's cubes are all there already: nothing to do
                 return Run(unit, pending=())
         if not eligible or len(eligible) < wanted:
-            what = describe_cubes(step.cubes)
+            what = step.cubes.describe()
             have = ", ".join(f"{c} at {world.location_of(c).value}" for c in eligible) or "none"
             raise StepRefusal(
                 f"{where}: needs {'at least one' if step.count == 'all' else wanted} {what}"
@@ -450,7 +438,7 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
                 if c not in run.moved and _eligible(move, c, world, ctx, where)
             ]
             if not cands:
-                what = describe_cubes(move.cubes)
+                what = move.cubes.describe()
                 covered = [
                     _covered_note(world, c)
                     for c in sorted(world.cubes)

@@ -264,6 +264,17 @@ class CubeSet:
             out["unmoved"] = True
         return out
 
+    def describe(self) -> str:
+        """Short human text: 'green cube from right of 'them''."""
+        text = ("/".join(c.value for c in self.colors) + " cube") if self.colors else "cube"
+        if self.sources:
+            text += " from " + "/".join(s.value for s in self.sources)
+        if self.ref:
+            text += f" of {self.ref!r}"
+        if self.unmoved:
+            text += " not yet moved"
+        return text
+
     @classmethod
     def from_dict(cls, data: Any, what: str = "cubes") -> CubeSet:
         data = _keys(data or {}, {"colors", "from", "ref", "unmoved"}, what)
@@ -341,8 +352,12 @@ class MoveSet:
             n=n,
         )
 
+    def pattern(self) -> str:
+        """The move set read as a pattern for one transfer: 'red transfer to red plane'."""
+        return self.describe().removeprefix("all ").replace("transfers", "transfer")
+
     def describe(self) -> str:
-        """Short human text: 'the 2nd red transfer from center to red plane'."""
+        """Short human text: 'transfer no. 2 of the red transfers from center'."""
         parts = []
         if self.colors:
             parts.append("/".join(c.value for c in self.colors))
@@ -796,6 +811,56 @@ class CountGoal:
         return f"{self.at.value} ends with {self.count} {what}cube(s)"
 
 
+# --- human text ----------------------------------------------------------------------------------
+
+
+def describe_constraint(c: Constraint) -> str:
+    """Human text of a constraint: 'order: all green transfers before all blue transfers'."""
+    if isinstance(c, OrderConstraint):
+        return "order: " + " before ".join(g.describe() for g in c.groups)
+    if isinstance(c, StartsWithConstraint):
+        how = "in this order" if c.ordered else "in any order"
+        return f"starts_with ({how}): " + "; ".join(m.pattern() for m in c.moves)
+    if isinstance(c, ContiguousConstraint):
+        return f"contiguous ({c.position.value}): {c.moves.describe()}"
+    return "alternate: no two consecutive transfers to the same place" + (
+        "" if c.strict else " (as far as possible)"
+    )
+
+
+def describe_step(step: Step) -> str:
+    """Human text of a step: 'move 1 red cube from center to storage area'."""
+    if isinstance(step, SortStep):
+        text = "sort " + (
+            "all cubes" if step.cubes == CubeSet() else f"every {step.cubes.describe()}"
+        )
+    elif isinstance(step, MoveStep):
+        text = f"move {step.count} {step.cubes.describe()} to {step.to.value}"
+        if step.order != RefOrder.ANY:
+            text += f" ({step.order.value.replace('_', ' ')})"
+    elif isinstance(step, StackStep):
+        text = (
+            f"stack {', '.join(c.value for c in step.order)} (bottom -> top) on the {step.at.value}"
+        )
+        if step.sources != (Source.SURFACE,):
+            text += " from " + "/".join(s.value for s in step.sources)
+    elif isinstance(step, UnstackStep):
+        what = f"{step.count} top cube(s)" if step.count != 1 else "the top cube"
+        text = f"take {what} off the " + ", then the ".join(p.value for p in step.sources)
+        text += f" to {step.to.value}"
+        if step.colors:
+            text += f" (expected: {', '.join(c.value for c in step.colors)})"
+    elif isinstance(step, ReturnStep):
+        which = CubeSet(colors=step.colors, ref=step.ref).describe()
+        text = f"return every {which} to {step.to.value}"
+    else:
+        how = "in this order" if step.ordered else "in any order"
+        text = f"{how}: " + "; ".join(describe_step(s) for s in step.steps)
+    if step.bind:
+        text += f" [bind {step.bind!r}]"
+    return text
+
+
 # --- the program -------------------------------------------------------------------------------
 
 
@@ -825,6 +890,13 @@ class TaskProgram:
         if self.goals:
             out["goals"] = [g.to_dict() for g in self.goals]
         return out
+
+    def describe(self) -> str:
+        """What the program asks, one line per step, constraint and goal (for people)."""
+        lines = [f"{i}. {describe_step(s)}" for i, s in enumerate(self.steps, start=1)]
+        lines += [f"constraint: {describe_constraint(c)}" for c in self.constraints]
+        lines += [f"goal: {g.describe()}" for g in self.goals]
+        return "\n".join(lines)
 
     def to_json(self, indent: int | None = None) -> str:
         return json.dumps(self.to_dict(), indent=indent)
