@@ -508,11 +508,21 @@ class MujocoCell(Cell):
         return {k: [cid for _, cid in sorted(v)] for k, v in out.items()}
 
     def cube_levels(self) -> dict[str, tuple[str, int]]:
-        """Ground truth: cube id -> (location name, stack level counted from 0 at the bottom)."""
+        """Ground truth: cube id -> (location name, stack level: 0 on the surface, 1 on one cube...).
+
+        The level comes from the cube's height above the location's support
+        surface (cubes side by side in a zone are all level 0); it is 0 for
+        ``held`` and ``off_table`` cubes.
+        """
+        lay = self.layout
         out: dict[str, tuple[str, int]] = {}
         for loc, ids in self.cube_locations().items():
-            for i, cid in enumerate(ids):
-                out[cid] = (location_key(loc), i)
+            for cid in ids:
+                level = 0
+                if isinstance(loc, Zone | Plate):
+                    z = float(self.data.xpos[self._cube_body[cid]][2])
+                    level = max(0, round((z - lay.support_z(loc)) / lay.cube_size - 0.5))
+                out[cid] = (location_key(loc), level)
         return out
 
     def ground_truth_cubes(self) -> list[dict]:
