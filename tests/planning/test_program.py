@@ -244,3 +244,20 @@ def test_describe_reads_as_one_line_per_step_constraint_and_goal():
         "constraint: order: all green transfers before transfer no. 2 of the red transfers",
         "goal: red plane ends with 2 cube(s)",
     ]
+
+
+def test_registry_words_are_accepted_as_synonyms():
+    program = TaskProgram.from_dict(
+        {
+            "steps": [
+                {"op": "move", "cubes": {"from": ["any"]}, "to": "sort_planes"},
+                {"op": "move", "cubes": {"from": ["stack"]}, "to": "surface", "bind": "it"},
+                {"op": "return", "ref": "it", "to": "back"},
+            ]
+        }
+    )
+    first, second, third = program.steps
+    assert first.cubes.sources == (Source.SURFACE,) and first.to == Target.MATCHING
+    assert second.cubes.sources == (Source.STACKS,) and second.to == Target.RANDOM
+    assert third.to == Target.ORIGIN
+    assert program.to_dict()["steps"][0]["to"] == "matching"  # written back canonically

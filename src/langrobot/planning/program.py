@@ -158,11 +158,33 @@ Count = int | Literal["all"]
 # --- JSON helpers -------------------------------------------------------------------
 
 
+_SYNONYMS: dict[type[StrEnum], dict[str, StrEnum]] = {
+    Target: {
+        "sort planes": Target.MATCHING,  # the registry's PlaceCube value
+        "matching plate": Target.MATCHING,
+        "matching plane": Target.MATCHING,
+        "own plate": Target.MATCHING,
+        "surface": Target.RANDOM,
+        "random surface": Target.RANDOM,
+        "free spot": Target.RANDOM,
+        "back": Target.ORIGIN,
+    },
+    Source: {
+        "any": Source.SURFACE,  # the registry's TargetedSearch zone "any"
+        "table": Source.SURFACE,
+        "stack": Source.STACKS,
+    },
+}
+"""Other words accepted on input (JSON written by people or an LLM); output is canonical."""
+
+
 def _enum(cls: type[StrEnum], value: Any, what: str) -> Any:
     key = " ".join(str(value).strip().lower().replace("_", " ").split())
     for member in cls:
         if key == member.value.replace("_", " "):
             return member
+    if key in _SYNONYMS.get(cls, {}):
+        return _SYNONYMS[cls][key]
     if cls is Source or cls is Target:
         try:
             loc: Location | None = parse_location(key)
