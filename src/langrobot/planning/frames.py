@@ -209,6 +209,11 @@ class SortClause:
     """"... but do the greens last": these cubes after all others of the sorting."""
     plate_order: tuple[Color, ...] = ()
     """"sort all cubes by color in the order blue, red, green": plates filled in this order."""
+    first: bool = False
+    """Written with "first" (", the blue ones first")."""
+    elliptic: bool = False
+    """Written without a verb (", the blue ones first", ", then green"): only a part of the
+    sorting or moving before it."""
 
 
 @dataclass

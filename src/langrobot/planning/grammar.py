@@ -111,14 +111,35 @@ class _Parser(NoteRules):
                     out.extend(recap)
                     continue
             break
+        fronted = self.attempt(self.fronted_place)
         core = self.attempt(self.core)
         if core is None:
             return None
+        if fronted is not None:
+            role, where = fronted
+            movers = [c for c in core if isinstance(c, MoveClause)]
+            if len(movers) != 1:
+                return None
+            for it in movers[0].items:
+                if role == "dst" and it.dest is None:
+                    it.dest = where
+                elif role == "src" and it.source is None:
+                    it.source = where
         if immediately:
             for c in core:
                 if isinstance(c, MoveClause):
                     c.immediately = True
         return out + core
+
+    def fronted_place(self) -> tuple[str, Place] | None:
+        """ "Onto the red plane, put the green cube ...", "From the right zone, move ..."."""
+        role = "src" if self.take("from") else "dst" if self.take("to", "onto", "into") else None
+        if role is None:
+            return None
+        where = self.place(role)
+        if where is None or not self.take(","):
+            return None
+        return role, where
 
     def recap(self) -> list[Clause] | None:
         """ "after sorting, ...", "after full sorting, ...", "after staging all three, ..."."""
@@ -211,6 +232,7 @@ class _Parser(NoteRules):
         if first is None:
             return None
         items = [first]
+        starts = [self.i]
         while True:
             start = self.i
             then = False
@@ -242,7 +264,12 @@ class _Parser(NoteRules):
             if then:
                 clause.order = OrderWord.IN_THAT_ORDER
             items.append(nxt)
+            starts.append(start)
         self.distribute(items)
+        # ", blue first" after items that all say where they go is not another item
+        while len(items) > 1 and items[-1].dest is None and all(it.dest for it in items[:-1]):
+            items.pop()
+            self.i = starts.pop()
         clause.items = items
         self.move_trail(clause)
         if all(it.dest is None for it in items):
@@ -350,15 +377,27 @@ class _Parser(NoteRules):
             return None
         self.opt("only")
         where = self.place("src")
-        if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
+        if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.ZONE):
             return None
         plates = where.plates or ((where.plate,) if where.plate else ())
         if self.take("by"):
-            inner = self.attempt(self.move_clause)
-            if inner is None:
+            inner = self.attempt(self.move_clause) or self.attempt(self.sort_clause)
+            if isinstance(inner, SortClause):
+                if inner.cubes.source is not None and inner.cubes.source.kind == PlaceKind.EACH:
+                    inner.cubes = inner.cubes.with_(source=where)
+                return inner
+            if not isinstance(inner, MoveClause):
                 return None
+            if where.kind == PlaceKind.ZONE or len(plates) == 1:
+                for it in inner.items:
+                    if it.cubes.source is not None and it.cubes.source.kind == PlaceKind.EACH:
+                        it.cubes = it.cubes.with_(source=where)
+                    if it.source is not None and it.source.kind == PlaceKind.EACH:
+                        it.source = where
             inner.each = plates  # type: ignore[assignment]
             return inner
+        if where.kind == PlaceKind.ZONE:
+            return None
         if verb == "unstack":
             return None
         item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
@@ -616,20 +655,32 @@ class _Parser(NoteRules):
         """After a sort: ", the blue ones first", ", the right-hand zone first", ", the cubes in
         storage included"."""
         start = self.i
+        self.opt("only")
         cubes = self.attempt(self.selection)
         if cubes is None:
-            self.i = start
-            where = self.place("src")
-            if where is None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
-                return None
-            cubes = Cubes(where.describe(), source=where)
+            self.opt("the")
+            colors = self.color_list()
+            if colors:
+                self.opt("cubes", "ones")
+                cubes = Cubes(" and ".join(c.value for c in colors), colors=colors)
+            else:
+                self.i = start
+                where = self.place("src")
+                if where is None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
+                    return None
+                cubes = Cubes(where.describe(), source=where)
+        if cubes.ref is not None:
+            return None
         if self.opt("included", "too") or self.seq("as", "well"):
             return NoteClause(NoteKind.RESTATE)
-        if self.opt("first", "next"):
-            return SortClause(cubes.with_(count=None, anaphoric=False))
+        part = cubes.with_(count=None, anaphoric=False, exact=False)
         if self.opt("last"):
-            return SortClause(cubes.with_(count=None, anaphoric=False), last=True)
-        return None
+            return SortClause(part, last=True, elliptic=True)
+        first = self.opt("first")
+        self.opt("next", "second", "third")
+        if not (self.end() or self.at(",", ".", ";", "and", "then")):
+            return None
+        return SortClause(part, first=first, elliptic=True)
 
     def by_clause(self) -> list[Clause] | None:
         """ "finish by sorting both red cubes to red plane"."""
@@ -787,7 +838,26 @@ class _Parser(NoteRules):
                 return colors
             self.i = start
             return ()
+        if self.take("of"):
+            # "a stack of red, green and blue on the storage plate"
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
+        if self.take(":"):
+            positions = self.attempt(self.stack_positions)
+            if positions:
+                return positions
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
         if self.kind() == Kind.COLOR:
+            positions = self.attempt(self.stack_positions)
+            if positions:
+                return positions
             # "red then green on the green plane"
             colors = self.color_list(allow_then=True)
             if len(colors) >= 2 and self.at("on", "onto", "in", "at"):

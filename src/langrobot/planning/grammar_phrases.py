@@ -465,6 +465,13 @@ class PhraseParser:
         source: Place | None = None
         self.opt("only")
         if self.opt("everything"):
+            if self.take("except", "excluding") or self.seq("other", "than"):
+                self.opt("the", "for")
+                excluded = self.color_list()
+                if not excluded:
+                    return None
+                self.opt("cubes", "cube", "ones", "one")
+                return Cubes(self.text_from(start), exclude=excluded)
             return Cubes("everything")
         if self.take(*_POSSESSIVES):
             source = Place(PlaceKind.EACH)
@@ -601,6 +608,19 @@ class PhraseParser:
         if count is None and singular and not exact and not quantified and not remaining:
             count = 1
         unsorted = False
+        if (
+            self.take("except", "excluding")
+            or self.seq("other", "than")
+            or self.seq("apart", "from")
+        ):
+            self.opt("the", "for")
+            excluded = self.color_list()
+            if not excluded:
+                return None
+            self.opt("cubes", "cube", "ones", "one")
+            exclude.extend(excluded)
+            if colors:
+                colors = [c for c in colors if c not in excluded]
         if self.seq("not", "yet", "sorted") or self.seq("not", "sorted", "yet"):
             unsorted = True
         elif self.seq("still|left", "on", "the", "surface") or self.seq(

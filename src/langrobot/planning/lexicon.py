@@ -278,6 +278,9 @@ del VERBS["left"]
 WORDS: frozenset[str] = frozenset(
     [
         "included",
+        "except",
+        "excluding",
+        "apart",
         "forever",
         "too",
         "lying",

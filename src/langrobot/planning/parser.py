@@ -128,6 +128,9 @@ def refine(clauses: list[Clause]) -> list[Clause]:
             parts = flat[i + 1 : j]
             if any(isinstance(p, SortClause | MoveClause) for p in parts):
                 assert isinstance(c, SortClause)
+                parts = [
+                    replace(p, elliptic=False) if isinstance(p, SortClause) else p for p in parts
+                ]
                 firsts = [p for p in parts if not (isinstance(p, SortClause) and p.last)]
                 lasts = [p for p in parts if isinstance(p, SortClause) and p.last]
                 out.extend(firsts)

@@ -156,6 +156,14 @@ def target_of(place: Place) -> Target:
     raise refuse(f"{place.describe()!r} is not a place a cube can be put")
 
 
+def _to_own_plate(it: Transfer) -> bool:
+    if it.dest is None or it.cubes.ref is not None:
+        return False
+    if it.dest.kind == PlaceKind.MATCHING:
+        return True
+    return bool(it.cubes.colors) and all(plate_for(c) == it.dest.plate for c in it.cubes.colors)
+
+
 def place_of(target: Target) -> Place:
     """The place a program target puts cubes (inverse of :func:`target_of`)."""
     for plate, t in _TARGET_OF_PLATE.items():
@@ -189,6 +197,8 @@ class ProgramBuilder:
     """Index in ``steps`` of the latest sort step (for constraints that qualify it)."""
     last_cubes: Cubes | None = None
     """The latest cube phrase (for "the one in the left zone")."""
+    last_sorting: bool = False
+    """True when the latest clause put every cube on its own colour's plate."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -339,6 +349,8 @@ class ProgramBuilder:
     def sort(self, c: SortClause) -> None:
         if c.recap and any(self._is_sort(s) for s in self.steps):
             return
+        if c.elliptic and not self.elliptic(c):
+            return
         cubes = c.cubes
         colors = cubes.colors or tuple(col for col in Color if col not in cubes.exclude)
         if not cubes.exclude and not cubes.colors:
@@ -378,11 +390,44 @@ class ProgramBuilder:
             self._add(SortStep(cs), binding)
         self.last_sort = len(self.steps) - 1
         self.last_dest = Place(PlaceKind.MATCHING)
+        self.last_sorting = True
         self.last_cubes = cubes
         if c.plate_order:
             sid = self._sort_step_id()
             groups = tuple(MoveSet(to=(plate_for(col),), step=sid) for col in c.plate_order)
             self.constraints.append(OrderConstraint(groups))
+
+    def elliptic(self, c: SortClause) -> bool:
+        """A verbless part (", blue first", ", red cubes last") after a clause that is not a
+        whole sort: orders the cubes of the step before it, or (after a sorting-like move of
+        other colours) sorts these cubes next. Returns True when ``c`` is to be a sort step."""
+        if not self.steps:
+            raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
+        prev = self.steps[-1]
+        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
+        named: set[Color] = set()
+        for s in subs:
+            cubes = getattr(s, "cubes", None)
+            if cubes is None or not cubes.colors:
+                named = set(Color)
+                break
+            named.update(cubes.colors)
+        part = set(c.cubes.colors) or set(Color)
+        if self.last_sorting and (not part & named or not (c.first or c.last)):
+            return True
+        if not (c.first or c.last) or not part <= named:
+            raise refuse(f"cannot tell what {c.cubes.text!r} should do")
+        sid = self._step_id(len(self.steps) - 1)
+        these = MoveSet(colors=tuple(sorted(part, key=list(Color).index)), step=sid)
+        others = MoveSet(colors=tuple(col for col in Color if col not in part), step=sid)
+        if c.cubes.source is not None:
+            these = MoveSet(sources=self.sources(c.cubes.source), step=sid)
+            others = MoveSet(step=sid)
+            if c.last:
+                raise refuse(f"'{c.cubes.text} last' can only name colours")
+        groups = (these, others) if c.first or not c.last else (others, these)
+        self.constraints.append(OrderConstraint(groups))
+        return False
 
     @staticmethod
     def _is_sort(step: Step) -> bool:
@@ -469,7 +514,7 @@ class ProgramBuilder:
                     dest = Place(PlaceKind.ON_CUBE, color=before.cubes.colors[0])
                 items[k] = it = replace(it, dest=dest)
             if k > 0 and it.source is not None and it.source.kind == PlaceKind.UNDER:
-                before_src = items[k - 1].source
+                before_src = items[k - 1].source or items[k - 1].cubes.source
                 if before_src is not None and before_src.kind == PlaceKind.PLATE:
                     items[k] = it = replace(it, source=before_src)
             prev = it.cubes
@@ -495,6 +540,7 @@ class ProgramBuilder:
         else:
             ordered = c.order is not None or any(it.rank is not None for it in c.items[1:])
             self._add(GroupStep(tuple(steps), ordered=ordered), binding)
+        self.last_sorting = all(_to_own_plate(it) for it in items)
         self.last_dest = items[-1].dest
 
     def merge(self, pick: MoveClause, put: MoveClause) -> MoveClause:
@@ -823,12 +869,17 @@ class ProgramBuilder:
     def _sort_step_id(self) -> str | None:
         if self.last_sort is None:
             return None
-        step = self.steps[self.last_sort]
+        return self._step_id(self.last_sort, "sort")
+
+    def _step_id(self, index: int, name: str = "step") -> str:
+        """Give the step at ``index`` an id (for constraints) and return it."""
+        step = self.steps[index]
         if step.id is None:
             self.sort_ids += 1
-            step = replace(step, id=f"sort{self.sort_ids}" if self.sort_ids > 1 else "sort")
-            self.steps[self.last_sort] = step
-        return step.id
+            ident = f"{name}{self.sort_ids}" if self.sort_ids > 1 or name != "sort" else name
+            step = replace(step, id=ident)
+            self.steps[index] = step
+        return step.id  # type: ignore[return-value]
 
     def move_set(self, sel: MoveSel, plate: Plate | None = None) -> MoveSet:
         to: tuple[Plate | Zone, ...] = ()
