@@ -7,7 +7,8 @@ import numpy as np
 from langrobot.cell.interface import OpStatus
 from langrobot.cell.scripted import move_cube, random_moves
 from langrobot.cell.sim import MujocoCell
-from langrobot.world.locations import Plate
+from langrobot.world.layout import DEFAULT_LAYOUT as L
+from langrobot.world.locations import Plate, Zone
 from langrobot.world.scene import scene_from_dict
 
 MIXED = scene_from_dict(
@@ -72,3 +73,33 @@ def test_stack_of_six_built_by_the_arm_stands_still() -> None:
         assert cell.cube_locations()[Plate.STORAGE] == order
         assert cell.go_home().run().status is OpStatus.SUCCEEDED
         assert _stands_still(cell) < 0.002
+
+
+def test_sort_default_scene_onto_colour_plates() -> None:
+    from langrobot.world.locations import Color, plate_for
+    from langrobot.world.scene import DEFAULT_SCENE
+
+    with MujocoCell(DEFAULT_SCENE) as cell:
+        for cid, color in cell.cube_colors().items():
+            o = move_cube(cell, cid, plate_for(Color(color)))
+            assert o.error < 0.005, o
+        assert cell.go_home().run().status is OpStatus.SUCCEEDED
+        final = cell.ground_truth_final()
+        assert final["red plane"] == ["red", "red"]
+        assert final["green plane"] == ["green", "green"]
+        assert final["blue plane"] == ["blue", "blue"]
+        assert all(final[z] == [] for z in ("left", "right", "top", "bottom", "center"))
+        assert len(cell.ground_truth_moves()) == 6
+
+
+def test_off_centre_pick_keeps_the_offset() -> None:
+    """A pick 8 mm off the cube's centre still grips; the cube keeps that offset on the cup."""
+    with MujocoCell(MIXED) as cell:
+        p, _ = cell.cube_poses()["green-2"]
+        assert (
+            cell.pick(float(p[0]) + 0.008, float(p[1]) - 0.008).run().status is OpStatus.SUCCEEDED
+        )
+        x, y = L.center_of(Zone.TOP)
+        assert cell.place(x, y, L.table_top_z).run().status is OpStatus.SUCCEEDED
+        q, _ = cell.cube_poses()["green-2"]
+        np.testing.assert_allclose(q[:2], [x - 0.008, y + 0.008], atol=0.001)
