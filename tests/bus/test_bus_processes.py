@@ -55,7 +55,7 @@ def test_planner_executor_and_submit_as_three_processes(conn, procs, bus_env):
     record = json.loads(ok.stdout)
     assert record["status"] == "succeeded"
     assert record["moves"] and record["moves"][0]["to"] == "red plane"
-    assert "step_started 1 TargetedSearch" in ok.stderr  # --follow: live events
+    assert "step_started 1 " in ok.stderr and "plan_ended" in ok.stderr  # --follow
 
     refused = subprocess.run(
         langrobot("submit", "dance for me", "--timeout", "60"),

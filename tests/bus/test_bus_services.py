@@ -203,7 +203,7 @@ def test_in_process_runner_goes_through_the_streams(conn, make_planner, make_exe
     record = run_instruction(
         conn, make_planner(), make_executor(), GOOD.format("red", "green"), timeout=30
     )
-    assert record["status"] == "succeeded"
+    assert record["status"] == "succeeded", record["message"]
     job = record["bus"]["id"]
     assert conn.client.hget(conn.keys.job(job), "status") == "succeeded"
     assert [r["bus"]["id"] for r in client.records(conn)] == [job]
