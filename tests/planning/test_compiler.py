@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from typing import Any
 
 from langrobot.planning.compiler import CompileResult, compile_program
@@ -477,3 +478,47 @@ def test_returning_cubes_that_are_already_home_is_nothing_to_do():
     result = compile_json(data)
     assert result.ok, result.reason
     assert [t.cube for t in result.transfers] == ["green-2"]
+
+
+_DETERMINISM_SCRIPT = """
+import json
+from langrobot.planning.compiler import compile_json
+from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
+from langrobot.world.state import WorldState
+programs = [
+    {"steps": [{"op": "sort"}], "constraints": [{"kind": "alternate"}]},
+    {"steps": [{"op": "group", "steps": [{"op": "move", "cubes": {"colors": ["red"]}, "to": "storage area"},
+               {"op": "move", "cubes": {"colors": ["blue"]}, "to": "random"}], "bind": "x"},
+               {"op": "return", "ref": "x"}, {"op": "sort"}]},
+    {"steps": [{"op": "stack", "at": "red plane", "order": ["green", "green", "green"]}]},
+]
+scenes = [WorldState.from_scene(DEFAULT_SCENE),
+          WorldState.from_scene(scene_from_dict({"seed": 6, "cubes": {"green plane": ["red", "green"], "center": ["blue", "red"]}}))]
+print(json.dumps([compile_json(p, s).to_dict() for p in programs for s in scenes], sort_keys=True))
+"""
+
+
+def test_plans_do_not_depend_on_the_hash_seed():
+    import os
+    import subprocess
+    import sys
+
+    outputs = []
+    for seed in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        run = subprocess.run(
+            [sys.executable, "-c", _DETERMINISM_SCRIPT], capture_output=True, text=True, env=env
+        )
+        assert run.returncode == 0, run.stderr
+        outputs.append(run.stdout)
+    first = json.loads(outputs[0])
+    for item in first:
+        item.pop("seconds")
+    second = json.loads(outputs[1])
+    for item in second:
+        item.pop("seconds")
+    assert first == second
+    # the second program cannot be done on the second scene: once red-2 is back on the red plate,
+    # TargetedSearch(red, stack) never reaches red-1 on the green plate
+    assert [item["ok"] for item in first] == [True, True, True, False, False, False]
+    assert "red-1 cannot be singled out" in first[3]["reason"]
