@@ -147,7 +147,7 @@ class _Parser(NoteRules):
             return None
         start = self.i
         got = None
-        if self.noun_sorting():
+        if self.noun_sorting() and self.at(",", "is", "are"):
             got = [SortClause(Cubes("all cubes"), recap=True)]
         else:
             self.i = start
@@ -170,9 +170,7 @@ class _Parser(NoteRules):
             pass
         if self.at("sorting", "sort"):
             self.i += 1
-            self.opt("by")
-            if self.at("color") and self.at("color"):
-                self.i += 1
+            self.seq("by", "color")
             return True
         return False
 
@@ -907,11 +905,13 @@ class _Parser(NoteRules):
         return tuple(reversed(colors)) if reverse else colors
 
     def stack_positions(self) -> tuple[Color, ...] | None:
-        """ "blue at the bottom, red in the middle and green on top"."""
+        """ "blue at the bottom, red in the middle and green on top",
+        "red at the bottom, then green, then blue on top"."""
         bottom: Color | None = None
         middle: list[Color] = []
         top: Color | None = None
         while True:
+            then = self.opt("then")
             c = self.color()
             if c is None:
                 return None
@@ -921,9 +921,11 @@ class _Parser(NoteRules):
                 middle.append(c)
             elif self.seq("on", "top") or self.seq("at", "the", "top"):
                 top = c
+            elif then and bottom is not None:
+                middle.append(c)
             else:
                 return None
-            if not self.take(",", "and"):
+            if top is not None or not self.take(",", "and"):
                 break
             self.opt("and")
         if bottom is None or top is None:

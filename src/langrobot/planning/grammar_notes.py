@@ -323,10 +323,14 @@ class NoteRules(PhraseParser):
         self.opt(",")
         self.opt("always")
         # "use center zone cubes before right zone cubes (whenever both options exist)"
-        if self.verb("use", "take", "process", "handle", "sort", "place", "move", "pick"):
+        if self.verb("use", "take", "process", "handle", "sort", "place", "move", "pick", "put"):
             earlier = self.attempt(self.move_sel_cubes)
+            if earlier is not None:
+                self.attempt(self.matching_dest)
             if earlier is not None and self.take("before"):
-                later = self.attempt(self.move_sel_cubes)
+                later = self.attempt(self.move_sel_cubes) or self.attempt(
+                    lambda: self.anything_else(earlier)
+                )
                 if later is not None:
                     self.order_hedge()
                     return [OrderClause(earlier, later, per_color=per_color)]
@@ -345,7 +349,7 @@ class NoteRules(PhraseParser):
         # "finish all green placements before any blue placement"
         if self.verb("finish", "complete", "do", "make"):
             earlier = self.placement_sel()
-            if earlier is None or earlier.dest is not None and earlier.colors == ():
+            if earlier is None:
                 return None
             if not self.take("before"):
                 return None
@@ -374,6 +378,21 @@ class NoteRules(PhraseParser):
                 return None
             return [OrderClause(MoveSel(source=where, pick=PickWord.FIRST), later)]
         return None
+
+    def matching_dest(self) -> bool | None:
+        """ "(put the reds) on their plate": a sorting destination inside an order clause."""
+        if not self.take("on", "onto", "to", "into"):
+            return None
+        where = self.place("dst")
+        return True if where is not None and where.kind == PlaceKind.MATCHING else None
+
+    def anything_else(self, earlier: MoveSel) -> MoveSel | None:
+        """ "before anything else" / "before the rest": every other placement."""
+        if not (self.seq("anything|everything", "else") or self.seq("the", "rest")):
+            return None
+        if earlier.colors:
+            return MoveSel(colors=tuple(c for c in Color if c not in earlier.colors))
+        return MoveSel()
 
     def order_hedge(self) -> None:
         for words in (

@@ -555,7 +555,13 @@ class PhraseParser:
                 self.i += 1
                 top = has_adj = True
                 continue
-            if tok.text in ("remaining", "other", "rest"):
+            if tok.text == "rest" and definite:
+                # "the rest (of the cubes)"
+                self.i += 1
+                self.seq("of", "the")
+                self.opt("cubes")
+                return Cubes(self.text_from(start), colors=tuple(colors), remaining=True)
+            if tok.text in ("remaining", "other"):
                 self.i += 1
                 remaining = has_adj = True
                 continue
@@ -628,8 +634,11 @@ class PhraseParser:
         ):
             unsorted = True
             source = Place(PlaceKind.SURFACE)
-        elif self.seq("that", "remain") or self.opt("left"):
+        elif self.seq("that|which", "remain") or self.opt("left"):
             remaining = True
+            where = self.attempt(self.postmodifier)
+            if where is not None:
+                source = where
         else:
             where = self.attempt(self.postmodifier)
             if where is not None:

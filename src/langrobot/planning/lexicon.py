@@ -280,6 +280,8 @@ WORDS: frozenset[str] = frozenset(
         "included",
         "except",
         "excluding",
+        "anything",
+        "side",
         "apart",
         "forever",
         "too",

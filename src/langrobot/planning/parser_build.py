@@ -627,8 +627,19 @@ class ProgramBuilder:
     def default_dest(self, c: MoveClause, it: Transfer) -> Place:
         if c.verb == "stage":
             return Place(PlaceKind.PLATE, plate=Plate.STORAGE)
-        if c.verb in ("return", "restore") and it.cubes.ref is not None:
-            return Place(PlaceKind.ORIGIN)
+        if c.verb in ("return", "restore"):
+            # back to the plate it was taken from when the text says so, else its own plate
+            ref = it.cubes.ref
+            if ref is None and it.cubes.definite and len(it.cubes.colors) == 1:
+                ref = Ref(RefKind.COLOR, color=it.cubes.colors[0])
+            if ref is not None and self.bindings:
+                try:
+                    b = self.resolve(it.cubes.with_(ref=ref))
+                except PlanningError:
+                    b = None
+                if b is not None and b.source is not None and b.source.kind == PlaceKind.PLATE:
+                    return Place(PlaceKind.ORIGIN)
+            return Place(PlaceKind.MATCHING)
         if self.sorting or (
             self.last_dest is not None and self.last_dest.kind == PlaceKind.MATCHING
         ):
@@ -663,7 +674,9 @@ class ProgramBuilder:
         colors = cubes.colors or tuple(col for col in Color if col not in cubes.exclude)
         if not cubes.colors and not cubes.exclude:
             colors = ()
-        plain = not (cubes.remaining or cubes.anaphoric or cubes.top or sources)
+        plain = not (cubes.remaining or cubes.top or sources)
+        if cubes.anaphoric and not cubes.definite:
+            plain = False
         if cubes.definite and cubes.count == 1 and plain:
             if len(colors) == 1 and any(b.may_hold(colors[0]) for b in self.bindings):
                 ref = Cubes(cubes.text, ref=Ref(RefKind.COLOR, color=colors[0]))
