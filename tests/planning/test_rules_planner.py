@@ -198,3 +198,68 @@ def test_an_empty_source_is_refused_with_the_place():
 def test_planning_is_fast(text):
     result = planned(text)
     assert result.planning["seconds"] < 0.25
+
+
+# --- word order and verbless parts ---------------------------------------------------------
+
+
+def test_a_fronted_place_applies_to_the_clause():
+    result = planned("Onto the red plane, put the green cube from the right zone.")
+    assert moves(result) == [("green", "right", "red plane")]
+
+
+def test_verbless_parts_order_a_sort():
+    result = planned("Sort the cubes, blue first, then green, then red.")
+    assert [c for c, _, _ in moves(result)] == ["blue", "blue", "green", "green", "red", "red"]
+
+
+def test_verbless_part_orders_the_move_before_it():
+    result = planned("Put all cubes into storage, blue first.", {"left": ["red"], "top": ["blue"]})
+    assert moves(result) == [("blue", "top", "storage area"), ("red", "left", "storage area")]
+
+
+def test_verbless_part_that_cannot_be_placed_is_refused():
+    result = RulesPlanner().plan("Move one red cube to the red plane, blue.", None)
+    assert result.refused and "blue" in result.plan["warning"]
+
+
+def test_except_and_the_rest():
+    result = planned("Sort everything except the blue cubes.")
+    assert final(result)["blue plane"] == [] and final(result)["red plane"] == ["red", "red"]
+    result = planned("Move one blue cube to the storage area, then sort the rest.")
+    fin = final(result)
+    assert fin["storage area"] == ["blue"] and fin["blue plane"] == ["blue"]
+    assert surface(fin) == []
+
+
+def test_before_anything_else():
+    result = planned("Sort every cube, but put the reds on their plate before anything else.")
+    assert [c for c, _, _ in moves(result)][:2] == ["red", "red"]
+
+
+def test_return_without_a_place_goes_back_to_the_plate_it_came_from():
+    scene = {"green plane": ["green", "green"]}
+    result = planned(
+        "Move the top cube of the green stack to a random spot, then return it.", scene
+    )
+    assert final(result)["green plane"] == ["green", "green"]
+    result = planned("Move one red cube to storage and return it.")
+    assert final(result)["red plane"] == ["red"] and final(result)["storage area"] == []
+
+
+def test_stack_orders_with_positions_and_then():
+    result = planned(
+        "Make a mixed stack on the red plane with red at the bottom, then green, then blue on top."
+    )
+    assert final(result)["red plane"] == ["red", "green", "blue"]
+
+
+def test_negative_notes_narrow_or_refuse():
+    scene = {"storage area": ["blue"], "left": ["red"]}
+    result = planned("Sort all cubes, but don't touch the storage stack.", scene)
+    assert final(result)["storage area"] == ["blue"]
+    refused = planner(scene).plan(
+        "Move the blue cube from storage to the blue plane and leave the storage stack untouched.",
+        None,
+    )
+    assert refused.refused

@@ -88,6 +88,15 @@ class NoteRules(PhraseParser):
         if self.verb("leave", "keep") and self.attempt(self.leave_rest):
             return NoteClause(NoteKind.STOP)
         self.i = start
+        if self.verb("leave", "keep"):
+            keep = self.attempt(self.keep_target)
+            if keep is not None and (
+                self.opt("untouched", "unchanged", "alone", "intact")
+                or self.seq("in", "place")
+                or self.seq("where", "it|they", "is|are")
+            ):
+                return keep
+        self.i = start
         if self.verb("keep"):
             self.opt("the")
             self.opt("final")

@@ -638,7 +638,7 @@ def normalize(text: str) -> str:
     low = text.lower().replace("\u2019", "'").replace("\u2013", " ").replace("\u2014", " ")
     low = re.sub(r"\b(left|right)[- ]hand(ed)?\b", r"\1", low)
     low = re.sub(r"[-_/]", " ", low)
-    words = [BRITISH_SPELLINGS.get(w, w) for w in re.findall(r"[a-z]+|[^a-z\s]+", low)]
+    words = [BRITISH_SPELLINGS.get(w, w) for w in re.findall(r"[a-z]+(?:'[a-z]+)?|[^a-z\s]+", low)]
     return " ".join(words)
 
 
