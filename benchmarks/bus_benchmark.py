@@ -15,6 +15,7 @@ Planner and executor run as threads of this process (``InProcessBus``), which
 goes through the same streams as separate processes do.
 
     python benchmarks/bus_benchmark.py [--runs 200] [--events 20] [--redis-url URL] [--json OUT]
+        [--real N]   # also N runs with the real planner and MuJoCo executor
 """
 
 from __future__ import annotations
@@ -125,18 +126,85 @@ def measure(config: BusConfig, runs: int, events: int) -> dict:
     }
 
 
+def measure_real(config: BusConfig, runs: int, instruction: str) -> dict:
+    """The real planner and MuJoCo executor (``langrobot.pipeline``), the cell reset
+    before each run: submit -> first tick through the bus, and the same without it
+    (``plan()`` then ``execute()`` called directly)."""
+    from langrobot.pipeline import default_executor, default_planner
+
+    planner, executor = default_planner(None), default_executor(None, viewer=False)
+    state: dict[str, float | None] = {"first": None}
+
+    def on_tick(_tick) -> None:
+        if state["first"] is None:
+            state["first"] = time.perf_counter()
+
+    hooks = ExecutionHooks(on_tick=on_tick)
+    direct, bus_first, bus_done = [], [], []
+    for i in range(runs + 2):
+        executor.reset()
+        state["first"] = None
+        scene = executor.scene_map()  # the bus path has it in Redis already
+        t0 = time.perf_counter()
+        result = planner.plan(instruction, scene)
+        executor.execute(result.plan, instruction=instruction, planning=result, hooks=hooks)
+        if i >= 2:
+            direct.append(state["first"] - t0)
+    conn = Connection(config, role="bench").open()
+    try:
+        with InProcessBus(
+            conn, planner, executor, hooks=hooks, block_ms=1000, executor_thread=False
+        ) as bus:
+            for i in range(runs + 2):
+                executor.reset()
+                conn.client.set(conn.keys.scene, json.dumps(executor.scene_map()))
+                state["first"] = None
+                t0 = time.perf_counter()
+                record = bus.run(instruction, timeout=120)
+                t1 = time.perf_counter()
+                assert record["status"] == "succeeded", record["message"]
+                if i >= 2:
+                    bus_first.append(state["first"] - t0)
+                    bus_done.append(t1 - t0)
+    finally:
+        keys = list(conn.client.scan_iter(f"{config.prefix}*", count=1000))
+        for i in range(0, len(keys), 500):
+            conn.client.delete(*keys[i : i + 500])
+        conn.close()
+    return {
+        "real_direct_to_first_tick": summary(direct),
+        "real_submit_to_first_tick": summary(bus_first),
+        "real_submit_to_record": summary(bus_done),
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--runs", type=int, default=200, help="instructions per Redis")
     p.add_argument("--events", type=int, default=20, help="ticks (and events) per plan")
     p.add_argument("--redis-url", default=os.environ.get("LANGROBOT_TEST_REDIS_URL"))
     p.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    p.add_argument(
+        "--real",
+        type=int,
+        default=0,
+        metavar="N",
+        help="also time N runs with the real planner and MuJoCo executor",
+    )
+    p.add_argument(
+        "--instruction",
+        default="Pick up green cube and place it on red plane",
+        help="instruction of the --real runs",
+    )
     args = p.parse_args(argv)
     prefix = f"lrbench:{uuid.uuid4().hex[:8]}:"
     targets = {"embedded": BusConfig(redis_dir=tempfile.mkdtemp(prefix="lrbench-"), prefix=prefix)}
     if args.redis_url:
         targets["external"] = BusConfig(url=args.redis_url, prefix=prefix)
     results = {name: measure(cfg, args.runs, args.events) for name, cfg in targets.items()}
+    if args.real:
+        for name, cfg in targets.items():
+            results[name].update(measure_real(cfg, args.real, args.instruction))
     print(
         f"{args.runs} instructions, {args.events} ticks + events each; python {sys.version.split()[0]}"
     )

@@ -1,25 +1,34 @@
-"""Planner and executor loops in threads of this process, through the real streams.
+"""Planner and executor loops in this process, through the real streams.
 
 ``langrobot run`` uses this, so a single command exercises the same architecture as
 separate ``langrobot planner`` / ``langrobot executor`` processes::
 
     with connect() as conn:
         record = run_instruction(conn, planner, executor, "pick green cube ...")
+
+The planner loop runs in a daemon thread. The executor loop runs either in a
+thread too, or (``executor_thread=False``, what :func:`run_instruction` does) in
+the thread that waits for the record: a MuJoCo cell's GL context and viewer
+belong to the thread that created them, so the cell is driven from there.
 """
 
 from __future__ import annotations
 
+import contextlib
+import signal
 import threading
+import time
+from typing import Any
 
 from langrobot.bus import client
-from langrobot.bus.connection import Connection
+from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.services import ExecutorService, PlannerService
 from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanExecutor
 
 
 class InProcessBus:
-    """Runs a :class:`PlannerService` and an :class:`ExecutorService` in daemon
-    threads until :meth:`close` (or the ``with`` block ends)."""
+    """Runs a :class:`PlannerService` (thread) and an :class:`ExecutorService` (thread,
+    or the caller's thread inside :meth:`wait`) until :meth:`close`."""
 
     def __init__(
         self,
@@ -31,9 +40,12 @@ class InProcessBus:
         json_commands: bool = False,
         plan_ahead: bool = False,
         block_ms: int = 200,
+        executor_thread: bool = True,
     ) -> None:
         self.conn = conn
         self.stop_event = threading.Event()
+        """Set by :meth:`close` (or a SIGINT in :func:`run_instruction`): the running
+        tree halts at its next tick and the loops end."""
         self.planner = PlannerService(conn, planner, block_ms=block_ms, plan_ahead=plan_ahead)
         self.executor = ExecutorService(
             conn,
@@ -43,11 +55,18 @@ class InProcessBus:
             lock_wait_s=0,
             hooks=hooks,
         )
+        self.executor_thread = executor_thread
         self.executor.start()  # take the cell's lock now: fail fast if another executor runs
+        self.executor._stop_event = self.stop_event
         self._threads = [
-            threading.Thread(target=self.executor.serve, args=(self.stop_event,), daemon=True),
-            threading.Thread(target=self.planner.serve, args=(self.stop_event,), daemon=True),
+            threading.Thread(target=self.planner.serve, args=(self.stop_event,), daemon=True)
         ]
+        if executor_thread:
+            self._threads.append(
+                threading.Thread(target=self.executor.serve, args=(self.stop_event,), daemon=True)
+            )
+        else:
+            self.executor.start_bridge(self.stop_event)
         for t in self._threads:
             t.start()
 
@@ -55,7 +74,27 @@ class InProcessBus:
         return client.submit(self.conn, instruction, client="inprocess")
 
     def wait(self, job_id: str, timeout: float | None = None) -> JSON:
-        return client.wait_record(self.conn, job_id, timeout)
+        """The run record of ``job_id`` (raises :class:`~langrobot.bus.client.BusTimeout`)."""
+        if self.executor_thread:
+            return client.wait_record(self.conn, job_id, timeout)
+        deadline = None if timeout is None else time.monotonic() + timeout
+        delay = 0.05
+        while True:
+            try:
+                record = client.get_record(self.conn, job_id)
+                if record is not None:
+                    return record
+                if self.stop_event.is_set() and client.current(self.conn) is None:
+                    # stopped before this job's plan started: it stays queued
+                    return client.wait_record(self.conn, job_id, 0.001)
+                if deadline is not None and time.monotonic() >= deadline:
+                    return client.wait_record(self.conn, job_id, 0.001)  # raises BusTimeout
+                self.executor.run_once(block_ms=100)
+                delay = 0.05
+            except CONNECTION_ERRORS:
+                time.sleep(delay)
+                delay = min(delay * 2, 2.0)
+                self.executor._reconnect()
 
     def run(self, instruction: str, timeout: float | None = None) -> JSON:
         return self.wait(self.submit(instruction), timeout)
@@ -64,6 +103,8 @@ class InProcessBus:
         self.stop_event.set()
         for t in self._threads:
             t.join(timeout)
+        if not self.executor_thread:
+            self.executor.close()
 
     def __enter__(self) -> InProcessBus:
         return self
@@ -81,12 +122,33 @@ def run_instruction(
     timeout: float | None = None,
     hooks: ExecutionHooks | None = None,
 ) -> JSON:
-    """Submit ``instruction`` through the instructions stream, plan and execute it in
-    threads of this process, and return its run record.
+    """Submit ``instruction`` through the instructions stream, plan it in a thread,
+    execute it in this thread, and return its run record.
 
     Instructions already queued under the prefix run first (the queue is durable).
     ``hooks`` are called in addition to the bus's own (e.g. to print progress).
+    Called from the main thread, the first Ctrl-C halts the tree at its next tick
+    (record ``failed``, reason ``stopped``); a second one raises KeyboardInterrupt.
     Raises :class:`~langrobot.errors.BusError` when another executor owns the cell.
     """
-    with InProcessBus(conn, planner, executor, hooks=hooks) as bus:
+    bus = InProcessBus(conn, planner, executor, hooks=hooks, executor_thread=False)
+    with bus, _sigint_stops(bus.stop_event):
         return bus.run(instruction, timeout)
+
+
+@contextlib.contextmanager
+def _sigint_stops(stop: threading.Event):
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(_signum: int, _frame: Any) -> None:
+        if stop.is_set():
+            raise KeyboardInterrupt
+        stop.set()
+
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
