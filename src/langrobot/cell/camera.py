@@ -7,12 +7,15 @@ capture on the CPU (llvmpipe) OpenGL of a headless machine.
 
 from __future__ import annotations
 
+import logging
 import math
 
 import mujoco
 import numpy as np
 
 from langrobot.cell.interface import CameraFrame
+
+log = logging.getLogger(__name__)
 
 
 class OverheadRenderer:
@@ -81,7 +84,13 @@ class OverheadRenderer:
         """Free the OpenGL resources."""
         if self._gl is None:
             return
-        self._gl.make_current()
+        gl, self._gl = self._gl, None
+        try:
+            gl.make_current()
+        except Exception:  # noqa: BLE001 - EGL raises its own error types
+            # The context is current in the thread that rendered with it (e.g. an
+            # executor thread); EGL frees it when that thread or the process ends.
+            log.debug("renderer context is owned by another thread; left to process exit")
+            return
         self._ctx.free()
-        self._gl.free()
-        self._gl = None
+        gl.free()
