@@ -895,6 +895,99 @@ TASKS: dict[str, tuple[dict[str, Any], Check]] = {
     ),
 }
 
+# The fewest transfers each text needs, counted from the text: a sort of the default scene
+# is 6; "move one top cube from each stack" adds 3; a stack adds one per colour; staging
+# a cube and returning it adds 2 (T15 and T65 count the red stack's take-and-put-back).
+FEWEST_TRANSFERS: dict[str, int] = {
+    "T01": 6,
+    "T02": 9,
+    "T03": 7,
+    "T04": 3,
+    "T05": 6,
+    "T06": 6,
+    "T07": 6,
+    "T08": 8,
+    "T09": 8,
+    "T10": 6,
+    "T11": 6,
+    "T12": 6,
+    "T13": 9,
+    "T14": 9,
+    "T15": 9,
+    "T16": 7,
+    "T17": 3,
+    "T18": 8,
+    "T19": 4,
+    "T20": 8,
+    "T21": 8,
+    "T22": 3,
+    "T23": 9,
+    "T24": 6,
+    "T25": 8,
+    "T26": 8,
+    "T27": 4,
+    "T28": 6,
+    "T29": 10,
+    "T30": 8,
+    "T31": 6,
+    "T32": 6,
+    "T33": 6,
+    "T34": 6,
+    "T35": 6,
+    "T36": 6,
+    "T37": 6,
+    "T38": 3,
+    "T39": 3,
+    "T40": 5,
+    "T41": 3,
+    "T42": 2,
+    "T43": 3,
+    "T44": 8,
+    "T45": 8,
+    "T46": 8,
+    "T47": 8,
+    "T48": 8,
+    "T49": 6,
+    "T50": 6,
+    "T51": 6,
+    "T52": 6,
+    "T53": 6,
+    "T54": 6,
+    "T55": 6,
+    "T56": 6,
+    "T57": 6,
+    "T58": 6,
+    "T59": 8,
+    "T61": 9,
+    "T62": 8,
+    "T63": 8,
+    "T64": 10,
+    "T65": 9,
+    "T66": 8,
+    "T67": 10,
+    "T68": 9,
+    "T69": 3,
+    "T70": 3,
+    "T71": 3,
+    "T72": 5,
+    "T73": 2,
+    "T74": 3,
+    "T75": 3,
+    "T76": 4,
+    "T77": 3,
+    "T78": 5,
+    "T79": 8,
+    "T80": 8,
+    "T81": 8,
+    "T82": 6,
+    "T83": 8,
+    "T84": 8,
+    "T85": 6,
+    "T86": 8,
+    "T87": 8,
+    "T88": 8,
+}
+
 # T60: "move one top red cube from red stack to green plane, then move one top green cube from
 # green stack to blue plane". After the first move the green stack's top is the red cube, so no
 # green cube is on top of the green stack: the world model cannot do the text; it must be refused.
@@ -922,6 +1015,7 @@ def replay(result: CompileResult, state: WorldState) -> None:
 
 def test_all_88_thesis_tasks_are_covered():
     assert len(THESIS_IDS) == 88 and len(set(THESIS_IDS)) == 88
+    assert set(FEWEST_TRANSFERS) == set(TASKS)
     assert THESIS_IDS[0] == "T01" and THESIS_IDS[-1] == "T88"
 
 
@@ -938,6 +1032,7 @@ def test_thesis_task_compiles_and_meets_its_text(task_id):
     assert verdict.ok, verdict.message
     assert verdict.predicted.final() == result.predicted.final()
     replay(result, state)
+    assert len(result.transfers) == FEWEST_TRANSFERS[task_id], seq(result)
     assert check(result), (task_id, seq(result), result.predicted.final())
 
 
