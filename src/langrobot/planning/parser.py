@@ -35,7 +35,8 @@ from langrobot.planning.frames import (
 )
 from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_clauses
 from langrobot.planning.lexicon import Kind, Token, override_attempt, tokenize
-from langrobot.planning.parser_build import SKILL_SUMMARY, ProgramBuilder, refuse
+from langrobot.planning.parser_build import ProgramBuilder
+from langrobot.planning.parser_terms import SKILL_SUMMARY, refuse
 from langrobot.planning.program import (
     TaskProgram,
 )

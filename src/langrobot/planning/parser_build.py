@@ -19,14 +19,9 @@ from langrobot.planning.frames import (
     Cubes,
     DescribeClause,
     MoveClause,
-    MoveSel,
     NoteClause,
-    NoteKind,
     OrderClause,
     OrderWord,
-    PatternClause,
-    PatternKind,
-    PickWord,
     Place,
     PlaceKind,
     Ref,
@@ -34,18 +29,23 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
+from langrobot.planning.parser_constraints import ConstraintRules
+from langrobot.planning.parser_terms import (
+    Binding,
+    place_of,
+    refuse,
+    source_of,
+    target_of,
+    to_own_plate,
+)
 from langrobot.planning.program import (
-    AlternateConstraint,
     Constraint,
-    ContiguousConstraint,
     CountGoal,
     CubeSet,
     GroupStep,
     MoveSet,
     MoveStep,
     OrderConstraint,
-    Pick,
-    Position,
     RefOrder,
     ReturnStep,
     SimpleStep,
@@ -57,131 +57,12 @@ from langrobot.planning.program import (
     TaskProgram,
     UnstackStep,
 )
-from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, plate_for
 from langrobot.world.state import WorldState
 
-SKILL_SUMMARY = (
-    "the cell can only pick cubes up and place them on plates, on other cubes or on free "
-    "surface spots (sort, move, stack, unstack, return, stage in storage)"
-)
-"""Said when an instruction asks for an action outside the registry."""
-
-
-def refuse(reason: str) -> PlanningError:
-    """The error a refusal is raised with (the planner turns it into a ``warning`` plan)."""
-    return PlanningError(reason)
-
-
-# --- stage 4: building ----------------------------------------------------------------------
-
 
 @dataclass
-class Binding:
-    """Cubes an earlier clause moved, as far as the text says."""
-
-    label: str
-    """The program label the clause's step binds."""
-    count: int | None
-    """How many cubes (None: not known from the text, e.g. a sort)."""
-    colors: tuple[Color | None, ...] | None
-    """Their colours when the text says (None entries: not said)."""
-    built: Plate | None = None
-    """For a built stack: its plate."""
-    text: str = ""
-    """The clause's words, for messages."""
-    dest: Place | None = None
-    """Where the clause put its cubes (for "onto it")."""
-    source: Place | None = None
-    """Where the clause took its cube from (for "the cube that was under it")."""
-    selection: CubeSet | None = None
-    """For a description ("the red plane holds the wrong cubes"): the cubes it names."""
-
-    def count_of(self, color: Color) -> int | None:
-        if self.colors is None or None in self.colors:
-            return None
-        return sum(1 for c in self.colors if c == color)
-
-    def may_hold(self, color: Color) -> bool:
-        return self.colors is None or color in self.colors or None in self.colors
-
-
-_SOURCE_OF_ZONE = {
-    Zone.LEFT: Source.LEFT,
-    Zone.RIGHT: Source.RIGHT,
-    Zone.TOP: Source.TOP,
-    Zone.BOTTOM: Source.BOTTOM,
-    Zone.CENTER: Source.CENTER,
-}
-_TARGET_OF_PLATE = {
-    Plate.RED: Target.RED_PLANE,
-    Plate.GREEN: Target.GREEN_PLANE,
-    Plate.BLUE: Target.BLUE_PLANE,
-    Plate.STORAGE: Target.STORAGE,
-}
-_ON_CUBE = {Color.RED: Target.ON_RED, Color.GREEN: Target.ON_GREEN, Color.BLUE: Target.ON_BLUE}
-
-
-def source_of(place: Place) -> tuple[Source, ...]:
-    """The program sources a source phrase stands for."""
-    if place.kind == PlaceKind.ZONE and place.zone is not None:
-        return (_SOURCE_OF_ZONE[place.zone],)
-    if place.kind == PlaceKind.PLATE and place.plate is not None:
-        return (Source(place.plate.value),)
-    if place.kind in (PlaceKind.SURFACE, PlaceKind.RANDOM):
-        return (Source.SURFACE,)
-    if place.kind == PlaceKind.STACKS:
-        if place.plates and set(place.plates) != set(COLOR_PLATES):
-            return tuple(Source(p.value) for p in place.plates)
-        return (Source.STACKS,)
-    raise refuse(f"{place.describe()!r} cannot be a place to take cubes from")
-
-
-def target_of(place: Place) -> Target:
-    """The program target a destination phrase stands for."""
-    if place.kind == PlaceKind.PLATE and place.plate is not None:
-        return _TARGET_OF_PLATE[place.plate]
-    if place.kind in (PlaceKind.RANDOM, PlaceKind.SURFACE):
-        return Target.RANDOM
-    if place.kind == PlaceKind.MATCHING:
-        return Target.MATCHING
-    if place.kind == PlaceKind.ON_CUBE and place.color is not None:
-        return _ON_CUBE[place.color]
-    if place.kind == PlaceKind.ORIGIN:
-        return Target.ORIGIN
-    if place.kind == PlaceKind.ZONE:
-        raise refuse(
-            f"a cube cannot be put in a chosen zone ({place.describe()}): the cell places "
-            "cubes on plates, on other cubes or on a random free surface spot"
-        )
-    raise refuse(f"{place.describe()!r} is not a place a cube can be put")
-
-
-def _to_own_plate(it: Transfer) -> bool:
-    if it.dest is None or it.cubes.ref is not None:
-        return False
-    if it.dest.kind == PlaceKind.MATCHING:
-        return True
-    return bool(it.cubes.colors) and all(plate_for(c) == it.dest.plate for c in it.cubes.colors)
-
-
-def place_of(target: Target) -> Place:
-    """The place a program target puts cubes (inverse of :func:`target_of`)."""
-    for plate, t in _TARGET_OF_PLATE.items():
-        if t == target:
-            return Place(PlaceKind.PLATE, plate=plate)
-    for color, t in _ON_CUBE.items():
-        if t == target:
-            return Place(PlaceKind.ON_CUBE, color=color)
-    kinds = {
-        Target.MATCHING: PlaceKind.MATCHING,
-        Target.RANDOM: PlaceKind.RANDOM,
-        Target.ORIGIN: PlaceKind.ORIGIN,
-    }
-    return Place(kinds[target])
-
-
-@dataclass
-class ProgramBuilder:
+class ProgramBuilder(ConstraintRules):
     state: WorldState
     text: str
     sorting: bool
@@ -330,22 +211,6 @@ class ProgramBuilder:
         else:
             self.pattern(c)
 
-    def describe(self, c: DescribeClause) -> None:
-        """ "The red plane holds the wrong cubes": a later "them" means those cubes."""
-        colors = c.cubes.colors
-        if c.wrong:
-            if c.place.plate is None or c.place.plate == Plate.STORAGE:
-                raise refuse(f"'the wrong cubes' on {c.place.describe()}: no colour is right there")
-            right = Color(c.place.plate.value.split()[0])
-            colors = tuple(col for col in Color if col != right)
-        cs = CubeSet(colors=colors, sources=self.sources(c.place))
-        have = self.at_source(colors, cs.sources) if not self.steps else None
-        if have == 0:
-            raise refuse(f"{c.place.describe()} holds no such cubes")
-        self.bindings.append(
-            Binding(f"described{len(self.bindings)}", have, None, text=c.cubes.text, selection=cs)
-        )
-
     def sort(self, c: SortClause) -> None:
         if c.recap and any(self._is_sort(s) for s in self.steps):
             return
@@ -396,40 +261,6 @@ class ProgramBuilder:
             sid = self._sort_step_id()
             groups = tuple(MoveSet(to=(plate_for(col),), step=sid) for col in c.plate_order)
             self.constraints.append(OrderConstraint(groups))
-
-    def elliptic(self, c: SortClause) -> bool:
-        """A verbless part (", blue first", ", red cubes last") after a clause that is not a
-        whole sort: orders the cubes of the step before it, or (after a sorting-like move of
-        other colours) sorts these cubes next. Returns True when ``c`` is to be a sort step."""
-        if not self.steps:
-            raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
-        prev = self.steps[-1]
-        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
-        named: set[Color] = set()
-        for s in subs:
-            cubes = getattr(s, "cubes", None)
-            if cubes is None or not cubes.colors:
-                named = set(Color)
-                break
-            named.update(cubes.colors)
-        part = set(c.cubes.colors) or set(Color)
-        marked = c.first or c.last
-        after_sort = self.last_sort == len(self.steps) - 1
-        if (after_sort and not marked) or (self.last_sorting and marked and not part & named):
-            return True
-        if not (c.first or c.last) or not part <= named:
-            raise refuse(f"cannot tell what {c.cubes.text!r} should do")
-        sid = self._step_id(len(self.steps) - 1)
-        these = MoveSet(colors=tuple(sorted(part, key=list(Color).index)), step=sid)
-        others = MoveSet(colors=tuple(col for col in Color if col not in part), step=sid)
-        if c.cubes.source is not None:
-            these = MoveSet(sources=self.sources(c.cubes.source), step=sid)
-            others = MoveSet(step=sid)
-            if c.last:
-                raise refuse(f"'{c.cubes.text} last' can only name colours")
-        groups = (these, others) if c.first or not c.last else (others, these)
-        self.constraints.append(OrderConstraint(groups))
-        return False
 
     @staticmethod
     def _is_sort(step: Step) -> bool:
@@ -542,7 +373,7 @@ class ProgramBuilder:
         else:
             ordered = c.order is not None or any(it.rank is not None for it in c.items[1:])
             self._add(GroupStep(tuple(steps), ordered=ordered), binding)
-        self.last_sorting = all(_to_own_plate(it) for it in items)
+        self.last_sorting = all(to_own_plate(it) for it in items)
         self.last_dest = items[-1].dest
 
     def merge(self, pick: MoveClause, put: MoveClause) -> MoveClause:
@@ -790,10 +621,6 @@ class ProgramBuilder:
                 f"the {it.dest.plate.value} has {found} on top, not a {it.over.value} cube"
             )
 
-    @staticmethod
-    def sorting_to(to: Target) -> bool:
-        return to == Target.MATCHING
-
     def build(self, c: BuildClause) -> None:
         specs = c.stacks
         steps = []
@@ -829,116 +656,6 @@ class ProgramBuilder:
                 Binding(label, len(colors), colors, text="the stacks"),
             )
         self.last_dest = None
-
-    def note(self, c: NoteClause) -> None:
-        if c.kind == NoteKind.STOP:
-            self.stopped = "stop"
-        elif c.kind == NoteKind.KEEP:
-            self.keep(c)
-        elif c.kind == NoteKind.GOAL_PER_PLATE:
-            assert c.count is not None
-            for plate in COLOR_PLATES:
-                self.goals.append(CountGoal(plate, c.count))
-        elif c.kind == NoteKind.ONE_PER_COLOR:
-            for step in self.steps:
-                subs = step.steps if isinstance(step, GroupStep) else (step,)
-                for s in subs:
-                    if isinstance(s, StackStep) and len(set(s.order)) != len(s.order):
-                        raise refuse(
-                            "the stack lists a colour twice, but the instruction says one cube per colour"
-                        )
-
-    def keep(self, c: NoteClause) -> None:
-        """ "do not touch the storage stack", "the blue ones stay put": earlier steps that could
-        move those cubes are narrowed; steps that name them are a contradiction."""
-        if c.cubes is not None:
-            kept = set(c.cubes.colors or [col for col in Color if col not in c.cubes.exclude])
-            for k, step in enumerate(self.steps):
-                if isinstance(step, SortStep | MoveStep):
-                    named = set(step.cubes.colors)
-                    if named & kept:
-                        raise refuse(f"the instruction moves {c.cubes.text!r} and also keeps them")
-                    if not named and step.cubes.ref is None:
-                        others = tuple(col for col in Color if col not in kept)
-                        self.steps[k] = replace(step, cubes=replace(step.cubes, colors=others))
-            return
-        place = c.place
-        assert place is not None
-        if place.kind != PlaceKind.PLATE or place.plate is None:
-            return
-        plate = place.plate
-        for k, step in enumerate(self.steps):
-            if isinstance(step, SortStep | MoveStep):
-                if any(src.covers(plate) for src in step.cubes.sources) or (
-                    isinstance(step, MoveStep) and step.to.value == plate.value
-                ):
-                    raise refuse(f"the instruction uses the {plate.value} and also keeps it")
-                if not step.cubes.sources and step.cubes.ref is None:
-                    sources = (Source.SURFACE,) + tuple(
-                        Source(p.value) for p in Plate if p != plate
-                    )
-                    self.steps[k] = replace(step, cubes=replace(step.cubes, sources=sources))
-            elif isinstance(step, UnstackStep) and plate in step.sources:
-                raise refuse(f"the instruction uses the {plate.value} and also keeps it")
-
-    def _sort_step_id(self) -> str | None:
-        if self.last_sort is None:
-            return None
-        return self._step_id(self.last_sort, "sort")
-
-    def _step_id(self, index: int, name: str = "step") -> str:
-        """Give the step at ``index`` an id (for constraints) and return it."""
-        step = self.steps[index]
-        if step.id is None:
-            self.sort_ids += 1
-            ident = f"{name}{self.sort_ids}" if self.sort_ids > 1 or name != "sort" else name
-            step = replace(step, id=ident)
-            self.steps[index] = step
-        return step.id  # type: ignore[return-value]
-
-    def move_set(self, sel: MoveSel, plate: Plate | None = None) -> MoveSet:
-        to: tuple[Plate | Zone, ...] = ()
-        if plate is not None:
-            to = (plate,)
-        elif sel.dest is not None:
-            if sel.dest.kind == PlaceKind.PLATE and sel.dest.plate is not None:
-                to = (sel.dest.plate,)
-            elif sel.dest.kind == PlaceKind.STACKS:
-                to = sel.dest.plates or COLOR_PLATES
-        pick = {
-            PickWord.ALL: Pick.ALL,
-            PickWord.FIRST: Pick.FIRST,
-            PickWord.LAST: Pick.LAST,
-            PickWord.NTH: Pick.NTH,
-        }[sel.pick]
-        return MoveSet(
-            colors=sel.colors,
-            sources=source_of(sel.source) if sel.source else (),
-            to=to,
-            pick=pick,
-            n=sel.n,
-        )
-
-    def order(self, c: OrderClause) -> None:
-        plates: tuple[Plate | None, ...] = (None,)
-        if c.later.dest is not None and c.later.dest.kind == PlaceKind.EACH:
-            plates = c.later.dest.plates or COLOR_PLATES
-        colors: tuple[Color | None, ...] = tuple(Color) if c.per_color else (None,)
-        for color in colors:
-            for plate in plates:
-                earlier, later = self.move_set(c.earlier), self.move_set(c.later, plate)
-                if color is not None:
-                    earlier = replace(earlier, colors=(color,))
-                    later = replace(later, colors=(color,))
-                self.constraints.append(OrderConstraint((earlier, later)))
-
-    def pattern(self, c: PatternClause) -> None:
-        within = self._sort_step_id()
-        if c.kind == PatternKind.ALTERNATE:
-            self.constraints.append(AlternateConstraint(strict=False, within=within))
-            return
-        position = Position.MIDDLE if c.kind == PatternKind.MIDDLE else Position.ANY
-        self.constraints.append(ContiguousConstraint(self.move_set(c.moves), position, within))
 
     def finish(self) -> TaskProgram:
         if self.pending is not None:

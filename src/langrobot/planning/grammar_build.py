@@ -1,0 +1,284 @@
+"""The grammar's build frame: stacks in a colour order, bottom -> top.
+
+"Build one mixed stack on red plane in order red, green, blue", "Build two mixed
+stacks: first on ... ; second on ...", "Stack cubes on the green plate with blue at the
+bottom, red in the middle and green on top", "Stack green on red on the blue plate",
+"Build a tower on the storage plate from the bottom up: green, blue, red".
+"""
+
+from __future__ import annotations
+
+from langrobot.planning.frames import (
+    BuildClause,
+    Place,
+    PlaceKind,
+    StackSpec,
+)
+from langrobot.planning.grammar_notes import NoteRules
+from langrobot.planning.grammar_phrases import (
+    BUILD_VERBS,
+    GrammarError,
+)
+from langrobot.planning.lexicon import Kind
+from langrobot.world.locations import Color, Plate
+
+
+class BuildRules(NoteRules):
+    """Rules of the build frame."""
+
+    # --- build frame ------------------------------------------------------------------
+
+    def build_clause(self) -> BuildClause | None:
+        verb = self.verb(*BUILD_VERBS)
+        if verb is None:
+            return None
+        count = 1
+        if self.opt("a", "an", "the"):
+            count = 1
+        else:
+            n = self.number()
+            count = n if n is not None else 1
+        if verb == "stack":
+            on_list = self.attempt(self.stack_on_list)
+            if on_list is not None:
+                return on_list
+            self.opt("the")
+            self.opt("cubes")
+            spec = self.stack_body(None)
+            if spec is None:
+                return None
+            self.build_trail()
+            return BuildClause([spec])
+        size = None
+        storage = False
+        while True:
+            if self.opt("mixed", "temporary", "intermediate", "new", "single", "colored"):
+                continue
+            if self.seq("build", "only"):
+                continue
+            if self.kind() == Kind.NUMBER and self.at("cube", k=1):
+                size = self.number()
+                self.i += 1
+                continue
+            if self.opt("storage"):
+                storage = True
+                continue
+            break
+        if not self.take("stack", "stacks", "tower", "towers", "pile", "piles"):
+            return None
+        if self.take(":"):
+            specs = self.stack_specs()
+            if specs is None:
+                return None
+            if count != len(specs):
+                raise GrammarError(
+                    f"the instruction announces {count} stack(s) but describes {len(specs)}",
+                    self.peek(),
+                )
+            return BuildClause(specs, count=count)
+        spec = self.stack_body(Place(PlaceKind.PLATE, plate=Plate.STORAGE) if storage else None)
+        if spec is None:
+            return None
+        spec.size = size
+        specs = [spec]
+        while True:
+            start = self.i
+            if not self.take(",", "and", ";"):
+                break
+            self.opt("and")
+            more = self.attempt(self.stack_item)
+            if more is None:
+                self.i = start
+                break
+            specs.append(more)
+        self.build_trail()
+        return BuildClause(specs, count=count if count > 1 else None)
+
+    def stack_on_list(self) -> BuildClause | None:
+        """ "Stack green on red on the blue plate": top first, the plate last."""
+        colors = [self.color()]
+        if colors[0] is None:
+            return None
+        while self.take("on", "onto"):
+            if self.kind() == Kind.COLOR and not self.at(
+                "plane", "plate", "stack", "planes", "plates", k=1
+            ):
+                colors.append(self.color())
+                continue
+            where = self.place("dst")
+            if where is None or where.kind != PlaceKind.PLATE or len(colors) < 2:
+                return None
+            order = tuple(c for c in reversed(colors) if c is not None)
+            return BuildClause([StackSpec(where, order)])
+        return None
+
+    def stack_specs(self) -> list[StackSpec] | None:
+        specs: list[StackSpec] = []
+        while True:
+            spec = self.attempt(self.stack_item)
+            if spec is None:
+                return specs or None
+            specs.append(spec)
+            start = self.i
+            if not self.take(",", ";", "and"):
+                break
+            while self.take(",", ";", "and"):
+                pass
+            if not (
+                self.at("one", "the", "another", "a") or self.kind() in (Kind.ORDINAL, Kind.COLOR)
+            ):
+                self.i = start
+                break
+        self.build_trail()
+        return specs
+
+    def stack_item(self) -> StackSpec | None:
+        """ "first stack on red plane with red then green then blue", "one on green plane in order green, blue"."""
+        self.opt("the")
+        if self.kind() == Kind.ORDINAL or self.at("one", "another", "a"):
+            self.i += 1
+        while self.opt("mixed", "temporary"):
+            pass
+        self.take("stack", "one")
+        return self.stack_body(None)
+
+    def stack_body(self, where: Place | None) -> StackSpec | None:
+        colors: tuple[Color, ...] = ()
+        for _ in range(3):
+            if where is None and self.take("on", "onto", "in", "at"):
+                got = self.place("dst")
+                if got is None or got.kind != PlaceKind.PLATE:
+                    return None
+                where = got
+                continue
+            if not colors:
+                got_colors = self.stack_order()
+                if got_colors:
+                    colors = got_colors
+                    continue
+            break
+        if where is None or not colors or where.plate is None:
+            return None
+        return StackSpec(where, colors)
+
+    def stack_order(self) -> tuple[Color, ...]:
+        """ "in order red, green, blue", "in this order from bottom to top: ...", "with red then green"."""
+        start = self.i
+        reverse = False
+        if self.take("with"):
+            positions = self.attempt(self.stack_positions)
+            if positions:
+                return positions
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
+        if self.take("of"):
+            # "a stack of red, green and blue on the storage plate"
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
+        if self.take(":"):
+            positions = self.attempt(self.stack_positions)
+            if positions:
+                return positions
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
+        if self.kind() == Kind.COLOR:
+            positions = self.attempt(self.stack_positions)
+            if positions:
+                return positions
+            # "red then green on the green plane"
+            colors = self.color_list(allow_then=True)
+            if len(colors) >= 2 and self.at("on", "onto", "in", "at"):
+                return colors
+            self.i = start
+            return ()
+        if self.seq("from", "the", "bottom", "up") or self.seq("bottom", "up"):
+            self.opt(":")
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return colors
+            self.i = start
+            return ()
+        if self.seq("from", "the", "top", "down") or self.seq("top", "down"):
+            self.opt(":")
+            colors = self.color_list(allow_then=True)
+            if colors:
+                return tuple(reversed(colors))
+            self.i = start
+            return ()
+        if not self.take("in"):
+            return ()
+        self.opt("the", "this")
+        if not self.take("order", "sequence"):
+            self.i = start
+            return ()
+        for _ in range(2):
+            if self.seq("from", "bottom", "to", "top"):
+                continue
+            if self.seq("from", "top", "to", "bottom"):
+                reverse = True
+                continue
+            if self.seq("bottom", "to", "top"):
+                continue
+            if self.seq("top", "to", "bottom"):
+                reverse = True
+                continue
+        self.opt(":")
+        colors = self.color_list(allow_then=True)
+        if not colors:
+            self.i = start
+            return ()
+        if self.seq("from", "bottom", "to", "top") or self.seq("bottom", "to", "top"):
+            pass
+        elif self.seq("from", "top", "to", "bottom") or self.seq("top", "to", "bottom"):
+            reverse = not reverse
+        return tuple(reversed(colors)) if reverse else colors
+
+    def stack_positions(self) -> tuple[Color, ...] | None:
+        """ "blue at the bottom, red in the middle and green on top",
+        "red at the bottom, then green, then blue on top"."""
+        bottom: Color | None = None
+        middle: list[Color] = []
+        top: Color | None = None
+        while True:
+            then = self.opt("then")
+            c = self.color()
+            if c is None:
+                return None
+            if self.seq("at", "the", "bottom") or self.seq("on", "the", "bottom"):
+                bottom = c
+            elif self.seq("in", "the", "middle") or self.seq("in", "between"):
+                middle.append(c)
+            elif self.seq("on", "top") or self.seq("at", "the", "top"):
+                top = c
+            elif then and bottom is not None:
+                middle.append(c)
+            else:
+                return None
+            if top is not None or not self.take(",", "and"):
+                break
+            self.opt("and")
+        if bottom is None or top is None:
+            return None
+        return (bottom, *middle, top)
+
+    def build_trail(self) -> None:
+        while True:
+            start = self.i
+            self.opt(",")
+            if self.take("using") and self.attempt(self.one_per_color_words):
+                continue
+            self.i = start
+            self.opt(",")
+            if self.opt("first"):
+                continue
+            self.i = start
+            return

@@ -1,0 +1,210 @@
+"""Program building for clauses that constrain rather than move: notes, orders, patterns.
+
+A mixin of :class:`langrobot.planning.parser_build.ProgramBuilder` (it uses the
+builder's ``steps``, ``constraints``, ``goals`` and ``bindings``): "stop", "keep",
+goals per plate, descriptions ("the red plane holds the wrong cubes"), "X before Y",
+"alternate", "consecutively in the middle", and verbless parts (", blue first").
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from langrobot.planning.frames import (
+    DescribeClause,
+    MoveSel,
+    NoteClause,
+    NoteKind,
+    OrderClause,
+    PatternClause,
+    PatternKind,
+    PickWord,
+    PlaceKind,
+    SortClause,
+)
+from langrobot.planning.parser_terms import (
+    Binding,
+    refuse,
+    source_of,
+)
+from langrobot.planning.program import (
+    AlternateConstraint,
+    ContiguousConstraint,
+    CountGoal,
+    CubeSet,
+    GroupStep,
+    MoveSet,
+    MoveStep,
+    OrderConstraint,
+    Pick,
+    Position,
+    SortStep,
+    Source,
+    StackStep,
+    UnstackStep,
+)
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
+
+
+class ConstraintRules:
+    """Notes, orders and patterns (mixed into the program builder)."""
+
+    def describe(self, c: DescribeClause) -> None:
+        """ "The red plane holds the wrong cubes": a later "them" means those cubes."""
+        colors = c.cubes.colors
+        if c.wrong:
+            if c.place.plate is None or c.place.plate == Plate.STORAGE:
+                raise refuse(f"'the wrong cubes' on {c.place.describe()}: no colour is right there")
+            right = Color(c.place.plate.value.split()[0])
+            colors = tuple(col for col in Color if col != right)
+        cs = CubeSet(colors=colors, sources=self.sources(c.place))
+        have = self.at_source(colors, cs.sources) if not self.steps else None
+        if have == 0:
+            raise refuse(f"{c.place.describe()} holds no such cubes")
+        self.bindings.append(
+            Binding(f"described{len(self.bindings)}", have, None, text=c.cubes.text, selection=cs)
+        )
+
+    def elliptic(self, c: SortClause) -> bool:
+        """A verbless part (", blue first", ", red cubes last") after a clause that is not a
+        whole sort: orders the cubes of the step before it, or (after a sorting-like move of
+        other colours) sorts these cubes next. Returns True when ``c`` is to be a sort step."""
+        if not self.steps:
+            raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
+        prev = self.steps[-1]
+        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
+        named: set[Color] = set()
+        for s in subs:
+            cubes = getattr(s, "cubes", None)
+            if cubes is None or not cubes.colors:
+                named = set(Color)
+                break
+            named.update(cubes.colors)
+        part = set(c.cubes.colors) or set(Color)
+        marked = c.first or c.last
+        after_sort = self.last_sort == len(self.steps) - 1
+        if (after_sort and not marked) or (self.last_sorting and marked and not part & named):
+            return True
+        if not (c.first or c.last) or not part <= named:
+            raise refuse(f"cannot tell what {c.cubes.text!r} should do")
+        sid = self._step_id(len(self.steps) - 1)
+        these = MoveSet(colors=tuple(sorted(part, key=list(Color).index)), step=sid)
+        others = MoveSet(colors=tuple(col for col in Color if col not in part), step=sid)
+        if c.cubes.source is not None:
+            these = MoveSet(sources=self.sources(c.cubes.source), step=sid)
+            others = MoveSet(step=sid)
+            if c.last:
+                raise refuse(f"'{c.cubes.text} last' can only name colours")
+        groups = (these, others) if c.first or not c.last else (others, these)
+        self.constraints.append(OrderConstraint(groups))
+        return False
+
+    def note(self, c: NoteClause) -> None:
+        if c.kind == NoteKind.STOP:
+            self.stopped = "stop"
+        elif c.kind == NoteKind.KEEP:
+            self.keep(c)
+        elif c.kind == NoteKind.GOAL_PER_PLATE:
+            assert c.count is not None
+            for plate in COLOR_PLATES:
+                self.goals.append(CountGoal(plate, c.count))
+        elif c.kind == NoteKind.ONE_PER_COLOR:
+            for step in self.steps:
+                subs = step.steps if isinstance(step, GroupStep) else (step,)
+                for s in subs:
+                    if isinstance(s, StackStep) and len(set(s.order)) != len(s.order):
+                        raise refuse(
+                            "the stack lists a colour twice, but the instruction says one cube per colour"
+                        )
+
+    def keep(self, c: NoteClause) -> None:
+        """ "do not touch the storage stack", "the blue ones stay put": earlier steps that could
+        move those cubes are narrowed; steps that name them are a contradiction."""
+        if c.cubes is not None:
+            kept = set(c.cubes.colors or [col for col in Color if col not in c.cubes.exclude])
+            for k, step in enumerate(self.steps):
+                if isinstance(step, SortStep | MoveStep):
+                    named = set(step.cubes.colors)
+                    if named & kept:
+                        raise refuse(f"the instruction moves {c.cubes.text!r} and also keeps them")
+                    if not named and step.cubes.ref is None:
+                        others = tuple(col for col in Color if col not in kept)
+                        self.steps[k] = replace(step, cubes=replace(step.cubes, colors=others))
+            return
+        place = c.place
+        assert place is not None
+        if place.kind != PlaceKind.PLATE or place.plate is None:
+            return
+        plate = place.plate
+        for k, step in enumerate(self.steps):
+            if isinstance(step, SortStep | MoveStep):
+                if any(src.covers(plate) for src in step.cubes.sources) or (
+                    isinstance(step, MoveStep) and step.to.value == plate.value
+                ):
+                    raise refuse(f"the instruction uses the {plate.value} and also keeps it")
+                if not step.cubes.sources and step.cubes.ref is None:
+                    sources = (Source.SURFACE,) + tuple(
+                        Source(p.value) for p in Plate if p != plate
+                    )
+                    self.steps[k] = replace(step, cubes=replace(step.cubes, sources=sources))
+            elif isinstance(step, UnstackStep) and plate in step.sources:
+                raise refuse(f"the instruction uses the {plate.value} and also keeps it")
+
+    def _sort_step_id(self) -> str | None:
+        if self.last_sort is None:
+            return None
+        return self._step_id(self.last_sort, "sort")
+
+    def _step_id(self, index: int, name: str = "step") -> str:
+        """Give the step at ``index`` an id (for constraints) and return it."""
+        step = self.steps[index]
+        if step.id is None:
+            self.sort_ids += 1
+            ident = f"{name}{self.sort_ids}" if self.sort_ids > 1 or name != "sort" else name
+            step = replace(step, id=ident)
+            self.steps[index] = step
+        return step.id  # type: ignore[return-value]
+
+    def move_set(self, sel: MoveSel, plate: Plate | None = None) -> MoveSet:
+        to: tuple[Plate | Zone, ...] = ()
+        if plate is not None:
+            to = (plate,)
+        elif sel.dest is not None:
+            if sel.dest.kind == PlaceKind.PLATE and sel.dest.plate is not None:
+                to = (sel.dest.plate,)
+            elif sel.dest.kind == PlaceKind.STACKS:
+                to = sel.dest.plates or COLOR_PLATES
+        pick = {
+            PickWord.ALL: Pick.ALL,
+            PickWord.FIRST: Pick.FIRST,
+            PickWord.LAST: Pick.LAST,
+            PickWord.NTH: Pick.NTH,
+        }[sel.pick]
+        return MoveSet(
+            colors=sel.colors,
+            sources=source_of(sel.source) if sel.source else (),
+            to=to,
+            pick=pick,
+            n=sel.n,
+        )
+
+    def order(self, c: OrderClause) -> None:
+        plates: tuple[Plate | None, ...] = (None,)
+        if c.later.dest is not None and c.later.dest.kind == PlaceKind.EACH:
+            plates = c.later.dest.plates or COLOR_PLATES
+        colors: tuple[Color | None, ...] = tuple(Color) if c.per_color else (None,)
+        for color in colors:
+            for plate in plates:
+                earlier, later = self.move_set(c.earlier), self.move_set(c.later, plate)
+                if color is not None:
+                    earlier = replace(earlier, colors=(color,))
+                    later = replace(later, colors=(color,))
+                self.constraints.append(OrderConstraint((earlier, later)))
+
+    def pattern(self, c: PatternClause) -> None:
+        within = self._sort_step_id()
+        if c.kind == PatternKind.ALTERNATE:
+            self.constraints.append(AlternateConstraint(strict=False, within=within))
+            return
+        position = Position.MIDDLE if c.kind == PatternKind.MIDDLE else Position.ANY
+        self.constraints.append(ContiguousConstraint(self.move_set(c.moves), position, within))
