@@ -522,3 +522,18 @@ def test_plans_do_not_depend_on_the_hash_seed():
     # TargetedSearch(red, stack) never reaches red-1 on the green plate
     assert [item["ok"] for item in first] == [True, True, True, False, False, False]
     assert "red-1 cannot be singled out" in first[3]["reason"]
+
+
+def test_the_examples_in_the_docs_compile():
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "task-programs.md").read_text(
+        encoding="utf-8"
+    )
+    programs = [json.loads(b) for b in re.findall(r"```json\n(.*?)```", text, re.S)]
+    programs = [p for p in programs if "steps" in p]
+    assert len(programs) >= 5
+    for data in programs:
+        result = compile_json(data)
+        assert result.ok, (data, result.reason)
