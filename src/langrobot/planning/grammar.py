@@ -410,8 +410,8 @@ class _Parser(BuildRules):
         clause: SortClause | None = None
         self.opt("color")
         if self.verb(*SORT_VERBS):
-            cubes = self.attempt(self.selection) or Cubes("all cubes")
-            clause = SortClause(cubes)
+            cubes = self.attempt(self.selection) or self.attempt(self.place_cubes)
+            clause = SortClause(cubes or Cubes("all cubes"))
         else:
             self.i = start
             if self.verb(*DO_VERBS):
@@ -457,6 +457,13 @@ class _Parser(BuildRules):
                 return None
             clause.plan = plan
         return clause
+
+    def place_cubes(self) -> Cubes | None:
+        """ "sort the storage area", "sort the center zone": the cubes at a place."""
+        where = self.place("src")
+        if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.ZONE):
+            return None
+        return Cubes(f"the cubes at {where.describe()}", source=where)
 
     def sort_mods(self, clause: SortClause) -> None:
         while True:

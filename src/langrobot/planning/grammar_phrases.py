@@ -53,7 +53,7 @@ MOVE_VERBS = frozenset(
 """Verbs of the move frame: VERB items [from PLACE] [to PLACE]."""
 PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
 """Verbs that pick without placing unless a destination follows."""
-PUT_VERBS = frozenset({"place", "put", "drop", "set"})
+PUT_VERBS = frozenset({"place", "put", "drop", "set", "stack", "move", "bring"})
 """Verbs that may put down cubes picked by the previous clause."""
 UNSTACK_VERBS = frozenset({"unstack", "remove", "unload"})
 """Verbs that take the top cube of a stack."""
@@ -605,7 +605,9 @@ class PhraseParser:
         )
         if head is None and not plural_color and not anaphoric and not headless_ok:
             return None
-        if head is None and not plural_color and definite and not colors:
+        if head is None and not plural_color and not colors and not self.at("of", "per"):
+            # "the one in the left zone", "... and one to the blue plane": the cube phrase
+            # before supplies the noun and its colour
             anaphoric = True
         if self.seq("of", "each|every", "color") or self.seq("per", "color"):
             per_color = True
