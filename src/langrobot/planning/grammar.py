@@ -103,6 +103,12 @@ class _Parser(BuildRules):
             if self.at("first", "firstly") and self.kind(1) == Kind.VERB:
                 self.i += 1
                 continue
+            if self.at("second", "secondly", "third", "thirdly", "fourth") and (
+                self.at(",", k=1) or self.kind(1) == Kind.VERB
+            ):
+                self.i += 1
+                self.opt(",")
+                continue
             if self.at("after", "once", "when"):
                 recap = self.attempt(self.recap)
                 if recap is not None:

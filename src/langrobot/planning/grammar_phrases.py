@@ -674,8 +674,15 @@ class PhraseParser:
             if where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.STACKS):
                 return where
             return None
+        if self.seq("on|at", "top", "of") or self.seq("at", "the", "top", "of"):
+            where = self.place("src")
+            ok = where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.STACKS)
+            # only when a destination follows: "put the green cube on top of the storage stack"
+            return where if ok and self.at("to", "onto", "into", "on", "in", "back") else None
         if not self.take("in", "on", "at"):
             return None
+        if self.at("top", "bottom") and not self.at("zone", "area", k=1):
+            return None  # "on top" is a destination, not a zone
         where = self.place("src")
         if where is None:
             return None

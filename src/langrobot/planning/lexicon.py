@@ -278,6 +278,7 @@ del VERBS["left"]
 WORDS: frozenset[str] = frozenset(
     [
         "included",
+        "fourthly",
         "except",
         "excluding",
         "anything",

@@ -128,6 +128,13 @@ class ProgramBuilder(ConstraintRules):
         if ref.kind == RefKind.COLOR or (ref.kind == RefKind.IT and ref.color is not None):
             color = ref.color
             assert color is not None
+            # a clause known to have moved that colour, else one that may have (not a sort)
+            for b in reversed(self.bindings):
+                if b.colors is not None and color in b.colors:
+                    return b
+            for b in reversed(self.bindings):
+                if b.may_hold(color) and b.count is not None:
+                    return b
             for b in reversed(self.bindings):
                 if b.may_hold(color):
                     return b
