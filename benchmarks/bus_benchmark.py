@@ -29,12 +29,13 @@ import tempfile
 import time
 import uuid
 
-from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
 from langrobot.bus.inprocess import InProcessBus
 from langrobot.runtime import ExecutionHooks, PlanResult
 
 PLAN = {"children": [{"behaviour": "ScanSearchArea"}]}
+WARMUP = 50
+"""Instructions run before measuring (the first ones in a process are slower)."""
 
 
 class InstantPlanner:
@@ -104,13 +105,13 @@ def measure(config: BusConfig, runs: int, events: int) -> dict:
     first, done = [], []
     try:
         with InProcessBus(conn, InstantPlanner(), executor, block_ms=1000) as bus:
-            for i in range(runs + 5):
+            for i in range(runs + WARMUP):
                 executor.first_tick = None
                 t0 = time.perf_counter()
                 job = bus.submit("benchmark")
-                client.wait_record(conn, job, timeout=30)
+                bus.wait(job, timeout=30)
                 t1 = time.perf_counter()
-                if i >= 5:  # warm-up
+                if i >= WARMUP:
                     first.append(executor.first_tick - t0)
                     done.append(t1 - t0)
     finally:
@@ -121,8 +122,8 @@ def measure(config: BusConfig, runs: int, events: int) -> dict:
     return {
         "submit_to_first_tick": summary(first),
         "submit_to_record": summary(done),
-        "on_event": summary(executor.event_s[5 * events :]),
-        "on_tick": summary(executor.tick_s[5 * events :]),
+        "on_event": summary(executor.event_s[WARMUP * events :]),
+        "on_tick": summary(executor.tick_s[WARMUP * events :]),
     }
 
 

@@ -221,7 +221,7 @@ def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(
     from langrobot.bus.connection import BusConfig, Connection
 
     conn = Connection(BusConfig(redis_dir=str(tmp_path / "r"), prefix="gone:")).open()
-    with InProcessBus(conn, make_planner(), make_executor()) as bus:
+    with InProcessBus(conn, make_planner(), make_executor(), executor_thread=True) as bus:
         first = bus.run(GOOD.format("green", "red"), timeout=30)
         assert first["status"] == "succeeded"
         queued = client.submit(conn, GOOD.format("blue", "green"))

@@ -6,10 +6,10 @@ separate ``langrobot planner`` / ``langrobot executor`` processes::
     with connect() as conn:
         record = run_instruction(conn, planner, executor, "pick green cube ...")
 
-The planner loop runs in a daemon thread. The executor loop runs either in a
-thread too, or (``executor_thread=False``, what :func:`run_instruction` does) in
-the thread that waits for the record: a MuJoCo cell's GL context and viewer
-belong to the thread that created them, so the cell is driven from there.
+The planner loop runs in a daemon thread. The executor loop runs, by default, in
+the thread that waits for the record (a MuJoCo cell's GL context and viewer
+belong to the thread that created them, so the cell is driven from there), or
+with ``executor_thread=True`` in a thread of its own.
 """
 
 from __future__ import annotations
@@ -27,8 +27,10 @@ from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanExec
 
 
 class InProcessBus:
-    """Runs a :class:`PlannerService` (thread) and an :class:`ExecutorService` (thread,
-    or the caller's thread inside :meth:`wait`) until :meth:`close`."""
+    """Runs a :class:`PlannerService` in a thread and an :class:`ExecutorService`
+    either in the caller's thread, while it is in :meth:`wait` (the default: plans
+    run only while someone waits), or with ``executor_thread=True`` in a thread of
+    its own, until :meth:`close`."""
 
     def __init__(
         self,
@@ -40,7 +42,7 @@ class InProcessBus:
         json_commands: bool = False,
         plan_ahead: bool = False,
         block_ms: int = 200,
-        executor_thread: bool = True,
+        executor_thread: bool = False,
     ) -> None:
         self.conn = conn
         self.stop_event = threading.Event()
@@ -131,7 +133,7 @@ def run_instruction(
     (record ``failed``, reason ``stopped``); a second one raises KeyboardInterrupt.
     Raises :class:`~langrobot.errors.BusError` when another executor owns the cell.
     """
-    bus = InProcessBus(conn, planner, executor, hooks=hooks, executor_thread=False)
+    bus = InProcessBus(conn, planner, executor, hooks=hooks)
     with bus, _sigint_stops(bus.stop_event):
         return bus.run(instruction, timeout)
 
