@@ -320,3 +320,23 @@ def test_counts_are_checked_against_the_scene_given():
     assert "only 3" in refusal("Move four blue cubes to the storage area.", scene)
     assert "both" in refusal("Put both blue cubes on the blue plane.", scene)
     assert "no green cube" in refusal("Sort the green cubes.", scene)
+
+
+def test_spelling_case_and_plate_synonyms_do_not_change_the_program():
+    from langrobot.eval.suite import load_suite
+
+    for task in load_suite("thesis").tasks:
+        st = WorldState.from_scene(task.scene or DEFAULT_SCENE)
+        variant = task.text.replace("color", "colour").replace("center", "centre")
+        variant = variant.replace(" plane", " plate").upper()
+        try:
+            expected = parse_instruction(task.text, st).to_dict()
+        except PlanningError as exc:
+            expected = {"refused": str(exc)}
+        try:
+            got = parse_instruction(variant, st).to_dict()
+        except PlanningError as exc:
+            got = {"refused": str(exc)}
+        expected.pop("text", None)
+        got.pop("text", None)
+        assert got == expected, task.id

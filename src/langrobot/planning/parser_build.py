@@ -63,17 +63,31 @@ from langrobot.world.state import WorldState
 
 @dataclass
 class ProgramBuilder(ConstraintRules):
+    """Builds one task program from one instruction's clauses (feed :meth:`clause`, then
+    call :meth:`finish`)."""
+
     state: WorldState
+    """The scene the instruction is about (counts and places are checked against it)."""
     text: str
+    """The instruction (kept in the program)."""
     sorting: bool
+    """True when the instruction sorts somewhere (then a missing destination is the matching plate)."""
     steps: list[Step] = field(default_factory=list)
+    """The program steps so far."""
     constraints: list[Constraint] = field(default_factory=list)
+    """The program's ordering constraints so far."""
     goals: list[CountGoal] = field(default_factory=list)
+    """The program's goals so far."""
     bindings: list[Binding] = field(default_factory=list)
+    """What earlier clauses moved, latest last (for references)."""
     pending: MoveClause | None = None
+    """A pick whose put is still to come ("pick it up ..., and place it ...")."""
     stopped: str | None = None
+    """Set by "stop"/"leave the others untouched": no later clause may move cubes."""
     last_dest: Place | None = None
+    """Where the latest clause put its cubes (for a missing destination)."""
     sort_ids: int = 0
+    """How many step ids were given out (ids are only given to steps constraints name)."""
     last_sort: int | None = None
     """Index in ``steps`` of the latest sort step (for constraints that qualify it)."""
     last_cubes: Cubes | None = None
