@@ -29,6 +29,7 @@ from langrobot.planning.parser_terms import (
 )
 from langrobot.planning.program import (
     AlternateConstraint,
+    Constraint,
     ContiguousConstraint,
     CountGoal,
     CubeSet,
@@ -41,13 +42,26 @@ from langrobot.planning.program import (
     SortStep,
     Source,
     StackStep,
+    Step,
     UnstackStep,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
+from langrobot.world.state import WorldState
 
 
 class ConstraintRules:
-    """Notes, orders and patterns (mixed into the program builder)."""
+    """Notes, orders and patterns (mixed into the program builder, which defines these
+    attributes and the helpers ``sources``, ``at_source`` and ``resolve``)."""
+
+    state: WorldState
+    steps: list[Step]
+    constraints: list[Constraint]
+    goals: list[CountGoal]
+    bindings: list[Binding]
+    stopped: str | None
+    sort_ids: int
+    last_sort: int | None
+    last_sorting: bool
 
     def describe(self, c: DescribeClause) -> None:
         """ "The red plane holds the wrong cubes": a later "them" means those cubes."""
