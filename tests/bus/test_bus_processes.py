@@ -298,6 +298,7 @@ def test_embedded_server_is_shared_by_processes_and_persists(tmp_path):
         "c.close()\n"
     )
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
+    env.pop("LANGROBOT_REDIS_URL", None)  # the embedded server, whatever the caller's setting
     # the subprocess is alone: it starts the server and, the last to leave, stops it
     subprocess.run([sys.executable, "-c", code], check=True, env=env, timeout=60)
     assert (d / "appendonly.aof").exists()
