@@ -114,14 +114,12 @@ def test_forty_instructions_from_four_concurrent_clients(conn, make_conn, procs,
 
 def test_executor_killed_mid_queue_reports_interrupted_and_continues(conn, procs, bus_env):
     _, executor = start_services(procs, bus_env, step_seconds=0.15)
-    pairs = [
-        ("green", "red"),
-        ("blue", "green"),
-        ("red", "blue"),
-        ("green", "blue"),
-        ("blue", "red"),
-    ]
-    jobs = [client.submit(conn, GOOD.format(*pair)) for pair in pairs]  # the cubes suffice
+    first = client.submit(conn, GOOD.format("green", "red"))
+    assert client.wait_record(conn, first, timeout=60)["status"] == "succeeded"
+    # a long plan (three moves), then three instructions queued behind it
+    jobs = [first, client.submit_plan(conn, LONG_PLAN)]
+    jobs += [client.submit(conn, GOOD.format(*p)) for p in (("red", "blue"), ("green", "blue"))]
+    jobs.append(client.submit(conn, GOOD.format("blue", "red")))
     wait_until(lambda: client.current(conn) == jobs[1], timeout=60, what="plan 2 to run")
     executor.send_signal(signal.SIGKILL)
     executor.wait(10)
