@@ -263,3 +263,44 @@ def test_negative_notes_narrow_or_refuse():
         None,
     )
     assert refused.refused
+
+
+def test_objects_after_the_place_and_sorting_objects_after_by_colour():
+    assert moves(planned("Put on the red plane the green cube from the right zone.")) == [
+        ("green", "right", "red plane")
+    ]
+    result = planned("Sort by colour all the cubes in the right zone.")
+    assert sorted(moves(result)) == [
+        ("blue", "right", "blue plane"),
+        ("green", "right", "green plane"),
+    ]
+
+
+def test_ordinal_step_adverbs_and_colour_references():
+    scene = {"left": ["red", "blue"], "top": ["green"]}
+    result = planned(
+        "First put the blue cube in storage. Second, sort the other cubes. "
+        "Third, put the blue cube on its plane.",
+        scene,
+    )
+    assert moves(result)[0] == ("blue", "left", "storage area")
+    assert moves(result)[-1] == ("blue", "storage area", "blue plane")
+
+
+def test_on_top_and_the_cube_on_top_of_a_stack():
+    result = planned("Stack the two blue cubes on the storage plate, then put a red cube on top.")
+    assert final(result)["storage area"] == ["blue", "blue", "red"]
+    scene = {"left": ["red"], "storage area": ["red", "blue"]}
+    result = planned("Move the cube on top of the storage stack to the blue plane.", scene)
+    assert moves(result) == [("blue", "storage area", "blue plane")]
+
+
+def test_a_headless_one_takes_the_colour_before_it():
+    result = planned("Move one red cube to the red plane and one to the blue plane.")
+    assert [c for c, _, _ in moves(result)] == ["red", "red"]
+
+
+def test_picked_cubes_can_be_stacked_by_the_next_clause():
+    result = planned("Take both cubes from the right and stack them on the blue plane.")
+    assert sorted(final(result)["blue plane"]) == ["blue", "green"]
+    assert final(result)["right"] == []

@@ -230,7 +230,7 @@ class _Parser(BuildRules):
         if verb is None:
             return None
         clause = MoveClause(verb, [])
-        first = self.transfer(verb)
+        first = self.transfer(verb) or self.attempt(lambda: self.place_first(verb))
         if first is None:
             return None
         items = [first]
@@ -282,6 +282,19 @@ class _Parser(BuildRules):
         if verb in PUT_VERBS and all(it.cubes.ref is not None for it in items):
             clause.put_only = True
         return clause
+
+    def place_first(self, verb: str) -> Transfer | None:
+        """ "Put on the red plane the green cube from the right zone": the place before the object."""
+        lead = Transfer(Cubes(""))
+        self.prepositions(lead)
+        if lead.dest is None and lead.source is None:
+            return None
+        item = self.transfer(verb)
+        if item is None:
+            return None
+        item.dest = item.dest or lead.dest
+        item.source = item.source or lead.source
+        return item
 
     def move_trail(self, clause: MoveClause) -> None:
         while True:
@@ -457,6 +470,12 @@ class _Parser(BuildRules):
         if clause is None:
             return None
         self.sort_mods(clause)
+        if clause.cubes.text == "all cubes" and not clause.cubes.colors:
+            # "sort by colour all the cubes in the left zone"
+            late = self.attempt(self.selection)
+            if late is not None:
+                clause.cubes = late
+                self.sort_mods(clause)
         if self.take(":"):
             plan = self.elaboration()
             if plan is None:
