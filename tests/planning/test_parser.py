@@ -120,7 +120,7 @@ def test_sorting_variants_are_one_sort_step():
         "Tidy up so that every cube ends on its matching plate.",
     ):
         steps = program(text).steps
-        assert steps == (SortStep(bind="c1"),), text
+        assert steps == (SortStep(),), text
 
 
 def test_non_colour_and_zone_filters_of_a_sort():
@@ -148,7 +148,7 @@ def test_references_bind_to_the_clause_they_name():
         "Then return them to their matching planes in reverse order."
     ).steps
     assert steps[0].bind == "c1"
-    assert steps[1] == ReturnStep("c1", Target.MATCHING, RefOrder.REVERSE, bind="c2")
+    assert steps[1] == ReturnStep("c1", Target.MATCHING, RefOrder.REVERSE)
 
 
 def test_bare_colour_nouns_pick_out_cubes_of_an_earlier_clause():
@@ -156,7 +156,7 @@ def test_bare_colour_nouns_pick_out_cubes_of_an_earlier_clause():
         "Build a stack on the storage plane in order green, blue. Then move blue to the blue plane."
     ).steps
     assert isinstance(steps[0], StackStep)
-    assert steps[1] == ReturnStep(steps[0].bind, Target.BLUE_PLANE, colors=(B,), bind="c2")
+    assert steps[1] == ReturnStep(steps[0].bind, Target.BLUE_PLANE, colors=(B,))
 
 
 def test_both_after_two_single_moves_groups_them_under_one_label():
@@ -173,7 +173,7 @@ def test_it_after_a_build_means_the_whole_stack():
     steps = program(
         "Build a stack on the storage plane in order red, green, blue. Then unstack it to random surface positions."
     ).steps
-    assert steps[1] == ReturnStep(steps[0].bind, Target.RANDOM, bind="c2")
+    assert steps[1] == ReturnStep(steps[0].bind, Target.RANDOM)
 
 
 def test_pick_then_place_clauses_make_one_move():
@@ -191,7 +191,8 @@ def test_top_of_a_named_stack_is_an_unstack():
     steps = program(
         "Sort all cubes. Then move one top red cube from the red stack to the storage area."
     ).steps
-    assert steps[1] == UnstackStep((Plate.RED,), 1, Target.STORAGE, (R,), bind="c2")
+    assert steps[1] == UnstackStep((Plate.RED,), 1, Target.STORAGE, (R,))
+    assert steps[0].bind is None  # labels no reference uses are dropped
 
 
 def test_from_each_stack_follows_the_colour_order_given():

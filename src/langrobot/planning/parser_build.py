@@ -686,9 +686,31 @@ class ProgramBuilder(ConstraintRules):
             )
         if not self.steps:
             raise refuse("the instruction does not ask to move any cube")
+        used = {s.cubes.ref for s in _walk(self.steps) if isinstance(s, SortStep | MoveStep)}
+        used |= {s.ref for s in _walk(self.steps) if isinstance(s, ReturnStep)}
         return TaskProgram(
-            steps=tuple(self.steps),
+            steps=tuple(_unbind(step, used) for step in self.steps),
             constraints=tuple(self.constraints),
             goals=tuple(self.goals),
             text=self.text,
         )
+
+
+def _walk(steps: list[Step]) -> list[Step]:
+    """Every step, sub-steps of groups included."""
+    out: list[Step] = []
+    for step in steps:
+        out.append(step)
+        if isinstance(step, GroupStep):
+            out.extend(step.steps)
+    return out
+
+
+def _unbind(step: Step, used: set[str | None]) -> Step:
+    """Drop labels no reference uses (the program's JSON stays short)."""
+    if isinstance(step, GroupStep):
+        subs = tuple(_unbind(s, used) for s in step.steps)
+        step = replace(step, steps=subs)  # type: ignore[arg-type]
+    if step.bind is not None and step.bind not in used:
+        step = replace(step, bind=None)
+    return step
