@@ -227,8 +227,9 @@ def test_redis_restart_loses_nothing(own_redis, procs, make_env):
 
 
 def test_plan_on_json_commands_is_validated(conn, procs, bus_env):
-    channel = f"{conn.prefix}json_commands"  # own channel: tests share servers
-    procs.start(langrobot("executor", "--json-channel", channel), bus_env)
+    channel = conn.keys.json_channel  # "<prefix>json_commands" for a non-default prefix
+    assert channel == f"{conn.prefix}json_commands"
+    procs.start(langrobot("executor"), bus_env)
     wait_until(
         lambda: dict(conn.client.pubsub_numsub(channel)).get(channel, 0) > 0,
         what="the executor to subscribe",

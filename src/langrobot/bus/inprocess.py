@@ -53,7 +53,7 @@ class InProcessBus:
             conn,
             executor,
             block_ms=block_ms,
-            json_channel="json_commands" if json_commands else None,
+            json_channel=conn.keys.json_channel if json_commands else None,
             lock_wait_s=0,
             hooks=hooks,
         )

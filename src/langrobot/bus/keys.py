@@ -85,6 +85,13 @@ class Keys:
         return self._k(f"planner:alive:{name}")
 
     @property
+    def json_channel(self) -> str:
+        """The plan channel of this cell: the thesis's bare ``json_commands`` for the
+        default prefix, ``<prefix>json_commands`` for any other (so that cells sharing
+        a server do not all execute one published plan)."""
+        return JSON_COMMANDS if self.prefix == "langrobot:" else self._k(JSON_COMMANDS)
+
+    @property
     def notify(self) -> str:
         """Pub/sub channel: ``{"type": "record", "id": ...}`` etc. (notifications only)."""
         return self._k("notify")

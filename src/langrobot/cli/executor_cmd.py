@@ -26,9 +26,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--viewer", action="store_true", help="open the MuJoCo viewer")
     p.add_argument(
         "--json-channel",
-        default=JSON_COMMANDS,
         metavar="CHANNEL",
-        help=f"pub/sub channel for plan JSON (default: the thesis's {JSON_COMMANDS!r})",
+        help=f"pub/sub channel for plan JSON (default: the thesis's {JSON_COMMANDS!r} for the "
+        f"default prefix, else PREFIX{JSON_COMMANDS})",
     )
     p.add_argument(
         "--no-json-commands", action="store_true", help="do not listen on the pub/sub channel"
@@ -52,11 +52,15 @@ def run(args: argparse.Namespace) -> int:
             conn,
             executor,
             name=args.name,
-            json_channel=None if args.no_json_commands else args.json_channel,
+            json_channel=None
+            if args.no_json_commands
+            else (args.json_channel or conn.keys.json_channel),
         )
         service.start()
+        channel = service.json_channel or "(none)"
         print(
-            f"executor {args.name}: serving {conn.display_url}, prefix {conn.prefix!r}",
+            f"executor {args.name}: serving {conn.display_url}, prefix {conn.prefix!r}, "
+            f"plan channel {channel}",
             flush=True,
         )
         serve_until_signal(service)
