@@ -331,8 +331,11 @@ class Connection:
 
     def reconnect(self) -> None:
         """After a connection error: drop pooled sockets, restart the embedded server if
-        it is gone, and ping. Raises a connection error when Redis is still down."""
-        self.client.connection_pool.disconnect()
+        it is gone, and ping. Raises a connection error when Redis is still down.
+
+        Only idle pooled sockets are dropped: sockets other threads are using fail
+        (and are dropped) in those threads."""
+        self.client.connection_pool.disconnect(inuse_connections=False)
         if self.embedded and not self.embedded.is_running():
             try:
                 self.embedded.ensure_running()
