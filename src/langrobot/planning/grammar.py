@@ -116,6 +116,8 @@ class _Parser(BuildRules):
                     continue
             break
         fronted = self.attempt(self.fronted_place)
+        if not self.verb_form_fits():
+            return None
         core = self.attempt(self.core)
         if core is None:
             return None
@@ -134,6 +136,17 @@ class _Parser(BuildRules):
                 if isinstance(c, MoveClause):
                     c.immediately = True
         return out + core
+
+    def verb_form_fits(self) -> bool:
+        """A clause opens with the verb's base form ("sort", "move"); an -ing form only after
+        a comma or a word that asks for one ("while taking", "by moving", ", starting with");
+        "sorted", "moves", "made" never open a clause."""
+        tok = self.peek()
+        if tok is None or tok.kind != Kind.VERB or tok.verb is None or tok.text == tok.verb:
+            return True
+        before = self.t[self.i - 1].text if self.i > 0 else ""
+        gerund_ok = (",", "while", "by", "after", "once", "when", "before", "with", "still")
+        return tok.text.endswith("ing") and before in gerund_ok
 
     def fronted_place(self) -> tuple[str, Place] | None:
         """ "Onto the red plane, put the green cube ...", "From the right zone, move ..."."""
@@ -683,6 +696,8 @@ class _Parser(BuildRules):
         """After a sort: ", the blue ones first", ", the right-hand zone first", ", the cubes in
         storage included"."""
         start = self.i
+        if self.i == 0 or self.t[self.i - 1].text not in (",", ";", "then", "and", "but"):
+            return None
         self.opt("only")
         cubes = self.attempt(self.selection)
         if cubes is None:
@@ -699,6 +714,8 @@ class _Parser(BuildRules):
                 cubes = Cubes(where.describe(), source=where)
         if cubes.ref is not None:
             return None
+        if not (cubes.colors or cubes.exclude or cubes.source):
+            return None  # a part names some of the cubes
         if self.opt("included", "too") or self.seq("as", "well"):
             return NoteClause(NoteKind.RESTATE)
         part = cubes.with_(count=None, anaphoric=False, exact=False)

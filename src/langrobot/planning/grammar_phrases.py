@@ -488,8 +488,9 @@ class PhraseParser:
                 return None
         elif self.opt("all", "every", "each", "any"):
             quantified = True
-            self.seq("of", "the")
-            self.opt("the")
+            word = self.t[self.i - 1].text
+            if word in ("all", "each", "any") and not self.seq("of", "the") and word == "all":
+                self.opt("the")
             n = self.number()
             if n is not None:
                 count, exact = n, True
@@ -540,6 +541,8 @@ class PhraseParser:
                 if self.at("plane", "planes", "plate", "plates", "stack", "stacks"):
                     self.i = save
                     break
+                if colors:
+                    return None  # "green blue cube": one cube has one colour
                 colors.extend(group)
                 has_adj = True
                 continue
