@@ -341,3 +341,18 @@ def test_spelling_case_and_plate_synonyms_do_not_change_the_program():
         expected.pop("text", None)
         got.pop("text", None)
         assert got == expected, task.id
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Move one red cube to storage. arranged Then sort the remaining cubes.",
+        "Sort all cubes. sorted",
+        "Put one red blue cube on the blue plane.",
+        "Sort all cubes by color. blue Then move one red cube to storage.",
+        "Sort all cubes, then the cubes.",
+        "Put every the red cube on the red plane.",
+    ],
+)
+def test_stray_words_are_not_absorbed(text):
+    assert "could not understand" in refusal(text)
