@@ -304,3 +304,14 @@ def test_picked_cubes_can_be_stacked_by_the_next_clause():
     result = planned("Take both cubes from the right and stack them on the blue plane.")
     assert sorted(final(result)["blue plane"]) == ["blue", "green"]
     assert final(result)["right"] == []
+
+
+def test_several_zones_plates_and_relative_clauses():
+    scene = {"top": ["green", "red"], "bottom": ["blue"], "left": ["blue"]}
+    result = planned("Move all the cubes from the top and bottom zones to the storage area.", scene)
+    assert sorted(final(result)["storage area"]) == ["blue", "green", "red"]
+    assert final(result)["left"] == ["blue"]
+    scene = {"left": ["green"], "red plane": ["blue"], "storage area": ["red"]}
+    result = planned("Sort the cubes that are on the plates.", scene)
+    assert final(result)["left"] == ["green"]
+    assert final(result)["blue plane"] == ["blue"] and final(result)["red plane"] == ["red"]

@@ -59,6 +59,8 @@ class Place:
     """The colour, for ``ON_CUBE``."""
     plates: tuple[Plate, ...] = ()
     """The stacks named, for ``STACKS``/``EACH`` ("all three stacks", "the blue and red stacks")."""
+    zones: tuple[Zone, ...] = ()
+    """Several zones, for ``ZONE`` ("the left and right zones"; then ``zone`` is None)."""
 
     def describe(self) -> str:
         """A short English name for messages."""
@@ -66,6 +68,8 @@ class Place:
             return self.plate.value
         if self.kind == PlaceKind.ZONE and self.zone is not None:
             return f"{self.zone.value} zone"
+        if self.zones:
+            return " and ".join(z.value for z in self.zones) + " zones"
         if self.kind == PlaceKind.ON_CUBE and self.color is not None:
             return f"the {self.color.value} cube"
         if self.plates:

@@ -262,6 +262,9 @@ class PhraseParser:
             if len(plates) == 1:
                 return Place(PlaceKind.PLATE, plate=plates[0])
             return Place(PlaceKind.STACKS, plates=plates)
+        zones = self.attempt(self.zone_list)
+        if zones is not None:
+            return zones
         if tok is not None and tok.kind == Kind.ZONE:
             self.i += 1
             self.opt("zone", "area", "side")
@@ -273,10 +276,16 @@ class PhraseParser:
             if self.at("zone", "area", k=1):
                 self.i += 2
                 return Place(PlaceKind.ZONE, zone=zone)
-            if role == "src" and (self.peek(1) is None or self.at(",", ".", ";", "to", "and", k=1)):
+            ends = (",", ".", ";", "to", "and", "onto", "into", "on", "in")
+            if role == "src" and (self.peek(1) is None or self.at(*ends, k=1)):
                 self.i += 1
                 return Place(PlaceKind.ZONE, zone=zone)
             return None
+        if self.at("plate", "plates") or self.at("a", "any") and self.at("plate", k=1):
+            # "on a plate", "from the plates": any of the four plates
+            self.opt("a", "any")
+            self.i += 1
+            return Place(PlaceKind.STACKS, plates=tuple(Plate))
         if self.opt("each"):
             if self.seq("of", "the"):
                 pass
@@ -304,6 +313,26 @@ class PhraseParser:
             return Place(PlaceKind.STACKS, plates=COLOR_PLATES)
         self.i = start
         return None
+
+    def zone_list(self) -> Place | None:
+        """ "the left and right zones", "the top and bottom zones": several zones at once."""
+        zones: list[Zone] = []
+        while True:
+            tok = self.peek()
+            if tok is not None and tok.kind == Kind.ZONE:
+                zones.append(tok.value)  # type: ignore[arg-type]
+            elif tok is not None and tok.text in ("top", "bottom"):
+                zones.append(Zone(tok.text))
+            else:
+                return None
+            self.i += 1
+            if not self.take(",", "and", "or"):
+                break
+            self.opt("and", "or")
+            self.opt("the")
+        if len(zones) < 2 or not self.take("zones", "areas", "sides"):
+            return None
+        return Place(PlaceKind.ZONE, zones=tuple(zones))
 
     def place_after_in(self) -> Place | None:
         if not self.take("in", "on"):
@@ -669,9 +698,17 @@ class PhraseParser:
         """Where a cube phrase's cubes lie: "in the left zone", "lying on the table",
         "of the storage stack", "that was under it", "in storage (to ...)"."""
         self.opt("lying", "sitting", "standing")
-        self.seq("that|which", "was|is|were|are")
+        relative = self.seq("that|which", "was|is|were|are")
         if self.take("under", "beneath", "below", "underneath"):
             return Place(PlaceKind.UNDER) if self.take("it", "them") else None
+        if relative:
+            # "every cube that is on a plate", "the cubes that are in the left zone"
+            self.opt("still", "now", "currently")
+            if not self.take("in", "on", "at"):
+                return None
+            where = self.place("src")
+            kinds = (PlaceKind.ZONE, PlaceKind.SURFACE, PlaceKind.PLATE, PlaceKind.STACKS)
+            return where if where is not None and where.kind in kinds else None
         if self.take("of"):
             where = self.place("src")
             if where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.STACKS):

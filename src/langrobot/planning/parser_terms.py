@@ -85,6 +85,8 @@ _ON_CUBE = {Color.RED: Target.ON_RED, Color.GREEN: Target.ON_GREEN, Color.BLUE: 
 
 def source_of(place: Place) -> tuple[Source, ...]:
     """The program sources a source phrase stands for."""
+    if place.kind == PlaceKind.ZONE and place.zones:
+        return tuple(_SOURCE_OF_ZONE[z] for z in place.zones)
     if place.kind == PlaceKind.ZONE and place.zone is not None:
         return (_SOURCE_OF_ZONE[place.zone],)
     if place.kind == PlaceKind.PLATE and place.plate is not None:
