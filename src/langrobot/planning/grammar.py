@@ -63,7 +63,8 @@ class _Parser(BuildRules):
                 raise GrammarError("a new clause starts without a separator", self.peek(), True)
             got = self.clause()
             if got is None:
-                raise GrammarError("no rule of the grammar fits", self.peek(), True)
+                furthest = self.t[self.stuck] if self.stuck < len(self.t) else None
+                raise GrammarError("no rule of the grammar fits", self.peek(), True, furthest)
             clauses.extend(got)
         return clauses
 

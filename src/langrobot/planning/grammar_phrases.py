@@ -87,11 +87,20 @@ _STACK_WORDS = ("stack", "stacks")
 class GrammarError(PlanningError):
     """The grammar cannot account for the instruction; ``token`` is where it got stuck."""
 
-    def __init__(self, message: str, token: Token | None = None, generic: bool = False) -> None:
+    def __init__(
+        self,
+        message: str,
+        token: Token | None = None,
+        generic: bool = False,
+        furthest: Token | None = None,
+    ) -> None:
         super().__init__(message)
         self.token = token
+        """Where the clause that failed starts."""
         self.generic = generic
         """True when no rule fitted; False when a rule found a specific contradiction."""
+        self.furthest = furthest
+        """The furthest word any rule reached (None: the end of the text)."""
 
 
 class PhraseParser:
@@ -185,9 +194,6 @@ class PhraseParser:
 
     def text_from(self, start: int) -> str:
         return " ".join(tok.text for tok in self.t[start : self.i])
-
-    def stuck_token(self) -> Token | None:
-        return self.t[self.stuck] if self.stuck < len(self.t) else None
 
     # --- places -------------------------------------------------------------------------
 

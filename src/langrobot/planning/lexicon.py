@@ -64,10 +64,6 @@ class Token:
     index: int
     """Position in the token list."""
 
-    def is_(self, *words: str) -> bool:
-        """True when the token's text is one of ``words``."""
-        return self.text in words
-
     @property
     def noun(self) -> str | None:
         """The noun lemma of this word, if it has a noun reading ("stacks" -> "stack")."""

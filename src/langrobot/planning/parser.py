@@ -185,9 +185,13 @@ def parse_clauses_of(text: str) -> list[Clause]:
         if at is None or all(t.kind == Kind.PUNCT for t in tokens[at.index :]):
             raise refuse("the instruction stops before its last clause is complete") from None
         near = " ".join(tok.text for tok in tokens[at.index : at.index + 6])
+        stop = exc.furthest
+        hint = ""
+        if stop is not None and stop.kind != Kind.PUNCT and stop.index > at.index:
+            hint = f"; it got as far as {stop.text!r}"
         raise refuse(
             f"could not understand the instruction from {near!r} on "
-            "(no rule of the offline grammar accounts for these words)"
+            f"(no rule of the offline grammar accounts for these words{hint})"
         ) from None
 
 
