@@ -162,7 +162,7 @@ def test_planner_waits_for_executor_unless_plan_ahead(conn, services, make_plann
     planner, executor = services(conn)
     ahead = PlannerService(conn, make_planner(), name="ahead", block_ms=0, plan_ahead=True)
     a = client.submit(conn, GOOD.format("red", "blue"))
-    b = client.submit(conn, GOOD.format("red", "blue"))
+    b = client.submit(conn, GOOD.format("green", "blue"))  # planned on the old map: other cube
     assert planner.run_once() == 1
     assert planner.run_once() == 0
     assert ahead.run_once() == 1  # plans b although a is not executed yet
