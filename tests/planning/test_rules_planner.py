@@ -315,3 +315,30 @@ def test_several_zones_plates_and_relative_clauses():
     result = planned("Sort the cubes that are on the plates.", scene)
     assert final(result)["left"] == ["green"]
     assert final(result)["blue plane"] == ["blue"] and final(result)["red plane"] == ["red"]
+
+
+def test_gapped_items_and_sorts_share_the_verb():
+    result = planned(
+        "Move the green cube from the center to the green plane and then the one from the right."
+    )
+    assert moves(result) == [("green", "center", "green plane"), ("green", "right", "green plane")]
+    result = planned(
+        "Sort the green cubes onto the green plane, and the blue cubes onto the blue plane."
+    )
+    assert [c for c, _, _ in moves(result)] == ["green", "green", "blue", "blue"]
+    result = planned(
+        "Put a green cube on the blue plane, then a red cube on top of it, then a blue cube on top of that."
+    )
+    assert final(result)["blue plane"] == ["green", "red", "blue"]
+
+
+def test_more_recaps_and_every_stack():
+    result = planned(
+        "Once everything is sorted, take the top cube of every stack and put them on the surface."
+    )
+    assert sorted(c for c, src, _ in moves(result)[-3:]) == ["blue", "green", "red"]
+    assert surface(final(result)) == ["blue", "green", "red"]
+    assert (
+        planned("Could you please sort the cubes by colour?").plan
+        == planned("Sort all cubes.").plan
+    )

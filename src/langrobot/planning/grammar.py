@@ -22,6 +22,7 @@ from langrobot.planning.frames import (
     OrderWord,
     Place,
     PlaceKind,
+    RefKind,
     SortClause,
     Transfer,
 )
@@ -165,7 +166,10 @@ class _Parser(BuildRules):
             return None
         start = self.i
         got = None
-        if self.noun_sorting() and self.at(",", "is", "are"):
+        sorted_words = self.seq("everything|all|the", "is|are", "sorted") or self.seq(
+            "the|all", "cubes", "are", "sorted"
+        )
+        if sorted_words or self.noun_sorting() and self.at(",", "is", "are"):
             got = [SortClause(Cubes("all cubes"), recap=True)]
         else:
             self.i = start
@@ -249,13 +253,16 @@ class _Parser(BuildRules):
             return None
         items = [first]
         starts = [self.i]
+        conjoined = [False]
         while True:
             start = self.i
             then = False
             seen = False
+            joined = False
             while True:
                 if self.take(",", "and"):
                     seen = True
+                    joined = joined or self.t[self.i - 1].text == "and"
                 elif self.take("then") or self.seq("after", "that"):
                     seen = then = True
                 else:
@@ -281,11 +288,20 @@ class _Parser(BuildRules):
                 clause.order = OrderWord.IN_THAT_ORDER
             items.append(nxt)
             starts.append(start)
+            conjoined.append(joined or then)
         self.distribute(items)
-        # ", blue first" after items that all say where they go is not another item
+        # ", blue first" after items that all say where they go is not another item;
+        # "... to the green plane and then the one from the right" goes there too
         while len(items) > 1 and items[-1].dest is None and all(it.dest for it in items[:-1]):
+            last = items[-1]
+            bare = last.cubes.ref is not None and last.cubes.ref.kind == RefKind.COLOR
+            if last.rank is None and conjoined[-1] and not bare:
+                last.dest = items[-2].dest
+                break
             items.pop()
+            conjoined.pop()
             self.i = starts.pop()
+        clause.items = items
         clause.items = items
         self.move_trail(clause)
         if all(it.dest is None for it in items):
@@ -490,12 +506,35 @@ class _Parser(BuildRules):
             if late is not None:
                 clause.cubes = late
                 self.sort_mods(clause)
+        more = self.attempt(self.sort_gapping) if clause.dest is not None else None
+        if more:
+            return [clause, *more]
         if self.take(":"):
             plan = self.elaboration()
             if plan is None:
                 return None
             clause.plan = plan
         return clause
+
+    def sort_gapping(self) -> list[Clause] | None:
+        """ "Sort the green cubes onto the green plane, and the blue cubes onto the blue plane"."""
+        out: list[Clause] = []
+        while True:
+            start = self.i
+            if not self.take(",", "and"):
+                break
+            self.opt("and")
+            self.opt("then")
+            cubes = self.attempt(self.selection)
+            if cubes is None or not self.take("to", "onto", "on", "into"):
+                self.i = start
+                break
+            where = self.place("dst")
+            if where is None:
+                self.i = start
+                break
+            out.append(SortClause(cubes, dest=where))
+        return out or None
 
     def place_cubes(self) -> Cubes | None:
         """ "sort the storage area", "sort the center zone": the cubes at a place."""

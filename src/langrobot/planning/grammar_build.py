@@ -280,5 +280,10 @@ class BuildRules(NoteRules):
             self.opt(",")
             if self.opt("first"):
                 continue
+            # "..., in that order", "(listed) from bottom to top": the order as written
+            if self.seq("in", "that|this|the", "order") or self.seq("from", "bottom", "to", "top"):
+                continue
+            if self.seq("from", "the", "bottom", "up") or self.seq("bottom", "to", "top"):
+                continue
             self.i = start
             return

@@ -214,6 +214,13 @@ class PhraseParser:
         after_det = self.i
         if role == "dst" and not possessive and self.take("it", "them"):
             return Place(PlaceKind.REF)
+        if (
+            role == "dst"
+            and self.at("that")
+            and (self.peek(1) is None or self.kind(1) == Kind.PUNCT)
+        ):
+            self.i += 1
+            return Place(PlaceKind.REF)
         if self.seq("top", "of"):
             inner = self.place(role)
             ok = (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.REF)
@@ -292,7 +299,7 @@ class PhraseParser:
             self.opt("a", "any")
             self.i += 1
             return Place(PlaceKind.STACKS, plates=tuple(Plate))
-        if self.opt("each"):
+        if self.opt("each", "every"):
             if self.seq("of", "the"):
                 pass
             self.opt("color")
@@ -717,7 +724,11 @@ class PhraseParser:
             return where if where is not None and where.kind in kinds else None
         if self.take("of"):
             where = self.place("src")
-            if where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.STACKS):
+            if where is not None and where.kind in (
+                PlaceKind.PLATE,
+                PlaceKind.STACKS,
+                PlaceKind.EACH,
+            ):
                 return where
             return None
         if self.seq("on|at", "top", "of") or self.seq("at", "the", "top", "of"):
@@ -818,8 +829,11 @@ class PhraseParser:
             return
 
     def appositive(self, item: Transfer) -> None:
-        """ ", on top of the green one" after a plate: the colour the cube will land on."""
+        """ ", on top of the green one" after a plate: the colour the cube will land on;
+        ", one on top of the other": what putting several cubes on one plate does anyway."""
         start = self.i
+        if self.seq(",", "one", "on", "top", "of", "the", "other"):
+            return
         if self.seq(",", "on", "top", "of") or self.seq("on", "top", "of"):
             self.opt("the")
             color = self.color()

@@ -197,6 +197,8 @@ NOUNS: dict[str, str] = {
     "piles": "stack",
     "row": "row",
     "everything": "everything",
+    "place": "position",
+    "places": "position",
 }
 """Nouns; ``one`` doubles as a number, ``end`` as a verb: the grammar decides by position."""
 
@@ -691,5 +693,6 @@ def tokenize(text: str) -> list[Token]:
         if word in ("'", '"', "`"):
             continue
         kind, value = classify(word)
-        out.append(Token(kind, value, word, len(out)))
+        text = str(value) if kind == Kind.PUNCT else word  # "?" and "!" end a sentence like "."
+        out.append(Token(kind, value, text, len(out)))
     return out
