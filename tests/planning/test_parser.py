@@ -352,6 +352,8 @@ def test_spelling_case_and_plate_synonyms_do_not_change_the_program():
         "Sort all cubes by color. blue Then move one red cube to storage.",
         "Sort all cubes, then the cubes.",
         "Put every the red cube on the red plane.",
+        "Sort all cubes by colour and the blue plane.",
+        "Sort and the reds and the greens.",
     ],
 )
 def test_stray_words_are_not_absorbed(text):

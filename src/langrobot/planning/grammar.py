@@ -738,7 +738,9 @@ class _Parser(BuildRules):
         start = self.i
         if self.i == 0 or self.t[self.i - 1].text not in (",", ";", "then", "and", "but"):
             return None
+        after_then = self.t[self.i - 1].text == "then"
         self.opt("only")
+        place_only = False
         cubes = self.attempt(self.selection)
         if cubes is None:
             self.opt("the")
@@ -752,6 +754,7 @@ class _Parser(BuildRules):
                 if where is None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
                     return None
                 cubes = Cubes(where.describe(), source=where)
+                place_only = True
         if cubes.ref is not None:
             return None
         if not (cubes.colors or cubes.exclude or cubes.source):
@@ -762,8 +765,12 @@ class _Parser(BuildRules):
         if self.opt("last"):
             return SortClause(part, last=True, elliptic=True)
         first = self.opt("first")
-        self.opt("next", "second", "third")
+        marked = self.opt("next", "second", "third") or first
         if not (self.end() or self.at(",", ".", ";", "and", "then")):
+            return None
+        # unmarked parts continue a sequence ("blue first, then green, then red"); a bare
+        # place needs its marker ("the right zone first")
+        if not marked and (place_only or not after_then):
             return None
         return SortClause(part, first=first, elliptic=True)
 
