@@ -18,6 +18,7 @@ from bus_support import GOOD, LONG_PLAN, STEP_SECONDS_ENV, langrobot, wait_until
 from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
 from langrobot.cli.main import ExitCode, main
+from langrobot.errors import BusError
 
 COLOR_PAIRS = [("green", "red"), ("blue", "green"), ("red", "blue"), ("green", "blue")]
 
@@ -145,8 +146,10 @@ def _free_port() -> int:
 class RedisServer:
     """A redis-server process of our own, AOF on, that the test can restart."""
 
-    def __init__(self, directory) -> None:
+    def __init__(self, directory, *extra: str, url: str | None = None) -> None:
         self.dir = directory
+        self.extra = extra
+        self._url = url
         self.port = _free_port()
         exe = shutil.which("redis-server")
         if exe is None:
@@ -158,7 +161,7 @@ class RedisServer:
 
     @property
     def url(self) -> str:
-        return f"redis://127.0.0.1:{self.port}/0"
+        return (self._url or "redis://127.0.0.1:{port}/0").format(port=self.port)
 
     def start(self) -> None:
         self.proc = subprocess.Popen(
@@ -176,6 +179,7 @@ class RedisServer:
                 "",
                 "--daemonize",
                 "no",
+                *self.extra,
             ],
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
@@ -224,6 +228,42 @@ def test_redis_restart_loses_nothing(own_redis, procs, make_env):
     assert all(len(v) == 1 for v in records_by_id(conn).values())
     assert all(n == 1 for n in starts(conn).values())
     conn.close()
+
+
+def test_password_and_acl_user_urls(tmp_path, procs, make_env):
+    server = RedisServer(
+        tmp_path,
+        "--requirepass",
+        "s3cret",
+        "--user",
+        "cell",
+        "on",
+        ">pw",
+        "~*",
+        "&*",
+        "+@all",
+        url="redis://:s3cret@127.0.0.1:{port}/0",
+    )
+    server.start()
+    try:
+        acl_url = f"redis://cell:pw@127.0.0.1:{server.port}/0"
+        env = make_env("acl:", url=acl_url)
+        start_services(procs, env)
+        out = subprocess.run(
+            langrobot("submit", GOOD.format("green", "red"), "--timeout", "60"),
+            env={**env, "LANGROBOT_REDIS_URL": server.url},  # the password, default user
+            capture_output=True,
+            text=True,
+            timeout=90,
+        )
+        assert out.returncode == ExitCode.OK, out.stderr
+        wrong = f"redis://cell:nope@127.0.0.1:{server.port}/0"
+        with pytest.raises(BusError, match="refused the credentials") as err:
+            Connection(BusConfig(url=wrong)).open()
+        assert "nope" not in str(err.value) and "cell:***@" in str(err.value)
+    finally:
+        server.proc.kill()
+        server.proc.wait(10)
 
 
 def test_plan_on_json_commands_is_validated(conn, procs, bus_env):
