@@ -297,6 +297,10 @@ def test_grammar_frames_keep_where_phrases_point():
         ),
         ("Unstack the top cube from the red stack.", ["not where to put it"]),
         ("Build two stacks: one on the red plane in order red, blue.", ["2 stack"]),
+        (
+            "Build a stack on the storage plane in order green, blue. Then unstack it in order blue, green, red to random spots.",
+            ["does not match"],
+        ),
         ("Build a two-cube stack on the red plane in order red, green, blue.", ["2-cube"]),
         ("Put the red cube on the blue plane on the green plane.", ["could not understand"]),
     ],
@@ -354,6 +358,7 @@ def test_spelling_case_and_plate_synonyms_do_not_change_the_program():
         "Put every the red cube on the red plane.",
         "Sort all cubes by colour and the blue plane.",
         "Sort and the reds and the greens.",
+        "Sort all cubes. After move one red cube from the red stack to storage, sort again.",
     ],
 )
 def test_stray_words_are_not_absorbed(text):

@@ -173,10 +173,15 @@ class _Parser(BuildRules):
             got = [SortClause(Cubes("all cubes"), recap=True)]
         else:
             self.i = start
+            tok = self.peek()
+            if tok is None or tok.verb is None or not tok.text.endswith("ing"):
+                return None  # "after sorting", "after staging all three", not "after move"
             core = self.attempt(self.core)
             if core is None:
                 return None
             for c in core:
+                if isinstance(c, MoveClause) and any(it.cubes.ref is None for it in c.items):
+                    return None  # only a recap of cubes already named can be skipped
                 if isinstance(c, SortClause | MoveClause):
                     c.recap = True
             got = core
@@ -331,6 +336,12 @@ class _Parser(BuildRules):
             start = self.i
             self.opt(",")
             if self.order_words(clause):
+                # "unstack it in order blue, green, red to random spots"
+                if clause.items and all(it.dest is None for it in clause.items):
+                    late = Transfer(Cubes(""))
+                    self.prepositions(late)
+                    for it in clause.items:
+                        it.dest = late.dest
                 continue
             if self.opt("first", "afterward", "afterwards", "immediately", "instead"):
                 continue

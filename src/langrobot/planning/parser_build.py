@@ -457,6 +457,20 @@ class ProgramBuilder(ConstraintRules):
                     )
                 continue
             if it.cubes.ref is not None and c.order == OrderWord.COLORS:
+                ref = it.cubes.ref
+                if ref.kind == RefKind.IT and self.bindings and self.bindings[-1].built:
+                    ref = replace(ref, kind=RefKind.STACK)
+                named = self.resolve(it.cubes.with_(ref=ref)).colors
+                if (
+                    named is not None
+                    and None not in named
+                    and sorted(named) != sorted(c.order_colors)
+                ):
+                    raise refuse(
+                        f"the order {', '.join(col.value for col in c.order_colors)} does not "
+                        f"match the cubes {it.cubes.text!r} names "
+                        f"({', '.join(col.value for col in named if col)})"
+                    )
                 for col in c.order_colors:
                     out.append(
                         replace(
