@@ -239,7 +239,9 @@ class BusConfig:
     """Where the bus lives. ``url=None`` means the embedded server."""
 
     url: str | None = None
+    """``redis://``, ``rediss://`` or ``unix://`` URL; None: the embedded server."""
     prefix: str = DEFAULT_PREFIX
+    """Prepended to every key (one prefix per cell)."""
     redis_dir: str | None = None
     """Data directory of the embedded server (ignored with ``url``)."""
     keep_embedded: bool = False

@@ -14,7 +14,10 @@ JSON_COMMANDS = "json_commands"
 
 @dataclass(frozen=True)
 class Keys:
+    """Names of every key and channel of one cell (see docs/redis.md)."""
+
     prefix: str = "langrobot:"
+    """Prepended to every key name."""
 
     def _k(self, name: str) -> str:
         return f"{self.prefix}{name}"
