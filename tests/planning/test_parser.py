@@ -298,6 +298,10 @@ def test_grammar_frames_keep_where_phrases_point():
         ("Unstack the top cube from the red stack.", ["not where to put it"]),
         ("Build two stacks: one on the red plane in order red, blue.", ["2 stack"]),
         (
+            "Sort all. Then move one cube from each stack to the red plane in order green, red.",
+            ["each"],
+        ),
+        (
             "Build a stack on the storage plane in order green, blue. Then unstack it in order blue, green, red to random spots.",
             ["does not match"],
         ),

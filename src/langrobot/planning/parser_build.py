@@ -436,15 +436,23 @@ class ProgramBuilder(ConstraintRules):
             if it.source is not None and it.source.kind == PlaceKind.EACH:
                 plates = c.each or it.source.plates or COLOR_PLATES
                 if c.order == OrderWord.COLORS:
-                    plates = tuple(plate_for(col) for col in c.order_colors)
-                    if not set(plates) <= set(c.each or it.source.plates or COLOR_PLATES):
-                        raise refuse("the colour order names a stack that 'each' does not cover")
+                    ordered = tuple(plate_for(col) for col in c.order_colors)
+                    if sorted(ordered) != sorted(plates):
+                        raise refuse(
+                            "the colour order must name each of the stacks 'each' stands for "
+                            f"({', '.join(p.value for p in plates)}) once"
+                        )
+                    plates = ordered
                 for p in plates:
                     out.append(replace(it, source=Place(PlaceKind.PLATE, plate=p)))
                 continue
             if it.cubes.per_color:
                 cols = it.cubes.colors or tuple(Color)
                 if c.order == OrderWord.COLORS:
+                    if sorted(c.order_colors) != sorted(cols):
+                        raise refuse(
+                            f"the colour order must name each colour of {it.cubes.text!r} once"
+                        )
                     cols = c.order_colors
                 for col in cols:
                     out.append(
