@@ -531,6 +531,8 @@ class PhraseParser:
         elif self.opt("all", "every", "each", "any"):
             quantified = True
             word = self.t[self.i - 1].text
+            if word == "all" and (self.end() or self.at(",", ".", ";", "by", "and", "then")):
+                return Cubes("all")  # "sort all."
             if word in ("all", "each", "any") and not self.seq("of", "the") and word == "all":
                 self.opt("the")
             n = self.number()
