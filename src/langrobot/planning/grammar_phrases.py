@@ -387,16 +387,11 @@ class PhraseParser:
             if self.opt("all"):
                 return Cubes("them all", ref=Ref(RefKind.THEM))
             return Cubes("them", ref=Ref(RefKind.THEM))
-        if (
-            self.at("both")
-            and not self.at_noun_phrase(1)
-            and not self.at("of", k=1)
-            or self.seq("both", "of", "them")
-        ):
-            if self.t[self.i - 1].text == "them" and self.i > start:
-                return Cubes("both of them", ref=Ref(RefKind.THEM, count=2))
+        if self.seq("both", "of", "them"):
+            return Cubes("both of them", ref=Ref(RefKind.THEM, count=2))
+        if self.at("both") and not self.at_noun_phrase(1) and not self.at("of", k=1):
+            # "move both from storage": "both" alone points back; "both cubes" selects
             self.i += 1
-            self.seq("of", "them")
             return Cubes("both", ref=Ref(RefKind.THEM, count=2))
         if self.at("all") and self.kind(1) == Kind.NUMBER and not self.at_noun_phrase(2):
             self.i += 1
@@ -451,23 +446,19 @@ class PhraseParser:
         tok = self.peek()
         if tok is not None and tok.kind == Kind.COLOR and not self.at_noun_phrase(1):
             nxt = self.peek(1)
-            if (
-                nxt is None
-                or nxt.kind in (Kind.PUNCT, Kind.ORDINAL)
-                or nxt.text
-                in (
-                    "to",
-                    "onto",
-                    "into",
-                    "back",
-                    "and",
-                    "then",
-                    "from",
-                    "on",
-                    "first",
-                    "last",
-                )
-            ):
+            after_noun = (
+                "to",
+                "onto",
+                "into",
+                "back",
+                "and",
+                "then",
+                "from",
+                "on",
+                "first",
+                "last",
+            )
+            if nxt is None or nxt.kind in (Kind.PUNCT, Kind.ORDINAL) or nxt.text in after_noun:
                 self.i += 1
                 return Cubes(tok.text, ref=Ref(RefKind.COLOR, color=tok.value))  # type: ignore[arg-type]
         return None
