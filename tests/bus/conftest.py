@@ -24,7 +24,7 @@ import bus_support
 import pytest
 from bus_support import Procs, service_env
 
-from langrobot.bus.connection import BusConfig, Connection
+from langrobot.bus.connection import BusConfig, Connection, EmbeddedServer
 
 PIPELINE: str = os.environ.get("LANGROBOT_BUS_TEST_PIPELINE", "bus_support")
 """Module with ``default_planner(scene)`` / ``default_executor(scene, viewer=False)``:
@@ -68,6 +68,19 @@ def embedded_dir(tmp_path_factory) -> Iterator[Path]:
     keeper = Connection(BusConfig(url=None, redis_dir=str(d)), role="test-session").open()
     yield d
     keeper.close()
+    if keeper.embedded.is_running():  # a connection leaked by a failed test: stop it anyway
+        keeper.embedded.shutdown()
+
+
+@pytest.fixture
+def own_embedded_dir(tmp_path) -> Iterator[Path]:
+    """A data dir for an embedded server of the test's own; stopped at the end even if
+    the test failed before closing its connections."""
+    d = tmp_path / "redis"
+    yield d
+    server = EmbeddedServer(str(d))
+    if server.is_running():
+        server.shutdown()
 
 
 @pytest.fixture(params=["embedded", "external"])

@@ -328,8 +328,8 @@ def test_unreachable_redis_is_a_clear_error():
     assert "s3cret" not in out.stderr
 
 
-def test_embedded_server_is_shared_by_processes_and_persists(tmp_path):
-    d = tmp_path / "r"
+def test_embedded_server_is_shared_by_processes_and_persists(own_embedded_dir):
+    d = own_embedded_dir
     code = (
         "from langrobot.bus import connect\n"
         f"c = connect(redis_dir={str(d)!r}, prefix='p:')\n"

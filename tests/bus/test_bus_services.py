@@ -216,11 +216,11 @@ def test_in_process_runner_goes_through_the_streams(conn, make_planner, make_exe
 
 
 def test_embedded_server_going_away_is_restarted_and_nothing_is_lost(
-    tmp_path, make_planner, make_executor
+    own_embedded_dir, make_planner, make_executor
 ):
     from langrobot.bus.connection import BusConfig, Connection
 
-    conn = Connection(BusConfig(redis_dir=str(tmp_path / "r"), prefix="gone:")).open()
+    conn = Connection(BusConfig(redis_dir=str(own_embedded_dir), prefix="gone:")).open()
     with InProcessBus(conn, make_planner(), make_executor(), executor_thread=True) as bus:
         first = bus.run(GOOD.format("green", "red"), timeout=30)
         assert first["status"] == "succeeded"
