@@ -342,3 +342,32 @@ def test_more_recaps_and_every_stack():
         planned("Could you please sort the cubes by colour?").plan
         == planned("Sort all cubes.").plan
     )
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Build a red-green-blue stack on the storage plate.",
+        "Build a stack on the storage plate: red at the bottom, then green, then blue.",
+        "Create a tower of three cubes on the storage plate, red on the bottom, then green, then blue.",
+        "Stack red, green and blue on the storage plane, in that order.",
+    ],
+)
+def test_more_stack_wordings(text):
+    assert final(planned(text))["storage area"] == ["red", "green", "blue"]
+
+
+def test_matching_plate_wordings():
+    for text in (
+        "Put each cube on the plane that matches its colour.",
+        "Sort the cubes onto the plates with the same colour.",
+        "Sort the cubes so that every plate holds only cubes of its own colour.",
+    ):
+        assert planned(text).plan == planned("Sort all cubes.").plan, text
+
+
+def test_the_top_two_cubes_of_a_stack():
+    scene = {"storage area": ["blue", "red", "green"]}
+    result = planned("Move the top two cubes of the storage stack to random spots.", scene)
+    assert final(result)["storage area"] == ["blue"]
+    assert [c for c, _, _ in moves(result)] == ["green", "red"]

@@ -51,8 +51,20 @@ class BuildRules(NoteRules):
             return BuildClause([spec])
         size = None
         storage = False
+        written: tuple[Color, ...] = ()
         while True:
             if self.opt("mixed", "temporary", "intermediate", "new", "single", "colored"):
+                continue
+            if self.kind() == Kind.COLOR and not written:
+                # "a red-green-blue stack": the colours bottom -> top as written
+                save = self.i
+                colors: list[Color] = []
+                while (c := self.color()) is not None:
+                    colors.append(c)
+                if len(colors) < 2:
+                    self.i = save
+                    return None
+                written = tuple(colors)
                 continue
             if self.seq("build", "only"):
                 continue
@@ -66,6 +78,14 @@ class BuildRules(NoteRules):
             break
         if not self.take("stack", "stacks", "tower", "towers", "pile", "piles"):
             return None
+        if self.take("of"):
+            # "a tower of three cubes", "a stack of two"
+            n = self.number()
+            if n is None:
+                self.i -= 1
+            else:
+                size = n
+                self.opt("cubes", "cube")
         if self.take(":"):
             specs = self.stack_specs()
             if specs is None:
@@ -76,7 +96,8 @@ class BuildRules(NoteRules):
                     self.peek(),
                 )
             return BuildClause(specs, count=count)
-        spec = self.stack_body(Place(PlaceKind.PLATE, plate=Plate.STORAGE) if storage else None)
+        where = Place(PlaceKind.PLATE, plate=Plate.STORAGE) if storage else None
+        spec = self.stack_body(where, written)
         if spec is None:
             return None
         spec.size = size
@@ -142,9 +163,19 @@ class BuildRules(NoteRules):
         self.take("stack", "one")
         return self.stack_body(None)
 
-    def stack_body(self, where: Place | None) -> StackSpec | None:
-        colors: tuple[Color, ...] = ()
+    def stack_body(self, where: Place | None, colors: tuple[Color, ...] = ()) -> StackSpec | None:
         for _ in range(3):
+            if colors and where is not None:
+                break
+            if where is not None and not colors and self.at(","):
+                # "on the blue plate, red on the bottom, then green, then blue"
+                save = self.i
+                self.i += 1
+                got = self.attempt(self.stack_positions)
+                if got:
+                    colors = got
+                    continue
+                self.i = save
             if where is None and self.take("on", "onto", "in", "at"):
                 got = self.place("dst")
                 if got is None or got.kind != PlaceKind.PLATE:
@@ -266,6 +297,8 @@ class BuildRules(NoteRules):
             if top is not None or not self.take(",", "and"):
                 break
             self.opt("and")
+        if top is None and then and middle:
+            top = middle.pop()  # "..., then green": the last one named is the top
         if bottom is None or top is None:
             return None
         return (bottom, *middle, top)

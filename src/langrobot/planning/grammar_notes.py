@@ -170,9 +170,20 @@ class NoteRules(PhraseParser):
         return NoteClause(NoteKind.KEEP, cubes=cubes, place=where)
 
     def sorted_goal(self) -> bool | None:
-        """ "every cube ends (up) on the plate of its own colour" / "... on its matching plate"."""
+        """ "every cube ends (up) on the plate of its own colour" / "... on its matching plate",
+        "every plate holds only cubes of its own colour"."""
         if not self.opt("every", "each", "all"):
             return None
+        if self.take("plate", "plane", "plates", "planes"):
+            if not self.verb("hold", "have", "carry", "contain", "get"):
+                return None
+            self.opt("only")
+            if not self.take("cubes"):
+                return None
+            if not self.seq("of", "its|their"):
+                return None
+            self.opt("own")
+            return True if self.take("color") else None
         self.take("cube", "cubes")
         if not self.verb("end", "finish", "be", "sit", "land"):
             return None

@@ -236,6 +236,12 @@ class PhraseParser:
             if self.take("color"):
                 return Place(PlaceKind.MATCHING)
         self.i = after_det
+        if self.noun("plane") and (
+            self.seq("with|of", "the", "same", "color")
+            or self.seq("that|which", "match|matches", "its|their", "color")
+        ):
+            return Place(PlaceKind.MATCHING)
+        self.i = after_det
         if self.opt("random"):
             self.opt("free")
             self.opt("surface")
@@ -683,8 +689,8 @@ class PhraseParser:
             where = self.attempt(self.postmodifier)
             if where is not None:
                 source = where
-        if anaphoric:
-            exact = False
+        if anaphoric or top:
+            exact = False  # "the top two cubes of the storage stack" need not be all of them
         return Cubes(
             self.text_from(start),
             count=count,

@@ -264,6 +264,7 @@ _VERB_FORMS: dict[str, str] = {
     "stay": "stays stayed staying",
     "remain": "remains remained",
     "tidy": "tidies tidied tidying",
+    "match": "matches matched",
 }
 for _lemma, _forms in _VERB_FORMS.items():
     VERBS[_lemma] = _lemma
