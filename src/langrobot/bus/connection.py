@@ -254,10 +254,15 @@ class BusConfig:
         prefix: str | None = None,
         redis_dir: str | None = None,
     ) -> BusConfig:
-        """Explicit values, else ``LANGROBOT_REDIS_*`` environment variables, else defaults."""
+        """Explicit values, else ``LANGROBOT_REDIS_*`` environment variables, else defaults.
+
+        A prefix given without a trailing ``:`` gets one (``cell1`` -> ``cell1:``)."""
+        prefix = prefix if prefix is not None else os.environ.get(ENV_PREFIX, DEFAULT_PREFIX)
+        if prefix and not prefix.endswith(":"):
+            prefix += ":"
         return cls(
             url=url or os.environ.get(ENV_URL) or None,
-            prefix=prefix if prefix is not None else os.environ.get(ENV_PREFIX, DEFAULT_PREFIX),
+            prefix=prefix,
             redis_dir=redis_dir or os.environ.get(ENV_DIR) or None,
             keep_embedded=os.environ.get(ENV_KEEP, "").lower() in ("1", "yes", "true"),
         )
