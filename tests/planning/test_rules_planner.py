@@ -85,6 +85,8 @@ def test_scene_map_overrides_the_scene_in_both_forms():
 def test_a_broken_scene_map_is_a_refusal_not_an_exception():
     result = RulesPlanner().plan("Sort all cubes.", {"piles": "nonsense"})
     assert result.refused and "scene map" in result.plan["warning"]
+    result = RulesPlanner().plan(None, None)  # type: ignore[arg-type]
+    assert result.refused and "text" in result.plan["warning"]
 
 
 def test_the_same_instruction_gives_the_same_plan():

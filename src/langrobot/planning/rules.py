@@ -54,9 +54,23 @@ class RulesPlanner:
         """The skill registry plans are checked against."""
 
     def plan(self, instruction: str, scene_map: JSON | None = None) -> PlanResult:
-        """Plan one instruction on ``scene_map`` (or on the planner's scene)."""
+        """Plan one instruction on ``scene_map`` (or on the planner's scene).
+
+        Never raises: a bad instruction, a broken scene map and (defensively) a bug in a
+        lower layer all come back as a refusal plan.
+        """
         started = time.perf_counter()
+        try:
+            return self._plan(instruction, scene_map, started)
+        except Exception as exc:  # a bug below us must not crash a service loop
+            log.exception("offline planner failed on %r", instruction)
+            reason = f"internal error in the offline planner ({type(exc).__name__}: {exc})"
+            return self._result(refusal_plan(reason), started)
+
+    def _plan(self, instruction: str, scene_map: JSON | None, started: float) -> PlanResult:
         program_json: dict[str, Any] | None = None
+        if not isinstance(instruction, str):
+            return self._result(refusal_plan("the instruction must be text"), started)
         try:
             state = (
                 state_from_scene_map(scene_map)
