@@ -373,3 +373,20 @@ def test_the_top_two_cubes_of_a_stack():
     result = planned("Move the top two cubes of the storage stack to random spots.", scene)
     assert final(result)["storage area"] == ["blue"]
     assert [c for c, _, _ in moves(result)] == ["green", "red"]
+
+
+def test_stage_after_a_pick_and_back_to_where_it_was():
+    scene = {"red plane": ["red", "blue"], "left": ["green"]}
+    result = planned(
+        "Take the top cube off the red stack and stage it in storage, then sort everything.", scene
+    )
+    assert moves(result)[0] == ("blue", "red plane", "storage area")
+    assert final(result)["storage area"] == [] and final(result)["blue plane"] == ["blue"]
+    result = planned(
+        "Put the red cube in storage, then move it back to where it was.", {"red plane": ["red"]}
+    )
+    assert final(result)["red plane"] == ["red"]
+    refused = RulesPlanner().plan(
+        "Move one red cube to storage and return it to where it came from.", None
+    )
+    assert refused.refused and "zone" in refused.plan["warning"]

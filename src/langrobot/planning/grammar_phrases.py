@@ -53,7 +53,9 @@ MOVE_VERBS = frozenset(
 """Verbs of the move frame: VERB items [from PLACE] [to PLACE]."""
 PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
 """Verbs that pick without placing unless a destination follows."""
-PUT_VERBS = frozenset({"place", "put", "drop", "set", "stack", "move", "bring"})
+PUT_VERBS = frozenset(
+    {"place", "put", "drop", "set", "stack", "move", "bring", "stage", "return", "transfer"}
+)
 """Verbs that may put down cubes picked by the previous clause."""
 UNSTACK_VERBS = frozenset({"unstack", "remove", "unload"})
 """Verbs that take the top cube of a stack."""
@@ -214,6 +216,9 @@ class PhraseParser:
         after_det = self.i
         if role == "dst" and not possessive and self.take("it", "them"):
             return Place(PlaceKind.REF)
+        if role == "dst" and self.seq("where", "it|they", "was|were|came"):
+            self.opt("from")
+            return Place(PlaceKind.ORIGIN)  # "back to where it was"
         if (
             role == "dst"
             and self.at("that")

@@ -265,6 +265,7 @@ _VERB_FORMS: dict[str, str] = {
     "remain": "remains remained",
     "tidy": "tidies tidied tidying",
     "match": "matches matched",
+    "come": "comes came coming",
 }
 for _lemma, _forms in _VERB_FORMS.items():
     VERBS[_lemma] = _lemma
