@@ -390,3 +390,12 @@ def test_stage_after_a_pick_and_back_to_where_it_was():
         "Move one red cube to storage and return it to where it came from.", None
     )
     assert refused.refused and "zone" in refused.plan["warning"]
+
+
+def test_on_the_colour_one_and_in_the_same_order():
+    result = planned("Put the red cube on the blue one.", {"left": ["red"], "top": ["blue"]})
+    assert final(result)["top"] == ["blue", "red"]
+    refused = RulesPlanner().plan(
+        "Move both red cubes to storage, then return them in the same order.", None
+    )
+    assert refused.refused and "covered" in refused.plan["warning"]

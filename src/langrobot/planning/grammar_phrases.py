@@ -278,7 +278,7 @@ class PhraseParser:
             colors = self.color_list()
             if not colors:
                 return None
-            if len(colors) == 1 and role == "dst" and self.noun("cube"):
+            if len(colors) == 1 and role == "dst" and (self.noun("cube") or self.take("one")):
                 return Place(PlaceKind.ON_CUBE, color=colors[0])
             if not self.plate_noun():
                 return None
@@ -898,7 +898,7 @@ class PhraseParser:
                     clause.order = OrderWord.IN_THAT_ORDER
                 return True
         self.i = start
-        if self.seq("in", "same", "order"):
+        if self.seq("in", "same", "order") or self.seq("in", "the", "same", "order"):
             if clause:
                 clause.order = OrderWord.IN_THAT_ORDER
             return True
