@@ -399,3 +399,10 @@ def test_on_the_colour_one_and_in_the_same_order():
         "Move both red cubes to storage, then return them in the same order.", None
     )
     assert refused.refused and "covered" in refused.plan["warning"]
+
+
+def test_exceptions_by_colour_and_by_zone():
+    result = planned("Sort all cubes by colour, except the ones in the right zone.")
+    assert sorted(final(result)["right"]) == ["blue", "green"] and final(result)["center"] == []
+    result = planned("Move every cube except the red ones to storage.")
+    assert final(result)["center"] == ["red", "red"] and len(final(result)["storage area"]) == 4

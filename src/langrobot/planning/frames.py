@@ -41,6 +41,8 @@ class PlaceKind(StrEnum):
     """"onto it", "on top of it": where the cube(s) of the latest clause were put (destination)."""
     LAST = "last"
     """"on top" with nothing after it: on the stack the latest clause built or placed onto."""
+    ELSEWHERE = "elsewhere"
+    """"except the ones in the right zone": anywhere but ``zone`` (as a source)."""
     UNDER = "under"
     """"the blue cube that was under it": where the latest clause took its cube from (source)."""
 

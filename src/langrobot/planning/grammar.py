@@ -585,6 +585,17 @@ class _Parser(BuildRules):
                 continue
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
+            self.opt(",")
+            if self.at("except", "excluding"):
+                got = self.exception()
+                if got is None or clause.cubes.exclude or clause.cubes.source:
+                    self.i = start
+                    return
+                excluded, elsewhere = got
+                colors = tuple(c for c in clause.cubes.colors if c not in excluded)
+                clause.cubes = clause.cubes.with_(exclude=excluded, colors=colors, source=elsewhere)
+                continue
+            self.i = start
             if self.opt("last"):
                 clause.last = True
                 continue

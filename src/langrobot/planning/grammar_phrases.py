@@ -509,13 +509,12 @@ class PhraseParser:
         source: Place | None = None
         self.opt("only")
         if self.opt("everything"):
-            if self.take("except", "excluding") or self.seq("other", "than"):
-                self.opt("the", "for")
-                excluded = self.color_list()
-                if not excluded:
+            if self.at("except", "excluding", "other", "apart"):
+                got = self.exception()
+                if got is None:
                     return None
-                self.opt("cubes", "cube", "ones", "one")
-                return Cubes(self.text_from(start), exclude=excluded)
+                excluded, elsewhere = got
+                return Cubes(self.text_from(start), exclude=excluded, source=elsewhere)
             return Cubes("everything")
         if self.take(*_POSSESSIVES):
             source = Place(PlaceKind.EACH)
@@ -665,19 +664,18 @@ class PhraseParser:
         if count is None and singular and not exact and not quantified and not remaining:
             count = 1
         unsorted = False
-        if (
-            self.take("except", "excluding")
-            or self.seq("other", "than")
-            or self.seq("apart", "from")
-        ):
-            self.opt("the", "for")
-            excluded = self.color_list()
-            if not excluded:
+        if self.at("except", "excluding", "other", "apart"):
+            got = self.exception()
+            if got is None:
                 return None
-            self.opt("cubes", "cube", "ones", "one")
+            excluded, elsewhere = got
             exclude.extend(excluded)
             if colors:
                 colors = [c for c in colors if c not in excluded]
+            if elsewhere is not None:
+                if source is not None:
+                    return None
+                source = elsewhere
         if self.seq("not", "yet", "sorted") or self.seq("not", "sorted", "yet"):
             unsorted = True
         elif self.seq("still|left", "on", "the", "surface") or self.seq(
@@ -710,6 +708,28 @@ class PhraseParser:
             anaphoric=anaphoric,
             unsorted=unsorted,
         )
+
+    def exception(self) -> tuple[tuple[Color, ...], Place | None] | None:
+        """ "except the blue cubes", "other than red", "except the ones in the right zone"."""
+        if not (
+            self.take("except", "excluding")
+            or self.seq("other", "than")
+            or self.seq("apart", "from")
+        ):
+            return None
+        self.opt("for")
+        self.opt("the")
+        excluded = self.color_list()
+        self.opt("cubes", "cube", "ones", "one")
+        elsewhere = None
+        if not excluded:
+            if not (self.take("in", "on", "at", "from") or self.seq("that", "are", "in|on")):
+                return None
+            where = self.place("src")
+            if where is None or where.kind != PlaceKind.ZONE or where.zone is None:
+                return None
+            elsewhere = Place(PlaceKind.ELSEWHERE, zone=where.zone)
+        return excluded, elsewhere
 
     def postmodifier(self) -> Place | None:
         """Where a cube phrase's cubes lie: "in the left zone", "lying on the table",

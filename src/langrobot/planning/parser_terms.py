@@ -85,6 +85,9 @@ _ON_CUBE = {Color.RED: Target.ON_RED, Color.GREEN: Target.ON_GREEN, Color.BLUE: 
 
 def source_of(place: Place) -> tuple[Source, ...]:
     """The program sources a source phrase stands for."""
+    if place.kind == PlaceKind.ELSEWHERE and place.zone is not None:
+        others = tuple(_SOURCE_OF_ZONE[z] for z in Zone if z != place.zone)
+        return (*others, Source.PLATES)
     if place.kind == PlaceKind.ZONE and place.zones:
         return tuple(_SOURCE_OF_ZONE[z] for z in place.zones)
     if place.kind == PlaceKind.ZONE and place.zone is not None:
