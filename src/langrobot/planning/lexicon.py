@@ -458,7 +458,6 @@ FILLERS: frozenset[str] = frozenset(
         "you",
         "will",
         "shall",
-        "carefully",
         "again",
     ]
 )
@@ -512,6 +511,8 @@ UNSUPPORTED_VERBS: frozenset[str] = frozenset(
         "faster",
         "slower",
         "slowly",
+        "carefully",
+        "gently",
         "quickly",
         "fast",
         "slow",
