@@ -2,10 +2,7 @@
 
 Every test gets its planner and executor from the ``make_planner`` /
 ``make_executor`` fixtures, and its service subprocesses load the module named by
-:data:`PIPELINE`. Until the real ones are wired, that is ``bus_support`` (small but
-real implementations of the runtime Protocols). To run the bus suite on the real
-planner and MuJoCo executor, set ``PIPELINE = "langrobot.pipeline"`` here (or the
-environment variable ``LANGROBOT_BUS_TEST_PIPELINE``).
+:data:`PIPELINE`: the real rules planner and the real MuJoCo executor.
 
 Redis: every test runs against the embedded server (one per session, in a temp
 dir) and, when ``LANGROBOT_TEST_REDIS_URL`` is set, against that server too. Each
@@ -20,15 +17,14 @@ import uuid
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-import bus_support
 import pytest
 from bus_support import Procs, service_env
 
 from langrobot.bus.connection import BusConfig, Connection, EmbeddedServer
 
-PIPELINE: str = os.environ.get("LANGROBOT_BUS_TEST_PIPELINE", "bus_support")
-"""Module with ``default_planner(scene)`` / ``default_executor(scene, viewer=False)``:
-``"bus_support"`` (the stand-ins) or ``"langrobot.pipeline"`` (the real ones)."""
+PIPELINE = "langrobot.pipeline"
+"""Module with ``default_planner(scene)`` / ``default_executor(scene, viewer=False)``,
+loaded here and by the service subprocesses (``--pipeline``)."""
 
 
 def _pipeline():
@@ -43,12 +39,9 @@ def make_planner() -> Callable[[], object]:
 
 @pytest.fixture
 def make_executor() -> Callable[..., object]:
-    """``make_executor(step_seconds=0.0)`` -> the executor of the bus tests.
-    ``step_seconds`` only slows the stand-in (the real executor takes its own time)."""
+    """``make_executor()`` -> a real executor (one simulated cell) for the bus tests."""
 
-    def make(step_seconds: float = 0.0):
-        if PIPELINE == "bus_support":
-            return bus_support.SymbolicExecutor(step_seconds=step_seconds)
+    def make():
         return _pipeline().default_executor(None, viewer=False)
 
     return make

@@ -13,7 +13,7 @@ import threading
 from collections import Counter
 
 import pytest
-from bus_support import GOOD, LONG_PLAN, STEP_SECONDS_ENV, langrobot, wait_until
+from bus_support import GOOD, LONG_PLAN, langrobot, wait_until
 
 from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
@@ -23,11 +23,8 @@ from langrobot.errors import BusError
 COLOR_PAIRS = [("green", "red"), ("blue", "green"), ("red", "blue"), ("green", "blue")]
 
 
-def start_services(procs, env, *, executor_args=(), step_seconds=None):
-    ex_env = dict(env)
-    if step_seconds is not None:
-        ex_env[STEP_SECONDS_ENV] = str(step_seconds)
-    executor = procs.start(langrobot("executor", *executor_args), ex_env)
+def start_services(procs, env, *, executor_args=()):
+    executor = procs.start(langrobot("executor", *executor_args), env)
     planner = procs.start(langrobot("planner"), env)
     return planner, executor
 
@@ -114,7 +111,7 @@ def test_forty_instructions_from_four_concurrent_clients(conn, make_conn, procs,
 
 
 def test_executor_killed_mid_queue_reports_interrupted_and_continues(conn, procs, bus_env):
-    _, executor = start_services(procs, bus_env, step_seconds=0.15)
+    _, executor = start_services(procs, bus_env)
     first = client.submit(conn, GOOD.format("green", "red"))
     assert client.wait_record(conn, first, timeout=60)["status"] == "succeeded"
     # a long plan (three moves), then three instructions queued behind it
@@ -214,7 +211,7 @@ def own_redis(tmp_path):
 def test_redis_restart_loses_nothing(own_redis, procs, make_env):
     env = make_env("restart:", url=own_redis.url)
     conn = Connection(BusConfig(url=own_redis.url, prefix="restart:")).open()
-    start_services(procs, env, step_seconds=0.05)
+    start_services(procs, env)
     first = client.submit(conn, GOOD.format("green", "red"))
     assert client.wait_record(conn, first, timeout=60)["status"] == "succeeded"
     # queue more, then restart Redis while they are being worked on (the cubes suffice)
@@ -299,7 +296,7 @@ def test_plan_on_json_commands_is_validated(conn, procs, bus_env):
 
 
 def test_stop_command_halts_the_running_plan(conn, procs, bus_env, monkeypatch, capsys):
-    start_services(procs, bus_env, step_seconds=0.2)
+    start_services(procs, bus_env)
     job = client.submit_plan(conn, LONG_PLAN)
     wait_until(lambda: client.current(conn) == job, timeout=60, what="the plan to start")
     for name in ("LANGROBOT_REDIS_URL", "LANGROBOT_REDIS_DIR", "LANGROBOT_REDIS_PREFIX"):
@@ -352,7 +349,7 @@ def test_embedded_server_is_shared_by_processes_and_persists(own_embedded_dir):
 
 
 def test_sigint_mid_plan_halts_records_and_exits_cleanly(conn, procs, bus_env):
-    _, executor = start_services(procs, bus_env, step_seconds=0.2)
+    _, executor = start_services(procs, bus_env)
     job = client.submit_plan(conn, LONG_PLAN)
     wait_until(lambda: client.current(conn) == job, timeout=60, what="the plan to start")
     executor.send_signal(signal.SIGINT)

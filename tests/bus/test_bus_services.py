@@ -16,13 +16,13 @@ from langrobot.bus.services import ExecutorService, PlannerService, executor_idl
 
 @pytest.fixture
 def services(make_planner, make_executor):
-    """``services(conn, **executor_kw)`` -> a planner and an executor service, driven
+    """``services(conn)`` -> a planner and an executor service, driven
     by the test with ``run_once()``."""
 
-    def make(conn, **kw):
+    def make(conn):
         planner = PlannerService(conn, make_planner(), block_ms=0)
         executor = ExecutorService(
-            conn, make_executor(**kw), block_ms=0, json_channel=None, lock_wait_s=0
+            conn, make_executor(), block_ms=0, json_channel=None, lock_wait_s=0
         )
         return planner, executor
 
@@ -123,7 +123,7 @@ def test_pending_plan_with_running_marker_is_reported_interrupted(conn, services
 
 
 def test_stop_halts_the_running_plan_at_the_next_step(conn, services):
-    _, executor = services(conn, step_seconds=0.05)
+    _, executor = services(conn)
     job = client.submit_plan(conn, LONG_PLAN)
     done = threading.Event()
     t = threading.Thread(target=lambda: (executor.run_once(), done.set()))
