@@ -4,10 +4,10 @@ plan that names the reason and moves nothing (one test case per task)."""
 from __future__ import annotations
 
 import pytest
-from langrobot.planning.rules import RulesPlanner
 
 from langrobot.eval.checker import check, record_from_plan_result
 from langrobot.eval.suite import load_suite
+from langrobot.planning.rules import RulesPlanner
 
 SUITE = load_suite("refusals")
 
