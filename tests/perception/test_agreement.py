@@ -8,14 +8,11 @@ and the memory is updated with the model's pick/place. At the end the memory
 must equal the simulator's ground truth, and a last scan must agree with both.
 
 A second test replays :data:`NOISY_SEQUENCES` sequences with 3 mm of added
-position noise (the picks and places then use noisy x/y). The default suite
-runs :data:`DEFAULT_SEQUENCES` sequences; ``LANGROBOT_FULL=1``
-runs all :data:`FULL_SEQUENCES` (see docs/perception.md for both run times).
+position noise (the picks and places then use noisy x/y).
 """
 
 from __future__ import annotations
 
-import os
 import random
 
 import pytest
@@ -35,11 +32,9 @@ from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 from langrobot.world.scene import scene_from_dict
 from langrobot.world.state import WorldState
 
-FULL_SEQUENCES = 100
-DEFAULT_SEQUENCES = 50
+SEQUENCES = 100
 NOISY_SEQUENCES = 5
 MOVES = 10
-SEQUENCES = FULL_SEQUENCES if os.environ.get("LANGROBOT_FULL") == "1" else DEFAULT_SEQUENCES
 
 
 def sequence_scene(index: int):

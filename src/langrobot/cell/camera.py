@@ -42,6 +42,7 @@ class OverheadRenderer:
         self._camera = camera
         self._opt = mujoco.MjvOption()
         self._opt.sitegroup[:] = 0  # no site markers in the images
+        self._opt.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False  # nor the sensor's ray
         self._rect = mujoco.MjrRect(0, 0, width, height)
         self._rgb = np.empty((height, width, 3), dtype=np.uint8)
         self._zbuf = np.empty((height, width), dtype=np.float32)
