@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from helpers_bt import SCAN, move, plan
 from py_trees.blackboard import Blackboard
 
 from langrobot.bt.blackboard import NAMESPACE_ROOT
@@ -17,6 +16,7 @@ from langrobot.bt.watch import Watch
 from langrobot.perception import load_scene_map
 from langrobot.skills.registry import load_registry
 from langrobot.world.scene import scene_from_dict
+from plan_snippets import SCAN, move, plan
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "plans"
 CLASS_PLANS = [

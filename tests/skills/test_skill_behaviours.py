@@ -12,7 +12,6 @@ import math
 
 import numpy as np
 import pytest
-from helpers_skills import SCAN, move, plan
 
 from langrobot.bt.executor import SimExecutor
 from langrobot.bt.record import finals_agree
@@ -22,6 +21,7 @@ from langrobot.skills.registry import load_registry
 from langrobot.world.effects import SkillFailure, select_target
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
+from plan_snippets import SCAN, move, plan
 
 REG = load_registry()
 

@@ -1,4 +1,4 @@
-"""Plan snippets and checks shared by the skill tests (real cell, real trees)."""
+"""Plan snippets shared by the skill and execution tests."""
 
 from __future__ import annotations
 

@@ -1,4 +1,8 @@
-"""Fixtures of the skill tests: one real MuJoCo cell per module, reset per test."""
+"""Fixtures shared by the test folders: one real MuJoCo cell per module, reset per test.
+
+Folders with their own ``cell`` or ``make_executor`` fixture (cell, perception,
+bus) override these.
+"""
 
 from __future__ import annotations
 
