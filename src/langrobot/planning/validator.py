@@ -9,12 +9,9 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
-from functools import lru_cache
 from typing import Any
 
-import jsonschema
-
-from langrobot.skills.registry import Registry, load_registry
+from langrobot.skills.registry import Registry, load_registry, schema_error
 from langrobot.world.effects import FailureReason, SkillFailure, apply_step
 from langrobot.world.state import WorldState
 
@@ -86,22 +83,6 @@ def parse_plan(text: str | bytes | dict) -> dict[str, Any]:
     return data
 
 
-@lru_cache(maxsize=256)
-def _checker(schema_json: str) -> Any:
-    """A compiled validator per schema (``jsonschema.validate`` re-checks the schema on every call)."""
-    schema = json.loads(schema_json)
-    return jsonschema.validators.validator_for(schema)(schema)
-
-
-def _validate(instance: Any, schema: dict[str, Any]) -> None:
-    """Like ``jsonschema.validate`` (raises ``ValidationError``), without re-checking the schema."""
-    error = jsonschema.exceptions.best_match(
-        _checker(json.dumps(schema, sort_keys=True)).iter_errors(instance)
-    )
-    if error is not None:
-        raise error
-
-
 def _structure_errors(plan: Any, registry: Registry) -> list[StepError]:
     if not isinstance(plan, dict):
         return [
@@ -141,35 +122,13 @@ def _structure_errors(plan: Any, registry: Registry) -> list[StepError]:
             )
             continue
         spec = registry.skills[name]
-        for key in step:
-            if key != "behaviour" and key not in spec.params:
-                allowed = ", ".join(spec.params) or "none"
-                errors.append(
-                    StepError(i, name, f"unknown parameter {key!r}; {name} takes: {allowed}")
-                )
-        for pname, pspec in spec.params.items():
-            if pname not in step:
-                if pspec.required:
-                    errors.append(StepError(i, name, f"missing required parameter {pname!r}"))
-                continue
-            try:
-                _validate(step[pname], pspec.json_schema())
-            except jsonschema.ValidationError:
-                errors.append(
-                    StepError(
-                        i,
-                        name,
-                        f"{pname}={step[pname]!r} is not allowed; allowed values: "
-                        f"{', '.join(pspec.allowed_values)} (type {pspec.type})",
-                    )
-                )
+        errors.extend(StepError(i, name, problem) for problem in spec.step_problems(step))
     if not errors:
         # the per-step checks above mirror the derived schema; the schema is the final word
-        try:
-            _validate(plan, registry.plan_schema())
-        except jsonschema.ValidationError as exc:  # pragma: no cover - defensive
+        problem = schema_error(plan, registry.plan_schema())
+        if problem is not None:  # pragma: no cover - defensive
             errors.append(
-                StepError(None, None, f"plan does not match the registry schema: {exc.message}")
+                StepError(None, None, f"plan does not match the registry schema: {problem}")
             )
     return errors
 

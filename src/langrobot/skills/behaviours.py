@@ -23,7 +23,6 @@ from __future__ import annotations
 import math
 from typing import Any, ClassVar
 
-import jsonschema
 import py_trees
 from py_trees.common import Access, Status
 
@@ -220,24 +219,9 @@ class Skill(py_trees.behaviour.Behaviour):
 
 
 def check_step(spec, step: JSON) -> str | None:
-    """What is wrong with a step's parameters by the registry, or None."""
-    for key in step:
-        if key != "behaviour" and key not in spec.params:
-            allowed = ", ".join(spec.params) or "none"
-            return f"unknown parameter {key!r}; {spec.name} takes: {allowed}"
-    for pname, pspec in spec.params.items():
-        if pname not in step:
-            if pspec.required:
-                return f"missing required parameter {pname!r}"
-            continue
-        try:
-            jsonschema.validate(step[pname], pspec.json_schema())
-        except jsonschema.ValidationError:
-            return (
-                f"{pname}={step[pname]!r} is not allowed; allowed values: "
-                f"{', '.join(pspec.allowed_values)} (type {pspec.type})"
-            )
-    return None
+    """The first thing wrong with a step's parameters by the registry, or None."""
+    problems = spec.step_problems(step)
+    return problems[0] if problems else None
 
 
 def _colors(value: Any) -> list[Color] | None:

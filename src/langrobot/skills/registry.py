@@ -6,15 +6,32 @@ Schema and the LLM prompt from it, the bt layer builds trees from it.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import jsonschema
 import yaml
 
 from langrobot.errors import RegistryError, choices
+
+
+@lru_cache(maxsize=256)
+def _checker(schema_json: str) -> Any:
+    """A compiled JSON Schema validator (``jsonschema.validate`` re-checks the schema each call)."""
+    schema = json.loads(schema_json)
+    return jsonschema.validators.validator_for(schema)(schema)
+
+
+def schema_error(instance: Any, schema: dict[str, Any]) -> str | None:
+    """The best-matching JSON Schema error message for ``instance``, or None when it is valid."""
+    error = jsonschema.exceptions.best_match(
+        _checker(json.dumps(schema, sort_keys=True)).iter_errors(instance)
+    )
+    return None if error is None else error.message
 
 
 @dataclass(frozen=True)
@@ -61,6 +78,25 @@ class SkillSpec:
     reads: tuple[str, ...]
     writes: tuple[str, ...]
     time_limit_s: float
+
+    def step_problems(self, step: dict[str, Any]) -> list[str]:
+        """What is wrong with a step's parameters by the registry (empty when nothing is)."""
+        problems: list[str] = []
+        for key in step:
+            if key != "behaviour" and key not in self.params:
+                allowed = ", ".join(self.params) or "none"
+                problems.append(f"unknown parameter {key!r}; {self.name} takes: {allowed}")
+        for pname, pspec in self.params.items():
+            if pname not in step:
+                if pspec.required:
+                    problems.append(f"missing required parameter {pname!r}")
+                continue
+            if schema_error(step[pname], pspec.json_schema()) is not None:
+                problems.append(
+                    f"{pname}={step[pname]!r} is not allowed; allowed values: "
+                    f"{', '.join(pspec.allowed_values)} (type {pspec.type})"
+                )
+        return problems
 
     def json_schema(self) -> dict[str, Any]:
         """The JSON Schema of one plan step calling this skill."""
