@@ -196,7 +196,8 @@ class BuildRules(NoteRules):
         """ "in order red, green, blue", "in this order from bottom to top: ...", "with red then green"."""
         start = self.i
         reverse = False
-        if self.take("with"):
+        if self.take("with") or self.take(":"):
+            # "with red then green", ": red at the bottom, then blue"
             positions = self.attempt(self.stack_positions)
             if positions:
                 return positions
@@ -207,15 +208,6 @@ class BuildRules(NoteRules):
             return ()
         if self.take("of"):
             # "a stack of red, green and blue on the storage plate"
-            colors = self.color_list(allow_then=True)
-            if colors:
-                return colors
-            self.i = start
-            return ()
-        if self.take(":"):
-            positions = self.attempt(self.stack_positions)
-            if positions:
-                return positions
             colors = self.color_list(allow_then=True)
             if colors:
                 return colors
