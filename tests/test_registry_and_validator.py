@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from langrobot.planning.validator import parse_plan, validate_plan
-from langrobot.skills.registry import load_registry
+from langrobot.plans.registry import load_registry
+from langrobot.plans.validator import parse_plan, validate_plan
 from langrobot.world.effects import FailureReason, SearchZone, resolve_destination_name
 from langrobot.world.scene import DEFAULT_SCENE
 from langrobot.world.state import WorldState

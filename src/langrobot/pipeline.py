@@ -7,9 +7,13 @@ executor-only process never loads the parser.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from langrobot.runtime import InstructionPlanner, PlanExecutor
+from langrobot.runtime import InstructionPlanner
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, load_scene
+
+if TYPE_CHECKING:
+    from langrobot.bt.executor import SimExecutor
 
 
 def resolve_scene(path: str | None, seed: int | None) -> SceneSpec:
@@ -30,12 +34,25 @@ def default_executor(
     *,
     viewer: bool = False,
     noise_mm: float = 0.0,
+    recovery: bool = True,
     scene_map_path: str | Path | None = None,
-) -> PlanExecutor:
-    """One simulated MuJoCo cell with the Behaviour Tree executor."""
-    from langrobot.bt.executor import SimExecutor
+    history_path: str | Path | None = None,
+) -> SimExecutor:
+    """One simulated MuJoCo cell with the Behaviour Tree executor.
 
-    kwargs = {"viewer": viewer, "noise_mm": noise_mm}
-    if scene_map_path is not None:
-        kwargs["scene_map_path"] = scene_map_path
-    return SimExecutor(scene or DEFAULT_SCENE, **kwargs)
+    This is the one place that builds the concrete cell: the executor (``bt``)
+    only knows the ``Cell`` contract.
+    """
+    from langrobot.bt.executor import SimExecutor
+    from langrobot.cell.sim import MujocoCell
+
+    scene = scene or DEFAULT_SCENE
+    cell = MujocoCell(scene, viewer=viewer)
+    return SimExecutor(
+        scene,
+        cell=cell,
+        noise_mm=noise_mm,
+        recovery=recovery,
+        scene_map_path=scene_map_path,
+        history_path=history_path,
+    )

@@ -14,7 +14,7 @@ from langrobot.bt.blackboard import NAMESPACE_ROOT
 from langrobot.bt.record import finals_agree
 from langrobot.bt.watch import Watch
 from langrobot.perception import load_scene_map
-from langrobot.skills.registry import load_registry
+from langrobot.plans.registry import load_registry
 from langrobot.world.scene import scene_from_dict
 from plan_snippets import SCAN, move, plan
 

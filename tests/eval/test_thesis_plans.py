@@ -13,7 +13,7 @@ from eval_helpers import move_plan
 
 from langrobot.eval.checker import check, predicted_record
 from langrobot.eval.suite import load_suite
-from langrobot.planning.validator import validate_plan
+from langrobot.plans.validator import validate_plan
 
 THESIS = load_suite("thesis")
 

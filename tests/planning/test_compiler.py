@@ -7,7 +7,7 @@ from typing import Any
 
 from langrobot.planning.compiler import CompileResult, compile_program
 from langrobot.planning.program import TaskProgram
-from langrobot.planning.validator import validate_plan
+from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState

@@ -15,7 +15,7 @@ import pytest
 from langrobot.planning.compile_constraints import ConstraintChecker
 from langrobot.planning.compiler import compile_program
 from langrobot.planning.program import ProgramError, SortStep, Source, Target, TaskProgram
-from langrobot.planning.validator import validate_plan
+from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step
 from langrobot.world.locations import plate_for
 from langrobot.world.scene import scene_from_dict

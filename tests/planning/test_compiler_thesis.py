@@ -18,7 +18,7 @@ import pytest
 
 from langrobot.planning.compiler import CompileResult, compile_program
 from langrobot.planning.program import TaskProgram, program_schema
-from langrobot.planning.validator import validate_plan
+from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step
 from langrobot.world.scene import DEFAULT_SCENE
 from langrobot.world.state import WorldState

@@ -17,7 +17,7 @@ from langrobot.bt.executor import SimExecutor
 from langrobot.bt.record import finals_agree
 from langrobot.bt.watch import Watch
 from langrobot.cell.sim import MujocoCell
-from langrobot.skills.registry import load_registry
+from langrobot.plans.registry import load_registry
 from langrobot.world.effects import SkillFailure, select_target
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState

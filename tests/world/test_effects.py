@@ -7,7 +7,7 @@ import math
 import pytest
 from world_helpers import hand_state, state_of
 
-from langrobot.skills.registry import load_registry
+from langrobot.plans.registry import load_registry
 from langrobot.world.effects import (
     SEARCH_ORDER,
     SearchZone,

@@ -18,7 +18,7 @@ import py_trees
 from py_trees.blackboard import Blackboard
 from py_trees.common import Access
 
-from langrobot.skills.registry import Registry
+from langrobot.plans.registry import Registry
 
 NAMESPACE_ROOT = "/langrobot/run"
 """Parent of every execution's namespace."""

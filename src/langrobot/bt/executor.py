@@ -44,11 +44,11 @@ from langrobot.bt.record import (
 )
 from langrobot.cell.interface import Cell
 from langrobot.errors import PlanError
-from langrobot.planning.validator import ValidationResult, parse_plan, validate_plan
+from langrobot.plans.registry import Registry, load_registry
+from langrobot.plans.validator import ValidationResult, parse_plan, validate_plan
 from langrobot.runtime import ExecutionHooks, PlanResult
 from langrobot.skills.context import Memory, RecoveryPolicy, SkillContext
 from langrobot.skills.perceive import scene_map_json
-from langrobot.skills.registry import Registry, load_registry
 from langrobot.world.effects import FailureReason
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout
 from langrobot.world.scene import SceneSpec
@@ -68,11 +68,11 @@ class SimExecutor:
     Args:
         scene: the cubes and the seed the cell starts with.
         layout: grid geometry.
-        viewer: open MuJoCo's viewer (ignored when ``cell`` is given).
         recovery: allow the recoveries of docs/execution.md (False: fail at once).
         noise_mm: perception noise (standard deviation of x/y, mm).
         tick_seconds: simulated seconds one tick advances a running arm operation.
-        cell: use this cell instead of building a ``MujocoCell`` (its state is taken as is).
+        cell: the robot cell to run on (its state is taken as is); any backend that
+            implements the ``Cell`` contract. ``langrobot.pipeline`` builds the MuJoCo one.
         registry: the skill registry (default: the packaged one).
         scene_map_path: write the scene map JSON there after every execution.
         history_path: write the move history (``history.json``) there after every execution.
@@ -84,11 +84,10 @@ class SimExecutor:
         scene: SceneSpec,
         *,
         layout: CellLayout = DEFAULT_LAYOUT,
-        viewer: bool = False,
         recovery: bool = True,
         noise_mm: float = 0.0,
         tick_seconds: float = 0.1,
-        cell: Cell | None = None,
+        cell: Cell,
         registry: Registry | None = None,
         scene_map_path: str | Path | None = None,
         history_path: str | Path | None = None,
@@ -96,10 +95,6 @@ class SimExecutor:
     ) -> None:
         if tick_seconds <= 0:
             raise ValueError(f"tick_seconds must be positive, got {tick_seconds}")
-        if cell is None:
-            from langrobot.cell.sim import MujocoCell
-
-            cell = MujocoCell(scene, layout=layout, viewer=viewer)
         self.cell = cell
         self.scene = scene
         self.layout = layout

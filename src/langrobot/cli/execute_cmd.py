@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from langrobot.cli.main import ExitCode
-from langrobot.planning.validator import parse_plan
+from langrobot.plans.validator import parse_plan
 from langrobot.runtime import ExecutionHooks
 from langrobot.world.scene import DEFAULT_SCENE, load_scene
 
@@ -80,9 +80,9 @@ def run(args: argparse.Namespace) -> int:
     if args.seed is not None:
         scene = scene.with_seed(args.seed)
 
-    from langrobot.bt.executor import SimExecutor
+    from langrobot.pipeline import default_executor
 
-    executor = SimExecutor(
+    executor = default_executor(
         scene,
         viewer=args.viewer,
         recovery=not args.no_recovery,

@@ -28,9 +28,9 @@ from langrobot.eval.expect import (
     Selector,
     parse_expectation,
 )
-from langrobot.planning.validator import validate_plan
+from langrobot.plans.registry import Registry
+from langrobot.plans.validator import validate_plan
 from langrobot.runtime import PlanResult
-from langrobot.skills.registry import Registry
 from langrobot.world.locations import Location, Plate, Zone, parse_location
 from langrobot.world.scene import SceneSpec, scene_from_dict
 from langrobot.world.state import WorldState

@@ -45,8 +45,8 @@ from langrobot.planning.program import (
     SortStep,
     TaskProgram,
 )
-from langrobot.planning.validator import validate_plan
-from langrobot.skills.registry import Registry, load_registry
+from langrobot.plans.registry import Registry, load_registry
+from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SkillFailure, pick, place, targeted_search
 from langrobot.world.state import WorldState
 

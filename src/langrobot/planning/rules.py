@@ -16,9 +16,9 @@ from typing import Any
 from langrobot.errors import LangrobotError, PlanningError
 from langrobot.planning.compiler import compile_program
 from langrobot.planning.parser import parse_instruction
-from langrobot.planning.validator import validate_plan
+from langrobot.plans.registry import Registry, load_registry
+from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, PlanResult
-from langrobot.skills.registry import Registry, load_registry
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
 from langrobot.world.state import WorldState
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from langrobot.cell.interface import Cell
-from langrobot.skills.registry import Registry, load_registry
+from langrobot.plans.registry import Registry, load_registry
 from langrobot.world.effects import FailureReason
 from langrobot.world.state import WorldState
 

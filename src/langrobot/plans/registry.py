@@ -202,5 +202,5 @@ def load_registry(path: str | Path | None = None) -> Registry:
 
 @cache
 def _default_registry() -> Registry:
-    text = resources.files("langrobot.skills").joinpath("registry.yaml").read_text()
-    return _parse(yaml.safe_load(text), "langrobot/skills/registry.yaml", text)
+    text = resources.files("langrobot.plans").joinpath("registry.yaml").read_text()
+    return _parse(yaml.safe_load(text), "langrobot/plans/registry.yaml", text)

@@ -11,7 +11,7 @@ import json
 from dataclasses import dataclass, field
 from typing import Any
 
-from langrobot.skills.registry import Registry, load_registry, schema_error
+from langrobot.plans.registry import Registry, load_registry, schema_error
 from langrobot.world.effects import FailureReason, SkillFailure, apply_step
 from langrobot.world.state import WorldState
 
