@@ -34,10 +34,27 @@ class PlanResult:
         return "warning" in self.plan
 
 
+HISTORY_LIMIT = 200
+"""How many of the latest moves a planner is given as the cell's move history."""
+
+
 class InstructionPlanner(Protocol):
     """Turns an instruction into a validated plan, given what the cell looks like now."""
 
-    def plan(self, instruction: str, scene_map: JSON | None) -> PlanResult: ...
+    def plan(
+        self,
+        instruction: str,
+        scene_map: JSON | None,
+        history: list[JSON] | None = None,
+    ) -> PlanResult:
+        """Plan ``instruction`` on ``scene_map`` (the executor's scene map JSON).
+
+        ``history`` is the cell's move history, oldest first (the thesis's
+        ``history.json``: ``{"cube", "color", "from", "to", ...}`` per move, from
+        the ground truth of earlier runs), so that "put it back" can refer to an
+        earlier instruction. ``None`` means no history is known.
+        """
+        ...
 
 
 def _noop(_: JSON) -> None:

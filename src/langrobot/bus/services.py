@@ -24,7 +24,14 @@ from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.keys import EXECUTOR_GROUP, JSON_COMMANDS, PLANNER_GROUP
 from langrobot.errors import BusError, PlanningError
-from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanExecutor, PlanResult
+from langrobot.runtime import (
+    HISTORY_LIMIT,
+    JSON,
+    ExecutionHooks,
+    InstructionPlanner,
+    PlanExecutor,
+    PlanResult,
+)
 
 log = logging.getLogger(__name__)
 
@@ -239,7 +246,11 @@ class PlannerService(_Service):
             c.xack(k.instructions, PLANNER_GROUP, entry_id)
             return
         scene = m.loads(c.get(k.scene))
-        result = self._plan(instruction, scene)
+        history = [
+            {**m.loads(f["move"]), "job": f.get("id")}
+            for _, f in reversed(c.xrevrange(k.moves, count=HISTORY_LIMIT))
+        ]
+        result = self._plan(instruction, scene, history)
         payload = {"instruction": instruction, **m.result_to_json(result)}
         data = m.dumps(payload)
         pipe = c.pipeline(transaction=True)
@@ -257,10 +268,10 @@ class PlannerService(_Service):
         pipe.execute()
         log.info("%s: planned %s (%s)", self.name, job_id, "refused" if result.refused else "ok")
 
-    def _plan(self, instruction: str, scene: JSON | None) -> PlanResult:
+    def _plan(self, instruction: str, scene: JSON | None, history: list[JSON]) -> PlanResult:
         t0 = time.perf_counter()
         try:
-            result = self.planner.plan(instruction, scene)
+            result = self.planner.plan(instruction, scene, history)
             if not isinstance(result, PlanResult):
                 raise TypeError(f"planner returned {type(result).__name__}, not PlanResult")
             return result

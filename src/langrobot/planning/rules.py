@@ -53,8 +53,15 @@ class RulesPlanner:
         self.registry = registry or load_registry()
         """The skill registry plans are checked against."""
 
-    def plan(self, instruction: str, scene_map: JSON | None = None) -> PlanResult:
+    def plan(
+        self,
+        instruction: str,
+        scene_map: JSON | None = None,
+        history: list[JSON] | None = None,
+    ) -> PlanResult:
         """Plan one instruction on ``scene_map`` (or on the planner's scene).
+
+        ``history`` is the cell's move history (see ``InstructionPlanner``).
 
         Never raises: a bad instruction, a broken scene map and (defensively) a bug in a
         lower layer all come back as a refusal plan.
