@@ -12,7 +12,7 @@ Plans every task of a suite once on its own scene and judges the predicted recor
 A refusal whose reason misses the expected keywords counts as correct-but-noted
 (``refused (other reason)``), since nothing moves.
 
-    python benchmarks/generalisation_benchmark.py --suite src/langrobot/eval/suites/generalisation_a.yaml [-v]
+    python benchmarks/generalisation_benchmark.py --suite generalisation_a [-v]
 
 Prints a Markdown summary that docs/offline-planner.md quotes, and with ``-v`` one
 line per task.

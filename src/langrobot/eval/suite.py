@@ -32,7 +32,7 @@ from langrobot.world.state import WorldState
 
 SUITES_DIR = Path(__file__).with_name("suites")
 """Where the shipped suites live."""
-BUILTIN_SUITES = ("thesis", "paraphrases", "refusals")
+BUILTIN_SUITES = ("thesis", "paraphrases", "refusals", "generalisation_a")
 """Names accepted by :func:`load_suite` instead of a path."""
 TASK_KEYS = ("id", "text", "class", "scene", "note", "expect")
 """The keys a task may have."""
