@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -32,7 +33,9 @@ from langrobot.planning.program import (
     TaskProgram,
     UnstackStep,
     program_schema,
+    step_to_dict,
 )
+from langrobot.planning.program.schema import field_docs
 from langrobot.world.locations import Color, Plate, Zone
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -261,3 +264,57 @@ def test_registry_words_are_accepted_as_synonyms():
     assert second.cubes.sources == (Source.STACKS,) and second.to == Target.RANDOM
     assert third.to == Target.ORIGIN
     assert program.to_dict()["steps"][0]["to"] == "matching"  # written back canonically
+
+
+def test_schema_is_generated_from_the_dataclasses():
+    """Every field of every step and constraint is a property, under its JSON name, with
+    its docstring; the ones without a default are required."""
+    defs = program_schema()["$defs"]
+    classes = {
+        "sort_step": SortStep,
+        "move_step": MoveStep,
+        "stack_step": StackStep,
+        "unstack_step": UnstackStep,
+        "return_step": ReturnStep,
+        "group_step": GroupStep,
+        "order_constraint": OrderConstraint,
+        "starts_with_constraint": StartsWithConstraint,
+        "contiguous_constraint": ContiguousConstraint,
+        "alternate_constraint": AlternateConstraint,
+        "count_goal": CountGoal,
+        "cube_set": CubeSet,
+        "move_set": MoveSet,
+    }
+    for name, cls in classes.items():
+        props = defs[name]["properties"]
+        fields = dataclasses.fields(cls)
+        assert set(props) == {f.metadata.get("json", f.name) for f in fields}, name
+        docs = field_docs(cls)
+        for f in fields:
+            if f.name in docs:
+                assert props[f.metadata.get("json", f.name)]["description"] == docs[f.name]
+        required = {
+            f.metadata.get("json", f.name)
+            for f in fields
+            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+        }
+        assert required <= set(defs[name].get("required", [])), name
+    assert defs["unstack_step"]["properties"]["from"]["items"] == {"$ref": "#/$defs/plate"}
+    assert defs["move_step"]["properties"]["count"]["oneOf"][0]["minimum"] == 1
+    assert defs["target"]["enum"] == [t.value for t in Target]
+
+
+def test_every_written_key_is_in_the_schema():
+    """to_dict writes only keys the schema declares (the JSON forms and the schema agree)."""
+    defs = program_schema()["$defs"]
+    for step in FULL.steps:
+        data = step_to_dict(step)
+        name = {
+            "sort": "sort_step",
+            "move": "move_step",
+            "stack": "stack_step",
+            "unstack": "unstack_step",
+            "return": "return_step",
+            "group": "group_step",
+        }[data["op"]]
+        assert set(data) <= set(defs[name]["properties"]), data
