@@ -63,7 +63,7 @@ def test_planner_executor_and_submit_as_three_processes(conn, procs, bus_env):
         timeout=90,
     )
     assert refused.returncode == ExitCode.REJECTED, refused.stderr
-    assert refused.stdout.startswith("rejected")
+    assert refused.stdout.startswith("status: rejected")
 
     # clean shutdown on SIGTERM: both exit 0 and release the cell
     for p in (planner, executor):

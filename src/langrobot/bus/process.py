@@ -18,10 +18,7 @@ DEFAULT_PIPELINE = "langrobot.pipeline"
 
 
 def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--scene", metavar="FILE", help="scene file (YAML or JSON); default: the thesis's scene"
-    )
-    parser.add_argument("--seed", type=int, help="override the scene's seed")
+    """``--pipeline MODULE`` (the scene arguments are the command line's own)."""
     parser.add_argument(
         "--pipeline",
         metavar="MODULE",

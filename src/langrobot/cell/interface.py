@@ -16,6 +16,7 @@ from enum import Enum
 import numpy as np
 
 from langrobot.world.layout import CellLayout
+from langrobot.world.scene import SceneSpec
 
 
 class OpStatus(Enum):
@@ -126,10 +127,29 @@ class CameraFrame:
 
 
 class Cell(ABC):
-    """A robot cell as the skills see it: operations, sensors, camera, time."""
+    """A robot cell as the skills see it: operations, sensors, camera, time.
+
+    The executor also resets and closes it. A backend proves it keeps this
+    contract with :func:`langrobot.cell.check.check_cell`.
+    """
 
     layout: CellLayout
     """Geometry of the work area (grid, plates, cube size)."""
+
+    @abstractmethod
+    def reset(self, scene: SceneSpec | None = None) -> None:
+        """Start over with ``scene`` (default: the current one): cubes where the scene and
+        its seed put them, the arm at home, the suction off, the clock at 0, no moves.
+
+        The same scene with the same seed gives the same rollout, operation by operation.
+        """
+
+    @abstractmethod
+    def close(self) -> None:
+        """Release what the cell holds (renderer, viewer window, connection).
+
+        Calling it twice is harmless; the cell is not used afterwards.
+        """
 
     @abstractmethod
     def time(self) -> float:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from langrobot.bus.connection import add_arguments, from_args
 from langrobot.bus.keys import JSON_COMMANDS
@@ -13,14 +12,15 @@ from langrobot.bus.process import (
     scene_of,
     serve_until_signal,
 )
-from langrobot.cli.main import ExitCode
+from langrobot.cli.common import ExitCode, Output, add_parser, add_scene_arguments
 from langrobot.errors import BusError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "executor", help="serve: execute the plans queued in Redis on one cell, in order"
+    p = add_parser(
+        sub, "executor", help="serve: execute the plans queued in Redis on one cell, in order"
     )
+    add_scene_arguments(p)
     add_pipeline_arguments(p)
     p.add_argument("--name", default="executor", help="consumer name (default: executor)")
     p.add_argument("--viewer", action="store_true", help="open the MuJoCo viewer")
@@ -38,12 +38,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    out = Output("executor")
     from langrobot.bus.services import ExecutorService
 
     try:
         conn = from_args(args, role="executor")
     except BusError as exc:
-        print(f"langrobot executor: error: {exc}", file=sys.stderr)
+        out.error(str(exc))
         return ExitCode.UNAVAILABLE
     try:
         module = pipeline_module(args)
@@ -65,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
         )
         serve_until_signal(service)
     except BusError as exc:
-        print(f"langrobot executor: error: {exc}", file=sys.stderr)
+        out.error(str(exc))
         return ExitCode.UNAVAILABLE
     finally:
         conn.close()

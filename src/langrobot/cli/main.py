@@ -1,8 +1,9 @@
 """The ``langrobot`` command: one subcommand per module in :data:`SUBCOMMANDS`.
 
 Each subcommand module defines ``register(subparsers) -> None`` (adding its parser
-with ``set_defaults(handler=...)``) and a handler ``(args) -> int`` exit code.
-Exit codes are shared by every subcommand (:class:`ExitCode`).
+through :func:`langrobot.cli.common.add_parser`, with ``set_defaults(handler=...)``)
+and a handler ``(args) -> int`` exit code. Exit codes are shared by every
+subcommand (:class:`~langrobot.cli.common.ExitCode`).
 """
 
 from __future__ import annotations
@@ -10,27 +11,13 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
-import os
 import sys
-from enum import IntEnum
+from importlib.metadata import PackageNotFoundError, version
 
-from langrobot.errors import LangrobotError
+from langrobot.cli.common import ExitCode, exit_codes_help, verbosity
+from langrobot.errors import CellError, LangrobotError, PerceptionError
 
-
-class ExitCode(IntEnum):
-    """Exit status of every ``langrobot`` subcommand."""
-
-    OK = 0
-    """The job succeeded (for a run: the task was executed and the tree ended in SUCCESS)."""
-    FAILED = 1
-    """Execution ran and failed (FAILURE, timeout, stopped)."""
-    USAGE = 2
-    """Bad usage or bad input (unknown option, unreadable or invalid file)."""
-    REJECTED = 3
-    """The planner refused or the validator rejected the plan: nothing moved."""
-    UNAVAILABLE = 4
-    """A service the command needs (Redis) could not be reached."""
-
+__all__ = ["ExitCode", "SUBCOMMANDS", "build_parser", "main", "package_version"]
 
 SUBCOMMANDS: list[str] = [
     "langrobot.cli.scene_cmd",
@@ -45,11 +32,22 @@ SUBCOMMANDS: list[str] = [
 """Modules that register subcommands, in help order."""
 
 
+def package_version() -> str:
+    """The installed package's version (pyproject.toml is the one place it is written)."""
+    try:
+        return version("langrobot")
+    except PackageNotFoundError:  # a source tree that was never installed
+        return "unknown (not installed)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="langrobot",
         description="Program a simulated robot cell in plain language.",
+        epilog=exit_codes_help(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    parser.add_argument("--version", action="version", version=f"langrobot {package_version()}")
     parser.add_argument(
         "-v", "--verbose", action="count", default=0, help="more log output (-vv for debug)"
     )
@@ -60,10 +58,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    os.environ.setdefault("MUJOCO_GL", "egl")
     parser = build_parser()
     args = parser.parse_args(argv)
-    level = [logging.WARNING, logging.INFO, logging.DEBUG][min(args.verbose, 2)]
+    level = [logging.WARNING, logging.INFO, logging.DEBUG][min(verbosity(args), 2)]
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     handler = getattr(args, "handler", None)
     if handler is None:
@@ -71,6 +68,9 @@ def main(argv: list[str] | None = None) -> int:
         return ExitCode.USAGE
     try:
         return int(handler(args))
+    except (CellError, PerceptionError) as exc:
+        print(f"langrobot {args.command}: error: {exc}", file=sys.stderr)
+        return ExitCode.CELL
     except LangrobotError as exc:
         print(f"langrobot {args.command}: error: {exc}", file=sys.stderr)
         return ExitCode.USAGE

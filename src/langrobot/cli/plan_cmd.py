@@ -8,28 +8,21 @@ from __future__ import annotations
 import argparse
 import json
 
-from langrobot.cli.main import ExitCode
-from langrobot.pipeline import default_planner, resolve_scene
+from langrobot.cli.common import ExitCode, Output, add_parser, add_scene_arguments, scene_from_args
+from langrobot.pipeline import default_planner
 from langrobot.world.state import WorldState
 
 
-def add_scene_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--scene", metavar="FILE", help="scene file (YAML or JSON); default: the thesis's scene"
-    )
-    p.add_argument("--seed", type=int, help="override the scene's seed")
-
-
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("plan", help="plan an instruction and check it, without moving anything")
+    p = add_parser(sub, "plan", help="plan an instruction and check it, without moving anything")
     p.add_argument("instruction", help='what the robot should do, e.g. "sort all cubes by colour"')
-    add_scene_args(p)
+    add_scene_arguments(p)
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    scene = resolve_scene(args.scene, args.seed)
+    scene = scene_from_args(args)
     planner = default_planner(scene)
     result = planner.plan(args.instruction, WorldState.from_scene(scene).to_dict())
     validation = result.validation or {}
@@ -44,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
             "plan": result.plan,
             "validation": validation,
         }
-        print(json.dumps(out, indent=2))
+        Output("plan", json_mode=True).result(out)
         return code
     name = result.planner.get("name")
     print(

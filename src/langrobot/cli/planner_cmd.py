@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from langrobot.bus.connection import add_arguments, from_args
 from langrobot.bus.process import (
@@ -12,14 +11,15 @@ from langrobot.bus.process import (
     scene_of,
     serve_until_signal,
 )
-from langrobot.cli.main import ExitCode
+from langrobot.cli.common import ExitCode, Output, add_parser, add_scene_arguments
 from langrobot.errors import BusError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "planner", help="serve: plan the instructions queued in Redis and publish the plans"
+    p = add_parser(
+        sub, "planner", help="serve: plan the instructions queued in Redis and publish the plans"
     )
+    add_scene_arguments(p)
     add_pipeline_arguments(p)
     p.add_argument("--name", default="planner", help="consumer name (default: planner)")
     p.add_argument(
@@ -33,12 +33,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    out = Output("planner")
     from langrobot.bus.services import PlannerService
 
     try:
         conn = from_args(args, role="planner")
     except BusError as exc:
-        print(f"langrobot planner: error: {exc}", file=sys.stderr)
+        out.error(str(exc))
         return ExitCode.UNAVAILABLE
     module = pipeline_module(args)
     planner = module.default_planner(scene_of(args, module))

@@ -3,16 +3,15 @@
 from __future__ import annotations
 
 import argparse
-import json
-import sys
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.cli.main import ExitCode
+from langrobot.cli.common import ExitCode, Output, add_parser
 from langrobot.errors import BusError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_parser(
+        sub,
         "stop",
         help="halt the plan the executor is running at its next tick (a held cube stays held)",
     )
@@ -33,30 +32,27 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from langrobot.bus import client
-    from langrobot.cli.submit_cmd import format_record
 
+    out = Output("stop", json_mode=args.json)
     try:
         conn = from_args(args, role="stop")
     except BusError as exc:
-        print(f"langrobot stop: error: {exc}", file=sys.stderr)
+        out.error(str(exc))
         return ExitCode.UNAVAILABLE
     try:
         job_id = client.request_stop(conn)
         if job_id is None:
-            print(json.dumps({"stopped": None}) if args.json else "nothing is running")
+            out.result({"stopped": None}) if args.json else print("nothing is running")
             return ExitCode.OK
         if args.no_wait:
-            print(json.dumps({"stopping": job_id}) if args.json else f"stopping {job_id}")
+            out.result({"stopping": job_id}) if args.json else print(f"stopping {job_id}")
             return ExitCode.OK
         record = client.wait_record(conn, job_id, args.timeout)
     except BusError as exc:
-        print(f"langrobot stop: error: {exc}", file=sys.stderr)
+        out.error(str(exc))
         return ExitCode.UNAVAILABLE
     finally:
         conn.close()
-    if args.json:
-        print(json.dumps(record, indent=2))
-    else:
-        print(f"stopped job {job_id}")
-        print(format_record(record))
+    out.say(f"stopped job {job_id}")
+    out.record(record)
     return ExitCode.OK
