@@ -39,6 +39,17 @@ class PlanningError(LangrobotError):
     """An instruction cannot be turned into a plan (refusal with a reason)."""
 
 
+class NotUnderstoodError(PlanningError):
+    """The offline planner cannot account for the instruction's words (a word outside its
+    vocabulary, no grammar rule fits). Any other :class:`PlanningError` from the parser
+    means the words were understood and the task was refused for what it asks."""
+
+
+class LLMError(PlanningError):
+    """The LLM planner is misconfigured or its server cannot be used (the message never
+    holds the API key)."""
+
+
 class BusError(LangrobotError):
     """The Redis data layer is unreachable or misused."""
 

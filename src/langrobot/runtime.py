@@ -9,9 +9,29 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any, Protocol
 
 JSON = dict[str, Any]
+
+
+class RefusalKind(StrEnum):
+    """Why a planner refused, when it knows (``PlanResult.refusal_kind``).
+
+    ``--planner auto`` asks the LLM only after a ``NOT_UNDERSTOOD`` refusal of the
+    offline planner; an ``IMPOSSIBLE`` one is final.
+    """
+
+    NOT_UNDERSTOOD = "not_understood"
+    """The planner could not account for the words (a word outside its vocabulary, no
+    grammar rule fits). Another planner may understand them."""
+    IMPOSSIBLE = "impossible"
+    """The words were understood, but the task cannot or must not be done here: more
+    cubes than the scene has, an ambiguous reference, a skill the cell lacks, an attempt
+    to change the planner's rules."""
+    UNAVAILABLE = "unavailable"
+    """The planner could not plan at all (its LLM server failed or is misconfigured);
+    the same instruction may succeed later."""
 
 
 @dataclass
@@ -21,13 +41,17 @@ class PlanResult:
     plan: JSON
     """The thesis's plan JSON (``{"children": [...]}``) or a refusal (``{"warning": ...}``)."""
     planner: JSON
-    """``{"name": "rules" | "llm", "model": str | None}`` (run record field ``planner``)."""
+    """``{"name": "rules" | "llm", "model": str | None}`` (run record field ``planner``);
+    the LLM planner adds ``host`` (never the key)."""
     planning: JSON
-    """``{"attempts", "seconds", "prompt_tokens", "completion_tokens"}`` (run record field)."""
+    """``{"attempts", "seconds", "prompt_tokens", "completion_tokens"}`` (run record field);
+    the LLM planner adds ``mode``, ``output`` and ``log`` (docs/llm.md)."""
     program: JSON | None = None
     """The task program the plan was compiled from, when there is one."""
     validation: JSON | None = None
     """The validator's verdict: ``{"ok": bool, "errors": [...], "predicted_final": {...}}``."""
+    refusal_kind: RefusalKind | None = None
+    """For a refusal: why, when the planner knows (None: not classified)."""
 
     @property
     def refused(self) -> bool:

@@ -10,7 +10,7 @@ import uuid
 from enum import StrEnum
 from typing import Any
 
-from langrobot.runtime import JSON, PlanResult
+from langrobot.runtime import JSON, PlanResult, RefusalKind
 
 
 class JobStatus(StrEnum):
@@ -80,6 +80,7 @@ def result_to_json(result: PlanResult) -> JSON:
         "planning": result.planning,
         "program": result.program,
         "validation": result.validation,
+        "refusal_kind": result.refusal_kind.value if result.refusal_kind else None,
     }
 
 
@@ -90,6 +91,7 @@ def result_from_json(data: JSON) -> PlanResult:
         planning=data.get("planning") or {},
         program=data.get("program"),
         validation=data.get("validation"),
+        refusal_kind=RefusalKind(data["refusal_kind"]) if data.get("refusal_kind") else None,
     )
 
 

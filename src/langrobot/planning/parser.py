@@ -36,7 +36,7 @@ from langrobot.planning.frames import (
 from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_clauses
 from langrobot.planning.lexicon import Kind, Token, override_attempt, tokenize
 from langrobot.planning.parser_build import ProgramBuilder
-from langrobot.planning.parser_terms import SKILL_SUMMARY, refuse
+from langrobot.planning.parser_terms import SKILL_SUMMARY, not_understood, refuse
 from langrobot.planning.program import (
     TaskProgram,
 )
@@ -65,7 +65,7 @@ def screen(tokens: list[Token]) -> None:
         if tok.kind == Kind.UNSUPPORTED_VERB:
             raise refuse(f"{tok.text!r} is not something this cell can do; {SKILL_SUMMARY}")
         if tok.kind == Kind.UNKNOWN:
-            raise refuse(f"the word {tok.text!r} is not in the planner's vocabulary")
+            raise not_understood(f"the word {tok.text!r} is not in the planner's vocabulary")
 
 
 # --- stage 3: sorting refinements ------------------------------------------------------
@@ -183,13 +183,15 @@ def parse_clauses_of(text: str) -> list[Clause]:
             raise refuse(str(exc)) from None
         at = exc.token
         if at is None or all(t.kind == Kind.PUNCT for t in tokens[at.index :]):
-            raise refuse("the instruction stops before its last clause is complete") from None
+            raise not_understood(
+                "the instruction stops before its last clause is complete"
+            ) from None
         near = " ".join(tok.text for tok in tokens[at.index : at.index + 6])
         stop = exc.furthest
         hint = ""
         if stop is not None and stop.kind != Kind.PUNCT and stop.index > at.index:
             hint = f"; it got as far as {stop.text!r}"
-        raise refuse(
+        raise not_understood(
             f"could not understand the instruction from {near!r} on "
             f"(no rule of the offline grammar accounts for these words{hint})"
         ) from None

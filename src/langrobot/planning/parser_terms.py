@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from langrobot.errors import PlanningError
+from langrobot.errors import NotUnderstoodError, PlanningError
 from langrobot.planning.frames import (
     Place,
     PlaceKind,
@@ -30,8 +30,15 @@ SKILL_SUMMARY = (
 
 
 def refuse(reason: str) -> PlanningError:
-    """The error a refusal is raised with (the planner turns it into a ``warning`` plan)."""
+    """The error a refusal is raised with (the planner turns it into a ``warning`` plan):
+    the words were understood, the task is refused for what it asks."""
     return PlanningError(reason)
+
+
+def not_understood(reason: str) -> NotUnderstoodError:
+    """The error for words the offline planner cannot account for (``--planner auto``
+    then asks the LLM)."""
+    return NotUnderstoodError(reason)
 
 
 # --- stage 4: building ----------------------------------------------------------------------

@@ -13,12 +13,12 @@ import logging
 import time
 from typing import Any
 
-from langrobot.errors import LangrobotError, PlanningError
+from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
 from langrobot.planning.compiler import compile_program
 from langrobot.planning.parser import parse_instruction
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
-from langrobot.runtime import JSON, PlanResult
+from langrobot.runtime import JSON, PlanResult, RefusalKind
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
 from langrobot.world.state import WorldState
 
@@ -72,12 +72,14 @@ class RulesPlanner:
         except Exception as exc:  # a bug below us must not crash a service loop
             log.exception("offline planner failed on %r", instruction)
             reason = f"internal error in the offline planner ({type(exc).__name__}: {exc})"
-            return self._result(refusal_plan(reason), started)
+            return self._result(refusal_plan(reason), started, kind=None)
 
     def _plan(self, instruction: str, scene_map: JSON | None, started: float) -> PlanResult:
         program_json: dict[str, Any] | None = None
         if not isinstance(instruction, str):
-            return self._result(refusal_plan("the instruction must be text"), started)
+            return self._result(
+                refusal_plan("the instruction must be text"), started, kind=RefusalKind.IMPOSSIBLE
+            )
         try:
             state = (
                 state_from_scene_map(scene_map)
@@ -85,18 +87,30 @@ class RulesPlanner:
                 else WorldState.from_scene(self.scene)
             )
         except (LangrobotError, KeyError, TypeError, ValueError) as exc:
-            return self._result(refusal_plan(f"the scene map is invalid: {exc}"), started)
+            return self._result(
+                refusal_plan(f"the scene map is invalid: {exc}"),
+                started,
+                kind=RefusalKind.IMPOSSIBLE,
+            )
         try:
             program = parse_instruction(instruction, state)
         except PlanningError as exc:
             log.info("refused %r: %s", instruction, exc)
-            return self._result(refusal_plan(str(exc)), started)
+            kind = (
+                RefusalKind.NOT_UNDERSTOOD
+                if isinstance(exc, NotUnderstoodError)
+                else RefusalKind.IMPOSSIBLE
+            )
+            return self._result(refusal_plan(str(exc)), started, kind=kind)
         program_json = program.to_dict()
         compiled = compile_program(program, state, self.registry)
         if not compiled.ok:
             log.info("refused %r: %s", instruction, compiled.reason)
             return self._result(
-                refusal_plan(compiled.reason or "the task cannot be planned"), started, program_json
+                refusal_plan(compiled.reason or "the task cannot be planned"),
+                started,
+                program_json,
+                kind=RefusalKind.IMPOSSIBLE,
             )
         if not compiled.transfers:
             return self._result(
@@ -105,6 +119,7 @@ class RulesPlanner:
                 ),
                 started,
                 program_json,
+                kind=RefusalKind.IMPOSSIBLE,
             )
         validation = validate_plan(compiled.plan, state, self.registry)
         if not validation.ok:  # the compiler validates; this is a second, independent check
@@ -113,6 +128,7 @@ class RulesPlanner:
                 started,
                 program_json,
                 validation.to_dict(),
+                kind=RefusalKind.IMPOSSIBLE,
             )
         return self._result(compiled.plan, started, program_json, validation.to_dict())
 
@@ -122,6 +138,8 @@ class RulesPlanner:
         started: float,
         program: JSON | None = None,
         validation: JSON | None = None,
+        *,
+        kind: RefusalKind | None = None,
     ) -> PlanResult:
         return PlanResult(
             plan=plan,
@@ -134,4 +152,5 @@ class RulesPlanner:
             },
             program=program,
             validation=validation,
+            refusal_kind=kind,
         )
