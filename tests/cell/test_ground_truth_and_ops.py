@@ -1,4 +1,4 @@
-"""Ground truth (final, moves, off_table, held) and the Operation protocol."""
+"""Ground truth (final, moves, loose, held) and the Operation protocol."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from langrobot.cell.interface import OpStatus
 from langrobot.cell.kinematics import home_q
 from langrobot.cell.operations import CANCELLED
 from langrobot.cell.scripted import move_cube
-from langrobot.cell.sim import HELD, OFF_TABLE, MujocoCell
+from langrobot.cell.sim import HELD, LOOSE, MujocoCell
 from langrobot.world.layout import DEFAULT_LAYOUT as L
 from langrobot.world.locations import ALL_LOCATIONS, Plate, Zone
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
@@ -65,10 +65,12 @@ def test_held_and_off_table_keys() -> None:
         cell.set_vacuum(False)
         cell.idle(1.0)
         final = cell.ground_truth_final()
-        assert final[OFF_TABLE] == ["red"] and HELD not in final
+        assert final[LOOSE] == ["red"] and HELD not in final
         assert cell.ground_truth_moves() == [
-            {"cube": "red-1", "color": "red", "from": "bottom", "to": OFF_TABLE}
+            {"cube": "red-1", "color": "red", "from": "bottom", "to": LOOSE}
         ]
+        (loose,) = cell.truth().loose
+        assert loose.id == "red-1" and loose.where == "off_table"
         assert sum(len(v) for v in final.values()) == 2
 
 

@@ -13,8 +13,10 @@ the scene map, and the move history. One execution:
    operation by ``tick_seconds`` of simulated time; after every tick
    ``hooks.on_tick`` gets every node's status and the blackboard;
    ``hooks.should_stop`` is polled before every tick.
-4. write the run record: ``moves`` and ``final`` from the cell's ground truth,
-   never from the plan or perception.
+4. write the run record: ``moves``, ``final`` and ``loose_cubes`` from the cell's
+   ground truth (the ``GroundTruth`` contract), never from the plan or perception.
+   A tree that succeeded while the ground truth differs from the validator's
+   prediction is ``failed`` (``result_mismatch``), with the difference in the message.
 
 See docs/execution.md.
 """
@@ -35,6 +37,7 @@ from langrobot.bt.blackboard import RunBlackboard
 from langrobot.bt.builder import build_tree, shutdown_tree, skills_of
 from langrobot.bt.record import (
     RunStatus,
+    final_difference,
     moves_since,
     new_record,
     node_statuses,
@@ -42,7 +45,7 @@ from langrobot.bt.record import (
     scene_of_final,
     tree_text,
 )
-from langrobot.cell.interface import Cell
+from langrobot.cell.interface import Cell, CellTruth, GroundTruth
 from langrobot.errors import PlanError
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import ValidationResult, parse_plan, validate_plan
@@ -73,6 +76,9 @@ class SimExecutor:
         tick_seconds: simulated seconds one tick advances a running arm operation.
         cell: the robot cell to run on (its state is taken as is); any backend that
             implements the ``Cell`` contract. ``langrobot.pipeline`` builds the MuJoCo one.
+            If it also implements ``GroundTruth`` (a simulator), ``moves`` and ``final``
+            come from it and ``succeeded`` is held to the validator's prediction;
+            otherwise (a real robot) they come from the memory (perception).
         registry: the skill registry (default: the packaged one).
         scene_map_path: write the scene map JSON there after every execution.
         history_path: write the move history (``history.json``) there after every execution.
@@ -96,6 +102,8 @@ class SimExecutor:
         if tick_seconds <= 0:
             raise ValueError(f"tick_seconds must be positive, got {tick_seconds}")
         self.cell = cell
+        self.truth: GroundTruth | None = cell if isinstance(cell, GroundTruth) else None
+        """The cell's ground truth, when it has one (a simulator)."""
         self.scene = scene
         self.layout = layout
         self.registry = registry or load_registry()
@@ -205,7 +213,10 @@ class SimExecutor:
             if e.get("type") == "step_ended" and e.get("status") in ("success", "failure")
         )
         record["moves"] = moves_since(moves0, self._gt_moves())
-        record["final"] = self._gt_final()
+        truth = self._gt()
+        record["final"] = truth.final() if truth is not None else self.memory.state.final()
+        record["loose_cubes"] = truth.loose_records() if truth is not None else []
+        self._hold_to_prediction(record, emit)
         record["execution"]["sim_seconds"] = round(self.cell.time() - sim0, 3)
         record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
         self._persist()
@@ -318,6 +329,30 @@ class SimExecutor:
                 shutdown_tree(root)
             bb.close()
 
+    def _hold_to_prediction(self, record: JSON, emit) -> None:
+        """``succeeded`` is a promise: a ground truth unlike the prediction makes the run ``failed``."""
+        validation = record.get("validation") or {}
+        predicted = validation.get("predicted_final")
+        if record["status"] != RunStatus.SUCCEEDED.value or predicted is None:
+            return
+        if self.truth is None:
+            return  # no ground truth (a real robot): the skills' own checks are all there is
+        diff = final_difference(record["final"], predicted)
+        for cube in record["loose_cubes"]:
+            diff.append(
+                f"{cube['cube']} ({cube['color']}) is loose over {cube['where']}: {cube['reason']}"
+            )
+        if not diff:
+            return
+        record["status"] = RunStatus.FAILED.value
+        record["execution"]["failure_reason"] = FailureReason.RESULT_MISMATCH.value
+        record["message"] = (
+            "every step succeeded but the cubes did not end as the plan predicted: "
+            + "; ".join(diff)
+        )
+        log.warning("run %d: %s", self.runs, record["message"])
+        emit({"type": "result_mismatch", "differences": diff})
+
     def _blackboard_seed(self) -> JSON:
         sm = scene_map_json(self.memory)
         s = self.memory.state
@@ -359,19 +394,25 @@ class SimExecutor:
         self._fill_rejected(record, message, validation)
         record["moves"] = moves_since(moves0, self._gt_moves())
         record["final"] = self._gt_final()
+        truth = self._gt()
+        record["loose_cubes"] = truth.loose_records() if truth is not None else []
         record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
         record["execution"]["holding"] = self.memory.state.held
         return record
 
     # --- ground truth and persistence ---------------------------------------------------
 
+    def _gt(self) -> CellTruth | None:
+        return self.truth.truth() if self.truth is not None else None
+
     def _gt_final(self) -> dict[str, list[str]]:
-        fn = getattr(self.cell, "ground_truth_final", None)
-        return fn() if fn is not None else self.memory.state.final()
+        truth = self._gt()
+        return truth.final() if truth is not None else self.memory.state.final()
 
     def _gt_moves(self) -> list[JSON]:
-        fn = getattr(self.cell, "ground_truth_moves", None)
-        return fn() if fn is not None else []
+        if self.truth is None:
+            return []
+        return [m.as_record() for m in self.truth.truth_moves()]
 
     def _persist(self) -> None:
         if self.scene_map_path is not None:

@@ -4,8 +4,9 @@ The defined fields keep their names and meaning: ``instruction, scene, planner,
 status, message, plan, planning, execution{bt_steps, sim_seconds, wall_seconds,
 failed_behaviour, failure_reason}, moves, final``. The executor adds
 ``execution.recoveries``, ``execution.ticks``, ``execution.failed_step``,
-``execution.holding``, ``validation``, ``history`` (this run's placements) and
-``events``.
+``execution.holding``, ``loose_cubes`` (ground truth: cubes neither in a plate's
+stack nor flat in a zone, with where and why), ``validation``, ``history`` (this
+run's placements) and ``events``.
 """
 
 from __future__ import annotations
@@ -69,6 +70,7 @@ def new_record(
         },
         "moves": [],
         "final": {},
+        "loose_cubes": [],
     }
 
 
@@ -105,6 +107,29 @@ def placed_message(placements: int) -> str:
     return f"placed {placements} cube" + ("" if placements == 1 else "s")
 
 
+def final_difference(actual: dict[str, list[str]], predicted: dict[str, list[str]]) -> list[str]:
+    """Where a ground-truth ``final`` differs from a predicted one, one sentence per location.
+
+    Plates compare bottom -> top exactly, zones as multisets of colours; a cube
+    ``held`` or ``loose`` (extra keys of the ground truth) is always a difference.
+    Empty when they agree.
+    """
+    out = []
+    for loc in ALL_LOCATIONS:
+        a, p = actual.get(loc.value, []), predicted.get(loc.value, [])
+        if (a != p) if is_plate(loc) else (sorted(a) != sorted(p)):
+            out.append(f"{loc.value} has {_colors(a)}, predicted {_colors(p)}")
+    names = {loc.value for loc in ALL_LOCATIONS}
+    for key, cubes in actual.items():
+        if key not in names and cubes:
+            out.append(f"{key}: {_colors(cubes)}")
+    return out
+
+
+def _colors(cubes: list[str]) -> str:
+    return "[" + ", ".join(cubes) + "]" if cubes else "nothing"
+
+
 def finals_agree(actual: dict[str, list[str]], predicted: dict[str, list[str]]) -> bool:
     """Whether a ground-truth ``final`` matches a predicted one.
 
@@ -112,9 +137,4 @@ def finals_agree(actual: dict[str, list[str]], predicted: dict[str, list[str]]) 
     side, so zones compare as multisets of colours. A cube held or off the table
     (extra keys of the ground truth) is a mismatch.
     """
-    names = {loc.value for loc in ALL_LOCATIONS}
-    for loc in ALL_LOCATIONS:
-        a, p = actual.get(loc.value, []), predicted.get(loc.value, [])
-        if (a != p) if is_plate(loc) else (sorted(a) != sorted(p)):
-            return False
-    return not any(v for k, v in actual.items() if k not in names)
+    return not final_difference(actual, predicted)

@@ -5,6 +5,12 @@ Skills drive the arm only through this interface, so that another backend
 MuJoCo. An :class:`Operation` is one multi-step arm action (pick, place, go
 home) that the caller advances tick by tick; simulated time only passes while
 the caller advances an operation or calls :meth:`Cell.idle`.
+
+Ground truth is a separate contract, :class:`GroundTruth`: where every cube
+really is, what rests on what, what the tool holds. Only a simulator can
+offer it; the executor uses it for the run record (``final``, ``moves``,
+``loose_cubes``) and to hold ``succeeded`` to the plan's prediction. Skills
+never read it: a robot cannot see ground truth.
 """
 
 from __future__ import annotations
@@ -12,6 +18,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -197,3 +204,124 @@ class Cell(ABC):
     @abstractmethod
     def idle(self, sim_seconds: float) -> None:
         """Let ``sim_seconds`` of simulated time pass with the arm holding still."""
+
+
+# --- ground truth ---------------------------------------------------------------------
+
+HELD = "held"
+"""Extra key of :meth:`CellTruth.final` for the cube on the suction cup."""
+LOOSE = "loose"
+"""Extra key of :meth:`CellTruth.final` (and ``to`` of a move) for a cube that is
+neither in a plate's single stack nor resting flat in a zone."""
+
+
+class CubeTruth(NamedTuple):
+    """Where one cube really is, and what it rests on."""
+
+    id: str
+    """Stable cube id (``red-1``)."""
+    color: str
+    """Colour name."""
+    position: tuple[float, float, float]
+    """Centre of the cube in the world frame (m)."""
+    tilt_deg: float
+    """Angle between the world's vertical and the cube's nearest axis (0 = flat)."""
+    location: str | None
+    """Zone or plate name whose stack (or surface) the cube belongs to; None when held or loose."""
+    level: int
+    """Number of cubes below it in its pile (0 = on the plate or the table); 0 when held or loose."""
+    on: str | None
+    """Id of the cube it rests on; None on a plate, on the table, held or loose."""
+
+
+class LooseCube(NamedTuple):
+    """A cube that is neither in a plate's single stack nor lying flat in a zone."""
+
+    id: str
+    color: str
+    where: str
+    """The grid cell its centre is over (a zone or plate name) or ``"off_table"``."""
+    position: tuple[float, float, float]
+    """Centre of the cube (m)."""
+    reason: str
+    """Why it does not count as placed, e.g. ``"tilted 38 deg"``,
+    ``"on the table beside the red plane's stack"``, ``"on the floor"``."""
+
+
+class TruthMove(NamedTuple):
+    """One cube gripped at one place and released at another (ground truth)."""
+
+    cube: str
+    color: str
+    source: str
+    """Location name (or ``"loose"``) where it was when gripped."""
+    dest: str
+    """Location name (or ``"loose"``) where it came to rest after the release."""
+
+    def as_record(self) -> dict[str, str]:
+        """The run record's form: ``{"cube", "color", "from", "to"}``."""
+        return {"cube": self.cube, "color": self.color, "from": self.source, "to": self.dest}
+
+
+@dataclass(frozen=True)
+class CellTruth:
+    """A snapshot of where every cube is, by physical support.
+
+    A plate holds one stack: the cubes resting on it inside its footprint, each
+    on the one below. A zone holds the cubes that rest on the table in its grid
+    cell (or flat on such a cube). Everything else is :attr:`loose`.
+    """
+
+    cubes: tuple[CubeTruth, ...]
+    """Every cube, in scene order."""
+    stacks: dict[str, tuple[str, ...]]
+    """Every location name -> cube ids, bottom -> top (zones: pile by pile)."""
+    held: str | None
+    """The cube on the suction cup, if any."""
+    loose: tuple[LooseCube, ...]
+    """Cubes that are in no location, with where they are and why."""
+
+    def final(self) -> dict[str, list[str]]:
+        """The run record's ``final``: every location -> colours, plus ``held`` / ``loose`` when used."""
+        color = {c.id: c.color for c in self.cubes}
+        out = {loc: [color[c] for c in ids] for loc, ids in self.stacks.items()}
+        if self.held is not None:
+            out[HELD] = [color[self.held]]
+        if self.loose:
+            out[LOOSE] = [c.color for c in self.loose]
+        return out
+
+    def location_of(self, cube: str) -> str:
+        """Location name of a cube, or ``"held"`` / ``"loose"``."""
+        if cube == self.held:
+            return HELD
+        for c in self.cubes:
+            if c.id == cube:
+                return c.location if c.location is not None else LOOSE
+        raise KeyError(cube)
+
+    def loose_records(self) -> list[dict]:
+        """``loose_cubes`` of the run record (JSON-able)."""
+        return [
+            {
+                "cube": c.id,
+                "color": c.color,
+                "where": c.where,
+                "position": [round(v, 4) for v in c.position],
+                "reason": c.reason,
+            }
+            for c in self.loose
+        ]
+
+
+@runtime_checkable
+class GroundTruth(Protocol):
+    """What a simulated cell knows that a robot cannot see: the real state of the cubes."""
+
+    def truth(self) -> CellTruth:
+        """Where every cube is now, what it rests on, and what the tool holds."""
+        ...
+
+    def truth_moves(self) -> list[TruthMove]:
+        """Every cube released somewhere other than where it was gripped, since the last reset."""
+        ...

@@ -30,7 +30,15 @@ if not os.environ.get("DISPLAY"):
 import mujoco  # noqa: E402
 
 from langrobot.cell.camera import OverheadRenderer  # noqa: E402
-from langrobot.cell.interface import CameraFrame, Cell, Operation  # noqa: E402
+from langrobot.cell.interface import (  # noqa: E402
+    HELD,
+    LOOSE,
+    CameraFrame,
+    Cell,
+    CellTruth,
+    Operation,
+    TruthMove,
+)
 from langrobot.cell.kinematics import DEFAULT_ARM, ArmGeometry, forward, home_q  # noqa: E402
 from langrobot.cell.mjcf import (  # noqa: E402
     DEFAULT_PARAMS,
@@ -39,17 +47,13 @@ from langrobot.cell.mjcf import (  # noqa: E402
     build_mjcf,
     cube_start_poses,
 )
+from langrobot.cell.support import OFF_TABLE, support_truth  # noqa: E402
 from langrobot.errors import CellError  # noqa: E402
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout  # noqa: E402
 from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone  # noqa: E402
 from langrobot.world.scene import MAX_STACK_HEIGHT, SceneSpec  # noqa: E402
 
 log = logging.getLogger(__name__)
-
-OFF_TABLE = "off_table"
-"""Extra key of :meth:`MujocoCell.ground_truth_final` for cubes off the grid or fallen."""
-HELD = "held"
-"""Extra key of :meth:`MujocoCell.ground_truth_final` for a cube hanging on the cup."""
 
 
 @dataclass(frozen=True)
@@ -85,7 +89,7 @@ DEFAULT_MOTION = MotionParams()
 
 
 class MujocoCell(Cell):
-    """The default robot cell simulated with MuJoCo.
+    """The default robot cell simulated with MuJoCo (also implements ``GroundTruth``).
 
     Args:
         scene: the cubes and the seed.
@@ -404,7 +408,7 @@ class MujocoCell(Cell):
         mujoco.mju_negQuat(inv, cup_quat)
         rel_quat = np.zeros(4)
         mujoco.mju_mulQuat(rel_quat, inv, d.xquat[b])
-        picked_from = self._location_name(cid)
+        picked_from = self.truth().location_of(cid)
         if self._weld:
             e = self._weld[cid]
             m.eq_data[e, 0:3] = 0.0
@@ -479,51 +483,52 @@ class MujocoCell(Cell):
         """Ground truth: the cube welded to the cup, if any."""
         return self._attached
 
-    def _location_of_pos(self, pos: np.ndarray) -> Location | None:
-        if pos[2] < self.layout.table_top_z:
-            return None
-        return self.layout.location_at(float(pos[0]), float(pos[1]))
+    def truth(self) -> CellTruth:
+        """Ground truth by physical support (``GroundTruth``): see :mod:`langrobot.cell.support`."""
+        mujoco.mj_kinematics(self.model, self.data)
+        return support_truth(self.cube_poses(), self._cube_colors, self._attached, self.layout)
 
-    def _location_name(self, cid: str) -> str:
-        if cid == self._attached:
-            return HELD
-        loc = self._location_of_pos(self.data.xpos[self._cube_body[cid]])
-        return loc.value if loc is not None else OFF_TABLE
+    def truth_moves(self) -> list[TruthMove]:
+        """Each cube released somewhere other than where it was gripped (``GroundTruth``).
+
+        ``dest`` is where the cube rested when it was next gripped, or where it rests now.
+        """
+        out: list[TruthMove] = []
+        now: CellTruth | None = None
+        for rec in self._move_log:
+            if rec["released"] is None:
+                continue  # still held
+            to = rec["to"]
+            if to is None:
+                now = now or self.truth()
+                to = now.location_of(rec["cube"])
+            if to != rec["from"]:
+                out.append(TruthMove(rec["cube"], self._cube_colors[rec["cube"]], rec["from"], to))
+        return out
 
     def cube_locations(self) -> dict[Location | str, list[str]]:
         """Ground truth: location -> cube ids bottom -> top (all nine locations).
 
-        Extra keys ``"off_table"`` (off the grid or fallen) and ``"held"`` appear only when used.
+        Extra keys ``"loose"`` (neither in a plate's stack nor flat in a zone) and
+        ``"held"`` appear only when used.
         """
-        d = self.data
-        out: dict[Location | str, list[tuple[float, str]]] = {loc: [] for loc in ALL_LOCATIONS}
-        for cid in self._cube_ids:
-            pos = d.xpos[self._cube_body[cid]]
-            if cid == self._attached:
-                key: Location | str = HELD
-            else:
-                loc = self._location_of_pos(pos)
-                key = loc if loc is not None else OFF_TABLE
-            out.setdefault(key, []).append((float(pos[2]), cid))
-        return {k: [cid for _, cid in sorted(v)] for k, v in out.items()}
+        truth = self.truth()
+        out: dict[Location | str, list[str]] = {
+            loc: list(truth.stacks[loc.value]) for loc in ALL_LOCATIONS
+        }
+        if truth.held is not None:
+            out[HELD] = [truth.held]
+        if truth.loose:
+            out[LOOSE] = [c.id for c in truth.loose]
+        return out
 
     def cube_levels(self) -> dict[str, tuple[str, int]]:
         """Ground truth: cube id -> (location name, stack level: 0 on the surface, 1 on one cube...).
 
-        The level comes from the cube's height above the location's support
-        surface (cubes side by side in a zone are all level 0); it is 0 for
-        ``held`` and ``off_table`` cubes.
+        Level 0 for ``held`` and ``loose`` cubes.
         """
-        lay = self.layout
-        out: dict[str, tuple[str, int]] = {}
-        for loc, ids in self.cube_locations().items():
-            for cid in ids:
-                level = 0
-                if isinstance(loc, Zone | Plate):
-                    z = float(self.data.xpos[self._cube_body[cid]][2])
-                    level = max(0, round((z - lay.support_z(loc)) / lay.cube_size - 0.5))
-                out[cid] = (location_key(loc), level)
-        return out
+        truth = self.truth()
+        return {c.id: (truth.location_of(c.id), c.level) for c in truth.cubes}
 
     def ground_truth_cubes(self) -> list[dict]:
         """Ground truth, JSON-able: per cube id, colour, location name, level, pos, quat."""
@@ -545,28 +550,11 @@ class MujocoCell(Cell):
 
     def ground_truth_final(self) -> dict[str, list[str]]:
         """Run record ``final``: every location name -> colours (plates bottom -> top)."""
-        return {
-            location_key(k): [self._cube_colors[c] for c in ids]
-            for k, ids in self.cube_locations().items()
-        }
+        return self.truth().final()
 
     def ground_truth_moves(self) -> list[dict[str, str]]:
         """Run record ``moves``: each cube released somewhere other than where it was picked."""
-        out: list[dict[str, str]] = []
-        for rec in self._move_log:
-            if rec["released"] is None:
-                continue  # still held
-            to = rec["to"] if rec["to"] is not None else self._location_name(rec["cube"])
-            if to != rec["from"]:
-                out.append(
-                    {
-                        "cube": rec["cube"],
-                        "color": self._cube_colors[rec["cube"]],
-                        "from": rec["from"],
-                        "to": to,
-                    }
-                )
-        return out
+        return [m.as_record() for m in self.truth_moves()]
 
 
 def location_key(key: Location | str) -> str:
@@ -574,4 +562,12 @@ def location_key(key: Location | str) -> str:
     return key.value if isinstance(key, Zone | Plate) else str(key)
 
 
-__all__ = ["MujocoCell", "MotionParams", "DEFAULT_MOTION", "OFF_TABLE", "HELD", "location_key"]
+__all__ = [
+    "MujocoCell",
+    "MotionParams",
+    "DEFAULT_MOTION",
+    "OFF_TABLE",
+    "HELD",
+    "LOOSE",
+    "location_key",
+]

@@ -58,6 +58,12 @@ class FailureReason(StrEnum):
     """The executor died while the plan ran; the robot's state was not guessed."""
     INVALID_PLAN = "invalid_plan"
     """The plan failed validation; nothing moved."""
+    PLACE_UNCONFIRMED = "place_unconfirmed"
+    """After a PlaceCube the camera and the proximity sensor did not find the cube
+    where the world model puts it, and the recovery could not put it right."""
+    RESULT_MISMATCH = "result_mismatch"
+    """Every step succeeded, but the cubes (ground truth) did not end where the
+    validator predicted: the run is not a success."""
 
 
 class SkillFailure(WorldError):
