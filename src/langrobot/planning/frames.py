@@ -259,6 +259,9 @@ class NoteKind(StrEnum):
     """"while keeping final counts correct": says what sorting does anyway."""
     KEEP = "keep"
     """"do not touch the storage stack", "the blue ones stay put": those cubes must not move."""
+    NOTHING = "nothing"
+    """"do not move any cube", "do not move anything": no cube may move at all (with any
+    step that moves one, a contradiction)."""
 
 
 @dataclass
@@ -273,6 +276,8 @@ class NoteClause:
     """For ``KEEP``: the cubes that stay."""
     place: Place | None = None
     """For ``KEEP``: the place whose cubes stay."""
+    text: str = ""
+    """The note's words, for messages."""
 
 
 class PickWord(StrEnum):

@@ -113,21 +113,30 @@ class NoteRules(PhraseParser):
                     self.seq("after", "that")
                     return NoteClause(NoteKind.STOP)
                 return None
-            if self.verb("move", "touch", "unstack"):
+            verb = self.verb("move", "touch", "unstack")
+            if verb:
                 keep = self.attempt(self.keep_target)
                 if keep is not None:
                     return keep
-                self.opt("any")
-                self.opt("the")
-                self.opt("other")
-                self.take("cube", "cubes")
+                if self.take("anything", "everything"):
+                    limited = self.opt("else")
+                else:
+                    self.opt("any")
+                    self.opt("the")
+                    limited = self.opt("other")
+                    self.take("cube", "cubes")
                 if self.take("from"):
+                    limited = True
                     self.opt("the")
                     self.opt("built", "new", "finished")
                     if not self.take("stack", "stacks"):
                         return None
-                self.opt("afterward", "afterwards")
-                return NoteClause(NoteKind.STOP)
+                limited = self.opt("afterward", "afterwards") or limited
+                if limited or verb == "unstack":
+                    return NoteClause(NoteKind.STOP)
+                # "do not move any cube": every move is forbidden, not only later ones
+                words = " ".join(tok.text for tok in self.t[start : self.i])
+                return NoteClause(NoteKind.NOTHING, text=words)
             return None
         self.i = start
         if self.seq("and", "nothing", "else") or self.seq("nothing", "else"):

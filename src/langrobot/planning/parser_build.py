@@ -30,6 +30,7 @@ from langrobot.planning.frames import (
     Transfer,
 )
 from langrobot.planning.parser_constraints import ConstraintRules
+from langrobot.planning.parser_protect import Protection
 from langrobot.planning.parser_terms import (
     Binding,
     place_of,
@@ -94,6 +95,10 @@ class ProgramBuilder(ConstraintRules):
     """The latest cube phrase (for "the one in the left zone")."""
     last_sorting: bool = False
     """True when the latest clause put every cube on its own colour's plate."""
+    protections: list[Protection] = field(default_factory=list)
+    """What the instruction keeps where it is (applied to every step, earlier and later)."""
+    forbidden: str | None = None
+    """Set by "do not move any cube": no step may move a cube at all."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -101,6 +106,12 @@ class ProgramBuilder(ConstraintRules):
         return f"c{len(self.steps) + 1}"
 
     def _add(self, step: Step, binding: Binding | None) -> None:
+        if self.forbidden is not None:
+            raise refuse(
+                f"the instruction says {self.forbidden!r} but also asks for moves: "
+                "a contradiction; drop one of the two"
+            )
+        step = self.protect(step)
         if self.stopped is not None:
             raise refuse(
                 f"the instruction says {self.stopped!r} but then asks for more moves; "

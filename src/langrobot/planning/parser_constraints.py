@@ -22,6 +22,7 @@ from langrobot.planning.frames import (
     PlaceKind,
     SortClause,
 )
+from langrobot.planning.parser_protect import Protection
 from langrobot.planning.parser_terms import (
     Binding,
     refuse,
@@ -35,15 +36,11 @@ from langrobot.planning.program import (
     CubeSet,
     GroupStep,
     MoveSet,
-    MoveStep,
     OrderConstraint,
     Pick,
     Position,
-    SortStep,
-    Source,
     StackStep,
     Step,
-    UnstackStep,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 from langrobot.world.state import WorldState
@@ -62,6 +59,8 @@ class ConstraintRules:
     sort_ids: int
     last_sort: int | None
     last_sorting: bool
+    protections: list[Protection]
+    forbidden: str | None
 
     def describe(self, c: DescribeClause) -> None:
         """ "The red plane holds the wrong cubes": a later "them" means those cubes."""
@@ -118,6 +117,8 @@ class ConstraintRules:
             self.stopped = "stop"
         elif c.kind == NoteKind.KEEP:
             self.keep(c)
+        elif c.kind == NoteKind.NOTHING:
+            self.forbid_all(c)
         elif c.kind == NoteKind.GOAL_PER_PLATE:
             assert c.count is not None
             for plate in COLOR_PLATES:
@@ -132,37 +133,54 @@ class ConstraintRules:
                         )
 
     def keep(self, c: NoteClause) -> None:
-        """ "do not touch the storage stack", "the blue ones stay put": earlier steps that could
-        move those cubes are narrowed; steps that name them are a contradiction."""
+        """ "do not touch the storage stack", "leave the blue cubes where they are", "the blue ones
+        stay put": a protection for the whole instruction, wherever it is written. Steps written
+        before it and steps written after it are narrowed so that they leave those cubes (or that
+        place) alone; a step that names them, or one left with nothing to move, is a contradiction."""
         if c.cubes is not None:
-            kept = set(c.cubes.colors or [col for col in Color if col not in c.cubes.exclude])
-            for k, step in enumerate(self.steps):
-                if isinstance(step, SortStep | MoveStep):
-                    named = set(step.cubes.colors)
-                    if named & kept:
-                        raise refuse(f"the instruction moves {c.cubes.text!r} and also keeps them")
-                    if not named and step.cubes.ref is None:
-                        others = tuple(col for col in Color if col not in kept)
-                        self.steps[k] = replace(step, cubes=replace(step.cubes, colors=others))
-            return
-        place = c.place
-        assert place is not None
-        if place.kind != PlaceKind.PLATE or place.plate is None:
-            return
-        plate = place.plate
-        for k, step in enumerate(self.steps):
-            if isinstance(step, SortStep | MoveStep):
-                if any(src.covers(plate) for src in step.cubes.sources) or (
-                    isinstance(step, MoveStep) and step.to.value == plate.value
-                ):
-                    raise refuse(f"the instruction uses the {plate.value} and also keeps it")
-                if not step.cubes.sources and step.cubes.ref is None:
-                    sources = (Source.SURFACE,) + tuple(
-                        Source(p.value) for p in Plate if p != plate
-                    )
-                    self.steps[k] = replace(step, cubes=replace(step.cubes, sources=sources))
-            elif isinstance(step, UnstackStep) and plate in step.sources:
-                raise refuse(f"the instruction uses the {plate.value} and also keeps it")
+            kept = frozenset(c.cubes.colors or [col for col in Color if col not in c.cubes.exclude])
+            if c.cubes.count is not None and c.cubes.count < self.color_total(tuple(kept)):
+                raise refuse(
+                    f"keeping {c.cubes.text!r} where it is, and not the other "
+                    f"{'/'.join(sorted(k.value for k in kept))} cubes, is not supported: "
+                    "name the cubes to keep by colour, zone or plate"
+                )
+            protection = Protection(c.cubes.text, colors=kept)
+        else:
+            assert c.place is not None
+            place = c.place
+            if place.kind == PlaceKind.PLATE and place.plate is not None:
+                protection = Protection(place.describe(), place=place.plate)
+            elif place.kind == PlaceKind.ZONE and place.zones:
+                raise refuse(f"keeping {place.describe()!r} is not supported; name one zone")
+            elif place.kind == PlaceKind.ZONE and place.zone is not None:
+                protection = Protection(place.describe(), place=place.zone)
+            else:
+                raise refuse(f"the instruction keeps {place.describe()!r}, which is not one place")
+        self.protections.append(protection)
+        self.steps[:] = [self.protect(step) for step in self.steps]
+        if protection.place is not None:
+            self.goals.append(CountGoal(protection.place, self._count_at(protection.place)))
+
+    def _count_at(self, place: Plate | Zone) -> int:
+        return sum(
+            1 for cube in self.state.cubes.values() if self.state.location_of(cube.id) == place
+        )
+
+    def protect(self, step: Step) -> Step:
+        """``step`` narrowed by every protection so far (raises when it would break one)."""
+        for p in self.protections:
+            step = p.narrow(step)
+        return step
+
+    def forbid_all(self, c: NoteClause) -> None:
+        """ "do not move any cube": with any step that moves a cube, a contradiction."""
+        self.forbidden = c.text or "do not move any cube"
+        if self.steps:
+            raise refuse(
+                f"the instruction asks for moves but also says {self.forbidden!r}: "
+                "a contradiction; drop one of the two"
+            )
 
     def _sort_step_id(self) -> str | None:
         if self.last_sort is None:
