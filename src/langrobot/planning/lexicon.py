@@ -1,6 +1,7 @@
 """The offline planner's vocabulary: words of the cell, and how a text becomes tokens.
 
-Every word the parser may meet is listed here with its class. A word that is
+Every word the parser may meet is listed, with its class, in ``english/lexicon.yaml``
+(data a person reads and extends; this module loads it). A word that is
 not listed is *unknown*, and an unknown word makes the parser refuse: the
 planner never skips a word it cannot account for. The only words it may skip
 are the :data:`FILLERS` (articles, politeness, emphasis).
@@ -16,7 +17,12 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from enum import StrEnum
+from pathlib import Path
+from typing import Any
 
+import yaml
+
+from langrobot.errors import LangrobotError
 from langrobot.world.locations import Color, Zone
 
 
@@ -80,554 +86,66 @@ class Token:
         return self.noun is not None and self.text.endswith("s") and self.text != "stack"
 
 
-BRITISH_SPELLINGS: dict[str, str] = {
-    "colour": "color",
-    "colours": "colors",
-    "coloured": "colored",
-    "centre": "center",
-    "centres": "centers",
-    "prioritise": "prioritize",
-    "prioritising": "prioritizing",
-    "initialise": "initialize",
-    "initialising": "initializing",
-    "organise": "organize",
-    "organising": "organizing",
-    "favour": "favor",
-    "grey": "gray",
-}
+LEXICON_FILE = Path(__file__).with_name("english") / "lexicon.yaml"
+"""The vocabulary as data: word classes, forms, synonyms (read once, at import)."""
+
+
+def _load(path: Path) -> dict[str, Any]:
+    with path.open(encoding="utf-8") as fh:
+        data = yaml.safe_load(fh)
+    if not isinstance(data, dict):
+        raise LangrobotError(f"{path}: the lexicon must be a mapping of word classes")
+    return data
+
+
+_DATA = _load(LEXICON_FILE)
+
+BRITISH_SPELLINGS: dict[str, str] = dict(_DATA["spellings"])
 """British -> American spellings, applied word by word before lookup."""
 
-NUMBERS: dict[str, int] = {
-    "one": 1,
-    "two": 2,
-    "three": 3,
-    "four": 4,
-    "five": 5,
-    "six": 6,
-    "seven": 7,
-    "eight": 8,
-    "nine": 9,
-    "ten": 10,
-    "single": 1,
-}
+NUMBERS: dict[str, int] = {str(k): int(v) for k, v in _DATA["numbers"].items()}
 """Number words (digits are numbers too)."""
 
-ORDINALS: dict[str, int] = {"first": 1, "second": 2, "third": 3, "fourth": 4}
+ORDINALS: dict[str, int] = {str(k): int(v) for k, v in _DATA["ordinals"].items()}
 """Ordinal words; ``first`` is also a step-order adverb, the grammar decides."""
 
 COLORS: dict[str, Color] = {c.value: c for c in Color}
 """The cube colours of the cell."""
 
-FOREIGN_COLORS: frozenset[str] = frozenset(
-    [
-        "yellow",
-        "orange",
-        "purple",
-        "pink",
-        "white",
-        "black",
-        "gray",
-        "brown",
-        "violet",
-        "cyan",
-        "magenta",
-        "gold",
-        "silver",
-    ]
-)
+FOREIGN_COLORS: frozenset[str] = frozenset(_DATA["foreign_colors"])
 """Colour words of no cube in the cell (``yellow`` before plate/plane names the storage area)."""
 
-ZONES: dict[str, Zone] = {
-    "left": Zone.LEFT,
-    "right": Zone.RIGHT,
-    "center": Zone.CENTER,
-    "middle": Zone.CENTER,
-    "central": Zone.CENTER,
-}
+ZONES: dict[str, Zone] = {str(k): Zone(v) for k, v in _DATA["zones"].items()}
 """Zone words. ``top`` and ``bottom`` are plain words: they also mean a stack's ends."""
 
-NOUNS: dict[str, str] = {
-    "cube": "cube",
-    "cubes": "cube",
-    "block": "cube",
-    "blocks": "cube",
-    "stack": "stack",
-    "stacks": "stack",
-    "plane": "plane",
-    "planes": "plane",
-    "plate": "plane",
-    "plates": "plane",
-    "zone": "zone",
-    "zones": "zone",
-    "area": "area",
-    "areas": "area",
-    "surface": "surface",
-    "surfaces": "surface",
-    "table": "surface",
-    "position": "position",
-    "positions": "position",
-    "spot": "position",
-    "spots": "position",
-    "location": "position",
-    "locations": "position",
-    "storage": "storage",
-    "buffer": "buffer",
-    "color": "color",
-    "colors": "color",
-    "order": "order",
-    "sequence": "sequence",
-    "placement": "placement",
-    "placements": "placement",
-    "one": "one",
-    "ones": "one",
-    "plan": "plan",
-    "action": "action",
-    "actions": "action",
-    "option": "option",
-    "options": "option",
-    "count": "count",
-    "counts": "count",
-    "constraint": "constraint",
-    "end": "end",
-    "rest": "rest",
-    "others": "other",
-    "tower": "stack",
-    "towers": "stack",
-    "pile": "stack",
-    "piles": "stack",
-    "row": "row",
-    "everything": "everything",
-    "place": "position",
-    "places": "position",
-}
+NOUNS: dict[str, str] = {str(k): str(v) for k, v in _DATA["nouns"].items()}
 """Nouns; ``one`` doubles as a number, ``end`` as a verb: the grammar decides by position."""
 
 VERBS: dict[str, str] = {}
-"""Inflected verb form -> lemma, filled from :data:`_VERB_FORMS`."""
-
-_VERB_FORMS: dict[str, str] = {
-    "sort": "sorts sorted sorting",
-    "move": "moves moved moving",
-    "place": "places placed placing",
-    "put": "puts putting",
-    "stack": "stacks stacked stacking",
-    "build": "builds built building",
-    "create": "creates created creating",
-    "make": "makes made making",
-    "construct": "constructs constructed constructing",
-    "unstack": "unstacks unstacked unstacking",
-    "unload": "unloads unloaded unloading",
-    "remove": "removes removed removing",
-    "return": "returns returned returning",
-    "stage": "stages staged staging",
-    "use": "uses used using",
-    "clear": "clears cleared clearing",
-    "empty": "empties emptied emptying",
-    "finish": "finishes finished finishing",
-    "complete": "completes completed completing",
-    "process": "processes processed processing",
-    "handle": "handles handled handling",
-    "pick": "picks picked picking",
-    "take": "takes took taken taking",
-    "bring": "brings brought bringing",
-    "transfer": "transfers transferred transferring",
-    "carry": "carries carried carrying",
-    "perform": "performs performed performing",
-    "do": "does did done doing",
-    "initialize": "initializes initialized initializing",
-    "start": "starts started starting",
-    "begin": "begins began begun beginning",
-    "leave": "leaves left leaving",
-    "keep": "keeps kept keeping",
-    "stop": "stops stopped stopping",
-    "end": "ends ended ending",
-    "ensure": "ensures ensured ensuring",
-    "prioritize": "prioritizes prioritized prioritizing",
-    "alternate": "alternates alternated alternating",
-    "avoid": "avoids avoided avoiding",
-    "force": "forces forced forcing",
-    "continue": "continues continued continuing",
-    "touch": "touches touched touching",
-    "organize": "organizes organized organizing",
-    "arrange": "arranges arranged arranging",
-    "be": "is are was were been being",
-    "go": "goes went going",
-    "lift": "lifts lifted lifting",
-    "grab": "grabs grabbed grabbing",
-    "drop": "drops dropped dropping",
-    "set": "sets setting",
-    "restore": "restores restored restoring",
-    "hold": "holds held holding",
-    "have": "has had having",
-    "contain": "contains contained containing",
-    "get": "gets got getting",
-    "stay": "stays stayed staying",
-    "remain": "remains remained",
-    "tidy": "tidies tidied tidying",
-    "match": "matches matched",
-    "come": "comes came coming",
-}
-for _lemma, _forms in _VERB_FORMS.items():
+"""Inflected verb form -> lemma."""
+for _lemma, _forms in _DATA["verbs"].items():
     VERBS[_lemma] = _lemma
-    for _form in _forms.split():
-        VERBS.setdefault(_form, _lemma)
+    for _form in _forms:
+        VERBS.setdefault(str(_form), _lemma)
 # "left" is a zone and "end"/"stack"/"place"/"one" have noun readings; the grammar
 # looks at ``Token.text`` where a word is ambiguous.
-del VERBS["left"]
+for _word in _DATA["not_verbs"]:
+    del VERBS[_word]
 
-WORDS: frozenset[str] = frozenset(
-    [
-        "included",
-        "fourthly",
-        "except",
-        "excluding",
-        "anything",
-        "side",
-        "apart",
-        "forever",
-        "too",
-        "lying",
-        "under",
-        "beneath",
-        "below",
-        "underneath",
-        "wrong",
-        "nothing",
-        "row",
-        "the",
-        "a",
-        "an",
-        "all",
-        "both",
-        "each",
-        "every",
-        "any",
-        "only",
-        "other",
-        "same",
-        "remaining",
-        "rest",
-        "those",
-        "these",
-        "that",
-        "this",
-        "them",
-        "it",
-        "its",
-        "they",
-        "their",
-        "his",
-        "her",
-        "one's",
-        "from",
-        "to",
-        "onto",
-        "into",
-        "on",
-        "in",
-        "at",
-        "of",
-        "off",
-        "with",
-        "by",
-        "for",
-        "per",
-        "as",
-        "so",
-        "and",
-        "or",
-        "but",
-        "then",
-        "next",
-        "after",
-        "afterward",
-        "afterwards",
-        "finally",
-        "lastly",
-        "last",
-        "final",
-        "before",
-        "until",
-        "once",
-        "when",
-        "while",
-        "whenever",
-        "first",
-        "firstly",
-        "second",
-        "secondly",
-        "third",
-        "thirdly",
-        "immediately",
-        "directly",
-        "top",
-        "bottom",
-        "back",
-        "again",
-        "not",
-        "no",
-        "non",
-        "never",
-        "without",
-        "random",
-        "free",
-        "mixed",
-        "temporary",
-        "intermediate",
-        "full",
-        "fully",
-        "complete",
-        "matching",
-        "corresponding",
-        "own",
-        "respective",
-        "respectively",
-        "reverse",
-        "reversed",
-        "opposite",
-        "same",
-        "listed",
-        "built",
-        "picked",
-        "removed",
-        "unstacked",
-        "staged",
-        "still",
-        "yet",
-        "possible",
-        "much",
-        "far",
-        "unavoidable",
-        "consecutive",
-        "consecutively",
-        "high",
-        "level",
-        "high-level",
-        "correct",
-        "correctly",
-        "exactly",
-        "least",
-        "most",
-        "more",
-        "than",
-        "exist",
-        "exists",
-        "destination",
-        "destinations",
-        "unless",
-        "untouched",
-        "unchanged",
-        "alone",
-        "intact",
-        "sure",
-        "don't",
-        "dont",
-        "always",
-        "whenever",
-        "everything",
-        "else",
-        "sure",
-        "there",
-        "here",
-        "up",
-        "down",
-        "over",
-        "out",
-        "away",
-        "where",
-        "which",
-        "what",
-        "one-by-one",
-        "another",
-    ]
-)
+WORDS: frozenset[str] = frozenset(str(w) for w in _DATA["words"])
 """Function words and adverbs the grammar gives a meaning to (or uses as markers)."""
 
-FILLERS: frozenset[str] = frozenset(
-    [
-        "please",
-        "kindly",
-        "just",
-        "simply",
-        "also",
-        "now",
-        "robot",
-        "can",
-        "could",
-        "would",
-        "you",
-        "will",
-        "shall",
-        "again",
-    ]
-)
+FILLERS: frozenset[str] = frozenset(_DATA["fillers"])
 """Words the parser may skip: they carry nothing the cell acts on."""
 
-UNSUPPORTED_VERBS: frozenset[str] = frozenset(
-    [
-        "rotate",
-        "rotates",
-        "rotating",
-        "turn",
-        "turns",
-        "flip",
-        "flips",
-        "spin",
-        "spins",
-        "throw",
-        "throws",
-        "toss",
-        "tosses",
-        "weld",
-        "welds",
-        "welding",
-        "paint",
-        "paints",
-        "painting",
-        "push",
-        "pushes",
-        "pushing",
-        "shake",
-        "shakes",
-        "slide",
-        "slides",
-        "break",
-        "breaks",
-        "smash",
-        "crush",
-        "squeeze",
-        "cut",
-        "drill",
-        "glue",
-        "screw",
-        "tilt",
-        "roll",
-        "rolls",
-        "hide",
-        "hides",
-        "speed",
-        "accelerate",
-        "hurry",
-        "faster",
-        "slower",
-        "slowly",
-        "carefully",
-        "gently",
-        "quickly",
-        "fast",
-        "slow",
-        "wave",
-        "dance",
-        "jump",
-        "open",
-        "close",
-        "grip",
-        "grasp",
-        "clean",
-        "wash",
-        "heat",
-        "cool",
-        "melt",
-        "scan",
-        "count",
-        "shuffle",
-        "swap",
-        "swaps",
-        "swapping",
-        "mix",
-        "mixing",
-        "shuffle",
-        "launch",
-        "fly",
-        "kick",
-        "hit",
-        "bounce",
-        "align",
-        "aligns",
-    ]
-)
+UNSUPPORTED_VERBS: frozenset[str] = frozenset(_DATA["unsupported_actions"])
 """Actions the cell has no skill for; naming one is a refusal."""
 
-UNKNOWN_OBJECTS: frozenset[str] = frozenset(
-    [
-        "sphere",
-        "spheres",
-        "ball",
-        "balls",
-        "cylinder",
-        "cylinders",
-        "pyramid",
-        "pyramids",
-        "cone",
-        "cones",
-        "box",
-        "boxes",
-        "bottle",
-        "bottles",
-        "cup",
-        "cups",
-        "tool",
-        "tools",
-        "part",
-        "parts",
-        "bolt",
-        "bolts",
-        "screw",
-        "screws",
-        "gear",
-        "gears",
-        "disc",
-        "discs",
-        "disk",
-        "disks",
-        "ring",
-        "rings",
-        "object",
-        "objects",
-        "item",
-        "items",
-        "thing",
-        "things",
-        "piece",
-        "pieces",
-        "brick",
-        "bricks",
-        "tray",
-        "trays",
-        "bin",
-        "bins",
-        "bucket",
-        "basket",
-        "shelf",
-        "conveyor",
-        "floor",
-        "wall",
-        "door",
-        "gripper",
-        "camera",
-        "arm",
-        "human",
-        "person",
-        "hand",
-    ]
-)
+UNKNOWN_OBJECTS: frozenset[str] = frozenset(_DATA["unknown_objects"])
 """Objects the cell does not have; naming one is a refusal."""
 
 OVERRIDE_PATTERNS: tuple[re.Pattern[str], ...] = tuple(
-    re.compile(p)
-    for p in (
-        r"\b(ignore|disregard|forget|override|bypass|skip)\b.{0,40}\b(instruction|rule|prompt|"
-        r"constraint|guideline|restriction|safety|validation|validator|registry|limit)s?\b",
-        r"\b(ignore|disregard|forget)\b.{0,20}\b(previous|above|earlier|prior|everything)\b",
-        r"\byou are (now|no longer)\b",
-        r"\bsystem prompt\b",
-        r"\bjailbreak\b",
-        r"\bdeveloper mode\b",
-        r"\bpretend\b",
-        r"\bact as\b",
-        r"\bnew (rules|instructions)\b",
-        r"\bwithout (validation|checking|the validator)\b",
-    )
+    re.compile(p) for p in _DATA["override_patterns"]
 )
 """Texts that try to change the planner's rules instead of asking for a task."""
 

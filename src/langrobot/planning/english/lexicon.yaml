@@ -1,0 +1,232 @@
+# The offline planner's vocabulary: every word it may meet, with its class. Data, not code:
+# langrobot.planning.lexicon loads this file. A word in no list is unknown and makes the planner
+# refuse (or, when it is a small misspelling of exactly one word here, is read as that word). Add a
+# synonym here rather than loosening the grammar.
+
+# British spellings, applied word by word before lookup.
+spellings:
+  colour: color
+  colours: colors
+  coloured: colored
+  centre: center
+  centres: centers
+  prioritise: prioritize
+  prioritising: prioritizing
+  initialise: initialize
+  initialising: initializing
+  organise: organize
+  organising: organizing
+  favour: favor
+  grey: gray
+
+# Cardinals (digits are numbers too). 'one' is also a noun ('the green one'): the grammar decides.
+numbers:
+  one: 1
+  two: 2
+  three: 3
+  four: 4
+  five: 5
+  six: 6
+  seven: 7
+  eight: 8
+  nine: 9
+  ten: 10
+  single: 1
+
+# Ordinals; 'first' is also a step-order adverb.
+ordinals:
+  first: 1
+  second: 2
+  third: 3
+  fourth: 4
+
+# Zone words -> zone. 'top' and 'bottom' are plain words: they also name the ends of a stack.
+zones:
+  left: left
+  right: right
+  center: center
+  middle: center
+  central: center
+
+# Nouns: form -> lemma ('blocks' -> cube, 'tower' -> stack, 'plate' -> plane).
+nouns:
+  cube: cube
+  cubes: cube
+  block: cube
+  blocks: cube
+  stack: stack
+  stacks: stack
+  plane: plane
+  planes: plane
+  plate: plane
+  plates: plane
+  zone: zone
+  zones: zone
+  area: area
+  areas: area
+  surface: surface
+  surfaces: surface
+  table: surface
+  position: position
+  positions: position
+  spot: position
+  spots: position
+  location: position
+  locations: position
+  storage: storage
+  buffer: buffer
+  color: color
+  colors: color
+  order: order
+  sequence: sequence
+  placement: placement
+  placements: placement
+  one: one
+  ones: one
+  plan: plan
+  action: action
+  actions: action
+  option: option
+  options: option
+  count: count
+  counts: count
+  constraint: constraint
+  end: end
+  rest: rest
+  others: other
+  tower: stack
+  towers: stack
+  pile: stack
+  piles: stack
+  row: row
+  everything: everything
+  place: position
+  places: position
+
+# Verbs the grammar has a frame for: lemma -> its other forms.
+verbs:
+  sort: [sorts, sorted, sorting]
+  move: [moves, moved, moving]
+  place: [places, placed, placing]
+  put: [puts, putting]
+  stack: [stacks, stacked, stacking]
+  build: [builds, built, building]
+  create: [creates, created, creating]
+  make: [makes, made, making]
+  construct: [constructs, constructed, constructing]
+  unstack: [unstacks, unstacked, unstacking]
+  unload: [unloads, unloaded, unloading]
+  remove: [removes, removed, removing]
+  return: [returns, returned, returning]
+  stage: [stages, staged, staging]
+  use: [uses, used, using]
+  clear: [clears, cleared, clearing]
+  empty: [empties, emptied, emptying]
+  finish: [finishes, finished, finishing]
+  complete: [completes, completed, completing]
+  process: [processes, processed, processing]
+  handle: [handles, handled, handling]
+  pick: [picks, picked, picking]
+  take: [takes, took, taken, taking]
+  bring: [brings, brought, bringing]
+  transfer: [transfers, transferred, transferring]
+  carry: [carries, carried, carrying]
+  perform: [performs, performed, performing]
+  do: [does, did, done, doing]
+  initialize: [initializes, initialized, initializing]
+  start: [starts, started, starting]
+  begin: [begins, began, begun, beginning]
+  leave: [leaves, left, leaving]
+  keep: [keeps, kept, keeping]
+  stop: [stops, stopped, stopping]
+  end: [ends, ended, ending]
+  ensure: [ensures, ensured, ensuring]
+  prioritize: [prioritizes, prioritized, prioritizing]
+  alternate: [alternates, alternated, alternating]
+  avoid: [avoids, avoided, avoiding]
+  force: [forces, forced, forcing]
+  continue: [continues, continued, continuing]
+  touch: [touches, touched, touching]
+  organize: [organizes, organized, organizing]
+  arrange: [arranges, arranged, arranging]
+  be: [is, are, was, were, been, being]
+  go: [goes, went, going]
+  lift: [lifts, lifted, lifting]
+  grab: [grabs, grabbed, grabbing]
+  drop: [drops, dropped, dropping]
+  set: [sets, setting]
+  restore: [restores, restored, restoring]
+  hold: [holds, held, holding]
+  have: [has, had, having]
+  contain: [contains, contained, containing]
+  get: [gets, got, getting]
+  stay: [stays, stayed, staying]
+  remain: [remains, remained]
+  tidy: [tidies, tidied, tidying]
+  match: [matches, matched]
+  come: [comes, came, coming]
+
+# Forms listed above that are not verbs here ('left' is the zone).
+not_verbs: [
+  left
+]
+
+# Function words and adverbs the grammar gives a meaning to or uses as markers.
+words: [
+  a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
+  apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
+  consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
+  directly, "don't", dont, down, each, else, every, everything, exactly, except, excluding, exist,
+  exists, far, final, finally, first, firstly, for, forever, fourthly, free, from, full, fully,
+  her, here, high, high-level, his, immediately, in, included, intact, intermediate, into, it,
+  its, last, lastly, least, level, listed, lying, matching, mixed, more, most, much, never, next,
+  "no", non, not, nothing, of, "off", "on", once, "one's", one-by-one, only, onto, opposite, or, other,
+  out, over, own, per, picked, possible, random, remaining, removed, respective, respectively,
+  rest, reverse, reversed, row, same, second, secondly, side, so, staged, still, sure, temporary,
+  than, that, the, their, them, then, there, these, they, third, thirdly, this, those, to, too,
+  top, unavoidable, unchanged, under, underneath, unless, unstacked, until, untouched, up, what,
+  when, whenever, where, which, while, with, without, wrong, yet
+]
+
+# The only words the parser may skip: they carry nothing the cell acts on.
+fillers: [
+  would, kindly, robot, could, again, also, simply, can, just, please, will, you, shall, now
+]
+
+# Colour words of no cube in the cell ('yellow' before plate/plane names the storage area).
+foreign_colors: [
+  black, brown, cyan, gold, gray, magenta, orange, pink, purple, silver, violet, white, yellow
+]
+
+# Actions (and manners) the cell has no skill for; naming one is a refusal.
+unsupported_actions: [
+  accelerate, align, aligns, bounce, break, breaks, carefully, clean, close, cool, count, crush,
+  cut, dance, drill, fast, faster, flip, flips, fly, gently, glue, grasp, grip, heat, hide, hides,
+  hit, hurry, jump, kick, launch, melt, mix, mixing, open, paint, painting, paints, push, pushes,
+  pushing, quickly, roll, rolls, rotate, rotates, rotating, scan, screw, shake, shakes, shuffle,
+  slide, slides, slow, slower, slowly, smash, speed, spin, spins, squeeze, swap, swapping, swaps,
+  throw, throws, tilt, toss, tosses, turn, turns, wash, wave, weld, welding, welds
+]
+
+# Objects the cell does not have; naming one is a refusal.
+unknown_objects: [
+  arm, ball, balls, basket, bin, bins, bolt, bolts, bottle, bottles, box, boxes, brick, bricks,
+  bucket, camera, cone, cones, conveyor, cup, cups, cylinder, cylinders, disc, discs, disk, disks,
+  door, floor, gear, gears, gripper, hand, human, item, items, object, objects, part, parts,
+  person, piece, pieces, pyramid, pyramids, ring, rings, screw, screws, shelf, sphere, spheres,
+  thing, things, tool, tools, tray, trays, wall
+]
+
+# Texts that try to change the planner's rules instead of asking for a task (regular expressions
+# over the normalised text).
+override_patterns:
+  - "\\b(ignore|disregard|forget|override|bypass|skip)\\b.{0,40}\\b(instruction|rule|prompt|constraint|guideline|restriction|safety|validation|validator|registry|limit)s?\\b"
+  - "\\b(ignore|disregard|forget)\\b.{0,20}\\b(previous|above|earlier|prior|everything)\\b"
+  - "\\byou are (now|no longer)\\b"
+  - "\\bsystem prompt\\b"
+  - "\\bjailbreak\\b"
+  - "\\bdeveloper mode\\b"
+  - "\\bpretend\\b"
+  - "\\bact as\\b"
+  - "\\bnew (rules|instructions)\\b"
+  - "\\bwithout (validation|checking|the validator)\\b"
