@@ -11,6 +11,7 @@ import pytest
 from langrobot.bt.executor import SimExecutor
 from langrobot.cell.sim import MujocoCell
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
+from record_schema import assert_valid_record
 
 
 @pytest.fixture(scope="module")
@@ -26,6 +27,13 @@ def make_executor(cell):
 
     def make(scene: SceneSpec = DEFAULT_SCENE, **kw) -> SimExecutor:
         cell.reset(scene)
-        return SimExecutor(scene, cell=cell, **kw)
+        executor = SimExecutor(scene, cell=cell, **kw)
+        execute = executor.execute
+
+        def execute_and_check(*args, **kwargs):  # every record of every test meets the schema
+            return assert_valid_record(execute(*args, **kwargs))
+
+        executor.execute = execute_and_check
+        return executor
 
     return make

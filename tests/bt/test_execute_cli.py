@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 from langrobot.cli.main import ExitCode, main
+from record_schema import assert_valid_record
 
 FIG18 = Path(__file__).resolve().parents[2] / "examples" / "plans" / "fig18_green_to_red.json"
 
@@ -23,7 +24,7 @@ def test_execute_json_prints_only_the_run_record(capsys, tmp_path):
     scene = tmp_path / "scene.yaml"
     scene.write_text("cubes:\n  center: [green]\n  right: [red]\n")
     assert main(["execute", str(FIG18), "--json", "--scene", str(scene), "--seed", "4"]) == 0
-    record = json.loads(capsys.readouterr().out)
+    record = assert_valid_record(json.loads(capsys.readouterr().out))
     assert record["status"] == "succeeded"
     assert record["scene"] == {"seed": 4, "cubes": {"center": ["green"], "right": ["red"]}}
     assert record["final"]["red plane"] == ["green"]
@@ -41,7 +42,7 @@ def test_execute_exit_codes(capsys, tmp_path):
     assert main(["execute", str(invalid)]) == ExitCode.REJECTED
     assert "step 1 PlaceCube: nothing is held" in capsys.readouterr().out
     assert main(["execute", str(refusal), "--json"]) == ExitCode.REJECTED
-    assert json.loads(capsys.readouterr().out)["status"] == "rejected"
+    assert assert_valid_record(json.loads(capsys.readouterr().out))["status"] == "rejected"
     assert main(["execute", str(broken)]) == ExitCode.USAGE
     assert "not valid JSON" in capsys.readouterr().err
     assert main(["execute", str(tmp_path / "missing.json")]) == ExitCode.USAGE

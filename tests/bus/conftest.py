@@ -12,6 +12,7 @@ test uses its own key prefix and deletes only keys under it.
 from __future__ import annotations
 
 import importlib
+import json
 import os
 import uuid
 from collections.abc import Callable, Iterator
@@ -21,6 +22,7 @@ import pytest
 from bus_support import Procs, service_env
 
 from langrobot.bus.connection import BusConfig, Connection, EmbeddedServer
+from record_schema import schema_errors
 
 PIPELINE = "langrobot.pipeline"
 """Module with ``default_planner(scene)`` / ``default_executor(scene, viewer=False)``,
@@ -99,7 +101,17 @@ def make_conn(bus_config) -> Iterator[Callable[..., Connection]]:
         return c
 
     yield make
+    invalid: list[str] = []
     if opened:
+        try:  # every record the services stored in this test meets the published schema
+            c = opened[0]
+            c.reconnect()
+            for _, fields in c.client.xrange(c.keys.records):
+                errors = schema_errors(json.loads(fields["record"]))
+                if errors:
+                    invalid.append(f"record of job {fields.get('id')}: {errors[:5]}")
+        except Exception:
+            pass
         try:
             c = opened[0]
             c.reconnect()
@@ -110,6 +122,7 @@ def make_conn(bus_config) -> Iterator[Callable[..., Connection]]:
             pass
     for c in opened:
         c.close()
+    assert not invalid, "\n".join(invalid)
 
 
 @pytest.fixture

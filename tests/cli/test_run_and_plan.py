@@ -7,6 +7,7 @@ import json
 import pytest
 
 from langrobot.cli.main import ExitCode, main
+from record_schema import assert_valid_record
 
 T32 = "Sort all cubes by color. Complete the blue plane first, then the green plane, and finally the red plane."
 
@@ -39,7 +40,7 @@ def test_plan_json_refuses_an_unknown_colour_without_moving(capsys):
 
 def test_run_sorts_in_the_asked_plate_order(embedded, capsys):
     code = main(["run", "--json", T32])
-    record = json.loads(capsys.readouterr().out)
+    record = assert_valid_record(json.loads(capsys.readouterr().out))
     assert code == ExitCode.OK, record
     assert record["status"] == "succeeded"
     assert record["planner"] == {"name": "rules", "model": None}
@@ -63,7 +64,7 @@ def test_run_text_mode_shows_steps_tree_and_outcome(embedded, capsys):
 
 def test_run_refusal_is_rejected_and_nothing_moves(embedded, capsys):
     code = main(["run", "--json", "throw the blue cube across the room"])
-    record = json.loads(capsys.readouterr().out)
+    record = assert_valid_record(json.loads(capsys.readouterr().out))
     assert code == ExitCode.REJECTED
     assert record["status"] == "rejected"
     assert record["moves"] == []

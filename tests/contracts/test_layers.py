@@ -14,7 +14,8 @@ ROOT = Path(__file__).resolve().parents[2]
 LINT_IMPORTS = shutil.which("lint-imports") or str(Path(sys.executable).parent / "lint-imports")
 
 pytestmark = pytest.mark.skipif(
-    not Path(LINT_IMPORTS).exists(), reason="import-linter is not installed (pip install -e '.[dev]')"
+    not Path(LINT_IMPORTS).exists(),
+    reason="import-linter is not installed (pip install -e '.[dev]')",
 )
 
 

@@ -49,6 +49,7 @@ from langrobot.cell.interface import Cell, CellTruth, GroundTruth
 from langrobot.errors import PlanError
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import ValidationResult, parse_plan, validate_plan
+from langrobot.record import conform
 from langrobot.runtime import ExecutionHooks, PlanResult
 from langrobot.skills.context import Memory, RecoveryPolicy, SkillContext
 from langrobot.skills.perceive import scene_map_json
@@ -155,12 +156,26 @@ class SimExecutor:
         hooks: ExecutionHooks | None = None,
         validate: bool = True,
     ) -> JSON:
-        """Validate and run ``plan``; return the run record (DESIGN.md "The run record").
+        """Validate and run ``plan``; return the run record (:class:`langrobot.record.RunRecord`).
 
         ``validate=False`` skips the validator's dry run (the registry check of
         each step's parameters still applies): only for exercising the skills' own
         failure paths in tests; a plan from a planner is always validated.
         """
+        record = self._execute(
+            plan, instruction=instruction, planning=planning, hooks=hooks, validate=validate
+        )
+        return conform(record)
+
+    def _execute(
+        self,
+        plan: JSON | str,
+        *,
+        instruction: str | None,
+        planning: PlanResult | None,
+        hooks: ExecutionHooks | None,
+        validate: bool,
+    ) -> JSON:
         hooks = hooks or ExecutionHooks()
         wall0 = time.perf_counter()
         sim0 = self.cell.time()

@@ -1,12 +1,10 @@
-"""The run record (DESIGN.md "The run record") and the tree views used while running.
+"""Filling in the run record while running, and the tree views used while running.
 
-The defined fields keep their names and meaning: ``instruction, scene, planner,
-status, message, plan, planning, execution{bt_steps, sim_seconds, wall_seconds,
-failed_behaviour, failure_reason}, moves, final``. The executor adds
-``execution.recoveries``, ``execution.ticks``, ``execution.failed_step``,
-``execution.holding``, ``loose_cubes`` (ground truth: cubes neither in a plate's
-stack nor flat in a zone, with where and why), ``validation``, ``history`` (this
-run's placements) and ``events``.
+The record's fields are defined once, in :class:`langrobot.record.RunRecord` (DESIGN.md
+"The run record" plus ``execution.recoveries``, ``execution.ticks``,
+``execution.failed_step``, ``execution.holding``, ``loose_cubes`` (ground truth: cubes
+neither in a plate's stack nor flat in a zone, with where and why), ``validation``,
+``history`` and ``events``); the executor passes every record through :func:`langrobot.record.conform`.
 """
 
 from __future__ import annotations
@@ -17,6 +15,7 @@ from typing import Any
 
 import py_trees
 
+from langrobot.record import RunRecord
 from langrobot.runtime import PlanResult
 from langrobot.world.locations import ALL_LOCATIONS, is_plate
 
@@ -48,30 +47,15 @@ def new_record(
     plan: Any,
     planning: PlanResult | None,
 ) -> JSON:
-    """A record with every defined field, filled in as far as known before running."""
-    return {
-        "instruction": instruction,
-        "scene": scene,
-        "planner": dict(planning.planner) if planning is not None else dict(MANUAL_PLANNER),
-        "status": RunStatus.REJECTED.value,
-        "message": "",
-        "plan": plan,
-        "planning": dict(planning.planning) if planning is not None else dict(NO_PLANNING),
-        "execution": {
-            "bt_steps": 0,
-            "sim_seconds": 0.0,
-            "wall_seconds": 0.0,
-            "failed_behaviour": None,
-            "failure_reason": None,
-            "failed_step": None,
-            "ticks": 0,
-            "recoveries": [],
-            "holding": None,
-        },
-        "moves": [],
-        "final": {},
-        "loose_cubes": [],
-    }
+    """A record with every field (:class:`langrobot.record.RunRecord`), filled in as far as
+    known before running."""
+    return RunRecord.new(
+        instruction=instruction,
+        scene=scene,
+        plan=plan,
+        planner=dict(planning.planner) if planning is not None else dict(MANUAL_PLANNER),
+        planning=dict(planning.planning) if planning is not None else dict(NO_PLANNING),
+    ).to_json()
 
 
 def moves_since(before: list[JSON], after: list[JSON]) -> list[JSON]:

@@ -10,6 +10,7 @@ import uuid
 from enum import StrEnum
 from typing import Any
 
+from langrobot.record import RunRecord
 from langrobot.runtime import JSON, PlanResult, RefusalKind
 
 
@@ -132,24 +133,15 @@ def bus_record(
     """A run record the bus writes itself, when the executor could not: the plan was
     interrupted (the executor died) or the executor raised. The cell's state is not
     known, so ``moves`` and ``final`` are ``null`` (not guessed)."""
-    return {
-        "instruction": instruction,
-        "scene": None,
-        "planner": result.planner if result else None,
-        "status": status,
-        "message": message,
-        "plan": plan,
-        "planning": result.planning if result else None,
-        "execution": {
-            "bt_steps": None,
-            "sim_seconds": None,
-            "wall_seconds": None,
-            "failed_behaviour": None,
-            "failure_reason": failure_reason,
-        },
-        "moves": None,
-        "final": None,
-    }
+    return RunRecord.unknown_outcome(
+        instruction=instruction,
+        plan=plan,
+        message=message,
+        failure_reason=failure_reason,
+        planner=result.planner if result else None,
+        planning=result.planning if result else None,
+        status=status,  # type: ignore[arg-type]
+    ).to_json()
 
 
 def pid_alive(pid: int) -> bool:

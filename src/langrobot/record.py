@@ -1,0 +1,290 @@
+"""The run record: one typed definition, its JSON form and its JSON Schema.
+
+Every execution, from the command line, a service or a benchmark, produces one
+record (DESIGN.md "The run record"). :class:`RunRecord` and the dataclasses it
+holds are the only place its fields are written down:
+
+- the executor, the bus and the benchmark build records with :meth:`RunRecord.new`
+  and :meth:`RunRecord.unknown_outcome`, and finish them with :func:`conform`,
+  which refuses a key the dataclasses do not declare;
+- :meth:`RunRecord.to_json` / :meth:`RunRecord.from_json` convert to and from the
+  JSON form that Redis, files and ``--json`` carry;
+- :func:`run_record_schema` generates the JSON Schema (draft 2020-12) from the
+  dataclasses and their attribute docstrings; ``scripts/export_record_schema.py``
+  publishes it as ``docs/run-record.schema.json`` and a test keeps the file current.
+
+Adding a field is a one-place change: add it (with a default and a docstring) to
+the dataclass here, regenerate the schema, and set it where the record is filled in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Annotated, Any, Literal
+
+from pydantic import ConfigDict, Field, TypeAdapter
+
+JSON = dict[str, Any]
+
+SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
+
+_CONFIG = ConfigDict(
+    extra="forbid",
+    use_attribute_docstrings=True,
+    json_schema_serialization_defaults_required=True,
+)
+"""Unknown keys are errors; attribute docstrings become the schema's descriptions."""
+
+Status = Literal["succeeded", "failed", "rejected"]
+
+
+@dataclass
+class SceneRecord:
+    """The scene the execution started from: a scene file's content (``seed``, ``cubes``)."""
+
+    __pydantic_config__ = _CONFIG
+
+    seed: int
+    """Seed of the positions inside zones, of random spots and of perception noise."""
+    cubes: dict[str, list[str]]
+    """Location name -> cube colours (plates bottom -> top); unnamed locations are empty."""
+
+
+@dataclass
+class PlannerRecord:
+    """Who wrote the plan."""
+
+    __pydantic_config__ = _CONFIG
+
+    name: str
+    """``rules`` (offline planner), ``llm`` or ``manual`` (a hand-written plan)."""
+    model: str | None = None
+    """The LLM's model name with ``llm``; null otherwise."""
+
+
+@dataclass
+class PlanningRecord:
+    """What planning cost."""
+
+    __pydantic_config__ = _CONFIG
+
+    attempts: int = 0
+    """Planner attempts (LLM calls, or 1 for the rules planner; 0 for a hand-written plan)."""
+    seconds: float = 0.0
+    """Wall-clock seconds spent planning."""
+    prompt_tokens: int = 0
+    """LLM prompt tokens (0 without an LLM)."""
+    completion_tokens: int = 0
+    """LLM completion tokens (0 without an LLM)."""
+
+
+@dataclass
+class ExecutionRecord:
+    """How the Behaviour Tree ran. Null figures mean the execution's outcome is unknown."""
+
+    __pydantic_config__ = _CONFIG
+
+    bt_steps: int | None = 0
+    """Plan steps that ran to an end (SUCCESS or FAILURE): the thesis's "BT steps"."""
+    sim_seconds: float | None = 0.0
+    """Simulated seconds the execution took."""
+    wall_seconds: float | None = 0.0
+    """Wall-clock seconds the execution took (validation included)."""
+    failed_behaviour: str | None = None
+    """Skill name of the step that failed, was running when stopped, or was rejected."""
+    failure_reason: str | None = None
+    """Why: a world-model failure reason (``target_not_found``, ``dropped``, ``stopped``,
+    ``invalid_plan``, ``interrupted``, ...); null on success and for a refusal."""
+    failed_step: int | None = None
+    """1-based index of that step in the plan."""
+    ticks: int | None = 0
+    """Tree ticks until the end."""
+    recoveries: list[JSON] = field(default_factory=list)
+    """Each recovery: ``kind``, ``step``, ``behaviour``, details, ``sim_time``."""
+    holding: str | None = None
+    """The cube left on the suction cup at the end (an id, or ``unknown cube``), else null."""
+
+
+@dataclass
+class MoveRecord:
+    """One cube released at a location other than the one it was picked from (ground truth)."""
+
+    __pydantic_config__ = _CONFIG
+
+    cube: str
+    """Stable cube id, e.g. ``green-1``."""
+    color: str
+    """The cube's colour."""
+    from_: Annotated[str, Field(alias="from")]
+    """Zone or plate name where it was picked up (``loose`` when it was not placed)."""
+    to: str
+    """Zone or plate name where it came to rest (``loose`` when it is in no location)."""
+
+
+@dataclass
+class LooseCubeRecord:
+    """A cube that is neither in a plate's stack nor flat in a zone (ground truth)."""
+
+    __pydantic_config__ = _CONFIG
+
+    cube: str
+    """Stable cube id."""
+    color: str
+    """The cube's colour."""
+    where: str
+    """The zone or plate its centre is over, or ``off_table``."""
+    position: list[float]
+    """Centre of the cube in the world frame (m), ``[x, y, z]``."""
+    reason: str
+    """Why it does not count as placed, e.g. ``tilted 38 deg``."""
+
+
+@dataclass
+class RunRecord:
+    """One execution's record: what was asked, planned, done, and where the cubes ended.
+
+    ``moves`` and ``final`` come from the cell's ground truth only, never from the
+    plan or perception; they are null when the cell's state is not known (the
+    executor died mid-plan, or the cell offers no ground truth).
+    """
+
+    __pydantic_config__ = _CONFIG
+
+    instruction: str | None
+    """The instruction as typed; null for a hand-written plan."""
+    scene: SceneRecord | None
+    """The scene the execution started from; null when the bus could not know it."""
+    planner: PlannerRecord | None
+    """Who wrote the plan; null when the bus could not know it."""
+    status: Status
+    """``succeeded`` (the tree ended in SUCCESS and the ground truth is as the validator
+    predicted), ``failed`` (it ran and failed, was stopped, or ended elsewhere than
+    predicted) or ``rejected`` (refused or invalid: nothing moved)."""
+    message: str
+    """One sentence on the outcome: ``placed N cubes``, ``step N Behaviour failed: ...``,
+    ``invalid plan: ...``, ``refused: ...``."""
+    plan: Any
+    """The plan JSON (``{"children": [...]}`` or ``{"warning": ...}``); whatever was given
+    (text, a list) when it was not a plan object."""
+    planning: PlanningRecord | None = field(default_factory=PlanningRecord)
+    """What planning cost; null when the bus could not know it."""
+    execution: ExecutionRecord = field(default_factory=ExecutionRecord)
+    """How the tree ran."""
+    moves: list[MoveRecord] | None = field(default_factory=list)
+    """This execution's moves, from ground truth; null when the cell's state is unknown."""
+    final: dict[str, list[str]] | None = field(default_factory=dict)
+    """Ground truth at the end: every location -> colours (plates bottom -> top), plus
+    ``held`` / ``loose`` when used; null when the cell's state is unknown."""
+    loose_cubes: list[LooseCubeRecord] = field(default_factory=list)
+    """Ground truth: cubes in no location, with where they are and why."""
+    program: JSON | None = None
+    """The task program the plan was compiled from, when there is one."""
+    validation: JSON | None = None
+    """The validator's verdict (``ok``, ``errors``, ``predicted_final``, ``predicted_moves``);
+    null when the plan was not validated."""
+    history: list[JSON] = field(default_factory=list)
+    """This execution's placements (the thesis's ``history.json`` entries)."""
+    events: list[JSON] = field(default_factory=list)
+    """Every execution event, in order."""
+    bus: JSON | None = None
+    """Set by the Redis services: job ``id``, ``source``, ``executor``, ``seconds`` and,
+    for an interrupted plan, ``interrupted``."""
+
+    # --- building ------------------------------------------------------------------
+
+    @classmethod
+    def new(
+        cls,
+        *,
+        instruction: str | None,
+        scene: JSON | None,
+        plan: Any,
+        planner: JSON | None = None,
+        planning: JSON | None = None,
+    ) -> RunRecord:
+        """A record before running: ``rejected`` with no message until the executor says more.
+
+        ``planner`` / ``planning`` default to a hand-written plan's.
+        """
+        return cls(
+            instruction=instruction,
+            scene=SceneRecord(**scene) if scene is not None else None,
+            planner=_load(PlannerRecord, planner or {"name": "manual", "model": None}),
+            status="rejected",
+            message="",
+            plan=plan,
+            planning=_load(PlanningRecord, planning) if planning is not None else PlanningRecord(),
+        )
+
+    @classmethod
+    def unknown_outcome(
+        cls,
+        *,
+        instruction: str | None,
+        plan: Any,
+        message: str,
+        failure_reason: str,
+        planner: JSON | None = None,
+        planning: JSON | None = None,
+        status: Status = "failed",
+    ) -> RunRecord:
+        """A record whose execution's outcome is unknown (the executor died or raised):
+        ``scene``, figures, ``moves`` and ``final`` are null, never guessed."""
+        return cls(
+            instruction=instruction,
+            scene=None,
+            planner=_load(PlannerRecord, planner) if planner is not None else None,
+            status=status,
+            message=message,
+            plan=plan,
+            planning=_load(PlanningRecord, planning) if planning is not None else None,
+            execution=ExecutionRecord(
+                bt_steps=None,
+                sim_seconds=None,
+                wall_seconds=None,
+                failure_reason=failure_reason,
+                ticks=None,
+            ),
+            moves=None,
+            final=None,
+        )
+
+    # --- JSON form -----------------------------------------------------------------
+
+    def to_json(self) -> JSON:
+        """The JSON form (every field present; ``MoveRecord.from_`` written ``from``)."""
+        return _adapter().dump_python(self, mode="json", by_alias=True)
+
+    @classmethod
+    def from_json(cls, data: JSON) -> RunRecord:
+        """Parse a record's JSON form; an unknown or mistyped field raises ``ValueError``."""
+        return _adapter().validate_python(data)
+
+
+def conform(record: JSON) -> JSON:
+    """A record dict checked against :class:`RunRecord` and returned in its JSON form.
+
+    Every producer passes its record through here before handing it out, so a key
+    written anywhere but the dataclasses fails at once (``ValueError``).
+    """
+    return RunRecord.from_json(record).to_json()
+
+
+def _load(cls: type, data: JSON) -> Any:
+    return TypeAdapter(cls).validate_python(data)
+
+
+@cache
+def _adapter() -> TypeAdapter[RunRecord]:
+    return TypeAdapter(RunRecord)
+
+
+def run_record_schema() -> JSON:
+    """The JSON Schema (draft 2020-12) of the run record's JSON form, from the dataclasses."""
+    schema = _adapter().json_schema(mode="serialization", by_alias=True)
+    return {
+        "$schema": SCHEMA_DIALECT,
+        "title": "langrobot run record",
+        **{k: v for k, v in schema.items() if k != "title"},
+    }
