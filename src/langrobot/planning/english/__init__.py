@@ -1,0 +1,1 @@
+"""The offline planner's English: the vocabulary (lexicon.yaml) as data."""
