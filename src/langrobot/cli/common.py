@@ -194,12 +194,19 @@ def format_event(event: JSON) -> str:
     return f"  {kind} {json.dumps(detail)}" if detail else f"  {kind}"
 
 
+def corrections_lines(planning: JSON | None) -> list[str]:
+    """ "read 'cubse' as 'cubes'", one line per misspelt word the planner corrected."""
+    fixes = (planning or {}).get("corrections") or []
+    return [f"read {c['word']!r} as {c['read_as']!r}" for c in fixes]
+
+
 def format_record(record: JSON, tree_text: str | None = None) -> str:
     """The text form of a run record: tree, status, failure, figures, moves, final."""
     lines: list[str] = []
     status = record.get("status")
     if tree_text and status != "rejected":
         lines += ["", tree_text]
+    lines += corrections_lines(record.get("planning"))
     lines.append(f"status: {status}: {record.get('message') or ''}".rstrip())
     if status == "rejected":
         lines.append("nothing moved")

@@ -8,7 +8,14 @@ from __future__ import annotations
 import argparse
 import json
 
-from langrobot.cli.common import ExitCode, Output, add_parser, add_scene_arguments, scene_from_args
+from langrobot.cli.common import (
+    ExitCode,
+    Output,
+    add_parser,
+    add_scene_arguments,
+    corrections_lines,
+    scene_from_args,
+)
 from langrobot.pipeline import default_planner
 from langrobot.world.state import WorldState
 
@@ -45,6 +52,8 @@ def run(args: argparse.Namespace) -> int:
         if name == "rules"
         else f"planner: {name} {result.planner.get('model') or ''}"
     )
+    for line in corrections_lines(result.planning):
+        print(line)
     if result.refused:
         print(f"refused: {result.plan['warning']}")
         return code

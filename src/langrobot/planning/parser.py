@@ -19,9 +19,9 @@ partial program.
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
-from langrobot.errors import choices
+from langrobot.errors import PlanningError, choices
 from langrobot.planning.frames import (
     Clause,
     Cubes,
@@ -40,6 +40,7 @@ from langrobot.planning.parser_terms import SKILL_SUMMARY, not_understood, refus
 from langrobot.planning.program import (
     TaskProgram,
 )
+from langrobot.planning.typos import Correction, correct_tokens, suggestion
 from langrobot.world.locations import Color, plate_for
 from langrobot.world.state import WorldState
 
@@ -65,7 +66,11 @@ def screen(tokens: list[Token]) -> None:
         if tok.kind == Kind.UNSUPPORTED_VERB:
             raise refuse(f"{tok.text!r} is not something this cell can do; {SKILL_SUMMARY}")
         if tok.kind == Kind.UNKNOWN:
-            raise not_understood(f"the word {tok.text!r} is not in the planner's vocabulary")
+            hint = suggestion(tok.text)
+            raise not_understood(
+                f"the word {tok.text!r} is not in the planner's vocabulary"
+                + (f"; {hint}" if hint else "")
+            )
 
 
 # --- stage 3: sorting refinements ------------------------------------------------------
@@ -164,8 +169,9 @@ def _has_sort(clauses: list[Clause]) -> bool:
     return False
 
 
-def parse_clauses_of(text: str) -> list[Clause]:
-    """Stages 1 and 2: screening and the grammar (refuses with a reason)."""
+def read_tokens(text: str) -> tuple[list[Token], list[Correction]]:
+    """Stage 1: the tokens of ``text`` with misspellings read as the words they are close to,
+    and those corrections; refuses override attempts and words the cell cannot act on."""
     if not text or not text.strip():
         raise refuse("the instruction is empty")
     attempt = override_attempt(text)
@@ -174,8 +180,13 @@ def parse_clauses_of(text: str) -> list[Clause]:
             f"the instruction tries to change the planner's rules ({attempt!r}); "
             "only tasks for the cell are accepted"
         )
-    tokens = tokenize(text)
+    tokens, corrections = correct_tokens(tokenize(text))
     screen(tokens)
+    return tokens, corrections
+
+
+def clauses_of_tokens(tokens: list[Token]) -> list[Clause]:
+    """Stage 2: the grammar (refuses with a reason)."""
     try:
         return parse_clauses(tokens)
     except GrammarError as exc:
@@ -197,12 +208,53 @@ def parse_clauses_of(text: str) -> list[Clause]:
         ) from None
 
 
-def parse_instruction(text: str, state: WorldState) -> TaskProgram:
-    """Turn an instruction into a task program for ``state``; raises :class:`PlanningError`."""
-    clauses = refine(parse_clauses_of(text))
+def parse_clauses_of(text: str) -> list[Clause]:
+    """Stages 1 and 2: screening and the grammar (refuses with a reason)."""
+    return clauses_of_tokens(read_tokens(text)[0])
+
+
+@dataclass(frozen=True)
+class Understood:
+    """What the offline planner made of an instruction: a program, or the refusal."""
+
+    program: TaskProgram | None
+    """The task program (None when refused)."""
+    corrections: tuple[Correction, ...] = ()
+    """Misspelt words read as vocabulary words ("read 'cubse' as 'cubes'")."""
+    refusal: PlanningError | None = None
+    """Why the instruction was refused (None when there is a program)."""
+
+
+def understand(text: str, state: WorldState) -> Understood:
+    """Turn an instruction into a task program for ``state``, with the corrections made on
+    the way; a refusal is returned, not raised (its reason mentions the corrections)."""
+    corrections: list[Correction] = []
+    try:
+        tokens, corrections = read_tokens(text)
+        program = program_of(clauses_of_tokens(tokens), state, text)
+    except PlanningError as exc:
+        if corrections:
+            note = "; ".join(c.describe() for c in corrections)
+            exc = type(exc)(f"{exc} ({note})")
+        return Understood(None, tuple(corrections), exc)
+    return Understood(program, tuple(corrections))
+
+
+def program_of(clauses: list[Clause], state: WorldState, text: str) -> TaskProgram:
+    """Stages 3 and 4: sorting refinements, then the program."""
+    clauses = refine(clauses)
     builder = ProgramBuilder(state=state, text=text, sorting=_has_sort(clauses))
     for c in clauses:
         if isinstance(c, MoveClause) and c.put_only and c.verb not in PUT_VERBS:
             c.put_only = False
         builder.clause(c)
     return builder.finish()
+
+
+def parse_instruction(text: str, state: WorldState) -> TaskProgram:
+    """Turn an instruction into a task program for ``state``; raises :class:`PlanningError`."""
+    got = understand(text, state)
+    if got.refusal is not None:
+        raise got.refusal
+    assert got.program is not None
+    return got.program

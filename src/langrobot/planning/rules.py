@@ -15,7 +15,7 @@ from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
 from langrobot.planning.compiler import compile_program
-from langrobot.planning.parser import parse_instruction
+from langrobot.planning.parser import understand
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, PlanResult, RefusalKind
@@ -92,16 +92,20 @@ class RulesPlanner:
                 started,
                 kind=RefusalKind.IMPOSSIBLE,
             )
-        try:
-            program = parse_instruction(instruction, state)
-        except PlanningError as exc:
+        understood = understand(instruction, state)
+        corrections = [c.to_dict() for c in understood.corrections]
+        for c in understood.corrections:
+            log.info("%s", c.describe())
+        if understood.refusal is not None or understood.program is None:
+            exc = understood.refusal or PlanningError("the instruction cannot be planned")
             log.info("refused %r: %s", instruction, exc)
             kind = (
                 RefusalKind.NOT_UNDERSTOOD
                 if isinstance(exc, NotUnderstoodError)
                 else RefusalKind.IMPOSSIBLE
             )
-            return self._result(refusal_plan(str(exc)), started, kind=kind)
+            return self._result(refusal_plan(str(exc)), started, kind=kind, corrections=corrections)
+        program = understood.program
         program_json = program.to_dict()
         compiled = compile_program(program, state, self.registry)
         if not compiled.ok:
@@ -111,6 +115,7 @@ class RulesPlanner:
                 started,
                 program_json,
                 kind=RefusalKind.IMPOSSIBLE,
+                corrections=corrections,
             )
         if not compiled.transfers:
             return self._result(
@@ -120,6 +125,7 @@ class RulesPlanner:
                 started,
                 program_json,
                 kind=RefusalKind.IMPOSSIBLE,
+                corrections=corrections,
             )
         validation = validate_plan(compiled.plan, state, self.registry)
         if not validation.ok:  # the compiler validates; this is a second, independent check
@@ -129,8 +135,11 @@ class RulesPlanner:
                 program_json,
                 validation.to_dict(),
                 kind=RefusalKind.IMPOSSIBLE,
+                corrections=corrections,
             )
-        return self._result(compiled.plan, started, program_json, validation.to_dict())
+        return self._result(
+            compiled.plan, started, program_json, validation.to_dict(), corrections=corrections
+        )
 
     @staticmethod
     def _result(
@@ -140,16 +149,20 @@ class RulesPlanner:
         validation: JSON | None = None,
         *,
         kind: RefusalKind | None = None,
+        corrections: list[JSON] | None = None,
     ) -> PlanResult:
+        planning: JSON = {
+            "attempts": 1,
+            "seconds": round(time.perf_counter() - started, 6),
+            "prompt_tokens": 0,
+            "completion_tokens": 0,
+        }
+        if corrections:  # misspelt words read as vocabulary words (run record: planning)
+            planning["corrections"] = corrections
         return PlanResult(
             plan=plan,
             planner={"name": "rules", "model": None},
-            planning={
-                "attempts": 1,
-                "seconds": round(time.perf_counter() - started, 6),
-                "prompt_tokens": 0,
-                "completion_tokens": 0,
-            },
+            planning=planning,
             program=program,
             validation=validation,
             refusal_kind=kind,
