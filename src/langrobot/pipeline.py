@@ -56,3 +56,14 @@ def default_executor(
         scene_map_path=scene_map_path,
         history_path=history_path,
     )
+
+
+def cell_views(executor: SimExecutor, *, width: int = 320, height: int = 240):
+    """Pictures of the executor's MuJoCo cell for people (dashboard frames, recordings):
+    a ``langrobot.bus.frames.FrameSource``. Create it in the thread that runs the cell."""
+    from langrobot.cell.sim import MujocoCell
+    from langrobot.cell.views import CellViews
+
+    if not isinstance(executor.cell, MujocoCell):
+        raise TypeError(f"no views of a {type(executor.cell).__name__}: only of the MuJoCo cell")
+    return CellViews(executor.cell, width=width, height=height)

@@ -14,7 +14,7 @@ from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
 from langrobot.bus.services import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
-from langrobot.runtime import JSON
+from langrobot.runtime import HISTORY_LIMIT, JSON, PlanResult
 
 T = TypeVar("T")
 
@@ -234,3 +234,46 @@ def follow(
                 yield event
                 if fields.get("type") == "plan_ended":
                     return
+
+
+def submit_planned(
+    conn: Connection, instruction: str, result: PlanResult, *, client: str | None = None
+) -> str:
+    """Queue an instruction that was already planned (a dashboard's previewed plan) for the
+    executor, as the planner service would publish it: the record keeps the planner's
+    name, program and verdict, and the executor validates the plan again on the cell
+    as it is when the plan's turn comes."""
+    job_id = m.new_id()
+    payload = m.dumps({"instruction": instruction, **m.result_to_json(result)})
+    job = {
+        "status": m.JobStatus.PLANNED.value,
+        "source": m.Source.INSTRUCTION.value,
+        "instruction": instruction,
+        "client": client or "",
+        "submitted_at": f"{time.time():.6f}",
+        "planned_at": f"{time.time():.6f}",
+        "refused": int(result.refused),
+    }
+    entry = {"source": m.Source.INSTRUCTION.value, "data": payload}
+
+    def enqueue() -> None:
+        ensure_groups(conn)
+        pipe = conn.client.pipeline(transaction=True)
+        pipe.set(conn.keys.plan(job_id), payload)
+        pipe.hset(conn.keys.job(job_id), mapping=job)
+        pipe.xadd(conn.keys.plans, {"id": job_id, **entry})
+        pipe.execute()
+
+    _retrying(conn, enqueue)
+    return job_id
+
+
+def history(conn: Connection, count: int = HISTORY_LIMIT) -> list[JSON]:
+    """The cell's latest moves as planners get them (oldest first, each with its ``job``)."""
+    items = reversed(conn.client.xrevrange(conn.keys.moves, count=count))
+    return [{**m.loads(f["move"]), "job": f.get("id")} for _, f in items]
+
+
+def job(conn: Connection, job_id: str) -> JSON:
+    """The ``P job:<id>`` hash (empty when the job is unknown)."""
+    return dict(conn.client.hgetall(conn.keys.job(job_id)))

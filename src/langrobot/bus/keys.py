@@ -79,6 +79,18 @@ class Keys:
     def current(self) -> str:
         return self._k("current")
 
+    # camera frames for dashboards (see docs/redis.md "Camera frames")
+    def camera(self, view: str) -> str:
+        return self._k(f"camera:{view}")
+
+    @property
+    def camera_watch(self) -> str:
+        """Set (with a short TTL) while someone watches the camera; frames are rendered only then."""
+        return self._k("camera:watch")
+
+    def preview(self, preview_id: str) -> str:
+        return self._k(f"preview:{preview_id}")
+
     # services
     @property
     def executor_lock(self) -> str:

@@ -28,6 +28,7 @@ SUBCOMMANDS: list[str] = [
     "langrobot.cli.submit_cmd",
     "langrobot.cli.stop_cmd",
     "langrobot.cli.execute_cmd",
+    "langrobot.cli.serve_cmd",
 ]
 """Modules that register subcommands, in help order."""
 

@@ -38,12 +38,32 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--timeout", type=float, default=1800.0, metavar="S", help="give up after S seconds"
     )
+    p.add_argument(
+        "--record",
+        metavar="FILE",
+        help="record a perspective view of the run to FILE.mp4 or FILE.gif",
+    )
+    p.add_argument(
+        "--record-fps",
+        type=float,
+        default=10.0,
+        metavar="N",
+        help="recording frames per simulated second (default 10)",
+    )
     add_arguments(p)
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     out = Output("run", json_mode=args.json)
+    if args.record:
+        from langrobot.web.recording import RecordingError, recording_format
+
+        try:
+            recording_format(args.record)
+        except RecordingError as exc:
+            out.error(str(exc))
+            return ExitCode.USAGE
     scene = scene_from_args(args)
     planner = default_planner(scene)
     out.say("planner: rules (offline; no LLM configured)")
@@ -59,18 +79,31 @@ def run(args: argparse.Namespace) -> int:
     except BaseException:
         conn.close()
         raise
+    runner = executor
+    views = None
+    if args.record:
+        from langrobot.pipeline import cell_views
+        from langrobot.web.recording import RecordingExecutor
+
+        views = cell_views(executor)
+        runner = RecordingExecutor(executor, views, path=args.record, fps=args.record_fps)
     out.say(f"redis: {conn.display_url} (prefix {conn.prefix!r})")
     hooks = ExecutionHooks(on_event=out.event)
     try:
         with conn:
             out.say(f"instruction: {args.instruction}")
             record = run_instruction(
-                conn, planner, executor, args.instruction, timeout=args.timeout, hooks=hooks
+                conn, planner, runner, args.instruction, timeout=args.timeout, hooks=hooks
             )
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
     finally:
+        if views is not None:
+            views.close()
         executor.cell.close()
     out.record(record, executor.last_tree_text or None)
+    if record.get("recording") and not args.json:
+        rec = record["recording"]
+        out.say(f"recording: {rec['file']} ({rec['frames']} frames at {rec['fps']:g} fps)")
     return exit_code(record)

@@ -1,0 +1,225 @@
+// The langrobot dashboard. Text from records, instructions and events is only ever
+// shown with textContent: nothing from the server is parsed as HTML.
+"use strict";
+
+const $ = (id) => document.getElementById(id);
+const state = { preview: null, lastEvent: null, recordsPosition: null, job: null, cameraSeq: {} };
+
+function el(tag, text, cls) {
+  const node = document.createElement(tag);
+  if (text !== undefined && text !== null) node.textContent = String(text);
+  if (cls) node.className = cls;
+  return node;
+}
+
+async function api(path, body) {
+  const opts = body === undefined ? {} : {
+    method: "POST",
+    headers: { "Content-Type": "application/json" },
+    body: JSON.stringify(body),
+  };
+  const response = await fetch(path, opts);
+  let data = null;
+  try { data = await response.json(); } catch (e) { data = null; }
+  if (!response.ok) {
+    const message = data && data.error ? data.error : `${response.status} ${response.statusText}`;
+    throw new Error(message);
+  }
+  return data;
+}
+
+function say(text) { $("message").textContent = text || ""; }
+
+function setBadge(node, text) {
+  node.textContent = text || "";
+  node.className = "badge " + (text || "");
+}
+
+// --- preview and execute ------------------------------------------------------------
+
+function showPreview(p) {
+  state.preview = p;
+  $("preview").hidden = false;
+  $("preview-instruction").textContent = p.instruction || "(hand-written plan)";
+  $("preview-planner").textContent = p.planner ? `planner: ${p.planner.name}` : "";
+  $("program").textContent = p.program ? JSON.stringify(p.program, null, 2) : "(none)";
+  const steps = $("plan-steps");
+  steps.replaceChildren();
+  if (p.refused) {
+    steps.appendChild(el("li", `refused: ${p.plan.warning}`));
+  }
+  for (const step of p.steps) steps.appendChild(el("li", step));
+  const v = p.validation || {};
+  let verdict;
+  if (p.refused) verdict = "refused";
+  else if (v.ok) verdict = "ok";
+  else verdict = "invalid";
+  setBadge($("preview-verdict"), verdict);
+  if (p.refused) $("validation").textContent = "refused: nothing will move";
+  else if (v.ok) $("validation").textContent = `valid: ${(v.predicted_moves || []).length} predicted moves`;
+  else $("validation").textContent = (v.errors || []).map((e) => (e.step ? `step ${e.step} ${e.behaviour}: ` : "") + e.message).join("; ");
+  const body = $("predicted").tBodies[0];
+  body.replaceChildren();
+  for (const [loc, cubes] of Object.entries(v.predicted_final || {})) {
+    const row = el("tr");
+    row.appendChild(el("td", loc));
+    row.appendChild(el("td", cubes.length ? cubes.join(", ") : "-"));
+    body.appendChild(row);
+  }
+  $("execute-btn").disabled = !p.executable;
+  if (p.running) say("a run is in progress: this preview is of the cell as it is now");
+}
+
+async function preview(event) {
+  event.preventDefault();
+  say("");
+  $("execute-btn").disabled = true;
+  const instruction = $("instruction").value;
+  try {
+    showPreview(await api("/api/preview", { instruction, planner: $("planner").value }));
+  } catch (e) {
+    say(e.message);
+  }
+}
+
+async function execute() {
+  if (!state.preview) return;
+  $("execute-btn").disabled = true;
+  try {
+    const r = await api("/api/execute", { preview: state.preview.preview });
+    state.job = r.job;
+    $("job-status").textContent = `job ${r.job}: queued`;
+    say("");
+  } catch (e) {
+    say(e.message);
+  }
+}
+
+async function stop() {
+  try {
+    const r = await api("/api/stop", {});
+    say(r.job ? `stop requested for job ${r.job}` : "nothing is running");
+  } catch (e) {
+    say(e.message);
+  }
+}
+
+// --- live state ---------------------------------------------------------------------
+
+function showTree(tree) {
+  const list = $("tree");
+  list.replaceChildren();
+  if (!tree || !tree.nodes) {
+    setBadge($("tree-status"), "");
+    return;
+  }
+  tree.nodes.forEach((node, i) => {
+    const item = el("li", null, i === 0 ? "root" : "step");
+    item.appendChild(el("span", node.status, "status " + node.status));
+    item.appendChild(el("span", node.name, "name"));
+    list.appendChild(item);
+  });
+  setBadge($("tree-status"), tree.nodes[0].status);
+  $("tree").dataset.job = tree.id || "";
+}
+
+function showEvents(events) {
+  const list = $("events");
+  for (const e of events) {
+    const item = el("li", e.text);
+    item.title = `job ${e.job}`;
+    list.appendChild(item);
+  }
+  while (list.children.length > 300) list.removeChild(list.firstChild);
+  if (events.length) list.scrollTop = list.scrollHeight;
+}
+
+function refreshCamera(view, info) {
+  if (!info || state.cameraSeq[view] === info.seq) return;
+  state.cameraSeq[view] = info.seq;
+  const img = $(`camera-${view}`);
+  img.src = `/api/camera/${view}?seq=${encodeURIComponent(info.seq)}`;
+  img.dataset.seq = info.seq;
+  $(`${view}-time`).textContent = `t = ${Number(info.sim_time).toFixed(1)} s`;
+}
+
+async function refreshRecords() {
+  const [records, moves] = await Promise.all([api("/api/records?count=20"), api("/api/moves?count=50")]);
+  const body = $("records").tBodies[0];
+  body.replaceChildren();
+  for (const r of records) {
+    const row = el("tr");
+    row.dataset.job = r.id;
+    const status = el("td");
+    status.appendChild(el("span", r.status, "badge " + r.status));
+    row.appendChild(status);
+    const text = el("td", r.instruction || "(plan)");
+    text.title = r.message || "";
+    row.appendChild(text);
+    row.appendChild(el("td", r.moves));
+    row.appendChild(el("td", r.sim_seconds === null || r.sim_seconds === undefined ? "" : Number(r.sim_seconds).toFixed(1)));
+    const links = el("td");
+    const json = el("a", "record");
+    json.href = `/api/records/${encodeURIComponent(r.id)}`;
+    json.target = "_blank";
+    links.appendChild(json);
+    if (r.recording) {
+      links.appendChild(document.createTextNode(" "));
+      const video = el("a", "recording", "recording");
+      video.href = `/api/records/${encodeURIComponent(r.id)}/recording`;
+      video.target = "_blank";
+      links.appendChild(video);
+    }
+    row.appendChild(links);
+    body.appendChild(row);
+  }
+  const list = $("moves");
+  list.replaceChildren();
+  for (const mv of moves) list.appendChild(el("li", `${mv.cube} (${mv.color}) ${mv.from} -> ${mv.to}`));
+}
+
+async function poll() {
+  try {
+    const watch = document.visibilityState === "visible" ? 1 : 0;
+    const after = state.lastEvent ? `&after=${encodeURIComponent(state.lastEvent)}` : "";
+    const live = await api(`/api/live?watch=${watch}${after}`);
+    state.lastEvent = live.last_event || state.lastEvent;
+    showTree(live.tree);
+    showEvents(live.events);
+    for (const view of ["overhead", "perspective"]) refreshCamera(view, live.cameras[view]);
+    const ex = live.status && live.status.executor;
+    setBadge($("executor-info"), ex ? `executor ${ex.name}` : "no executor");
+    if (live.current) $("job-status").textContent = `running job ${live.current}`;
+    if (live.records_position !== state.recordsPosition) {
+      state.recordsPosition = live.records_position;
+      await refreshRecords();
+      if (state.job) {
+        const r = await api(`/api/jobs/${encodeURIComponent(state.job)}`).catch(() => null);
+        if (r) $("job-status").textContent = `job ${state.job}: ${r.status}`;
+      }
+    }
+  } catch (e) {
+    say(`dashboard: ${e.message}`);
+  }
+  setTimeout(poll, 400);
+}
+
+async function start() {
+  $("instruction-form").addEventListener("submit", preview);
+  $("execute-btn").addEventListener("click", execute);
+  $("stop-btn").addEventListener("click", stop);
+  $("instruction").addEventListener("keydown", (e) => {
+    if (e.key === "Enter" && !e.shiftKey) { e.preventDefault(); $("preview-btn").click(); }
+  });
+  try {
+    const info = await api("/api/info");
+    $("cell-info").textContent = `${info.redis} prefix ${info.prefix}`;
+    $("instruction").maxLength = info.limits.instruction_chars;
+    for (const name of info.planners) $("planner").appendChild(el("option", name));
+  } catch (e) {
+    say(e.message);
+  }
+  poll();
+}
+
+document.addEventListener("DOMContentLoaded", start);

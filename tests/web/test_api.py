@@ -1,0 +1,336 @@
+"""The dashboard's HTTP API against a real Redis, the rules planner and a MuJoCo executor.
+
+One cell serves the whole module (as one dashboard serves one cell): tests that
+run plans see the moves of the tests before them, and each only asserts what its
+own job did.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import uuid
+
+import imageio.v3 as iio
+import pytest
+from fastapi.testclient import TestClient
+from PIL import Image
+from web_support import delete_prefix, open_conn
+
+from langrobot.bus import client as bus
+from langrobot.pipeline import cell_views, default_executor, default_planner
+from langrobot.web.app import MAX_INSTRUCTION_CHARS, Settings, create_app
+from langrobot.web.server import CellParts, InProcessExecutor
+
+GOOD = "Pick up green cube and place it on red plane"
+TOKEN = "s3cret-token-for-tests"
+
+
+@pytest.fixture(scope="module")
+def cell_bus(web_redis_dir, tmp_path_factory):
+    """(conn, record_dir): a prefix with an in-process executor recording every run."""
+    prefix = f"lrweb:{uuid.uuid4().hex[:10]}:"
+    conn = open_conn(web_redis_dir, prefix)
+    record_dir = tmp_path_factory.mktemp("recordings")
+
+    def make() -> CellParts:
+        ex = default_executor(None)
+        return CellParts(ex, cell_views(ex), ex.cell.close)
+
+    inproc = InProcessExecutor(conn, make, record_dir=record_dir, record_format="gif", frame_hz=8)
+    inproc.start()
+    yield conn, record_dir
+    inproc.stop()
+    delete_prefix(conn)
+    conn.close()
+
+
+def make_client(conn, record_dir=None, token=None, loopback=True) -> TestClient:
+    settings = Settings(
+        planners={"rules": lambda: default_planner(None)},
+        token=token,
+        loopback=loopback,
+        recording_dirs=(record_dir,) if record_dir else (),
+    )
+    return TestClient(create_app(conn, settings), base_url="http://127.0.0.1:8765")
+
+
+@pytest.fixture(scope="module")
+def api(cell_bus) -> TestClient:
+    conn, record_dir = cell_bus
+    return make_client(conn, record_dir)
+
+
+def gif_frames(data: bytes) -> tuple[int, int]:
+    """(frames, total duration in ms) of a GIF."""
+    with Image.open(io.BytesIO(data)) as im:
+        total = 0
+        for i in range(im.n_frames):
+            im.seek(i)
+            total += im.info["duration"]
+        return im.n_frames, total
+
+
+def preview(api: TestClient, **body):
+    return api.post("/api/preview", json=body)
+
+
+def run_job(api: TestClient, conn, instruction: str) -> tuple[str, dict]:
+    r = preview(api, instruction=instruction)
+    assert r.status_code == 200, r.text
+    assert r.json()["executable"], r.json()
+    r = api.post("/api/execute", json={"preview": r.json()["preview"]})
+    assert r.status_code == 200, r.text
+    job = r.json()["job"]
+    return job, bus.wait_record(conn, job, timeout=120)
+
+
+# --- reading ----------------------------------------------------------------------------
+
+
+def test_page_and_static_files_are_served(api):
+    page = api.get("/")
+    assert page.status_code == 200
+    assert 'id="instruction"' in page.text
+    assert "innerHTML" not in api.get("/static/app.js").text
+    assert api.get("/static/style.css").status_code == 200
+    assert "script-src 'self'" in page.headers["content-security-policy"]
+
+
+def test_info_lists_planners_views_and_limits(api):
+    info = api.get("/api/info").json()
+    assert info["planners"] == ["rules"]
+    assert info["views"] == ["overhead", "perspective"]
+    assert info["limits"]["instruction_chars"] == MAX_INSTRUCTION_CHARS
+
+
+def test_preview_shows_program_plan_verdict_and_prediction_and_moves_nothing(api, cell_bus):
+    conn, _ = cell_bus
+    records_before = len(bus.records(conn))
+    r = preview(api, instruction=GOOD, planner="rules")
+    assert r.status_code == 200
+    p = r.json()
+    assert p["executable"] and not p["refused"]
+    assert p["program"]["steps"][0]["op"] == "move"
+    assert [s["behaviour"] for s in p["plan"]["children"]][-2:] == ["PickUpCube", "PlaceCube"]
+    assert p["steps"][-1] == "4 PlaceCube(target_loc=red plane)"
+    assert p["validation"]["ok"] is True
+    assert p["validation"]["predicted_final"]["red plane"][-1] == "green"
+    assert len(bus.records(conn)) == records_before  # nothing was queued
+    assert bus.current(conn) is None
+
+
+def test_refusal_preview_cannot_be_executed(api):
+    p = preview(api, instruction="make me a sandwich").json()
+    assert p["refused"] and not p["executable"]
+    r = api.post("/api/execute", json={"preview": p["preview"]})
+    assert r.status_code == 422
+    assert "nothing to execute" in r.json()["error"]
+
+
+@pytest.mark.parametrize(
+    ("body", "status", "words"),
+    [
+        ({"instruction": "x" * (MAX_INSTRUCTION_CHARS + 1)}, 422, "at most 2000"),
+        ({"instruction": "   "}, 422, "empty"),
+        ({"instruction": 42}, 422, "must be a string"),
+        ({"instruction": "stack\x00it"}, 422, "control characters"),
+        ({"instruction": GOOD, "planner": "gpt-9"}, 422, "the planners are: rules"),
+        ({"plan": "{not json"}, 422, "malformed plan: the plan is not valid JSON"),
+        ({"plan": [1, 2]}, 422, "malformed plan"),
+        ({"plan": {"children": [{"behaviour": "Dance"}]}}, 422, "Dance"),
+        ({"plan": {"children": []}}, 422, "malformed plan"),
+    ],
+)
+def test_bad_previews_get_a_clear_error(api, body, status, words):
+    r = preview(api, **body)
+    assert r.status_code == status, r.text
+    assert words in r.json()["error"]
+
+
+def test_bad_request_bodies(api):
+    deep = b'{"plan": ' + b"[" * 100 + b"]" * 100 + b"}"
+    cases = [
+        (b"not json", "application/json", 400, "not valid JSON"),
+        (b"[1, 2]", "application/json", 400, "JSON object"),
+        (deep, "application/json", 400, "nests deeper"),
+        (b'{"instruction": 1' + b"0" * 50 + b"}", "application/json", 400, "digits"),
+        (b"\xff\xfe", "application/json", 400, "UTF-8"),
+        (b'{"instruction": "hi"}', "text/plain", 415, "JSON"),
+        (b'{"instruction": "' + b"a" * 300_000 + b'"}', "application/json", 413, "limit"),
+    ]
+    for raw, ctype, status, words in cases:
+        r = api.post("/api/preview", content=raw, headers={"Content-Type": ctype})
+        assert r.status_code == status, (raw[:30], r.text)
+        assert words in r.json()["error"]
+
+
+def test_cross_origin_posts_and_foreign_hosts_are_refused(api):
+    r = api.post(
+        "/api/preview", json={"instruction": GOOD}, headers={"Origin": "http://evil.example"}
+    )
+    assert r.status_code == 403
+    r = api.get("/api/info", headers={"Host": "evil.example:8765"})
+    assert r.status_code == 403
+    assert "loopback" in r.json()["error"]
+
+
+def test_a_hand_written_plan_is_checked_and_an_impossible_one_is_not_executable(api):
+    ok = preview(
+        api,
+        plan=json.dumps(
+            {
+                "children": [
+                    {"behaviour": "TargetedSearch", "target_color": "blue", "zone": "right"},
+                    {"behaviour": "PickUpCube"},
+                    {"behaviour": "PlaceCube", "target_loc": "storage area"},
+                ]
+            }
+        ),
+    ).json()
+    assert ok["planner"]["name"] == "manual" and ok["executable"]
+    bad = preview(
+        api,
+        plan={
+            "children": [
+                {"behaviour": "TargetedSearch", "target_color": "blue", "zone": "top"},
+                {"behaviour": "PickUpCube"},
+                {"behaviour": "PlaceCube", "target_loc": "storage area"},
+            ]
+        },
+    ).json()
+    assert not bad["executable"]
+    assert bad["validation"]["errors"][0]["step"] == 1
+    r = api.post("/api/execute", json={"preview": bad["preview"]})
+    assert r.status_code == 422
+
+
+def test_execute_needs_a_known_preview(api):
+    assert api.post("/api/execute", json={"preview": "nope"}).status_code == 422
+    r = api.post("/api/execute", json={"preview": "1700000000000-0123456789"})
+    assert r.status_code == 404
+    assert "preview again" in r.json()["error"]
+
+
+# --- running ----------------------------------------------------------------------------
+
+
+def test_preview_then_execute_runs_exactly_the_previewed_plan(api, cell_bus):
+    conn, _ = cell_bus
+    p = preview(api, instruction=GOOD).json()
+    job = api.post("/api/execute", json={"preview": p["preview"]}).json()["job"]
+    again = api.post("/api/execute", json={"preview": p["preview"]})
+    assert again.status_code == 409  # one preview, one execution
+    record = bus.wait_record(conn, job, timeout=120)
+    assert record["status"] == "succeeded"
+    assert record["plan"] == p["plan"]
+    assert record["planner"]["name"] == "rules"
+    assert record["moves"][0]["to"] == "red plane"
+
+    assert api.get(f"/api/jobs/{job}").json()["status"] == "succeeded"
+    full = api.get(f"/api/records/{job}").json()
+    assert full["instruction"] == GOOD
+    rows = api.get("/api/records?count=5").json()
+    assert rows[0]["id"] == job and rows[0]["status"] == "succeeded" and rows[0]["recording"]
+    moves = api.get("/api/moves?count=5").json()
+    assert moves[-1]["id"] == job and moves[-1]["to"] == "red plane"
+    live = api.get("/api/live").json()
+    assert live["tree"]["id"] == job
+    assert {n["status"] for n in live["tree"]["nodes"]} == {"SUCCESS"}
+    assert [e["type"] for e in live["events"] if e["job"] == job][-1] == "plan_ended"
+    scene = api.get("/api/scene").json()
+    assert "green" in scene["final"]["red plane"]
+
+    # the run's recording (GIF) is linked and decodes; frames as the sim clock passed
+    gif = api.get(f"/api/records/{job}/recording")
+    assert gif.status_code == 200 and gif.headers["content-type"] == "image/gif"
+    frames, total_ms = gif_frames(gif.content)
+    assert record["recording"]["frames"] > 10
+    # identical consecutive frames are merged into one longer one: the duration keeps the count
+    assert frames <= record["recording"]["frames"]
+    assert total_ms == record["recording"]["frames"] * 100
+
+    # a frame was published after the run, so an idle dashboard shows the cell
+    img = api.get("/api/camera/perspective")
+    assert img.status_code == 200 and img.headers["content-type"] == "image/jpeg"
+    assert iio.imread(img.content, extension=".jpg").shape == (240, 320, 3)
+    assert iio.imread(api.get("/api/camera/overhead").content, extension=".jpg").shape[:2] == (
+        240,
+        240,
+    )
+
+
+def test_a_preview_taken_before_another_run_ended_is_refused(api, cell_bus):
+    conn, _ = cell_bus
+    stale = preview(api, instruction="Pick up blue cube and place it on green plane").json()
+    run_job(api, conn, "Pick up red cube and place it on blue plane")
+    r = api.post("/api/execute", json={"preview": stale["preview"]})
+    assert r.status_code == 409
+    assert "preview again" in r.json()["error"]
+
+
+def test_stop_with_nothing_running_and_bad_job_ids(api):
+    assert api.post("/api/stop", json={}).json() == {"job": None}
+    assert api.post("/api/stop", json={"job": "../etc"}).status_code == 422
+    assert api.get("/api/records/..%2Fx").status_code in (404, 422)
+    assert api.get("/api/records/1700000000000-0123456789").status_code == 404
+    assert api.get("/api/jobs/1700000000000-0123456789").status_code == 404
+    assert api.get("/api/live?after=DROP").status_code == 422
+    assert api.get("/api/records?count=100000").status_code == 422
+    assert api.get("/api/moves?count=0").status_code == 422
+    r = api.get("/api/camera/selfie")
+    assert r.status_code == 404 and "the views are: overhead, perspective" in r.json()["error"]
+
+
+def test_recordings_outside_the_served_directory_are_not_served(cell_bus, tmp_path):
+    conn, _ = cell_bus
+    other = make_client(conn, record_dir=tmp_path)  # serves another directory
+    job = bus.records(conn, count=1)[0]
+    rows = other.get("/api/records?count=1").json()
+    assert rows
+    r = other.get(f"/api/records/{rows[0]['id']}/recording")
+    assert r.status_code == 404 and "--record-dir" in r.json()["error"]
+    assert job  # the record itself is still readable
+    assert other.get(f"/api/records/{rows[0]['id']}").status_code == 200
+
+
+def test_a_dashboard_without_frames_says_so(web_redis_dir, fresh_prefix):
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    try:
+        api = make_client(conn)
+        r = api.get("/api/camera/overhead")
+        assert r.status_code == 404 and "no overhead frame yet" in r.json()["error"]
+        assert api.get("/api/live?watch=1").json()["cameras"] == {}
+        assert conn.client.exists(conn.keys.camera_watch)  # the executor would now render
+    finally:
+        delete_prefix(conn)
+        conn.close()
+
+
+# --- the token ----------------------------------------------------------------------------
+
+
+def test_token_is_required_on_every_request(web_redis_dir, fresh_prefix):
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    try:
+        api = make_client(conn, token=TOKEN, loopback=False)
+        for path in ("/", "/api/info", "/static/app.js", "/api/camera/overhead"):
+            r = api.get(path, headers={"Host": "cell.example:8765"})
+            assert r.status_code == 401, path
+            assert "token" in r.json()["error"]
+        wrong = api.get("/api/info", headers={"Authorization": "Bearer nope"})
+        assert wrong.status_code == 401 and "wrong token" in wrong.json()["error"]
+        post = api.post("/api/preview", json={"instruction": GOOD})
+        assert post.status_code == 401
+        ok = api.get("/api/info", headers={"Authorization": f"Bearer {TOKEN}"})
+        assert ok.status_code == 200
+        # the page's URL carries the token once; the browser keeps it as a cookie
+        page = api.get(f"/?token={TOKEN}")
+        assert page.status_code == 200
+        assert "httponly" in page.headers["set-cookie"].lower()
+        assert api.get("/api/info").status_code == 200
+        api.cookies.clear()
+        assert api.get(f"/?token={TOKEN}x").status_code == 401
+    finally:
+        delete_prefix(conn)
+        conn.close()
