@@ -141,6 +141,24 @@ class LooseCubeRecord:
 
 
 @dataclass
+class RecordingRecord:
+    """A video of the execution (``langrobot run --record``, ``langrobot serve --record-dir``)."""
+
+    __pydantic_config__ = _CONFIG
+
+    file: str
+    """Path of the MP4 or GIF file, as the recording process saw it."""
+    format: Literal["mp4", "gif"]
+    """The file's format."""
+    view: str
+    """Which view of the cell was recorded (``perspective`` or ``overhead``)."""
+    fps: float
+    """Frames per simulated second."""
+    frames: int
+    """Frames sampled: ``floor(sim_seconds * fps) + 1`` (a GIF merges repeated ones)."""
+
+
+@dataclass
 class RunRecord:
     """One execution's record: what was asked, planned, done, and where the cubes ended.
 
@@ -190,6 +208,8 @@ class RunRecord:
     bus: JSON | None = None
     """Set by the Redis services: job ``id``, ``source``, ``executor``, ``seconds`` and,
     for an interrupted plan, ``interrupted``."""
+    recording: RecordingRecord | None = None
+    """The execution's video, when one was recorded."""
 
     # --- building ------------------------------------------------------------------
 

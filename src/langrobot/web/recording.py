@@ -24,6 +24,7 @@ import numpy as np
 
 from langrobot.bus.frames import FrameSource, chain_hooks
 from langrobot.errors import LangrobotError
+from langrobot.record import conform
 from langrobot.runtime import JSON, ExecutionHooks, PlanExecutor, PlanResult
 
 log = logging.getLogger(__name__)
@@ -256,7 +257,7 @@ class RecordingExecutor:
         record = dict(record)
         record["recording"] = info
         self.last = info
-        return record
+        return conform(record)
 
     def scene_map(self) -> JSON:
         return self.inner.scene_map()
