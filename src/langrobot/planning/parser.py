@@ -40,6 +40,7 @@ from langrobot.planning.parser_terms import SKILL_SUMMARY, not_understood, refus
 from langrobot.planning.program import (
     TaskProgram,
 )
+from langrobot.planning.suggest import close_wording
 from langrobot.planning.typos import Correction, correct_tokens, suggestion
 from langrobot.world.locations import Color, plate_for
 from langrobot.world.state import WorldState
@@ -202,6 +203,15 @@ def clauses_of_tokens(tokens: list[Token]) -> list[Clause]:
         hint = ""
         if stop is not None and stop.kind != Kind.PUNCT and stop.index > at.index:
             hint = f"; it got as far as {stop.text!r}"
+        # the words from a little before the point where it got stuck to the sentence's end
+        lead = at.index
+        while lead > 0 and at.index - lead < 3 and tokens[lead - 1].text not in (".", ";", ":"):
+            lead -= 1
+        rest = tokens[lead:]
+        cut = next((k for k, t in enumerate(rest) if t.text == "." and k > 0), len(rest))
+        close = close_wording(" ".join(t.text for t in rest[:cut]))
+        if close is not None:
+            hint += f"; a close wording it understands: {close!r}"
         raise not_understood(
             f"could not understand the instruction from {near!r} on "
             f"(no rule of the offline grammar accounts for these words{hint})"
