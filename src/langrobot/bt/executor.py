@@ -264,12 +264,16 @@ class SimExecutor:
             self.last_tree = root
             tick = 0
             stopped = False
+            stopped_before: int | None = None
             while True:
                 if hooks.should_stop():
                     stopped = True
                     break
-                root.tick_once()
+                stopped_before = _tick_until_stop(root, hooks)
                 tick += 1
+                if stopped_before is not None:
+                    stopped = True
+                    break
                 try:
                     hooks.on_tick(
                         {"tick": tick, "nodes": node_statuses(root), "blackboard": bb.snapshot()}
@@ -296,7 +300,11 @@ class SimExecutor:
                 if running is not None:
                     execution["failed_behaviour"] = running.skill_name
                     execution["failed_step"] = running.index
-                if stopped:
+                if stopped_before is not None:
+                    execution["failed_step"] = stopped_before
+                    execution["failed_behaviour"] = skills[stopped_before - 1].skill_name
+                    record["message"] = f"stopped before step {skills[stopped_before - 1].name}"
+                elif stopped:
                     record["message"] = (
                         f"stopped during step {running.name}"
                         if running is not None
@@ -434,6 +442,24 @@ class SimExecutor:
             _write_json(self.scene_map_path, self.scene_map())
         if self.history_path is not None:
             _write_json(self.history_path, self.history)
+
+
+def _tick_until_stop(root: py_trees.behaviour.Behaviour, hooks: ExecutionHooks) -> int | None:
+    """One tick of ``root``, polling ``hooks.should_stop()`` after every step that ends in
+    SUCCESS within the tick (a Sequence runs on to the next step in the same tick, so a
+    plan of steps that take no time would otherwise finish within one tick, never asking).
+
+    Returns the 1-based index of the step that was not started because a stop was
+    asked, or None when the tick ran to its end."""
+    children = list(getattr(root, "children", []))
+    ticking = root.tick()
+    for node in ticking:
+        if node in children and node.status == Status.SUCCESS:
+            index = children.index(node)
+            if index + 1 < len(children) and hooks.should_stop():
+                ticking.close()  # the remaining steps are not started
+                return index + 2
+    return None
 
 
 def _write_json(path: Path, data: Any) -> None:

@@ -7,13 +7,17 @@ the predicted final state and moves are exactly what the model says the plan doe
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from typing import Any
 
+from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError, JsonLimits, loads_json
 from langrobot.plans.registry import Registry, load_registry, schema_error
 from langrobot.world.effects import FailureReason, SkillFailure, apply_step
 from langrobot.world.state import WorldState
+
+MAX_PLAN_STEPS = 500
+"""The most steps a plan may have. The longest thesis plan has 31 (sorting six cubes
+with stacking sequences); a plan longer than this is rejected before it runs."""
 
 
 @dataclass(frozen=True)
@@ -68,18 +72,15 @@ class ValidationResult:
         return out
 
 
-def parse_plan(text: str | bytes | dict) -> dict[str, Any]:
-    """Parse a plan's JSON text (or pass a dict through); raises ValueError with a clear message."""
+def parse_plan(text: str | bytes | dict, limits: JsonLimits = DEFAULT_LIMITS) -> dict[str, Any]:
+    """Parse a plan's JSON text (or pass a dict through) under ``limits`` (size, nesting
+    depth, number length; see :mod:`langrobot.plans.limits`); raises ValueError
+    (:class:`~langrobot.plans.limits.InputLimitError`) with a clear message."""
     if isinstance(text, dict):
         return text
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ValueError(
-            f"the plan is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
-        ) from None
+    data = loads_json(text, limits, what="the plan")
     if not isinstance(data, dict):
-        raise ValueError('a plan is a JSON object: {"children": [...]} or {"warning": "..."}')
+        raise InputLimitError('a plan is a JSON object: {"children": [...]} or {"warning": "..."}')
     return data
 
 
@@ -106,6 +107,14 @@ def _structure_errors(plan: Any, registry: Registry) -> list[StepError]:
     children = plan["children"]
     if not isinstance(children, list) or not children:
         return [StepError(None, None, "'children' must be a non-empty list of steps")]
+    if len(children) > MAX_PLAN_STEPS:
+        return [
+            StepError(
+                None,
+                None,
+                f"the plan has {len(children):,} steps; at most {MAX_PLAN_STEPS} are allowed",
+            )
+        ]
     errors: list[StepError] = []
     for i, step in enumerate(children, start=1):
         if not isinstance(step, dict) or "behaviour" not in step:
