@@ -68,8 +68,9 @@ def test_refusal_produces_rejected_record_and_moves_nothing(conn, services):
 
 
 def test_bad_behaviour_is_rejected(conn, services):
-    _, executor = services(conn)
+    planner, executor = services(conn)
     job = client.submit_plan(conn, {"children": [{"behaviour": "FlyAway"}]})
+    assert planner.run_once() == 1  # forwarded in submission order, unplanned
     executor.run_once()
     record = client.get_record(conn, job)
     assert record["status"] == "rejected"
@@ -82,8 +83,9 @@ def plan_starts(conn, job):
 
 
 def test_a_plan_is_never_executed_twice(conn, services):
-    _, executor = services(conn)
+    planner, executor = services(conn)
     job = client.submit_plan(conn, move_plan(("green", "red")))
+    planner.run_once()
     executor.run_once()
     moves = client.moves(conn)
     assert len(moves) == 1
@@ -102,10 +104,11 @@ def test_a_plan_is_never_executed_twice(conn, services):
 def test_pending_plan_with_running_marker_is_reported_interrupted(conn, services):
     """What a restarted executor finds after being killed mid-plan (see also the
     SIGKILL test in test_bus_processes.py)."""
-    _, first = services(conn)
+    planner, first = services(conn)
     first.start()
     job = client.submit_plan(conn, move_plan(("green", "red")))
     nxt = client.submit_plan(conn, move_plan(("blue", "green")))
+    assert planner.run_once() == 1 and planner.run_once() == 1  # plans are not held back
     # deliver the plan to the first executor and mark it running, then "die"
     conn.client.xreadgroup(EXECUTOR_GROUP, "executor", {conn.keys.plans: ">"}, count=1)
     conn.client.set(conn.keys.running(job), json.dumps({"executor": "executor", "pid": 1}))
@@ -123,8 +126,9 @@ def test_pending_plan_with_running_marker_is_reported_interrupted(conn, services
 
 
 def test_stop_halts_the_running_plan_at_the_next_step(conn, services):
-    _, executor = services(conn)
+    planner, executor = services(conn)
     job = client.submit_plan(conn, LONG_PLAN)
+    planner.run_once()
     done = threading.Event()
     t = threading.Thread(target=lambda: (executor.run_once(), done.set()))
     t.start()
@@ -162,13 +166,18 @@ def test_planner_waits_for_executor_unless_plan_ahead(conn, services, make_plann
     planner, executor = services(conn)
     ahead = PlannerService(conn, make_planner(), name="ahead", block_ms=0, plan_ahead=True)
     a = client.submit(conn, GOOD.format("red", "blue"))
-    b = client.submit(conn, GOOD.format("green", "blue"))  # planned on the old map: other cube
+    b = client.submit(conn, GOOD.format("green", "blue"))
     assert planner.run_once() == 1
-    assert planner.run_once() == 0
-    assert ahead.run_once() == 1  # plans b although a is not executed yet
-    assert executor.run_once() == 1 and executor.run_once() == 1
+    assert planner.run_once() == 0  # b waits until a has run: it is planned on a's result
+    assert executor.run_once() == 1
+    assert planner.run_once() == 1 and executor.run_once() == 1
     assert client.get_record(conn, a)["status"] == "succeeded"
     assert client.get_record(conn, b)["status"] == "succeeded"
+    c = client.submit(conn, GOOD.format("red", "green"))
+    d = client.submit(conn, GOOD.format("blue", "red"))
+    assert ahead.run_once() == 1 and ahead.run_once() == 1  # both before either runs
+    assert executor.run_once() == 1 and executor.run_once() == 1
+    assert [r["bus"]["id"] for r in client.records(conn)] == [a, b, c, d]
     executor.close()
 
 
@@ -207,7 +216,9 @@ def test_in_process_runner_goes_through_the_streams(conn, make_planner, make_exe
     job = record["bus"]["id"]
     assert conn.client.hget(conn.keys.job(job), "status") == "succeeded"
     assert [r["bus"]["id"] for r in client.records(conn)] == [job]
-    assert conn.client.xlen(conn.keys.instructions) == 1  # it went through the stream
+    # it went through the stream (handled entries are deleted from it)
+    assert conn.client.xinfo_stream(conn.keys.instructions)["last-generated-id"] != "0-0"
+    assert conn.client.xlen(conn.keys.instructions) == 0
     assert conn.client.get(conn.keys.executor_lock) is None  # released at the end
     with InProcessBus(conn, make_planner(), make_executor()) as bus:
         a, b = bus.submit(GOOD.format("red", "blue")), bus.submit("nonsense")

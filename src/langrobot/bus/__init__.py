@@ -14,11 +14,17 @@ from langrobot.bus.client import (
 from langrobot.bus.connection import BusConfig, Connection, EmbeddedServer, connect
 from langrobot.bus.inprocess import InProcessBus, run_instruction
 from langrobot.bus.keys import Keys
-from langrobot.bus.services import ExecutorService, JsonCommandsBridge, PlannerService
+from langrobot.bus.services import (
+    CellBusyError,
+    ExecutorService,
+    JsonCommandsBridge,
+    PlannerService,
+)
 
 __all__ = [
     "BusConfig",
     "BusTimeout",
+    "CellBusyError",
     "Connection",
     "EmbeddedServer",
     "ExecutorService",

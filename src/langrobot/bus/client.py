@@ -14,6 +14,7 @@ from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
 from langrobot.bus.services import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
+from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError
 from langrobot.runtime import HISTORY_LIMIT, JSON, PlanResult
 
 T = TypeVar("T")
@@ -66,20 +67,29 @@ def submit(conn: Connection, instruction: str, *, client: str | None = None) -> 
 
 
 def submit_plan(conn: Connection, plan: JSON | str, *, instruction: str | None = None) -> str:
-    """Queue a plan JSON for the executor directly (the durable form of publishing on
-    ``json_commands``); it is validated by the executor like any other."""
+    """Queue a plan JSON (the durable form of publishing on ``json_commands``); it is
+    validated by the executor like any other.
+
+    It joins the same queue as instructions, so jobs execute in submission order
+    whatever their kind: the planner forwards it to the executor unplanned. Text
+    larger than the plan size limit is refused here (:class:`InputLimitError`)."""
     job_id = m.new_id()
     raw = plan if isinstance(plan, str) else m.dumps(plan)
+    size = len(raw.encode("utf-8", "surrogateescape"))
+    if size > DEFAULT_LIMITS.max_bytes:
+        raise InputLimitError(
+            f"the plan is {size:,} bytes; at most {DEFAULT_LIMITS.max_bytes:,} bytes are allowed"
+        )
     job = {
         "status": m.JobStatus.QUEUED.value,
         "source": m.Source.PLAN.value,
         "submitted_at": f"{time.time():.6f}",
     }
     entry = {
-        "source": m.Source.PLAN.value,
+        "kind": m.Source.PLAN.value,
         "data": m.dumps({"raw": raw, "instruction": instruction}),
     }
-    _retrying(conn, lambda: _enqueue(conn, conn.keys.plans, job_id, job, entry))
+    _retrying(conn, lambda: _enqueue(conn, conn.keys.instructions, job_id, job, entry))
     return job_id
 
 
@@ -110,7 +120,7 @@ def wait_record(conn: Connection, job_id: str, timeout: float | None = None) -> 
             delay = 0.05
         except CONNECTION_ERRORS:
             if deadline is not None and time.monotonic() >= deadline:
-                raise BusError(f"Redis at {conn.display_url} went away while waiting") from None
+                raise BusError(f"{conn.where} went away while waiting") from None
             time.sleep(delay)
             delay = min(delay * 2, 2.0)
             with contextlib.suppress(CONNECTION_ERRORS):

@@ -69,6 +69,12 @@ CONNECTION_ERRORS: tuple[type[BaseException], ...] = (
 
 _CLIENT_NAME_PREFIX = "langrobot-"
 
+LOADING_TIMEOUT_S = 60.0
+"""How long :meth:`Connection.open` waits while Redis is loading its data from disk."""
+AOF_REWRITE_MIN_BYTES = 4 << 20
+"""The embedded server rewrites its append-only file at start-up once the file is
+larger than this and more than twice the data it holds."""
+
 
 def default_redis_dir() -> Path:
     """Where the embedded server keeps its data: ``$LANGROBOT_REDIS_DIR``, else
@@ -179,17 +185,67 @@ class EmbeddedServer:
             "timeout": "0",
         }
         out = [f'{k} "{v}"' for k, v in lines.items()]
-        out += ["save 900 1", "save 300 100", "save 60 10000"]
+        out += [
+            "save 900 1",
+            "save 300 100",
+            "save 60 10000",
+            # rewrite the AOF while it runs, too (a compact RDB preamble + the tail)
+            "aof-use-rdb-preamble yes",
+            "auto-aof-rewrite-percentage 100",
+            "auto-aof-rewrite-min-size 16mb",
+        ]
         return "\n".join(out) + "\n"
 
-    def ensure_running(self, timeout: float = 15.0) -> None:
-        """Start the server unless it already runs (safe between processes)."""
+    def ensure_running(self, timeout: float = 15.0) -> bool:
+        """Start the server unless it already runs (safe between processes); True when
+        this call started it."""
         if self.is_running():
-            return
+            return False
         with self.lock():
             if self.is_running():
-                return
+                return False
             self._start(timeout)
+            return True
+
+    def compact(self, client: redis.Redis) -> bool:
+        """Rewrite the append-only file in the background when it has grown well beyond
+        the data it holds (Redis's own trigger only counts growth since start-up, and
+        short-lived servers never reach it). True when a rewrite was started."""
+        try:
+            info = client.info("persistence")
+            memory = client.info("memory")
+            aof = int(info.get("aof_current_size") or 0)
+            data = int(memory.get("used_memory_dataset") or memory.get("used_memory") or 0)
+            if (
+                aof > AOF_REWRITE_MIN_BYTES
+                and aof > 2 * data
+                and not info.get("aof_rewrite_in_progress")
+            ):
+                client.bgrewriteaof()
+                log.info("embedded Redis: rewriting its %d-byte append-only file", aof)
+                return True
+        except (*CONNECTION_ERRORS, redis.RedisError) as exc:
+            log.debug("embedded Redis: no AOF rewrite: %s", exc)
+        return False
+
+    def kill(self) -> None:
+        """Stop the server without saving (it is loading, or it failed): its files stay."""
+        client = redis.Redis(
+            unix_socket_path=self.socket_path, socket_connect_timeout=1, retry=Retry(NoBackoff(), 0)
+        )
+        try:
+            client.execute_command("SHUTDOWN", "NOSAVE")
+        except (*CONNECTION_ERRORS, redis.RedisError):
+            pass
+        finally:
+            client.close()
+        with contextlib.suppress(OSError, ValueError):
+            pid = int(self.pidfile.read_text().strip())
+            deadline = time.monotonic() + 5
+            while time.monotonic() < deadline and _alive(pid):
+                time.sleep(0.02)
+            if _alive(pid):
+                os.kill(pid, 9)
 
     def _start(self, timeout: float) -> None:
         self.directory.mkdir(parents=True, exist_ok=True)
@@ -232,6 +288,16 @@ class EmbeddedServer:
             log.warning("embedded Redis did not shut down: %s", exc)
         finally:
             client.close()
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 @dataclass(frozen=True)
@@ -287,6 +353,15 @@ class Connection:
         self._lock = threading.Lock()
         self._closed = False
         self.client: redis.Redis = self._make_client()
+        self._binary: redis.Redis | None = None
+
+    @property
+    def binary_client(self) -> redis.Redis:
+        """A client that returns bytes (for payloads from outside, e.g. ``json_commands``)."""
+        with self._lock:
+            if self._binary is None:
+                self._binary = self._client(decode_responses=False)
+            return self._binary
 
     @property
     def prefix(self) -> str:
@@ -299,9 +374,25 @@ class Connection:
             return f"embedded Redis at {self.url} (data in {self.embedded.directory})"
         return redact(self.url)
 
+    @property
+    def client_name(self) -> str:
+        """``CLIENT SETNAME`` of this connection's sockets."""
+        return self._client_name
+
+    @property
+    def where(self) -> str:
+        """The server as a message names it: ``Redis at URL`` or ``the embedded Redis at ...``."""
+        return f"the {self.display_url}" if self.embedded else f"Redis at {self.display_url}"
+
     def _make_client(self) -> redis.Redis:
+        return self._client(decode_responses=True)
+
+    def _client(self, *, decode_responses: bool) -> redis.Redis:
         kwargs = dict(
-            decode_responses=True,
+            decode_responses=decode_responses,
+            # bytes that are not UTF-8 (written by another tool) must not crash a reader:
+            # they decode to lone surrogates, which the message checks refuse
+            encoding_errors="surrogateescape",
             socket_connect_timeout=5,
             socket_timeout=30,
             health_check_interval=15,
@@ -319,22 +410,52 @@ class Connection:
                 "rediss://... (TLS), unix:///path/to/socket or redis://user:password@host"
             ) from exc
 
-    def open(self) -> Connection:
-        """Start the embedded server if needed and check that Redis answers."""
+    def open(self, loading_timeout: float = LOADING_TIMEOUT_S) -> Connection:
+        """Start the embedded server if needed and check that Redis answers.
+
+        While Redis is loading its data from disk, wait (up to ``loading_timeout``).
+        When this fails, an embedded server this call started is stopped again."""
+        started = False
         try:
             if self.embedded:
-                self.embedded.ensure_running()
-            self.client.ping()
-        except BusError:
-            raise
-        except redis.AuthenticationError as exc:
-            raise BusError(f"Redis at {self.display_url} refused the credentials: {exc}") from exc
-        except (*CONNECTION_ERRORS, redis.RedisError) as exc:
-            raise BusError(
-                f"cannot reach Redis at {self.display_url}: {exc}; start a Redis server there, "
-                f"or unset --redis-url/{ENV_URL} to use the embedded one"
-            ) from exc
+                started = self.embedded.ensure_running()
+            self._ping_when_loaded(loading_timeout)
+            if started:
+                self.embedded.compact(self.client)  # type: ignore[union-attr]
+        except BaseException as exc:
+            self.client.close()
+            if started:
+                self.embedded.kill()  # type: ignore[union-attr]
+            if isinstance(exc, BusError | KeyboardInterrupt) or not isinstance(exc, Exception):
+                raise
+            raise self._unreachable(exc) from exc
         return self
+
+    def _ping_when_loaded(self, timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        while True:
+            try:
+                self.client.ping()
+                return
+            except redis.BusyLoadingError as exc:
+                if time.monotonic() >= deadline:
+                    raise BusError(
+                        f"{self.where} is still loading its data after "
+                        f"{timeout:.0f} s; try again when it has finished"
+                    ) from exc
+                time.sleep(0.05)
+
+    def _unreachable(self, exc: BaseException) -> BusError:
+        if isinstance(exc, redis.AuthenticationError):
+            return BusError(f"{self.where} refused the credentials: {exc}")
+        if self.embedded:
+            return BusError(
+                f"cannot reach {self.where}: {exc}; see its log {self.embedded.logfile}"
+            )
+        return BusError(
+            f"cannot reach Redis at {self.display_url}: {exc}; start a Redis server there, "
+            f"or unset --redis-url/{ENV_URL} to use the embedded one"
+        )
 
     def reconnect(self) -> None:
         """After a connection error: drop pooled sockets, restart the embedded server if
@@ -343,6 +464,8 @@ class Connection:
         Only idle pooled sockets are dropped: sockets other threads are using fail
         (and are dropped) in those threads."""
         self.client.connection_pool.disconnect(inuse_connections=False)
+        if self._binary is not None:
+            self._binary.connection_pool.disconnect(inuse_connections=False)
         if self.embedded and not self.embedded.is_running():
             try:
                 self.embedded.ensure_running()
@@ -379,6 +502,8 @@ class Connection:
         finally:
             self.client.connection_pool.disconnect()
             self.client.close()
+            if self._binary is not None:
+                self._binary.close()
 
     def __enter__(self) -> Connection:
         return self

@@ -20,6 +20,8 @@ import threading
 import time
 from typing import Any
 
+import redis
+
 from langrobot.bus import client
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.services import ExecutorService, PlannerService
@@ -102,11 +104,24 @@ class InProcessBus:
         return self.wait(self.submit(instruction), timeout)
 
     def close(self, timeout: float = 10.0) -> None:
+        """Stop the loops at once: a loop blocked in a Redis read is woken
+        (``CLIENT UNBLOCK``) rather than waited for."""
         self.stop_event.set()
+        deadline = time.monotonic() + timeout
         for t in self._threads:
-            t.join(timeout)
+            while t.is_alive() and time.monotonic() < deadline:
+                self._unblock()  # again, in case the loop blocked after the last call
+                t.join(0.01)
         if not self.executor_thread:
             self.executor.close()
+
+    def _unblock(self) -> None:
+        """Wake this connection's clients blocked in XREADGROUP/XREAD/BLPOP."""
+        c = self.conn.client
+        with contextlib.suppress(*CONNECTION_ERRORS, redis.RedisError):
+            for info in c.client_list():
+                if info.get("name") == self.conn.client_name and "b" in (info.get("flags") or ""):
+                    c.client_unblock(int(info["id"]))
 
     def __enter__(self) -> InProcessBus:
         return self

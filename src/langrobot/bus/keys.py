@@ -43,6 +43,16 @@ class Keys:
     def moves(self) -> str:
         return self._k("moves")
 
+    @property
+    def dead(self) -> str:
+        """Dead-letter stream: messages that crashed a consumer too often (not retried)."""
+        return self._k("dead")
+
+    @property
+    def attempts(self) -> str:
+        """Hash ``<stream>|<entry id>`` -> how often a consumer started handling the entry."""
+        return self._k("attempts")
+
     # per job (one instruction or one published plan)
     def job(self, job_id: str) -> str:
         return self._k(f"job:{job_id}")

@@ -10,6 +10,7 @@ import uuid
 from enum import StrEnum
 from typing import Any
 
+from langrobot.plans.limits import InputLimitError, JsonLimits, loads_json
 from langrobot.record import RunRecord
 from langrobot.runtime import JSON, PlanResult, RefusalKind
 
@@ -42,8 +43,26 @@ class Source(StrEnum):
     """Queued directly as plan JSON (``langrobot submit --plan``)."""
 
 
+SOURCE_LABELS = {
+    Source.INSTRUCTION.value: "plan",
+    Source.JSON_COMMANDS.value: "plan from json_commands",
+    Source.PLAN.value: "plan queued with submit --plan",
+}
+"""How a message names where a plan came from."""
+
+
+def source_label(source: str) -> str:
+    return SOURCE_LABELS.get(source, f"plan from {source}")
+
+
 REFUSAL_PREFIX = "instruction unclear or invalid: "
 INTERRUPTED = "interrupted"
+DEAD_LETTER = "dead_letter"
+"""``failure_reason`` of a message that crashed a consumer too often (moved to ``P dead``)."""
+
+FIELD_LIMITS = JsonLimits(max_bytes=16 << 20, max_depth=64, max_number_chars=64)
+"""Limits on the JSON the services write into stream fields themselves (a plan result
+with its program and validation); outside plan text has the stricter plan limits."""
 
 
 def new_id() -> str:
@@ -66,7 +85,8 @@ def _default(value: Any) -> Any:
 
 
 def loads(text: str | None) -> Any:
-    return None if text is None else json.loads(text)
+    """JSON from a Redis value, under :data:`FIELD_LIMITS` (raises ValueError)."""
+    return None if text is None else loads_json(text, FIELD_LIMITS, what="the message")
 
 
 def refusal(reason: str) -> JSON:
@@ -101,18 +121,19 @@ _FENCE = re.compile(r"^\s*```[a-zA-Z]*\s*\n?(.*?)\n?\s*```\s*$", re.DOTALL)
 
 def parse_plan_text(raw: str) -> tuple[JSON | None, str | None]:
     """Plan JSON as published on ``json_commands`` (an LLM's reply, maybe in a
-    markdown code fence) -> ``(plan, None)`` or ``(None, reason)``."""
-    text = raw.strip()
-    m = _FENCE.match(text)
-    if m:
-        text = m.group(1).strip()
+    markdown code fence) -> ``(plan, None)`` or ``(None, reason)``; parsed under the
+    plan limits (:mod:`langrobot.plans.limits`): never raises."""
+    text = raw.strip() if isinstance(raw, str) else raw
+    if isinstance(text, str):
+        m = _FENCE.match(text) if len(text) < (1 << 20) else None
+        if m:
+            text = m.group(1).strip()
     try:
-        plan = json.loads(text)
-    except json.JSONDecodeError as exc:
-        return (
-            None,
-            f"the plan is not valid JSON ({exc.msg} at line {exc.lineno} column {exc.colno})",
-        )
+        plan = loads_json(text, what="the plan")
+    except InputLimitError as exc:
+        return None, str(exc)
+    except Exception as exc:  # pragma: no cover - anything else is refused as well
+        return None, f"the plan cannot be read: {type(exc).__name__}"
     if not isinstance(plan, dict):
         return None, (
             'the plan must be a JSON object {"children": [...]} or {"warning": ...}, '

@@ -24,6 +24,7 @@ from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.keys import EXECUTOR_GROUP, JSON_COMMANDS, PLANNER_GROUP
 from langrobot.errors import BusError, PlanningError
+from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError, check_instruction, decode_utf8
 from langrobot.runtime import (
     HISTORY_LIMIT,
     JSON,
@@ -35,9 +36,22 @@ from langrobot.runtime import (
 
 log = logging.getLogger(__name__)
 
-EVENTS_MAXLEN = 100_000
-"""The events stream is trimmed (approximately) to this many entries."""
-REPLY_TTL_S = 24 * 3600
+EVENTS_MAXLEN = 20_000
+"""The events stream is trimmed (approximately) to this many entries (about 250 runs)."""
+MOVES_MAXLEN = 10_000
+"""The moves stream is trimmed (approximately) to this many moves."""
+RECORDS_KEEP = 500
+"""Run records kept: the records stream and ``P record:/job:/plan:<id>`` of the newest
+this many jobs; older ones are deleted when a new record is stored."""
+JOB_TTL_S = 30 * 24 * 3600
+"""A finished job's keys (record, job, plan) also expire after 30 days."""
+DEAD_MAXLEN = 1_000
+"""The dead-letter stream is trimmed (approximately) to this many entries."""
+MAX_DELIVERIES = 3
+"""A message whose handling was started this many times without finishing (the
+consumer crashed on it each time) is moved to the dead-letter stream at the next
+delivery instead of being handled again."""
+REPLY_TTL_S = 3600
 STOP_TTL_S = 3600
 
 
@@ -67,6 +81,25 @@ def executor_idle(conn: Connection) -> bool:
     return info["length"] == 0
 
 
+def trim_records(conn: Connection, keep: int = RECORDS_KEEP) -> int:
+    """Keep the newest ``keep`` run records: older entries of the records stream are
+    removed with their jobs' ``P record:``, ``P job:`` and ``P plan:`` keys. Returns how
+    many jobs were removed."""
+    k, c = conn.keys, conn.client
+    excess = int(c.xlen(k.records)) - keep
+    if excess <= 0:
+        return 0
+    old = c.xrange(k.records, count=excess)
+    pipe = c.pipeline(transaction=True)
+    for entry_id, fields in old:
+        job = fields.get("id")
+        if job:
+            pipe.delete(k.record(job), k.job(job), k.plan(job))
+        pipe.xdel(k.records, entry_id)
+    pipe.execute()
+    return len(old)
+
+
 def _entries(
     reply: Any, conn: Connection | None = None, group: str | None = None
 ) -> list[tuple[str, dict[str, str]]]:
@@ -80,6 +113,10 @@ def _entries(
             elif item and conn is not None and group is not None:
                 conn.client.xack(stream, group, item[0])
     return out
+
+
+class CellBusyError(BusError):
+    """Another executor owns the cell of this prefix (one executor per cell)."""
 
 
 class _Service:
@@ -135,6 +172,42 @@ class _Service:
 
     def close(self) -> None:
         pass
+
+    def _attempt(self, stream: str, entry_id: str) -> int:
+        """Count one more start of handling ``entry_id`` (cleared when it is acknowledged)."""
+        return int(self.conn.client.hincrby(self.conn.keys.attempts, f"{stream}|{entry_id}", 1))
+
+    def _done(self, pipe: Any, stream: str, group: str, entry_id: str) -> None:
+        """Acknowledge, delete and forget an entry (in the caller's transaction): a
+        handled entry has nothing left to say, so the queues hold only pending work."""
+        pipe.xack(stream, group, entry_id)
+        pipe.xdel(stream, entry_id)
+        pipe.hdel(self.conn.keys.attempts, f"{stream}|{entry_id}")
+
+    def _dead_letter(
+        self, pipe: Any, stream: str, entry_id: str, fields: dict[str, str], reason: str
+    ) -> None:
+        """Copy an entry to the dead-letter stream ``P dead`` (in the caller's transaction)."""
+        text = m.dumps(fields)
+        if len(text) > 64_000:
+            text = text[:64_000] + "...(truncated)"
+        pipe.xadd(
+            self.conn.keys.dead,
+            {
+                "stream": stream,
+                "entry": entry_id,
+                "id": str(fields.get("id", "")),
+                "consumer": self.name,
+                "reason": reason,
+                "fields": text,
+                "at": f"{time.time():.6f}",
+            },
+            maxlen=DEAD_MAXLEN,
+            approximate=True,
+        )
+        log.error(
+            "%s: moved %s %s to the dead-letter stream: %s", self.name, stream, entry_id, reason
+        )
 
     def _retry(self, what: str, fn: Callable[[], Any]) -> Any:
         """Run ``fn`` until it succeeds (Redis may be restarting); give up only when the
@@ -217,17 +290,18 @@ class PlannerService(_Service):
             self.setup()
         k, c = self.conn.keys, self.conn.client
         c.set(k.planner_alive(self.name), str(os.getpid()), px=max(3 * block, 5000))
-        if not self.plan_ahead and not executor_idle(self.conn):
-            self._wait_for_record(block)
-            return 0
         now = time.monotonic()
         if now - self._last_claim > self.claim_idle_ms / 2000:
             self._last_claim = now
             self._claim_all(k.instructions, PLANNER_GROUP, self.claim_idle_ms)
         entries = self._read(k.instructions, PLANNER_GROUP, block, claim_from_others=False)
+        handled = 0
         for entry_id, fields in entries:
-            self.handle(entry_id, fields)
-        return len(entries)
+            if self.handle(entry_id, fields):
+                handled += 1
+            else:  # it waits for the executor: read it again once a record is stored
+                self._wait_for_record(block)
+        return handled
 
     def _wait_for_record(self, block_ms: int) -> None:
         """Block until a run record is stored (or ``block_ms``), then re-check."""
@@ -238,35 +312,95 @@ class PlannerService(_Service):
             return
         c.xread({k.records: last_id}, count=1, block=block_ms)
 
-    def handle(self, entry_id: str, fields: dict[str, str]) -> None:
+    def handle(self, entry_id: str, fields: dict[str, str]) -> bool:
+        """Plan one queued job (or forward a queued plan); False when it must wait
+        for the executor (the entry stays pending and is read again first)."""
         k, c = self.conn.keys, self.conn.client
         job_id = fields.get("id") or m.new_id()
-        instruction = fields.get("instruction", "")
         if c.exists(k.plan(job_id)):  # planned before a crash, not yet acknowledged
-            c.xack(k.instructions, PLANNER_GROUP, entry_id)
-            return
-        scene = m.loads(c.get(k.scene))
-        history = [
-            {**m.loads(f["move"]), "job": f.get("id")}
-            for _, f in reversed(c.xrevrange(k.moves, count=HISTORY_LIMIT))
-        ]
-        result = self._plan(instruction, scene, history)
+            pipe = c.pipeline(transaction=True)
+            self._done(pipe, k.instructions, PLANNER_GROUP, entry_id)
+            pipe.execute()
+            return True
+        if fields.get("kind") == m.Source.PLAN.value:
+            # a plan queued with submit --plan: forwarded as it is, in submission order;
+            # the executor parses and validates it
+            self._publish(entry_id, job_id, m.Source.PLAN, fields.get("data") or "{}", None)
+            return True
+        if not self.plan_ahead and not executor_idle(self.conn):
+            # a job before this one is still queued or running: plan on the scene it leaves
+            self._recover = True
+            return False
+        attempts = self._attempt(k.instructions, entry_id)
+        instruction = fields.get("instruction", "")
+        dead: str | None = None
+        if attempts > MAX_DELIVERIES:
+            dead = (
+                f"the planner stopped {attempts - 1} times while planning this instruction; "
+                f"it was moved to the dead-letter stream {k.dead!r} and is not planned again"
+            )
+            result = self._refusal(dead, 0.0)
+        else:
+            try:
+                instruction = check_instruction(instruction)
+            except InputLimitError as exc:
+                result = self._refusal(str(exc), 0.0)
+            else:
+                scene = m.loads(c.get(k.scene))
+                history = [
+                    {**m.loads(f["move"]), "job": f.get("id")}
+                    for _, f in reversed(c.xrevrange(k.moves, count=HISTORY_LIMIT))
+                ]
+                result = self._plan(instruction, scene, history)
+        if len(instruction) > 4000:  # an over-long instruction is not copied everywhere
+            instruction = instruction[:4000] + "..."
         payload = {"instruction": instruction, **m.result_to_json(result)}
-        data = m.dumps(payload)
+        self._publish(
+            entry_id,
+            job_id,
+            m.Source.INSTRUCTION,
+            m.dumps(payload),
+            result,
+            dead=(dead, fields) if dead else None,
+        )
+        return True
+
+    def _publish(
+        self,
+        entry_id: str,
+        job_id: str,
+        source: m.Source,
+        data: str,
+        result: PlanResult | None,
+        dead: tuple[str, dict[str, str]] | None = None,
+    ) -> None:
+        """Publish the plan, store ``P plan:<id>`` and acknowledge the job: one transaction."""
+        k, c = self.conn.keys, self.conn.client
         pipe = c.pipeline(transaction=True)
-        pipe.set(k.plan(job_id), data)
-        pipe.xadd(k.plans, {"id": job_id, "source": m.Source.INSTRUCTION.value, "data": data})
-        pipe.hset(
-            k.job(job_id),
-            mapping={
-                "status": m.JobStatus.PLANNED.value,
-                "planned_at": f"{time.time():.6f}",
-                "refused": int(result.refused),
+        pipe.set(k.plan(job_id), data, ex=JOB_TTL_S)
+        pipe.xadd(k.plans, {"id": job_id, "source": source.value, "data": data})
+        job = {"status": m.JobStatus.PLANNED.value, "planned_at": f"{time.time():.6f}"}
+        if result is not None:
+            job["refused"] = int(result.refused)
+        pipe.hset(k.job(job_id), mapping=job)
+        if dead is not None:
+            self._dead_letter(pipe, k.instructions, entry_id, dead[1], dead[0])
+        self._done(pipe, k.instructions, PLANNER_GROUP, entry_id)
+        pipe.execute()
+        what = "forwarded" if result is None else ("refused" if result.refused else "ok")
+        log.info("%s: planned %s (%s)", self.name, job_id, what)
+
+    def _refusal(self, reason: str, seconds: float) -> PlanResult:
+        return PlanResult(
+            plan=m.refusal(reason),
+            planner={"name": type(self.planner).__name__, "model": None},
+            planning={
+                "attempts": 1,
+                "seconds": round(seconds, 6),
+                "prompt_tokens": 0,
+                "completion_tokens": 0,
             },
         )
-        pipe.xack(k.instructions, PLANNER_GROUP, entry_id)
-        pipe.execute()
-        log.info("%s: planned %s (%s)", self.name, job_id, "refused" if result.refused else "ok")
 
     def _plan(self, instruction: str, scene: JSON | None, history: list[JSON]) -> PlanResult:
         t0 = time.perf_counter()
@@ -280,16 +414,7 @@ class PlannerService(_Service):
         except Exception as exc:  # a planner bug must not kill the service
             log.exception("%s: planner raised", self.name)
             reason = f"the planner failed: {type(exc).__name__}: {exc}"
-        return PlanResult(
-            plan=m.refusal(reason),
-            planner={"name": type(self.planner).__name__, "model": None},
-            planning={
-                "attempts": 1,
-                "seconds": round(time.perf_counter() - t0, 6),
-                "prompt_tokens": 0,
-                "completion_tokens": 0,
-            },
-        )
+        return self._refusal(reason, time.perf_counter() - t0)
 
 
 class ExecutorService(_Service):
@@ -405,7 +530,7 @@ class ExecutorService(_Service):
                 except redis.WatchError:
                     continue
             if time.monotonic() >= deadline:
-                raise BusError(
+                raise CellBusyError(
                     f"another executor ({held.get('name')}, pid {held.get('pid')} on "
                     f"{held.get('host')}) owns the cell for prefix {self.conn.prefix!r} at "
                     f"{self.conn.display_url}; stop it, or use another --prefix"
@@ -459,25 +584,54 @@ class ExecutorService(_Service):
         return len(entries)
 
     def handle(self, entry_id: str, fields: dict[str, str]) -> JSON | None:
-        """Execute one plans-stream entry (or report it interrupted); returns the record."""
+        """Execute one plans-stream entry (or report it interrupted); returns the record.
+
+        Nothing in the entry can crash the service: text that cannot be read becomes
+        a ``rejected`` record saying why, and an entry whose handling was started
+        :data:`MAX_DELIVERIES` times before (the process died each time) goes to the
+        dead-letter stream with a ``rejected`` record instead of a fourth try."""
         k, c = self.conn.keys, self.conn.client
-        job_id = fields.get("id") or m.new_id()
+        job_id = str(fields.get("id") or m.new_id())
         if c.exists(k.record(job_id)):  # already done: acknowledge, never run twice
-            c.xack(k.plans, EXECUTOR_GROUP, entry_id)
+            pipe = c.pipeline(transaction=True)
+            self._done(pipe, k.plans, EXECUTOR_GROUP, entry_id)
+            pipe.execute()
             return None
-        source = fields.get("source", m.Source.INSTRUCTION.value)
+        attempts = self._attempt(k.plans, entry_id)
+        source = str(fields.get("source") or m.Source.INSTRUCTION.value)
+        bus = {"id": job_id, "source": source, "executor": self.name}
+        if attempts > MAX_DELIVERIES:
+            reason = (
+                f"the executor stopped {attempts - 1} times while handling this message; "
+                f"it was moved to the dead-letter stream {k.dead!r} and not run"
+            )
+            record = m.bus_record(
+                instruction=None,
+                result=None,
+                plan=None,
+                message=f"rejected: {reason}",
+                failure_reason=m.DEAD_LETTER,
+                status=m.JobStatus.REJECTED.value,
+            )
+            record["bus"] = bus
+            self._finish(entry_id, job_id, record, publish_scene=False, dead=(reason, fields))
+            return record
         try:
-            data = m.loads(fields.get("data")) or {}
+            data = m.loads(fields.get("data"))
         except ValueError:
             data = None
         if not isinstance(data, dict):  # written by hand? treat it as plan text to validate
             data = {"raw": fields.get("data") or ""}
         instruction = data.get("instruction")
+        if not isinstance(instruction, str | None):
+            instruction = None
         result, plan = self._plan_of(source, data)
-        bus = {"id": job_id, "source": source, "executor": self.name}
         running = c.get(k.running(job_id))
         if running is not None:
-            info = m.loads(running) or {}
+            try:
+                info = m.loads(running) or {}
+            except ValueError:
+                info = {}
             log.warning("%s: plan %s was interrupted (%s)", self.name, job_id, info)
             record = m.bus_record(
                 instruction=instruction,
@@ -518,7 +672,7 @@ class ExecutorService(_Service):
         t0 = time.perf_counter()
         try:
             record = self.executor.execute(
-                plan, instruction=instruction, planning=result, hooks=hooks
+                plan, instruction=instruction, planning=result, hooks=hooks.hooks()
             )
         except Exception as exc:
             log.exception("%s: the executor raised on plan %s", self.name, job_id)
@@ -529,19 +683,24 @@ class ExecutorService(_Service):
                 message=f"the executor failed: {type(exc).__name__}: {exc}",
                 failure_reason=f"error: {type(exc).__name__}: {exc}",
             )
+        hooks.flush()
         record = dict(record)
         record["bus"] = {**bus, "seconds": round(time.perf_counter() - t0, 6)}
         self._finish(entry_id, job_id, record, publish_scene=True)
         return record
 
     def _plan_of(self, source: str, data: JSON) -> tuple[PlanResult, JSON]:
-        if "raw" in data:
-            plan, reason = m.parse_plan_text(data.get("raw", ""))
+        if "raw" in data or "error" in data:
+            if data.get("error"):
+                plan, reason = None, str(data["error"])
+            else:
+                raw = data.get("raw")
+                plan, reason = m.parse_plan_text(raw if isinstance(raw, str) else m.dumps(raw))
             if plan is None:
-                plan = m.refusal(f"plan from {JSON_COMMANDS} refused: {reason}")
+                plan = m.refusal(f"{m.source_label(source)} refused: {reason}")
             result = PlanResult(
                 plan=plan,
-                planner={"name": source, "model": None},
+                planner={"name": "manual" if source == m.Source.PLAN else source, "model": None},
                 planning={
                     "attempts": 0,
                     "seconds": 0.0,
@@ -550,65 +709,30 @@ class ExecutorService(_Service):
                 },
             )
             return result, plan
-        result = m.result_from_json(data)
+        try:
+            result = m.result_from_json(data)
+            if not isinstance(result.plan, dict):
+                raise TypeError("the plan is not a JSON object")
+        except Exception as exc:  # a plan result written by hand, malformed
+            plan = m.refusal(
+                f"{m.source_label(source)} refused: the message is not a plan result "
+                f"({type(exc).__name__}: {exc})"
+            )
+            return self._plan_of(source, {"raw": m.dumps(plan)})
         return result, result.plan
 
-    def _hooks(self, job_id: str) -> ExecutionHooks:
-        k, c = self.conn.keys, self.conn.client
-        extra = self.extra_hooks
-        state = {"last_poll": 0.0, "stop": False, "bb": None}
+    def _hooks(self, job_id: str) -> _BusHooks:
+        return _BusHooks(self, job_id)
 
-        def on_event(event: JSON) -> None:
-            if extra:
-                extra.on_event(event)
-            try:
-                c.xadd(
-                    k.events,
-                    {"id": job_id, "type": str(event.get("type", "")), "data": m.dumps(event)},
-                    maxlen=EVENTS_MAXLEN,
-                    approximate=True,
-                )
-            except CONNECTION_ERRORS:
-                self.dropped_events += 1
-
-        def on_tick(tick: JSON) -> None:
-            if extra:
-                extra.on_tick(tick)
-            bb = tick.get("blackboard") or {}
-            bb_json = {str(key): m.dumps(v) for key, v in bb.items()}
-            try:
-                pipe = c.pipeline(transaction=True)
-                if bb_json != state["bb"]:
-                    pipe.delete(k.blackboard)
-                    if bb_json:
-                        pipe.hset(k.blackboard, mapping=bb_json)
-                    state["bb"] = bb_json
-                pipe.set(
-                    k.tree,
-                    m.dumps({"id": job_id, "tick": tick.get("tick"), "nodes": tick.get("nodes")}),
-                )
-                pipe.execute()
-            except CONNECTION_ERRORS:
-                self.dropped_events += 1
-
-        def should_stop() -> bool:
-            if extra and extra.should_stop():
-                return True
-            ev = self._stop_event
-            if self.halt_on_shutdown and ev is not None and ev.is_set():
-                return True
-            if state["stop"]:
-                return True
-            now = time.monotonic()
-            if now - state["last_poll"] >= self.stop_poll_s:
-                state["last_poll"] = now
-                with contextlib.suppress(CONNECTION_ERRORS):
-                    state["stop"] = bool(c.exists(k.stop(job_id)))
-            return state["stop"]
-
-        return ExecutionHooks(on_event=on_event, on_tick=on_tick, should_stop=should_stop)
-
-    def _finish(self, entry_id: str, job_id: str, record: JSON, *, publish_scene: bool) -> None:
+    def _finish(
+        self,
+        entry_id: str,
+        job_id: str,
+        record: JSON,
+        *,
+        publish_scene: bool,
+        dead: tuple[str, dict[str, str]] | None = None,
+    ) -> None:
         k = self.conn.keys
         scene = None
         if publish_scene:
@@ -622,15 +746,21 @@ class ExecutorService(_Service):
         def write() -> None:
             c = self.conn.client
             pipe = c.pipeline(transaction=True)
-            pipe.set(k.record(job_id), text)
+            pipe.set(k.record(job_id), text, ex=JOB_TTL_S)
             pipe.xadd(k.records, {"id": job_id, "status": status, "record": text})
             for move in record.get("moves") or []:
-                pipe.xadd(k.moves, {"id": job_id, "move": m.dumps(move)})
+                pipe.xadd(
+                    k.moves,
+                    {"id": job_id, "move": m.dumps(move)},
+                    maxlen=MOVES_MAXLEN,
+                    approximate=True,
+                )
             if scene is not None:
                 pipe.set(k.scene, m.dumps(scene))
             pipe.delete(k.running(job_id), k.stop(job_id))
             pipe.delete(k.current)
             pipe.hset(k.job(job_id), mapping={"status": status, "ended_at": f"{time.time():.6f}"})
+            pipe.expire(k.job(job_id), JOB_TTL_S)
             pipe.rpush(k.reply(job_id), status)
             pipe.expire(k.reply(job_id), REPLY_TTL_S)
             pipe.xadd(
@@ -639,11 +769,14 @@ class ExecutorService(_Service):
                 maxlen=EVENTS_MAXLEN,
                 approximate=True,
             )
-            pipe.xack(k.plans, EXECUTOR_GROUP, entry_id)
+            if dead is not None:
+                self._dead_letter(pipe, k.plans, entry_id, dead[1], dead[0])
+            self._done(pipe, k.plans, EXECUTOR_GROUP, entry_id)
             pipe.publish(k.notify, m.dumps({"type": "record", "id": job_id, "status": status}))
             pipe.execute()
 
         self._retry(f"store the record of {job_id}", write)
+        self._retry("trim old records", lambda: trim_records(self.conn))
         log.info("%s: %s -> %s", self.name, job_id, status)
 
     def close(self) -> None:
@@ -654,6 +787,103 @@ class ExecutorService(_Service):
             except (*CONNECTION_ERRORS, redis.RedisError):
                 pass
             self._started = False
+
+
+class _BusHooks:
+    """The executor's hooks for one job: events to ``P events``, the blackboard and the
+    tree to ``P blackboard`` / ``P tree``, ``should_stop`` from ``P stop:<id>``.
+
+    Writes are batched so that the bus costs little per tick: events are sent at most
+    every :attr:`flush_s` (in one pipeline, in order), the blackboard and tree at most
+    every :attr:`flush_s` (the latest tick), and everything left when the plan ends
+    (:meth:`flush`, before the record is stored)."""
+
+    flush_s = 0.05
+
+    def __init__(self, service: ExecutorService, job_id: str) -> None:
+        self.service = service
+        self.job_id = job_id
+        self.events: list[JSON] = []
+        self.tick: JSON | None = None
+        self.last_flush = time.monotonic()
+        self.last_poll = 0.0
+        self.stop = False
+        self.bb: dict[str, str] | None = None
+
+    def hooks(self) -> ExecutionHooks:
+        return ExecutionHooks(
+            on_event=self.on_event, on_tick=self.on_tick, should_stop=self.should_stop
+        )
+
+    def on_event(self, event: JSON) -> None:
+        extra = self.service.extra_hooks
+        if extra:
+            extra.on_event(event)
+        self.events.append(event)
+        self._maybe_flush()
+
+    def on_tick(self, tick: JSON) -> None:
+        extra = self.service.extra_hooks
+        if extra:
+            extra.on_tick(tick)
+        self.tick = tick
+        self._maybe_flush()
+
+    def should_stop(self) -> bool:
+        service = self.service
+        extra = service.extra_hooks
+        if extra and extra.should_stop():
+            return True
+        ev = service._stop_event
+        if service.halt_on_shutdown and ev is not None and ev.is_set():
+            return True
+        if self.stop:
+            return True
+        now = time.monotonic()
+        if now - self.last_poll >= service.stop_poll_s:
+            self.last_poll = now
+            with contextlib.suppress(CONNECTION_ERRORS):
+                self.stop = bool(service.conn.client.exists(service.conn.keys.stop(self.job_id)))
+        return self.stop
+
+    def _maybe_flush(self) -> None:
+        if time.monotonic() - self.last_flush >= self.flush_s:
+            self.flush()
+
+    def flush(self) -> None:
+        """Send the buffered events and the latest tick's blackboard and tree."""
+        self.last_flush = time.monotonic()
+        if not self.events and self.tick is None:
+            return
+        k = self.service.conn.keys
+        events, self.events = self.events, []
+        tick, self.tick = self.tick, None
+        try:
+            pipe = self.service.conn.client.pipeline(transaction=False)
+            for event in events:
+                pipe.xadd(
+                    k.events,
+                    {"id": self.job_id, "type": str(event.get("type", "")), "data": m.dumps(event)},
+                    maxlen=EVENTS_MAXLEN,
+                    approximate=True,
+                )
+            if tick is not None:
+                bb = tick.get("blackboard") or {}
+                bb_json = {str(key): m.dumps(v) for key, v in bb.items()}
+                if bb_json != self.bb:
+                    pipe.delete(k.blackboard)
+                    if bb_json:
+                        pipe.hset(k.blackboard, mapping=bb_json)
+                    self.bb = bb_json
+                pipe.set(
+                    k.tree,
+                    m.dumps(
+                        {"id": self.job_id, "tick": tick.get("tick"), "nodes": tick.get("nodes")}
+                    ),
+                )
+            pipe.execute()
+        except CONNECTION_ERRORS:
+            self.service.dropped_events += len(events)
 
 
 class JsonCommandsBridge:
@@ -667,10 +897,25 @@ class JsonCommandsBridge:
         self.ready = threading.Event()
         """Set while subscribed (messages published now will be received)."""
 
-    def handle(self, raw: str) -> str:
-        """Queue one published message; returns its job id."""
+    def handle(self, raw: str | bytes) -> str:
+        """Queue one published message; returns its job id.
+
+        A message that is too large or not UTF-8 is not stored: its entry carries only
+        the reason, and the executor answers it with a ``rejected`` record."""
         k, c = self.conn.keys, self.conn.client
         job_id = m.new_id()
+        size = len(raw) if isinstance(raw, bytes) else len(raw.encode("utf-8", "surrogateescape"))
+        data: JSON
+        if size > DEFAULT_LIMITS.max_bytes:
+            data = {
+                "error": f"the plan is {size:,} bytes; at most "
+                f"{DEFAULT_LIMITS.max_bytes:,} bytes are allowed"
+            }
+        else:
+            try:
+                data = {"raw": decode_utf8(raw, "the plan")}
+            except InputLimitError as exc:
+                data = {"error": str(exc)}
         pipe = c.pipeline(transaction=True)
         pipe.hset(
             k.job(job_id),
@@ -682,16 +927,17 @@ class JsonCommandsBridge:
         )
         pipe.xadd(
             k.plans,
-            {"id": job_id, "source": m.Source.JSON_COMMANDS.value, "data": m.dumps({"raw": raw})},
+            {"id": job_id, "source": m.Source.JSON_COMMANDS.value, "data": m.dumps(data)},
         )
         pipe.execute()
         log.info("json_commands: queued plan %s", job_id)
         return job_id
 
     def serve(self, stop_event: threading.Event) -> None:
+        """Listen until ``stop_event``; survives any payload and Redis restarts."""
         delay = 0.05
         while not stop_event.is_set():
-            pubsub = self.conn.client.pubsub(ignore_subscribe_messages=True)
+            pubsub = self.conn.binary_client.pubsub(ignore_subscribe_messages=True)
             try:
                 pubsub.subscribe(self.channel)
                 while not stop_event.is_set():
@@ -702,12 +948,22 @@ class JsonCommandsBridge:
                         continue
                     if msg.get("type") == "message":
                         data = msg["data"]
-                        raw = data.decode() if isinstance(data, bytes) else str(data)
-                        self.handle(raw)
+                        try:
+                            self.handle(data if isinstance(data, bytes) else str(data))
+                        except CONNECTION_ERRORS:
+                            raise
+                        except Exception:  # never let one message end the listener
+                            log.exception("json_commands: a message could not be queued")
                     delay = 0.05
             except CONNECTION_ERRORS as exc:
                 self.ready.clear()
                 log.warning("json_commands: Redis unreachable (%s); retrying", exc)
+                if stop_event.wait(delay):
+                    break
+                delay = min(delay * 2, 2.0)
+            except Exception:  # pragma: no cover - keep listening whatever happened
+                self.ready.clear()
+                log.exception("json_commands: listener error; subscribing again")
                 if stop_event.wait(delay):
                     break
                 delay = min(delay * 2, 2.0)
