@@ -213,7 +213,9 @@ async function start() {
   });
   try {
     const info = await api("/api/info");
-    $("cell-info").textContent = `${info.redis} prefix ${info.prefix}`;
+    const redis = info.redis.startsWith("embedded") ? "embedded Redis" : info.redis;
+    $("cell-info").textContent = `${redis}, prefix ${info.prefix}`;
+    $("cell-info").title = info.redis;
     $("instruction").maxLength = info.limits.instruction_chars;
     for (const name of info.planners) $("planner").appendChild(el("option", name));
   } catch (e) {

@@ -1,0 +1,199 @@
+"""The dashboard in a real browser: Debian's Chromium driven by Playwright, against
+``langrobot serve`` as a user starts it (its own embedded Redis, its in-process executor).
+
+Set ``LANGROBOT_DOCS_SCREENSHOT=docs/dashboard.png`` to keep the screenshot the
+README shows.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import httpx
+import pytest
+
+from langrobot.bus.connection import EmbeddedServer
+
+CHROMIUM = "/usr/bin/chromium"
+GOOD = "Pick up green cube and place it on red plane"
+LONG = "Sort all cubes by color"
+HOSTILE = '<script>window.__pwned = 1</script><img src=x onerror="window.__pwned = 2">'
+
+pytestmark = pytest.mark.skipif(
+    not Path(CHROMIUM).exists(), reason="needs Debian's chromium (apt-get install chromium)"
+)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def dashboard(tmp_path_factory):
+    """``langrobot serve`` in a subprocess: yields its base URL."""
+    tmp = tmp_path_factory.mktemp("serve")
+    redis_dir = tmp / "redis"
+    port = _free_port()
+    env = dict(os.environ)
+    env.pop("LANGROBOT_REDIS_URL", None)
+    env.update(
+        LANGROBOT_REDIS_DIR=str(redis_dir),
+        LANGROBOT_REDIS_PREFIX=f"lrbrowser:{uuid.uuid4().hex[:8]}:",
+        MUJOCO_GL=env.get("MUJOCO_GL", "egl"),
+    )
+    log = (tmp / "serve.log").open("w")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "langrobot", "serve", "--port", str(port), "--frame-hz", "8"],
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+    )
+    url = f"http://127.0.0.1:{port}"
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            try:
+                if httpx.get(f"{url}/api/info", timeout=1).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise AssertionError((tmp / "serve.log").read_text())
+            time.sleep(0.2)
+        yield url
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+        log.close()
+        server = EmbeddedServer(str(redis_dir))
+        if server.is_running():
+            server.shutdown()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def page(browser, dashboard):
+    context = browser.new_context(viewport={"width": 1400, "height": 900})
+    pg = context.new_page()
+    errors: list[str] = []
+    pg.on("pageerror", lambda exc: errors.append(str(exc)))
+    pg.goto(dashboard)
+    yield pg
+    context.close()
+    assert errors == []  # no script error on the page (and none blocked by the CSP)
+
+
+def _expect():
+    from playwright.sync_api import expect
+
+    return expect
+
+
+def _preview(page, instruction: str) -> None:
+    page.fill("#instruction", instruction)
+    page.click("#preview-btn")
+
+
+def test_preview_execute_and_watch_the_tree_and_camera(page, dashboard, tmp_path):
+    expect = _expect()
+    expect(page.locator("#camera-perspective")).to_have_attribute("data-seq", "1", timeout=10_000)
+    before = page.locator("#camera-perspective").screenshot()
+
+    _preview(page, GOOD)
+    expect(page.locator("#preview-verdict")).to_have_text("ok")
+    expect(page.locator("#plan-steps li")).to_have_count(4)
+    expect(page.locator("#plan-steps li").last).to_have_text("4 PlaceCube(target_loc=red plane)")
+    expect(page.locator("#predicted")).to_contain_text("red plane")
+    expect(page.locator("#tree-status")).to_have_text("")  # nothing has run yet
+    page.click("#execute-btn")
+
+    expect(page.locator("#tree-status")).to_have_text("SUCCESS", timeout=90_000)
+    expect(page.locator("#tree li .status")).to_have_text(["SUCCESS"] * 5)
+    expect(page.locator("#job-status")).to_contain_text("succeeded", timeout=10_000)
+    expect(page.locator("#records tbody tr").first).to_contain_text(GOOD)
+    expect(page.locator("#moves li").last).to_contain_text("-> red plane")
+    expect(page.locator("#events")).to_contain_text("plan_ended status=succeeded")
+    seq = int(page.locator("#camera-perspective").get_attribute("data-seq") or 0)
+    assert seq > 2  # frames came while the run was watched
+    page.wait_for_timeout(600)  # the newest frame has loaded
+    after = page.locator("#camera-perspective").screenshot()
+    assert after != before
+
+    shot = tmp_path / "dashboard.png"
+    page.screenshot(path=str(shot))
+    keep = os.environ.get("LANGROBOT_DOCS_SCREENSHOT")
+    if keep:
+        shutil.copy(shot, keep)
+
+
+def test_stop_during_a_long_run(page, dashboard):
+    expect = _expect()
+    _preview(page, LONG)
+    expect(page.locator("#preview-verdict")).to_have_text("ok")
+    page.click("#execute-btn")
+    expect(page.locator("#tree-status")).to_have_text("RUNNING", timeout=60_000)
+    page.click("#stop-btn")
+    expect(page.locator("#message")).to_contain_text("stop requested")
+    expect(page.locator("#job-status")).to_contain_text("failed", timeout=30_000)
+    expect(page.locator("#tree-status")).not_to_have_text("SUCCESS")
+    job = page.locator("#records tbody tr").first.get_attribute("data-job")
+    record = httpx.get(f"{dashboard}/api/records/{job}").json()
+    assert record["status"] == "failed"
+    assert record["execution"]["failure_reason"] == "stopped"
+    assert len(record["moves"]) < 6  # it did not finish the sort
+
+
+def test_markup_in_an_instruction_is_shown_as_text(page, dashboard):
+    expect = _expect()
+    _preview(page, HOSTILE)
+    expect(page.locator("#preview-instruction")).to_have_text(HOSTILE)
+    expect(page.locator("#preview-verdict")).to_have_text("refused")
+    assert page.locator("#preview script, #preview img").count() == 0
+    # a record holding the same text (queued through Redis, as any client could)
+    plan = httpx.post(
+        f"{dashboard}/api/preview",
+        json={"plan": {"warning": "instruction unclear or invalid: test"}, "instruction": HOSTILE},
+    ).json()
+    assert plan["refused"]
+    from langrobot.bus.connection import BusConfig, Connection
+
+    info = httpx.get(f"{dashboard}/api/info").json()
+    redis_dir = info["redis"].split("(data in ")[1].rstrip(")")
+    conn = Connection(
+        BusConfig(url=None, prefix=info["prefix"], redis_dir=redis_dir), role="test"
+    ).open()
+    try:
+        from langrobot.bus import client
+        from langrobot.bus import messages as m
+
+        stored = m.loads(conn.client.get(conn.keys.preview(plan["preview"])))
+        job = client.submit_planned(conn, HOSTILE, m.result_from_json(stored["result"]))
+        assert client.wait_record(conn, job, timeout=30)["status"] == "rejected"
+    finally:
+        conn.close()
+    row = page.locator(f'#records tbody tr[data-job="{job}"]')
+    expect(row).to_contain_text(HOSTILE, timeout=10_000)
+    assert page.locator("#records script, #records img, #events script").count() == 0
+    assert page.evaluate("() => window.__pwned") is None
