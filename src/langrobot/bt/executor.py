@@ -79,7 +79,8 @@ class SimExecutor:
             implements the ``Cell`` contract. ``langrobot.pipeline`` builds the MuJoCo one.
             If it also implements ``GroundTruth`` (a simulator), ``moves`` and ``final``
             come from it and ``succeeded`` is held to the validator's prediction;
-            otherwise (a real robot) they come from the memory (perception).
+            otherwise (a real robot) they are null: the robot's memory is never
+            reported as what happened.
         registry: the skill registry (default: the packaged one).
         scene_map_path: write the scene map JSON there after every execution.
         history_path: write the move history (``history.json``) there after every execution.
@@ -129,10 +130,7 @@ class SimExecutor:
     def reset(self, scene: SceneSpec | None = None) -> None:
         """Start over: the cell back to ``scene`` (default: the executor's), memory and history cleared."""
         scene = scene or self.scene
-        reset = getattr(self.cell, "reset", None)
-        if reset is None:
-            raise TypeError(f"{type(self.cell).__name__} cannot be reset")
-        reset(scene)
+        self.cell.reset(scene)
         self.scene = scene
         self.memory = Memory(WorldState.from_scene(scene, self.layout))
         self.history = []
@@ -180,11 +178,13 @@ class SimExecutor:
         wall0 = time.perf_counter()
         sim0 = self.cell.time()
         moves0 = self._gt_moves()
-        start_scene = (
-            self.scene.to_dict()
-            if self.runs == 0
-            else scene_of_final(self._gt_final(), self.scene.seed)
-        )
+        if self.runs == 0:
+            start_scene: JSON | None = self.scene.to_dict()
+        else:
+            truth = self._gt()
+            start_scene = (
+                scene_of_final(truth.final(), self.scene.seed) if truth is not None else None
+            )
         self.runs += 1
         record = new_record(
             instruction=instruction, scene=start_scene, plan=plan, planning=planning
@@ -227,10 +227,7 @@ class SimExecutor:
             for e in events
             if e.get("type") == "step_ended" and e.get("status") in ("success", "failure")
         )
-        record["moves"] = moves_since(moves0, self._gt_moves())
-        truth = self._gt()
-        record["final"] = truth.final() if truth is not None else self.memory.state.final()
-        record["loose_cubes"] = truth.loose_records() if truth is not None else []
+        self._fill_ground_truth(record, moves0)
         self._hold_to_prediction(record, emit)
         record["execution"]["sim_seconds"] = round(self.cell.time() - sim0, 3)
         record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
@@ -415,10 +412,7 @@ class SimExecutor:
 
     def _rejected(self, record, message, validation, wall0, sim0, moves0) -> JSON:
         self._fill_rejected(record, message, validation)
-        record["moves"] = moves_since(moves0, self._gt_moves())
-        record["final"] = self._gt_final()
-        truth = self._gt()
-        record["loose_cubes"] = truth.loose_records() if truth is not None else []
+        self._fill_ground_truth(record, moves0)
         record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
         record["execution"]["holding"] = self.memory.state.held
         return record
@@ -428,14 +422,25 @@ class SimExecutor:
     def _gt(self) -> CellTruth | None:
         return self.truth.truth() if self.truth is not None else None
 
-    def _gt_final(self) -> dict[str, list[str]]:
-        truth = self._gt()
-        return truth.final() if truth is not None else self.memory.state.final()
-
-    def _gt_moves(self) -> list[JSON]:
+    def _gt_moves(self) -> list[JSON] | None:
         if self.truth is None:
-            return []
+            return None
         return [m.as_record() for m in self.truth.truth_moves()]
+
+    def _fill_ground_truth(self, record: JSON, moves0: list[JSON] | None) -> None:
+        """``moves``, ``final`` and ``loose_cubes`` from the cell's ground truth only.
+
+        A cell without ground truth (a real robot) leaves ``moves`` and ``final`` null:
+        what the robot's memory believes is never reported as what happened.
+        """
+        truth = self._gt()
+        moves = self._gt_moves()
+        if truth is None or moves is None or moves0 is None:
+            record["moves"], record["final"], record["loose_cubes"] = None, None, []
+            return
+        record["moves"] = moves_since(moves0, moves)
+        record["final"] = truth.final()
+        record["loose_cubes"] = truth.loose_records()
 
     def _persist(self) -> None:
         if self.scene_map_path is not None:

@@ -37,6 +37,34 @@ class OpStatus(Enum):
     """The operation stopped without reaching its goal; ``OpResult.reason`` says why."""
 
 
+# --- the documented operation outcomes (reasons of FAILED results, notes on success) ---
+
+NOTHING_SENSED = "nothing sensed under the cup"
+"""Pick failure: the sensor found no cube top below the cup."""
+NOT_ATTACHED = "cube not attached after lift"
+"""Pick failure: after the lift the sensor no longer sees a cube against the cup."""
+ALREADY_HOLDING = "already holding a cube"
+"""Pick failure: the sensor sees a cube on the cup before the pick starts."""
+NOT_HOLDING = "no cube held"
+"""Place failure: the sensor sees no cube on the cup at the start."""
+STILL_ATTACHED = "cube still attached after release"
+"""Place failure: the cube did not stay behind after the suction went off."""
+LOST = "cube lost during transport"
+"""Place failure: the sensor no longer sees the cube on the cup when above the target."""
+BLOCKED = "blocked above the release height"
+"""Place note (on success): the held cube touched something before the release height
+and was released there."""
+CANCELLED = "cancelled"
+"""Failure reason of a cancelled operation."""
+
+PICK_FAILURES: tuple[str, ...] = (NOTHING_SENSED, NOT_ATTACHED, ALREADY_HOLDING, CANCELLED)
+"""The documented reasons a :meth:`Cell.pick` operation fails with (an unreachable
+target fails with the backend's own message)."""
+PLACE_FAILURES: tuple[str, ...] = (NOT_HOLDING, LOST, STILL_ATTACHED, CANCELLED)
+"""The documented reasons a :meth:`Cell.place` operation fails with (an unreachable
+target fails with the backend's own message)."""
+
+
 @dataclass(frozen=True)
 class OpResult:
     """Outcome of one ``advance`` call: the status and, for failures, a reason.
@@ -166,12 +194,21 @@ class Cell(ABC):
     def pick(self, x: float, y: float) -> Operation:
         """Sensor-guided vacuum pick of whatever is under world point (x, y).
 
-        FAILED reasons: ``"nothing sensed under the cup"``, ``"cube not attached after lift"``.
+        Nothing moves until the operation is advanced. SUCCEEDED: the cube is on the
+        cup, ``holding()`` and ``vacuum()`` are True. FAILED reasons: ``ALREADY_HOLDING``
+        (a cube is on the cup at the start: nothing moves), ``NOTHING_SENSED`` (no cube
+        top below the cup: the suction ends off and nothing is held), ``NOT_ATTACHED``.
         """
 
     @abstractmethod
     def place(self, x: float, y: float, release_z: float) -> Operation:
-        """Put the held cube down at (x, y) with its bottom face at ``release_z``, then release."""
+        """Put the held cube down at (x, y) with its bottom face at ``release_z``, then release.
+
+        SUCCEEDED: the cube stays there, ``holding()`` and ``vacuum()`` are False (a note
+        starting with ``BLOCKED`` tells a release above ``release_z``). FAILED reasons:
+        ``NOT_HOLDING`` (no cube on the cup at the start: nothing moves), ``LOST``,
+        ``STILL_ATTACHED``.
+        """
 
     @abstractmethod
     def move_tool(self, x: float, y: float, z: float) -> Operation:

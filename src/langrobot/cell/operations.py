@@ -27,7 +27,19 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from langrobot.cell.interface import Operation, OpResult, OpStatus
+from langrobot.cell.interface import (  # noqa: F401  (the reasons are re-exported here)
+    ALREADY_HOLDING,
+    BLOCKED,
+    CANCELLED,
+    LOST,
+    NOT_ATTACHED,
+    NOT_HOLDING,
+    NOTHING_SENSED,
+    STILL_ATTACHED,
+    Operation,
+    OpResult,
+    OpStatus,
+)
 from langrobot.cell.kinematics import home_q, solve_ik
 from langrobot.cell.trajectory import DEFAULT_CARTESIAN, CartesianLimits, JointMove, LineMove
 from langrobot.errors import CellError
@@ -36,24 +48,6 @@ if TYPE_CHECKING:
     from langrobot.cell.sim import MujocoCell
 
 log = logging.getLogger(__name__)
-
-NOTHING_SENSED = "nothing sensed under the cup"
-"""Pick failure: the sensor found no cube top below the cup."""
-NOT_ATTACHED = "cube not attached after lift"
-"""Pick failure: after the lift the sensor no longer sees a cube against the cup."""
-ALREADY_HOLDING = "already holding a cube"
-"""Pick failure: the sensor sees a cube on the cup before the pick starts."""
-NOT_HOLDING = "no cube held"
-"""Place failure: the sensor sees no cube on the cup at the start."""
-STILL_ATTACHED = "cube still attached after release"
-"""Place failure: the cube did not stay behind after the suction went off."""
-LOST = "cube lost during transport"
-"""Place failure: the sensor no longer sees the cube on the cup when above the target."""
-BLOCKED = "blocked above the release height"
-"""Place note (on success): the held cube touched something before the release height
-and was released there."""
-CANCELLED = "cancelled"
-"""Failure reason of a cancelled operation."""
 
 Ticks = Generator[None, None, OpResult | None]
 
