@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 
 from langrobot.cli.common import (
     ExitCode,
@@ -25,15 +26,26 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("instruction", help='what the robot should do, e.g. "sort all cubes by colour"')
     add_scene_arguments(p)
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    p.add_argument(
+        "--tree",
+        metavar="FILE",
+        help="draw the plan's Behaviour Tree to FILE.svg, FILE.png (need Graphviz) or FILE.dot",
+    )
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.tree:
+        from langrobot.bt.picture import picture_format
+
+        picture_format(args.tree)  # a bad file name is a usage error before planning
     scene = scene_from_args(args)
     planner = default_planner(scene)
     result = planner.plan(args.instruction, WorldState.from_scene(scene).to_dict())
     validation = result.validation or {}
     code = ExitCode.REJECTED if result.refused or not validation.get("ok", False) else ExitCode.OK
+    if args.tree:
+        _draw(args.tree, result.plan)
     if args.json:
         out = {
             "instruction": args.instruction,
@@ -77,3 +89,16 @@ def run(args: argparse.Namespace) -> int:
         print(f"predicted moves: {len(validation.get('predicted_moves', []))}")
     print(f"planning time: {result.planning.get('seconds', 0.0) * 1000:.1f} ms")
     return code
+
+
+def _draw(path: str, plan: dict) -> None:
+    """Write the tree picture; what was written (and any install hint) goes to stderr."""
+    from langrobot.bt.picture import write_tree
+
+    if "warning" in plan:
+        print("tree: none drawn (the instruction was refused)", file=sys.stderr)
+        return
+    written, hint = write_tree(plan, path)
+    print(f"tree: {written}", file=sys.stderr)
+    if hint:
+        print(f"note: {hint}", file=sys.stderr)
