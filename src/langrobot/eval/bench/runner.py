@@ -1,0 +1,135 @@
+"""Running bench jobs directly on one process's cell: plan, execute, return the record.
+
+A :class:`CellRunner` owns one simulated cell for its lifetime and resets it to each
+job's scene (cubes and seed), so a worker builds MuJoCo once and runs any number of
+jobs. The planner is made per job (its scene is the job's), by a planner factory.
+Nothing here touches Redis: :mod:`.queue` moves jobs and records, this runs them.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Iterable, Iterator
+from typing import Any
+
+from langrobot.bt.executor import SimExecutor
+from langrobot.bus.messages import bus_record, refusal
+from langrobot.errors import PlanningError
+from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind
+from langrobot.pipeline import default_executor, default_planner
+from langrobot.runtime import InstructionPlanner, PlanResult
+from langrobot.world.scene import SceneSpec
+
+log = logging.getLogger(__name__)
+
+JSON = dict[str, Any]
+PlannerFactory = Callable[[PlannerKind, SceneSpec], InstructionPlanner]
+"""``(kind, scene) -> planner`` for one job."""
+
+
+def make_planner(kind: PlannerKind, scene: SceneSpec) -> InstructionPlanner:
+    """The planner ``--planner`` names, for a task on ``scene``."""
+    if kind is PlannerKind.RULES:
+        return default_planner(scene)
+    raise BenchError(f"planner {kind.value!r} is not available in this version; use 'rules'")
+
+
+def _planner_failure(kind: PlannerKind, reason: str, started: float) -> PlanResult:
+    return PlanResult(
+        plan=refusal(reason),
+        planner={"name": kind.value, "model": None},
+        planning={
+            "attempts": 1,
+            "seconds": round(time.perf_counter() - started, 6),
+            "prompt_tokens": 0,
+            "completion_tokens": 0,
+        },
+    )
+
+
+class CellRunner:
+    """One cell running bench jobs one after another (no Redis).
+
+    Args:
+        planner_factory: makes the planner of each job (default: :func:`make_planner`).
+        recovery: allow the executor's recoveries (docs/execution.md).
+    """
+
+    def __init__(
+        self, *, planner_factory: PlannerFactory = make_planner, recovery: bool = True
+    ) -> None:
+        self.planner_factory = planner_factory
+        self.recovery = recovery
+        self._cell: Any = None
+        self.runs = 0
+
+    def _executor(self, scene: SceneSpec, noise_mm: float) -> SimExecutor:
+        if self._cell is None:
+            executor = default_executor(scene, noise_mm=noise_mm, recovery=self.recovery)
+            self._cell = executor.cell
+            return executor
+        self._cell.reset(scene)
+        return SimExecutor(scene, cell=self._cell, noise_mm=noise_mm, recovery=self.recovery)
+
+    def run(self, job: BenchJob, *, planner: InstructionPlanner | None = None) -> JSON:
+        """Plan and execute ``job`` on the cell, reset to its scene; the run record.
+
+        ``planner`` replaces the factory's planner for this job.
+
+        A planner that raises is recorded as a refusal with the error as its reason
+        (nothing moves); an executor that raises as ``failed`` with
+        ``failure_reason`` "error" and no ground truth (``moves``/``final`` null).
+        """
+        scene = job.scene_spec()
+        executor = self._executor(scene, job.noise_mm)
+        self.runs += 1
+        started = time.perf_counter()
+        try:
+            if planner is None:
+                planner = self.planner_factory(job.planner, scene)
+            result = planner.plan(job.text, executor.scene_map(), [])
+        except (BenchError, PlanningError) as exc:  # no such planner here, or it refused
+            result = _planner_failure(job.planner, str(exc), started)
+        except Exception as exc:  # a planner bug is this run's outcome, not the bench's end
+            log.exception("planner raised on %s", job.key)
+            reason = f"the planner failed: {type(exc).__name__}: {exc}"
+            result = _planner_failure(job.planner, reason, started)
+        try:
+            return executor.execute(result.plan, instruction=job.text, planning=result)
+        except Exception as exc:
+            log.exception("executor raised on %s", job.key)
+            return bus_record(
+                instruction=job.text,
+                result=result,
+                plan=result.plan,
+                message=f"the executor raised {type(exc).__name__}: {exc}",
+                failure_reason="error",
+            )
+
+    def close(self) -> None:
+        """Release the cell (its renderer and GL context)."""
+        cell, self._cell = self._cell, None
+        if cell is not None:
+            cell.close()
+
+    def __enter__(self) -> CellRunner:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def run_direct(
+    jobs: Iterable[BenchJob], *, planner_factory: PlannerFactory = make_planner
+) -> Iterator[tuple[BenchJob, JSON, float]]:
+    """Run ``jobs`` in this process, one cell, no Redis: ``(job, record, seconds)`` each.
+
+    The baseline the workers are measured against (benchmarks/bench_benchmark.py),
+    and the way tests run a suite with a planner of their own.
+    """
+    with CellRunner(planner_factory=planner_factory) as runner:
+        for job in jobs:
+            t0 = time.perf_counter()
+            record = runner.run(job)
+            yield job, record, time.perf_counter() - t0
