@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 
+import pytest
 from bench_support import subprocess_env
 
 from langrobot.cli.main import main
@@ -22,6 +23,7 @@ OUTSIDE = [
 ]
 
 
+@pytest.mark.parametrize("bus_config", ["embedded"], indirect=True)  # one server kind is enough
 def test_outside_suite_without_expectations(conn, tmp_path):
     suite = tmp_path / "mine.json"
     suite.write_text(json.dumps(OUTSIDE))

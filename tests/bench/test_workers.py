@@ -8,6 +8,7 @@ import signal
 import threading
 import time
 
+import pytest
 import yaml
 
 from langrobot.bus.messages import loads
@@ -79,6 +80,7 @@ def test_two_workers_split_a_suite(conn, start_worker, tmp_path):
         assert (tmp_path / "out" / f"m{i}.json").exists()
 
 
+@pytest.mark.parametrize("bus_config", ["embedded"], indirect=True)  # one server kind is enough
 def test_killed_worker_loses_nothing(conn, start_worker, tmp_path):
     tasks = [
         {

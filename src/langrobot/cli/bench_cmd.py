@@ -13,13 +13,14 @@ import sys
 from pathlib import Path
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.cli.main import ExitCode
+from langrobot.cli.common import ExitCode, add_parser
 from langrobot.errors import BusError
 from langrobot.eval.bench.jobs import BenchError, PlannerKind, mm_text, parse_noise, parse_seeds
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_parser(
+        sub,
         "bench",
         help="run a task suite over seeds and noise levels, judge every run, write a report",
         description="Run every task of a suite (a shipped name: thesis, paraphrases, "

@@ -13,14 +13,15 @@ import logging
 import sys
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.cli.main import ExitCode
+from langrobot.cli.common import ExitCode, add_parser
 from langrobot.errors import BusError
 
 log = logging.getLogger(__name__)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_parser(
+        sub,
         "worker",
         help="run bench jobs from Redis on a cell of its own (joins `langrobot bench`)",
     )

@@ -22,6 +22,7 @@ from langrobot.eval.bench.thesis import (
     THESIS_TOTAL,
     THESIS_TYPICAL_PLANNING,
 )
+from langrobot.record import PlanningRecord, RunRecord
 
 JSON = dict[str, Any]
 
@@ -45,34 +46,28 @@ class RunResult:
     """Wall time of plan + execute on the worker."""
 
 
-def _num(value: Any, default: float = 0.0) -> float:
-    return float(value) if isinstance(value, int | float) else default
-
-
 def run_row(r: RunResult) -> JSON:
     """One run as a row of ``summary.json`` ``runs``."""
-    rec = r.record
-    planning = rec.get("planning") or {}
-    execution = rec.get("execution") or {}
-    prompt = int(_num(planning.get("prompt_tokens")))
-    completion = int(_num(planning.get("completion_tokens")))
-    moves = rec.get("moves")
+    rec = RunRecord.from_json(r.record)
+    planning = rec.planning or PlanningRecord(attempts=1)
+    execution = rec.execution
+    prompt, completion = planning.prompt_tokens, planning.completion_tokens
     return {
         "key": r.job.key,
         "task": r.job.task_id,
         "class": r.job.task_class or NO_CLASS,
         "seed": r.job.seed,
         "noise_mm": r.job.noise_mm,
-        "status": rec.get("status"),
+        "status": rec.status,
         **r.verdict.to_json(),
-        "moves": len(moves) if isinstance(moves, list) else None,
-        "bt_steps": execution.get("bt_steps"),
-        "planning_seconds": _num(planning.get("seconds")),
-        "attempts": int(_num(planning.get("attempts"), 1)),
+        "moves": len(rec.moves) if rec.moves is not None else None,
+        "bt_steps": execution.bt_steps,
+        "planning_seconds": planning.seconds,
+        "attempts": planning.attempts,
         "prompt_tokens": prompt,
         "completion_tokens": completion,
         "tokens": prompt + completion,
-        "sim_seconds": execution.get("sim_seconds"),
+        "sim_seconds": execution.sim_seconds,
         "worker_seconds": round(r.seconds, 4),
         "worker": r.worker,
         "record": f"{r.job.key}.json",
