@@ -9,6 +9,7 @@ from langrobot.planning.compiler import CompileResult, compile_program
 from langrobot.planning.program import TaskProgram
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step
+from langrobot.world.locations import Color, Plate
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 
@@ -206,7 +207,7 @@ def test_a_constraint_no_order_meets_is_refused():
     assert not result.ok and "constraint" in result.reason
 
 
-def test_return_to_origin_works_for_plates_and_is_refused_for_zones():
+def test_return_to_origin_works_for_plates_and_zones():
     ok = compile_json(
         {
             "steps": [
@@ -224,7 +225,8 @@ def test_return_to_origin_works_for_plates_and_is_refused_for_zones():
     assert ok.ok, ok.reason
     last = ok.transfers[-1]
     assert last.cube == ok.transfers[-2].cube and last.destination.value == "green plane"
-    refused = compile_json(
+    # a cube from a zone goes back to a free spot in that zone (PlaceCube's zone targets)
+    back = compile_json(
         {
             "steps": [
                 {"op": "move", "cubes": {"colors": ["red"]}, "to": "storage area", "bind": "it"},
@@ -232,20 +234,48 @@ def test_return_to_origin_works_for_plates_and_is_refused_for_zones():
             ]
         }
     )
-    assert not refused.ok and "cannot aim at a zone" in refused.reason
+    assert back.ok, back.reason
+    assert [t.destination.value for t in back.transfers] == ["storage area", "center"]
+    assert back.plan["children"][-1] == {"behaviour": "PlaceCube", "target_loc": "center"}
+    assert back.predicted.stack(Plate.STORAGE) == []
 
 
-def test_a_cube_the_selection_rule_cannot_single_out_is_refused():
-    # both the red and the green plate have a green top: zone "stack" selects the red plate's first
+def test_a_plate_top_the_stack_search_cannot_single_out_is_searched_by_its_plate():
+    # both the red and the green plate have a green top: zone "stack" selects the red plate's
+    # first, so the green plate's top is searched by the plate's own name
     state = state_of({"red plane": ["green"], "green plane": ["green"]})
     result = compile_json(
         {"steps": [{"op": "unstack", "from": ["green plane"], "to": "storage area"}]}, state
     )
-    assert not result.ok and "cannot be singled out" in result.reason
+    assert result.ok, result.reason
+    assert result.transfers[0].cube == "green-2" and result.transfers[0].zone.value == "green plane"
+    search = result.plan["children"][1]
+    assert search == {"behaviour": "TargetedSearch", "target_color": "green", "zone": "green plane"}
     other = compile_json(
         {"steps": [{"op": "unstack", "from": ["red plane"], "to": "storage area"}]}, state
     )
+    # the thesis's value is kept wherever it selects the intended cube
     assert other.ok and other.transfers[0].cube == "green-1"
+    assert other.plan["children"][1]["zone"] == "stack"
+
+
+def test_a_green_cube_comes_off_the_blue_plate_while_the_green_plate_top_is_green():
+    state = state_of({"green plane": ["green"], "blue plane": ["red", "green"]})
+    result = compile_json(
+        {
+            "steps": [
+                {
+                    "op": "move",
+                    "cubes": {"colors": ["green"], "from": ["blue plane"]},
+                    "to": "storage area",
+                }
+            ]
+        },
+        state,
+    )
+    assert result.ok, result.reason
+    assert result.predicted.stack(Plate.BLUE) == ["red-1"]
+    assert [state.color_of(c) for c in result.predicted.stack(Plate.GREEN)] == [Color.GREEN]
 
 
 def test_unordered_groups_try_the_written_order_first_then_others():
@@ -341,9 +371,9 @@ def test_compile_json_turns_a_malformed_program_into_a_refusal():
     from langrobot.planning.compiler import compile_json as compile_text
 
     state = state_of()
-    bad = compile_text('{"steps": [{"op": "move", "to": "left"}]}', state)
+    bad = compile_text('{"steps": [{"op": "move", "to": "attic"}]}', state)
     assert not bad.ok and bad.reason.startswith(
-        "invalid task program: steps[0].to: unknown value 'left'"
+        "invalid task program: steps[0].to: unknown value 'attic'"
     )
     assert "'random'" in bad.reason  # the allowed values are listed
     broken = compile_text("{not json", state)
@@ -518,10 +548,9 @@ def test_plans_do_not_depend_on_the_hash_seed():
     for item in second:
         item.pop("seconds")
     assert first == second
-    # the second program cannot be done on the second scene: once red-2 is back on the red plate,
-    # TargetedSearch(red, stack) never reaches red-1 on the green plate
-    assert [item["ok"] for item in first] == [True, True, True, False, False, False]
-    assert "red-1 cannot be singled out" in first[3]["reason"]
+    # the second program on the second scene reaches red-1 on the green plate by the plate's
+    # own name; the third needs three green cubes, which neither scene has
+    assert [item["ok"] for item in first] == [True, True, True, True, False, False]
 
 
 def test_the_examples_in_the_docs_compile():

@@ -288,7 +288,6 @@ def test_grammar_frames_keep_where_phrases_point():
         ("Move the red cube.", ["where"]),
         ("Move the red cube to the blue plane.", ["ambiguous", "2"]),
         ("", ["empty"]),
-        ("Move one red cube to the left zone.", ["zone"]),
         ("Sort all cubes by color onto the blue plane.", ["own colour"]),
         ("Return it to the red plane.", ["no earlier clause"]),
         ("Move both red cubes to storage, then move it to the red plane.", ["ambiguous"]),

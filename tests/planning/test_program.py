@@ -84,7 +84,7 @@ def test_json_form_matches_the_published_schema():
 
 def test_schema_rejects_what_from_dict_rejects():
     schema = program_schema()
-    bad = {"steps": [{"op": "move", "to": "center"}]}
+    bad = {"steps": [{"op": "move", "to": "under the table"}]}
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(bad, schema)
     with pytest.raises(ProgramError, match="allowed: .*'matching'"):

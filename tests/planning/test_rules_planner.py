@@ -386,10 +386,18 @@ def test_stage_after_a_pick_and_back_to_where_it_was():
         "Put the red cube in storage, then move it back to where it was.", {"red plane": ["red"]}
     )
     assert final(result)["red plane"] == ["red"]
-    refused = RulesPlanner().plan(
-        "Move one red cube to storage and return it to where it came from.", None
+    # from a zone: back to a free spot in that zone (PlaceCube's zone targets)
+    back = planned("Move one red cube to storage and return it to where it came from.")
+    assert moves(back) == [("red", "center", "storage area"), ("red", "storage area", "center")]
+    assert final(back)["storage area"] == [] and sorted(final(back)["center"]) == sorted(
+        ["red", "red", "green", "blue"]
     )
-    assert refused.refused and "zone" in refused.plan["warning"]
+
+
+def test_a_zone_is_a_destination():
+    result = planned("Move one red cube to the left zone.")
+    assert moves(result) == [("red", "center", "left")]
+    assert result.plan["children"][-1] == {"behaviour": "PlaceCube", "target_loc": "left"}
 
 
 def test_on_the_colour_one_and_in_the_same_order():

@@ -315,6 +315,12 @@ PLACE_CASES = {
     "blue cube": move("red", "center", "blue cube"),
     "random": move("green", "center", "random"),
     "sort_planes": move("blue", "right", "sort_planes"),
+    # langrobot's additions: a zone name is a free spot in that zone
+    "left": move("green", "center", "left"),
+    "right": move("red", "center", "right"),
+    "top": move("blue", "right", "top"),
+    "bottom": move("green", "right", "bottom"),
+    "center": move("blue", "right", "center"),
 }
 
 

@@ -10,7 +10,9 @@ from world_helpers import hand_state, state_of
 from langrobot.plans.registry import load_registry
 from langrobot.world.effects import (
     SEARCH_ORDER,
+    FailureReason,
     SearchZone,
+    SkillFailure,
     apply_step,
     pick,
     place,
@@ -23,7 +25,7 @@ from langrobot.world.effects import (
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 from langrobot.world.placement import MIN_CLEARANCE
-from langrobot.world.state import WorldState
+from langrobot.world.state import Pile, WorldState
 
 REGISTRY = load_registry()
 ZONES = REGISTRY.skill("TargetedSearch").params["zone"].allowed_values
@@ -66,7 +68,70 @@ def test_search_zone_coverage():
     assert search_locations(SearchZone.STORAGE) == (Plate.STORAGE,)
     for z in Zone:
         assert search_locations(SearchZone(z.value)) == (z,)
+    for p in Plate:  # langrobot's addition: a plate name is the top of that plate
+        assert search_locations(SearchZone(p.value)) == (p,)
     assert set(search_locations(None)) == set(Zone)
+
+
+def test_a_plate_search_takes_that_plates_top_even_when_an_earlier_plate_matches():
+    # green tops both the green and the blue plate: 'stack' always takes the green plate's,
+    # 'blue plane' names the other one
+    state = state_of({"green plane": ["green"], "blue plane": ["red", "green"]})
+    assert state.location_of(select_target(state, "green", "stack")) is Plate.GREEN
+    cube = select_target(state, "green", "blue plane")
+    assert state.location_of(cube) is Plate.BLUE and state.stack(Plate.BLUE)[-1] == cube
+    with pytest.raises(SkillFailure, match="no red cube is exposed in red plane"):
+        select_target(state, "red", "red plane")
+
+
+@pytest.mark.parametrize("zone", list(Zone))
+def test_a_zone_destination_is_a_seeded_free_spot_in_that_zone(zone):
+    def run() -> list[tuple[float, float]]:
+        state = state_of({"storage area": ["red", "green", "blue"]}, seed=4)
+        spots = []
+        for _ in range(3):
+            targeted_search(state, None, "storage area")
+            pick(state)
+            dest = place(state, zone.value)
+            assert dest.location is zone and dest.level == 0
+            spots.append(dest.xy)
+        assert [m.destination for m in state.moves] == [zone] * 3
+        return spots
+
+    first = run()
+    assert run() == first  # the same seed gives the same spots
+    for i, a in enumerate(first):
+        for b in first[i + 1 :]:
+            assert math.dist(a, b) >= MIN_CLEARANCE
+
+
+def test_a_zone_destination_draws_from_the_same_counter_as_random():
+    state = state_of({"storage area": ["red", "green"]}, seed=9)
+    targeted_search(state, None, "storage")
+    pick(state)
+    place(state, "random")
+    assert state.random_placements == 1
+    targeted_search(state, None, "storage")
+    pick(state)
+    place(state, "left")
+    assert state.random_placements == 2
+
+
+def test_a_full_zone_refuses_the_placement_and_keeps_the_state():
+    state = state_of({"storage area": ["red"]}, seed=1)
+    # occupy the left zone with a grid of stand-in piles closer together than the clearance
+    x0, x1, y0, y1 = state.layout.bounds_of(Zone.LEFT)
+    grid = [(x0 + i * (x1 - x0) / 8, y0 + j * (y1 - y0) / 8) for i in range(9) for j in range(9)]
+    targeted_search(state, None, "storage")
+    held = pick(state)
+    state.piles += [Pile(Zone.LEFT, xy, ["stand-in"]) for xy in grid]
+    piles = [(p.location, p.xy, list(p.cubes)) for p in state.piles]
+    with pytest.raises(SkillFailure, match="no free spot is left in the left zone") as err:
+        place(state, "left")
+    assert err.value.reason is FailureReason.PLACE_INVALID
+    assert state.held == held and state.moves == [] and state.random_placements == 0
+    assert [(p.location, p.xy, list(p.cubes)) for p in state.piles] == piles
+    assert place(state, "right").location is Zone.RIGHT  # another zone still has room
 
 
 def test_selection_prefers_the_search_order_over_distance():
@@ -151,8 +216,10 @@ def test_place_puts_the_held_cube_where_the_target_says(target):
         assert dest.on_cube is not None and state.color_of(dest.on_cube) is color
         assert pile.cubes[-2] == dest.on_cube and dest.level == len(pile.cubes) - 1
     else:
-        assert target == "random"
+        assert target == "random" or target in {z.value for z in Zone}
         assert isinstance(dest.location, Zone) and dest.level == 0
+        if target != "random":
+            assert dest.location is Zone(target)  # a free spot in that very zone
         assert all(math.dist(dest.xy, xy) >= MIN_CLEARANCE for xy in occupied)
         x0, x1, y0, y1 = state.layout.bounds_of(dest.location)
         assert x0 < dest.xy[0] < x1 and y0 < dest.xy[1] < y1

@@ -120,7 +120,7 @@ def test_place_with_nothing_held_fails(default_state):
     )
 
 
-@pytest.mark.parametrize("target", ["purple plane", "left", "table", "yellow cube", ""])
+@pytest.mark.parametrize("target", ["purple plane", "corner", "table", "yellow cube", ""])
 def test_unknown_destination_lists_the_allowed_ones(default_state, target):
     targeted_search(default_state, "red", "center")
     pick(default_state)
@@ -131,6 +131,7 @@ def test_unknown_destination_lists_the_allowed_ones(default_state, target):
         "unknown target_loc",
         "'storage area'",
         "'sort_planes'",
+        "'left'",  # a zone name is a destination too (a free spot in that zone)
     )
 
 

@@ -180,12 +180,7 @@ def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where
                 f"{where}: {cube} has not been moved by this program, so it has no origin to "
                 "return to; name the destination (a plate, 'matching' or 'random')"
             )
-        if isinstance(origin, Zone):
-            raise StepRefusal(
-                f"{where}: {cube} came from the {origin.value} surface zone, and PlaceCube cannot "
-                "aim at a zone (only a plate, '<colour> cube' or 'random'); use 'random' or a plate"
-            )
-        return origin.value
+        return origin.value  # a plate, or a zone (a free spot in that zone)
     return to.value
 
 
@@ -194,6 +189,14 @@ def _fixed_destination(target_loc: str) -> Plate | None:
         if plate.value == target_loc:
             return plate
     return None
+
+
+def _fixed_location(target_loc: str) -> Location | None:
+    """The location a fixed ``target_loc`` sends a cube to: a plate or a zone."""
+    for zone in Zone:
+        if zone.value == target_loc:
+            return zone
+    return _fixed_destination(target_loc)
 
 
 def _eligible(step: MoveStep, cube: str, world: WorldState, ctx: Context, where: str) -> bool:
@@ -557,6 +560,11 @@ def _targetable(wanted: list[tuple[str, str, int]], world: WorldState, where: st
         zone = search_zone_for(loc)
         color = world.color_of(cube)
         chosen = select_target(world, color, zone)
+        if chosen not in allowed and isinstance(loc, Plate):
+            # the thesis's 'stack' takes the first matching plate top; the plate's own
+            # name (langrobot's addition to the registry) singles this one out
+            zone = SearchZone(loc.value)
+            chosen = select_target(world, color, zone)
         if chosen not in allowed:
             blocked.append(
                 f"{cube} cannot be singled out: TargetedSearch({color.value}, {zone.value}) "
@@ -595,7 +603,7 @@ def future(run: Run, world: WorldState) -> list[Outline]:
         if move is not None and move.to == Target.MATCHING:
             dest: Location | None = plate_for(color)
         elif move is not None:
-            dest = _fixed_destination(move.to.value)
+            dest = _fixed_location(move.to.value)
         else:
             dest = None
         if dest is not None:

@@ -122,11 +122,8 @@ def target_of(place: Place) -> Target:
         return _ON_CUBE[place.color]
     if place.kind == PlaceKind.ORIGIN:
         return Target.ORIGIN
-    if place.kind == PlaceKind.ZONE:
-        raise refuse(
-            f"a cube cannot be put in a chosen zone ({place.describe()}): the cell places "
-            "cubes on plates, on other cubes or on a random free surface spot"
-        )
+    if place.kind == PlaceKind.ZONE and place.zone is not None:
+        return Target(place.zone.value)  # a free spot in that zone
     raise refuse(f"{place.describe()!r} is not a place a cube can be put")
 
 
@@ -146,6 +143,9 @@ def place_of(target: Target) -> Place:
     for color, t in _ON_CUBE.items():
         if t == target:
             return Place(PlaceKind.ON_CUBE, color=color)
+    for zone in Zone:
+        if zone.value == target.value:
+            return Place(PlaceKind.ZONE, zone=zone)
     kinds = {
         Target.MATCHING: PlaceKind.MATCHING,
         Target.RANDOM: PlaceKind.RANDOM,

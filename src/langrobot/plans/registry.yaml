@@ -3,6 +3,9 @@
 # the LLM prompt, the plan JSON Schema, the validator and the tree builder are derived from it.
 # Based on the thesis's Appendix 2, corrected to agree with Appendix 1 and Table 1:
 #   TargetedSearch.zone also allows "storage"; PlaceCube.target_loc also allows "sort_planes".
+# langrobot's additions beyond the thesis (every thesis plan stays valid):
+#   TargetedSearch.zone also takes the four plate names (the top of that plate);
+#   PlaceCube.target_loc also takes the five zone names (a free spot in that zone, seeded like random).
 version: 1
 skills:
   - name: ScanSearchArea
@@ -59,8 +62,8 @@ skills:
       zone:
         type: string|null
         required: false
-        allowed_values: [left, right, top, bottom, center, any, stack, storage]
-        description: "Surface zone; any = every surface zone; stack = top of the red, green or blue plate stacks; storage = top of the storage stack. Omitted means any."
+        allowed_values: [left, right, top, bottom, center, any, stack, storage, red plane, green plane, blue plane, storage area]
+        description: "Surface zone; any = every surface zone; stack = top of the red, green or blue plate stacks; storage = top of the storage stack; a plate name = the top of that plate's stack. Omitted means any."
     blackboard:
       reads: [scene_map, color_order, in_sequence, stack_index, color_pos_dict]
       writes: [current_color_pos, current_color_source]
@@ -82,8 +85,8 @@ skills:
       target_loc:
         type: string|null
         required: false
-        allowed_values: [red plane, green plane, blue plane, storage area, red cube, green cube, blue cube, random, sort_planes]
-        description: "Destination: a plate, on top of an exposed cube of a colour, a random free surface spot, or sort_planes (the plate of the held cube's colour). Omitted means the active StackingInit target_loc."
+        allowed_values: [red plane, green plane, blue plane, storage area, red cube, green cube, blue cube, random, sort_planes, left, right, top, bottom, center]
+        description: "Destination: a plate, on top of an exposed cube of a colour, a random free surface spot, sort_planes (the plate of the held cube's colour), or a zone name (a free spot in that zone, seeded like random). Omitted means the active StackingInit target_loc."
     blackboard:
       reads: [plane_pos, in_sequence, color_order, stack_target_loc, current_color_pos, picked_up, color_pos_dict, pickup_history]
       writes: [picked_up, scene_map, color_pos_dict, stack_history]

@@ -93,6 +93,14 @@ class SearchZone(StrEnum):
     """The top of the red, green or blue plate stacks."""
     STORAGE = "storage"
     """The top of the storage (yellow plate) stack."""
+    RED_PLANE = "red plane"
+    """The top of the red plate's stack (langrobot's addition to the thesis)."""
+    GREEN_PLANE = "green plane"
+    """The top of the green plate's stack (langrobot's addition to the thesis)."""
+    BLUE_PLANE = "blue plane"
+    """The top of the blue plate's stack (langrobot's addition to the thesis)."""
+    STORAGE_AREA = "storage area"
+    """The top of the storage plate's stack, like ``storage`` (langrobot's addition)."""
 
 
 SEARCH_ORDER: tuple[Location, ...] = (
@@ -109,6 +117,8 @@ SEARCH_ORDER: tuple[Location, ...] = (
 """The order in which locations are preferred when several hold a matching cube."""
 
 _COLOR_CUBE = re.compile(r"^(\w+) cube$")
+_PLATE_NAMES = frozenset(p.value for p in Plate)
+_ZONE_NAMES = frozenset(z.value for z in Zone)
 
 
 def search_locations(zone: SearchZone | None) -> tuple[Location, ...]:
@@ -119,13 +129,15 @@ def search_locations(zone: SearchZone | None) -> tuple[Location, ...]:
         return COLOR_PLATES
     if zone == SearchZone.STORAGE:
         return (Plate.STORAGE,)
+    if zone.value in _PLATE_NAMES:
+        return (Plate(zone.value),)
     return (Zone(zone.value),)
 
 
 def parse_search_zone(value: str | None) -> SearchZone | None:
     if value is None:
         return None
-    key = str(value).strip().lower()
+    key = " ".join(str(value).strip().lower().split())
     if key == "centre":
         key = "center"
     try:
@@ -301,9 +313,14 @@ def resolve_destination_name(target_loc: str) -> str:
         loc = parse_location(key)
     except (WorldError, SceneError):
         loc = None
-    if isinstance(loc, Plate):
+    if isinstance(loc, Plate | Zone):
         return loc.value
-    allowed = [p.value for p in Plate] + [f"{c.value} cube" for c in Color] + list(_FIXED_TARGETS)
+    allowed = (
+        [p.value for p in Plate]
+        + [z.value for z in Zone]
+        + [f"{c.value} cube" for c in Color]
+        + list(_FIXED_TARGETS)
+    )
     raise SkillFailure(
         FailureReason.PLACE_INVALID,
         f"unknown target_loc {target_loc!r}; allowed: {choices(allowed)}",
@@ -326,12 +343,15 @@ def resolve_destination(state: WorldState, target_loc: str | None) -> Destinatio
     key = resolve_destination_name(target_loc)
     if key == "sort_planes":
         key = plate_for(state.color_of(state.held)).value
-    if key == "random":
+    if key == "random" or key in _ZONE_NAMES:
+        # a zone name is a free spot in that zone, drawn like 'random' (same counter)
         rng = random.Random(f"{state.seed}:random:{state.random_placements}")
+        zones = tuple(Zone) if key == "random" else (Zone(key),)
         try:
-            zone, xy = random_free_spot(rng, state.occupied_xy(), state.layout)
+            zone, xy = random_free_spot(rng, state.occupied_xy(), state.layout, zones)
         except (WorldError, SceneError) as exc:
-            raise SkillFailure(FailureReason.PLACE_INVALID, str(exc)) from None
+            message = str(exc) if key == "random" else f"no free spot is left in the {key} zone"
+            raise SkillFailure(FailureReason.PLACE_INVALID, message) from None
         return Destination(zone, xy, 0)
     m = _COLOR_CUBE.match(key)
     if m:

@@ -91,7 +91,18 @@ class Target(StrEnum):
     ON_BLUE = "blue cube"
     """On top of an exposed blue cube."""
     ORIGIN = "origin"
-    """Back where the cube was before this program last moved it (must be a plate)."""
+    """Back where the cube was before this program last moved it (a plate, or a free spot
+    in the zone it came from)."""
+    LEFT = "left"
+    """A free spot in the left zone (``PlaceCube(left)``, seeded like ``random``)."""
+    RIGHT = "right"
+    """A free spot in the right zone."""
+    TOP = "top"
+    """A free spot in the top zone."""
+    BOTTOM = "bottom"
+    """A free spot in the bottom zone."""
+    CENTER = "center"
+    """A free spot in the center zone."""
 
 
 class RefOrder(StrEnum):
