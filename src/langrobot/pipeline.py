@@ -6,14 +6,47 @@ executor-only process never loads the parser.
 
 from __future__ import annotations
 
+import os
+from collections.abc import Mapping
+from enum import StrEnum
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from langrobot.errors import LangrobotError, choices
 from langrobot.runtime import InstructionPlanner
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, load_scene
 
 if TYPE_CHECKING:
     from langrobot.bt.executor import SimExecutor
+    from langrobot.planning.llm.config import LLMConfig
+
+
+class PlannerKind(StrEnum):
+    """Which planner turns instructions into plans (``--planner``, ``$LANGROBOT_PLANNER``)."""
+
+    RULES = "rules"
+    """The offline planner: no model, no network (the default)."""
+    LLM = "llm"
+    """A model on an OpenAI-compatible server (docs/llm.md)."""
+    AUTO = "auto"
+    """The offline planner first; the model only for instructions whose words it did not
+    understand."""
+
+
+PLANNER_ENV = "LANGROBOT_PLANNER"
+
+
+def planner_kind(value: str | None = None, env: Mapping[str, str] | None = None) -> PlannerKind:
+    """``value``, else ``$LANGROBOT_PLANNER``, else ``rules``; a bad name lists the choices."""
+    env = os.environ if env is None else env
+    name = value or env.get(PLANNER_ENV) or PlannerKind.RULES.value
+    try:
+        return PlannerKind(name.strip().lower())
+    except ValueError:
+        source = f"${PLANNER_ENV}" if not value else "--planner"
+        raise LangrobotError(
+            f"{source}: unknown planner {name!r}; allowed: {choices(k.value for k in PlannerKind)}"
+        ) from None
 
 
 def resolve_scene(path: str | None, seed: int | None) -> SceneSpec:
@@ -27,6 +60,26 @@ def default_planner(scene: SceneSpec | None = None) -> InstructionPlanner:
     from langrobot.planning.rules import RulesPlanner
 
     return RulesPlanner(scene or DEFAULT_SCENE)
+
+
+def make_planner(
+    kind: PlannerKind | str,
+    scene: SceneSpec | None = None,
+    *,
+    llm_config: LLMConfig | None = None,
+    rules: InstructionPlanner | None = None,
+) -> InstructionPlanner:
+    """The planner of a kind. ``llm_config`` defaults to :func:`load_config` (file and
+    environment); ``rules`` replaces the offline planner (a ``--pipeline`` module's).
+    Raises :class:`~langrobot.errors.LLMError` when the LLM is asked for and not configured."""
+    kind = PlannerKind(kind)
+    rules = rules or default_planner(scene)
+    if kind is PlannerKind.RULES:
+        return rules
+    from langrobot.planning.llm import AutoPlanner, LLMPlanner, load_config
+
+    llm = LLMPlanner(llm_config or load_config(), scene=scene)
+    return llm if kind is PlannerKind.LLM else AutoPlanner(rules, llm)
 
 
 def default_executor(

@@ -49,10 +49,15 @@ def _enqueue(conn: Connection, stream: str, job_id: str, job: dict, entry: dict)
     pipe.execute()
 
 
-def submit(conn: Connection, instruction: str, *, client: str | None = None) -> str:
+def submit(
+    conn: Connection, instruction: str, *, client: str | None = None, planner: str | None = None
+) -> str:
     """Queue an instruction for the planner; returns its job id (also the plan's and
     the run record's id). Retries across a short Redis outage (should an entry be
-    written twice, the same id is still planned and executed once)."""
+    written twice, the same id is still planned and executed once).
+
+    ``planner`` (``rules``, ``llm``, ``auto``) travels with the job: the planner service
+    plans it with that planner instead of its own default."""
     job_id = m.new_id()
     job = {
         "status": m.JobStatus.QUEUED.value,
@@ -62,6 +67,9 @@ def submit(conn: Connection, instruction: str, *, client: str | None = None) -> 
         "submitted_at": f"{time.time():.6f}",
     }
     entry = {"instruction": instruction, "client": client or ""}
+    if planner:
+        job["planner"] = planner
+        entry["planner"] = planner
     _retrying(conn, lambda: _enqueue(conn, conn.keys.instructions, job_id, job, entry))
     return job_id
 

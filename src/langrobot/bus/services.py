@@ -23,7 +23,7 @@ import redis
 from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.keys import EXECUTOR_GROUP, JSON_COMMANDS, PLANNER_GROUP
-from langrobot.errors import BusError, PlanningError
+from langrobot.errors import BusError, LangrobotError, PlanningError
 from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError, check_instruction, decode_utf8
 from langrobot.runtime import (
     HISTORY_LIMIT,
@@ -270,9 +270,14 @@ class PlannerService(_Service):
         block_ms: int = 1000,
         plan_ahead: bool = False,
         claim_idle_ms: int = 60_000,
+        select: Callable[[str], InstructionPlanner] | None = None,
     ) -> None:
         super().__init__(conn, name, block_ms)
         self.planner = planner
+        self.select = select
+        """Gives the planner a job asks for by name (``submit --planner``); it may raise
+        a ``LangrobotError`` saying why that planner is not available. None: jobs that
+        ask for a planner by name are refused."""
         self.plan_ahead = plan_ahead
         self.claim_idle_ms = claim_idle_ms
         self._setup = False
@@ -351,7 +356,7 @@ class PlannerService(_Service):
                     {**m.loads(f["move"]), "job": f.get("id")}
                     for _, f in reversed(c.xrevrange(k.moves, count=HISTORY_LIMIT))
                 ]
-                result = self._plan(instruction, scene, history)
+                result = self._plan(instruction, scene, history, fields.get("planner") or None)
         if len(instruction) > 4000:  # an over-long instruction is not copied everywhere
             instruction = instruction[:4000] + "..."
         payload = {"instruction": instruction, **m.result_to_json(result)}
@@ -402,15 +407,31 @@ class PlannerService(_Service):
             },
         )
 
-    def _plan(self, instruction: str, scene: JSON | None, history: list[JSON]) -> PlanResult:
+    def _plan(
+        self,
+        instruction: str,
+        scene: JSON | None,
+        history: list[JSON],
+        requested: str | None = None,
+    ) -> PlanResult:
         t0 = time.perf_counter()
+        planner = self.planner
         try:
-            result = self.planner.plan(instruction, scene, history)
+            if requested is not None:
+                if self.select is None:
+                    raise PlanningError(
+                        f"the job asks for the {requested!r} planner, but planner service "
+                        f"{self.name!r} serves only its own; start it with --planner {requested}"
+                    )
+                planner = self.select(requested)
+            result = planner.plan(instruction, scene, history)
             if not isinstance(result, PlanResult):
                 raise TypeError(f"planner returned {type(result).__name__}, not PlanResult")
             return result
         except PlanningError as exc:
             reason = str(exc)
+        except LangrobotError as exc:  # the requested planner is not available here
+            reason = f"planner {requested!r} is not available: {exc}"
         except Exception as exc:  # a planner bug must not kill the service
             log.exception("%s: planner raised", self.name)
             reason = f"the planner failed: {type(exc).__name__}: {exc}"

@@ -38,7 +38,7 @@ class ExitCode(IntEnum):
     FAILED = 1, "execution ran and failed (FAILURE, timeout, stopped)"
     USAGE = 2, "bad usage or bad input (unknown option, unreadable or invalid file)"
     REJECTED = 3, "the planner refused or the validator rejected the plan: nothing moved"
-    UNAVAILABLE = 4, "a service the command needs (Redis) could not be reached"
+    UNAVAILABLE = 4, "a service the command needs (Redis, the LLM server) could not be reached"
     CELL = (
         5,
         (

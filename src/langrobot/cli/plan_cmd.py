@@ -17,7 +17,8 @@ from langrobot.cli.common import (
     corrections_lines,
     scene_from_args,
 )
-from langrobot.pipeline import default_planner
+from langrobot.cli.planner_args import add_planner_arguments, planner_from_args
+from langrobot.runtime import RefusalKind
 from langrobot.world.state import WorldState
 
 
@@ -31,7 +32,46 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="FILE",
         help="draw the plan's Behaviour Tree to FILE.svg, FILE.png (need Graphviz) or FILE.dot",
     )
+    add_planner_arguments(p)
+    p.add_argument(
+        "--show-prompt",
+        action="store_true",
+        help="with --planner llm or auto: print the exact request the model would get "
+        "(messages, output constraint) and its size, and send nothing",
+    )
     p.set_defaults(handler=run)
+
+
+def show_prompt(args: argparse.Namespace, planner: object, state: WorldState) -> int:
+    """Print the first request's body as it would be sent; nothing is sent."""
+    from langrobot.planning.llm import AutoPlanner, LLMPlanner
+
+    llm = planner.llm if isinstance(planner, AutoPlanner) else planner
+    if not isinstance(llm, LLMPlanner):
+        Output("plan").error("--show-prompt needs --planner llm or auto (the rules send no prompt)")
+        return ExitCode.USAGE
+    prompt = llm.prompt(args.instruction, state.to_dict())
+    body = llm.request_body(prompt)
+    if args.json:
+        Output("plan", json_mode=True).result(
+            {"request": body, "prompt_chars": prompt.chars, "host": llm.config.host}
+        )
+        return ExitCode.OK
+    print(f"request to {llm.config.host} (model {llm.config.model}), mode {llm.config.mode.value}:")
+    for message in body["messages"]:
+        print(f"--- {message['role']} ({len(message['content'])} chars)")
+        print(message["content"])
+    fmt = body.get("response_format")
+    if fmt is not None:
+        size = len(json.dumps(fmt))
+        print(f"--- response_format: {fmt['type']} ({size} chars; --json prints the whole request)")
+    params = {k: v for k, v in body.items() if k not in ("messages", "response_format")}
+    print(f"--- parameters: {params}")
+    print(
+        f"prompt size: {prompt.chars} characters in {len(body['messages'])} messages "
+        "(tokens are reported by the server once it answers: langrobot plan --planner llm)"
+    )
+    return ExitCode.OK
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,12 +80,17 @@ def run(args: argparse.Namespace) -> int:
 
         picture_format(args.tree)  # a bad file name is a usage error before planning
     scene = scene_from_args(args)
-    planner = default_planner(scene)
-    result = planner.plan(args.instruction, WorldState.from_scene(scene).to_dict())
+    planner = planner_from_args(args, scene)
+    state = WorldState.from_scene(scene)
+    if args.show_prompt:
+        return show_prompt(args, planner, state)
+    result = planner.plan(args.instruction, state.to_dict())
     validation = result.validation or {}
     code = ExitCode.REJECTED if result.refused or not validation.get("ok", False) else ExitCode.OK
     if args.tree:
         _draw(args.tree, result.plan)
+    if result.refused and result.refusal_kind is RefusalKind.UNAVAILABLE:
+        code = ExitCode.UNAVAILABLE
     if args.json:
         out = {
             "instruction": args.instruction,
@@ -62,10 +107,12 @@ def run(args: argparse.Namespace) -> int:
     print(
         f"planner: {name} (offline, no LLM)"
         if name == "rules"
-        else f"planner: {name} {result.planner.get('model') or ''}"
+        else f"planner: {name} {result.planner.get('model') or ''} at {result.planner.get('host')}"
     )
     for line in corrections_lines(result.planning):
         print(line)
+    if name == "llm":
+        print_llm_planning(result.planning)
     if result.refused:
         print(f"refused: {result.plan['warning']}")
         return code
@@ -102,3 +149,25 @@ def _draw(path: str, plan: dict) -> None:
     print(f"tree: {written}", file=sys.stderr)
     if hint:
         print(f"note: {hint}", file=sys.stderr)
+
+
+def print_llm_planning(planning: dict) -> None:
+    """The LLM attempts: output mode, tokens, problems sent back."""
+    chars = planning.get("prompt_chars")
+    print(
+        f"prompt: {chars} characters; {planning.get('attempts')} attempt(s), "
+        f"{planning.get('prompt_tokens')} prompt + {planning.get('completion_tokens')} "
+        f"completion tokens (as the server reported), mode {planning.get('mode')}, "
+        f"output {planning.get('output')}"
+    )
+    if planning.get("rules_refusal"):
+        print(f"offline planner: {planning['rules_refusal']}")
+    for i, attempt in enumerate(planning.get("log") or [], start=1):
+        cached = ", from the cache" if attempt.get("cached") else ""
+        print(
+            f"  attempt {i}: {attempt.get('answer_chars')} characters, "
+            f"{attempt.get('prompt_tokens')} + {attempt.get('completion_tokens')} tokens, "
+            f"{attempt.get('seconds', 0):.2f} s{cached}"
+        )
+        for problem in attempt.get("errors") or []:
+            print(f"    sent back: {problem}")

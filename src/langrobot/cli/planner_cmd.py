@@ -12,7 +12,10 @@ from langrobot.bus.process import (
     serve_until_signal,
 )
 from langrobot.cli.common import ExitCode, Output, add_parser, add_scene_arguments
-from langrobot.errors import BusError
+from langrobot.cli.planner_args import add_planner_arguments, describe_planner, planner_from_args
+from langrobot.errors import BusError, LangrobotError
+from langrobot.pipeline import planner_kind
+from langrobot.runtime import InstructionPlanner
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -28,6 +31,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="plan queued instructions at once instead of waiting for the executor to "
         "finish the previous plan (the planner then sees an older scene map)",
     )
+    add_planner_arguments(p)
     add_arguments(p)
     p.set_defaults(handler=run)
 
@@ -42,9 +46,29 @@ def run(args: argparse.Namespace) -> int:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
     module = pipeline_module(args)
-    planner = module.default_planner(scene_of(args, module))
-    service = PlannerService(conn, planner, name=args.name, plan_ahead=args.plan_ahead)
-    print(f"planner {args.name}: serving {conn.display_url}, prefix {conn.prefix!r}", flush=True)
+    scene = scene_of(args, module)
+    try:
+        planner = planner_from_args(args, scene, module)
+    except LangrobotError as exc:
+        conn.close()
+        out.error(str(exc))
+        return ExitCode.USAGE
+    chosen: dict[str, InstructionPlanner] = {}
+
+    def select(name: str) -> InstructionPlanner:
+        """The planner a job asks for (``submit --planner``), built once."""
+        if name not in chosen:
+            chosen[name] = planner_from_args(args, scene, module, kind=planner_kind(name))
+        return chosen[name]
+
+    service = PlannerService(
+        conn, planner, name=args.name, plan_ahead=args.plan_ahead, select=select
+    )
+    print(
+        f"planner {args.name}: serving {conn.display_url}, prefix {conn.prefix!r}, "
+        f"planner {describe_planner(planner)}",
+        flush=True,
+    )
     try:
         serve_until_signal(service)
     finally:

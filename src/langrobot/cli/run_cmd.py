@@ -19,8 +19,14 @@ from langrobot.cli.common import (
     exit_code,
     scene_from_args,
 )
+from langrobot.cli.planner_args import (
+    add_planner_arguments,
+    describe_planner,
+    planner_exit_code,
+    planner_from_args,
+)
 from langrobot.errors import BusError
-from langrobot.pipeline import default_executor, default_planner
+from langrobot.pipeline import default_executor
 from langrobot.runtime import ExecutionHooks
 
 
@@ -50,6 +56,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="N",
         help="recording frames per simulated second (default 10)",
     )
+    add_planner_arguments(p)
     add_arguments(p)
     p.set_defaults(handler=run)
 
@@ -65,8 +72,8 @@ def run(args: argparse.Namespace) -> int:
             out.error(str(exc))
             return ExitCode.USAGE
     scene = scene_from_args(args)
-    planner = default_planner(scene)
-    out.say("planner: rules (offline; no LLM configured)")
+    planner = planner_from_args(args, scene)
+    out.say(f"planner: {describe_planner(planner)}")
     try:
         conn = from_args(args, role="run")
     except BusError as exc:
@@ -106,4 +113,4 @@ def run(args: argparse.Namespace) -> int:
     if record.get("recording") and not args.json:
         rec = record["recording"]
         out.say(f"recording: {rec['file']} ({rec['frames']} frames at {rec['fps']:g} fps)")
-    return exit_code(record)
+    return planner_exit_code(record) or exit_code(record)

@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
 from langrobot.bus.connection import add_arguments, from_args
 from langrobot.cli.common import ExitCode, Output, add_parser, exit_code, format_event
-from langrobot.errors import BusError
+from langrobot.cli.planner_args import add_planner_arguments
+from langrobot.errors import BusError, LangrobotError
+from langrobot.pipeline import PLANNER_ENV, planner_kind
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -35,8 +38,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--follow", action="store_true", help="print the execution events to stderr as they happen"
     )
+    add_planner_arguments(p, llm_options=False)
     add_arguments(p)
     p.set_defaults(handler=run)
+
+
+def _env_planner() -> str | None:
+    return os.environ.get(PLANNER_ENV) or None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -54,6 +62,13 @@ def run(args: argparse.Namespace) -> int:
             out.error(f"cannot read {args.plan}: {exc}")
             return ExitCode.USAGE
     try:
+        # --planner or $LANGROBOT_PLANNER travel with the job; without either the
+        # planner service plans it with its own default
+        planner = planner_kind(args.planner).value if (args.planner or _env_planner()) else None
+    except LangrobotError as exc:
+        out.error(str(exc))
+        return ExitCode.USAGE
+    try:
         conn = from_args(args, role="submit")
     except BusError as exc:
         out.error(str(exc))
@@ -63,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
         job_id = (
             client.submit_plan(conn, raw)
             if raw is not None
-            else client.submit(conn, args.instruction)
+            else client.submit(conn, args.instruction, planner=planner)
         )
         if args.no_wait:
             out.result({"id": job_id}) if args.json else print(job_id)

@@ -1,0 +1,85 @@
+"""``--planner rules|llm|auto`` and the LLM options, shared by plan, run, planner and submit."""
+
+from __future__ import annotations
+
+import argparse
+from types import ModuleType
+
+from langrobot.pipeline import PLANNER_ENV, PlannerKind, make_planner, planner_kind
+from langrobot.runtime import InstructionPlanner
+from langrobot.world.scene import SceneSpec
+
+
+def add_planner_arguments(p: argparse.ArgumentParser, *, llm_options: bool = True) -> None:
+    """``--planner``; with ``llm_options`` also ``--llm-config``, ``--llm-cache``, ``--llm-mode``."""
+    p.add_argument(
+        "--planner",
+        choices=[k.value for k in PlannerKind],
+        default=None,
+        help=f"rules (offline, the default), llm (a model, docs/llm.md) or auto (rules first, "
+        f"the model for what they do not understand); default ${PLANNER_ENV} or rules",
+    )
+    if not llm_options:
+        return
+    p.add_argument(
+        "--llm-config",
+        metavar="FILE",
+        help="LLM config file (TOML); default $LANGROBOT_LLM_CONFIG or "
+        "~/.config/langrobot/llm.toml",
+    )
+    p.add_argument(
+        "--llm-cache",
+        metavar="DIR",
+        help="answer repeated LLM requests from this folder, and store new answers in it",
+    )
+    p.add_argument(
+        "--llm-mode",
+        choices=["program", "skills"],
+        default=None,
+        help="what the model writes: a task program (default) or the skill plan",
+    )
+
+
+def planner_from_args(
+    args: argparse.Namespace,
+    scene: SceneSpec | None,
+    module: ModuleType | None = None,
+    kind: PlannerKind | str | None = None,
+) -> InstructionPlanner:
+    """The planner the options ask for; ``module`` is a ``--pipeline`` module whose
+    ``default_planner`` stands in for the offline planner. Raises ``LangrobotError``
+    (exit 2) for a bad choice or a missing LLM configuration."""
+    kind = PlannerKind(kind) if kind is not None else planner_kind(getattr(args, "planner", None))
+    rules = module.default_planner(scene) if module is not None else None
+    if kind is PlannerKind.RULES:
+        return rules if rules is not None else make_planner(kind, scene)
+    from langrobot.planning.llm import load_config
+
+    config = load_config(
+        getattr(args, "llm_config", None),
+        cache_dir=getattr(args, "llm_cache", None),
+        mode=getattr(args, "llm_mode", None),
+    )
+    return make_planner(kind, scene, llm_config=config, rules=rules)
+
+
+def describe_planner(planner: InstructionPlanner) -> str:
+    """One line naming the planner, for progress output (never a key)."""
+    from langrobot.planning.llm import AutoPlanner, LLMPlanner
+
+    if isinstance(planner, AutoPlanner):
+        inner = describe_planner(planner.llm)
+        return f"auto (offline planner first; {inner.removeprefix('llm ')} for the rest)"
+    if isinstance(planner, LLMPlanner):
+        return f"llm {planner.config.describe()}"
+    return "rules (offline; no LLM configured)"
+
+
+def planner_exit_code(record: dict) -> int | None:
+    """Exit 4 when nothing ran because the LLM server could not be used (else None)."""
+    from langrobot.cli.common import ExitCode
+
+    planning = record.get("planning") or {}
+    if record.get("status") == "rejected" and planning.get("error"):
+        return int(ExitCode.UNAVAILABLE)
+    return None

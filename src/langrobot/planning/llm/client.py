@@ -1,0 +1,359 @@
+"""One chat-completions request, done carefully: through the official ``openai`` SDK.
+
+:class:`ChatClient` sends the messages with the strongest output constraint the
+server accepts (:data:`~langrobot.planning.llm.config.OUTPUT_LADDER`), learns from a
+400/422 what the server does not support (``response_format``, ``max_tokens``,
+``temperature``) and remembers it for its lifetime (the session), retries time-outs,
+rate limits (honouring ``Retry-After``) and server errors with exponential backoff,
+reads at most ``max_response_bytes`` of a response, and answers from the response
+cache when it has one. Every error message is passed through :meth:`ChatClient.redact`:
+the API key never appears in one.
+"""
+
+from __future__ import annotations
+
+import email.utils
+import json
+import logging
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import openai
+
+from langrobot.errors import LLMError
+from langrobot.planning.llm.cache import ResponseCache
+from langrobot.planning.llm.config import OUTPUT_LADDER, LLMConfig, OutputMode
+
+log = logging.getLogger(__name__)
+
+JSON = dict[str, Any]
+
+_KEYLIKE = re.compile(r"\b(sk-[A-Za-z0-9_\-*]{3,}|Bearer\s+\S+)")
+
+
+class LLMUnavailableError(LLMError):
+    """The server could not be used after all retries (time-out, 429, 5xx, unreachable)."""
+
+
+class LLMRequestError(LLMError):
+    """The server rejected the request itself (bad key, unknown model, bad parameter)."""
+
+
+class AnswerTooLargeError(LLMError):
+    """The response was larger than ``max_response_bytes`` and was not read further."""
+
+
+@dataclass(frozen=True)
+class Completion:
+    """One answer of the model."""
+
+    content: str
+    finish_reason: str | None
+    prompt_tokens: int
+    completion_tokens: int
+    output: OutputMode
+    """The output mode the answer was asked for in."""
+    cached: bool
+    seconds: float
+    tries: int
+    """HTTP requests made for this answer (0 when it came from the cache)."""
+    refusal: str | None = None
+    """The message's ``refusal`` field (OpenAI structured outputs), if the model refused."""
+    usage_reported: bool = True
+
+
+@dataclass
+class _Rejected(Exception):
+    """A 400/422 answer: the request was not accepted as sent."""
+
+    status: int
+    message: str
+
+
+class ChatClient:
+    """Chat completions against one server for one session (it remembers what the server
+    supports). ``sleep`` waits between retries; tests keep the default real clock with
+    tiny backoffs."""
+
+    def __init__(
+        self,
+        config: LLMConfig,
+        *,
+        cache: ResponseCache | None = None,
+        sleep: Callable[[float], None] = time.sleep,
+    ) -> None:
+        self.config = config
+        self.model = config.require_model()
+        self.cache = cache
+        self.sleep = sleep
+        self.output: OutputMode = config.output
+        """The strongest output mode this server has not rejected yet."""
+        self.token_param: str | None = "max_tokens"
+        self.send_temperature = True
+        self._sdk = openai.OpenAI(
+            base_url=config.base_url,
+            api_key=config.api_key or "no-key",
+            timeout=config.timeout_s,
+            max_retries=0,
+        )
+
+    # --- public ------------------------------------------------------------------
+
+    def complete(self, messages: list[JSON], schema: JSON | None) -> Completion:
+        """The model's answer to ``messages``; ``schema`` is the strict answer schema
+        (used while the server accepts ``json_schema``). Raises :class:`LLMError`s."""
+        started = time.perf_counter()
+        tries = 0
+        while True:
+            body = self.request_body(messages, schema)
+            cached = self.cache.get(body) if self.cache is not None else None
+            if cached is not None:
+                if cached.get("status", 200) == 200:
+                    return self._completion(cached, started, tries, cached=True)
+                rejected = _Rejected(int(cached["status"]), str(cached.get("error", "")))
+            else:
+                try:
+                    response, n = self._send(body)
+                    tries += n
+                except _Rejected as exc:
+                    tries += 1
+                    rejected = exc
+                    if self.cache is not None:
+                        self.cache.put(
+                            body,
+                            {"status": exc.status, "error": exc.message},
+                            self.config.host,
+                        )
+                else:
+                    if self.cache is not None:
+                        self.cache.put(body, response, self.config.host)
+                    return self._completion(response, started, tries, cached=False)
+            self._step_down(rejected)
+
+    def request_body(self, messages: list[JSON], schema: JSON | None) -> JSON:
+        """The request body as sent now (the cache key is derived from it)."""
+        body: JSON = {"model": self.model, "messages": messages}
+        if self.send_temperature:
+            body["temperature"] = self.config.temperature
+        if self.token_param:
+            body[self.token_param] = self.config.max_tokens
+        output = self.output
+        if output is OutputMode.JSON_SCHEMA and schema is None:
+            output = OutputMode.JSON_OBJECT
+        if output is OutputMode.JSON_SCHEMA:
+            body["response_format"] = {
+                "type": "json_schema",
+                "json_schema": {"name": "langrobot_answer", "strict": True, "schema": schema},
+            }
+        elif output is OutputMode.JSON_OBJECT:
+            body["response_format"] = {"type": "json_object"}
+        return body
+
+    def redact(self, text: str) -> str:
+        """``text`` without the API key (nor anything that looks like one)."""
+        key = self.config.api_key
+        if key:
+            text = text.replace(key, "***")
+        return _KEYLIKE.sub("***", text)
+
+    def close(self) -> None:
+        self._sdk.close()
+
+    # --- internals -----------------------------------------------------------------
+
+    def _step_down(self, rejected: _Rejected) -> None:
+        """Learn from a rejected request what to leave out next time, or give up."""
+        msg = rejected.message.lower()
+        host = self.config.host
+        if self.token_param == "max_tokens" and "max_tokens" in msg:
+            self.token_param = "max_completion_tokens"
+        elif self.token_param and ("max_completion_tokens" in msg or "max_tokens" in msg):
+            self.token_param = None
+        elif self.send_temperature and "temperature" in msg:
+            self.send_temperature = False
+        elif self.output is not OutputMode.TEXT:
+            weaker = OUTPUT_LADDER[OUTPUT_LADDER.index(self.output) + 1]
+            log.info(
+                "LLM server %s rejected %s output (%s); using %s from now on",
+                host,
+                self.output.value,
+                self.redact(rejected.message)[:200],
+                weaker.value,
+            )
+            self.output = weaker
+        else:
+            raise LLMRequestError(
+                f"the LLM server at {host} rejected the request (HTTP {rejected.status}): "
+                f"{self.redact(rejected.message)[:300]}"
+            )
+
+    def _send(self, body: JSON) -> tuple[JSON, int]:
+        """POST one request with retries; returns the response JSON and the tries made."""
+        cfg, host = self.config, self.config.host
+        tries = 0
+        while True:
+            tries += 1
+            wait: float | None = None
+            try:
+                return self._post(body), tries
+            except openai.APITimeoutError:
+                problem = f"did not answer within {cfg.timeout_s:g} s"
+            except openai.APIConnectionError as exc:
+                problem = f"could not be reached ({self.redact(str(exc.__cause__ or exc))})"
+            except openai.APIStatusError as exc:
+                status = exc.status_code
+                message = self.redact(_error_message(exc))
+                if status in (400, 422):
+                    raise _Rejected(status, message) from None
+                if status == 401 or status == 403:
+                    raise LLMRequestError(
+                        f"the LLM server at {host} refused the API key (HTTP {status}): "
+                        f"{message[:300]}; set LANGROBOT_LLM_API_KEY (or OPENAI_API_KEY)"
+                    ) from None
+                if status == 404:
+                    raise LLMRequestError(
+                        f"the LLM server at {host} answered HTTP 404: {message[:300]}; check the "
+                        f"model name ({self.model!r}) and LANGROBOT_LLM_BASE_URL (the API root, "
+                        "usually ending in /v1)"
+                    ) from None
+                if status != 429 and status < 500 and status != 408:
+                    raise LLMRequestError(
+                        f"the LLM server at {host} answered HTTP {status}: {message[:300]}"
+                    ) from None
+                problem = f"answered HTTP {status} ({message[:200]})"
+                wait = _retry_after(exc.response.headers)
+            if tries > cfg.retries:
+                raise LLMUnavailableError(
+                    f"the LLM server at {host} {problem}; gave up after {tries} tries"
+                )
+            if wait is not None and wait > cfg.max_retry_after_s:
+                raise LLMUnavailableError(
+                    f"the LLM server at {host} {problem} and asks to retry after {wait:g} s, "
+                    f"longer than max_retry_after_s ({cfg.max_retry_after_s:g} s)"
+                )
+            delay = (
+                wait
+                if wait is not None
+                else min(cfg.backoff_s * 2 ** (tries - 1), cfg.max_backoff_s)
+            )
+            log.warning(
+                "LLM server %s %s; retry %d of %d in %.2f s",
+                host,
+                problem,
+                tries,
+                cfg.retries,
+                delay,
+            )
+            self.sleep(delay)
+
+    def _post(self, body: JSON) -> JSON:
+        limit = self.config.max_response_bytes
+        deadline = time.monotonic() + self.config.timeout_s
+        with self._sdk.chat.completions.with_streaming_response.create(**body) as response:
+            declared = response.headers.get("content-length")
+            if declared and declared.isdigit() and int(declared) > limit:
+                raise AnswerTooLargeError(
+                    f"the LLM server's response is {int(declared):,} bytes, more than the limit "
+                    f"of {limit:,} (max_response_bytes); it was not read"
+                )
+            chunks: list[bytes] = []
+            size = 0
+            for chunk in response.iter_bytes():
+                size += len(chunk)
+                if size > limit:
+                    raise AnswerTooLargeError(
+                        f"the LLM server's response is more than the limit of {limit:,} bytes "
+                        "(max_response_bytes); reading stopped there"
+                    )
+                if time.monotonic() > deadline:
+                    raise openai.APITimeoutError(request=response.http_request)
+                chunks.append(chunk)
+        try:
+            data = json.loads(b"".join(chunks))
+        except ValueError:
+            raise LLMRequestError(
+                f"the LLM server at {self.config.host} answered with something that is not "
+                "chat-completions JSON"
+            ) from None
+        return _normalise(data, self.config.host)
+
+    def _completion(self, data: JSON, started: float, tries: int, *, cached: bool) -> Completion:
+        usage = data.get("usage") or {}
+        return Completion(
+            content=data.get("content") or "",
+            finish_reason=data.get("finish_reason"),
+            prompt_tokens=int(usage.get("prompt_tokens") or 0),
+            completion_tokens=int(usage.get("completion_tokens") or 0),
+            output=self.output,
+            cached=cached,
+            seconds=round(time.perf_counter() - started, 6),
+            tries=tries,
+            refusal=data.get("refusal"),
+            usage_reported=bool(usage),
+        )
+
+
+def _normalise(data: Any, host: str) -> JSON:
+    """The parts of a chat completion langrobot uses (the cache stores this form)."""
+    if not isinstance(data, dict) or not isinstance(data.get("choices"), list):
+        detail = ""
+        if isinstance(data, dict) and isinstance(data.get("error"), dict | str):
+            detail = f": {str(data['error'])[:300]}"
+        raise LLMRequestError(f"the LLM server at {host} sent no choices{detail}")
+    if not data["choices"]:
+        raise LLMRequestError(f"the LLM server at {host} sent an empty list of choices")
+    choice = data["choices"][0] if isinstance(data["choices"][0], dict) else {}
+    message = choice.get("message") or {}
+    content = message.get("content")
+    if isinstance(content, list):  # content parts
+        content = "".join(str(p.get("text", "")) for p in content if isinstance(p, dict))
+    usage = data.get("usage") if isinstance(data.get("usage"), dict) else None
+    return {
+        "status": 200,
+        "content": content if isinstance(content, str) else "",
+        "refusal": message.get("refusal") if isinstance(message.get("refusal"), str) else None,
+        "finish_reason": choice.get("finish_reason"),
+        "usage": (
+            {
+                "prompt_tokens": int(usage.get("prompt_tokens") or 0),
+                "completion_tokens": int(usage.get("completion_tokens") or 0),
+            }
+            if usage
+            else None
+        ),
+    }
+
+
+def _error_message(exc: openai.APIStatusError) -> str:
+    body = exc.body
+    if isinstance(body, dict):
+        err = body.get("error", body)
+        if isinstance(err, dict) and err.get("message"):
+            return str(err["message"])
+        return json.dumps(body)[:500]
+    return str(exc.message)
+
+
+def _retry_after(headers: Any) -> float | None:
+    """Seconds the server asks to wait (``retry-after-ms``, ``retry-after``: seconds or a date)."""
+    ms = headers.get("retry-after-ms")
+    if ms:
+        try:
+            return max(float(ms) / 1000.0, 0.0)
+        except ValueError:
+            pass
+    value = headers.get("retry-after")
+    if not value:
+        return None
+    try:
+        return max(float(value), 0.0)
+    except ValueError:
+        pass
+    try:
+        when = email.utils.parsedate_to_datetime(value)
+    except (TypeError, ValueError):
+        return None
+    return max(when.timestamp() - time.time(), 0.0)
