@@ -61,6 +61,37 @@ class PlannerRecord:
     """``rules`` (offline planner), ``llm`` or ``manual`` (a hand-written plan)."""
     model: str | None = None
     """The LLM's model name with ``llm``; null otherwise."""
+    host: str | None = None
+    """With ``llm``: the LLM server's host (and port); never a key, user or path."""
+    auto: bool = False
+    """The planner was chosen by ``--planner auto`` (the LLM only when the offline planner
+    did not understand the words)."""
+
+
+@dataclass
+class LLMAttemptRecord:
+    """One answer of the LLM and what langrobot made of it."""
+
+    __pydantic_config__ = _CONFIG
+
+    answer: str
+    """The answer's text, cut to ``max_recorded_chars`` (empty when too large to read)."""
+    answer_chars: int = 0
+    """The answer's full length in characters."""
+    errors: list[str] = field(default_factory=list)
+    """The problems found (validator, compiler, parsing) and sent back; empty when accepted."""
+    prompt_tokens: int = 0
+    """Prompt tokens of this request, as the server reported (0 when it did not)."""
+    completion_tokens: int = 0
+    """Completion tokens of this request, as the server reported."""
+    seconds: float = 0.0
+    """Wall-clock seconds of this request, retries included."""
+    output: Literal["json_schema", "json_object", "text"] | None = None
+    """How the answer's shape was constrained."""
+    cached: bool = False
+    """The answer came from the response cache (no request was made)."""
+    finish_reason: str | None = None
+    """The server's ``finish_reason`` (``length``: cut off at the token limit)."""
 
 
 @dataclass
@@ -77,6 +108,20 @@ class PlanningRecord:
     """LLM prompt tokens (0 without an LLM)."""
     completion_tokens: int = 0
     """LLM completion tokens (0 without an LLM)."""
+    mode: Literal["program", "skills"] | None = None
+    """With the LLM: what the model wrote, a task program or the skill plan."""
+    output: Literal["json_schema", "json_object", "text"] | None = None
+    """With the LLM: the output constraint in use at the end (the strongest the server took)."""
+    prompt_chars: int = 0
+    """With the LLM: characters of the first request's messages."""
+    cached: int = 0
+    """With the LLM: answers taken from the response cache."""
+    log: list[LLMAttemptRecord] = field(default_factory=list)
+    """With the LLM: every attempt, in order."""
+    error: str | None = None
+    """With the LLM: why it could not plan at all (server unreachable, time-outs, bad key)."""
+    rules_refusal: str | None = None
+    """With ``--planner auto``: the offline planner's refusal that sent the instruction on."""
 
 
 @dataclass

@@ -43,7 +43,7 @@ def test_run_sorts_in_the_asked_plate_order(embedded, capsys):
     record = assert_valid_record(json.loads(capsys.readouterr().out))
     assert code == ExitCode.OK, record
     assert record["status"] == "succeeded"
-    assert record["planner"] == {"name": "rules", "model": None}
+    assert record["planner"]["name"] == "rules" and record["planner"]["model"] is None
     assert record["final"]["blue plane"] == ["blue", "blue"]
     assert record["final"]["green plane"] == ["green", "green"]
     assert record["final"]["red plane"] == ["red", "red"]

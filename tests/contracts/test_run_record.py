@@ -49,7 +49,7 @@ def _record() -> dict:
 def test_a_new_record_has_every_field_and_meets_the_schema():
     record = _record()
     assert not schema_errors(record)
-    assert record["planner"] == {"name": "manual", "model": None}
+    assert record["planner"]["name"] == "manual" and record["planner"]["model"] is None
     assert record["moves"] == [] and record["final"] == {}
 
 
