@@ -5,8 +5,8 @@ from __future__ import annotations
 import json
 
 import pytest
+from llm_helpers import KEY, config_for
 
-from conftest import KEY, config_for
 from langrobot.errors import LLMError
 from langrobot.planning.llm import AutoPlanner, LLMMode, LLMPlanner, load_config
 from langrobot.planning.llm.answer import answer_schema, strict_schema

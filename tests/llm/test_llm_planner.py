@@ -9,8 +9,8 @@ import logging
 import time
 
 import pytest
+from llm_helpers import KEY, config_for
 
-from conftest import KEY, config_for
 from langrobot.planning.llm import LLMConfig, LLMMode, LLMPlanner, OutputMode
 from langrobot.planning.program import TaskProgram
 from langrobot.plans.validator import validate_plan

@@ -8,8 +8,8 @@ import json
 import uuid
 
 import pytest
+from llm_helpers import KEY, config_for
 
-from conftest import KEY, config_for
 from langrobot.bus import client, connect
 from langrobot.bus.inprocess import InProcessBus
 from langrobot.bus.services import PlannerService
