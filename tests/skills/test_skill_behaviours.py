@@ -19,6 +19,7 @@ from langrobot.bt.watch import Watch
 from langrobot.cell.sim import MujocoCell
 from langrobot.plans.registry import load_registry
 from langrobot.world.effects import SkillFailure, select_target
+from langrobot.world.locations import Zone
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 from plan_snippets import SCAN, move, plan
@@ -71,9 +72,11 @@ def test_scan_succeeds_and_writes_the_scene_map(make_executor, colors):
 
 def test_scan_runs_while_the_arm_moves_out_of_view(make_executor):
     ex = make_executor()
+    x, y = ex.layout.center_of(Zone.CENTER)
+    ex.cell.move_tool(x, y, 0.7).run()  # the arm above the table, in the camera's view
     record, watch = run(ex, plan(SCAN, move("green", "center", "red plane"), SCAN))
     assert record["status"] == "succeeded"
-    statuses = watch.statuses(5)
+    statuses = watch.statuses(1)
     assert "RUNNING" in statuses and statuses[-1] == "SUCCESS"
 
 
@@ -241,9 +244,11 @@ def test_pick_runs_then_succeeds_and_updates_the_memory(make_executor):
     assert record["status"] == "succeeded"
     statuses = watch.statuses(3)
     assert statuses.count("RUNNING") >= 5 and "SUCCESS" in statuses
-    # while the place step ran, the blackboard said a cube was on the cup
+    # while the place step carried the cube, the blackboard said a cube was on the cup;
+    # from the release on (the check after the place) it says the cup is empty
     during_place = [t for t in watch.ticks if t["nodes"][4]["status"] == "RUNNING"]
-    assert during_place and all(t["blackboard"]["picked_up"] for t in during_place)
+    held = [t["blackboard"]["picked_up"] for t in during_place]
+    assert held[0] and not held[-1] and held == sorted(held, reverse=True)
     assert during_place[0]["blackboard"]["pickup_history"][0]["cube"] == "green-1"
     assert record["moves"] == [
         {"cube": "green-1", "color": "green", "from": "center", "to": "red plane"}

@@ -32,7 +32,7 @@ from langrobot.skills.context import SkillContext, StepFailure
 from langrobot.skills.perceive import cube_xyz, perceive, scene_map_json, source_of
 from langrobot.world import effects
 from langrobot.world.effects import FailureReason, SkillFailure
-from langrobot.world.locations import Color, parse_color
+from langrobot.world.locations import Color, Location, Plate, parse_color
 from langrobot.world.state import Pile, WorldState
 
 JSON = dict[str, Any]
@@ -477,13 +477,24 @@ class PickUpCube(Skill):
 
 
 class PlaceCube(Skill):
-    """Place the held cube at ``target_loc`` (or the active StackingInit target).
+    """Place the held cube at ``target_loc`` (or the active StackingInit target), then check it.
 
-    RUNNING while the cube is carried and put down; SUCCESS once it is released
-    and the sensor sees the cup empty; FAILURE ``place_invalid`` when nothing is
-    held or the destination is unknown or full. A cube dropped in transport is,
-    with recovery on, found again by a rescan where it fell (same colour only)
-    and picked again; otherwise the step fails with ``dropped``.
+    RUNNING while the cube is carried, put down and checked; SUCCESS once it is
+    released and the check confirms it; FAILURE ``place_invalid`` when nothing
+    is held or the destination is unknown or full. A cube dropped in transport
+    is, with recovery on, found again by a rescan where it fell (same colour
+    only) and picked again; otherwise the step fails with ``dropped``.
+
+    The check after the release (perception, never ground truth): the
+    proximity sensor, held just above where the placed cube's top must be,
+    must see that top; then the arm moves out of view and a scan must show the
+    destination's pile exactly as the world model says (on a plate: one pile
+    with those colours bottom -> top). On a mismatch, with recovery on, the
+    missing part of the pile is rebuilt: each missing cube, bottom first, is
+    found where it fell (a cube of its colour that appeared since the place),
+    picked and put back, and the check runs again (at most
+    ``RecoveryPolicy.place_rebuilds`` cubes per step). Otherwise the step fails
+    with ``place_unconfirmed`` and says what the check saw.
     """
 
     skill_name = "PlaceCube"
@@ -491,11 +502,17 @@ class PlaceCube(Skill):
 
     def start(self) -> None:
         self.drops = 0
+        self.rebuilds = 0
         self.dest: effects.Destination | None = None
         self._released = False
         self._drop: JSON = {}
+        self._check: JSON = {}
+        self._before = [(p.xy, p.top) for p in self.state.piles if p.cubes]
+        self._known = {c for p in self.state.piles for c in p.cubes}
 
     def tick_skill(self) -> Status:
+        if self.phase in CHECK_PHASES:
+            return self.tick_check()
         if self.phase == "rescan" and not self.tick_rescan():
             return Status.RUNNING
         if self.phase == "refind":
@@ -549,6 +566,7 @@ class PlaceCube(Skill):
     def placed(self) -> Status:
         cube = self.state.held
         source = self.state.held_from
+        release_xy = self.dest.xy if self.dest is not None else None
         dest = effects.place(self.state, self.params.get("target_loc"))
         entry = {
             "cube": cube,
@@ -576,7 +594,173 @@ class PlaceCube(Skill):
                     "to": entry["to"],
                 }
             )
-        return Status.SUCCESS
+        pile = self.state.pile_of(cube)
+        self._check = {
+            "cube": cube,
+            "location": dest.location,
+            "xy": release_xy or dest.xy,
+            "expected": [self.state.color_of(c).value for c in pile.cubes] if pile else [],
+        }
+        return self.begin_check()
+
+    # --- the check after a place, and the rebuild -------------------------------------
+
+    def begin_check(self) -> Status:
+        """Hold the proximity sensor just above where the pile's top must be."""
+        check = self._check
+        layout = self.ctx.cell.layout
+        top_z = layout.support_z(check["location"]) + len(check["expected"]) * layout.cube_size
+        check["probe_z"] = top_z + PROBE_CLEARANCE
+        x, y = check["xy"]
+        self.op = self.ctx.cell.move_tool(x, y, check["probe_z"])
+        self.phase = "probe"
+        self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
+        return Status.RUNNING
+
+    def tick_check(self) -> Status:
+        if self.phase == "probe":
+            result = self.advance()
+            if not result.done:
+                return Status.RUNNING
+            reading = self.ctx.cell.proximity() if result.status is OpStatus.SUCCEEDED else None
+            self._check["sensor"] = reading
+            self.op = self.ctx.cell.go_home()
+            self.phase = "check_home"
+            return Status.RUNNING
+        if self.phase == "check_home":
+            result = self.advance()
+            if not result.done:
+                return Status.RUNNING
+            try:
+                perceive(self.ctx)
+            except LangrobotError as exc:
+                return self.fail(
+                    FailureReason.PLACE_UNCONFIRMED,
+                    f"the check after placing {self._check['cube']} could not read the scene: {exc}",
+                )
+            self.write_map()
+            return self.judge()
+        if self.phase == "rebuild_pick":
+            result = self.advance()
+            if not result.done:
+                return Status.RUNNING
+            if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
+                if self.ctx.cell.vacuum():
+                    self.ctx.cell.set_vacuum(False)
+                return self.fail(
+                    FailureReason.PLACE_UNCONFIRMED,
+                    f"rebuilding the {self._check['location'].value} pile: the fallen "
+                    f"{self._rebuild['color']} cube could not be picked: "
+                    f"{result.reason or 'not attached'}",
+                )
+            pile = self.state.pile_of(self._rebuild["cube"])
+            effects.pick(self.state)
+            if pile is not None and not pile.cubes and pile is not self._rebuild["main"]:
+                self.state.piles.remove(pile)
+            self.op = self.ctx.cell.place(*self._rebuild["xy"], self._rebuild["release_z"])
+            self.phase = "rebuild_place"
+            return Status.RUNNING
+        assert self.phase == "rebuild_place"
+        result = self.advance()
+        if not result.done:
+            return Status.RUNNING
+        cube = self.state.held
+        if result.status is OpStatus.SUCCEEDED and not self.ctx.cell.holding():
+            main = self._rebuild["main"]
+            if main is None:
+                main = Pile(self._check["location"], self._rebuild["xy"])
+                self.state.piles.append(main)
+            main.cubes.append(cube)
+            self.state.held, self.state.held_from, self.state.selected = None, None, None
+        else:
+            if self.ctx.cell.vacuum():
+                self.ctx.cell.set_vacuum(False)
+            self.state.held, self.state.held_from = None, None  # the next scan finds it
+        self.write("picked_up", False)
+        self._check["xy"] = self._rebuild["xy"]
+        return self.begin_check()
+
+    def judge(self) -> Status:
+        """Compare the sensor reading and the fresh scan with the world model's pile."""
+        check = self._check
+        loc: Location = check["location"]
+        expected: list[str] = check["expected"]
+        main, others = destination_piles(self.state, loc, check["xy"], expected)
+        actual = [self.state.color_of(c).value for c in main.cubes] if main else []
+        reading = check["sensor"]
+        sensor_ok = reading is not None and abs(reading - PROBE_CLEARANCE) <= PROBE_TOLERANCE
+        camera_ok = actual == expected and not others
+        self.ctx.emit(
+            {
+                "type": "place_check",
+                "step": self.index,
+                "cube": check["cube"],
+                "location": loc.value,
+                "expected": expected,
+                "seen": actual,
+                "beside": [[self.state.color_of(c).value for c in p.cubes] for p in others],
+                "sensor_m": None if reading is None else round(reading, 4),
+                "ok": sensor_ok and camera_ok,
+            }
+        )
+        if sensor_ok and camera_ok:
+            return Status.SUCCESS
+        what = describe_check(loc, expected, actual, others, self.state, reading, sensor_ok)
+        policy = self.ctx.recovery
+        if not policy.enabled:
+            return self.fail(FailureReason.PLACE_UNCONFIRMED, what)
+        if actual != expected[: len(actual)]:
+            return self.fail(
+                FailureReason.PLACE_UNCONFIRMED, f"{what}; a wrong cube is in the pile"
+            )
+        missing = expected[len(actual) :]
+        if not missing:
+            return self.fail(FailureReason.PLACE_UNCONFIRMED, what)
+        if self.rebuilds >= policy.place_rebuilds:
+            return self.fail(
+                FailureReason.PLACE_UNCONFIRMED,
+                f"{what}; {self.rebuilds} cube(s) were put back already",
+            )
+        color = Color(missing[0])
+        found = find_fallen(
+            self.state, color, self._before, self._known, exclude=main, near=check["xy"]
+        )
+        if found is None:
+            return self.fail(
+                FailureReason.PLACE_UNCONFIRMED,
+                f"{what}; no {color.value} cube that fell is in view to put back",
+            )
+        cube, pile = found
+        self.rebuilds += 1
+        layout = self.ctx.cell.layout
+        height = len(main.cubes) if main else 0
+        xy = main.xy if main else check["xy"]
+        self._rebuild = {
+            "cube": cube,
+            "color": color.value,
+            "main": main,
+            "xy": (float(xy[0]), float(xy[1])),
+            "release_z": layout.support_z(loc) + height * layout.cube_size,
+        }
+        self.ctx.record_recovery(
+            "rebuild_stack",
+            self.index,
+            self.skill_name,
+            location=loc.value,
+            expected=expected,
+            seen=actual,
+            cube=cube,
+            color=color.value,
+            found_at=pile.location.value,
+            problem=what,
+        )
+        self.extend_budget(
+            self.spec.time_limit_s + self.ctx.registry.skill("PickUpCube").time_limit_s
+        )
+        self.state.selected = cube
+        self.op = self.ctx.cell.pick(*pile.xy)
+        self.phase = "rebuild_pick"
+        return Status.RUNNING
 
     # --- drop recovery ------------------------------------------------------------------
 
@@ -635,6 +819,105 @@ class PlaceCube(Skill):
         self.op = self.ctx.cell.pick(x, y)
         self.phase = "repick"
         return None
+
+
+CHECK_PHASES = frozenset({"probe", "check_home", "rebuild_pick", "rebuild_place"})
+"""PlaceCube phases of the check after a place and of the rebuild."""
+PROBE_CLEARANCE = 0.05
+"""The sensor check holds the cup this far (m) above where the placed cube's top must be."""
+PROBE_TOLERANCE = 0.02
+"""The sensor must read the probe clearance within this (m); a missing cube reads 5 cm more."""
+CHECK_RADIUS = 0.06
+"""A surface pile counts as the destination when perceived this close (m) to the place point."""
+FALL_RADIUS = 0.30
+"""A rebuild looks for fallen cubes this close (m) to the place point."""
+
+
+def destination_piles(
+    state: WorldState, loc: Location, xy: tuple[float, float], expected: list[str]
+) -> tuple[Pile | None, list[Pile]]:
+    """The pile a place built (the best match to ``expected``) and, on a plate, the others there.
+
+    On a plate every non-empty pile counts; on the surface only those perceived
+    within :data:`CHECK_RADIUS` of the place point.
+    """
+    plate = isinstance(loc, Plate)
+    piles = [
+        p
+        for p in state.piles
+        if p.location == loc
+        and p.cubes
+        and (plate or math.dist(p.xy, xy) <= CHECK_RADIUS + state.layout.cube_size)
+    ]
+    if not piles:
+        return None, []
+
+    def score(p: Pile) -> tuple[int, int, float]:
+        colors = [state.color_of(c).value for c in p.cubes]
+        prefix = 0
+        while prefix < min(len(colors), len(expected)) and colors[prefix] == expected[prefix]:
+            prefix += 1
+        return (prefix, len(colors), -math.dist(p.xy, xy))
+
+    main = max(piles, key=score)
+    return main, ([p for p in piles if p is not main] if plate else [])
+
+
+def describe_check(
+    loc: Location,
+    expected: list[str],
+    actual: list[str],
+    others: list[Pile],
+    state: WorldState,
+    reading: float | None,
+    sensor_ok: bool,
+) -> str:
+    """One sentence: what the check after a place expected and what it saw."""
+
+    def pile(colors: list[str]) -> str:
+        return "[" + ", ".join(colors) + "]" if colors else "nothing"
+
+    parts = [f"after the place the camera sees {pile(actual)} at {loc.value}"]
+    parts[0] += f" where the world model has {pile(expected)}"
+    for p in others:
+        parts.append(f"{pile([state.color_of(c).value for c in p.cubes])} beside it")
+    if not sensor_ok:
+        seen = "nothing" if reading is None else f"{reading * 1000:.0f} mm"
+        parts.append(
+            f"the proximity sensor read {seen} where the top should be "
+            f"{PROBE_CLEARANCE * 1000:.0f} mm away"
+        )
+    return "; ".join(parts)
+
+
+def find_fallen(
+    state: WorldState,
+    color: Color,
+    before: list[tuple[tuple[float, float], str | None]],
+    known: set[str],
+    exclude: Pile | None,
+    near: tuple[float, float],
+) -> tuple[str, Pile] | None:
+    """An exposed cube of ``color`` that fell near ``near`` since the place started.
+
+    Never one the plan did not touch: it must be new to the memory, or lie on a
+    pile that was not there (or had another top) before, within
+    :data:`FALL_RADIUS` of the place point; the nearest such cube is taken.
+    """
+    tol = state.layout.cube_size * 0.8
+    candidates = []
+    for cube, pile in state.exposed():
+        if pile is exclude or state.color_of(cube) != color:
+            continue
+        if math.dist(pile.xy, near) > FALL_RADIUS:
+            continue
+        same = [top for xy, top in before if math.dist(xy, pile.xy) < tol]
+        if cube not in known or not same or cube not in same:
+            candidates.append((cube, pile))
+    if not candidates:
+        return None
+    candidates.sort(key=lambda cp: (cp[0] in known, math.dist(cp[1].xy, near), cp[0]))
+    return candidates[0]
 
 
 def find_dropped(

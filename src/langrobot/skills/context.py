@@ -34,6 +34,9 @@ class RecoveryPolicy:
     """Extra pick attempts (each after a rescan) when the cube did not attach."""
     drop_recoveries: int = 2
     """Times a PlaceCube may find and pick again a cube dropped in transport."""
+    place_rebuilds: int = 3
+    """Cubes a PlaceCube may pick again and put back when its check after the
+    place finds its stack incomplete (the placed cube or cubes under it fell)."""
 
 
 @dataclass
