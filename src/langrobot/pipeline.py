@@ -101,6 +101,11 @@ def default_executor(
 
     scene = scene or DEFAULT_SCENE
     cell = MujocoCell(scene, viewer=viewer)
+    try:
+        cell.check_rendering()  # no working OpenGL backend: a CellError naming MUJOCO_GL, now
+    except BaseException:
+        cell.close()
+        raise
     return SimExecutor(
         scene,
         cell=cell,

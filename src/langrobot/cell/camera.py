@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 
 import mujoco
 import numpy as np
 
+from langrobot.cell.gl import no_context_error
 from langrobot.cell.interface import CameraFrame
 
 log = logging.getLogger(__name__)
@@ -30,9 +32,13 @@ class OverheadRenderer:
     def __init__(self, model: mujoco.MjModel, camera: int, width: int, height: int):
         self._model = model
         self.width, self.height = width, height
-        self._gl = mujoco.GLContext(width, height)
-        self._gl.make_current()
-        self._ctx = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        self._gl = None
+        try:
+            self._gl = mujoco.GLContext(width, height)
+            self._gl.make_current()
+            self._ctx = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        except Exception as exc:  # noqa: BLE001 - each backend raises its own error types
+            raise no_context_error(os.environ.get("MUJOCO_GL", ""), exc) from exc
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._ctx)
         self._ctx.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
         self._scene = mujoco.MjvScene(model, maxgeom=max(100, 2 * model.ngeom))

@@ -24,10 +24,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-if not os.environ.get("DISPLAY"):
-    os.environ.setdefault("MUJOCO_GL", "egl")
+from langrobot.cell import gl
 
-import mujoco  # noqa: E402
+_GL = gl.configure()  # MuJoCo reads MUJOCO_GL when it is imported: choose it first
+
+try:
+    import mujoco
+except (ImportError, AttributeError, OSError, RuntimeError) as _exc:  # the GL backend's libraries
+    raise gl.no_context_error(_GL, _exc) from _exc
 
 from langrobot.cell.camera import OverheadRenderer  # noqa: E402
 from langrobot.cell.interface import (  # noqa: E402
@@ -458,6 +462,12 @@ class MujocoCell(Cell):
         return HomeOp(self)
 
     # ---------------------------------------------------------------- camera
+
+    def check_rendering(self) -> None:
+        """Open (and close) an OpenGL context for the camera now, so that a backend that
+        cannot render fails at start-up with a ``CellError`` naming ``MUJOCO_GL``."""
+        w, h = self.render_size
+        OverheadRenderer(self.model, self._cam, w, h).close()
 
     def capture(self) -> CameraFrame:
         """Render the overhead camera: RGB and metric depth, with the intrinsics."""
