@@ -232,6 +232,8 @@ class StackSpec:
     """Bottom -> top."""
     size: int | None = None
     """A size written ("a two-cube stack"); checked against ``colors``."""
+    counted: bool = False
+    """Written with its own "one"/"a"/"another" ("... and one mixed stack on the blue plane")."""
 
 
 @dataclass

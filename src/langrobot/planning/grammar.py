@@ -684,7 +684,12 @@ class _Parser(BuildRules):
                 return None
             if self.seq("in", "order") or self.at(":"):
                 return None
-            self.opt("first", "second", "third", "last", "next")
+            rank = self.take("first", "second", "third", "last", "next")
+            if rank is not None and not _rank_fits(rank.text, len(out), self._more_parts()):
+                raise GrammarError(
+                    f"'{' and '.join(c.value for c in colors)} {rank.text}' contradicts the "
+                    "order the parts are written in"
+                )
             text = " and ".join(c.value for c in colors)
             if verb in ("initialize", "start", "begin"):
                 out.append(
@@ -712,6 +717,24 @@ class _Parser(BuildRules):
                 self.i = start
                 break
         return out
+
+    def _more_parts(self) -> bool:
+        """Another part of the same list follows (", then the green plane", "and the red")."""
+        k = self.i
+        while k < len(self.t) and self.t[k].text in (
+            ",",
+            "and",
+            "then",
+            "finally",
+            "lastly",
+            "next",
+        ):
+            k += 1
+        return (
+            k > self.i
+            and k < len(self.t)
+            and (self.t[k].text == "the" or self.t[k].kind == Kind.COLOR)
+        )
 
     def process_clause(self) -> SortClause | None:
         """ "finish all center zone cubes first", "process right-zone cubes", "start with both center red cubes"."""
@@ -803,6 +826,19 @@ class _Parser(BuildRules):
         if not self.take("by", "with"):
             return None
         return self.core()
+
+
+def _rank_fits(word: str, position: int, more: bool) -> bool:
+    """Whether a rank word written on the part at ``position`` (0-based) agrees with it."""
+    if word == "first":
+        return position == 0
+    if word == "second":
+        return position == 1
+    if word == "third":
+        return position == 2
+    if word == "last":
+        return position > 0 and not more
+    return position > 0  # "next"
 
 
 def parse_clauses(tokens: list[Token]) -> list[Clause]:

@@ -113,6 +113,14 @@ class BuildRules(NoteRules):
                 break
             specs.append(more)
         self.build_trail()
+        if count > 1 and (count != len(specs) or any(x.counted for x in specs[1:])):
+            # "build two mixed stacks on the red plane in order ...": one stack described;
+            # "build two stacks ... and one stack ...": the count is the first item's
+            raise GrammarError(
+                f"the instruction announces {count} stacks but describes "
+                f"{len(specs)} ({'a count for each' if len(specs) > 1 else 'one'})",
+                self.peek(),
+            )
         return BuildClause(specs, count=count if count > 1 else None)
 
     def stack_on_list(self) -> BuildClause | None:
@@ -156,12 +164,16 @@ class BuildRules(NoteRules):
     def stack_item(self) -> StackSpec | None:
         """ "first stack on red plane with red then green then blue", "one on green plane in order green, blue"."""
         self.opt("the")
-        if self.kind() == Kind.ORDINAL or self.at("one", "another", "a"):
+        counted = self.at("one", "another", "a")
+        if self.kind() == Kind.ORDINAL or counted:
             self.i += 1
         while self.opt("mixed", "temporary"):
             pass
         self.take("stack", "one")
-        return self.stack_body(None)
+        spec = self.stack_body(None)
+        if spec is not None:
+            spec.counted = counted
+        return spec
 
     def stack_body(self, where: Place | None, colors: tuple[Color, ...] = ()) -> StackSpec | None:
         for _ in range(3):

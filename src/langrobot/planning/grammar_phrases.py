@@ -691,6 +691,8 @@ class PhraseParser:
         else:
             where = self.attempt(self.postmodifier)
             if where is not None:
+                if source is not None and source != where:
+                    return None  # "the bottom cube of the storage stack": two places
                 source = where
         if anaphoric or top:
             exact = False  # "the top two cubes of the storage stack" need not be all of them

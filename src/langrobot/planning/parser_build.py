@@ -99,6 +99,8 @@ class ProgramBuilder(ConstraintRules):
     """What the instruction keeps where it is (applied to every step, earlier and later)."""
     forbidden: str | None = None
     """Set by "do not move any cube": no step may move a cube at all."""
+    marked_last: tuple[int, str] | None = None
+    """A step written with "last" (its index and words): nothing may follow it."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -246,6 +248,8 @@ class ProgramBuilder(ConstraintRules):
     def sort(self, c: SortClause) -> None:
         if c.recap and any(self._is_sort(s) for s in self.steps):
             return
+        if c.last and not c.elliptic:
+            self.marked_last = (len(self.steps), f"{c.cubes.text} last")
         if c.elliptic and not self.elliptic(c):
             return
         cubes = c.cubes
@@ -362,10 +366,28 @@ class ProgramBuilder(ConstraintRules):
         if c.pick_only:
             self.pending = c
             return
+        announced: Cubes | None = None  # "place all three removed cubes ...": checked below
         if c.put_only and self.pending is not None:
+            first = c.items[0].cubes
+            if first.ref is not None and first.ref.count is not None:
+                announced = first
             c = self.merge(self.pending, c)
             self.pending = None
         items = self.expand(c)
+        for it in items:
+            inner = it.cubes.source
+            if (
+                it.source is not None
+                and inner is not None
+                and inner.kind not in (PlaceKind.EACH, PlaceKind.UNDER)
+                and inner != it.source
+            ):
+                # "one bottom cube from the red stack": two places to take one cube from
+                raise refuse(
+                    f"{it.cubes.text!r} from the {it.source.describe()} names two places "
+                    f"({inner.describe()} and {it.source.describe()}); only the top cube of a "
+                    "stack can be taken"
+                )
         prev = self.last_cubes
         for k, it in enumerate(items):
             if it.cubes.anaphoric and not it.cubes.colors and prev is not None:
@@ -395,6 +417,12 @@ class ProgramBuilder(ConstraintRules):
             else:
                 count += n
             colors.extend(cols if cols is not None else [None] * (n or 1))
+        if announced is not None and announced.ref is not None and count is not None:
+            if announced.ref.count != count:
+                raise refuse(
+                    f"{announced.text!r} names {announced.ref.count} cubes, but the clause "
+                    f"before picks {count}"
+                )
         label = self._label()
         text = " / ".join(it.cubes.text for it in c.items)
         binding = Binding(label, count, tuple(colors) if count is not None else None, text=text)
@@ -507,8 +535,24 @@ class ProgramBuilder(ConstraintRules):
                     )
                 continue
             out.append(it)
-        if any(it.rank is not None for it in out) and sum(it.rank is not None for it in out) > 1:
+        ranked = [k for k, it in enumerate(out) if it.rank is not None]
+        if len(ranked) > 1:
             out.sort(key=lambda it: it.rank if it.rank is not None else 50)
+        elif ranked:
+            # one item with "first"/"last": it must agree with where it is written
+            k, rank = ranked[0], out[ranked[0]].rank
+            word = {1: "first", 2: "second", 3: "third", 99: "last"}.get(rank or 0, "first")
+            # "first" after the last item can qualify the whole clause ("move one red cube and
+            # one green cube to storage first")
+            fits = {1: k in (0, len(out) - 1), 2: k == 1, 3: k == 2}.get(
+                rank or 0, k == len(out) - 1
+            )
+            if rank == 99 and k == len(out) - 1:
+                self.marked_last = (len(self.steps), f"{out[k].cubes.text} last")
+            elif len(out) == 1 and rank in (2, 3) or len(out) > 1 and not fits:
+                raise refuse(
+                    f"'{out[k].cubes.text} {word}' contradicts the order the items are written in"
+                )
         return out
 
     def default_dest(self, c: MoveClause, it: Transfer) -> Place:
@@ -677,6 +721,8 @@ class ProgramBuilder(ConstraintRules):
 
     def build(self, c: BuildClause) -> None:
         specs = c.stacks
+        if c.count is not None and c.count != len(specs):
+            raise refuse(f"the instruction announces {c.count} stacks but describes {len(specs)}")
         steps = []
         for spec in specs:
             assert spec.place.plate is not None
@@ -712,6 +758,11 @@ class ProgramBuilder(ConstraintRules):
         self.last_dest = None
 
     def finish(self) -> TaskProgram:
+        if self.marked_last is not None and self.marked_last[0] != len(self.steps) - 1:
+            raise refuse(
+                f"'{self.marked_last[1]}' contradicts the steps written after it; "
+                "write the last step last"
+            )
         if self.pending is not None:
             raise refuse(
                 f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
