@@ -417,12 +417,16 @@ class ProgramBuilder(ConstraintRules):
             else:
                 count += n
             colors.extend(cols if cols is not None else [None] * (n or 1))
-        if announced is not None and announced.ref is not None and count is not None:
-            if announced.ref.count != count:
-                raise refuse(
-                    f"{announced.text!r} names {announced.ref.count} cubes, but the clause "
-                    f"before picks {count}"
-                )
+        if (
+            announced is not None
+            and announced.ref is not None
+            and count is not None
+            and announced.ref.count != count
+        ):
+            raise refuse(
+                f"{announced.text!r} names {announced.ref.count} cubes, but the clause "
+                f"before picks {count}"
+            )
         label = self._label()
         text = " / ".join(it.cubes.text for it in c.items)
         binding = Binding(label, count, tuple(colors) if count is not None else None, text=text)
