@@ -346,3 +346,24 @@ def test_config_problems_are_clear():
         LLMConfig(model="m", base_url="localhost:11434")
     with pytest.raises(LLMError, match="no LLM model is configured"):
         LLMPlanner(LLMConfig())
+
+
+def test_parameters_a_model_rejects_are_left_out_from_then_on(server):
+    """As OpenAI's reasoning models answer: max_completion_tokens instead of max_tokens,
+    no temperature other than the default."""
+
+    def reply(req):
+        if "max_tokens" in req.body:
+            return error(400, "Unsupported parameter: 'max_tokens'. Use 'max_completion_tokens'.")
+        if "temperature" in req.body:
+            return error(400, "Unsupported value: 'temperature' does not support 0.")
+        return answer_json(GREEN_TO_RED)
+
+    server.then = reply
+    planner = LLMPlanner(config_for(server))
+    assert not planner.plan("green from the right onto the red plane").refused
+    assert not planner.plan("green from the right onto the red plane").refused
+    bodies = [r.body for r in server.chat_requests]
+    assert len(bodies) == 4  # two rejected, then one request per instruction
+    assert bodies[-1]["max_completion_tokens"] == 4096 and "temperature" not in bodies[-1]
+    assert bodies[-1]["response_format"]["type"] == "json_schema"  # not stepped down

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import logging
+from collections.abc import Callable
 from types import ModuleType
 
 from langrobot.pipeline import PLANNER_ENV, PlannerKind, make_planner, planner_kind
 from langrobot.runtime import InstructionPlanner
 from langrobot.world.scene import SceneSpec
+
+log = logging.getLogger(__name__)
 
 
 def add_planner_arguments(p: argparse.ArgumentParser, *, llm_options: bool = True) -> None:
@@ -83,3 +87,22 @@ def planner_exit_code(record: dict) -> int | None:
     if record.get("status") == "rejected" and planning.get("error"):
         return int(ExitCode.UNAVAILABLE)
     return None
+
+
+def llm_planner_factories(scene: SceneSpec | None) -> dict[str, Callable[[], InstructionPlanner]]:
+    """``llm`` and ``auto`` planner factories when an LLM model is configured (file or
+    environment), else none: for choosers such as the dashboard."""
+    from langrobot.errors import LLMError
+    from langrobot.planning.llm import load_config
+
+    try:
+        config = load_config()
+    except LLMError as exc:
+        log.warning("LLM planners not offered: %s", exc)
+        return {}
+    if not config.model:
+        return {}
+    return {
+        "llm": lambda: make_planner(PlannerKind.LLM, scene, llm_config=config),
+        "auto": lambda: make_planner(PlannerKind.AUTO, scene, llm_config=config),
+    }

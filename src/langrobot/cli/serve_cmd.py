@@ -107,8 +107,11 @@ def run(args: argparse.Namespace) -> int:
             )
         else:
             print("executor: none (--no-executor): plans wait in the queue", flush=True)
+        from langrobot.cli.planner_args import llm_planner_factories
+
+        planners = {"rules": lambda: default_planner(scene), **llm_planner_factories(scene)}
         settings = Settings(
-            planners={"rules": lambda: default_planner(scene)},
+            planners=planners,
             token=token,
             loopback=is_loopback(args.host),
             recording_dirs=(record_dir,) if record_dir is not None else (),
