@@ -20,7 +20,7 @@ from web_support import delete_prefix, open_conn
 from langrobot.bus import client as bus
 from langrobot.pipeline import cell_views, default_executor, default_planner
 from langrobot.web.app import MAX_INSTRUCTION_CHARS, Settings, create_app
-from langrobot.web.server import CellParts, InProcessExecutor
+from langrobot.web.server import CellParts, InProcessExecutor, InProcessPlanner
 
 GOOD = "Pick up green cube and place it on red plane"
 TOKEN = "s3cret-token-for-tests"
@@ -39,7 +39,10 @@ def cell_bus(web_redis_dir, tmp_path_factory):
 
     inproc = InProcessExecutor(conn, make, record_dir=record_dir, record_format="gif", frame_hz=8)
     inproc.start()
+    planner = InProcessPlanner(conn, lambda: default_planner(None))
+    planner.start()
     yield conn, record_dir
+    planner.stop()
     inproc.stop()
     delete_prefix(conn)
     conn.close()
@@ -131,9 +134,9 @@ def test_refusal_preview_cannot_be_executed(api):
 @pytest.mark.parametrize(
     ("body", "status", "words"),
     [
-        ({"instruction": "x" * (MAX_INSTRUCTION_CHARS + 1)}, 422, "at most 2000"),
+        ({"instruction": "x" * (MAX_INSTRUCTION_CHARS + 1)}, 422, "at most 2,000 are allowed"),
         ({"instruction": "   "}, 422, "empty"),
-        ({"instruction": 42}, 422, "must be a string"),
+        ({"instruction": 42}, 422, "an instruction is text"),
         ({"instruction": "stack\x00it"}, 422, "control characters"),
         ({"instruction": GOOD, "planner": "gpt-9"}, 422, "the planners are: rules"),
         ({"plan": "{not json"}, 422, "malformed plan: the plan is not valid JSON"),
@@ -153,11 +156,16 @@ def test_bad_request_bodies(api):
     cases = [
         (b"not json", "application/json", 400, "not valid JSON"),
         (b"[1, 2]", "application/json", 400, "JSON object"),
-        (deep, "application/json", 400, "nests deeper"),
-        (b'{"instruction": 1' + b"0" * 50 + b"}", "application/json", 400, "digits"),
+        (deep, "application/json", 400, "at most 33 levels"),
+        (
+            b'{"instruction": 1' + b"0" * 50 + b"}",
+            "application/json",
+            400,
+            "a number of 51 characters",
+        ),
         (b"\xff\xfe", "application/json", 400, "UTF-8"),
         (b'{"instruction": "hi"}', "text/plain", 415, "JSON"),
-        (b'{"instruction": "' + b"a" * 300_000 + b'"}', "application/json", 413, "limit"),
+        (b'{"instruction": "' + b"a" * 1_200_000 + b'"}', "application/json", 413, "limit"),
     ]
     for raw, ctype, status, words in cases:
         r = api.post("/api/preview", content=raw, headers={"Content-Type": ctype})

@@ -257,32 +257,23 @@ def follow(
 def submit_planned(
     conn: Connection, instruction: str, result: PlanResult, *, client: str | None = None
 ) -> str:
-    """Queue an instruction that was already planned (a dashboard's previewed plan) for the
-    executor, as the planner service would publish it: the record keeps the planner's
-    name, program and verdict, and the executor validates the plan again on the cell
-    as it is when the plan's turn comes."""
+    """Queue an instruction that is already planned (a dashboard's or shell's preview).
+
+    It joins the instructions queue like any job, so jobs run in submission order; the
+    planner service forwards it unchanged (the record keeps the planner's name, program
+    and verdict), and the executor validates the plan again on the cell as it is when
+    the plan's turn comes."""
     job_id = m.new_id()
     payload = m.dumps({"instruction": instruction, **m.result_to_json(result)})
     job = {
-        "status": m.JobStatus.PLANNED.value,
+        "status": m.JobStatus.QUEUED.value,
         "source": m.Source.INSTRUCTION.value,
         "instruction": instruction,
         "client": client or "",
         "submitted_at": f"{time.time():.6f}",
-        "planned_at": f"{time.time():.6f}",
-        "refused": int(result.refused),
     }
-    entry = {"source": m.Source.INSTRUCTION.value, "data": payload}
-
-    def enqueue() -> None:
-        ensure_groups(conn)
-        pipe = conn.client.pipeline(transaction=True)
-        pipe.set(conn.keys.plan(job_id), payload)
-        pipe.hset(conn.keys.job(job_id), mapping=job)
-        pipe.xadd(conn.keys.plans, {"id": job_id, **entry})
-        pipe.execute()
-
-    _retrying(conn, enqueue)
+    entry = {"kind": m.PLANNED, "instruction": instruction, "client": client or "", "data": payload}
+    _retrying(conn, lambda: _enqueue(conn, conn.keys.instructions, job_id, job, entry))
     return job_id
 
 

@@ -55,6 +55,10 @@ def source_label(source: str) -> str:
     return SOURCE_LABELS.get(source, f"plan from {source}")
 
 
+PLANNED = "planned"
+"""``kind`` of an instructions-stream entry that is already planned (a dashboard's or
+shell's previewed ``PlanResult``): the planner forwards it unchanged, in queue order."""
+
 REFUSAL_PREFIX = "instruction unclear or invalid: "
 INTERRUPTED = "interrupted"
 DEAD_LETTER = "dead_letter"

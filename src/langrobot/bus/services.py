@@ -332,6 +332,11 @@ class PlannerService(_Service):
             # the executor parses and validates it
             self._publish(entry_id, job_id, m.Source.PLAN, fields.get("data") or "{}", None)
             return True
+        if fields.get("kind") == m.PLANNED:
+            # planned and previewed by a dashboard or shell: forwarded in submission order;
+            # the executor validates it again on the cell as it is then
+            self._publish(entry_id, job_id, m.Source.INSTRUCTION, fields.get("data") or "{}", None)
+            return True
         if not self.plan_ahead and not executor_idle(self.conn):
             # a job before this one is still queued or running: plan on the scene it leaves
             self._recover = True

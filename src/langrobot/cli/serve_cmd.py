@@ -12,6 +12,7 @@ import os
 import sys
 from pathlib import Path
 
+from langrobot.bus import client
 from langrobot.bus.connection import add_arguments, from_args
 from langrobot.cli.common import ExitCode, add_parser, add_scene_arguments, scene_from_args
 from langrobot.errors import BusError
@@ -61,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
     from langrobot.web.server import (
         CellParts,
         InProcessExecutor,
+        InProcessPlanner,
         executor_running,
         is_loopback,
         resolve_token,
@@ -83,7 +85,15 @@ def run(args: argparse.Namespace) -> int:
         return ExitCode.UNAVAILABLE
     token = resolve_token(args.host, args.token)
     inproc = None
+    planner = None
     try:
+        planners = client.status(conn)["planners"]
+        if planners:
+            print(f"planner: {', '.join(planners)}", flush=True)
+        else:
+            planner = InProcessPlanner(conn, lambda: default_planner(scene))
+            planner.start()
+            print("planner: in this process (no `langrobot planner` was running)", flush=True)
         running = executor_running(conn)
         if running is None and not args.no_executor:
 
@@ -129,5 +139,7 @@ def run(args: argparse.Namespace) -> int:
     finally:
         if inproc is not None:
             inproc.stop()
+        if planner is not None:
+            planner.stop()
         conn.close()
     return ExitCode.OK

@@ -25,7 +25,6 @@ HTML.
 from __future__ import annotations
 
 import hmac
-import json
 import logging
 import re
 import threading
@@ -46,6 +45,14 @@ from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
 from langrobot.bus.frames import camera_frame, watch_camera
 from langrobot.planning.rules import state_from_scene_map
+from langrobot.plans.limits import (
+    DEFAULT_LIMITS,
+    MAX_INSTRUCTION_CHARS,
+    InputLimitError,
+    JsonLimits,
+    check_instruction,
+    loads_json,
+)
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult
 from langrobot.world.scene import DEFAULT_SCENE
@@ -53,14 +60,10 @@ from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
 
-MAX_INSTRUCTION_CHARS = 2000
-"""Longest instruction the dashboard accepts (characters)."""
-MAX_BODY_BYTES = 256 * 1024
-"""Largest request body (bytes)."""
-MAX_PLAN_BYTES = 128 * 1024
-"""Largest hand-written plan (bytes of JSON)."""
-MAX_JSON_DEPTH = 16
-"""Deepest nesting of a request's JSON (a plan needs 4)."""
+MAX_PLAN_BYTES = DEFAULT_LIMITS.max_bytes
+"""Largest hand-written plan (bytes of JSON), as everywhere (``langrobot.plans.limits``)."""
+MAX_BODY_BYTES = MAX_PLAN_BYTES + 64 * 1024
+"""Largest request body (bytes): one plan and an instruction."""
 PREVIEW_TTL_S = 3600
 VIEWS = ("overhead", "perspective")
 TOKEN_COOKIE = "langrobot_token"
@@ -95,67 +98,35 @@ class Settings:
     extra: dict[str, Any] = field(default_factory=dict)
 
 
-def json_depth(text: str) -> int:
-    """Deepest nesting of brackets and braces outside strings (checked before parsing)."""
-    depth = best = 0
-    in_str = esc = False
-    for ch in text:
-        if in_str:
-            if esc:
-                esc = False
-            elif ch == "\\":
-                esc = True
-            elif ch == '"':
-                in_str = False
-        elif ch == '"':
-            in_str = True
-        elif ch in "[{":
-            depth += 1
-            best = max(best, depth)
-        elif ch in "]}":
-            depth -= 1
-    return best
+BODY_LIMITS = JsonLimits(
+    max_bytes=MAX_BODY_BYTES,
+    max_depth=DEFAULT_LIMITS.max_depth + 1,
+    max_number_chars=DEFAULT_LIMITS.max_number_chars,
+)
+"""A request body holds one plan one level down (``{"plan": {...}}``)."""
 
 
 def parse_body(raw: bytes) -> JSON:
-    """A request body as a JSON object, under the size and depth limits."""
+    """A request body as a JSON object, under the plan limits (size, depth, numbers, UTF-8)."""
     if len(raw) > MAX_BODY_BYTES:
         raise ApiError(
             413, f"request body of {len(raw)} bytes is over the limit of {MAX_BODY_BYTES}"
         )
     try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        raise ApiError(400, "the request body is not UTF-8 text") from None
-    if json_depth(text) > MAX_JSON_DEPTH:
-        raise ApiError(400, f"the request JSON nests deeper than {MAX_JSON_DEPTH} levels")
-    try:
-        data = json.loads(text, parse_int=_bounded_int)
-    except ValueError as exc:
-        raise ApiError(400, f"the request body is not valid JSON: {exc}") from None
+        data = loads_json(raw, BODY_LIMITS, what="the request body")
+    except InputLimitError as exc:
+        raise ApiError(400, str(exc)) from None
     if not isinstance(data, dict):
         raise ApiError(400, "the request body must be a JSON object")
     return data
 
 
-def _bounded_int(text: str) -> int:
-    if len(text) > 20:
-        raise ValueError(f"a number of {len(text)} digits is too long (at most 20)")
-    return int(text)
-
-
-def check_instruction(value: Any) -> str:
-    """A usable instruction, or :class:`ApiError` 422 saying what is allowed."""
-    if not isinstance(value, str):
-        raise ApiError(422, "'instruction' must be a string")
-    text = value.strip()
-    if not text:
-        raise ApiError(422, "the instruction is empty; type what the robot should do")
-    if len(text) > MAX_INSTRUCTION_CHARS:
-        raise ApiError(
-            422,
-            f"the instruction is {len(text)} characters long; at most {MAX_INSTRUCTION_CHARS} are allowed",
-        )
+def checked_instruction(value: Any) -> str:
+    """A usable instruction (:func:`langrobot.plans.limits.check_instruction`), else 422."""
+    try:
+        text = check_instruction(value).strip()
+    except InputLimitError as exc:
+        raise ApiError(422, str(exc)) from None
     if any(ord(ch) < 32 and ch not in "\t\n\r" for ch in text):
         raise ApiError(422, "the instruction contains control characters")
     return text
@@ -248,7 +219,7 @@ class Dashboard:
         if "plan" in body:
             result, instruction = self._manual(body)
         else:
-            instruction = check_instruction(body.get("instruction"))
+            instruction = checked_instruction(body.get("instruction"))
             name = body.get("planner") or next(iter(self.settings.planners))
             if not isinstance(name, str):
                 raise ApiError(422, "'planner' must be a string")
@@ -282,10 +253,6 @@ class Dashboard:
     def _manual(self, body: JSON) -> tuple[PlanResult, str | None]:
         plan = body.get("plan")
         if isinstance(plan, str):
-            if len(plan.encode()) > MAX_PLAN_BYTES:
-                raise ApiError(413, f"the plan is over the limit of {MAX_PLAN_BYTES} bytes")
-            if json_depth(plan) > MAX_JSON_DEPTH:
-                raise ApiError(422, f"the plan nests deeper than {MAX_JSON_DEPTH} levels")
             parsed, reason = m.parse_plan_text(plan)
             if parsed is None:
                 raise ApiError(422, f"malformed plan: {reason}")
@@ -299,7 +266,7 @@ class Dashboard:
             raise ApiError(413, f"the plan is over the limit of {MAX_PLAN_BYTES} bytes")
         instruction = body.get("instruction")
         if instruction is not None:
-            instruction = check_instruction(instruction)
+            instruction = checked_instruction(instruction)
         validation = validate_plan(plan, self.state())
         if not validation.ok and validation.predicted is None:  # not even a well-formed plan
             raise ApiError(422, f"malformed plan: {validation.message}")

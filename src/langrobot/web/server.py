@@ -1,7 +1,9 @@
 """Running the dashboard: uvicorn, the token, and an executor in this process when the cell has none.
 
-When no executor serves the prefix (``P executor:lock`` is free), ``langrobot
-serve`` runs one in a thread of its own: the same :class:`ExecutorService` as
+When no planner serves the prefix, ``langrobot serve`` runs one in a thread (it
+plans what ``langrobot submit`` queues and forwards the dashboard's previewed
+plans in queue order). When no executor serves the prefix (``P executor:lock`` is
+free), it runs one in a thread of its own: the same :class:`ExecutorService` as
 ``langrobot executor``, on a MuJoCo cell built in that thread, publishing camera
 frames while someone watches. So ``langrobot serve`` alone runs an instruction
 end to end on the embedded defaults. When a ``langrobot executor`` already runs,
@@ -21,9 +23,9 @@ from pathlib import Path
 from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
 from langrobot.bus.frames import DEFAULT_MAX_HZ, FrameFeed, FrameSource, WatchedExecutor
-from langrobot.bus.services import ExecutorService
+from langrobot.bus.services import ExecutorService, PlannerService
 from langrobot.errors import BusError
-from langrobot.runtime import PlanExecutor
+from langrobot.runtime import InstructionPlanner, PlanExecutor
 from langrobot.web.recording import RecordingExecutor, RecordingFormat
 
 log = logging.getLogger(__name__)
@@ -52,6 +54,34 @@ def executor_running(conn: Connection) -> dict | None:
     """The lock value of the executor serving the prefix, or None."""
     value = m.loads(conn.client.get(conn.keys.executor_lock))
     return value if isinstance(value, dict) else None
+
+
+class InProcessPlanner:
+    """A planner service in a daemon thread of this process: it plans instructions
+    queued by ``langrobot submit`` and forwards the dashboard's previewed plans to the
+    executor in queue order. Started when no ``langrobot planner`` serves the prefix."""
+
+    def __init__(
+        self,
+        conn: Connection,
+        make_planner: Callable[[], InstructionPlanner],
+        *,
+        name: str = "dashboard-planner",
+    ) -> None:
+        self.service = PlannerService(conn, make_planner(), name=name, block_ms=200)
+        self.stop_event = threading.Event()
+        self._thread = threading.Thread(
+            target=self.service.serve, args=(self.stop_event,), name=name, daemon=True
+        )
+
+    def start(self) -> None:
+        self.service.setup()
+        self._thread.start()
+
+    def stop(self, timeout: float = 10.0) -> None:
+        self.stop_event.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout)
 
 
 @dataclass
