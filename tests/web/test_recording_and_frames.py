@@ -48,7 +48,8 @@ def test_mp4_recording_has_one_frame_per_tenth_of_simulated_second(make_executor
     frames = iio.imread(out, index=None, plugin="pyav") if _has_pyav() else _ffmpeg_frames(out)
     assert len(frames) == rec["frames"]
     assert frames[0].shape == (240, 320, 3)
-    assert abs(frames[0].astype(int) - frames[-1].astype(int)).mean() > 0.5  # the arm moved
+    change = max(abs(f.astype(int) - frames[0].astype(int)).mean() for f in frames)
+    assert change > 2  # the arm moved through the picture
 
 
 def test_gif_recording_decodes_and_lasts_the_simulated_time(make_executor, views, tmp_path):

@@ -87,13 +87,16 @@ def run(args: argparse.Namespace) -> int:
     inproc = None
     planner = None
     try:
-        planners = client.status(conn)["planners"]
-        if planners:
-            print(f"planner: {', '.join(planners)}", flush=True)
+        alive = client.status(conn)["planners"]
+        if alive:
+            print(f"planner service: {', '.join(alive)}", flush=True)
         else:
             planner = InProcessPlanner(conn, lambda: default_planner(scene))
             planner.start()
-            print("planner: in this process (no `langrobot planner` was running)", flush=True)
+            print(
+                "planner service: in this process (no `langrobot planner` was running)",
+                flush=True,
+            )
         running = executor_running(conn)
         if running is None and not args.no_executor:
 
