@@ -174,3 +174,62 @@ def test_the_strict_schema_keeps_to_the_strict_subset(mode):
     assert schema["type"] == "object" and "anyOf" not in schema
     assert "warning" in schema["properties"]
     assert _strict_violations(schema) == []
+
+
+def _load_thesis_programs() -> list[dict]:
+    """The 88 thesis tasks' hand-written programs (tests/planning/test_compiler_thesis.py)."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "planning" / "test_compiler_thesis.py"
+    spec = importlib.util.spec_from_file_location("thesis_programs", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return [program for program, _check in module.TASKS.values()]
+
+
+class _NoOption(AssertionError):
+    pass
+
+
+def _fill_nulls(value, node, defs):
+    """``value`` as strict structured output writes it: every absent property ``null``."""
+    import jsonschema
+
+    if "$ref" in node:
+        return _fill_nulls(value, defs[node["$ref"].rsplit("/", 1)[-1]], defs)
+    if "anyOf" in node:
+        if value is None:
+            return None
+        for option in node["anyOf"]:
+            if option.get("type") == "null":
+                continue
+            try:
+                filled = _fill_nulls(value, option, defs)
+            except _NoOption:
+                continue
+            if jsonschema.Draft202012Validator({**option, "$defs": defs}).is_valid(filled):
+                return filled
+        raise _NoOption(f"no option of the strict schema takes {value!r}")
+    if isinstance(value, dict) and "properties" in node:
+        return {k: _fill_nulls(value.get(k), sub, defs) for k, sub in node["properties"].items()}
+    if isinstance(value, list) and "items" in node:
+        return [_fill_nulls(v, node["items"], defs) for v in value]
+    return value
+
+
+def test_the_strict_schema_takes_every_thesis_program_and_gives_it_back():
+    """What a strict server makes a model write, for each of the thesis's 88 programs,
+    is valid under the strict schema and reads back as the same program."""
+    import jsonschema
+
+    from langrobot.planning.llm.answer import drop_nulls
+
+    schema = strict_schema(answer_schema(LLMMode.PROGRAM, load_registry()))
+    validator = jsonschema.Draft202012Validator(schema)
+    programs = _load_thesis_programs()
+    assert len(programs) >= 80
+    for program in [*programs, {"warning": "instruction unclear or invalid: no"}]:
+        filled = _fill_nulls(program, schema, schema["$defs"])
+        assert not list(validator.iter_errors(filled)), program
+        assert drop_nulls(filled) == program

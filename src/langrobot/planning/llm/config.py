@@ -63,7 +63,7 @@ class LLMConfig:
     api_key: str | None = field(default=None, repr=False)
     """The API key (local servers need none). Never logged, recorded or shown."""
     temperature: float = 0.0
-    timeout_s: float = 60.0
+    timeout_s: float = 120.0
     """Time limit of one HTTP request."""
     attempts: int = 3
     """Answers asked for per instruction: the first and the repairs after a rejected one."""
