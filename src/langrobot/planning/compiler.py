@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from itertools import permutations
 from typing import Any
@@ -37,12 +38,18 @@ from langrobot.planning.compile_steps import (
     future,
     options,
 )
+from langrobot.planning.history import MoveHistory, read_history
 from langrobot.planning.program import (
     AlternateConstraint,
     CountGoal,
     GroupStep,
+    HistoryLabel,
+    MoveStep,
+    OrderConstraint,
     ProgramError,
+    ReturnStep,
     SortStep,
+    StartsWithConstraint,
     TaskProgram,
 )
 from langrobot.plans.registry import Registry, load_registry
@@ -347,6 +354,26 @@ def build_plan(transfers: list[Transfer]) -> dict[str, Any]:
     return {"children": children}
 
 
+def _history_refs(program: TaskProgram) -> set[str]:
+    """The history labels (``last_move``, ``last_instruction``) the program refers to."""
+    refs: list[str | None] = []
+    for step in program.steps:
+        for sub in step.steps if isinstance(step, GroupStep) else (step,):
+            if isinstance(sub, SortStep | MoveStep):
+                refs.append(sub.cubes.ref)
+            elif isinstance(sub, ReturnStep):
+                refs.append(sub.ref)
+    for c in program.constraints:
+        if isinstance(c, OrderConstraint):
+            refs.extend(m.ref for m in c.groups)
+        elif isinstance(c, StartsWithConstraint):
+            refs.extend(m.ref for m in c.moves)
+        else:
+            refs.append(c.moves.ref)
+    names = {h.value for h in HistoryLabel}
+    return {r for r in refs if r in names}
+
+
 def _budget_reason(max_nodes: int, search: _Search) -> str:
     why = " (the constraints may contradict each other)" if search.constrained else ""
     best = f"; the furthest attempt failed with: {search.best[1]}" if search.best else ""
@@ -370,17 +397,39 @@ def compile_program(
     registry: Registry | None = None,
     *,
     max_nodes: int = DEFAULT_MAX_NODES,
+    history: Sequence[Any] | MoveHistory | None = None,
 ) -> CompileResult:
-    """Compile a task program on ``state`` (not changed) into a validated plan, or refuse."""
+    """Compile a task program on ``state`` (not changed) into a validated plan, or refuse.
+
+    ``history`` is the cell's move history (``InstructionPlanner.plan``): it binds the
+    labels ``last_move`` and ``last_instruction`` and gives the cubes it moved their
+    ``origin``.
+    """
     started = time.perf_counter()
     if state.held is not None:
         return _refuse(state, f"the tool already holds {state.held}; place it first", started, 0)
+    try:
+        past = history if isinstance(history, MoveHistory) else read_history(history)
+        used = _history_refs(program)
+        for label in used:
+            if not past.labels.get(label):
+                raise PlanningError(
+                    f"the program refers to {label!r}, the move history, but no earlier "
+                    "instruction on this cell moved a cube"
+                )
+            past.check_against(state, label)
+    except PlanningError as exc:
+        return _refuse(state, str(exc), started, 0)
     alternates = [c for c in program.constraints if isinstance(c, AlternateConstraint)]
     soft = any(not c.strict for c in alternates)
     start = _Node(
         world=state.copy(),
         transfers=(),
-        ctx=Context(labels={}, last_source={}, moved=frozenset()),
+        ctx=Context(
+            labels={k: v for k, v in past.labels.items() if k in used},
+            last_source=dict(past.origins),
+            moved=frozenset(),
+        ),
         items=_items(program),
     )
     start.world.selected = None
@@ -444,6 +493,7 @@ def compile_json(
     registry: Registry | None = None,
     *,
     max_nodes: int = DEFAULT_MAX_NODES,
+    history: Sequence[Any] | MoveHistory | None = None,
 ) -> CompileResult:
     """Parse a task program's JSON (text or dict) and compile it; a malformed program is a refusal.
 
@@ -457,4 +507,4 @@ def compile_json(
         )
     except ProgramError as exc:
         return _refuse(state, f"invalid task program: {exc}", started, 0)
-    return compile_program(program, state, registry, max_nodes=max_nodes)
+    return compile_program(program, state, registry, max_nodes=max_nodes, history=history)

@@ -102,6 +102,9 @@ class Ref:
     """For ``COLOR`` (and "the green cube" among "them"): the colour it picks out."""
     count: int | None = None
     """A number the antecedent must have ("those two cubes", "all three", "both")."""
+    past: bool = False
+    """Points at the cell's move history, not at an earlier clause ("the cubes you moved
+    last time", "undo that"): ``IT`` is the latest move, ``THEM`` the latest instruction."""
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ from langrobot.planning.frames import (
     OrderWord,
     Place,
     PlaceKind,
+    Ref,
     RefKind,
     SortClause,
     Transfer,
@@ -215,6 +216,7 @@ class _Parser(BuildRules):
             self.clear_clause,
             self.buffer_clause,
             self.unstack_order_clause,
+            self.undo_clause,
             self.move_clause,
             self.process_clause,
             self.tidy_clause,
@@ -225,6 +227,34 @@ class _Parser(BuildRules):
             if got is not None:
                 return got if isinstance(got, list) else [got]
         return None
+
+    # --- undo frame -------------------------------------------------------------------
+
+    def undo_clause(self) -> MoveClause | None:
+        """ "undo that / it / the last instruction / what you did": every cube the latest
+        instruction moved goes back where it came from, the last moved first; "undo the
+        last move": the cube of the latest move. Both come from the cell's move history."""
+        tok = self.peek()
+        if tok is None or tok.verb != "undo":
+            return None
+        start = self.i
+        self.i += 1
+        if self.seq("the|your", "last|latest|previous", "move"):
+            kind = RefKind.IT
+        elif (
+            self.opt("that", "this", "it", "everything")
+            or self.seq("what", "did|moved")
+            or self.seq("the|your", "last|latest|previous", "instruction|command")
+        ):
+            kind = RefKind.THEM
+        else:
+            return None
+        cubes = Cubes(self.text_from(start), ref=Ref(kind, past=True))
+        return MoveClause(
+            "return",
+            [Transfer(cubes, dest=Place(PlaceKind.ORIGIN))],
+            order=OrderWord.REVERSE,
+        )
 
     # --- move frame -------------------------------------------------------------------
 

@@ -388,8 +388,32 @@ class PhraseParser:
         """A cube phrase: a reference or a selection."""
         return self.attempt(self.reference) or self.attempt(self.selection)
 
+    def history_reference(self) -> Cubes | None:
+        """ "the cubes (that) you moved last time / before / earlier / in the last
+        instruction": the cell's move history ("you" and "just" are fillers)."""
+        start = self.i
+        if not self.opt("the"):
+            return None
+        head = self.noun("cube", "one")
+        if head is None:
+            return None
+        self.opt("that", "which")
+        if not self.opt("moved", "placed", "put", "stacked", "took"):
+            return None
+        if not (
+            self.seq("last", "time")
+            or self.opt("before", "earlier", "previously", "last")
+            or self.seq("in|with|by", "the|your", "last|previous", "instruction|command")
+        ):
+            return None
+        kind = RefKind.THEM if head.plural else RefKind.IT
+        return Cubes(self.text_from(start), ref=Ref(kind, past=True))
+
     def reference(self) -> Cubes | None:
         start = self.i
+        past = self.attempt(self.history_reference)
+        if past is not None:
+            return past
         if self.opt("it"):
             return Cubes("it", ref=Ref(RefKind.IT))
         if self.opt("them"):

@@ -34,6 +34,7 @@ from langrobot.planning.frames import (
     SortClause,
 )
 from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_clauses
+from langrobot.planning.history import MoveHistory
 from langrobot.planning.lexicon import Kind, Token, override_attempt, tokenize
 from langrobot.planning.parser_build import ProgramBuilder
 from langrobot.planning.parser_terms import SKILL_SUMMARY, not_understood, refuse
@@ -235,13 +236,16 @@ class Understood:
     """Why the instruction was refused (None when there is a program)."""
 
 
-def understand(text: str, state: WorldState) -> Understood:
+def understand(text: str, state: WorldState, history: MoveHistory | None = None) -> Understood:
     """Turn an instruction into a task program for ``state``, with the corrections made on
-    the way; a refusal is returned, not raised (its reason mentions the corrections)."""
+    the way; a refusal is returned, not raised (its reason mentions the corrections).
+
+    ``history`` (the cell's move history, read) gives "it" and "them" a meaning when no
+    earlier clause of the instruction moved a cube ("put it back")."""
     corrections: list[Correction] = []
     try:
         tokens, corrections = read_tokens(text)
-        program = program_of(clauses_of_tokens(tokens), state, text)
+        program = program_of(clauses_of_tokens(tokens), state, text, history)
     except PlanningError as exc:
         if corrections:
             note = "; ".join(c.describe() for c in corrections)
@@ -250,10 +254,12 @@ def understand(text: str, state: WorldState) -> Understood:
     return Understood(program, tuple(corrections))
 
 
-def program_of(clauses: list[Clause], state: WorldState, text: str) -> TaskProgram:
+def program_of(
+    clauses: list[Clause], state: WorldState, text: str, history: MoveHistory | None = None
+) -> TaskProgram:
     """Stages 3 and 4: sorting refinements, then the program."""
     clauses = refine(clauses)
-    builder = ProgramBuilder(state=state, text=text, sorting=_has_sort(clauses))
+    builder = ProgramBuilder(state=state, text=text, sorting=_has_sort(clauses), history=history)
     for c in clauses:
         if isinstance(c, MoveClause) and c.put_only and c.verb not in PUT_VERBS:
             c.put_only = False
@@ -261,9 +267,11 @@ def program_of(clauses: list[Clause], state: WorldState, text: str) -> TaskProgr
     return builder.finish()
 
 
-def parse_instruction(text: str, state: WorldState) -> TaskProgram:
+def parse_instruction(
+    text: str, state: WorldState, history: MoveHistory | None = None
+) -> TaskProgram:
     """Turn an instruction into a task program for ``state``; raises :class:`PlanningError`."""
-    got = understand(text, state)
+    got = understand(text, state, history)
     if got.refusal is not None:
         raise got.refusal
     assert got.program is not None

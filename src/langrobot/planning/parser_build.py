@@ -29,6 +29,7 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
+from langrobot.planning.history import MoveHistory
 from langrobot.planning.parser_constraints import ConstraintRules
 from langrobot.planning.parser_protect import Protection
 from langrobot.planning.parser_terms import (
@@ -44,6 +45,7 @@ from langrobot.planning.program import (
     CountGoal,
     CubeSet,
     GroupStep,
+    HistoryLabel,
     MoveSet,
     MoveStep,
     OrderConstraint,
@@ -101,6 +103,8 @@ class ProgramBuilder(ConstraintRules):
     """Set by "do not move any cube": no step may move a cube at all."""
     marked_last: tuple[int, str] | None = None
     """A step written with "last" (its index and words): nothing may follow it."""
+    history: MoveHistory | None = None
+    """The cell's move history: what "it" and "them" mean when no earlier clause moved a cube."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -145,8 +149,22 @@ class ProgramBuilder(ConstraintRules):
     def resolve(self, cubes: Cubes) -> Binding:
         ref = cubes.ref
         assert ref is not None
+        if ref.past:
+            past = self.history_binding(cubes)
+            if past is None:
+                raise refuse(
+                    f"{cubes.text!r} refers to an earlier instruction, but the cell's move "
+                    "history is empty or unknown"
+                )
+            return past
         if not self.bindings:
-            raise refuse(f"{cubes.text!r} refers to cubes, but no earlier clause moved any")
+            past = self.history_binding(cubes)
+            if past is not None:
+                return past
+            raise refuse(
+                f"{cubes.text!r} refers to cubes, but no earlier clause moved any"
+                + ("" if self.history is None else " and the cell's move history is empty")
+            )
         if ref.kind == RefKind.STACK:
             for b in reversed(self.bindings):
                 if b.built is not None:
@@ -192,6 +210,26 @@ class ProgramBuilder(ConstraintRules):
         if ref.count is not None and ref.count == 2 and last.count is None:
             raise refuse(f"{cubes.text!r}: the clause before does not say how many cubes it moved")
         return last
+
+    def history_binding(self, cubes: Cubes) -> Binding | None:
+        """ "it" / "them" with no antecedent in this instruction: the latest move / the cubes
+        the latest instruction moved, from the cell's move history."""
+        ref = cubes.ref
+        if self.history is None or self.history.empty or ref is None:
+            return None
+        if ref.kind == RefKind.IT and ref.color is None:
+            label = HistoryLabel.LAST_MOVE
+        elif ref.kind == RefKind.THEM and ref.color is None:
+            label = HistoryLabel.LAST_INSTRUCTION
+        else:
+            return None
+        colors = self.history.colors_of(label)
+        if ref.count is not None and ref.count != len(colors):
+            raise refuse(
+                f"{cubes.text!r} names {ref.count} cubes, but the last instruction on this cell "
+                f"moved {len(colors)}"
+            )
+        return Binding(label.value, len(colors), colors, text=f"the move history ({label.value})")
 
     def union(self, want: int | None) -> Binding | None:
         """ "both" after two one-cube clauses: group the latest move steps under one label."""

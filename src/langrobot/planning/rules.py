@@ -15,6 +15,7 @@ from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
 from langrobot.planning.compiler import compile_program
+from langrobot.planning.history import read_history
 from langrobot.planning.parser import understand
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
@@ -61,20 +62,27 @@ class RulesPlanner:
     ) -> PlanResult:
         """Plan one instruction on ``scene_map`` (or on the planner's scene).
 
-        ``history`` is the cell's move history (see ``InstructionPlanner``).
+        ``history`` is the cell's move history (see ``InstructionPlanner``): "put it
+        back", "undo that" and "the cubes you moved last time" refer to it.
 
         Never raises: a bad instruction, a broken scene map and (defensively) a bug in a
         lower layer all come back as a refusal plan.
         """
         started = time.perf_counter()
         try:
-            return self._plan(instruction, scene_map, started)
+            return self._plan(instruction, scene_map, history, started)
         except Exception as exc:  # a bug below us must not crash a service loop
             log.exception("offline planner failed on %r", instruction)
             reason = f"internal error in the offline planner ({type(exc).__name__}: {exc})"
             return self._result(refusal_plan(reason), started, kind=None)
 
-    def _plan(self, instruction: str, scene_map: JSON | None, started: float) -> PlanResult:
+    def _plan(
+        self,
+        instruction: str,
+        scene_map: JSON | None,
+        history: list[JSON] | None,
+        started: float,
+    ) -> PlanResult:
         program_json: dict[str, Any] | None = None
         if not isinstance(instruction, str):
             return self._result(
@@ -92,7 +100,15 @@ class RulesPlanner:
                 started,
                 kind=RefusalKind.IMPOSSIBLE,
             )
-        understood = understand(instruction, state)
+        try:
+            past = read_history(history)
+        except PlanningError as exc:
+            return self._result(
+                refusal_plan(f"the move history is invalid: {exc}"),
+                started,
+                kind=RefusalKind.IMPOSSIBLE,
+            )
+        understood = understand(instruction, state, past if history is not None else None)
         corrections = [c.to_dict() for c in understood.corrections]
         for c in understood.corrections:
             log.info("%s", c.describe())
@@ -107,7 +123,7 @@ class RulesPlanner:
             return self._result(refusal_plan(str(exc)), started, kind=kind, corrections=corrections)
         program = understood.program
         program_json = program.to_dict()
-        compiled = compile_program(program, state, self.registry)
+        compiled = compile_program(program, state, self.registry, history=past)
         if not compiled.ok:
             log.info("refused %r: %s", instruction, compiled.reason)
             return self._result(

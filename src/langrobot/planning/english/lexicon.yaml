@@ -165,6 +165,7 @@ verbs:
   tidy: [tidies, tidied, tidying]
   match: [matches, matched]
   come: [comes, came, coming]
+  undo: [undoes, undid, undone, undoing]
 
 # Forms listed above that are not verbs here ('left' is the zone).
 not_verbs: [
@@ -176,7 +177,7 @@ words: [
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
-  directly, "don't", dont, down, each, else, every, everything, exactly, except, excluding, exist,
+  directly, "don't", dont, earlier, instruction, command, latest, previous, previously, time, down, each, else, every, everything, exactly, except, excluding, exist,
   exists, far, final, finally, first, firstly, for, forever, fourthly, free, from, full, fully,
   her, here, high, high-level, his, immediately, in, included, intact, intermediate, into, it,
   its, last, lastly, least, level, listed, lying, matching, mixed, more, most, much, never, next,

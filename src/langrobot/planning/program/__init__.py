@@ -60,6 +60,7 @@ from langrobot.planning.program.task import TaskProgram, check_program
 from langrobot.planning.program.vocabulary import (
     PROGRAM_VERSION,
     Count,
+    HistoryLabel,
     Pick,
     Position,
     ProgramError,
@@ -85,6 +86,7 @@ __all__ = [
     "Pick",
     "Position",
     "ProgramError",
+    "HistoryLabel",
     "RefOrder",
     "ReturnStep",
     "SimpleStep",

@@ -30,6 +30,7 @@ from langrobot.planning.program.steps import (
 )
 from langrobot.planning.program.vocabulary import (
     PROGRAM_VERSION,
+    HistoryLabel,
     ProgramError,
     RefOrder,
     json_field,
@@ -133,7 +134,7 @@ def check_program(program: TaskProgram) -> None:
     if not program.steps:
         raise ProgramError("a task program needs at least one step")
     ids: set[str] = set()
-    labels: set[str] = set()
+    labels: set[str] = {h.value for h in HistoryLabel}  # bound by the move history
     group_labels: set[str] = set()
     group_at = 0
     for i, step, where in _walk(program.steps):
@@ -163,6 +164,11 @@ def check_program(program: TaskProgram) -> None:
                 raise ProgramError(f"{where}: duplicate step id {step.id!r}")
             ids.add(step.id)
         if step.bind is not None:
+            if step.bind in {h.value for h in HistoryLabel}:
+                raise ProgramError(
+                    f"{where}: {step.bind!r} names the move history and cannot be bound by a "
+                    f"step; history labels: {choices(h.value for h in HistoryLabel)}"
+                )
             labels.add(step.bind)
             parent = program.steps[i - 1]
             if isinstance(parent, GroupStep) and not parent.ordered and step is not parent:

@@ -105,6 +105,17 @@ class Target(StrEnum):
     """A free spot in the center zone."""
 
 
+class HistoryLabel(StrEnum):
+    """Labels bound before the first step, from the cell's move history (earlier
+    instructions on the same cell); a step may refer to them but not bind them."""
+
+    LAST_MOVE = "last_move"
+    """The cube of the cell's latest move ("put it back")."""
+    LAST_INSTRUCTION = "last_instruction"
+    """Every cube the latest earlier instruction moved, in the order it first moved them
+    ("undo that", "the cubes you moved last time")."""
+
+
 class RefOrder(StrEnum):
     """In which order a step moves the cubes of a reference."""
 

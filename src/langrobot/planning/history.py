@@ -1,0 +1,123 @@
+"""The cell's move history as task-program references ("put it back", "undo that").
+
+A planner is given the cell's latest moves, oldest first, each the run record's move
+plus the ``job`` (the instruction) that made it (``InstructionPlanner.plan``). This
+module turns them into what a task program may refer to before its first step:
+
+- ``last_move``: the cube of the latest move;
+- ``last_instruction``: every cube the latest instruction moved, in the order it first
+  moved them;
+
+and, for each cube the history knows, its **origin**: where it was before the latest
+instruction that moved it (the ``from`` of its first move in that instruction). A
+``return`` to ``origin`` of ``last_instruction`` in ``reverse`` order undoes that
+instruction.
+
+The history comes from the simulator's ground truth and the scene map from the
+executor's memory; when they disagree about where a referenced cube now is (the cell
+was reset, or something moved it since), the reference is refused rather than guessed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from langrobot.errors import LangrobotError, PlanningError
+from langrobot.planning.program import HistoryLabel
+from langrobot.world.locations import Color, Location, parse_location
+from langrobot.world.state import WorldState
+
+
+@dataclass(frozen=True)
+class HistoryMove:
+    """One move of the history."""
+
+    cube: str
+    color: Color
+    source: Location
+    destination: Location
+    job: str | None
+    """The job (instruction) that made the move; None when the history does not say."""
+
+
+@dataclass(frozen=True)
+class MoveHistory:
+    """The history, read: its moves and the labels it binds."""
+
+    moves: tuple[HistoryMove, ...] = ()
+    labels: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    """``last_move`` and ``last_instruction`` -> cube ids (empty when no history)."""
+    origins: Mapping[str, Location] = field(default_factory=dict)
+    """Cube id -> where it was before the latest instruction that moved it."""
+
+    @property
+    def empty(self) -> bool:
+        return not self.moves
+
+    def colors_of(self, label: HistoryLabel) -> tuple[Color, ...]:
+        color = {m.cube: m.color for m in self.moves}
+        return tuple(color[c] for c in self.labels.get(label.value, ()))
+
+    def check_against(self, state: WorldState, label: str) -> None:
+        """Refuse when a cube of ``label`` is not where the history's last move of it put it."""
+        for cube in self.labels.get(label, ()):
+            last = [m for m in self.moves if m.cube == cube][-1]
+            now = state.location_of(cube)
+            if now != last.destination:
+                where = "nowhere in the scene map" if now is None else f"at the {now.value}"
+                raise PlanningError(
+                    f"the move history says {cube} was last moved to the "
+                    f"{last.destination.value}, but it is {where} now; the history no longer "
+                    "describes this scene, so it cannot be referred to"
+                )
+
+
+def _move(entry: Any, i: int) -> HistoryMove:
+    if not isinstance(entry, Mapping):
+        raise PlanningError(f"move history entry {i + 1} is not a mapping: {entry!r}")
+    try:
+        job = entry.get("job")
+        return HistoryMove(
+            cube=str(entry["cube"]),
+            color=Color(str(entry["color"])),
+            source=parse_location(str(entry["from"])),
+            destination=parse_location(str(entry["to"])),
+            job=None if job is None else str(job),
+        )
+    except (KeyError, ValueError, LangrobotError) as exc:
+        raise PlanningError(
+            f"move history entry {i + 1} is not a move ({{cube, color, from, to}}): {exc}"
+        ) from None
+
+
+def read_history(history: Sequence[Any] | None) -> MoveHistory:
+    """Read the planner's ``history`` argument (oldest first); raises :class:`PlanningError`."""
+    if not history:
+        return MoveHistory()
+    moves = tuple(_move(e, i) for i, e in enumerate(history))
+    last_job = moves[-1].job
+    job_moves: list[HistoryMove] = []
+    for m in reversed(moves):  # the trailing run of moves of the latest job
+        if m.job != last_job:
+            break
+        job_moves.insert(0, m)
+    instruction: list[str] = []
+    for m in job_moves:
+        if m.cube not in instruction:
+            instruction.append(m.cube)
+    origins: dict[str, Location] = {}
+    seen_in_job: dict[str, str | None] = {}
+    for m in moves:  # the first move of each cube within the latest job that moved it
+        if seen_in_job.get(m.cube, object()) != m.job:
+            origins[m.cube] = m.source
+            seen_in_job[m.cube] = m.job
+    labels = {
+        HistoryLabel.LAST_MOVE.value: (moves[-1].cube,),
+        HistoryLabel.LAST_INSTRUCTION.value: tuple(instruction),
+    }
+    return MoveHistory(moves, labels, origins)
+
+
+__all__ = ["HistoryMove", "MoveHistory", "read_history"]
