@@ -11,6 +11,7 @@ from enum import StrEnum
 from typing import Any
 
 from langrobot.plans.limits import InputLimitError, JsonLimits, loads_json
+from langrobot.plans.refusal import refusal_plan
 from langrobot.record import RunRecord
 from langrobot.runtime import JSON, PlanResult, RefusalKind
 
@@ -59,7 +60,6 @@ PLANNED = "planned"
 """``kind`` of an instructions-stream entry that is already planned (a dashboard's or
 shell's previewed ``PlanResult``): the planner forwards it unchanged, in queue order."""
 
-REFUSAL_PREFIX = "instruction unclear or invalid: "
 INTERRUPTED = "interrupted"
 DEAD_LETTER = "dead_letter"
 """``failure_reason`` of a message that crashed a consumer too often (moved to ``P dead``)."""
@@ -93,9 +93,8 @@ def loads(text: str | None) -> Any:
     return None if text is None else loads_json(text, FIELD_LIMITS, what="the message")
 
 
-def refusal(reason: str) -> JSON:
-    """The thesis's refusal plan."""
-    return {"warning": reason if reason.startswith(REFUSAL_PREFIX) else REFUSAL_PREFIX + reason}
+refusal = refusal_plan
+"""The thesis's refusal plan (:func:`langrobot.plans.refusal.refusal_plan`)."""
 
 
 def result_to_json(result: PlanResult) -> JSON:

@@ -52,6 +52,7 @@ from langrobot.planning.program import (
     StartsWithConstraint,
     TaskProgram,
 )
+from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SkillFailure, pick, place, targeted_search
@@ -71,8 +72,6 @@ __all__ = [
 DEFAULT_MAX_NODES = 5_000
 """How many partial plans the search may try in all before it gives up (a refusal)."""
 
-REFUSAL_PREFIX = "instruction unclear or invalid: "
-
 
 @dataclass
 class CompileResult:
@@ -81,7 +80,7 @@ class CompileResult:
     ok: bool
     """True when :attr:`plan` is a validated ``{"children": [...]}`` plan."""
     plan: dict[str, Any]
-    """The thesis's plan JSON, or ``{"warning": "instruction unclear or invalid: <reason>"}``."""
+    """The thesis's plan JSON, or a refusal (:func:`langrobot.plans.refusal.refusal_plan`)."""
     predicted: WorldState
     """The state after the plan (the input state when refused)."""
     transfers: list[Transfer] = field(default_factory=list)
@@ -383,7 +382,7 @@ def _budget_reason(max_nodes: int, search: _Search) -> str:
 def _refuse(state: WorldState, reason: str, started: float, nodes: int) -> CompileResult:
     return CompileResult(
         ok=False,
-        plan={"warning": REFUSAL_PREFIX + reason},
+        plan=refusal_plan(reason),
         predicted=state.copy(),
         reason=reason,
         seconds=time.perf_counter() - started,

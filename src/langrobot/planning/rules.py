@@ -4,7 +4,7 @@
 It parses the instruction with :func:`langrobot.planning.parser.parse_instruction`,
 compiles the program on the current world state, and validates the plan. It
 never raises for a bad instruction: a refusal comes back as the thesis's
-``{"warning": "instruction unclear or invalid: <reason>"}`` plan.
+refusal plan (:func:`langrobot.plans.refusal.refusal_plan`).
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
 from langrobot.planning.compiler import compile_program
 from langrobot.planning.history import read_history
 from langrobot.planning.parser import understand
+from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, PlanResult, RefusalKind
@@ -24,15 +25,6 @@ from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
 from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
-
-REFUSAL_PREFIX = "instruction unclear or invalid: "
-"""The thesis's refusal text starts with this."""
-
-
-def refusal_plan(reason: str) -> JSON:
-    """The thesis's refusal plan for a reason (the prefix is added once)."""
-    text = reason if reason.startswith(REFUSAL_PREFIX) else REFUSAL_PREFIX + reason
-    return {"warning": text}
 
 
 def state_from_scene_map(scene_map: JSON) -> WorldState:

@@ -21,6 +21,7 @@ tried inside the skill and recorded in ``ctx.recoveries``.
 from __future__ import annotations
 
 import math
+from enum import StrEnum
 from typing import Any, ClassVar
 
 import py_trees
@@ -36,6 +37,41 @@ from langrobot.world.locations import Color, Location, Plate, parse_color
 from langrobot.world.state import Pile, WorldState
 
 JSON = dict[str, Any]
+
+
+class Phase(StrEnum):
+    """Where a skill is within its run; a recovery moves it between phases."""
+
+    START = "start"
+    """The skill's first tick: nothing has been done yet (PickUpCube, PlaceCube: start the arm operation)."""
+    HOME = "home"
+    """ScanSearchArea: the arm is moving home, out of the camera's view."""
+    LOOK = "look"
+    """ScanSearchArea: taking images until something is detected."""
+    FIRST_SCAN = "first_scan"
+    """TargetedSearch: no scan has been made yet; one is started first."""
+    SELECT = "select"
+    """TargetedSearch: selecting the target on the memory."""
+    RESCAN = "rescan"
+    """A recovery's rescan: the arm moves home, then the camera looks again."""
+    RESELECT = "reselect"
+    """PickUpCube: after a failed pick and its rescan, select the same colour and zone again."""
+    PICK = "pick"
+    """PickUpCube: the pick operation is running."""
+    TRANSPORT = "transport"
+    """PlaceCube: carrying the held cube and putting it down."""
+    REFIND = "refind"
+    """PlaceCube: after a drop and its rescan, look for the dropped cube."""
+    REPICK = "repick"
+    """PlaceCube: picking the dropped cube up again."""
+    PROBE = "probe"
+    """PlaceCube's check: the proximity sensor probes the placed cube's top."""
+    CHECK_HOME = "check_home"
+    """PlaceCube's check: the arm moves home and the camera checks the destination."""
+    REBUILD_PICK = "rebuild_pick"
+    """PlaceCube's rebuild: picking a cube that fell, to put it back."""
+    REBUILD_PLACE = "rebuild_place"
+    """PlaceCube's rebuild: putting the fallen cube back on its pile."""
 
 
 def step_params(step: JSON) -> JSON:
@@ -71,7 +107,9 @@ class Skill(py_trees.behaviour.Behaviour):
         self.failure: StepFailure | None = None
         """Why the last run of this node ended in FAILURE (None otherwise)."""
         self.op: Operation | None = None
-        self.phase = "start"
+        self.phase: Phase = Phase.START
+        """Where this run of the skill is."""
+        self._after_rescan: Phase = Phase.START
         self._t0 = 0.0
         self._budget = 0.0
         self._active = False
@@ -92,9 +130,10 @@ class Skill(py_trees.behaviour.Behaviour):
                 self.bb.register_key(key, access=Access.WRITE)
 
     def initialise(self) -> None:
+        """py_trees hook at the start of a run: reset the step's state, start its time limit, emit ``step_started``."""
         self.failure = None
         self.op = None
-        self.phase = "start"
+        self.phase = Phase.START
         self._t0 = self.ctx.cell.time()
         self._budget = self.spec.time_limit_s
         self._active = True
@@ -110,6 +149,7 @@ class Skill(py_trees.behaviour.Behaviour):
         self.start()
 
     def update(self) -> Status:
+        """py_trees hook, once per tick: the time limit, then :meth:`tick_skill`; errors become FAILURE."""
         try:
             if self.ctx.cell.time() - self._t0 > self._budget + 1e-9:
                 return self.fail(self.timeout_reason(), self.timeout_message())
@@ -120,6 +160,7 @@ class Skill(py_trees.behaviour.Behaviour):
             return self.fail(self.default_reason, f"{type(exc).__name__}: {exc}")
 
     def terminate(self, new_status: Status) -> None:
+        """py_trees hook at the end of a run (or a halt): cancel a running operation, emit ``step_ended``."""
         if self.op is not None and not self.op.result.done:
             self.op.cancel()
         if not self._active:
@@ -154,9 +195,11 @@ class Skill(py_trees.behaviour.Behaviour):
         raise NotImplementedError
 
     def timeout_reason(self) -> FailureReason:
+        """The failure reason when the time limit is exceeded (``timeout``)."""
         return FailureReason.TIMEOUT
 
     def timeout_message(self) -> str:
+        """The failure message when the time limit is exceeded (names the phase)."""
         return (
             f"{self.skill_name} exceeded its time limit of {self._budget:g} s simulated time"
             f" (phase {self.phase})"
@@ -175,17 +218,21 @@ class Skill(py_trees.behaviour.Behaviour):
 
     @property
     def state(self) -> WorldState:
+        """The memory's world state, which the skill decides with and changes."""
         return self.ctx.memory.state
 
     def advance(self) -> OpResult:
+        """Advance the current arm operation by one tick (``ctx.tick_seconds``)."""
         assert self.op is not None
         return self.op.advance(self.ctx.tick_seconds)
 
     def write(self, key: str, value: Any) -> None:
+        """Set a blackboard key this skill registered for WRITE."""
         assert self.bb is not None
         self.bb.set(key, value)
 
     def read(self, key: str) -> Any:
+        """Get a blackboard key this skill registered."""
         assert self.bb is not None
         return self.bb.get(key)
 
@@ -201,10 +248,10 @@ class Skill(py_trees.behaviour.Behaviour):
 
     # --- the rescan used by the recoveries --------------------------------------------
 
-    def begin_rescan(self, then: str) -> None:
+    def begin_rescan(self, then: Phase) -> None:
         """Move the arm out of the camera's view, then scan, then continue with ``then``."""
         self.op = self.ctx.cell.go_home()
-        self.phase = "rescan"
+        self.phase = Phase.RESCAN
         self._after_rescan = then
         self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
 
@@ -244,11 +291,13 @@ class ScanSearchArea(Skill):
     default_reason = FailureReason.NOTHING_DETECTED
 
     def start(self) -> None:
+        """Send the arm home, out of the camera's view."""
         self.op = self.ctx.cell.go_home()
-        self.phase = "home"
+        self.phase = Phase.HOME
 
     def tick_skill(self) -> Status:
-        if self.phase == "home":
+        """RUNNING while the arm moves home; then scan once per tick until something is seen."""
+        if self.phase == Phase.HOME:
             result = self.advance()
             if not result.done:
                 return Status.RUNNING
@@ -257,7 +306,7 @@ class ScanSearchArea(Skill):
                     FailureReason.NOTHING_DETECTED,
                     f"could not move the arm out of the camera's view: {result.reason}",
                 )
-            self.phase = "look"
+            self.phase = Phase.LOOK
         outcome = perceive(self.ctx)
         if outcome.detected <= 0:
             self.ctx.cell.idle(self.ctx.tick_seconds)
@@ -282,9 +331,11 @@ class ScanSearchArea(Skill):
         return Status.SUCCESS
 
     def timeout_reason(self) -> FailureReason:
+        """Nothing seen within the limit is ``nothing_detected`` (Table 1), not a timeout."""
         return FailureReason.NOTHING_DETECTED
 
     def timeout_message(self) -> str:
+        """Nothing was detected within the scan's limit."""
         return f"nothing was detected within the scan's time limit of {self._budget:g} s"
 
 
@@ -295,6 +346,7 @@ class StackingInit(Skill):
     default_reason = FailureReason.SEQUENCE_INVALID
 
     def tick_skill(self) -> Status:
+        """Start the stacking sequence on the memory and the blackboard (one tick)."""
         effects.stacking_init(
             self.state, self.params.get("stack_color_order"), self.params.get("target_loc")
         )
@@ -318,6 +370,7 @@ class StackingAdvance(Skill):
     default_reason = FailureReason.SEQUENCE_INVALID
 
     def tick_skill(self) -> Status:
+        """Move the stacking sequence to its next colour (one tick)."""
         if not self.read("in_sequence") or self.read("color_order") is None:
             raise SkillFailure(
                 FailureReason.SEQUENCE_INVALID, "StackingAdvance needs a StackingInit first"
@@ -340,14 +393,16 @@ class TargetedSearch(Skill):
     default_reason = FailureReason.TARGET_NOT_FOUND
 
     def start(self) -> None:
+        """Select at once if the cell has been scanned, else scan first."""
         self.rescans = 0
-        self.phase = "select" if self.ctx.memory.perceived else "first_scan"
+        self.phase = Phase.SELECT if self.ctx.memory.perceived else Phase.FIRST_SCAN
 
     def tick_skill(self) -> Status:
-        if self.phase == "first_scan":
+        """Select the target with the world model's rule; rescan once if none is found."""
+        if self.phase == Phase.FIRST_SCAN:
             self.ctx.emit({"type": "scan", "step": self.index, "why": "no scan yet"})
-            self.begin_rescan(then="select")
-        if self.phase == "rescan" and not self.tick_rescan():
+            self.begin_rescan(then=Phase.SELECT)
+        if self.phase == Phase.RESCAN and not self.tick_rescan():
             return Status.RUNNING
         color = self.params.get("target_color")
         zone = self.params.get("zone")
@@ -364,7 +419,7 @@ class TargetedSearch(Skill):
                 self.ctx.record_recovery(
                     "rescan_search", self.index, self.skill_name, problem=str(exc)
                 )
-                self.begin_rescan(then="select")
+                self.begin_rescan(then=Phase.SELECT)
                 return Status.RUNNING
             raise
         self.ctx.last_search = {
@@ -393,14 +448,16 @@ class PickUpCube(Skill):
     default_reason = FailureReason.PICK_FAILED
 
     def start(self) -> None:
+        """Forget the attempts of an earlier run."""
         self.attempts = 0
         self._retarget: list[float] | None = None
         self._last_reason = ""
 
     def tick_skill(self) -> Status:
-        if self.phase == "rescan" and not self.tick_rescan():
+        """Pick at the selected position; on a failed pick, rescan and pick the same colour again."""
+        if self.phase == Phase.RESCAN and not self.tick_rescan():
             return Status.RUNNING
-        if self.phase == "reselect":
+        if self.phase == Phase.RESELECT:
             search = self.ctx.last_search or {}
             try:
                 cube = effects.targeted_search(self.state, search.get("color"), search.get("zone"))
@@ -411,8 +468,8 @@ class PickUpCube(Skill):
                 )
             self.ctx.last_search = {**search, "cube": cube}
             self._retarget = cube_xyz(self.state, cube)
-            self.phase = "start"
-        if self.phase == "start":
+            self.phase = Phase.START
+        if self.phase == Phase.START:
             if self.state.held is not None or self.ctx.cell.holding():
                 held = self.state.held or "a cube"
                 return self.fail(
@@ -429,7 +486,7 @@ class PickUpCube(Skill):
                 return self.fail(FailureReason.PICK_FAILED, "current_color_pos is empty")
             x, y = float(xyz[0]), float(xyz[1])
             self.op = self.ctx.cell.pick(x, y)
-            self.phase = "pick"
+            self.phase = Phase.PICK
         result = self.advance()
         if not result.done:
             return Status.RUNNING
@@ -451,11 +508,12 @@ class PickUpCube(Skill):
                 problem=reason,
             )
             self.extend_budget(self.spec.time_limit_s)
-            self.begin_rescan(then="reselect")
+            self.begin_rescan(then=Phase.RESELECT)
             return Status.RUNNING
         return self.fail(FailureReason.PICK_FAILED, self._last_reason)
 
     def picked(self) -> Status:
+        """After the sensor confirmed the cube: update the memory and the pickup history."""
         cube = self.state.selected
         source = self.state.location_of(cube)
         xyz = cube_xyz(self.state, cube)
@@ -501,6 +559,7 @@ class PlaceCube(Skill):
     default_reason = FailureReason.PLACE_INVALID
 
     def start(self) -> None:
+        """Forget the drops, rebuilds and checks of an earlier run; note the piles before the place."""
         self.drops = 0
         self.rebuilds = 0
         self.dest: effects.Destination | None = None
@@ -511,15 +570,16 @@ class PlaceCube(Skill):
         self._known = {c for p in self.state.piles for c in p.cubes}
 
     def tick_skill(self) -> Status:
+        """Carry and put down the held cube; then check the place; recover from a drop."""
         if self.phase in CHECK_PHASES:
             return self.tick_check()
-        if self.phase == "rescan" and not self.tick_rescan():
+        if self.phase == Phase.RESCAN and not self.tick_rescan():
             return Status.RUNNING
-        if self.phase == "refind":
+        if self.phase == Phase.REFIND:
             status = self.refind()
             if status is not None:
                 return status
-        if self.phase == "repick":
+        if self.phase == Phase.REPICK:
             result = self.advance()
             if not result.done:
                 return Status.RUNNING
@@ -531,8 +591,8 @@ class PlaceCube(Skill):
                 )
             effects.pick(self.state)
             self.state.held_from = self._drop["held_from"]
-            self.phase = "start"
-        if self.phase == "start":
+            self.phase = Phase.START
+        if self.phase == Phase.START:
             if self.state.held is None:
                 return self.fail(
                     FailureReason.PLACE_INVALID, "nothing is held: a PickUpCube must come first"
@@ -544,7 +604,7 @@ class PlaceCube(Skill):
             release_z = layout.support_z(self.dest.location) + self.dest.level * layout.cube_size
             self.op = self.ctx.cell.place(self.dest.xy[0], self.dest.xy[1], release_z)
             self._released = False
-            self.phase = "transport"
+            self.phase = Phase.TRANSPORT
         cell = self.ctx.cell
         if not self._released and not cell.vacuum():
             return self.dropped()  # the suction went off between ticks: not our release
@@ -564,6 +624,7 @@ class PlaceCube(Skill):
         )
 
     def placed(self) -> Status:
+        """After the release: update the memory and the stack history, emit ``move``, start the check."""
         cube = self.state.held
         source = self.state.held_from
         release_xy = self.dest.xy if self.dest is not None else None
@@ -613,21 +674,22 @@ class PlaceCube(Skill):
         check["probe_z"] = top_z + PROBE_CLEARANCE
         x, y = check["xy"]
         self.op = self.ctx.cell.move_tool(x, y, check["probe_z"])
-        self.phase = "probe"
+        self.phase = Phase.PROBE
         self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
         return Status.RUNNING
 
     def tick_check(self) -> Status:
-        if self.phase == "probe":
+        """One tick of the check after a place (sensor probe, camera) and of a rebuild."""
+        if self.phase == Phase.PROBE:
             result = self.advance()
             if not result.done:
                 return Status.RUNNING
             reading = self.ctx.cell.proximity() if result.status is OpStatus.SUCCEEDED else None
             self._check["sensor"] = reading
             self.op = self.ctx.cell.go_home()
-            self.phase = "check_home"
+            self.phase = Phase.CHECK_HOME
             return Status.RUNNING
-        if self.phase == "check_home":
+        if self.phase == Phase.CHECK_HOME:
             result = self.advance()
             if not result.done:
                 return Status.RUNNING
@@ -640,7 +702,7 @@ class PlaceCube(Skill):
                 )
             self.write_map()
             return self.judge()
-        if self.phase == "rebuild_pick":
+        if self.phase == Phase.REBUILD_PICK:
             result = self.advance()
             if not result.done:
                 return Status.RUNNING
@@ -658,9 +720,9 @@ class PlaceCube(Skill):
             if pile is not None and not pile.cubes and pile is not self._rebuild["main"]:
                 self.state.piles.remove(pile)
             self.op = self.ctx.cell.place(*self._rebuild["xy"], self._rebuild["release_z"])
-            self.phase = "rebuild_place"
+            self.phase = Phase.REBUILD_PLACE
             return Status.RUNNING
-        assert self.phase == "rebuild_place"
+        assert self.phase == Phase.REBUILD_PLACE
         result = self.advance()
         if not result.done:
             return Status.RUNNING
@@ -759,12 +821,13 @@ class PlaceCube(Skill):
         )
         self.state.selected = cube
         self.op = self.ctx.cell.pick(*pile.xy)
-        self.phase = "rebuild_pick"
+        self.phase = Phase.REBUILD_PICK
         return Status.RUNNING
 
     # --- drop recovery ------------------------------------------------------------------
 
     def dropped(self) -> Status:
+        """The cube left the cup in transport: rescan to find it, or fail ``dropped``."""
         if self.op is not None and not self.op.result.done:
             self.op.cancel()
         if self.ctx.cell.vacuum():
@@ -795,7 +858,7 @@ class PlaceCube(Skill):
         self.extend_budget(
             self.spec.time_limit_s + self.ctx.registry.skill("PickUpCube").time_limit_s
         )
-        self.begin_rescan(then="refind")
+        self.begin_rescan(then=Phase.REFIND)
         return Status.RUNNING
 
     def refind(self) -> Status | None:
@@ -817,11 +880,11 @@ class PlaceCube(Skill):
         self.ctx.recoveries[-1]["found_at"] = pile.location.value
         x, y = pile.xy
         self.op = self.ctx.cell.pick(x, y)
-        self.phase = "repick"
+        self.phase = Phase.REPICK
         return None
 
 
-CHECK_PHASES = frozenset({"probe", "check_home", "rebuild_pick", "rebuild_place"})
+CHECK_PHASES = frozenset({Phase.PROBE, Phase.CHECK_HOME, Phase.REBUILD_PICK, Phase.REBUILD_PLACE})
 """PlaceCube phases of the check after a place and of the rebuild."""
 PROBE_CLEARANCE = 0.05
 """The sensor check holds the cup this far (m) above where the placed cube's top must be."""
@@ -955,26 +1018,13 @@ def adopt_dropped(state: WorldState, held: str, cube: str, pile: Pile) -> None:
     if cube != held:
         pile.cubes[pile.cubes.index(cube)] = held
         if cube not in {c for p in state.piles for c in p.cubes}:
-            state.cubes.pop(cube, None)
+            state.cubes = {k: v for k, v in state.cubes.items() if k != cube}  # a new map
     state.held = None
     state.selected = held
 
 
-SKILLS: dict[str, type[Skill]] = {
-    cls.skill_name: cls
-    for cls in (
-        ScanSearchArea,
-        StackingInit,
-        StackingAdvance,
-        TargetedSearch,
-        PickUpCube,
-        PlaceCube,
-    )
-}
-"""The behaviour class of each registry skill."""
-
 __all__ = [
-    "SKILLS",
+    "Phase",
     "Skill",
     "ScanSearchArea",
     "StackingInit",

@@ -7,7 +7,9 @@ target selection and the benchmark checkers all use the same state and effects.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any
 
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout
@@ -63,7 +65,9 @@ class Move:
 class WorldState:
     """Everything the world model knows: cubes, piles, the tool, and sequence bookkeeping."""
 
-    cubes: dict[str, Cube]
+    cubes: Mapping[str, Cube]
+    """Id -> cube, read-only (a ``MappingProxyType``): copies share it safely. Code that
+    adds or forgets cubes (the perception merge) assigns a new mapping."""
     piles: list[Pile]
     seed: int = 0
     layout: CellLayout = DEFAULT_LAYOUT
@@ -82,6 +86,11 @@ class WorldState:
     random_placements: int = 0
     """How many ``random`` placements happened so far (seeds the next free-spot draw)."""
     moves: list[Move] = field(default_factory=list)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "cubes" and not isinstance(value, MappingProxyType):
+            value = MappingProxyType(dict(value))  # never mutated in place, so shared by copies
+        object.__setattr__(self, name, value)
 
     # --- construction -------------------------------------------------------------
 
@@ -106,7 +115,10 @@ class WorldState:
         return cls(cubes=cubes, piles=piles, seed=scene.seed, layout=layout)
 
     def copy(self) -> WorldState:
-        """An independent copy (cheap: the compiler copies states while searching)."""
+        """An independent copy (cheap: the compiler copies states while searching).
+
+        Piles, moves and the colour order are copied; the read-only cube map is shared.
+        """
         return WorldState(
             cubes=self.cubes,
             piles=[Pile(p.location, p.xy, list(p.cubes)) for p in self.piles],

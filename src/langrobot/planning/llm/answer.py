@@ -19,13 +19,14 @@ from typing import Any
 
 from langrobot.planning.llm.config import LLMMode
 from langrobot.planning.program import program_schema
+from langrobot.plans.refusal import REFUSAL_PREFIX
 from langrobot.plans.registry import Registry
 
 JSON = dict[str, Any]
 
 WARNING_SCHEMA: JSON = {
     "type": "string",
-    "description": 'a refusal: "instruction unclear or invalid: <reason>"',
+    "description": f'a refusal: "{REFUSAL_PREFIX}<reason>"',
 }
 
 

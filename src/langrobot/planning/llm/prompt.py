@@ -16,13 +16,14 @@ from typing import Any
 
 from langrobot.planning.llm.answer import answer_schema, describe_schema
 from langrobot.planning.llm.config import LLMMode
+from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry
 from langrobot.world.locations import ALL_LOCATIONS, Plate
 from langrobot.world.state import WorldState
 
 JSON = dict[str, Any]
 
-REFUSAL = '{"warning": "instruction unclear or invalid: <reason>"}'
+REFUSAL = json.dumps(refusal_plan("<reason>"))
 
 _COMMON_RULES = """\
 You are the task planner of a robot cell: one arm with a vacuum gripper, red, green and blue \
@@ -117,7 +118,7 @@ PROGRAM_EXAMPLES: tuple[tuple[str, JSON], ...] = (
     ),
     (
         "Paint the cubes yellow",
-        {"warning": "instruction unclear or invalid: the cell cannot paint"},
+        refusal_plan("the cell cannot paint"),
     ),
 )
 
