@@ -29,6 +29,7 @@ SUBCOMMANDS: list[str] = [
     "langrobot.cli.stop_cmd",
     "langrobot.cli.execute_cmd",
     "langrobot.cli.serve_cmd",
+    "langrobot.cli.shell_cmd",
     "langrobot.cli.bench_cmd",
     "langrobot.cli.worker_cmd",
 ]

@@ -1,0 +1,108 @@
+"""``langrobot shell`` driven through a pseudo-terminal (pexpect): one cell across instructions,
+readline editing and history, Ctrl-C stopping a run, its own embedded Redis."""
+
+from __future__ import annotations
+
+import os
+import sys
+import uuid
+
+import pexpect
+import pytest
+
+from langrobot.bus.connection import EmbeddedServer
+
+PROMPT = "langrobot> "
+FIRST = "Pick up green cube and place it on red plane"
+# only possible after FIRST: the planner plans it on the scene (and history) FIRST left
+SECOND = "move the green cube from the red plane to the storage area"
+
+
+@pytest.fixture
+def shell(tmp_path):
+    env = dict(os.environ)
+    env.pop("LANGROBOT_REDIS_URL", None)
+    env.update(
+        LANGROBOT_REDIS_DIR=str(tmp_path / "redis"),
+        LANGROBOT_REDIS_PREFIX=f"lrshell:{uuid.uuid4().hex[:8]}:",
+        HOME=str(tmp_path),
+        TERM="xterm",
+        MUJOCO_GL=env.get("MUJOCO_GL", "egl"),
+    )
+    env.pop("XDG_DATA_HOME", None)
+    child = pexpect.spawn(
+        sys.executable,
+        ["-m", "langrobot", "shell", "--history-file", str(tmp_path / "history")],
+        env=env,
+        encoding="utf-8",
+        timeout=120,
+        dimensions=(50, 200),
+    )
+    child.expect_exact(PROMPT)
+    yield child, tmp_path
+    if child.isalive():
+        child.sendline("/quit")
+        child.expect(pexpect.EOF, timeout=30)
+    child.close()
+    server = EmbeddedServer(str(tmp_path / "redis"))
+    if server.is_running():
+        server.shutdown()
+
+
+def test_two_instructions_on_one_cell_with_line_editing_and_history(shell):
+    child, tmp = shell
+    child.sendline(FIRST)
+    child.expect_exact("succeeded: placed 1 cube")
+    child.expect_exact("moved green-1 (green): center -> red plane")
+    child.expect_exact(PROMPT)
+
+    child.sendline(SECOND)  # refers to where the first instruction left the cube
+    child.expect_exact("moved green-1 (green): red plane -> storage area")
+    child.expect_exact(PROMPT)
+
+    child.sendline("/history")  # what the planner saw and will see
+    child.expect_exact("1. green-1 (green) center -> red plane")
+    child.expect_exact("2. green-1 (green) red plane -> storage area")
+    child.expect_exact(PROMPT)
+
+    child.send("/scenX\x7fe\r")  # readline editing: backspace over a typo
+    child.expect(r"storage area\s+green")
+    child.expect_exact(PROMPT)
+    child.send("\x1b[A\x1b[A\r")  # up, up: the history's /history line again
+    child.expect_exact("2. green-1 (green) red plane -> storage area")
+    child.expect_exact(PROMPT)
+
+    child.sendline(SECOND)  # the same words on the new scene: nothing green on the red plane
+    child.expect_exact("refused:")
+    child.expect_exact("nothing moved")
+    child.expect_exact(PROMPT)
+
+    child.sendline("/quit")
+    child.expect(pexpect.EOF)
+    saved = (tmp / "history").read_text()
+    assert FIRST in saved and "/scene" in saved
+
+
+def test_plan_execute_reset_and_ctrl_c_stops_a_run(shell):
+    child, _ = shell
+    child.sendline("/plan sort all cubes by color")
+    child.expect_exact("validation: ok")
+    child.expect_exact("/execute runs this plan")
+    child.expect_exact(PROMPT)
+    child.sendline("/execute")
+    child.expect(r"\[4\] PlaceCube")  # the first cube is on its way
+    child.sendintr()
+    child.expect_exact("stopping ...")
+    child.expect_exact("failed: stopped during step")
+    child.expect_exact(PROMPT)
+
+    child.sendline("/reset seed 3")
+    child.expect_exact("reset to seed 3")
+    child.expect(r"center\s+red, red, green, blue")
+    child.expect_exact(PROMPT)
+    child.sendline("/history")
+    child.expect_exact("no moves yet")
+    child.expect_exact(PROMPT)
+    child.sendline("/frobnicate")
+    child.expect_exact("unknown command /frobnicate")
+    child.expect_exact(PROMPT)
