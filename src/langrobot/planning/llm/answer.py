@@ -90,6 +90,15 @@ def strict_schema(schema: JSON) -> JSON:
     return out
 
 
+_ROLE = re.compile(r":[a-z]+:`~?([^`]+)`")
+_LITERAL = re.compile(r"``([^`]+)``")
+
+
+def plain(text: str) -> str:
+    """A docstring-style description without reStructuredText markup (for the model)."""
+    return _LITERAL.sub(r"\1", _ROLE.sub(lambda m: m.group(1).rsplit(".", 1)[-1], text))
+
+
 def _strict(node: Any) -> Any:
     if isinstance(node, list):
         return [_strict(n) for n in node]
@@ -98,6 +107,8 @@ def _strict(node: Any) -> Any:
     if "$ref" in node:  # strict mode allows no keywords beside a reference
         return {"$ref": node["$ref"]}
     node = {k: v for k, v in node.items() if k not in _DROP}
+    if isinstance(node.get("description"), str):
+        node["description"] = plain(node["description"])
     if "oneOf" in node:
         node["anyOf"] = node.pop("oneOf")
     if "const" in node:
@@ -202,7 +213,7 @@ def describe_schema(schema: JSON) -> str:
     lines = [f"answer: {_type_text(schema, defs)}"]
     for name, node in defs.items():
         text = _type_text(node, defs, top=True)
-        desc = node.get("description")
+        desc = plain(node.get("description") or "")
         lines.append(f"{name}: {text}" + (f"  -- {desc}" if desc and "enum" in node else ""))
     return "\n".join(lines)
 
@@ -233,7 +244,7 @@ def _type_text(node: Any, defs: JSON, top: bool = False) -> str:
         ]
         text = "{" + ", ".join(fields) + "}"
         if node.get("description"):
-            text += f"  -- {node['description']}"
+            text += f"  -- {plain(node['description'])}"
         return text
     if kind == "integer" and "minimum" in node:
         return f"integer >= {node['minimum']}"
