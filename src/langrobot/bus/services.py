@@ -467,9 +467,11 @@ class ExecutorService(_Service):
         lock_wait_s: float | None = None,
         halt_on_shutdown: bool = True,
         hooks: ExecutionHooks | None = None,
+        records_keep: int = RECORDS_KEEP,
     ) -> None:
         super().__init__(conn, name, block_ms)
         self.executor = executor
+        self.records_keep = records_keep
         self.json_channel = json_channel
         self.stop_poll_s = stop_poll_s
         self.lock_wait_s = (self.lock_ttl_ms / 1000 + 1) if lock_wait_s is None else lock_wait_s
@@ -802,7 +804,7 @@ class ExecutorService(_Service):
             pipe.execute()
 
         self._retry(f"store the record of {job_id}", write)
-        self._retry("trim old records", lambda: trim_records(self.conn))
+        self._retry("trim old records", lambda: trim_records(self.conn, self.records_keep))
         log.info("%s: %s -> %s", self.name, job_id, status)
 
     def close(self) -> None:

@@ -46,6 +46,7 @@ class ExitCode(IntEnum):
             "error at run time"
         ),
     )
+    BUSY = 6, "the cell is busy: another executor owns it (stop it, or use another --prefix)"
 
 
 def exit_codes_help() -> str:

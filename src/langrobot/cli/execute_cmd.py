@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     out = Output("execute", json_mode=args.json)
     path = Path(args.plan)
     try:
-        text = path.read_text()
+        text = path.read_bytes()  # decoded under the plan limits (UTF-8 checked)
     except OSError as exc:
         out.error(f"cannot read {str(path)!r}: {exc.strerror}")
         return ExitCode.USAGE

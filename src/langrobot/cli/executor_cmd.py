@@ -39,7 +39,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     out = Output("executor")
-    from langrobot.bus.services import ExecutorService
+    from langrobot.bus.services import CellBusyError, ExecutorService
 
     try:
         conn = from_args(args, role="executor")
@@ -65,6 +65,9 @@ def run(args: argparse.Namespace) -> int:
             flush=True,
         )
         serve_until_signal(service)
+    except CellBusyError as exc:
+        out.error(str(exc))
+        return ExitCode.BUSY
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE

@@ -18,6 +18,7 @@ from langrobot.cli.common import (
     scene_from_args,
 )
 from langrobot.cli.planner_args import add_planner_arguments, planner_from_args
+from langrobot.plans.limits import check_instruction
 from langrobot.runtime import RefusalKind
 from langrobot.world.state import WorldState
 
@@ -75,6 +76,7 @@ def show_prompt(args: argparse.Namespace, planner: object, state: WorldState) ->
 
 
 def run(args: argparse.Namespace) -> int:
+    check_instruction(args.instruction)  # first; a bad one is an error (exit 2)
     if args.tree:
         from langrobot.bt.picture import picture_format
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 
 from langrobot.bus.connection import add_arguments, from_args
+from langrobot.bus.services import CellBusyError
 from langrobot.cli.common import (
     ExitCode,
     Output,
@@ -27,6 +28,7 @@ from langrobot.cli.planner_args import (
 )
 from langrobot.errors import BusError
 from langrobot.pipeline import default_executor
+from langrobot.plans.limits import InputLimitError, check_instruction
 from langrobot.runtime import ExecutionHooks
 
 
@@ -63,6 +65,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     out = Output("run", json_mode=args.json)
+    try:
+        check_instruction(args.instruction)  # first: nothing else reads a bad instruction
+    except InputLimitError as exc:
+        out.error(str(exc))
+        return ExitCode.USAGE
     if args.record:
         from langrobot.web.recording import RecordingError, recording_format
 
@@ -102,6 +109,9 @@ def run(args: argparse.Namespace) -> int:
             record = run_instruction(
                 conn, planner, runner, args.instruction, timeout=args.timeout, hooks=hooks
             )
+    except CellBusyError as exc:
+        out.error(str(exc))
+        return ExitCode.BUSY
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE

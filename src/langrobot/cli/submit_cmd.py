@@ -12,6 +12,7 @@ from langrobot.cli.common import ExitCode, Output, add_parser, exit_code, format
 from langrobot.cli.planner_args import add_planner_arguments
 from langrobot.errors import BusError, LangrobotError
 from langrobot.pipeline import PLANNER_ENV, planner_kind
+from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError, check_instruction, decode_utf8
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -55,12 +56,24 @@ def run(args: argparse.Namespace) -> int:
         out.error("give an INSTRUCTION or --plan FILE")
         return ExitCode.USAGE
     raw = None
-    if args.plan:
-        try:
-            raw = sys.stdin.read() if args.plan == "-" else Path(args.plan).read_text()
-        except OSError as exc:
-            out.error(f"cannot read {args.plan}: {exc}")
-            return ExitCode.USAGE
+    try:
+        if args.plan:
+            try:
+                data = sys.stdin.buffer.read() if args.plan == "-" else Path(args.plan).read_bytes()
+            except OSError as exc:
+                out.error(f"cannot read {args.plan}: {exc}")
+                return ExitCode.USAGE
+            if len(data) > DEFAULT_LIMITS.max_bytes:
+                raise InputLimitError(
+                    f"the plan is {len(data):,} bytes; at most "
+                    f"{DEFAULT_LIMITS.max_bytes:,} bytes are allowed"
+                )
+            raw = decode_utf8(data, f"the plan file {args.plan}")
+        else:
+            check_instruction(args.instruction)
+    except InputLimitError as exc:  # nothing was queued
+        out.error(str(exc))
+        return ExitCode.USAGE
     try:
         # --planner or $LANGROBOT_PLANNER travel with the job; without either the
         # planner service plans it with its own default

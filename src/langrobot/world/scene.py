@@ -37,6 +37,18 @@ MAX_STACK_HEIGHT = 6
 """A plate stack holds at most this many cubes."""
 
 
+MAX_SCENE_FILE_BYTES = 1 << 20
+"""A scene file larger than this (1 MiB) is refused unread."""
+
+
+def check_seed(seed: object) -> int:
+    """The one rule for a seed, in a scene file and on the command line (``--seed``):
+    a non-negative integer. Raises :class:`SceneError`."""
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise SceneError(f"a seed must be a non-negative integer, got {seed!r}")
+    return seed
+
+
 @dataclass(frozen=True)
 class CubeSpec:
     """One cube of a scene: its stable id, colour and starting location."""
@@ -73,8 +85,8 @@ class SceneSpec:
         }
 
     def with_seed(self, seed: int) -> SceneSpec:
-        """The same cubes with another seed."""
-        return SceneSpec(seed=seed, cubes=dict(self.cubes))
+        """The same cubes with another seed (:func:`check_seed`: the scene file's rule)."""
+        return SceneSpec(seed=check_seed(seed), cubes=dict(self.cubes))
 
     def color_counts(self) -> dict[Color, int]:
         """How many cubes of each colour the scene has."""
@@ -104,9 +116,7 @@ def scene_from_dict(data: Mapping[str, Any]) -> SceneSpec:
     unknown = set(data) - {"seed", "cubes"}
     if unknown:
         raise SceneError(f"unknown scene key(s) {sorted(unknown)}; allowed: 'seed', 'cubes'")
-    seed = data.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise SceneError(f"scene 'seed' must be a non-negative integer, got {seed!r}")
+    seed = check_seed(data.get("seed", 0))
     raw = data.get("cubes", {}) or {}
     if not isinstance(raw, Mapping):
         raise SceneError("scene 'cubes' must map locations to lists of colours")
@@ -140,13 +150,30 @@ def load_scene(path: str | Path) -> SceneSpec:
     """Read a scene from a ``.yaml``, ``.yml`` or ``.json`` file."""
     p = Path(path)
     try:
-        text = p.read_text()
+        raw = p.read_bytes()
     except OSError as exc:
         raise SceneError(f"cannot read scene file {str(p)!r}: {exc.strerror}") from None
+    if len(raw) > MAX_SCENE_FILE_BYTES:
+        raise SceneError(
+            f"scene file {str(p)!r} is {len(raw):,} bytes; at most "
+            f"{MAX_SCENE_FILE_BYTES:,} bytes are allowed"
+        )
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SceneError(
+            f"scene file {str(p)!r} is not valid UTF-8 (byte 0x{raw[exc.start]:02x} at offset "
+            f"{exc.start}); save it as UTF-8"
+        ) from None
     try:
         data = json.loads(text) if p.suffix == ".json" else yaml.safe_load(text)
     except (json.JSONDecodeError, yaml.YAMLError) as exc:
         raise SceneError(f"scene file {str(p)!r} is not valid YAML/JSON: {exc}") from None
+    except (RecursionError, ValueError) as exc:  # absurd nesting or number literals
+        raise SceneError(
+            f"scene file {str(p)!r} cannot be read ({type(exc).__name__}); a scene is a "
+            "mapping of 'seed' and 'cubes' (see docs/architecture.md)"
+        ) from None
     return scene_from_dict(data or {})
 
 

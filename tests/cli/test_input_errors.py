@@ -1,0 +1,130 @@
+"""Bad input on the command line: a clear error and the documented exit code, never a
+traceback (issue 9 items 7 and 8). The commands run as real processes."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from langrobot.bus.connection import BusConfig, Connection
+from langrobot.bus.services import ExecutorService
+from langrobot.cli.common import ExitCode
+from langrobot.pipeline import default_executor
+
+SRC = Path(__file__).resolve().parents[2] / "src"
+GOOD = "Pick up green cube and place it on red plane"
+
+
+@pytest.fixture
+def env(tmp_path) -> dict[str, str]:
+    """The environment of the commands: a private embedded Redis in a temp dir."""
+    e = dict(os.environ)
+    e.pop("LANGROBOT_REDIS_URL", None)
+    e["LANGROBOT_REDIS_DIR"] = str(tmp_path / "redis")
+    e["PYTHONPATH"] = os.pathsep.join(p for p in (str(SRC), e.get("PYTHONPATH", "")) if p)
+    e.setdefault("MUJOCO_GL", "egl")
+    return e
+
+
+def langrobot(env, *args: str | bytes) -> subprocess.CompletedProcess:
+    cmd: list[str | bytes] = [sys.executable, "-m", "langrobot.cli.main", *args]
+    done = subprocess.run(cmd, env=env, capture_output=True, timeout=300)
+    done.stdout_text = done.stdout.decode("utf-8", "replace")  # type: ignore[attr-defined]
+    done.stderr_text = done.stderr.decode("utf-8", "replace")  # type: ignore[attr-defined]
+    assert "Traceback" not in done.stderr_text, done.stderr_text
+    return done
+
+
+def no_server_left(env) -> bool:
+    from langrobot.bus.connection import EmbeddedServer
+
+    return not EmbeddedServer(env["LANGROBOT_REDIS_DIR"]).is_running()
+
+
+def test_execute_a_deeply_nested_plan_file(env, tmp_path):
+    plan = tmp_path / "deep.json"
+    plan.write_text("[" * 100_000 + "]" * 100_000)
+    done = langrobot(env, "execute", str(plan))
+    assert done.returncode == ExitCode.USAGE
+    assert "nests 100,000 levels deep; at most 32 levels are allowed" in done.stderr_text
+
+
+def test_execute_a_plan_file_that_is_not_utf8(env, tmp_path):
+    plan = tmp_path / "latin1.json"
+    plan.write_bytes(b'{"children": [{"behaviour": "Scan\xe9"}]}')
+    done = langrobot(env, "execute", str(plan))
+    assert done.returncode == ExitCode.USAGE
+    assert "not valid UTF-8 (byte 0xe9 at offset 33)" in done.stderr_text
+
+
+def test_run_with_a_scene_file_that_is_not_utf8(env, tmp_path):
+    scene = tmp_path / "scene.yaml"
+    scene.write_bytes(b"cubes:\n  center: [red, gr\xfcn]\n")
+    done = langrobot(env, "run", "--scene", str(scene), GOOD)
+    assert done.returncode == ExitCode.USAGE
+    assert "is not valid UTF-8 (byte 0xfc" in done.stderr_text
+    assert no_server_left(env)
+
+
+@pytest.mark.parametrize("command", ["run", "submit", "plan"])
+def test_an_instruction_that_is_not_utf8(env, command):
+    done = langrobot(env, command, b"pick up the gr\xfcn cube")
+    assert done.returncode == ExitCode.USAGE
+    assert "the instruction is not valid UTF-8" in done.stderr_text
+    assert no_server_left(env)
+
+
+@pytest.mark.parametrize("command", ["run", "submit"])
+def test_a_14_kb_instruction_is_refused_first(env, command):
+    text = "Pick up the green cube and place it on the red plane. " * 260
+    assert len(text.encode()) > 14_000
+    done = langrobot(env, command, "-v", text)
+    assert done.returncode == ExitCode.USAGE
+    assert "the instruction has 14,040 characters; at most 2,000 are allowed" in done.stderr_text
+    assert "RecursionError" not in done.stderr_text
+    assert no_server_left(env)  # refused before Redis was started
+
+
+def test_one_seed_rule_for_the_command_line_and_scene_files(env, tmp_path):
+    scene = tmp_path / "scene.yaml"
+    scene.write_text("seed: -5\ncubes:\n  center: [red]\n")
+    from_file = langrobot(env, "scene", "--scene", str(scene))
+    from_option = langrobot(env, "scene", "--seed", "-1")
+    assert from_file.returncode == from_option.returncode == ExitCode.USAGE
+    assert "a seed must be a non-negative integer, got -5" in from_file.stderr_text
+    assert "a seed must be a non-negative integer, got -1" in from_option.stderr_text
+    assert langrobot(env, "scene", "--seed", "7").returncode == ExitCode.OK
+
+
+def test_a_second_run_on_a_busy_cell_has_its_own_exit_code(env):
+    """Another executor (here: one in this process) owns the cell of the prefix."""
+    conn = Connection(BusConfig(redis_dir=env["LANGROBOT_REDIS_DIR"]), role="test").open()
+    executor = default_executor(None, viewer=False)
+    owner = ExecutorService(conn, executor, json_channel=None, lock_wait_s=0)
+    owner.start()
+    try:
+        done = langrobot(env, "run", GOOD)
+        assert done.returncode == ExitCode.BUSY == 6
+        assert "another executor" in done.stderr_text and "owns the cell" in done.stderr_text
+        assert "could not be reached" not in done.stderr_text
+    finally:
+        owner.close()
+        executor.cell.close()
+        conn.close()
+    assert no_server_left(env)
+
+
+def test_unreachable_redis_messages_name_the_right_server(env, tmp_path):
+    done = langrobot(env, "submit", "--redis-url", "redis://127.0.0.1:1/0", GOOD)
+    assert done.returncode == ExitCode.UNAVAILABLE
+    assert "cannot reach Redis at redis://127.0.0.1:1/0" in done.stderr_text
+    assert "unset --redis-url" in done.stderr_text
+    embedded = Connection(BusConfig(redis_dir=str(tmp_path / "r")))
+    message = str(embedded._unreachable(ConnectionError("refused")))
+    embedded.client.close()
+    assert message.startswith("cannot reach the embedded Redis at unix://")
+    assert "Redis at embedded" not in message and "--redis-url" not in message
