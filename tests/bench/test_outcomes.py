@@ -163,3 +163,25 @@ def test_thesis_tasks_stand_beside_the_thesis(runner):
     text = render_report(summary)
     assert "| C1 | 1 | 81.8% | 100.0% (1/1) | 19.5 |" in text
     assert "70.45% (62/88)" in text
+
+
+class BrokenPlanner:
+    """Returns figures the run record does not declare: the run cannot build its record."""
+
+    def plan(self, instruction, scene_map, history=None) -> PlanResult:
+        return PlanResult(
+            plan={"children": [{"behaviour": "ScanSearchArea"}]},
+            planner={"name": "rules", "model": None},
+            planning={"attempts": 1, "seconds": 0.0, "prompt_tokens": 0,
+                      "completion_tokens": 0, "no_such_field": 1},
+        )  # fmt: skip
+
+
+def test_a_run_that_raises_is_a_failed_record_not_a_dead_worker(runner):
+    job = _job(SUITE, "good")
+    record = runner.run(job, planner=BrokenPlanner())
+    assert record["status"] == "failed"
+    assert record["execution"]["failure_reason"] == "error"
+    assert record["moves"] is None and record["final"] is None  # not guessed
+    verdict = judge(SUITE.task("good").expect, record)
+    assert verdict.outcome is Outcome.FAILED and "error" in verdict.failures[0]

@@ -38,7 +38,7 @@ import redis
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.messages import dumps, loads, pid_alive
 from langrobot.eval.bench.jobs import BenchError, BenchJob
-from langrobot.eval.bench.runner import CellRunner
+from langrobot.eval.bench.runner import CellRunner, error_record
 
 log = logging.getLogger(__name__)
 
@@ -50,6 +50,8 @@ ALIVE_TTL_MS = 5_000
 """A worker's heartbeat key lives this long after its last beat."""
 HEARTBEAT_S = 1.0
 """How often a worker renews its heartbeat key (from a thread, also mid-job)."""
+MAX_DELIVERIES = 3
+"""A job whose workers died this many times is recorded as an error, not run again."""
 CLAIM_MIN_IDLE_MS = 500
 """An orphaned entry is claimed only when idle this long (so one claimer wins)."""
 RUN_TTL_S = 24 * 3600
@@ -274,7 +276,7 @@ class BenchWorker:
             return False
         return not (data.get("host") == self.host and not pid_alive(int(data.get("pid", 0))))
 
-    def _claim_orphan(self) -> tuple[str, dict[str, str]] | None:
+    def _claim_orphan(self) -> tuple[str, dict[str, str], int] | None:
         """An entry pending at a dead worker (or at this one, after a reconnect)."""
         c = self.conn.client
         for p in c.xpending_range(self.keys.jobs, GROUP, min="-", max="+", count=100):
@@ -288,19 +290,19 @@ class BenchWorker:
                 if got:
                     log.warning("%s: claimed %s from dead worker %s", self.name, entry_id, consumer)
             if got and got[0] and got[0][1]:
-                return got[0][0], got[0][1]
+                return got[0][0], got[0][1], int(p["times_delivered"]) + (consumer != self.name)
             if consumer == self.name or got:  # deleted under us: nothing left to do
                 c.xack(self.keys.jobs, GROUP, entry_id)
         return None
 
-    def _read_new(self, block_ms: int) -> tuple[str, dict[str, str]] | None:
+    def _read_new(self, block_ms: int) -> tuple[str, dict[str, str], int] | None:
         reply = self.conn.client.xreadgroup(
             GROUP, self.name, {self.keys.jobs: ">"}, count=1, block=block_ms or None
         )
         for _stream, items in reply or []:
             for entry_id, fields in items:
                 if fields:
-                    return entry_id, fields
+                    return entry_id, fields, 1
         return None
 
     def run_once(self, block_ms: int | None = None) -> int:
@@ -315,9 +317,11 @@ class BenchWorker:
         self.handle(*entry)
         return 1
 
-    def handle(self, entry_id: str, fields: dict[str, str]) -> None:
+    def handle(self, entry_id: str, fields: dict[str, str], deliveries: int = 1) -> None:
         """Run one entry's job and store its record (unless the run is over or the job
-        already has one)."""
+        already has one). ``deliveries``: how often the group has handed it out; a job
+        whose workers all died :data:`MAX_DELIVERIES` times gets an error record instead
+        of another run."""
         c, k = self.conn.client, self.keys
         try:
             job = BenchJob.from_json(json.loads(fields["job"]))
@@ -334,7 +338,17 @@ class BenchWorker:
         self.beat()
         t0 = time.perf_counter()
         try:
-            record = self.runner.run(job)
+            if deliveries > MAX_DELIVERIES:
+                record = error_record(
+                    job,
+                    f"not run again: the job was given to {deliveries - 1} workers that all "
+                    "died while running it",
+                )
+            else:
+                record = self.runner.run(job)
+        except Exception as exc:  # a job must end in a record, never in a dead worker
+            log.exception("%s: %s raised", self.name, job.key)
+            record = error_record(job, f"the run raised {type(exc).__name__}: {exc}")
         finally:
             self.current = None
         seconds = time.perf_counter() - t0

@@ -280,7 +280,7 @@ def _not_correct(s: JSON) -> list[str]:
             f"[{r['key']}]({r['record']})",
             r["outcome"],
             r["phase"] or "-",
-            "; ".join(r["failures"])[:300].replace("|", "\\|"),
+            " ".join("; ".join(r["failures"]).split())[:300].replace("|", "\\|"),
         ]
         for r in bad[:MAX_LISTED]
     ]

@@ -18,12 +18,15 @@ from langrobot.bus.messages import bus_record, refusal
 from langrobot.errors import PlanningError
 from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind
 from langrobot.pipeline import default_executor, default_planner
+from langrobot.record import RunRecord
 from langrobot.runtime import InstructionPlanner, PlanResult
 from langrobot.world.scene import SceneSpec
 
 log = logging.getLogger(__name__)
 
 JSON = dict[str, Any]
+ERROR_REASON = "error"
+"""``execution.failure_reason`` of a run that raised (a bug, not a robot failure)."""
 PlannerFactory = Callable[[PlannerKind, SceneSpec], InstructionPlanner]
 """``(kind, scene) -> planner`` for one job."""
 
@@ -46,6 +49,18 @@ def _planner_failure(kind: PlannerKind, reason: str, started: float) -> PlanResu
             "completion_tokens": 0,
         },
     )
+
+
+def error_record(job: BenchJob, message: str, *, plan: Any = None) -> JSON:
+    """The record of a job whose run raised: ``failed``, ``failure_reason`` "error",
+    the cell's state unknown (``scene``, ``moves``, ``final`` null)."""
+    return RunRecord.unknown_outcome(
+        instruction=job.text,
+        plan=plan,
+        message=message,
+        failure_reason=ERROR_REASON,
+        planner={"name": job.planner.value, "model": None},
+    ).to_json()
 
 
 class CellRunner:
@@ -99,13 +114,17 @@ class CellRunner:
             return executor.execute(result.plan, instruction=job.text, planning=result)
         except Exception as exc:
             log.exception("executor raised on %s", job.key)
-            return bus_record(
-                instruction=job.text,
-                result=result,
-                plan=result.plan,
-                message=f"the executor raised {type(exc).__name__}: {exc}",
-                failure_reason="error",
-            )
+            message = f"the executor raised {type(exc).__name__}: {exc}"
+            try:
+                return bus_record(
+                    instruction=job.text,
+                    result=result,
+                    plan=result.plan,
+                    message=message,
+                    failure_reason=ERROR_REASON,
+                )
+            except Exception:  # the planner's figures do not fit the record either
+                return error_record(job, message, plan=result.plan)
 
     def close(self) -> None:
         """Release the cell (its renderer and GL context)."""
