@@ -14,8 +14,10 @@ from pathlib import Path
 
 from langrobot.bus.connection import add_arguments, from_args
 from langrobot.cli.common import ExitCode, add_parser
+from langrobot.cli.planner_args import add_planner_arguments
 from langrobot.errors import BusError
-from langrobot.eval.bench.jobs import BenchError, PlannerKind, mm_text, parse_noise, parse_seeds
+from langrobot.eval.bench.jobs import BenchError, mm_text, parse_noise, parse_seeds
+from langrobot.pipeline import planner_kind
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -30,12 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "run is correct, 1 otherwise.",
     )
     p.add_argument("--suite", required=True, metavar="NAME|FILE", help="suite name or file")
-    p.add_argument(
-        "--planner",
-        choices=[k.value for k in PlannerKind],
-        default=PlannerKind.RULES.value,
-        help="which planner plans the tasks (default: rules)",
-    )
+    add_planner_arguments(p)
     p.add_argument(
         "--seeds", metavar="SEEDS", help="seeds to run every task on: N, A-B or a list "
         "(0-9, 0,3,7); default: each task's own scene seed"
@@ -57,6 +54,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from langrobot.eval.bench.coordinator import BenchOptions, run_bench
+    from langrobot.eval.bench.runner import LLMOptions
     from langrobot.eval.suite import load_suite
 
     if args.workers < 0:
@@ -64,13 +62,14 @@ def run(args: argparse.Namespace) -> int:
     options = BenchOptions(
         suite=load_suite(args.suite),
         out=Path(args.out),
-        planner=PlannerKind(args.planner),
+        planner=planner_kind(args.planner),
         seeds=parse_seeds(args.seeds) if args.seeds is not None else None,
         noise_levels=parse_noise(args.noise_mm),
         workers=args.workers,
         command="langrobot " + shlex.join(sys.argv[1:]) if sys.argv[1:2] == ["bench"]
         else None,
         progress=not args.no_progress,
+        llm=LLMOptions(args.llm_config, args.llm_cache, args.llm_mode),
     )  # fmt: skip
     try:
         conn = from_args(args, role="bench")

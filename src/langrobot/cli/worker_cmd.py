@@ -26,6 +26,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="run bench jobs from Redis on a cell of its own (joins `langrobot bench`)",
     )
     p.add_argument("--name", help="consumer name (default: <host>-<pid>)")
+    g = p.add_argument_group("LLM (for jobs of --planner llm or auto; docs/llm.md)")
+    g.add_argument("--llm-config", metavar="FILE", help="LLM config file (TOML)")
+    g.add_argument("--llm-cache", metavar="DIR", help="answer repeated LLM requests from DIR")
+    g.add_argument("--llm-mode", choices=["program", "skills"], help="what the model writes")
     add_arguments(p)
     p.set_defaults(handler=run)
 
@@ -33,14 +37,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from langrobot.bus.process import serve_until_signal
     from langrobot.eval.bench.queue import BenchWorker
-    from langrobot.eval.bench.runner import CellRunner
+    from langrobot.eval.bench.runner import CellRunner, LLMOptions
 
     try:
         conn = from_args(args, role="bench-worker")
     except BusError as exc:
         print(f"langrobot worker: error: {exc}", file=sys.stderr)
         return ExitCode.UNAVAILABLE
-    with conn, CellRunner() as runner:
+    llm = LLMOptions(args.llm_config, args.llm_cache, args.llm_mode)
+    with conn, CellRunner(llm=llm) as runner:
         worker = BenchWorker(conn, runner, name=args.name)
         print(f"worker {worker.name}: waiting for bench jobs on {conn.display_url}",
               file=sys.stderr, flush=True)  # fmt: skip

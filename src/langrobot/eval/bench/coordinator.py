@@ -45,7 +45,7 @@ from langrobot.eval.bench.queue import (
     submit_run,
 )
 from langrobot.eval.bench.report import write_report
-from langrobot.eval.bench.runner import make_planner
+from langrobot.eval.bench.runner import CellRunner, LLMOptions
 from langrobot.eval.bench.summary import RunResult, build_summary
 from langrobot.eval.suite import SUITES_DIR, Suite, load_suite
 from langrobot.world.scene import DEFAULT_SCENE
@@ -76,8 +76,8 @@ class BenchOptions:
     """The command line, quoted in the report."""
     progress: bool = True
     """Show the progress bar on stderr."""
-    worker_args: Sequence[str] = ()
-    """Extra arguments for the local ``langrobot worker`` processes."""
+    llm: LLMOptions = field(default_factory=LLMOptions)
+    """Where the local workers find the LLM configuration (``--planner llm|auto``)."""
 
 
 @dataclass
@@ -176,6 +176,11 @@ class LocalWorkers:
         self._dir.cleanup()
 
 
+def _model(record: JSON) -> str | None:
+    planner = record.get("planner")
+    return planner.get("model") if isinstance(planner, dict) else None
+
+
 def _write_json(path: Path, data: Any) -> None:
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(json.dumps(data, indent=2) + "\n")
@@ -200,8 +205,8 @@ def run_bench(
         suite, run, seeds=options.seeds, noise_levels=options.noise_levels,
         planner=options.planner,
     )  # fmt: skip
-    if options.workers > 0:
-        make_planner(options.planner, DEFAULT_SCENE)  # fail now, not in every worker
+    if options.workers > 0:  # a missing LLM configuration fails now, not in every worker
+        CellRunner(llm=options.llm).planner_for(options.planner, DEFAULT_SCENE)
     out = options.out
     out.mkdir(parents=True, exist_ok=True)
     by_key: dict[str, BenchJob] = {job.key: job for job in jobs}
@@ -219,7 +224,9 @@ def run_bench(
     }
     started = time.perf_counter()
     submit_run(conn, run, jobs, {"suite": suite.name, "total": len(jobs)})
-    workers = LocalWorkers(conn, options.workers, options.worker_args) if options.workers else None
+    workers = (
+        LocalWorkers(conn, options.workers, options.llm.worker_args()) if options.workers else None
+    )
     progress = _Progress(len(jobs), options.progress, suite.name)
     results: dict[str, RunResult] = {}
     last_id, last_progress = "0-0", time.monotonic()
@@ -265,6 +272,8 @@ def run_bench(
         if workers:
             workers.stop()
     meta["run"] = run
+    models = sorted({str(m) for m in (_model(r.record) for r in results.values()) if m})
+    meta["model"] = ", ".join(models) or None
     meta["wall_seconds"] = round(wall, 3)
     summary = build_summary(
         results.values(), meta=meta, seeds=options.seeds, noise_levels=options.noise_levels,

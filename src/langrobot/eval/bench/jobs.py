@@ -10,28 +10,17 @@ from __future__ import annotations
 
 import re
 from dataclasses import asdict, dataclass
-from enum import StrEnum
 from typing import Any
 
 from langrobot.errors import LangrobotError, choices
 from langrobot.eval.suite import Suite
+from langrobot.pipeline import PlannerKind
 from langrobot.world.scene import SceneSpec, scene_from_dict
 
 
 class BenchError(LangrobotError):
     """A bench run cannot start or finish (bad options, a suite id unfit for a file name,
     every worker gone)."""
-
-
-class PlannerKind(StrEnum):
-    """Which planner turns a task's text into a plan (``--planner``)."""
-
-    RULES = "rules"
-    """The offline rule-based planner (no LLM, no network)."""
-    LLM = "llm"
-    """The LLM planner, configured as for ``langrobot run --planner llm``."""
-    AUTO = "auto"
-    """The LLM planner when one is configured, else the rules planner."""
 
 
 _SEED_PART = re.compile(r"^\s*(\d+)\s*(?:-\s*(\d+)\s*)?$")

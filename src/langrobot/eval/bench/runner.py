@@ -11,16 +11,21 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable, Iterable, Iterator
-from typing import Any
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 from langrobot.bt.executor import SimExecutor
 from langrobot.bus.messages import bus_record, refusal
 from langrobot.errors import PlanningError
 from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind
-from langrobot.pipeline import default_executor, default_planner
+from langrobot.pipeline import default_executor
+from langrobot.pipeline import make_planner as pipeline_planner
 from langrobot.record import RunRecord
 from langrobot.runtime import InstructionPlanner, PlanResult
 from langrobot.world.scene import SceneSpec
+
+if TYPE_CHECKING:
+    from langrobot.planning.llm import LLMConfig
 
 log = logging.getLogger(__name__)
 
@@ -31,11 +36,40 @@ PlannerFactory = Callable[[PlannerKind, SceneSpec], InstructionPlanner]
 """``(kind, scene) -> planner`` for one job."""
 
 
-def make_planner(kind: PlannerKind, scene: SceneSpec) -> InstructionPlanner:
-    """The planner ``--planner`` names, for a task on ``scene``."""
-    if kind is PlannerKind.RULES:
-        return default_planner(scene)
-    raise BenchError(f"planner {kind.value!r} is not available in this version; use 'rules'")
+@dataclass(frozen=True)
+class LLMOptions:
+    """Where a worker finds its LLM configuration (``--llm-config``, ``--llm-cache``,
+    ``--llm-mode``; None: the file and environment defaults of docs/llm.md). The
+    configuration itself (it may hold a key) never travels through Redis."""
+
+    config_file: str | None = None
+    cache_dir: str | None = None
+    mode: str | None = None
+
+    def load(self) -> LLMConfig:
+        """The configuration; ``LLMError`` when none is usable."""
+        from langrobot.planning.llm import load_config
+
+        return load_config(self.config_file, cache_dir=self.cache_dir, mode=self.mode)
+
+    def worker_args(self) -> list[str]:
+        """The same options for a ``langrobot worker`` command line."""
+        out: list[str] = []
+        for flag, value in (
+            ("--llm-config", self.config_file),
+            ("--llm-cache", self.cache_dir),
+            ("--llm-mode", self.mode),
+        ):
+            if value is not None:
+                out += [flag, value]
+        return out
+
+
+def make_planner(
+    kind: PlannerKind, scene: SceneSpec, llm_config: LLMConfig | None = None
+) -> InstructionPlanner:
+    """The planner ``--planner`` names, for a task on ``scene`` (``langrobot.pipeline``)."""
+    return pipeline_planner(kind, scene, llm_config=llm_config)
 
 
 def _planner_failure(kind: PlannerKind, reason: str, started: float) -> PlanResult:
@@ -67,17 +101,34 @@ class CellRunner:
     """One cell running bench jobs one after another (no Redis).
 
     Args:
-        planner_factory: makes the planner of each job (default: :func:`make_planner`).
+        planner_factory: makes the planner of each job (default: :func:`make_planner`,
+            with the LLM configuration of ``llm``, loaded at the first job that needs it).
+        llm: where the LLM configuration comes from.
         recovery: allow the executor's recoveries (docs/execution.md).
     """
 
     def __init__(
-        self, *, planner_factory: PlannerFactory = make_planner, recovery: bool = True
+        self,
+        *,
+        planner_factory: PlannerFactory | None = None,
+        llm: LLMOptions | None = None,
+        recovery: bool = True,
     ) -> None:
-        self.planner_factory = planner_factory
+        self.planner_factory = planner_factory or self.planner_for
+        self.llm = llm or LLMOptions()
+        self._llm_config: LLMConfig | None = None
         self.recovery = recovery
         self._cell: Any = None
         self.runs = 0
+
+    def planner_for(self, kind: PlannerKind, scene: SceneSpec) -> InstructionPlanner:
+        """The default planner of a job: ``kind`` on ``scene``, with this runner's LLM
+        configuration (``LLMError`` when the LLM is asked for and not configured)."""
+        if kind is PlannerKind.RULES:
+            return make_planner(kind, scene)
+        if self._llm_config is None:
+            self._llm_config = self.llm.load()
+        return make_planner(kind, scene, self._llm_config)
 
     def _executor(self, scene: SceneSpec, noise_mm: float) -> SimExecutor:
         if self._cell is None:
@@ -140,7 +191,7 @@ class CellRunner:
 
 
 def run_direct(
-    jobs: Iterable[BenchJob], *, planner_factory: PlannerFactory = make_planner
+    jobs: Iterable[BenchJob], *, planner_factory: PlannerFactory | None = None
 ) -> Iterator[tuple[BenchJob, JSON, float]]:
     """Run ``jobs`` in this process, one cell, no Redis: ``(job, record, seconds)`` each.
 
