@@ -10,6 +10,7 @@ import sys
 import pytest
 import yaml
 from bench_support import subprocess_env
+
 from llm_server import ChatServer, Request, answer_json
 
 KEY = "sk-test-bench-0123456789SECRET"
