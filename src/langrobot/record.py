@@ -95,6 +95,18 @@ class LLMAttemptRecord:
 
 
 @dataclass
+class CorrectionRecord:
+    """A misspelt word of the instruction and the vocabulary word the offline planner read."""
+
+    __pydantic_config__ = _CONFIG
+
+    word: str
+    """The word as typed (lower-cased)."""
+    read_as: str
+    """The vocabulary word it was read as."""
+
+
+@dataclass
 class PlanningRecord:
     """What planning cost."""
 
@@ -122,6 +134,8 @@ class PlanningRecord:
     """With the LLM: why it could not plan at all (server unreachable, time-outs, bad key)."""
     rules_refusal: str | None = None
     """With ``--planner auto``: the offline planner's refusal that sent the instruction on."""
+    corrections: list[CorrectionRecord] = field(default_factory=list)
+    """Misspelt words the offline planner read as vocabulary words (empty when none)."""
 
 
 @dataclass

@@ -185,3 +185,15 @@ def test_a_run_that_raises_is_a_failed_record_not_a_dead_worker(runner):
     assert record["moves"] is None and record["final"] is None  # not guessed
     verdict = judge(SUITE.task("good").expect, record)
     assert verdict.outcome is Outcome.FAILED and "error" in verdict.failures[0]
+
+
+def test_a_misspelt_instruction_gives_a_record_with_its_corrections(runner):
+    typo = suite_from_data(
+        [{"id": "typo", "text": "Pick up green cueb and place it on red plane",
+          "expect": {"final": {"red plane": ["green"]}, "moves": 1}}],
+        "typo",
+    )  # fmt: skip
+    record = runner.run(_job(typo, "typo"))
+    assert record["status"] == "succeeded", record["message"]
+    assert record["planning"]["corrections"] == [{"word": "cueb", "read_as": "cube"}]
+    assert judge(typo.task("typo").expect, record).outcome is Outcome.CORRECT
