@@ -17,6 +17,7 @@ from bus_support import GOOD, langrobot, move_plan, wait_until
 from langrobot.bus import client
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
 from langrobot.bus.services import MAX_DELIVERIES, ExecutorService, PlannerService
+from record_schema import assert_valid_record
 
 DEEP = "[" * 100_000 + "]" * 100_000
 """A plan nesting 100,000 levels deep (RecursionError for a plain json.loads)."""
@@ -163,7 +164,8 @@ def test_executor_process_survives_poison_on_json_commands_and_submit(
         timeout=120,
     )
     assert submitted.returncode == 3, submitted.stderr  # rejected
-    assert "nests 100,000 levels deep" in json.loads(submitted.stdout)["message"]
+    record = assert_valid_record(json.loads(submitted.stdout))  # submit --json
+    assert "nests 100,000 levels deep" in record["message"]
     assert "Traceback" not in submitted.stderr
     wait_until(lambda: len(client.records(conn)) >= 5, timeout=60, what="five records")
     records = client.records(conn)

@@ -19,6 +19,7 @@ from langrobot.bus import client
 from langrobot.bus.connection import BusConfig, Connection
 from langrobot.cli.main import ExitCode, main
 from langrobot.errors import BusError
+from record_schema import assert_valid_record
 
 COLOR_PAIRS = [("green", "red"), ("blue", "green"), ("red", "blue"), ("green", "blue")]
 
@@ -50,7 +51,7 @@ def test_planner_executor_and_submit_as_three_processes(conn, procs, bus_env):
         timeout=90,
     )
     assert ok.returncode == ExitCode.OK, ok.stderr
-    record = json.loads(ok.stdout)
+    record = assert_valid_record(json.loads(ok.stdout))  # submit --json
     assert record["status"] == "succeeded"
     assert record["moves"] and record["moves"][0]["to"] == "red plane"
     assert "step_started 1 " in ok.stderr and "plan_ended" in ok.stderr  # --follow
@@ -304,7 +305,7 @@ def test_stop_command_halts_the_running_plan(conn, procs, bus_env, monkeypatch, 
         if name in bus_env:
             monkeypatch.setenv(name, bus_env[name])
     assert main(["stop", "--json"]) == ExitCode.OK  # in this process: no start-up delay
-    record = json.loads(capsys.readouterr().out)
+    record = assert_valid_record(json.loads(capsys.readouterr().out))
     assert record.get("bus", {}).get("id") == job, record
     assert record["status"] == "failed"
     assert record["execution"]["failure_reason"] == "stopped"

@@ -18,6 +18,7 @@ from langrobot.cli.main import main
 from langrobot.planning.llm import LLMPlanner
 from langrobot.planning.rules import RulesPlanner
 from llm_server import answer_json
+from record_schema import assert_valid_record
 
 GREEN_TO_RED = {
     "steps": [{"op": "move", "cubes": {"colors": ["green"], "from": ["right"]}, "to": "red plane"}]
@@ -152,7 +153,7 @@ def test_run_with_llm_planner_from_the_environment(llm_env, monkeypatch, tmp_pat
     monkeypatch.setenv("LANGROBOT_PLANNER", "llm")
     llm_env.script = [answer_json(GREEN_TO_RED)]
     code = main(["run", "--json", "put the right green cube on the red plane"])
-    record = json.loads(capsys.readouterr().out)
+    record = assert_valid_record(json.loads(capsys.readouterr().out))
     assert code == ExitCode.OK, record["message"]
     assert record["planner"]["name"] == "llm"
     assert record["final"]["red plane"] == ["green"]
