@@ -163,6 +163,9 @@ class ExecutionRecord:
     """Each recovery: ``kind``, ``step``, ``behaviour``, details, ``sim_time``."""
     holding: str | None = None
     """The cube left on the suction cup at the end (an id, or ``unknown cube``), else null."""
+    held_at_start: str | None = None
+    """The cube that was on the suction cup when the executor started (an id, or ``unknown
+    cube``), reported in the executor's first record; else null."""
 
 
 @dataclass

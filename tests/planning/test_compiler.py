@@ -8,8 +8,8 @@ from typing import Any
 from langrobot.planning.compiler import CompileResult, compile_program
 from langrobot.planning.program import TaskProgram
 from langrobot.plans.validator import validate_plan
-from langrobot.world.effects import apply_step
-from langrobot.world.locations import Color, Plate
+from langrobot.world.effects import apply_step, pick
+from langrobot.world.locations import Color, Plate, Zone
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 
@@ -336,11 +336,17 @@ def test_a_search_that_runs_out_of_budget_refuses():
     assert not result.ok and "within 3 search steps" in result.reason
 
 
-def test_a_held_cube_is_refused():
+def test_a_held_cube_is_put_down_first_and_an_inconsistent_one_is_refused():
     state = state_of()
-    state.held = "red-1"
+    state.held = "red-1"  # still in its pile too: not a state the world model can reach
     result = compile_json({"steps": [{"op": "sort"}]}, state)
-    assert not result.ok and "already holds red-1" in result.reason
+    assert not result.ok and "red-1 is on the tool and also in a pile" in result.reason
+    state = state_of()
+    state.selected = state.stack(Zone.CENTER)[0]
+    pick(state)
+    result = compile_json({"steps": [{"op": "sort"}]}, state)
+    assert result.ok, result.reason
+    assert result.plan["children"][1] == {"behaviour": "PlaceCube", "target_loc": "red plane"}
 
 
 def test_result_json_form():

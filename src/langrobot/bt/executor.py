@@ -46,13 +46,13 @@ from langrobot.bt.record import (
     tree_text,
 )
 from langrobot.cell.interface import Cell, CellTruth, GroundTruth
-from langrobot.errors import PlanError
+from langrobot.errors import LangrobotError, PlanError
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import ValidationResult, parse_plan, validate_plan
 from langrobot.record import conform
 from langrobot.runtime import ExecutionHooks, PlanResult
 from langrobot.skills.context import Memory, RecoveryPolicy, SkillContext
-from langrobot.skills.perceive import scene_map_json
+from langrobot.skills.perceive import perceive, scene_map_json
 from langrobot.world.effects import FailureReason
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout
 from langrobot.world.scene import SceneSpec
@@ -124,6 +124,67 @@ class SimExecutor:
         """The tree of the last execution, with its final node statuses."""
         self.last_tree_text = ""
         """``unicode_tree`` of the last execution as it ended (or was halted)."""
+        self.held_at_start: JSON | None = None
+        """The cube found on the suction cup when the executor started (``cube``, ``color``,
+        ``how``), or None when the cup was empty."""
+        if self.cell.holding():
+            self._identify_held_cube()
+
+    def _identify_held_cube(self) -> None:
+        """The cell starts with a cube on the cup: find out which, and report it.
+
+        The camera cannot see the cup, so the arm moves home (the cube stays on the
+        cup) and a scan is merged with the memory: the cube the memory has but no
+        longer sees on the table is the held one. When the missing cubes are of more
+        than one colour it stays unknown (``cube: null``); a pick then fails with
+        "the tool already holds a cube".
+        """
+        op = self.cell.go_home()
+        while not op.advance(self.tick_seconds).done:
+            pass
+        before = self.memory.state
+        ctx = SkillContext(
+            cell=self.cell,
+            memory=self.memory,
+            namespace="",
+            registry=self.registry,
+            tick_seconds=self.tick_seconds,
+            noise_mm=self.noise_mm,
+            rng=self.rng,
+        )
+        try:
+            perceive(ctx)
+        except LangrobotError as exc:
+            log.warning("a cube is on the suction cup; the scan to identify it failed: %s", exc)
+            self.held_at_start = {"cube": None, "color": None, "how": f"scan failed: {exc}"}
+            return
+        state = self.memory.state
+        placed = {c for p in state.piles for c in p.cubes}
+        missing = sorted(c for c in state.cubes if c not in placed)
+        colors = {state.color_of(c) for c in missing}
+        if len(colors) == 1:
+            cube = missing[0]
+            state.held, state.held_from = cube, before.location_of(cube)
+            self.held_at_start = {
+                "cube": cube,
+                "color": state.color_of(cube).value,
+                "how": "the one cube of the scene the camera no longer sees on the table",
+            }
+            log.warning(
+                "the cell starts with a cube on the suction cup: %s (%s); plans put it down first",
+                cube,
+                self.held_at_start["color"],
+            )
+        else:
+            self.held_at_start = {
+                "cube": None,
+                "color": None,
+                "how": f"cubes not seen on the table: {', '.join(missing) or 'none'}",
+            }
+            log.warning(
+                "the cell starts with a cube on the suction cup that cannot be identified (%s)",
+                self.held_at_start["how"],
+            )
 
     # --- PlanExecutor -------------------------------------------------------------------
 
@@ -138,7 +199,11 @@ class SimExecutor:
         self.rng = random.Random(f"{scene.seed}:perception")
 
     def scene_map(self) -> JSON:
-        """The scene map (perception + memory) in its persisted JSON form."""
+        """The scene map (perception + memory) in its persisted JSON form.
+
+        ``held_cube`` names the cube on the suction cup (``id``, ``color``, ``picked_from``),
+        so that a planner puts it down first.
+        """
         data = scene_map_json(self.memory)
         data["version"] = SCENE_MAP_VERSION
         data["discrepancies"] = list(self.memory.discrepancies)
@@ -197,6 +262,10 @@ class SimExecutor:
                 hooks.on_event(event)
             except Exception:  # a watcher must not break the run
                 log.exception("on_event hook failed")
+
+        if self.runs == 1 and self.held_at_start is not None:
+            record["execution"]["held_at_start"] = self.held_at_start["cube"] or "unknown cube"
+            emit({"type": "held_at_start", **self.held_at_start})
 
         try:
             if not isinstance(plan, dict):

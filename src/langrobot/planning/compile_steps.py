@@ -51,8 +51,9 @@ class Transfer:
     """Its colour (the TargetedSearch ``target_color``)."""
     source: Location
     """Where it is picked."""
-    zone: SearchZone
-    """The TargetedSearch ``zone`` that selects exactly this cube."""
+    zone: SearchZone | None
+    """The TargetedSearch ``zone`` that selects exactly this cube; None for the cube that
+    was already on the suction cup (no search, no pick: only its PlaceCube)."""
     target_loc: str
     """The PlaceCube ``target_loc``."""
     destination: Location
@@ -67,7 +68,7 @@ class Transfer:
             "cube": self.cube,
             "color": self.color.value,
             "from": self.source.value,
-            "zone": self.zone.value,
+            "zone": self.zone.value if self.zone is not None else None,
             "target_loc": self.target_loc,
             "to": self.destination.value,
             "step": self.step,

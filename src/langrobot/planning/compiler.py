@@ -13,6 +13,15 @@ validate is never returned.
 The result is deterministic (same program and state -> same plan). A program
 that cannot be compiled gives a refusal whose reason names the step or the
 constraint and what would be allowed, so that a person or an LLM can fix it.
+
+**A cube already on the suction cup** (a stop left it there) is put down first:
+the plan starts ``ScanSearchArea -> PlaceCube(target_loc)``, with no search or
+pick for it. A leading ``place_held`` step says where; without one, the compiler
+tries back where it was picked up, the plate of its colour, every plate and
+every zone, compiles the rest of the program after each, and keeps the shortest
+plan (ties: that order). A sort thus starts by putting the held cube on its
+plate. Putting it down anywhere but where it came from is a transfer like any
+other for the ordering constraints.
 """
 
 from __future__ import annotations
@@ -37,6 +46,7 @@ from langrobot.planning.compile_steps import (
     done,
     future,
     options,
+    target_loc_for,
 )
 from langrobot.planning.history import MoveHistory, read_history
 from langrobot.planning.program import (
@@ -46,6 +56,7 @@ from langrobot.planning.program import (
     HistoryLabel,
     MoveStep,
     OrderConstraint,
+    PlaceHeldStep,
     ProgramError,
     ReturnStep,
     SortStep,
@@ -56,6 +67,7 @@ from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SkillFailure, pick, place, targeted_search
+from langrobot.world.locations import Plate, Zone, plate_for
 from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
@@ -329,6 +341,8 @@ class _Search:
 def _items(program: TaskProgram) -> tuple[_Item, ...]:
     out: list[_Item] = []
     for i, step in enumerate(program.steps, start=1):
+        if isinstance(step, PlaceHeldStep):
+            continue  # the start of the search (see _held_starts)
         if isinstance(step, GroupStep):
             gid = (step.id,) if step.id else ()
             units = tuple(
@@ -342,9 +356,15 @@ def _items(program: TaskProgram) -> tuple[_Item, ...]:
 
 
 def build_plan(transfers: list[Transfer]) -> dict[str, Any]:
-    """The thesis's plan JSON for a list of transfers (one ScanSearchArea first)."""
+    """The thesis's plan JSON for a list of transfers (one ScanSearchArea first).
+
+    A transfer without a search ``zone`` is the held cube's: only its PlaceCube.
+    """
     children: list[dict[str, Any]] = [{"behaviour": "ScanSearchArea"}]
     for t in transfers:
+        if t.zone is None:
+            children.append({"behaviour": "PlaceCube", "target_loc": t.target_loc})
+            continue
         children.append(
             {"behaviour": "TargetedSearch", "target_color": t.color.value, "zone": t.zone.value}
         )
@@ -390,6 +410,69 @@ def _refuse(state: WorldState, reason: str, started: float, nodes: int) -> Compi
     )
 
 
+@dataclass(frozen=True)
+class _Start:
+    """Where the search starts: the world, and the held cube's transfer if one was put down."""
+
+    world: WorldState
+    ctx: Context
+    held: Transfer | None = None
+    """The PlaceCube of the cube that was on the cup (None: the tool was empty)."""
+    counts: bool = False
+    """Whether ``held`` is a transfer for the constraints (it is not when put back where it
+    was picked up)."""
+
+
+def _held_starts(
+    program: TaskProgram, state: WorldState, base: Context
+) -> tuple[list[_Start], list[str]]:
+    """The ways to put the held cube down first, in the order they are preferred."""
+    held = state.held
+    assert held is not None
+    lead = program.steps[0] if isinstance(program.steps[0], PlaceHeldStep) else None
+    origin = state.held_from
+    color = state.color_of(held)
+    ctx0 = replace(base, last_source={**base.last_source, **({held: origin} if origin else {})})
+    if lead is not None:
+        try:
+            targets = [target_loc_for(lead.to, held, state, ctx0, "step 1 (place_held)")]
+        except StepRefusal as exc:
+            return [], [str(exc)]
+    else:
+        targets = [origin.value] if origin else []
+        targets += [plate_for(color).value, *(p.value for p in Plate), *(z.value for z in Zone)]
+        targets = list(dict.fromkeys(targets))
+    starts: list[_Start] = []
+    reasons: list[str] = []
+    for target in targets:
+        world = state.copy()
+        world.selected = None
+        try:
+            dest = place(world, target)
+        except SkillFailure as exc:
+            reasons.append(f"the held {held} cannot be put on {target}: {exc}")
+            continue
+        transfer = Transfer(
+            cube=held,
+            color=color,
+            source=origin or dest.location,
+            zone=None,
+            target_loc=target,
+            destination=dest.location,
+            step="1" if lead is not None else "0",
+            step_ids=(lead.id,) if lead is not None and lead.id else (),
+        )
+        counts = dest.location != origin
+        labels = {lead.bind: (held,)} if lead is not None and lead.bind else {}
+        ctx = Context(
+            labels={**base.labels, **labels},
+            last_source={**base.last_source, held: transfer.source},
+            moved=frozenset({held}) if counts else frozenset(),
+        )
+        starts.append(_Start(world, ctx, transfer, counts))
+    return starts, reasons
+
+
 def compile_program(
     program: TaskProgram,
     state: WorldState,
@@ -402,11 +485,10 @@ def compile_program(
 
     ``history`` is the cell's move history (``InstructionPlanner.plan``): it binds the
     labels ``last_move`` and ``last_instruction`` and gives the cubes it moved their
-    ``origin``.
+    ``origin``. A cube on the suction cup (``state.held``) is put down first (module
+    docstring).
     """
     started = time.perf_counter()
-    if state.held is not None:
-        return _refuse(state, f"the tool already holds {state.held}; place it first", started, 0)
     try:
         past = history if isinstance(history, MoveHistory) else read_history(history)
         used = _history_refs(program)
@@ -419,19 +501,74 @@ def compile_program(
             past.check_against(state, label)
     except PlanningError as exc:
         return _refuse(state, str(exc), started, 0)
+    base = Context(
+        labels={k: v for k, v in past.labels.items() if k in used},
+        last_source=dict(past.origins),
+        moved=frozenset(),
+    )
+    if state.held is None:
+        if isinstance(program.steps[0], PlaceHeldStep):
+            return _refuse(
+                state,
+                "step 1 (place_held): the tool holds no cube; "
+                "name the cube to move instead (a move step)",
+                started,
+                0,
+            )
+        world = state.copy()
+        world.selected = None
+        return _compile(program, state, registry, max_nodes, started, _Start(world, base))
+    if state.pile_of(state.held) is not None:
+        return _refuse(
+            state,
+            f"the world state is inconsistent: {state.held} is on the tool and also in a pile",
+            started,
+            0,
+        )
+    starts, reasons = _held_starts(program, state, base)
+    best: CompileResult | None = None
+    nodes = 0
+    for start in starts:
+        result = _compile(program, state, registry, max_nodes, started, start)
+        nodes += result.nodes
+        if not result.ok:
+            reasons.append(
+                f"with {start.held.cube} put on {start.held.target_loc}: {result.reason}"
+            )
+            continue
+        if best is None or len(result.plan["children"]) < len(best.plan["children"]):
+            best = result
+    if best is not None:
+        best.nodes = nodes
+        best.seconds = time.perf_counter() - started
+        return best
+    first = reasons[0] if reasons else "no place to put it"
+    return _refuse(
+        state,
+        f"the tool holds {state.held}, and it cannot be put down first: {first}",
+        started,
+        nodes,
+    )
+
+
+def _compile(
+    program: TaskProgram,
+    state: WorldState,
+    registry: Registry | None,
+    max_nodes: int,
+    started: float,
+    begin_at: _Start,
+) -> CompileResult:
+    """The search from one start, then the plan, validated on ``state``."""
     alternates = [c for c in program.constraints if isinstance(c, AlternateConstraint)]
     soft = any(not c.strict for c in alternates)
+    held = begin_at.held
     start = _Node(
-        world=state.copy(),
-        transfers=(),
-        ctx=Context(
-            labels={k: v for k, v in past.labels.items() if k in used},
-            last_source=dict(past.origins),
-            moved=frozenset(),
-        ),
+        world=begin_at.world,
+        transfers=(held,) if held is not None and begin_at.counts else (),
+        ctx=begin_at.ctx,
         items=_items(program),
     )
-    start.world.selected = None
     nodes = 0
     if program.constraints:
         # first without the constraints: a program the world cannot do at all is refused
@@ -463,6 +600,8 @@ def compile_program(
         assert search is not None
         return _refuse(state, search.reason(), started, nodes)
     transfers = list(found.transfers)
+    if held is not None and not begin_at.counts:
+        transfers.insert(0, held)
     plan = build_plan(transfers)
     verdict = validate_plan(plan, state, registry or load_registry())
     if not verdict.ok or verdict.predicted is None:

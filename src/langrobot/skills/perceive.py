@@ -109,7 +109,8 @@ def source_of(state: WorldState, cube_id: str) -> str:
 
 
 def scene_map_json(memory: Memory, colors: list[Color] | None = None) -> JSON:
-    """The memory in perception's scene map form, plus ``held`` and ``perceived``.
+    """The memory in perception's scene map form, plus ``held`` (the id on the suction cup),
+    ``held_cube`` (``{"id", "color", "picked_from"}`` or null) and ``perceived``.
 
     ``colors`` restricts the cube entries and ``color_pos_dict`` to those colours.
     """
@@ -121,5 +122,14 @@ def scene_map_json(memory: Memory, colors: list[Color] | None = None) -> JSON:
         data["scene_map"] = [e for e in data["scene_map"] if e["color"] in keep]
         data["color_pos_dict"] = {k: v for k, v in data["color_pos_dict"].items() if k in keep}
     data["held"] = state.held
+    data["held_cube"] = (
+        {
+            "id": state.held,
+            "color": state.color_of(state.held).value,
+            "picked_from": state.held_from.value if state.held_from else None,
+        }
+        if state.held is not None
+        else None
+    )
     data["perceived"] = memory.perceived
     return data

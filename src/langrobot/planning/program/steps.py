@@ -1,4 +1,5 @@
-"""The steps of a task program (sort, move, stack, unstack, return, group) and their JSON form."""
+"""The steps of a task program (place_held, sort, move, stack, unstack, return, group) and their
+JSON form."""
 
 from __future__ import annotations
 
@@ -120,6 +121,21 @@ SimpleStep = SortStep | MoveStep | StackStep | UnstackStep | ReturnStep
 
 
 @dataclass(frozen=True)
+class PlaceHeldStep:
+    """Put down the cube already on the suction cup ("place the cube you are holding on the
+    storage area"). Only as the first step, and only when the tool holds a cube."""
+
+    to: Target
+    """Destination: a plate, a zone, ``random``, ``<colour> cube``, ``matching`` (the plate
+    of the held cube's colour) or ``origin`` (back where it was picked up)."""
+    id: str | None = None
+    """Name for constraints (``MoveSet.step``)."""
+    bind: str | None = None
+    """Label bound to the held cube ("it")."""
+    op: Literal["place_held"] = "place_held"
+
+
+@dataclass(frozen=True)
 class GroupStep:
     """Several steps whose order the instruction leaves open ("move red to red plane and
     blue to blue plane"): the compiler tries the written order first, then the others.
@@ -136,16 +152,18 @@ class GroupStep:
     op: Literal["group"] = "group"
 
 
-Step = SimpleStep | GroupStep
+Step = PlaceHeldStep | SimpleStep | GroupStep
 """One step of a task program (JSON: an object with ``op``)."""
 
-STEP_OPS: tuple[str, ...] = ("sort", "move", "stack", "unstack", "return", "group")
+STEP_OPS: tuple[str, ...] = ("sort", "move", "stack", "unstack", "return", "group", "place_held")
 
 
 def step_to_dict(step: Step) -> dict[str, Any]:
     """The JSON form of one step."""
     out: dict[str, Any] = {"op": step.op}
-    if isinstance(step, SortStep):
+    if isinstance(step, PlaceHeldStep):
+        out["to"] = step.to.value
+    elif isinstance(step, SortStep):
         if step.cubes != CubeSet():
             out["cubes"] = step.cubes.to_dict()
     elif isinstance(step, MoveStep):
@@ -209,8 +227,17 @@ def step_from_dict(data: Any, what: str = "step") -> Step:
             one = step_from_dict(sub, f"{what}.steps[{i}]")
             if isinstance(one, GroupStep):
                 raise ProgramError(f"{what}.steps[{i}]: groups do not nest")
+            if isinstance(one, PlaceHeldStep):
+                raise ProgramError(f"{what}.steps[{i}]: place_held is a program's first step")
             parsed.append(one)
         return GroupStep(tuple(parsed), bool(data.get("ordered", False)), ident, bind)
+    if op == "place_held":
+        object_keys(data, _COMMON | {"to"}, what)
+        if "to" not in data:
+            raise ProgramError(
+                f"{what}: place_held needs 'to'; allowed: {choices(t.value for t in Target)}"
+            )
+        return PlaceHeldStep(parse_enum(Target, data["to"], f"{what}.to"), ident, bind)
     if op == "sort":
         object_keys(data, _COMMON | {"cubes"}, what)
         return SortStep(CubeSet.from_dict(data.get("cubes"), f"{what}.cubes"), ident, bind)
@@ -280,7 +307,9 @@ def step_from_dict(data: Any, what: str = "step") -> Step:
 
 def describe_step(step: Step) -> str:
     """Human text of a step: 'move 1 red cube from center to storage area'."""
-    if isinstance(step, SortStep):
+    if isinstance(step, PlaceHeldStep):
+        text = f"put the held cube down at {step.to.value}"
+    elif isinstance(step, SortStep):
         text = "sort " + (
             "all cubes" if step.cubes == CubeSet() else f"every {step.cubes.describe()}"
         )

@@ -21,6 +21,7 @@ from langrobot.planning.program.selections import MoveSet
 from langrobot.planning.program.steps import (
     GroupStep,
     MoveStep,
+    PlaceHeldStep,
     ReturnStep,
     SortStep,
     Step,
@@ -138,6 +139,8 @@ def check_program(program: TaskProgram) -> None:
     group_labels: set[str] = set()
     group_at = 0
     for i, step, where in _walk(program.steps):
+        if isinstance(step, PlaceHeldStep) and i != 1:
+            raise ProgramError(f"{where}: place_held can only be the first step")
         if i != group_at:
             group_at, group_labels = i, set()
         refs = []
