@@ -121,3 +121,31 @@ def test_killed_worker_loses_nothing(conn, start_worker, tmp_path):
     second.terminate()
     output, _ = second.communicate(timeout=30)
     assert "claimed" in output and "from dead worker wa" in output
+
+
+def test_a_job_that_kills_every_worker_is_recorded_not_run_again(conn, runner):
+    from langrobot.eval.bench.jobs import PlannerKind, make_jobs
+    from langrobot.eval.bench.queue import GROUP, BenchWorker, read_results, submit_run
+    from langrobot.eval.suite import suite_from_data
+
+    suite = suite_from_data([_one_move_tasks()[0]], "poison")
+    jobs = make_jobs(suite, "poison-run", seeds=None, noise_levels=[0.0], planner=PlannerKind.RULES)
+    submit_run(conn, "poison-run", jobs, {})
+    k = BenchKeys(conn.prefix)
+    # three workers took it in turn and died (no heartbeat key is left for any of them)
+    ((_, [(entry_id, _fields)]),) = conn.client.xreadgroup(GROUP, "ghost-1", {k.jobs: ">"}, count=1)
+    for ghost in ("ghost-2", "ghost-3"):  # idle: as if the last one died a minute ago
+        conn.client.xclaim(k.jobs, GROUP, ghost, 0, [entry_id], idle=60_000)
+    worker = BenchWorker(conn, runner, name="survivor")
+    runs_before = runner.runs
+    try:
+        assert worker.run_once(block_ms=0) == 1
+    finally:
+        worker.close()
+    assert runner.runs == runs_before  # not run a fourth time
+    _, (result,) = read_results(conn, "poison-run", block_ms=0)
+    assert result.worker == "survivor"
+    assert result.record["status"] == "failed"
+    assert result.record["execution"]["failure_reason"] == "error"
+    assert "given to 3 workers that all died" in result.record["message"]
+    assert conn.client.xlen(k.jobs) == 0
