@@ -616,7 +616,7 @@ class _Parser(BuildRules):
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
             self.opt(",")
-            if self.at("except", "excluding"):
+            if self.at("except", "excluding") or self.at("but") and self.at("not", k=1):
                 got = self.exception()
                 if got is None or clause.cubes.exclude or clause.cubes.source:
                     self.i = start

@@ -392,7 +392,8 @@ class NoteRules(PhraseParser):
         if self.verb("take", "pick", "move", "use"):
             if not self.seq("at", "least"):
                 return None
-            if self.number() != 1:
+            n = self.number()
+            if n is None:
                 return None
             self.noun("cube")
             if not self.take("from"):
@@ -405,7 +406,13 @@ class NoteRules(PhraseParser):
             later = self.placement_sel()
             if later is None:
                 return None
-            return [OrderClause(MoveSel(source=where, pick=PickWord.FIRST), later)]
+            # the n-th cube taken from there comes before that placement
+            first = (
+                MoveSel(source=where, pick=PickWord.FIRST)
+                if n == 1
+                else MoveSel(source=where, pick=PickWord.NTH, n=n)
+            )
+            return [OrderClause(first, later)]
         return None
 
     def matching_dest(self) -> bool | None:
@@ -427,6 +434,8 @@ class NoteRules(PhraseParser):
         for words in (
             ("whenever", "both", "options", "exist"),
             ("whenever", "both", "exist"),
+            ("when", "both", "options", "exist"),
+            ("when", "both", "exist"),
             ("whenever", "possible"),
             ("where", "possible"),
             ("if", "possible"),

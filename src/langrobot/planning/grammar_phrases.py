@@ -741,6 +741,7 @@ class PhraseParser:
             self.take("except", "excluding")
             or self.seq("other", "than")
             or self.seq("apart", "from")
+            or self.seq("but", "not")
         ):
             return None
         self.opt("for")
@@ -944,6 +945,11 @@ class PhraseParser:
                     clause.order = OrderWord.IN_THAT_ORDER
                 return True
         self.i = start
+        if self.seq("in", "any", "order"):
+            # the order is left open: what a list joined by "and" means anyway
+            if clause and clause.order == OrderWord.IN_THAT_ORDER:
+                raise GrammarError("'in any order' contradicts the order written before it")
+            return True
         if self.seq("in", "same", "order") or self.seq("in", "the", "same", "order"):
             if clause:
                 clause.order = OrderWord.IN_THAT_ORDER
@@ -952,6 +958,7 @@ class PhraseParser:
             self.seq("one", "after", "another")
             or self.seq("one", "by", "one")
             or self.seq("one", "after", "the", "other")
+            or self.seq("one", "at", "a", "time")
         ):
             if clause and clause.order is None:
                 clause.order = OrderWord.IN_THAT_ORDER

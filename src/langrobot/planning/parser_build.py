@@ -630,8 +630,10 @@ class ProgramBuilder(ConstraintRules):
             color = cubes.ref.color
             assert color is not None
             if not any(b.may_hold(color) for b in self.bindings if b.selection is None):
-                # "then put blue on top": no earlier clause moved a blue cube, so a blue cube
-                cubes = Cubes(cubes.text, count=1, colors=(color,))
+                # "then put blue on top": no earlier clause moved a blue cube, so a blue cube;
+                # "put the blues on the blue plate": a plural colour noun is every cube of it
+                plural = cubes.text.endswith("s")
+                cubes = Cubes(cubes.text, count=None if plural else 1, colors=(color,))
         if cubes.ref is not None:
             return self.ref_step(c, it, cubes, to)
         src = it.source or cubes.source

@@ -1,0 +1,60 @@
+"""Wordings the offline planner reads by meaning: each checked on the plan's predicted moves."""
+
+from __future__ import annotations
+
+from langrobot.planning.rules import RulesPlanner
+from langrobot.runtime import PlanResult
+
+
+def plan(text: str) -> PlanResult:
+    return RulesPlanner().plan(text, None)
+
+
+def moved(result: PlanResult) -> list[tuple[str, str, str]]:
+    assert not result.refused, result.plan
+    assert result.validation is not None
+    return [(m["color"], m["from"], m["to"]) for m in result.validation["predicted_moves"]]
+
+
+def test_a_plural_colour_noun_is_every_cube_of_that_colour():
+    got = moved(plan("Stack the blues on the blue plate."))
+    assert sorted(got) == [("blue", "center", "blue plane"), ("blue", "right", "blue plane")]
+    got = moved(plan("Move the reds to storage."))
+    assert [c for c, _, _ in got] == ["red", "red"]
+
+
+def test_one_at_a_time_and_in_any_order():
+    assert len(moved(plan("Move the red cubes to the storage area one at a time."))) == 2
+    got = moved(plan("Move one red cube and one blue cube to the storage area in any order."))
+    assert sorted(c for c, _, _ in got) == ["blue", "red"]
+    refused = plan("Move one red cube to storage, then one blue cube to storage, in any order.")
+    assert refused.refused
+
+
+def test_but_not_is_an_exception():
+    got = moved(plan("Sort all cubes but not the blue ones."))
+    assert {c for c, _, _ in got} == {"red", "green"}
+
+
+def test_when_both_options_exist_is_the_same_order_as_whenever():
+    a = plan(
+        "Sort all cubes by color. Use center cubes before right cubes when both options exist."
+    )
+    b = plan(
+        "Sort all cubes by color. Use center cubes before right cubes whenever both options exist."
+    )
+    assert a.program is not None and b.program is not None
+    assert a.program["constraints"] == b.program["constraints"]
+
+
+def test_at_least_n_cubes_from_a_zone_before_each_final_placement():
+    text = (
+        "Sort cubes to matching planes while taking at least two cubes from the right zone "
+        "before finishing the final placement on each color plane."
+    )
+    result = plan(text)
+    got = moved(result)
+    right = [k for k, (_, src, _) in enumerate(got) if src == "right"]
+    for plate in ("red plane", "green plane", "blue plane"):
+        last = max(k for k, (_, _, dst) in enumerate(got) if dst == plate)
+        assert len([k for k in right if k < last]) >= 2, (plate, got)
