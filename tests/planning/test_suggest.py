@@ -18,9 +18,9 @@ def test_every_listed_wording_is_accepted():
     ("text", "named", "suggested"),
     [
         (
-            "Sort all cubes by color. Use center zone cubes before right zone cubes when both options exist.",
-            "when both options exist",
-            "whenever both options exist",
+            "Sort all cubes by color, but alternate destination planes as far as possible.",
+            "as far as possible",
+            "alternate destination planes as much as possible",
         ),
         (
             "Sort all cubes by color and handle all right-zone cubes consecutively in the middle "
