@@ -167,3 +167,20 @@ def test_llm_without_a_model_is_a_clear_usage_error(monkeypatch, tmp_path, capsy
     err = capsys.readouterr().err
     assert code == ExitCode.USAGE
     assert "no LLM model is configured: set LANGROBOT_LLM_MODEL" in err
+
+
+def test_submit_puts_the_planner_on_the_job(monkeypatch, tmp_path, capsys):
+    monkeypatch.delenv("LANGROBOT_REDIS_URL", raising=False)
+    monkeypatch.setenv("LANGROBOT_REDIS_DIR", str(tmp_path / "redis"))
+    monkeypatch.setenv("LANGROBOT_PLANNER", "auto")
+    prefix = f"llmsubmit-{uuid.uuid4().hex[:8]}:"
+    assert main(["submit", "--prefix", prefix, "--no-wait", "sort all cubes"]) == ExitCode.OK
+    from_env = capsys.readouterr().out.strip()
+    args = ["submit", "--prefix", prefix, "--no-wait", "--planner", "llm", "sort all cubes"]
+    assert main(args) == ExitCode.OK
+    explicit = capsys.readouterr().out.strip()
+    with connect(prefix=prefix, redis_dir=str(tmp_path / "redis")) as c:
+        assert c.client.hget(c.keys.job(from_env), "planner") == "auto"
+        assert c.client.hget(c.keys.job(explicit), "planner") == "llm"
+        entries = [f for _, f in c.client.xrange(c.keys.instructions)]
+    assert [e.get("planner") for e in entries] == ["auto", "llm"]
