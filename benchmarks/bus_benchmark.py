@@ -16,6 +16,14 @@ goes through the same streams as separate processes do.
 
     python benchmarks/bus_benchmark.py [--runs 200] [--events 20] [--redis-url URL] [--json OUT]
         [--real N]   # also N runs with the real planner and MuJoCo executor
+
+    python benchmarks/bus_benchmark.py --thesis [--limit N] [--redis-url URL]
+
+``--thesis`` runs the thesis suite's 88 tasks with the real rules planner and the
+MuJoCo executor (one cell, reset to each task's scene), each task twice in turn:
+directly (``plan()`` then ``execute()``) and through Redis (``run_instruction``,
+a new in-process bus per task, as ``langrobot run`` does), and reports both totals.
+Running them interleaved keeps the machine's load the same for both.
 """
 
 from __future__ import annotations
@@ -39,7 +47,7 @@ WARMUP = 50
 
 
 class InstantPlanner:
-    def plan(self, instruction, scene_map):
+    def plan(self, instruction, scene_map, history=None):
         return PlanResult(
             plan=PLAN,
             planner={"name": "instant", "model": None},
@@ -179,6 +187,49 @@ def measure_real(config: BusConfig, runs: int, instruction: str) -> dict:
     }
 
 
+def measure_thesis(config: BusConfig, limit: int | None = None) -> dict:
+    """Totals of the thesis suite, direct and through the bus (see the module docstring)."""
+    from langrobot.bus.inprocess import run_instruction
+    from langrobot.eval.suite import load_suite
+    from langrobot.pipeline import default_executor, default_planner
+
+    tasks = list(load_suite("thesis").tasks)[:limit]
+    executor = default_executor(None, viewer=False)
+    conn = Connection(config, role="bench").open()
+    direct_s, bus_s, same = [], [], 0
+    try:
+        for task in tasks:
+            executor.reset(task.scene)
+            planner = default_planner(task.scene)
+            t0 = time.perf_counter()
+            result = planner.plan(task.text, executor.scene_map(), [])
+            direct = executor.execute(result.plan, instruction=task.text, planning=result)
+            direct_s.append(time.perf_counter() - t0)
+
+            executor.reset(task.scene)
+            planner = default_planner(task.scene)
+            conn.client.delete(conn.keys.moves)  # the same (empty) history as direct
+            t0 = time.perf_counter()
+            record = run_instruction(conn, planner, executor, task.text, timeout=600)
+            bus_s.append(time.perf_counter() - t0)
+            same += record["status"] == direct["status"] and record["final"] == direct["final"]
+    finally:
+        keys = list(conn.client.scan_iter(f"{config.prefix}*", count=1000))
+        for i in range(0, len(keys), 500):
+            conn.client.delete(*keys[i : i + 500])
+        conn.close()
+        executor.cell.close()
+    total_direct, total_bus = sum(direct_s), sum(bus_s)
+    return {
+        "tasks": len(tasks),
+        "same_outcome": same,
+        "direct_total_s": round(total_direct, 2),
+        "redis_total_s": round(total_bus, 2),
+        "overhead_pct": round(100 * (total_bus / total_direct - 1), 1),
+        "per_task_overhead_ms": summary([b - d for b, d in zip(bus_s, direct_s, strict=True)]),
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--runs", type=int, default=200, help="instructions per Redis")
@@ -197,11 +248,32 @@ def main(argv: list[str] | None = None) -> int:
         default="Pick up green cube and place it on red plane",
         help="instruction of the --real runs",
     )
+    p.add_argument(
+        "--thesis", action="store_true", help="time the thesis suite, direct vs through Redis"
+    )
+    p.add_argument("--limit", type=int, help="with --thesis: only the first N tasks")
     args = p.parse_args(argv)
     prefix = f"lrbench:{uuid.uuid4().hex[:8]}:"
     targets = {"embedded": BusConfig(redis_dir=tempfile.mkdtemp(prefix="lrbench-"), prefix=prefix)}
     if args.redis_url:
         targets["external"] = BusConfig(url=args.redis_url, prefix=prefix)
+    if args.thesis:
+        print(f"thesis suite, rules planner, MuJoCo executor; python {sys.version.split()[0]}")
+        print("| Redis | tasks | same outcome | direct (s) | through Redis (s) | overhead |")
+        print("|---|---|---|---|---|---|")
+        thesis = {}
+        for name, cfg in targets.items():
+            r = thesis[name] = measure_thesis(cfg, args.limit)
+            print(
+                f"| {name} | {r['tasks']} | {r['same_outcome']} | {r['direct_total_s']:.1f} | "
+                f"{r['redis_total_s']:.1f} | {r['overhead_pct']:+.1f}% (median "
+                f"{r['per_task_overhead_ms']['median_ms']:.0f} ms per task) |",
+                flush=True,
+            )
+        if args.json:
+            with open(args.json, "w") as fh:
+                json.dump(thesis, fh, indent=2)
+        return 0
     results = {name: measure(cfg, args.runs, args.events) for name, cfg in targets.items()}
     if args.real:
         for name, cfg in targets.items():
