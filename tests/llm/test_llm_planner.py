@@ -65,7 +65,9 @@ def test_request_carries_rules_registry_scene_held_cube_history_and_schema(serve
     assert req.headers["authorization"] == f"Bearer {KEY}"
 
 
-def test_wrong_unstacking_order_is_sent_back_and_the_corrected_plan_is_used(server):
+def test_wrong_unstacking_order_is_sent_back_and_the_corrected_plan_is_executed(
+    server, make_executor
+):
     wrong = {
         "children": [
             {"behaviour": "ScanSearchArea"},
@@ -106,6 +108,15 @@ def test_wrong_unstacking_order_is_sent_back_and_the_corrected_plan_is_used(serv
         "model": "test-model",
         "host": f"127.0.0.1:{server.port}",
     }
+    executor = make_executor(STORAGE_SCENE)
+    record = executor.execute(result.plan, instruction="take the top cube", planning=result)
+    assert record["status"] == "succeeded", record["message"]
+    assert [(m["color"], m["from"], m["to"]) for m in record["moves"]] == [
+        ("green", "storage area", "green plane")
+    ]
+    assert record["final"]["storage area"] == ["blue", "red"]
+    assert record["planning"]["attempts"] == 2 and record["planning"]["prompt_tokens"] == 1900
+    assert record["planning"]["log"][0]["errors"] == first["errors"]
 
 
 def test_program_mode_wrong_unstack_colour_is_repaired(server):
