@@ -359,8 +359,18 @@ class PatternClause:
     """The placements it is about."""
 
 
+@dataclass
+class HeldClause:
+    """ "Place the cube you are holding on the storage area", "put down the cube you hold":
+    the cube already on the suction cup goes somewhere (program step ``place_held``)."""
+
+    dest: Place | None = None
+    """Where (None: "put down" with no place: back where it was picked up)."""
+
+
 Clause = (
-    MoveClause
+    HeldClause
+    | MoveClause
     | SortClause
     | BuildClause
     | NoteClause

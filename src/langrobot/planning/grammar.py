@@ -16,6 +16,7 @@ from langrobot.planning.frames import (
     Clause,
     Cubes,
     DescribeClause,
+    HeldClause,
     MoveClause,
     NoteClause,
     NoteKind,
@@ -204,6 +205,7 @@ class _Parser(BuildRules):
 
     def core(self) -> list[Clause] | None:
         for rule in (
+            self.held_clause,
             self.intro_clause,
             self.note_clause,
             self.order_clause,
@@ -848,6 +850,35 @@ class _Parser(BuildRules):
         if not marked and (place_only or not after_then):
             return None
         return SortClause(part, first=first, elliptic=True)
+
+    def held_clause(self) -> HeldClause | None:
+        """ "place the cube you are holding on the storage area", "put down the cube you hold",
+        "put the held cube back" (``you`` is a filler and never reaches the grammar)."""
+        if not self.verb("place", "put", "set", "drop"):
+            return None
+        self.opt("down")
+        self.opt("the")
+        if self.opt("held"):
+            if not self.noun("cube"):
+                return None
+        else:
+            cube = self.noun("cube")
+            if cube is None or cube.plural:
+                return None
+            self.opt("that", "which")
+            self.verb("be")
+            if self.verb("hold") is None:
+                return None
+            self.opt("now")
+        self.opt("down")
+        if self.opt("back"):
+            return HeldClause(Place(PlaceKind.ORIGIN))
+        if self.take("to", "onto", "on", "in", "into"):
+            where = self.place("dst")
+            if where is None:
+                return None
+            return HeldClause(where)
+        return HeldClause(None)
 
     def by_clause(self) -> list[Clause] | None:
         """ "finish by sorting both red cubes to red plane"."""

@@ -18,6 +18,7 @@ from langrobot.planning.frames import (
     Clause,
     Cubes,
     DescribeClause,
+    HeldClause,
     MoveClause,
     NoteClause,
     OrderClause,
@@ -49,6 +50,7 @@ from langrobot.planning.program import (
     MoveSet,
     MoveStep,
     OrderConstraint,
+    PlaceHeldStep,
     RefOrder,
     ReturnStep,
     SimpleStep,
@@ -268,7 +270,9 @@ class ProgramBuilder(ConstraintRules):
                 f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
                 "but not where to put it"
             )
-        if isinstance(c, SortClause):
+        if isinstance(c, HeldClause):
+            self.place_held(c)
+        elif isinstance(c, SortClause):
             self.sort(c)
         elif isinstance(c, MoveClause):
             self.move(c)
@@ -282,6 +286,19 @@ class ProgramBuilder(ConstraintRules):
             self.describe(c)
         else:
             self.pattern(c)
+
+    def place_held(self, c: HeldClause) -> None:
+        """The cube on the suction cup goes down first (``place_held``, the program's first step)."""
+        if self.steps:
+            raise refuse("the held cube can only be put down before anything else is moved")
+        if self.state.held is None:
+            raise refuse("the tool holds no cube: there is nothing to put down")
+        to = Target.ORIGIN if c.dest is None else self.target(c.dest)
+        held = self.state.cubes[self.state.held]
+        label = self._label()
+        binding = Binding(label, 1, (held.color,), text="the held cube")
+        self._add(PlaceHeldStep(to), binding)
+        self.last_dest = c.dest
 
     def sort(self, c: SortClause) -> None:
         if c.recap and any(self._is_sort(s) for s in self.steps):

@@ -17,6 +17,7 @@ from langrobot.planning.parser_terms import refuse
 from langrobot.planning.program import (
     GroupStep,
     MoveStep,
+    PlaceHeldStep,
     ReturnStep,
     SortStep,
     Source,
@@ -44,6 +45,10 @@ class Protection:
         if isinstance(step, GroupStep):
             subs = tuple(self.narrow(s) for s in step.steps)
             return replace(step, steps=subs)  # type: ignore[arg-type]
+        if isinstance(step, PlaceHeldStep):  # the held cube is off its place already
+            if self.place is not None and step.to.value == self.place.value:
+                raise self._clash(f"puts the held cube on the {self.place.value}")
+            return step
         if self.colors:
             return self._narrow_colors(step)
         return self._narrow_place(step)
