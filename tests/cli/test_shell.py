@@ -14,8 +14,10 @@ from langrobot.bus.connection import EmbeddedServer
 
 PROMPT = "langrobot> "
 FIRST = "Pick up green cube and place it on red plane"
-# only possible after FIRST: the planner plans it on the scene (and history) FIRST left
-SECOND = "move the green cube from the red plane to the storage area"
+SECOND = "put it back"
+"""Refers to FIRST: the planner gets the cell's move history."""
+ELSEWHERE = "move the green cube from the red plane to the storage area"
+"""Possible only while FIRST's cube is on the red plane."""
 
 
 @pytest.fixture
@@ -56,23 +58,23 @@ def test_two_instructions_on_one_cell_with_line_editing_and_history(shell):
     child.expect_exact("moved green-1 (green): center -> red plane")
     child.expect_exact(PROMPT)
 
-    child.sendline(SECOND)  # refers to where the first instruction left the cube
-    child.expect_exact("moved green-1 (green): red plane -> storage area")
+    child.sendline(SECOND)  # "it" is the cube the first instruction moved
+    child.expect_exact("moved green-1 (green): red plane -> center")
     child.expect_exact(PROMPT)
 
     child.sendline("/history")  # what the planner saw and will see
     child.expect_exact("1. green-1 (green) center -> red plane")
-    child.expect_exact("2. green-1 (green) red plane -> storage area")
+    child.expect_exact("2. green-1 (green) red plane -> center")
     child.expect_exact(PROMPT)
 
     child.send("/scenX\x7fe\r")  # readline editing: backspace over a typo
-    child.expect(r"storage area\s+green")
+    child.expect(r"red plane\s+-")
     child.expect_exact(PROMPT)
     child.send("\x1b[A\x1b[A\r")  # up, up: the history's /history line again
-    child.expect_exact("2. green-1 (green) red plane -> storage area")
+    child.expect_exact("2. green-1 (green) red plane -> center")
     child.expect_exact(PROMPT)
 
-    child.sendline(SECOND)  # the same words on the new scene: nothing green on the red plane
+    child.sendline(ELSEWHERE)  # planned on the scene as it is now: nothing green on the red plane
     child.expect_exact("refused:")
     child.expect_exact("nothing moved")
     child.expect_exact(PROMPT)
