@@ -9,6 +9,10 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import subprocess
+import sys
+import time
 import uuid
 
 import imageio.v3 as iio
@@ -340,5 +344,45 @@ def test_token_is_required_on_every_request(web_redis_dir, fresh_prefix):
         api.cookies.clear()
         assert api.get(f"/?token={TOKEN}x").status_code == 401
     finally:
+        delete_prefix(conn)
+        conn.close()
+
+
+def test_beside_a_separate_executor_process(web_redis_dir, fresh_prefix, tmp_path):
+    """The dashboard only talks to Redis: a `langrobot executor` process runs its plans and
+    publishes the camera frames."""
+    env = dict(os.environ)
+    env.pop("LANGROBOT_REDIS_URL", None)
+    env.update(LANGROBOT_REDIS_DIR=str(web_redis_dir), LANGROBOT_REDIS_PREFIX=fresh_prefix)
+    log = (tmp_path / "executor.log").open("w")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "langrobot", "executor", "--no-json-commands"],
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+    )
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    planner = InProcessPlanner(conn, lambda: default_planner(None))
+    planner.start()
+    try:
+        api = make_client(conn)
+        for _ in range(300):  # the executor takes the cell's lock when it is up
+            if conn.client.exists(conn.keys.executor_lock) or proc.poll() is not None:
+                break
+            time.sleep(0.1)
+        assert conn.client.exists(conn.keys.executor_lock), (tmp_path / "executor.log").read_text()
+        first = api.get("/api/camera/overhead")
+        assert first.status_code == 200  # a picture before any run
+        api.get("/api/live?watch=1")
+        job, record = run_job(api, conn, GOOD)
+        assert record["status"] == "succeeded"
+        assert record["bus"]["executor"] == "executor"
+        seq = int(api.get("/api/camera/perspective").headers["x-frame-seq"])
+        assert seq >= 2
+    finally:
+        planner.stop()
+        proc.terminate()
+        proc.wait(30)
+        log.close()
         delete_prefix(conn)
         conn.close()

@@ -33,6 +33,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--no-json-commands", action="store_true", help="do not listen on the pub/sub channel"
     )
+    p.add_argument(
+        "--frame-hz",
+        type=float,
+        default=4.0,
+        metavar="HZ",
+        help="camera frames per second for dashboards, while one watches (0: none; default 4)",
+    )
     add_arguments(p)
     p.set_defaults(handler=run)
 
@@ -46,12 +53,14 @@ def run(args: argparse.Namespace) -> int:
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
+    views = None
     try:
         module = pipeline_module(args)
         executor = module.default_executor(scene_of(args, module), viewer=args.viewer)
+        served, views = _with_frames(conn, executor, args.frame_hz)
         service = ExecutorService(
             conn,
-            executor,
+            served,
             name=args.name,
             json_channel=None
             if args.no_json_commands
@@ -72,5 +81,24 @@ def run(args: argparse.Namespace) -> int:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
     finally:
+        if views is not None:
+            views.close()
         conn.close()
     return ExitCode.OK
+
+
+def _with_frames(conn, executor, frame_hz: float):
+    """The executor with a camera frame feed for dashboards (docs/dashboard.md), when its
+    cell can be drawn; ``(executor to serve, views or None)``."""
+    if frame_hz <= 0:
+        return executor, None
+    from langrobot.bus.frames import FrameFeed, WatchedExecutor
+    from langrobot.pipeline import cell_views
+
+    try:
+        views = cell_views(executor)
+    except (TypeError, AttributeError):  # another backend, or a --pipeline without a cell
+        return executor, None
+    feed = FrameFeed(conn, views, max_hz=frame_hz)
+    feed.publish()  # a first picture for dashboards that open before any run
+    return WatchedExecutor(executor, feed), views

@@ -52,11 +52,17 @@ class _GifWriter:
         self.path = path
         self.duration_ms = max(20, round(1000 / fps / 10) * 10)  # GIF delays are in 1/100 s
         self.frames: list = []
+        self._palette = None
 
     def append(self, rgb: np.ndarray) -> None:
         from PIL import Image
 
-        self.frames.append(Image.fromarray(rgb).quantize(colors=128, dither=Image.Dither.NONE))
+        image = Image.fromarray(rgb)
+        if self._palette is None:  # one palette for the whole GIF: unchanged pixels stay equal
+            self._palette = image.quantize(colors=128, dither=Image.Dither.NONE)
+            self.frames.append(self._palette)
+            return
+        self.frames.append(image.quantize(palette=self._palette, dither=Image.Dither.NONE))
 
     def close(self) -> None:
         if not self.frames:
