@@ -378,3 +378,17 @@ def test_parameters_a_model_rejects_are_left_out_from_then_on(server):
     assert len(bodies) == 4  # two rejected, then one request per instruction
     assert bodies[-1]["max_completion_tokens"] == 4096 and "temperature" not in bodies[-1]
     assert bodies[-1]["response_format"]["type"] == "json_schema"  # not stepped down
+
+
+def test_a_request_too_long_for_the_model_is_reported_with_what_to_change(server):
+    server.script = [
+        error(
+            400,
+            "This model's maximum context length is 4096 tokens. However, you requested "
+            "6700 tokens (2604 in the messages, 4096 in the completion).",
+        )
+    ]
+    result = LLMPlanner(config_for(server)).plan("sort the cubes")
+    assert len(server.chat_requests) == 1  # not mistaken for an unsupported output mode
+    assert result.refusal_kind is RefusalKind.UNAVAILABLE
+    assert "larger context window, or lower max_tokens" in result.plan["warning"]

@@ -31,6 +31,9 @@ log = logging.getLogger(__name__)
 
 JSON = dict[str, Any]
 
+_CONTEXT_WORDS = ("context length", "context window", "maximum context", "context_length_exceeded")
+"""Words of a 400 that says the prompt plus ``max_tokens`` is more than the model takes."""
+
 _KEYLIKE = re.compile(r"\b(sk-[A-Za-z0-9_\-*]{3,}|Bearer\s+\S+)")
 
 
@@ -168,6 +171,12 @@ class ChatClient:
         """Learn from a rejected request what to leave out next time, or give up."""
         msg = rejected.message.lower()
         host = self.config.host
+        if any(words in msg for words in _CONTEXT_WORDS):
+            raise LLMRequestError(
+                f"the LLM server at {host} says the request does not fit the model's context "
+                f"(HTTP {rejected.status}): {self.redact(rejected.message)[:300]}; give the model "
+                "a larger context window, or lower max_tokens in the LLM config"
+            )
         if self.token_param == "max_tokens" and "max_tokens" in msg:
             self.token_param = "max_completion_tokens"
         elif self.token_param and ("max_completion_tokens" in msg or "max_tokens" in msg):
