@@ -184,3 +184,14 @@ def test_submit_puts_the_planner_on_the_job(monkeypatch, tmp_path, capsys):
         assert c.client.hget(c.keys.job(explicit), "planner") == "llm"
         entries = [f for _, f in c.client.xrange(c.keys.instructions)]
     assert [e.get("planner") for e in entries] == ["auto", "llm"]
+
+
+def test_the_dashboard_offers_llm_planners_only_when_a_model_is_configured(llm_env, monkeypatch):
+    from langrobot.cli.planner_args import llm_planner_factories
+    from langrobot.planning.llm import AutoPlanner
+
+    offered = llm_planner_factories(None)
+    assert sorted(offered) == ["auto", "llm"]
+    assert isinstance(offered["auto"](), AutoPlanner)
+    monkeypatch.delenv("LANGROBOT_LLM_MODEL")
+    assert llm_planner_factories(None) == {}
