@@ -172,6 +172,9 @@ class Transfer:
     """"return blue first and red second": the position written for this item."""
     over: Color | None = None
     """"on the blue plane, on top of the green one": the colour of the cube it lands on."""
+    shared_source: bool = False
+    """The source was written once, after a later item ("one green cube and one blue cube
+    from the center"): this item may or may not share it (two readings)."""
 
 
 @dataclass

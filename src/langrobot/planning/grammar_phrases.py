@@ -995,3 +995,5 @@ class PhraseParser:
                     later = value
                 elif later is not None and not (attr == "source" and it.cubes.ref is not None):
                     setattr(it, attr, later)
+                    if attr == "source":
+                        it.shared_source = True

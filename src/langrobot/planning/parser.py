@@ -19,6 +19,7 @@ partial program.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, replace
 
 from langrobot.errors import PlanningError, choices
@@ -32,6 +33,7 @@ from langrobot.planning.frames import (
     PatternClause,
     PlaceKind,
     SortClause,
+    Transfer,
 )
 from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_clauses
 from langrobot.planning.history import MoveHistory
@@ -234,6 +236,50 @@ class Understood:
     """Misspelt words read as vocabulary words ("read 'cubse' as 'cubes'")."""
     refusal: PlanningError | None = None
     """Why the instruction was refused (None when there is a program)."""
+    alternatives: tuple[Reading, ...] = ()
+    """Other readings of the text, whose programs differ from ``program`` (the planner
+    compiles them all and refuses when they do not lead to the same plan)."""
+    reading: str = ""
+    """How ``program`` reads the text, when there are alternatives."""
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading of an ambiguous instruction."""
+
+    description: str
+    """What this reading takes the words to mean."""
+    program: TaskProgram | None
+    """Its program (None: this reading cannot be built)."""
+    refusal: PlanningError | None = None
+    """Why it cannot be built."""
+
+
+def _shared_sources(clauses: list[Clause]) -> list[Transfer]:
+    return [
+        it
+        for c in clauses
+        if isinstance(c, MoveClause)
+        for it in c.items
+        if it.shared_source and it.source is not None
+    ]
+
+
+def _readings(clauses: list[Clause]) -> list[tuple[str, list[Clause]]]:
+    """The readings of a list whose source is written once at its end ("one green cube and
+    one blue cube from the center"): every item takes it, or only the last one does."""
+    shared = _shared_sources(clauses)
+    if not shared:
+        return [("", clauses)]
+    where = shared[0].source.describe() if shared[0].source else ""
+    names = ", ".join(repr(it.cubes.text) for it in shared)
+    own = copy.deepcopy(clauses)
+    for it in _shared_sources(own):
+        it.source, it.shared_source = None, False
+    return [
+        (f"'from {where}' also applies to {names}", clauses),
+        (f"'from {where}' applies only to the item it follows, not to {names}", own),
+    ]
 
 
 def understand(text: str, state: WorldState, history: MoveHistory | None = None) -> Understood:
@@ -245,13 +291,24 @@ def understand(text: str, state: WorldState, history: MoveHistory | None = None)
     corrections: list[Correction] = []
     try:
         tokens, corrections = read_tokens(text)
-        program = program_of(clauses_of_tokens(tokens), state, text, history)
+        readings = _readings(clauses_of_tokens(tokens))
+        first, clauses = readings[0]
+        program = program_of(copy.deepcopy(clauses), state, text, history)
     except PlanningError as exc:
         if corrections:
             note = "; ".join(c.describe() for c in corrections)
             exc = type(exc)(f"{exc} ({note})")
         return Understood(None, tuple(corrections), exc)
-    return Understood(program, tuple(corrections))
+    others: list[Reading] = []
+    for description, clauses in readings[1:]:
+        try:
+            other = program_of(copy.deepcopy(clauses), state, text, history)
+        except PlanningError as exc:
+            others.append(Reading(description, None, exc))
+            continue
+        if other != program:
+            others.append(Reading(description, other))
+    return Understood(program, tuple(corrections), alternatives=tuple(others), reading=first)
 
 
 def program_of(

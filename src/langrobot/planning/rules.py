@@ -9,14 +9,15 @@ refusal plan (:func:`langrobot.plans.refusal.refusal_plan`).
 
 from __future__ import annotations
 
+import json
 import logging
 import time
 from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
-from langrobot.planning.compiler import compile_program
+from langrobot.planning.compiler import CompileResult, compile_program
 from langrobot.planning.history import read_history
-from langrobot.planning.parser import understand
+from langrobot.planning.parser import Understood, understand
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
@@ -116,6 +117,16 @@ class RulesPlanner:
         program = understood.program
         program_json = program.to_dict()
         compiled = compile_program(program, state, self.registry, history=past)
+        ambiguity = self._ambiguity(understood, compiled, state)
+        if ambiguity is not None:
+            log.info("refused %r: %s", instruction, ambiguity)
+            return self._result(
+                refusal_plan(ambiguity),
+                started,
+                program_json,
+                kind=RefusalKind.IMPOSSIBLE,
+                corrections=corrections,
+            )
         if not compiled.ok:
             log.info("refused %r: %s", instruction, compiled.reason)
             return self._result(
@@ -147,6 +158,39 @@ class RulesPlanner:
             )
         return self._result(
             compiled.plan, started, program_json, validation.to_dict(), corrections=corrections
+        )
+
+    def _ambiguity(
+        self, understood: Understood, compiled: CompileResult, state: WorldState
+    ) -> str | None:
+        """Why the instruction is refused as ambiguous: its readings lead to different plans
+        (or one can be planned and another cannot); None when they all agree."""
+        if not understood.alternatives:
+            return None
+        outcomes = [(understood.reading, compiled)]
+        for alt in understood.alternatives:
+            if alt.program is not None:  # a reading the builder refuses is no reading
+                outcomes.append(
+                    (alt.description, compile_program(alt.program, state, self.registry))
+                )
+        plans = {json.dumps(c.plan, sort_keys=True) for _, c in outcomes if c.ok}
+        if len(outcomes) == 1 or (len(plans) <= 1 and all(c.ok for _, c in outcomes)):
+            return None
+        if not any(c.ok for _, c in outcomes):
+            return None  # no reading can be planned: the first reading's own reason stands
+        said = []
+        for k, (description, c) in enumerate(outcomes, start=1):
+            if c.ok:
+                what = ", ".join(
+                    f"{t.cube} {t.source.value} -> {t.destination.value}" for t in c.transfers
+                )
+            else:
+                what = f"cannot be done ({c.reason})"
+            said.append(f"({k}) {description}: {what}")
+        return (
+            "the instruction can be read in more than one way, with different results: "
+            + "; ".join(said)
+            + "; say which (for example, give each item its own 'from ...')"
         )
 
     @staticmethod
