@@ -233,3 +233,16 @@ def test_the_strict_schema_takes_every_thesis_program_and_gives_it_back():
         filled = _fill_nulls(program, schema, schema["$defs"])
         assert not list(validator.iter_errors(filled)), program
         assert drop_nulls(filled) == program
+
+
+def test_a_key_in_a_file_others_can_read_is_warned_about_without_showing_it(tmp_path, caplog):
+    path = tmp_path / "llm.toml"
+    path.write_text('[llm]\nmodel = "m"\napi_key = "sk-in-the-file-123456"\n')
+    path.chmod(0o644)
+    cfg = load_config(path, env={})
+    assert cfg.api_key == "sk-in-the-file-123456"
+    assert "chmod 600" in caplog.text and "sk-in-the-file" not in caplog.text
+    caplog.clear()
+    path.chmod(0o600)
+    load_config(path, env={})
+    assert "chmod" not in caplog.text

@@ -11,6 +11,7 @@ variables override the file (:data:`ENV_VARS`). The key is never shown: not in
 from __future__ import annotations
 
 import dataclasses
+import logging
 import os
 import tomllib
 from collections.abc import Mapping
@@ -21,6 +22,8 @@ from typing import Any
 from urllib.parse import urlsplit
 
 from langrobot.errors import LLMError, choices
+
+log = logging.getLogger(__name__)
 
 
 class LLMMode(StrEnum):
@@ -194,6 +197,12 @@ def load_config(
         table = data.get("llm", data)
         if not isinstance(table, dict):
             raise LLMError(f"{file}: [llm] must be a table")
+        if "api_key" in table and os.name == "posix" and file.stat().st_mode & 0o077:
+            log.warning(
+                "%s holds an API key and other users may read it: chmod 600 it, or use "
+                "api_key_env / LANGROBOT_LLM_API_KEY",
+                file,
+            )
         for key, value in table.items():
             if key == "api_key_env":
                 if env.get(str(value)):
