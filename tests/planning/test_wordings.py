@@ -58,3 +58,17 @@ def test_at_least_n_cubes_from_a_zone_before_each_final_placement():
     for plate in ("red plane", "green plane", "blue plane"):
         last = max(k for k, (_, _, dst) in enumerate(got) if dst == plate)
         assert len([k for k in right if k < last]) >= 2, (plate, got)
+
+
+def test_a_colon_elaboration_with_ordinals_orders_the_sort():
+    got = moved(plan("Sort all cubes by color: first the blues, then the reds, then the greens."))
+    colors = [c for c, _, _ in got]
+    assert colors == ["blue", "blue", "red", "red", "green", "green"]
+    got = moved(plan("Sort all cubes by colour. First the greens, then the reds."))
+    assert [c for c, _, _ in got][:4] == ["green", "green", "red", "red"]
+
+
+def test_sorting_one_by_one_is_sorting():
+    assert plan("Sort the cubes one by one.").program == plan("Sort the cubes.").program | {
+        "text": "Sort the cubes one by one."
+    }

@@ -107,6 +107,9 @@ class _Parser(BuildRules):
             if self.at("first", "firstly") and self.kind(1) == Kind.VERB:
                 self.i += 1
                 continue
+            if self.at("first", "firstly") and (self.kind(1) == Kind.COLOR or self.at("the", k=1)):
+                self.i += 1  # ": first the reds, then ...": the part after it is marked first
+                continue
             if self.at("second", "secondly", "third", "thirdly", "fourth") and (
                 self.at(",", k=1) or self.kind(1) == Kind.VERB
             ):
@@ -617,6 +620,13 @@ class _Parser(BuildRules):
                 continue
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
+            if (
+                self.seq("one", "by", "one")
+                or self.seq("one", "at", "a", "time")
+                or self.seq("one", "after", "another")
+                or self.seq("one", "after", "the", "other")
+            ):
+                continue  # a sort moves one cube at a time anyway
             self.opt(",")
             if self.at("except", "excluding") or self.at("but") and self.at("not", k=1):
                 got = self.exception()
@@ -813,9 +823,30 @@ class _Parser(BuildRules):
         """After a sort: ", the blue ones first", ", the right-hand zone first", ", the cubes in
         storage included"."""
         start = self.i
-        if self.i == 0 or self.t[self.i - 1].text not in (",", ";", "then", "and", "but"):
+        if self.i == 0 or self.t[self.i - 1].text not in (
+            ",",
+            ";",
+            "then",
+            "and",
+            "but",
+            ":",
+            "first",
+            "firstly",
+            "next",
+            "finally",
+            "lastly",
+        ):
             return None
-        after_then = self.t[self.i - 1].text == "then"
+        # "..., then green", ": first the reds, then the greens, finally the blues"
+        after_then = self.t[self.i - 1].text in (
+            "then",
+            "first",
+            "firstly",
+            "next",
+            "finally",
+            "lastly",
+            ":",
+        )
         self.opt("only")
         place_only = False
         cubes = self.attempt(self.selection)
@@ -841,7 +872,7 @@ class _Parser(BuildRules):
         part = cubes.with_(count=None, anaphoric=False, exact=False)
         if self.opt("last"):
             return SortClause(part, last=True, elliptic=True)
-        first = self.opt("first")
+        first = self.opt("first") or self.t[start - 1].text in ("first", "firstly")
         marked = self.opt("next", "second", "third") or first
         if not (self.end() or self.at(",", ".", ";", "and", "then")):
             return None
