@@ -287,7 +287,8 @@ class RunRecord:
     ) -> RunRecord:
         """A record before running: ``rejected`` with no message until the executor says more.
 
-        ``planner`` / ``planning`` default to a hand-written plan's.
+        ``planner`` / ``planning`` default to a hand-written plan's: ``{"name": "manual",
+        "model": null}`` and zero counts.
         """
         return cls(
             instruction=instruction,
@@ -354,7 +355,12 @@ def conform(record: JSON) -> JSON:
 
 
 def _load(cls: type, data: JSON) -> Any:
-    return TypeAdapter(cls).validate_python(data)
+    return _adapter_of(cls).validate_python(data)
+
+
+@cache
+def _adapter_of(cls: type) -> TypeAdapter[Any]:
+    return TypeAdapter(cls)
 
 
 @cache

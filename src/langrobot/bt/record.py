@@ -33,13 +33,6 @@ class RunStatus(StrEnum):
     """The plan was refused or invalid: nothing moved."""
 
 
-MANUAL_PLANNER: JSON = {"name": "manual", "model": None}
-"""``planner`` of a hand-written plan (``langrobot execute``)."""
-
-NO_PLANNING: JSON = {"attempts": 0, "seconds": 0.0, "prompt_tokens": 0, "completion_tokens": 0}
-"""``planning`` of a hand-written plan."""
-
-
 def new_record(
     *,
     instruction: str | None,
@@ -48,13 +41,13 @@ def new_record(
     planning: PlanResult | None,
 ) -> JSON:
     """A record with every field (:class:`langrobot.record.RunRecord`), filled in as far as
-    known before running."""
+    known before running; without ``planning`` it is a hand-written plan's (``manual``)."""
     return RunRecord.new(
         instruction=instruction,
         scene=scene,
         plan=plan,
-        planner=dict(planning.planner) if planning is not None else dict(MANUAL_PLANNER),
-        planning=dict(planning.planning) if planning is not None else dict(NO_PLANNING),
+        planner=dict(planning.planner) if planning is not None else None,
+        planning=dict(planning.planning) if planning is not None else None,
     ).to_json()
 
 
