@@ -87,13 +87,13 @@ def test_auto_sends_only_what_the_offline_planner_did_not_understand(server):
     assert understood.planner["name"] == "rules" and not understood.refused
     assert impossible.refused and "only 2" in impossible.plan["warning"]
     assert rule_change.refused
-    words = auto.plan("the verdant cube from the right belongs on the crimson plate")
+    words = auto.plan("zorblax wibble the right cube onto the quuxplate")
     assert len(server.chat_requests) == 1
     assert server.chat_requests[0].messages[-1]["content"] == (
-        "the verdant cube from the right belongs on the crimson plate"
+        "zorblax wibble the right cube onto the quuxplate"
     )
     assert words.planner["name"] == "llm" and words.planner["auto"] is True
-    assert "verdant" in words.planning["rules_refusal"]
+    assert "zorblax" in words.planning["rules_refusal"]
     assert words.validation["predicted_final"]["red plane"] == ["green"]
 
 

@@ -81,7 +81,7 @@ def test_the_planner_choice_of_submit_travels_with_the_job(server, conn):
 
     service = PlannerService(conn, RulesPlanner(), select=select, block_ms=50, plan_ahead=True)
     plain = client.submit(conn, "Pick up green cube and place it on red plane")
-    chosen = client.submit(conn, "the verdant cube belongs on the crimson plate", planner="llm")
+    chosen = client.submit(conn, "zorblax wibble the cube onto the quuxplate", planner="llm")
     service.run_once(50)
     service.run_once(50)
     plans = {job: json.loads(conn.client.get(conn.keys.plan(job))) for job in (plain, chosen)}

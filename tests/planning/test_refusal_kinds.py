@@ -9,7 +9,7 @@ from langrobot.planning.rules import RulesPlanner
 from langrobot.runtime import RefusalKind
 
 NOT_UNDERSTOOD = [
-    "the verdant cube belongs on the crimson plate",  # words outside the vocabulary
+    "zorblax wibble the cube onto the quuxplate",  # words outside the vocabulary
     "nonsense",
 ]
 IMPOSSIBLE = [
