@@ -15,6 +15,7 @@ import pytest
 
 from langrobot.cell.check import CHECK_SCENE, CellContractError, Rule, check_cell
 from langrobot.cell.interface import CameraFrame, Operation, OpResult, OpStatus
+from langrobot.cell.mjcf import DEFAULT_PARAMS, Suction
 from langrobot.cell.sim import MujocoCell
 from langrobot.world.scene import DEFAULT_SCENE
 
@@ -23,6 +24,19 @@ def test_the_mujoco_cell_passes_every_rule(cell):
     assert check_cell(cell) == list(Rule)
     # the checker leaves the cell reset to its scene, ready for use
     assert cell.scene == CHECK_SCENE and cell.time() == 0.0 and not cell.truth_moves()
+
+
+@pytest.mark.parametrize(
+    "variant",
+    [
+        {"params": dataclasses.replace(DEFAULT_PARAMS, suction=Suction.ADHESION)},
+        {"render_size": (320, 240)},
+    ],
+    ids=["adhesion-suction", "320x240-camera"],
+)
+def test_other_configurations_of_the_cell_pass_too(variant):
+    with MujocoCell(DEFAULT_SCENE, **variant) as other:
+        assert check_cell(other) == list(Rule)
 
 
 class _Wrapped(Operation):
