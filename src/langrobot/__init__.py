@@ -5,4 +5,10 @@ Layers, bottom to top (see docs/architecture.md): ``cell`` (MuJoCo), ``perceptio
 and ``eval`` / ``web`` / ``cli`` on top.
 """
 
-__version__ = "0.1.0"
+from importlib.metadata import PackageNotFoundError, version
+
+try:
+    __version__ = version("langrobot")
+    """The installed version; pyproject.toml is the one place it is written."""
+except PackageNotFoundError:  # a source tree that was never installed
+    __version__ = "0+unknown"

@@ -12,7 +12,6 @@ import argparse
 import importlib
 import logging
 import sys
-from importlib.metadata import PackageNotFoundError, version
 
 from langrobot.cli.common import ExitCode, exit_codes_help, verbosity
 from langrobot.errors import CellError, LangrobotError, PerceptionError
@@ -38,10 +37,9 @@ SUBCOMMANDS: list[str] = [
 
 def package_version() -> str:
     """The installed package's version (pyproject.toml is the one place it is written)."""
-    try:
-        return version("langrobot")
-    except PackageNotFoundError:  # a source tree that was never installed
-        return "unknown (not installed)"
+    import langrobot
+
+    return langrobot.__version__
 
 
 def build_parser() -> argparse.ArgumentParser:
