@@ -211,3 +211,13 @@ def test_something_that_is_not_a_cell_is_refused():
     with pytest.raises(CellContractError, match="Blind is not a Cell") as err:
         check_cell(Blind())  # type: ignore[arg-type]
     assert err.value.rule is Rule.RESET
+
+
+def test_the_cell_the_pipeline_builds_passes():
+    from langrobot.pipeline import default_executor
+
+    executor = default_executor(None)
+    try:
+        assert check_cell(executor.cell) == list(Rule)
+    finally:
+        executor.cell.close()
