@@ -72,3 +72,30 @@ def test_sorting_one_by_one_is_sorting():
     assert plan("Sort the cubes one by one.").program == plan("Sort the cubes.").program | {
         "text": "Sort the cubes one by one."
     }
+
+
+def test_clearing_a_zone_with_destinations_per_colour_and_everything_else():
+    got = moved(
+        plan(
+            "Clear the center zone: the reds to the red plate, the green cube to the green plate "
+            "and everything else to the storage area."
+        )
+    )
+    assert sorted(got) == [
+        ("blue", "center", "storage area"),
+        ("green", "center", "green plane"),
+        ("red", "center", "red plane"),
+        ("red", "center", "red plane"),
+    ]
+    got = moved(
+        plan(
+            "Clear the right zone: the green cube to the green plate and everything else to storage."
+        )
+    )
+    assert got == [("green", "right", "green plane"), ("blue", "right", "storage area")]
+
+
+def test_clearing_is_complete_or_refused():
+    """ "clear" means the place ends empty: items that leave cubes behind are refused."""
+    result = plan("Clear the center: red to the red plate.")
+    assert result.refused and "center ends with 0" in result.plan["warning"]

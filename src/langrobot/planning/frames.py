@@ -200,6 +200,8 @@ class MoveClause:
     """Written as "after staging all three, ...": names earlier moves, moves nothing new."""
     each: tuple[Plate, ...] = ()
     """The stacks "each" stands for, when the clause names them ("clear the blue and red stacks by ...")."""
+    clears: Place | None = None
+    """"clear the right zone: ...": the place must end empty (a goal)."""
     implicit_dest: bool = False
     """No destination written and none can follow: in a sorting instruction, the matching plates."""
 

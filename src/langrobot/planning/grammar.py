@@ -471,6 +471,8 @@ class _Parser(BuildRules):
         if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.ZONE):
             return None
         plates = where.plates or ((where.plate,) if where.plate else ())
+        if where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and self.take(":"):
+            return self.clear_items(where)
         if self.take("by"):
             inner = self.attempt(self.move_clause) or self.attempt(self.sort_clause)
             if isinstance(inner, SortClause):
@@ -496,6 +498,47 @@ class _Parser(BuildRules):
         clause = MoveClause("clear", [item], pick_only=item.dest is None)
         self.move_trail(clause)
         return clause
+
+    def clear_items(self, where: Place) -> MoveClause | None:
+        """ "clear the right zone: the green cube to the green plate and everything else to
+        storage": each item from the place cleared, "everything else" (last) the cubes still
+        there; in the written order."""
+        items: list[Transfer] = []
+        while True:
+            if (
+                self.seq("everything", "else")
+                or self.seq("all", "the", "rest")
+                or self.seq("the", "rest")
+                or self.seq("all", "other", "cubes")
+                or self.seq("the", "other", "cubes")
+            ):
+                item = Transfer(Cubes("everything else", remaining=True))
+                self.prepositions(item)
+            else:
+                got = self.attempt(lambda: self.transfer("move"))
+                if got is None:
+                    return None
+                item = got
+            if item.dest is None or (items and items[-1].cubes.text == "everything else"):
+                return None  # every item says where it goes; "everything else" comes last
+            ref = item.cubes.ref
+            if ref is not None and ref.kind == RefKind.COLOR and ref.color is not None:
+                # "reds to the red plate": the place's cubes of that colour, not a reference
+                plural = item.cubes.text.endswith("s")
+                item.cubes = Cubes(
+                    item.cubes.text, count=None if plural else 1, colors=(ref.color,)
+                )
+            elif ref is not None:
+                return None
+            own = item.source or item.cubes.source
+            if own is not None and own != where:
+                return None
+            item.source, item.cubes = where, item.cubes.with_(source=None)
+            items.append(item)
+            if not self.take(",", "and", ";"):
+                break
+            self.opt("and")
+        return MoveClause("move", items, order=OrderWord.IN_THAT_ORDER, clears=where)
 
     # --- sort frame -------------------------------------------------------------------
 

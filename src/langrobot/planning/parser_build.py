@@ -494,6 +494,9 @@ class ProgramBuilder(ConstraintRules):
             self._add(GroupStep(tuple(steps), ordered=ordered), binding)
         self.last_sorting = all(to_own_plate(it) for it in items)
         self.last_dest = items[-1].dest
+        cleared = c.clears
+        if cleared is not None and (cleared.plate or cleared.zone) is not None:
+            self.goals.append(CountGoal(cleared.plate or cleared.zone, 0))  # type: ignore[arg-type]
 
     def merge(self, pick: MoveClause, put: MoveClause) -> MoveClause:
         """ "unstack one cube from each stack" + "and place each picked cube on random"."""
