@@ -85,6 +85,14 @@ class AdvanceOverruns(MujocoCell):
         return op
 
 
+class ProximityOffByFiveCentimetres(MujocoCell):
+    """The proximity sensor reads 5 cm too far."""
+
+    def proximity(self):
+        reading = super().proximity()
+        return None if reading is None else reading + 0.05
+
+
 class IdleIgnored(MujocoCell):
     """idle() does nothing."""
 
@@ -184,6 +192,7 @@ class Jitter(MujocoCell):
         (StartsInTheWrongPlace, Rule.RESET, "the scene puts it at center"),
         (AdvanceOverruns, Rule.OPERATION_PROTOCOL, "advance(0.1) let"),
         (IdleIgnored, Rule.IDLE, "idle(0.5) let 0.000 s"),
+        (ProximityOffByFiveCentimetres, Rule.MOVE_TOOL, "the proximity sensor reads 0.25"),
         (VagueFailures, Rule.PICK_PRECONDITIONS, "(error)"),
         (NeverSaysHolding, Rule.PICK_POSTCONDITIONS, "pick of red-1"),
         (PlacesNothing, Rule.PLACE_PRECONDITIONS, "a place with nothing held ended succeeded"),

@@ -8,7 +8,8 @@ takes camera frames, and finally repeats the whole rollout to compare. The first
 broken rule raises :class:`CellContractError`, whose message names the rule
 (:class:`Rule`) and says what was expected and what the cell did.
 
-The rollout (about 40 simulated seconds): reset; camera frame; idle; a pick over
+The rollout (about 40 simulated seconds): reset; camera frame; idle; a tool move
+over an empty plate and back home; a pick over
 an empty plate; a pick of a cube; a pick while holding; a place on the red plate;
 a place with nothing held; a second pick and a place on top of the first cube; a
 cancelled go-home, then a full one; a last camera frame. Then reset and the same
@@ -62,6 +63,10 @@ class Rule(Enum):
     running one FAILED with ``CANCELLED``."""
     IDLE = "idle"
     """``idle(t)`` lets ``t`` simulated seconds pass and moves no cube."""
+    MOVE_TOOL = "move_tool"
+    """``move_tool(x, y, z)`` over an empty plate succeeds; then the proximity sensor reads
+    the distance from the cup face down to the plate (within 5 mm); ``go_home()``
+    succeeds."""
     PICK_PRECONDITIONS = "pick_preconditions"
     """A pick over an empty plate fails with ``NOTHING_SENSED`` and leaves nothing held,
     the suction off; a pick while holding fails with ``ALREADY_HOLDING`` at once, and
@@ -254,6 +259,7 @@ class _Rollout:
         self.check_camera("the frame after reset")
         self.check_idle()
 
+        self.check_move_tool()
         red_plane = lay.center_of(Plate.RED)
         bottom, top = (s.id for s in self.scene.cube_specs() if s.location is Zone.CENTER)
 
@@ -373,6 +379,35 @@ class _Rollout:
                 f"{spec.id} is at {c.location} level {c.level} after reset; the scene puts it "
                 f"at {spec.location.value} level {level}",
             )
+
+    def check_move_tool(self) -> None:
+        rule = Rule.MOVE_TOOL
+        cell, lay = self.cell, self.lay
+        x, y = lay.center_of(Plate.GREEN)
+        height = 0.20
+        before = self.positions()
+        result = self.finish(
+            lambda: cell.move_tool(x, y, lay.support_z(Plate.GREEN) + height),
+            "move_tool over the green plane",
+        )
+        _require(
+            result.status is OpStatus.SUCCEEDED,
+            rule,
+            f"move_tool over the empty green plane ended {result.status.value} ({result.reason})",
+        )
+        reading = cell.proximity()
+        _require(
+            reading is not None and abs(reading - height) <= 0.005,
+            rule,
+            f"{height:.2f} m above the green plane the proximity sensor reads {reading}",
+        )
+        self.still(before, rule, "move_tool over an empty plate")
+        result = self.finish(cell.go_home, "go home after move_tool")
+        _require(
+            result.status is OpStatus.SUCCEEDED,
+            rule,
+            f"go_home() ended {result.status.value} ({result.reason})",
+        )
 
     def check_idle(self) -> None:
         rule = Rule.IDLE
