@@ -108,3 +108,50 @@ def test_plan_execute_reset_and_ctrl_c_stops_a_run(shell):
     child.sendline("/frobnicate")
     child.expect_exact("unknown command /frobnicate")
     child.expect_exact(PROMPT)
+
+
+def test_against_a_separate_executor_service(tmp_path):
+    """With a `langrobot executor` serving the prefix, the shell queues for it and follows."""
+    env = dict(os.environ)
+    env.pop("LANGROBOT_REDIS_URL", None)
+    env.update(
+        LANGROBOT_REDIS_DIR=str(tmp_path / "redis"),
+        LANGROBOT_REDIS_PREFIX=f"lrshell:{uuid.uuid4().hex[:8]}:",
+        HOME=str(tmp_path),
+        TERM="xterm",
+    )
+    executor = pexpect.spawn(
+        sys.executable,
+        ["-m", "langrobot", "executor", "--no-json-commands"],
+        env=env,
+        encoding="utf-8",
+        timeout=60,
+    )
+    try:
+        executor.expect_exact("serving")
+        child = pexpect.spawn(
+            sys.executable,
+            ["-m", "langrobot", "shell", "--history-file", str(tmp_path / "history")],
+            env=env,
+            encoding="utf-8",
+            timeout=120,
+        )
+        child.expect_exact("the cell of executor executor")
+        child.expect_exact(PROMPT)
+        child.sendline(FIRST)
+        child.expect(r"\[4/4\] PlaceCube")  # the service's events, followed through Redis
+        child.expect_exact("succeeded: placed 1 cube")
+        child.expect_exact(PROMPT)
+        child.sendline("/reset")
+        child.expect_exact("belongs to a `langrobot executor` service")
+        child.expect_exact(PROMPT)
+        child.sendline("/quit")
+        child.expect(pexpect.EOF)
+        child.close()
+    finally:
+        executor.sendintr()
+        executor.expect(pexpect.EOF, timeout=30)
+        executor.close()
+        server = EmbeddedServer(str(tmp_path / "redis"))
+        if server.is_running():
+            server.shutdown()

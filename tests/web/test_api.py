@@ -386,3 +386,15 @@ def test_beside_a_separate_executor_process(web_redis_dir, fresh_prefix, tmp_pat
         log.close()
         delete_prefix(conn)
         conn.close()
+
+
+def test_a_token_is_made_for_any_address_but_loopback():
+    from langrobot.web.server import is_loopback, resolve_token
+
+    for host in ("127.0.0.1", "127.0.0.2", "localhost", "::1", "[::1]"):
+        assert is_loopback(host) and resolve_token(host, None) is None
+    for host in ("0.0.0.0", "192.168.1.20", "::", "cell.example"):
+        assert not is_loopback(host)
+        first, second = resolve_token(host, None), resolve_token(host, None)
+        assert first and len(first) >= 24 and first != second
+    assert resolve_token("0.0.0.0", "given") == "given"

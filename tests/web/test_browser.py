@@ -116,8 +116,10 @@ def _preview(page, instruction: str) -> None:
     page.click("#preview-btn")
 
 
-def test_preview_execute_and_watch_the_tree_and_camera(page, dashboard, tmp_path):
+def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard, tmp_path):
     expect = _expect()
+    other = browser.new_context().new_page()  # a second operator watching the same cell
+    other.goto(dashboard)
     expect(page.locator("#camera-perspective")).to_have_attribute("data-seq", "1", timeout=10_000)
     before = page.locator("#camera-perspective").screenshot()
 
@@ -135,6 +137,9 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, dashboard, tmp_path
     expect(page.locator("#records tbody tr").first).to_contain_text(GOOD)
     expect(page.locator("#moves li").last).to_contain_text("-> red plane")
     expect(page.locator("#events")).to_contain_text("plan_ended status=succeeded")
+    expect(other.locator("#tree-status")).to_have_text("SUCCESS")
+    expect(other.locator("#records tbody tr").first).to_contain_text(GOOD)
+    other.context.close()
     seq = int(page.locator("#camera-perspective").get_attribute("data-seq") or 0)
     assert seq > 2  # frames came while the run was watched
     page.wait_for_timeout(600)  # the newest frame has loaded

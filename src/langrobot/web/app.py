@@ -341,7 +341,7 @@ class Dashboard:
             "events": events,
             "last_event": events[-1]["entry"] if events else after,
             "records_position": self.records_position(),
-            "status": client.status(self.conn),
+            "executor": m.loads(c.get(k.executor_lock)),
             "cameras": cameras,
         }
 

@@ -187,7 +187,7 @@ async function poll() {
     showTree(live.tree);
     showEvents(live.events);
     for (const view of ["overhead", "perspective"]) refreshCamera(view, live.cameras[view]);
-    const ex = live.status && live.status.executor;
+    const ex = live.executor;
     setBadge($("executor-info"), ex ? `executor ${ex.name}` : "no executor");
     if (live.current) $("job-status").textContent = `running job ${live.current}`;
     if (live.records_position !== state.recordsPosition) {
