@@ -373,8 +373,32 @@ class HeldClause:
     """Where (None: "put down" with no place: back where it was picked up)."""
 
 
+class Composite(StrEnum):
+    """Operations made of several picks and places."""
+
+    SWAP_TOPS = "swap_tops"
+    """"swap the top cubes of the red plate and the storage area"."""
+    REVERSE = "reverse"
+    """"reverse the stack on the storage area": the same cubes, the other way up."""
+    MOVE_STACK = "move_stack"
+    """"move the whole stack from the storage area to the blue plate (keeping its order)"."""
+    MOVE_STACK_REVERSED = "move_stack_reversed"
+    """"... reversing its order", "upside down": each top cube straight onto the other plate."""
+
+
+@dataclass
+class CompositeClause:
+    """A composite operation on whole stacks (the builder spells it out in picks and places)."""
+
+    kind: Composite
+    """Which operation."""
+    plates: tuple[Plate, ...]
+    """The plates it works on, as written (two for a swap or a move, one for a reverse)."""
+
+
 Clause = (
-    HeldClause
+    CompositeClause
+    | HeldClause
     | MoveClause
     | SortClause
     | BuildClause

@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from langrobot.planning.frames import (
     Clause,
+    Composite,
+    CompositeClause,
     Cubes,
     DescribeClause,
     HeldClause,
@@ -209,6 +211,7 @@ class _Parser(BuildRules):
     def core(self) -> list[Clause] | None:
         for rule in (
             self.held_clause,
+            self.composite_clause,
             self.intro_clause,
             self.note_clause,
             self.order_clause,
@@ -924,6 +927,78 @@ class _Parser(BuildRules):
         if not marked and (place_only or not after_then):
             return None
         return SortClause(part, first=first, elliptic=True)
+
+    def composite_clause(self) -> CompositeClause | None:
+        """ "swap the top cubes of the red plate and the storage area", "reverse the stack on
+        the storage area", "move the whole stack from the storage area to the blue plate
+        (keeping its order | reversing its order | upside down)"."""
+        start = self.i
+        if self.verb("swap", "exchange"):
+            self.opt("the")
+            if not (self.take("tops") or self.opt("top") and self.take("cubes", "cube")):
+                return None
+            if not self.take("of"):
+                return None
+            first = self._plate()
+            if first is None or not self.take("and", "with"):
+                return None
+            self.opt("of")
+            second = self._plate()
+            if second is None or second == first:
+                return None
+            return CompositeClause(Composite.SWAP_TOPS, (first, second))
+        self.i = start
+        if self.verb("reverse"):
+            self.opt("the")
+            if self.seq("order", "of"):
+                self.opt("the")
+            if self.take("stack") and not self.take("on", "in", "at"):
+                return None
+            plate = self._plate()
+            if plate is None:
+                return None
+            return CompositeClause(Composite.REVERSE, (plate,))
+        self.i = start
+        if self.verb("move", "transfer", "bring", "put"):
+            self.opt("the")
+            if not self.opt("whole", "entire", "complete", "full"):
+                return None
+            if self.take("stack"):
+                if not self.take("from", "on", "of"):
+                    return None
+                source = self._plate()
+            else:
+                source = self._plate()
+            if source is None or not self.take("to", "onto"):
+                return None
+            target = self._plate()
+            if target is None or target == source:
+                return None
+            kind = Composite.MOVE_STACK
+            self.opt(",")
+            if self.seq("upside", "down") or self.seq("in", "reverse", "order"):
+                kind = Composite.MOVE_STACK_REVERSED
+            elif self.opt("reversing") or self.seq("and", "reverse"):
+                self.opt("its", "the")
+                if not self.take("order"):
+                    return None
+                kind = Composite.MOVE_STACK_REVERSED
+            elif self.at("keeping", "keep", "in"):
+                if self.seq("in", "the", "same", "order") or self.seq("in", "same", "order"):
+                    pass
+                else:
+                    self.i += 1
+                    self.opt("its", "the")
+                    if not self.take("order"):
+                        return None
+            return CompositeClause(kind, (source, target))
+        return None
+
+    def _plate(self) -> Plate | None:
+        where = self.place("src")
+        if where is None or where.kind != PlaceKind.PLATE or where.plate is None:
+            return None
+        return where.plate
 
     def held_clause(self) -> HeldClause | None:
         """ "place the cube you are holding on the storage area", "put down the cube you hold",

@@ -16,6 +16,8 @@ from langrobot.errors import PlanningError
 from langrobot.planning.frames import (
     BuildClause,
     Clause,
+    Composite,
+    CompositeClause,
     Cubes,
     DescribeClause,
     HeldClause,
@@ -272,6 +274,8 @@ class ProgramBuilder(ConstraintRules):
             )
         if isinstance(c, HeldClause):
             self.place_held(c)
+        elif isinstance(c, CompositeClause):
+            self.composite(c)
         elif isinstance(c, SortClause):
             self.sort(c)
         elif isinstance(c, MoveClause):
@@ -286,6 +290,44 @@ class ProgramBuilder(ConstraintRules):
             self.describe(c)
         else:
             self.pattern(c)
+
+    def composite(self, c: CompositeClause) -> None:
+        """Swaps, reversals and whole-stack moves, spelt out in unstack and return steps."""
+        first = c.plates[0]
+        height = len(self.state.stack(first))
+        plate_target = {p: Target(p.value) for p in Plate}
+        if c.kind == Composite.SWAP_TOPS:
+            second = c.plates[1]
+            for plate in c.plates:
+                if not self.state.stack(plate):
+                    raise refuse(f"the {plate.value} is empty: there is no top cube to swap")
+            # the first top waits on a free spot while the second top takes its place
+            aside = self._label()
+            self._add(UnstackStep((first,), 1, Target.RANDOM), Binding(aside, 1, None, text="top"))
+            self._add(UnstackStep((second,), 1, plate_target[first]), None)
+            self._add(ReturnStep(aside, to=plate_target[second]), None)
+        elif height < 2:
+            what = "empty" if height == 0 else "a single cube"
+            raise refuse(f"the {first.value} holds {what}: there is no stack to move or reverse")
+        elif c.kind == Composite.REVERSE:
+            # the cubes come off top first and go back in that order: upside down
+            label = self._label()
+            self._add(
+                UnstackStep((first,), height, Target.RANDOM),
+                Binding(label, height, None, text=f"the {first.value} stack"),
+            )
+            self._add(ReturnStep(label, to=plate_target[first], order=RefOrder.AS_BOUND), None)
+        elif c.kind == Composite.MOVE_STACK:
+            # off top first onto free spots, back bottom first: the order is kept
+            label = self._label()
+            self._add(
+                UnstackStep((first,), height, Target.RANDOM),
+                Binding(label, height, None, text=f"the {first.value} stack"),
+            )
+            self._add(ReturnStep(label, to=plate_target[c.plates[1]], order=RefOrder.REVERSE), None)
+        else:
+            self._add(UnstackStep((first,), height, plate_target[c.plates[1]]), None)
+        self.last_dest = None
 
     def place_held(self, c: HeldClause) -> None:
         """The cube on the suction cup goes down first (``place_held``, the program's first step)."""

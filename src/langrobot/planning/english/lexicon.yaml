@@ -118,6 +118,9 @@ verbs:
   unload: [unloads, unloaded, unloading]
   remove: [removes, removed, removing]
   return: [returns, returned, returning]
+  swap: [swaps, swapped, swapping]
+  exchange: [exchanges, exchanged, exchanging]
+  reverse: [reverses, reversed, reversing, inverse, invert]
   stage: [stages, staged, staging]
   use: [uses, used, using]
   clear: [clears, cleared, clearing]
@@ -174,6 +177,7 @@ not_verbs: [
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
+  whole, entire, upside, tops,
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
@@ -205,7 +209,7 @@ unsupported_actions: [
   cut, dance, drill, fast, faster, flip, flips, fly, gently, glue, grasp, grip, heat, hide, hides,
   hit, hurry, jump, kick, launch, melt, mix, mixing, open, paint, painting, paints, push, pushes,
   pushing, quickly, roll, rolls, rotate, rotates, rotating, scan, screw, shake, shakes, shuffle,
-  slide, slides, slow, slower, slowly, smash, speed, spin, spins, squeeze, swap, swapping, swaps,
+  slide, slides, slow, slower, slowly, smash, speed, spin, spins, squeeze,
   throw, throws, tilt, toss, tosses, turn, turns, wash, wave, weld, welding, welds
 ]
 
