@@ -131,6 +131,7 @@ def test_summary_report_and_plots(results, tmp_path):
     t = summary["totals"]
     assert (t["correct"], t["refused"], t["failed"], t["wrong"]) == (1, 1, 1, 1)
     assert t["success_rate"] == 0.25
+    assert t["statuses"] == {"failed": 1, "rejected": 1, "succeeded": 2}
     assert summary["failure_reasons"] == {
         "planning": {"planner refused": 1, "wrong final state": 1},
         "execution": {"pick_failed": 1},

@@ -85,8 +85,9 @@ def _outcomes(s: JSON) -> list[str]:
         "the task asked for a plan; failed: the robot ran the plan and reported "
         "failure; **wrong: the run reported success but did not do what was asked**.",
         "",
-        f"**Wrong runs: {t['wrong']}.** Refusals moved nothing: "
-        f"{'yes' if s.get('refusals_moved_nothing') else 'NO'}.",
+        f"**Wrong runs: {t['wrong']}.** Record statuses: "
+        + ", ".join(f"{n} {status}" for status, n in (t.get("statuses") or {}).items())
+        + f". Refusals moved nothing: {'yes' if s.get('refusals_moved_nothing') else 'NO'}.",
     ]
     return lines
 

@@ -84,6 +84,7 @@ def _counts(rows: Sequence[JSON]) -> JSON:
     out: JSON = {"runs": len(rows), "judged": judged}
     out.update({o.value: c[o.value] for o in Outcome})
     out["success_rate"] = round(c[Outcome.CORRECT.value] / judged, 4) if judged else None
+    out["statuses"] = dict(sorted(Counter(str(row["status"]) for row in rows).items()))
     return out
 
 
