@@ -149,3 +149,25 @@ def test_a_job_that_kills_every_worker_is_recorded_not_run_again(conn, runner):
     assert result.record["execution"]["failure_reason"] == "error"
     assert "given to 3 workers that all died" in result.record["message"]
     assert conn.client.xlen(k.jobs) == 0
+
+
+def test_jobs_of_an_abandoned_bench_are_dropped(conn, runner):
+    from langrobot.eval.bench.jobs import PlannerKind, make_jobs
+    from langrobot.eval.bench.queue import BenchWorker, submit_run
+    from langrobot.eval.suite import suite_from_data
+
+    suite = suite_from_data(_one_move_tasks()[:2], "abandoned")
+    jobs = make_jobs(suite, "gone-run", seeds=None, noise_levels=[0.0], planner=PlannerKind.RULES)
+    submit_run(conn, "gone-run", jobs, {})
+    k = BenchKeys(conn.prefix)
+    conn.client.delete(k.coordinator("gone-run"))  # the bench was killed: no heartbeat
+    worker = BenchWorker(conn, runner, name="w")
+    runs_before = runner.runs
+    try:
+        assert worker.run_once(block_ms=0) == 1
+        assert worker.run_once(block_ms=0) == 1
+    finally:
+        worker.close()
+    assert runner.runs == runs_before
+    assert conn.client.xlen(k.jobs) == 0
+    assert conn.client.xlen(k.results("gone-run")) == 0

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import shlex
+import signal
 import sys
 from pathlib import Path
 
@@ -52,6 +53,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
+def _interrupt(signum: int, _frame: object) -> None:
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
 def run(args: argparse.Namespace) -> int:
     from langrobot.eval.bench.coordinator import BenchOptions, run_bench
     from langrobot.eval.bench.runner import LLMOptions
@@ -76,6 +81,7 @@ def run(args: argparse.Namespace) -> int:
     except BusError as exc:
         print(f"langrobot bench: error: {exc}", file=sys.stderr)
         return ExitCode.UNAVAILABLE
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # cancel the run, stop the workers
     try:
         with conn:
             result = run_bench(conn, options)
@@ -85,6 +91,8 @@ def run(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print("langrobot bench: interrupted; the run was cancelled", file=sys.stderr)
         return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     s = result.summary
     t = s["totals"]
     noise = ", ".join(f"{mm_text(n)} mm" for n in options.noise_levels)

@@ -39,6 +39,7 @@ from langrobot.eval.bench.judge import Outcome, judge
 from langrobot.eval.bench.plots import write_plots
 from langrobot.eval.bench.queue import (
     RunStatus,
+    coordinator_beat,
     end_run,
     live_workers,
     read_results,
@@ -238,6 +239,7 @@ def run_bench(
                 file=sys.stderr,
             )
         while len(results) < len(jobs):
+            coordinator_beat(conn, run)
             last_id, got = read_results(conn, run, last_id, block_ms=500)
             for res in got:
                 job = by_key.get(res.key)

@@ -9,6 +9,7 @@ Key layout (``P`` is the connection's prefix, docs/bench.md):
 | ``P bench:results:<run>`` | stream | ``{key, worker, seconds, record}``: one entry per finished job, written once |
 | ``P bench:done:<run>`` | hash | job key -> the worker whose record was kept |
 | ``P bench:worker:<name>`` | string, 5 s TTL, heartbeat | ``{name, host, pid, since, job}`` of a live worker |
+| ``P bench:coordinator:<run>`` | string, 30 s TTL, heartbeat | the bench's pid while it waits for results; gone: the run was abandoned |
 
 A worker takes one entry at a time through the group. Before it reads a new one
 it looks at the group's pending entries: an entry whose consumer is no longer
@@ -54,6 +55,8 @@ MAX_DELIVERIES = 3
 """A job whose workers died this many times is recorded as an error, not run again."""
 CLAIM_MIN_IDLE_MS = 500
 """An orphaned entry is claimed only when idle this long (so one claimer wins)."""
+COORDINATOR_TTL_MS = 30_000
+"""A run whose coordinator has not beaten for this long is over: workers drop its jobs."""
 RUN_TTL_S = 24 * 3600
 """A finished run's keys (results, done, meta) expire after a day."""
 
@@ -87,6 +90,9 @@ class BenchKeys:
 
     def worker(self, name: str) -> str:
         return f"{self.prefix}bench:worker:{name}"
+
+    def coordinator(self, run: str) -> str:
+        return f"{self.prefix}bench:coordinator:{run}"
 
 
 @dataclass(frozen=True)
@@ -126,11 +132,17 @@ def ensure_group(conn: Connection) -> None:
 # --- the coordinator's side -------------------------------------------------------------
 
 
+def coordinator_beat(conn: Connection, run: str) -> None:
+    """The coordinator is alive: renew ``P bench:coordinator:<run>``."""
+    conn.client.set(BenchKeys(conn.prefix).coordinator(run), os.getpid(), px=COORDINATOR_TTL_MS)
+
+
 def submit_run(conn: Connection, run: str, jobs: list[BenchJob], meta: JSON) -> None:
     """Register the run and queue its jobs (one transaction)."""
     ensure_group(conn)
     k = BenchKeys(conn.prefix)
     pipe = conn.client.pipeline(transaction=True)
+    pipe.set(k.coordinator(run), os.getpid(), px=COORDINATOR_TTL_MS)
     pipe.hset(
         k.run(run),
         mapping={
@@ -173,6 +185,7 @@ def end_run(conn: Connection, run: str, status: str = RunStatus.DONE) -> None:
     k = BenchKeys(conn.prefix)
     pipe = conn.client.pipeline(transaction=True)
     pipe.hset(k.run(run), "status", status)
+    pipe.delete(k.coordinator(run))
     for key in (k.run(run), k.results(run), k.done(run)):
         pipe.expire(key, RUN_TTL_S)
     pipe.execute()
@@ -330,6 +343,8 @@ class BenchWorker:
             self._drop(entry_id)
             return
         status = c.hget(k.run(job.run), "status")
+        if status == RunStatus.RUNNING and not c.exists(k.coordinator(job.run)):
+            status = "abandoned (its bench is gone)"
         if status != RunStatus.RUNNING or c.hexists(k.done(job.run), job.key):
             log.info("%s: skipping %s of run %s (%s)", self.name, job.key, job.run, status)
             self._drop(entry_id)
