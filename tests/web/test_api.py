@@ -398,3 +398,17 @@ def test_a_token_is_made_for_any_address_but_loopback():
         first, second = resolve_token(host, None), resolve_token(host, None)
         assert first and len(first) >= 24 and first != second
     assert resolve_token("0.0.0.0", "given") == "given"
+
+
+def test_serve_refuses_a_port_in_use_before_starting_anything(capsys):
+    import socket
+
+    from langrobot.cli.main import main
+
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        assert main(["serve", "--port", str(port)]) == 2
+    err = capsys.readouterr().err
+    assert f"cannot listen on 127.0.0.1:{port}" in err and "--port" in err

@@ -63,6 +63,7 @@ def run(args: argparse.Namespace) -> int:
         CellParts,
         InProcessExecutor,
         InProcessPlanner,
+        check_listen,
         executor_running,
         is_loopback,
         resolve_token,
@@ -73,6 +74,10 @@ def run(args: argparse.Namespace) -> int:
         return ExitCode.USAGE
     if args.frame_hz <= 0:
         print("langrobot serve: error: --frame-hz must be positive", file=sys.stderr)
+        return ExitCode.USAGE
+    problem = check_listen(args.host, args.port)
+    if problem:
+        print(f"langrobot serve: error: {problem} (another dashboard? try --port)", file=sys.stderr)
         return ExitCode.USAGE
     scene = scene_from_args(args)
     record_dir = Path(args.record_dir).resolve() if args.record_dir else None

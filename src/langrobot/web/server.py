@@ -15,6 +15,7 @@ from __future__ import annotations
 import ipaddress
 import logging
 import secrets
+import socket
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -51,9 +52,27 @@ def resolve_token(host: str, token: str | None) -> str | None:
 
 
 def executor_running(conn: Connection) -> dict | None:
-    """The lock value of the executor serving the prefix, or None."""
+    """The lock value of the executor serving the prefix, or None (also when the lock
+    was left by a process of this host that is gone: a new executor takes it over)."""
     value = m.loads(conn.client.get(conn.keys.executor_lock))
-    return value if isinstance(value, dict) else None
+    if not isinstance(value, dict):
+        return None
+    pid = value.get("pid")
+    if value.get("host") == socket.gethostname() and isinstance(pid, int) and not m.pid_alive(pid):
+        return None
+    return value
+
+
+def check_listen(host: str, port: int) -> str | None:
+    """Why ``host:port`` cannot be listened on (in use, no such address), or None."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    with socket.socket(family, socket.SOCK_STREAM) as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            s.bind((host.strip("[]"), port))
+        except OSError as exc:
+            return f"cannot listen on {host}:{port}: {exc.strerror or exc}"
+    return None
 
 
 class InProcessPlanner:
