@@ -252,3 +252,36 @@ def test_garbage_written_to_the_plans_stream_is_rejected_not_fatal(conn, service
     record = client.get_record(conn, "by-hand")
     assert record["status"] == "rejected" and "not valid JSON" in record["message"]
     executor.close()
+
+
+def test_jobs_run_in_submission_order_whatever_their_kind(conn, services):
+    planner, executor = services(conn)
+    first = client.submit(conn, GOOD.format("green", "red"))
+    second = client.submit(conn, GOOD.format("blue", "green"))
+    plan = client.submit_plan(conn, move_plan(("red", "blue")))
+    last = client.submit(conn, GOOD.format("green", "blue"))
+    scenes_planned_on = []
+    while len(client.records(conn)) < 4:
+        if planner.run_once():
+            scenes_planned_on.append(len(client.records(conn)))
+        executor.run_once()
+    assert [r["bus"]["id"] for r in client.records(conn)] == [first, second, plan, last]
+    # each job was planned (or forwarded) only once every job before it had its record
+    assert scenes_planned_on == [0, 1, 2, 3]
+    assert all(r["status"] == "succeeded" for r in client.records(conn))
+    executor.close()
+
+
+def test_closing_the_in_process_bus_does_not_wait_for_a_blocked_read(
+    conn, make_planner, make_executor
+):
+    bus = InProcessBus(conn, make_planner(), make_executor(), block_ms=60_000)
+    wait_until(
+        lambda: any(
+            "b" in (c.get("flags") or "") and c.get("name") == conn.client_name
+            for c in conn.client.client_list()
+        ),
+        what="the planner loop to block in its read",
+    )
+    bus.close(timeout=10)  # without waking it, the loop would sleep on for a minute
+    assert not any(t.is_alive() for t in bus._threads)
