@@ -102,10 +102,11 @@ def run(args: argparse.Namespace) -> int:
                 f"no executor is running for prefix {conn.prefix!r}; "
                 "waiting (start one with `langrobot executor`)"
             )
-        if raw is None and not st.get("planners"):
+        if not st.get("planners"):
             out.warn(
                 f"no planner is running for prefix {conn.prefix!r}; "
-                "waiting (start one with `langrobot planner`)"
+                "waiting (start one with `langrobot planner`"
+                + ("; a queued plan waits its turn in the same queue)" if raw else ")")
             )
         if args.follow:
             for event in client.follow(conn, job_id, after=position, timeout=args.timeout):
