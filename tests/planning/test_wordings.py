@@ -99,3 +99,14 @@ def test_clearing_is_complete_or_refused():
     """ "clear" means the place ends empty: items that leave cubes behind are refused."""
     result = plan("Clear the center: red to the red plate.")
     assert result.refused and "center ends with 0" in result.plan["warning"]
+
+
+def test_n_stacks_of_m():
+    result = plan("Build two stacks of two: greens on the red plate and blues on the blue plate.")
+    assert not result.refused, result.plan
+    fin = result.validation["predicted_final"]
+    assert fin["red plane"] == ["green", "green"] and fin["blue plane"] == ["blue", "blue"]
+    assert plan("Build two stacks of two: greens on the red plate.").refused  # one described
+    assert plan(
+        "Build two stacks of three: greens on the red plate and blues on the blue plate."
+    ).refused

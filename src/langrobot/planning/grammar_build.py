@@ -87,7 +87,7 @@ class BuildRules(NoteRules):
                 size = n
                 self.opt("cubes", "cube")
         if self.take(":"):
-            specs = self.stack_specs()
+            specs = self.stack_specs(size)
             if specs is None:
                 return None
             if count != len(specs):
@@ -141,10 +141,12 @@ class BuildRules(NoteRules):
             return BuildClause([StackSpec(where, order)])
         return None
 
-    def stack_specs(self) -> list[StackSpec] | None:
+    def stack_specs(self, size: int | None = None) -> list[StackSpec] | None:
         specs: list[StackSpec] = []
         while True:
             spec = self.attempt(self.stack_item)
+            if spec is None and size is not None:
+                spec = self.attempt(lambda: self.stack_of_one_color(size))
             if spec is None:
                 return specs or None
             specs.append(spec)
@@ -160,6 +162,20 @@ class BuildRules(NoteRules):
                 break
         self.build_trail()
         return specs
+
+    def stack_of_one_color(self, size: int) -> StackSpec | None:
+        """ "(two stacks of two:) greens on the red plate": ``size`` cubes of one colour."""
+        self.opt("the")
+        tok = self.peek()
+        if tok is None or tok.kind != Kind.COLOR or not tok.text.endswith("s"):
+            return None
+        self.i += 1
+        if not self.take("on", "onto", "in", "at"):
+            return None
+        where = self.place("dst")
+        if where is None or where.kind != PlaceKind.PLATE:
+            return None
+        return StackSpec(where, (tok.value,) * size, size=size)  # type: ignore[arg-type]
 
     def stack_item(self) -> StackSpec | None:
         """ "first stack on red plane with red then green then blue", "one on green plane in order green, blue"."""
