@@ -22,6 +22,7 @@ from PIL import Image
 from web_support import delete_prefix, open_conn
 
 from langrobot.bus import client as bus
+from langrobot.bus.connection import BusConfig, Connection
 from langrobot.pipeline import cell_views, default_executor, default_planner
 from langrobot.web.app import MAX_INSTRUCTION_CHARS, Settings, create_app
 from langrobot.web.server import CellParts, InProcessExecutor, InProcessPlanner
@@ -30,11 +31,20 @@ GOOD = "Pick up green cube and place it on red plane"
 TOKEN = "s3cret-token-for-tests"
 
 
-@pytest.fixture(scope="module")
-def cell_bus(web_redis_dir, tmp_path_factory):
-    """(conn, record_dir): a prefix with an in-process executor recording every run."""
+EXTERNAL_URL = os.environ.get("LANGROBOT_TEST_REDIS_URL")
+
+
+@pytest.fixture(scope="module", params=["embedded", "external"])
+def cell_bus(request, web_redis_dir, tmp_path_factory):
+    """(conn, record_dir): a prefix with an in-process executor recording every run, on the
+    embedded Redis and, when ``LANGROBOT_TEST_REDIS_URL`` is set, on that server too."""
     prefix = f"lrweb:{uuid.uuid4().hex[:10]}:"
-    conn = open_conn(web_redis_dir, prefix)
+    if request.param == "external":
+        if not EXTERNAL_URL:
+            pytest.skip("LANGROBOT_TEST_REDIS_URL is not set")
+        conn = Connection(BusConfig(url=EXTERNAL_URL, prefix=prefix), role="test").open()
+    else:
+        conn = open_conn(web_redis_dir, prefix)
     record_dir = tmp_path_factory.mktemp("recordings")
 
     def make() -> CellParts:
