@@ -110,3 +110,8 @@ def test_n_stacks_of_m():
     assert plan(
         "Build two stacks of three: greens on the red plate and blues on the blue plate."
     ).refused
+
+
+def test_gather_and_collect_are_moves():
+    got = moved(plan("Gather all the red cubes on the storage plate."))
+    assert got and all(c == "red" and dst == "storage area" for c, _, dst in got) and len(got) == 2

@@ -48,13 +48,28 @@ MOVE_VERBS = frozenset(
         "set",
         "stack",
         "restore",
+        "gather",
+        "collect",
     ]
 )
 """Verbs of the move frame: VERB items [from PLACE] [to PLACE]."""
 PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
 """Verbs that pick without placing unless a destination follows."""
 PUT_VERBS = frozenset(
-    {"place", "put", "drop", "set", "stack", "move", "bring", "stage", "return", "transfer"}
+    {
+        "place",
+        "put",
+        "drop",
+        "set",
+        "stack",
+        "move",
+        "bring",
+        "stage",
+        "return",
+        "transfer",
+        "gather",
+        "collect",
+    }
 )
 """Verbs that may put down cubes picked by the previous clause."""
 UNSTACK_VERBS = frozenset({"unstack", "remove", "unload"})

@@ -119,6 +119,8 @@ verbs:
   remove: [removes, removed, removing]
   return: [returns, returned, returning]
   swap: [swaps, swapped, swapping]
+  gather: [gathers, gathered, gathering]
+  collect: [collects, collected, collecting]
   exchange: [exchanges, exchanged, exchanging]
   reverse: [reverses, reversed, reversing, inverse, invert]
   stage: [stages, staged, staging]
