@@ -76,6 +76,25 @@ def load(yaml_text: str):
             ["(A)", "covers every location", "names 2 red; the scene has 2 blue"],
         ),
         ("- {id: A, text: hi, class: 3}", ["(A)", "'class' must be a string"]),
+        # the move history before the instruction must describe the scene
+        ("- {id: A, text: hi, history: {cube: red-1}}", ["(A) history", "a list of moves"]),
+        (
+            "- {id: A, text: hi, history: [{cube: red-9, color: red, from: left, to: center}]}",
+            ["(A) history[0]", "no cube 'red-9'"],
+        ),
+        (
+            "- {id: A, text: hi, history: [{cube: red-1, color: blue, from: left, to: center}]}",
+            ["(A) history[0]", "red-1 is red, not blue"],
+        ),
+        (
+            "- {id: A, text: hi, history: [{cube: red-1, color: red, from: left, to: right}]}",
+            ["(A) history", "leaves red-1 at right", "has it at center"],
+        ),
+        (
+            "- {id: A, text: hi, history: [{cube: red-1, color: red, from: left, to: center,"
+            " when: now}]}",
+            ["(A) history[0]", "unknown ['when']"],
+        ),
     ],
 )
 def test_malformed_suites_fail_naming_the_task(text, words):
@@ -97,3 +116,17 @@ def test_a_task_without_expect_is_only_run():
     assert task.expect is None and task.initial_state().final()["left"] == ["blue"]
     with pytest.raises(SuiteError, match="ids: 'A'"):
         suite.task("B")
+
+
+def test_a_history_is_kept_oldest_first_with_its_jobs():
+    suite = load(
+        "- id: A\n  text: Undo that.\n  scene: {cubes: {storage area: [red], center: [red]}}\n"
+        "  history:\n"
+        "    - {cube: red-1, color: red, from: center, to: left, job: a}\n"
+        "    - {cube: red-1, color: red, from: left, to: storage area, job: b}\n"
+    )
+    assert suite.task("A").history == (
+        {"cube": "red-1", "color": "red", "from": "center", "to": "left", "job": "a"},
+        {"cube": "red-1", "color": "red", "from": "left", "to": "storage area", "job": "b"},
+    )
+    assert load("- {id: B, text: hi}").task("B").history == ()

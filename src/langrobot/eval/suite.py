@@ -26,15 +26,15 @@ import yaml
 
 from langrobot.errors import LangrobotError, choices
 from langrobot.eval.expect import Expectation, SuiteError, parse_expectation, selectors_of
-from langrobot.world.locations import Color, Plate, Zone
+from langrobot.world.locations import Color, Location, Plate, Zone, parse_color, parse_location
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
 from langrobot.world.state import WorldState
 
 SUITES_DIR = Path(__file__).with_name("suites")
 """Where the shipped suites live."""
-BUILTIN_SUITES = ("thesis", "paraphrases", "refusals", "generalisation_a")
+BUILTIN_SUITES = ("thesis", "paraphrases", "refusals", "generalisation_a", "corpus")
 """Names accepted by :func:`load_suite` instead of a path."""
-TASK_KEYS = ("id", "text", "class", "scene", "note", "expect")
+TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "expect")
 """The keys a task may have."""
 
 
@@ -54,6 +54,10 @@ class SuiteTask:
     """What the outcome must satisfy; None means the task is only run, not judged."""
     note: str | None = None
     """Why the expectation reads the text the way it does, where the text is ambiguous."""
+    history: tuple[dict[str, str], ...] = ()
+    """The cell's move history before the instruction (oldest first; ``{cube, color, from,
+    to, job}`` per move), for instructions that refer to earlier ones ("undo that"); the
+    scene is the cell as those moves left it. Give it to the planner as ``history``."""
 
     def initial_state(self) -> WorldState:
         """The world state the task starts in."""
@@ -117,6 +121,60 @@ def _check_against_scene(expect: Expectation, scene: SceneSpec, where: str) -> N
             )
 
 
+HISTORY_KEYS = ("cube", "color", "from", "to", "job")
+"""The keys of one history move (``job`` optional)."""
+
+
+def _history(value: Any, scene: SceneSpec, where: str) -> tuple[dict[str, str], ...]:
+    """Validate a task's ``history``: real moves that end where the scene has the cubes."""
+    if not isinstance(value, list):
+        raise SuiteError(f"{where}: a list of moves {{cube, color, from, to, job}}, oldest first")
+    specs = {spec.id: spec for spec in scene.cube_specs()}
+    out: list[dict[str, str]] = []
+    last: dict[str, Location] = {}
+    for i, entry in enumerate(value):
+        here = f"{where}[{i}]"
+        if not isinstance(entry, Mapping):
+            raise SuiteError(f"{here}: a move is a mapping with keys {choices(HISTORY_KEYS)}")
+        unknown = sorted(set(map(str, entry)) - set(HISTORY_KEYS))
+        missing = [k for k in HISTORY_KEYS[:4] if k not in entry]
+        if unknown or missing:
+            raise SuiteError(
+                f"{here}: keys {choices(HISTORY_KEYS)} ('job' optional); "
+                f"unknown {unknown}, missing {missing}"
+            )
+        cube = str(entry["cube"])
+        if cube not in specs:
+            raise SuiteError(
+                f"{here}: the scene has no cube {cube!r}; cubes: {choices(sorted(specs))}"
+            )
+        try:
+            color = parse_color(str(entry["color"]))
+            src, dst = parse_location(str(entry["from"])), parse_location(str(entry["to"]))
+        except LangrobotError as exc:
+            raise SuiteError(f"{here}: {exc}") from None
+        if color != specs[cube].color:
+            raise SuiteError(f"{here}: {cube} is {specs[cube].color.value}, not {color.value}")
+        if src == dst:
+            raise SuiteError(f"{here}: a move ends somewhere other than where it started")
+        if cube in last and last[cube] != src:
+            raise SuiteError(
+                f"{here}: {cube} was last moved to {last[cube].value}, not {src.value}"
+            )
+        last[cube] = dst
+        move = {"cube": cube, "color": color.value, "from": src.value, "to": dst.value}
+        if entry.get("job") is not None:
+            move["job"] = str(entry["job"])
+        out.append(move)
+    for cube, loc in last.items():
+        if specs[cube].location != loc:
+            raise SuiteError(
+                f"{where}: the history leaves {cube} at {loc.value}, but the scene has it at "
+                f"{specs[cube].location.value} (the scene is the cell after the history)"
+            )
+    return tuple(out)
+
+
 def _counts(counter: Counter[Color]) -> str:
     return ", ".join(f"{n} {c.value}" for c, n in sorted(counter.items())) or "no cubes"
 
@@ -149,7 +207,8 @@ def _task(data: Any, where: str) -> SuiteTask:
     if "expect" in data:
         expect = parse_expectation(data["expect"], f"{where} expect")
         _check_against_scene(expect, scene, f"{where} expect")
-    return SuiteTask(str(task_id), " ".join(text.split()), klass, scene, expect, note)
+    history = _history(data["history"], scene, f"{where} history") if "history" in data else ()
+    return SuiteTask(str(task_id), " ".join(text.split()), klass, scene, expect, note, history)
 
 
 def suite_from_data(data: Any, name: str, path: Path | None = None) -> Suite:
