@@ -1,150 +1,127 @@
 # Corpus tasks the offline planner does not pass yet (tests/planning/test_suite_corpus.py
-# runs them as strict xfails). Remove a line when the task passes. WRONG marks a wrong
-# execution (a plan the checker rejects): the worst outcome, to be fixed first.
-# Generated from the planner's outcome at the time the entry was added; keep reasons short.
-C002: "refused: the word 'mind' is not in the planner's vocabulary; did you mean 'and' or 'bin' or 'bins'?"
-C007: "refused: could not understand the instruction from 'is it possible to put the' on (no rule of the offline grammar accounts for these words)"
-C008: "refused: the word 'i' is not in the planner's vocabulary"
-C010: "refused: the word 'me' is not in the planner's vocabulary"
-C017: "refused: could not understand the instruction from 'than you .' on (no rule of the offline grammar accounts for these words) (read 'thank' as 'than')"
-C018: "refused: the word 'hey' is not in the planner's vocabulary; did you mean 'her' or 'they'?"
-C020: "refused: could not understand the instruction from 'other on the blue plate .' on (no rule of the offline grammar accounts for these words)"
-C040: "refused: could not understand the instruction from 'build a tower of the red' on (no rule of the offline grammar accounts for these words; it got as far as 'th"
-C042: "refused: could not understand the instruction from 'make a tower on the red' on (no rule of the offline grammar accounts for these words; it got as far as 'a')"
-C044: "refused: could not understand the instruction from 'build a tower of three blocks' on (no rule of the offline grammar accounts for these words; it got as far a"
-C047: "refused: could not understand the instruction from 'take apart the tower on the' on (no rule of the offline grammar accounts for these words; it got as far as "
-C048: "refused: could not understand the instruction from 'build a red tower on the' on (no rule of the offline grammar accounts for these words; it got as far as 'to"
-C049: "refused: could not understand the instruction from 'build a green tower on the' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C050: "refused: could not understand the instruction from 'in the center .' on (no rule of the offline grammar accounts for these words)"
-C054: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C055: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C057: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C058: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C059: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C060: "refused: could not understand the instruction from 'not the blues .' on (no rule of the offline grammar accounts for these words)"
-C061: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C062: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C063: "refused: could not understand the instruction from 'sort the cubes : greens first' on (no rule of the offline grammar accounts for these words; it got as far a"
-C064: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C065: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C067: "refused: could not understand the instruction from 'on top of the reds on' on (no rule of the offline grammar accounts for these words)"
-C068: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C069: "refused: could not understand the instruction from 'build a stack on the blue' on (no rule of the offline grammar accounts for these words; it got as far as 't"
-C070: "refused: a 3-cube stack cannot have the 2 colours green, blue"
-C073: "refused: could not understand the instruction from 'from the bottom up , build' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C074: "refused: could not understand the instruction from 'on top of red on the' on (no rule of the offline grammar accounts for these words; a close wording it under"
-C075: "refused: could not understand the instruction from 'on the red plate , put' on (no rule of the offline grammar accounts for these words)"
-C076: "refused: could not understand the instruction from 'on top of the reds on' on (no rule of the offline grammar accounts for these words)"
-C079: "refused: could not understand the instruction from 'build a stack on the storage' on (no rule of the offline grammar accounts for these words; it got as far as"
-C081: "refused: could not understand the instruction from 'build a stack on the red' on (no rule of the offline grammar accounts for these words; it got as far as 'th"
-C082: "refused: could not understand the instruction from 'bottom first .' on (no rule of the offline grammar accounts for these words; it got as far as 'first')"
-C083: "refused: could not understand the instruction from 'build a tower on the green' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C084: "refused: could not understand the instruction from 'with a blue cube on top' on (no rule of the offline grammar accounts for these words)"
-C085: "refused: step 1 (stack on green plane): the order ['red', 'blue'] needs 1 blue cube(s) from surface, but only 0 are there (exposed blue cubes: top of blue plan"
-C086: "refused: the word 'above' is not in the planner's vocabulary; did you mean 'alone' or 'move'?"
-C087: "refused: could not understand the instruction from 'on red on the green plate' on (no rule of the offline grammar accounts for these words)"
-C088: "refused: could not understand the instruction from 'from the bottom up .' on (no rule of the offline grammar accounts for these words)"
-C089: "refused: could not understand the instruction from 'make a stack on the blue' on (no rule of the offline grammar accounts for these words; it got as far as 'th"
-C090: "refused: could not understand the instruction from 'on the red plate , stack' on (no rule of the offline grammar accounts for these words)"
-C092: "refused: could not understand the instruction from 'build a stack on the red' on (no rule of the offline grammar accounts for these words; it got as far as 'fr"
-C093: "WRONG: a plural colour noun ('the reds', 'the blues') is read as one cube"
-C094: "refused: could not understand the instruction from 'sort the cubes : first the' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C095: "refused: could not understand the instruction from 'two stops : first , move' on (no rule of the offline grammar accounts for these words; it got as far as 'st"
-C097: "refused: the word 'rounds' is not in the planner's vocabulary; did you mean 'counts'?"
-C098: "refused: could not understand the instruction from 'in this order : first the' on (no rule of the offline grammar accounts for these words)"
-C099: "refused: could not understand the instruction from 'build a stack on the green' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C100: "refused: could not understand the instruction from 'sort everything : first the red' on (no rule of the offline grammar accounts for these words; it got as far"
-C101: "refused: the word 'should' is not in the planner's vocabulary; did you mean 'could' or 'hold' or 'would'?"
-C102: "refused: could not understand the instruction from 'sort : first the storage area' on (no rule of the offline grammar accounts for these words; it got as far a"
-C103: "refused: could not understand the instruction from 'clear the center : first the' on (no rule of the offline grammar accounts for these words)"
-C104: "refused: could not understand the instruction from 'make two towers : first a' on (no rule of the offline grammar accounts for these words; it got as far as 'a"
-C105: "refused: could not understand the instruction from 'tower : first the blue cube' on (no rule of the offline grammar accounts for these words)"
-C106: "refused: could not understand the instruction from 'one at a time .' on (no rule of the offline grammar accounts for these words; a close wording it understand"
-C107: "refused: could not understand the instruction from 'one by one , put the' on (no rule of the offline grammar accounts for these words; it got as far as 'by')"
-C108: "refused: could not understand the instruction from 'in any order .' on (no rule of the offline grammar accounts for these words)"
-C109: "refused: could not understand the instruction from 'in any order .' on (no rule of the offline grammar accounts for these words; it got as far as 'any')"
-C111: "refused: could not understand the instruction from 'in any order .' on (no rule of the offline grammar accounts for these words; a close wording it understands"
-C112: "refused: could not understand the instruction from 'one at a time and put' on (no rule of the offline grammar accounts for these words)"
-C113: "refused: the word 'like' is not in the planner's vocabulary; did you mean 'five' or 'hide' or 'lift'?"
-C115: "refused: could not understand the instruction from 'one at a time , move' on (no rule of the offline grammar accounts for these words; it got as far as 'at')"
-C116: "refused: could not understand the instruction from 'in any order .' on (no rule of the offline grammar accounts for these words; it got as far as 'any')"
-C117: "refused: could not understand the instruction from 'the rest in any order .' on (no rule of the offline grammar accounts for these words; it got as far as 'in'"
-C119: "refused: could not understand the instruction from 'not the red cubes .' on (no rule of the offline grammar accounts for these words)"
-C120: "refused: could not understand the instruction from 'except the blue ones .' on (no rule of the offline grammar accounts for these words)"
-C121: "refused: keeping 'one red cube' where it is, and not the other red cubes, is not supported: name the cubes to keep by colour, zone or plate"
-C123: "refused: could not understand the instruction from 'except the red ones .' on (no rule of the offline grammar accounts for these words)"
-C125: "refused: could not understand the instruction from 'keep one in the center .' on (no rule of the offline grammar accounts for these words)"
-C127: "refused: could not understand the instruction from 'all cubes except the ones on' on (no rule of the offline grammar accounts for these words)"
-C128: "refused: could not understand the instruction from 'except the cubes in storage .' on (no rule of the offline grammar accounts for these words)"
-C129: "refused: could not understand the instruction from 'in the right zone .' on (no rule of the offline grammar accounts for these words; a close wording it unders"
-C130: "refused: could not understand the instruction from 'apart from the red ones .' on (no rule of the offline grammar accounts for these words)"
-C131: "refused: could not understand the instruction from 'all but the blue cubes .' on (no rule of the offline grammar accounts for these words)"
-C132: "refused: keeping 'two green cubes' where it is, and not the other green cubes, is not supported: name the cubes to keep by colour, zone or plate"
-C133: "refused: could not understand the instruction from 'except the blue cube in the' on (no rule of the offline grammar accounts for these words)"
-C136: "refused: could not understand the instruction from 'except for the blue cubes ,' on (no rule of the offline grammar accounts for these words)"
-C138: "refused: could not understand the instruction from 'clear the center : reds to' on (no rule of the offline grammar accounts for these words)"
-C139: "refused: could not understand the instruction from 'empty the right zone , putting' on (no rule of the offline grammar accounts for these words)"
-C140: "refused: could not understand the instruction from 'clear the center zone : the' on (no rule of the offline grammar accounts for these words)"
-C141: "refused: could not understand the instruction from ': the red cube to the' on (no rule of the offline grammar accounts for these words)"
-C142: "refused: could not understand the instruction from ': blue to the blue plate' on (no rule of the offline grammar accounts for these words)"
-C143: "refused: could not understand the instruction from 'clear the left zone : red' on (no rule of the offline grammar accounts for these words)"
-C144: "refused: could not understand the instruction from 'empty the center onto the plates' on (no rule of the offline grammar accounts for these words; it got as fa"
-C146: "refused: could not understand the instruction from ': green to the green plate' on (no rule of the offline grammar accounts for these words)"
-C147: "refused: could not understand the instruction from 'clear every zone : put the' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C148: "refused: could not understand the instruction from 'clear the center , ending the' on (no rule of the offline grammar accounts for these words; it got as far a"
-C149: "refused: could not understand the instruction from 'clear the center zone onto the' on (no rule of the offline grammar accounts for these words; it got as far "
-C150: "refused: could not understand the instruction from 'clear the right zone : the' on (no rule of the offline grammar accounts for these words)"
-C151: "refused: could not understand the instruction from 'clear the center : green cube' on (no rule of the offline grammar accounts for these words)"
-C152: "refused: could not understand the instruction from 'putting its cubes on the table' on (no rule of the offline grammar accounts for these words)"
-C153: "refused: 'swap' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov"
-C154: "refused: 'swap' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov"
-C155: "refused: 'swap' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov"
-C156: "refused: the word 'exchange' is not in the planner's vocabulary; did you mean 'unchanged'?"
-C157: "refused: could not understand the instruction from 'reverse the stack on the storage' on (no rule of the offline grammar accounts for these words)"
-C158: "refused: the word 'plate's' is not in the planner's vocabulary; did you mean 'plates'?"
-C159: "refused: could not understand the instruction from 'reverse it .' on (no rule of the offline grammar accounts for these words)"
-C160: "refused: could not understand the instruction from 'move the while storage stack to' on (no rule of the offline grammar accounts for these words; it got as far"
-C161: "refused: the word 'reversing' is not in the planner's vocabulary; did you mean 'returning' or 'reverse' or 'reversed'?"
-C162: "refused: the word 'plate's' is not in the planner's vocabulary; did you mean 'plates'?"
-C163: "refused: the word 'upside' is not in the planner's vocabulary; did you mean 'side'?"
-C164: "refused: could not understand the instruction from 'transfer the storage tower to the' on (no rule of the offline grammar accounts for these words; it got as f"
-C165: "refused: the word 'layout' is not in the planner's vocabulary"
-C166: "refused: the word 'way' is not in the planner's vocabulary; did you mean 'away' or 'was'?"
-C167: "refused: the word 'original' is not in the planner's vocabulary"
-C168: "refused: could not understand the instruction from 'where it was .' on (no rule of the offline grammar accounts for these words)"
-C173: "refused: 'swap' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov"
-C174: "refused: could not understand the instruction from 'reverse the storage stack .' on (no rule of the offline grammar accounts for these words)"
-C175: "refused: could not understand the instruction from 'that was next to it on' on (no rule of the offline grammar accounts for these words)"
-C180: "refused: could not understand the instruction from 'too .' on (no rule of the offline grammar accounts for these words)"
-C183: "refused: the word 'beside' is not in the planner's vocabulary; did you mean 'side'?"
-C184: "refused: step 2 (move to blue plane): needs 1 blue cube from stacks not already there, but 0 match (none); exposed cubes: red at center, green at center, green"
-C188: "refused: the word 'standing' is not in the planner's vocabulary; did you mean 'stacking' or 'staging' or 'starting'?"
-C190: "refused: could not understand the instruction from 'on top of that red cube' on (no rule of the offline grammar accounts for these words)"
-C193: "refused: could not understand the instruction from 'to the red plate .' on (no rule of the offline grammar accounts for these words)"
-C201: "refused: could not understand the instruction from 'where it came from .' on (no rule of the offline grammar accounts for these words)"
-C207: "refused: could not understand the instruction from 'moved on the green plate .' on (no rule of the offline grammar accounts for these words)"
-C210: "refused: could not understand the instruction from 'build two stacks of two cubes' on (no rule of the offline grammar accounts for these words; it got as far a"
-C211: "refused: could not understand the instruction from 'of two , one on each' on (no rule of the offline grammar accounts for these words)"
-C212: "refused: could not understand the instruction from 'build 2 stacks of 3 cubes' on (no rule of the offline grammar accounts for these words)"
-C213: "refused: could not understand the instruction from 'of two cubes on the red' on (no rule of the offline grammar accounts for these words)"
-C214: "refused: could not understand the instruction from 'make two towers of three blocks' on (no rule of the offline grammar accounts for these words; it got as far"
-C215: "refused: could not understand the instruction from 'of two : reds on the' on (no rule of the offline grammar accounts for these words)"
-C216: "refused: could not understand the instruction from 'make one stack of three on' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C217: "refused: could not understand the instruction from 'of 2 cubes each , one' on (no rule of the offline grammar accounts for these words)"
-C218: "refused: could not understand the instruction from 'build two stacks of two on' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C219: "refused: could not understand the instruction from 'make two stacks of 3 :' on (no rule of the offline grammar accounts for these words; it got as far as 'gree"
-C220: "refused: could not understand the instruction from 'build two stacks of three on' on (no rule of the offline grammar accounts for these words)"
-C221: "refused: could not understand the instruction from 'build one stack of four on' on (no rule of the offline grammar accounts for these words)"
-C222: "refused: could not understand the instruction from 'without moving the green cubes ,' on (no rule of the offline grammar accounts for these words)"
-C224: "refused: could not understand the instruction from 'keep the right zone as it' on (no rule of the offline grammar accounts for these words; it got as far as 'a"
-C225: "refused: could not understand the instruction from 'else in storage .' on (no rule of the offline grammar accounts for these words)"
-C226: "refused: could not understand the instruction from 'leave the cubes in the left' on (no rule of the offline grammar accounts for these words; it got as far as "
-C227: "refused: could not understand the instruction from 'leave the one in the right' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C229: "refused: the word 'must' is not in the planner's vocabulary; did you mean 'just' or 'most'?"
-C245: "refused: 'red plane and green plane and blue plane' is not a place a cube can be put"
-C246: "refused: could not understand the instruction from 'of the table .' on (no rule of the offline grammar accounts for these words)"
-C248: "refused: the instruction does not say where 'a red cube in the bottom zone' should go"
-C249: "refused: 'the green one' is ambiguous: the scene has 2 such cubes; say which one (by zone or stack) or say 'one'"
-C254: "refused: could not understand the instruction from 'the ones from the center .' on (no rule of the offline grammar accounts for these words; it got as far as '"
-C257: "refused: the word 'plate's' is not in the planner's vocabulary; did you mean 'plates'?"
-X043: "WRONG: 'the other cube' with no antecedent is read as every cube not moved yet"
+# runs them as strict xfails). Remove a line when the task passes (scripts/corpus_not_yet.py
+# rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
+# outcome, to be fixed first.
+C002: 'refused: the word ''mind'' is not in the planner''s vocabulary; did you mean ''and'' or ''bin'' or ''bins''?'
+C007: 'refused: could not understand the instruction from ''is it possible to put the'' on (no rule of the offline grammar accounts for these words)'
+C008: 'refused: the word ''i'' is not in the planner''s vocabulary'
+C010: 'refused: the word ''me'' is not in the planner''s vocabulary'
+C017: 'refused: could not understand the instruction from ''than you .'' on (no rule of the offline grammar accounts for these words) (read ''thank'' as ''than'')'
+C018: 'refused: the word ''hey'' is not in the planner''s vocabulary; did you mean ''her'' or ''they''?'
+C020: 'refused: could not understand the instruction from ''other on the blue plate .'' on (no rule of the offline grammar accounts for these words)'
+C040: 'refused: could not understand the instruction from ''build a tower of the red'' on (no rule of the offline grammar accounts for these words; it got as far as ''th'
+C042: 'refused: could not understand the instruction from ''make a tower on the red'' on (no rule of the offline grammar accounts for these words; it got as far as ''a'')'
+C044: 'refused: could not understand the instruction from ''build a tower of three blocks'' on (no rule of the offline grammar accounts for these words; it got as far a'
+C047: 'refused: could not understand the instruction from ''take apart the tower on the'' on (no rule of the offline grammar accounts for these words; it got as far as '
+C048: 'refused: could not understand the instruction from ''build a red tower on the'' on (no rule of the offline grammar accounts for these words; it got as far as ''to'
+C049: 'refused: could not understand the instruction from ''build a green tower on the'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C050: 'refused: could not understand the instruction from ''in the center .'' on (no rule of the offline grammar accounts for these words)'
+C067: 'refused: could not understand the instruction from ''on top of the reds on'' on (no rule of the offline grammar accounts for these words)'
+C069: 'refused: could not understand the instruction from ''build a stack on the blue'' on (no rule of the offline grammar accounts for these words; it got as far as ''t'
+C070: 'refused: a 3-cube stack cannot have the 2 colours green, blue'
+C073: 'refused: could not understand the instruction from ''from the bottom up , build'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C074: 'refused: could not understand the instruction from ''on top of red on the'' on (no rule of the offline grammar accounts for these words; a close wording it under'
+C075: 'refused: could not understand the instruction from ''on the red plate , put'' on (no rule of the offline grammar accounts for these words)'
+C076: 'refused: could not understand the instruction from ''on top of the reds on'' on (no rule of the offline grammar accounts for these words)'
+C079: 'refused: could not understand the instruction from ''build a stack on the storage'' on (no rule of the offline grammar accounts for these words; it got as far as'
+C081: 'refused: could not understand the instruction from ''build a stack on the red'' on (no rule of the offline grammar accounts for these words; it got as far as ''th'
+C082: 'refused: could not understand the instruction from ''bottom first .'' on (no rule of the offline grammar accounts for these words; it got as far as ''first'')'
+C083: 'refused: could not understand the instruction from ''build a tower on the green'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C084: 'refused: could not understand the instruction from ''with a blue cube on top'' on (no rule of the offline grammar accounts for these words)'
+C085: 'refused: step 1 (stack on green plane): the order [''red'', ''blue''] needs 1 blue cube(s) from surface, but only 0 are there (exposed blue cubes: top of blue plan'
+C086: 'refused: the word ''above'' is not in the planner''s vocabulary; did you mean ''alone'' or ''move''?'
+C087: 'refused: could not understand the instruction from ''on red on the green plate'' on (no rule of the offline grammar accounts for these words)'
+C088: 'refused: could not understand the instruction from ''from the bottom up .'' on (no rule of the offline grammar accounts for these words)'
+C089: 'refused: could not understand the instruction from ''make a stack on the blue'' on (no rule of the offline grammar accounts for these words; it got as far as ''th'
+C090: 'refused: could not understand the instruction from ''on the red plate , stack'' on (no rule of the offline grammar accounts for these words)'
+C092: 'refused: could not understand the instruction from ''build a stack on the red'' on (no rule of the offline grammar accounts for these words; it got as far as ''fr'
+C093: "WRONG: 'a stack of blues' takes one blue cube, not both"
+C094: 'refused: could not understand the instruction from ''sort the cubes : first the'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C095: 'refused: could not understand the instruction from ''two stops : first , move'' on (no rule of the offline grammar accounts for these words; it got as far as ''st'
+C097: 'refused: the word ''rounds'' is not in the planner''s vocabulary; did you mean ''counts''?'
+C098: 'refused: could not understand the instruction from ''in this order : first the'' on (no rule of the offline grammar accounts for these words)'
+C099: 'refused: could not understand the instruction from ''build a stack on the green'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C100: 'refused: could not understand the instruction from ''sort everything : first the red'' on (no rule of the offline grammar accounts for these words; it got as far'
+C101: 'refused: the word ''should'' is not in the planner''s vocabulary; did you mean ''could'' or ''hold'' or ''would''?'
+C102: 'refused: could not understand the instruction from ''sort : first the storage area'' on (no rule of the offline grammar accounts for these words; it got as far a'
+C103: 'refused: could not understand the instruction from ''clear the center : first the'' on (no rule of the offline grammar accounts for these words)'
+C104: 'refused: could not understand the instruction from ''make two towers : first a'' on (no rule of the offline grammar accounts for these words; it got as far as ''a'
+C105: 'refused: could not understand the instruction from ''tower : first the blue cube'' on (no rule of the offline grammar accounts for these words)'
+C107: 'refused: could not understand the instruction from ''one by one , put the'' on (no rule of the offline grammar accounts for these words; it got as far as ''by'')'
+C108: 'refused: could not understand the instruction from ''in any order .'' on (no rule of the offline grammar accounts for these words)'
+C111: 'refused: could not understand the instruction from ''in any order .'' on (no rule of the offline grammar accounts for these words; a close wording it understands'
+C113: 'refused: the word ''like'' is not in the planner''s vocabulary; did you mean ''five'' or ''hide'' or ''lift''?'
+C115: 'refused: could not understand the instruction from ''one at a time , move'' on (no rule of the offline grammar accounts for these words; it got as far as ''at'')'
+C117: 'refused: could not understand the instruction from ''the rest in any order .'' on (no rule of the offline grammar accounts for these words; it got as far as ''in'''
+C120: 'refused: could not understand the instruction from ''except the blue ones .'' on (no rule of the offline grammar accounts for these words)'
+C121: 'refused: keeping ''one red cube'' where it is, and not the other red cubes, is not supported: name the cubes to keep by colour, zone or plate'
+C123: 'refused: could not understand the instruction from ''except the red ones .'' on (no rule of the offline grammar accounts for these words)'
+C125: 'refused: could not understand the instruction from ''keep one in the center .'' on (no rule of the offline grammar accounts for these words)'
+C127: 'refused: could not understand the instruction from ''all cubes except the ones on'' on (no rule of the offline grammar accounts for these words)'
+C128: 'refused: could not understand the instruction from ''except the cubes in storage .'' on (no rule of the offline grammar accounts for these words)'
+C129: 'refused: could not understand the instruction from ''in the right zone .'' on (no rule of the offline grammar accounts for these words; a close wording it unders'
+C130: 'refused: could not understand the instruction from ''apart from the red ones .'' on (no rule of the offline grammar accounts for these words)'
+C131: 'refused: could not understand the instruction from ''all but the blue cubes .'' on (no rule of the offline grammar accounts for these words)'
+C132: 'refused: keeping ''two green cubes'' where it is, and not the other green cubes, is not supported: name the cubes to keep by colour, zone or plate'
+C133: 'refused: could not understand the instruction from ''except the blue cube in the'' on (no rule of the offline grammar accounts for these words)'
+C136: 'refused: could not understand the instruction from ''except for the blue cubes ,'' on (no rule of the offline grammar accounts for these words)'
+C139: 'refused: could not understand the instruction from ''empty the right zone , putting'' on (no rule of the offline grammar accounts for these words)'
+C140: 'refused: could not understand the instruction from ''clear the center zone : the'' on (no rule of the offline grammar accounts for these words)'
+C144: 'refused: could not understand the instruction from ''empty the center onto the plates'' on (no rule of the offline grammar accounts for these words; it got as fa'
+C147: 'refused: could not understand the instruction from ''clear every zone : put the'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C148: 'refused: could not understand the instruction from ''clear the center , ending the'' on (no rule of the offline grammar accounts for these words; it got as far a'
+C149: 'refused: could not understand the instruction from ''clear the center zone onto the'' on (no rule of the offline grammar accounts for these words; it got as far '
+C150: 'refused: could not understand the instruction from ''clear the right zone : the'' on (no rule of the offline grammar accounts for these words)'
+C152: 'refused: could not understand the instruction from ''putting its cubes on the table'' on (no rule of the offline grammar accounts for these words)'
+C153: 'refused: ''swap'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
+C154: 'refused: ''swap'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
+C155: 'refused: ''swap'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
+C156: 'refused: the word ''exchange'' is not in the planner''s vocabulary; did you mean ''unchanged''?'
+C157: 'refused: could not understand the instruction from ''reverse the stack on the storage'' on (no rule of the offline grammar accounts for these words)'
+C158: 'refused: the word ''plate''s'' is not in the planner''s vocabulary; did you mean ''plates''?'
+C159: 'refused: could not understand the instruction from ''reverse it .'' on (no rule of the offline grammar accounts for these words)'
+C160: 'refused: could not understand the instruction from ''move the while storage stack to'' on (no rule of the offline grammar accounts for these words; it got as far'
+C161: 'refused: the word ''reversing'' is not in the planner''s vocabulary; did you mean ''returning'' or ''reverse'' or ''reversed''?'
+C162: 'refused: the word ''plate''s'' is not in the planner''s vocabulary; did you mean ''plates''?'
+C163: 'refused: the word ''upside'' is not in the planner''s vocabulary; did you mean ''side''?'
+C164: 'refused: could not understand the instruction from ''transfer the storage tower to the'' on (no rule of the offline grammar accounts for these words; it got as f'
+C165: 'refused: the word ''layout'' is not in the planner''s vocabulary'
+C166: 'refused: the word ''way'' is not in the planner''s vocabulary; did you mean ''away'' or ''was''?'
+C167: 'refused: the word ''original'' is not in the planner''s vocabulary'
+C168: 'refused: could not understand the instruction from ''where it was .'' on (no rule of the offline grammar accounts for these words)'
+C173: 'refused: ''swap'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
+C174: 'refused: could not understand the instruction from ''reverse the storage stack .'' on (no rule of the offline grammar accounts for these words)'
+C175: 'refused: could not understand the instruction from ''that was next to it on'' on (no rule of the offline grammar accounts for these words)'
+C180: 'refused: could not understand the instruction from ''too .'' on (no rule of the offline grammar accounts for these words)'
+C183: 'refused: the word ''beside'' is not in the planner''s vocabulary; did you mean ''side''?'
+C184: 'refused: step 2 (move to blue plane): needs 1 blue cube from stacks not already there, but 0 match (none); exposed cubes: red at center, green at center, green'
+C188: 'refused: the word ''standing'' is not in the planner''s vocabulary; did you mean ''stacking'' or ''staging'' or ''starting''?'
+C190: 'refused: could not understand the instruction from ''on top of that red cube'' on (no rule of the offline grammar accounts for these words)'
+C193: 'refused: could not understand the instruction from ''to the red plate .'' on (no rule of the offline grammar accounts for these words)'
+C201: 'refused: could not understand the instruction from ''where it came from .'' on (no rule of the offline grammar accounts for these words)'
+C207: 'refused: could not understand the instruction from ''moved on the green plate .'' on (no rule of the offline grammar accounts for these words)'
+C210: 'refused: could not understand the instruction from ''build two stacks of two cubes'' on (no rule of the offline grammar accounts for these words; it got as far a'
+C211: 'refused: could not understand the instruction from ''of two , one on each'' on (no rule of the offline grammar accounts for these words)'
+C212: 'refused: could not understand the instruction from ''build 2 stacks of 3 cubes'' on (no rule of the offline grammar accounts for these words)'
+C213: 'refused: could not understand the instruction from ''of two cubes on the red'' on (no rule of the offline grammar accounts for these words)'
+C214: 'refused: could not understand the instruction from ''make two towers of three blocks'' on (no rule of the offline grammar accounts for these words; it got as far'
+C215: 'refused: could not understand the instruction from ''of two : reds on the'' on (no rule of the offline grammar accounts for these words)'
+C216: 'refused: could not understand the instruction from ''make one stack of three on'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C217: 'refused: could not understand the instruction from ''of 2 cubes each , one'' on (no rule of the offline grammar accounts for these words)'
+C218: 'refused: could not understand the instruction from ''build two stacks of two on'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C219: 'refused: could not understand the instruction from ''make two stacks of 3 :'' on (no rule of the offline grammar accounts for these words; it got as far as ''gree'
+C220: 'refused: could not understand the instruction from ''build two stacks of three on'' on (no rule of the offline grammar accounts for these words)'
+C221: 'refused: could not understand the instruction from ''build one stack of four on'' on (no rule of the offline grammar accounts for these words)'
+C222: 'refused: could not understand the instruction from ''without moving the green cubes ,'' on (no rule of the offline grammar accounts for these words)'
+C224: 'refused: could not understand the instruction from ''keep the right zone as it'' on (no rule of the offline grammar accounts for these words; it got as far as ''a'
+C225: 'refused: could not understand the instruction from ''else in storage .'' on (no rule of the offline grammar accounts for these words)'
+C226: 'refused: could not understand the instruction from ''leave the cubes in the left'' on (no rule of the offline grammar accounts for these words; it got as far as '
+C227: 'refused: could not understand the instruction from ''leave the one in the right'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C229: 'refused: the word ''must'' is not in the planner''s vocabulary; did you mean ''just'' or ''most''?'
+C245: 'refused: ''red plane and green plane and blue plane'' is not a place a cube can be put'
+C246: 'refused: could not understand the instruction from ''of the table .'' on (no rule of the offline grammar accounts for these words)'
+C248: 'refused: the instruction does not say where ''a red cube in the bottom zone'' should go'
+C249: 'refused: ''the green one'' is ambiguous: the scene has 2 such cubes; say which one (by zone or stack) or say ''one'''
+C254: 'refused: could not understand the instruction from ''the ones from the center .'' on (no rule of the offline grammar accounts for these words; it got as far as '''
+C257: 'refused: the word ''plate''s'' is not in the planner''s vocabulary; did you mean ''plates''?'
+X043: 'WRONG: ''the other cube'' with no antecedent is read as every cube not moved yet'
