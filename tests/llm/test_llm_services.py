@@ -136,15 +136,21 @@ def test_plan_with_the_llm_reports_tokens_and_host_never_the_key(llm_env, capsys
         "host": f"127.0.0.1:{llm_env.port}",
     }
     assert out["planning"]["prompt_tokens"] == 1234 and out["planning"]["prompt_chars"] > 1000
+    assert out["refusal_kind"] is None
     assert KEY not in json.dumps(out)
 
 
-def test_plan_exits_4_when_the_llm_server_is_down(llm_env, monkeypatch, capsys):
+def test_plan_exits_4_when_the_llm_server_is_down(llm_env, monkeypatch, tmp_path, capsys):
+    config = tmp_path / "llm.toml"
+    config.write_text("[llm]\nretries = 1\nbackoff_s = 0.01\n")
+    monkeypatch.setenv("LANGROBOT_LLM_CONFIG", str(config))
     monkeypatch.setenv("LANGROBOT_LLM_BASE_URL", "http://127.0.0.1:9/v1")
     code = main(["plan", "--planner", "llm", "sort all cubes"])
     out = capsys.readouterr().out
     assert code == ExitCode.UNAVAILABLE
     assert "could not be reached" in out
+    assert main(["plan", "--planner", "llm", "--json", "sort all cubes"]) == ExitCode.UNAVAILABLE
+    assert json.loads(capsys.readouterr().out)["refusal_kind"] == "unavailable"
 
 
 def test_run_with_llm_planner_from_the_environment(llm_env, monkeypatch, tmp_path, capsys):

@@ -102,6 +102,7 @@ def run(args: argparse.Namespace) -> int:
             "program": result.program,
             "plan": result.plan,
             "validation": validation,
+            "refusal_kind": result.refusal_kind.value if result.refusal_kind else None,
         }
         Output("plan", json_mode=True).result(out)
         return code
