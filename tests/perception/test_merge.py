@@ -207,3 +207,36 @@ def test_loading_a_bad_scene_map_says_what_is_wrong(tmp_path):
     )
     with pytest.raises(PerceptionError, match="malformed"):
         load_scene_map(bad)
+
+
+def test_a_cube_fallen_beside_a_plate_stack_does_not_take_the_stacks_place():
+    mem = memory({"red plane": ["red", "green", "blue"]})
+    cx, cy = L.center_of(Plate.RED)
+    # the blue top fell next to the stack, nearer to where the memory has the pile
+    obs = Observation(
+        [
+            seen("blue", "red plane", 1, (cx + 0.002, cy)),
+            seen("green", "red plane", 2, (cx + 0.03, cy)),
+        ],
+        plates(),
+    )
+    state, notes = merge(obs, mem, L)
+    piles = [p for p in state.piles if p.location == Plate.RED and p.cubes]
+    assert sorted(p.cubes for p in piles) == [["blue-1"], ["red-1", "green-1"]]
+
+
+def test_the_uncovered_part_of_a_cube_under_an_off_centre_top_is_not_a_new_stack():
+    mem = memory({"red plane": ["red", "green", "blue"]})
+    cx, cy = L.center_of(Plate.RED)
+    obs = Observation(
+        [
+            seen("blue", "red plane", 3, (cx, cy + 0.02)),
+            seen("green", "red plane", 2, (cx, cy - 0.02)),
+        ],
+        plates(),
+    )
+    state, notes = merge(obs, mem, L)
+    assert [p.cubes for p in state.piles if p.location == Plate.RED and p.cubes] == [
+        ["red-1", "green-1", "blue-1"]
+    ]
+    assert any("partly covered cube under the stack's top" in n for n in notes)

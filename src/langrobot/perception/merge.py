@@ -5,8 +5,12 @@ or the scene file's content before the first scan) knows what lies underneath.
 Rules, in order:
 
 1. Each visible top is matched to a remembered pile: on a plate, the plate's
-   pile; on the surface, the nearest remembered pile within
-   :data:`MATCH_RADIUS` (greedy, closest pairs first).
+   pile (the top whose height is nearest the pile's first, so a cube fallen
+   beside a stack does not take its place); on the surface, the nearest
+   remembered pile within :data:`MATCH_RADIUS` (greedy, closest pairs first).
+   A lower top on a plate whose pile is matched, of the colour the memory has
+   at that level, is the uncovered part of that cube (the one above sits off
+   centre): it is noted and adds nothing.
 2. Remembered cubes under a visible top keep their place and their ids; the
    pile's position becomes the perceived one.
 3. What can be seen wins: the pile's height is the measured one and its top has
@@ -68,15 +72,21 @@ def _fmt_xy(xy: tuple[float, float]) -> str:
 
 
 def _match(seen: list[SeenCube], piles: list[Pile], layout: CellLayout) -> dict[int, Pile]:
-    """Seen-top index -> remembered pile, closest pairs first."""
-    pairs: list[tuple[float, int, int]] = []
+    """Seen-top index -> remembered pile, closest pairs first.
+
+    On a plate (which holds one pile) the seen top whose height is nearest the
+    remembered pile's goes first, then the nearest: a cube fallen beside a stack
+    must not take the stack's place in the memory.
+    """
+    pairs: list[tuple[tuple[int, float], int, int]] = []
     for i, top in enumerate(seen):
         for j, pile in enumerate(piles):
             dist = math.hypot(top.position[0] - pile.xy[0], top.position[1] - pile.xy[1])
             same_plate = isinstance(pile.location, Plate) and pile.location == top.location
             radius = layout.plate_size / 2 if same_plate else MATCH_RADIUS
+            gap = abs(top.height - len(pile.cubes)) if same_plate else 0
             if dist <= radius:
-                pairs.append((dist, i, j))
+                pairs.append(((gap, dist), i, j))
     pairs.sort()
     out: dict[int, Pile] = {}
     used: set[int] = set()
@@ -86,6 +96,26 @@ def _match(seen: list[SeenCube], piles: list[Pile], layout: CellLayout) -> dict[
         out[i] = piles[j]
         used.add(j)
     return out
+
+
+def _lower_face_of_matched(
+    top: SeenCube,
+    index: int,
+    matches: dict[int, Pile],
+    seen: list[SeenCube],
+    cubes: dict[str, Cube],
+) -> bool:
+    """Whether an unmatched top on a plate is the uncovered part of a lower cube of the plate's
+    matched pile (a cube put down off-centre leaves part of the one below in view)."""
+    if not isinstance(top.location, Plate):
+        return False
+    for j, pile in matches.items():
+        if j == index or pile.location != top.location:
+            continue
+        upper = seen[j]
+        if top.height < upper.height and top.height <= len(pile.cubes):
+            return cubes[pile.cubes[top.height - 1]].color == top.color
+    return False
 
 
 def merge(
@@ -104,6 +134,12 @@ def merge(
     for i, top in enumerate(observation.cubes):
         where = top.location.value
         pile = matches.get(i)
+        if pile is None and _lower_face_of_matched(top, i, matches, observation.cubes, cubes):
+            notes.append(
+                f"{where}: the {top.color.value} top of a stack of {top.height} at "
+                f"{_fmt_xy(top.position[:2])} is the partly covered cube under the stack's top"
+            )
+            continue
         if pile is None:
             if top.height > 1:
                 raise PerceptionError(

@@ -33,7 +33,7 @@ from langrobot.skills.context import SkillContext, StepFailure
 from langrobot.skills.perceive import cube_xyz, perceive, scene_map_json, source_of
 from langrobot.world import effects
 from langrobot.world.effects import FailureReason, SkillFailure
-from langrobot.world.locations import Color, Location, Plate, parse_color
+from langrobot.world.locations import Color, Location, Plate, is_plate, parse_color
 from langrobot.world.state import Pile, WorldState
 
 JSON = dict[str, Any]
@@ -566,7 +566,7 @@ class PlaceCube(Skill):
         self._released = False
         self._drop: JSON = {}
         self._check: JSON = {}
-        self._before = [(p.xy, p.top) for p in self.state.piles if p.cubes]
+        self._before = [(p.xy, p.top, len(p.cubes)) for p in self.state.piles if p.cubes]
         self._known = {c for p in self.state.piles for c in p.cubes}
 
     def tick_skill(self) -> Status:
@@ -709,12 +709,21 @@ class PlaceCube(Skill):
             if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
                 if self.ctx.cell.vacuum():
                     self.ctx.cell.set_vacuum(False)
-                return self.fail(
-                    FailureReason.PLACE_UNCONFIRMED,
+                why = (
                     f"rebuilding the {self._check['location'].value} pile: the fallen "
                     f"{self._rebuild['color']} cube could not be picked: "
-                    f"{result.reason or 'not attached'}",
+                    f"{result.reason or 'not attached'}"
                 )
+                self.state.selected = None
+                if self.rebuilds >= self.ctx.recovery.place_rebuilds:
+                    return self.fail(FailureReason.PLACE_UNCONFIRMED, why)
+                # look again: the next check finds the cube where it lies now and retries
+                self._check["sensor"] = None
+                self._check["pick_failed"] = why
+                self.op = self.ctx.cell.go_home()
+                self.phase = Phase.CHECK_HOME
+                self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
+                return Status.RUNNING
             pile = self.state.pile_of(self._rebuild["cube"])
             effects.pick(self.state)
             if pile is not None and not pile.cubes and pile is not self._rebuild["main"]:
@@ -751,6 +760,8 @@ class PlaceCube(Skill):
         actual = [self.state.color_of(c).value for c in main.cubes] if main else []
         reading = check["sensor"]
         sensor_ok = reading is not None and abs(reading - PROBE_CLEARANCE) <= PROBE_TOLERANCE
+        if check.pop("pick_failed", None) is not None and actual == expected and not others:
+            sensor_ok = True  # no probe after a failed rebuild pick; the camera decides
         camera_ok = actual == expected and not others
         self.ctx.emit(
             {
@@ -956,26 +967,33 @@ def describe_check(
 def find_fallen(
     state: WorldState,
     color: Color,
-    before: list[tuple[tuple[float, float], str | None]],
+    before: list[tuple[tuple[float, float], str | None, int]],
     known: set[str],
     exclude: Pile | None,
     near: tuple[float, float],
 ) -> tuple[str, Pile] | None:
     """An exposed cube of ``color`` that fell near ``near`` since the place started.
 
-    Never one the plan did not touch: it must be new to the memory, or lie on a
-    pile that was not there (or had another top) before, within
+    Never one the plan did not touch: it must be new to the memory, lie on a
+    second pile of the destination's plate (a plate holds one pile), or lie on a
+    pile that was not there (or had another top or height) before, within
     :data:`FALL_RADIUS` of the place point; the nearest such cube is taken.
     """
     tol = state.layout.cube_size * 0.8
+    dest_plate = exclude.location if exclude is not None and is_plate(exclude.location) else None
     candidates = []
     for cube, pile in state.exposed():
         if pile is exclude or state.color_of(cube) != color:
             continue
         if math.dist(pile.xy, near) > FALL_RADIUS:
             continue
-        same = [top for xy, top in before if math.dist(xy, pile.xy) < tol]
-        if cube not in known or not same or cube not in same:
+        same = [
+            top
+            for xy, top, height in before
+            if math.dist(xy, pile.xy) < tol and height == len(pile.cubes)
+        ]
+        beside = dest_plate is not None and pile.location == dest_plate
+        if beside or cube not in known or cube not in same:
             candidates.append((cube, pile))
     if not candidates:
         return None
