@@ -153,6 +153,27 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard,
         shutil.copy(shot, keep)
 
 
+def test_a_hand_written_plan_is_checked_before_it_can_run(page, dashboard):
+    """(Runs before the stop test, on the cell the first test left: blue cubes on the right.)"""
+    expect = _expect()
+    page.click("#plan-box summary")
+    page.fill("#plan-json", '{"children": [{"behaviour": "Dance"}]}')
+    page.click("#check-plan-btn")
+    expect(page.locator("#message")).to_contain_text("malformed plan")
+    expect(page.locator("#message")).to_contain_text("Dance")
+    expect(page.locator("#execute-btn")).to_be_disabled()
+    page.fill(
+        "#plan-json",
+        '{"children": [{"behaviour": "TargetedSearch", "target_color": "blue", "zone": "right"},'
+        ' {"behaviour": "PickUpCube"}, {"behaviour": "PlaceCube", "target_loc": "blue plane"}]}',
+    )
+    page.click("#check-plan-btn")
+    expect(page.locator("#preview-verdict")).to_have_text("ok")
+    expect(page.locator("#preview-planner")).to_have_text("planner: manual")
+    expect(page.locator("#plan-steps li")).to_have_count(3)
+    expect(page.locator("#execute-btn")).to_be_enabled()
+
+
 def test_stop_during_a_long_run(page, dashboard):
     expect = _expect()
     _preview(page, LONG)

@@ -82,6 +82,16 @@ async function preview(event) {
   }
 }
 
+async function checkPlan() {
+  say("");
+  $("execute-btn").disabled = true;
+  try {
+    showPreview(await api("/api/preview", { plan: $("plan-json").value }));
+  } catch (e) {
+    say(e.message);
+  }
+}
+
 async function execute() {
   if (!state.preview) return;
   $("execute-btn").disabled = true;
@@ -208,6 +218,7 @@ async function start() {
   $("instruction-form").addEventListener("submit", preview);
   $("execute-btn").addEventListener("click", execute);
   $("stop-btn").addEventListener("click", stop);
+  $("check-plan-btn").addEventListener("click", checkPlan);
   $("instruction").addEventListener("keydown", (e) => {
     if (e.key === "Enter" && !e.shiftKey) { e.preventDefault(); $("preview-btn").click(); }
   });
