@@ -45,7 +45,7 @@ def test_a_small_misspelling_of_one_word_is_read_as_it(typed: str, read_as: str)
         ("fiev", "a number is never guessed"),
         ("srot", "near 'sort' and 'spot': two words"),
         ("yelow", "near 'yellow' and 'below': two words"),
-        ("gather", "no word is near"),
+        ("zigzag", "no word is near"),
         ("teh", "too short to correct"),
     ],
 )
