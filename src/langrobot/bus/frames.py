@@ -15,6 +15,7 @@ context belongs to it); a :class:`FrameSource` never steps the simulation.
 from __future__ import annotations
 
 import base64
+import contextlib
 import logging
 import time
 from collections.abc import Callable
@@ -147,15 +148,16 @@ class FrameFeed:
             pipe = c.pipeline(transaction=False)
             for view in self.source.views:
                 jpeg = encode_jpeg(self.source.render(view), self.quality)
-                frame = {
+                meta = {
                     "view": view,
                     "seq": self.published,
                     "tick": tick,
                     "sim_time": sim_time,
                     "wall_time": round(time.time(), 3),
-                    "jpeg": base64.b64encode(jpeg).decode("ascii"),
                 }
-                pipe.set(k.camera(view), m.dumps(frame))
+                jpeg_text = base64.b64encode(jpeg).decode("ascii")
+                pipe.set(k.camera(view), m.dumps({**meta, "jpeg": jpeg_text}))
+                pipe.hset(k.camera_info, view, m.dumps(meta))
             pipe.execute()
         except CONNECTION_ERRORS as exc:
             log.debug("camera frame not published: %s", exc)
@@ -201,6 +203,17 @@ class WatchedExecutor:
 def watch_camera(conn: Connection, ttl_s: float = WATCH_TTL_S) -> None:
     """Ask the executor for camera frames for the next ``ttl_s`` seconds."""
     conn.client.set(conn.keys.camera_watch, f"{time.time():.3f}", px=int(ttl_s * 1000))
+
+
+def camera_info(conn: Connection) -> dict[str, JSON]:
+    """View -> the latest frame's metadata (``seq``, ``tick``, ``sim_time``, ...)."""
+    out = {}
+    for view, text in conn.client.hgetall(conn.keys.camera_info).items():
+        with contextlib.suppress(ValueError):
+            meta = m.loads(text)
+            if isinstance(meta, dict):
+                out[view] = meta
+    return out
 
 
 def camera_frame(conn: Connection, view: str) -> tuple[JSON, bytes] | None:

@@ -94,6 +94,11 @@ class Keys:
         return self._k(f"camera:{view}")
 
     @property
+    def camera_info(self) -> str:
+        """Hash: view -> the latest frame's metadata (without the image), cheap to poll."""
+        return self._k("camera:info")
+
+    @property
     def camera_watch(self) -> str:
         """Set (with a short TTL) while someone watches the camera; frames are rendered only then."""
         return self._k("camera:watch")

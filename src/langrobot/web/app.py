@@ -43,7 +43,7 @@ from langrobot import __version__
 from langrobot.bus import client
 from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
-from langrobot.bus.frames import camera_frame, watch_camera
+from langrobot.bus.frames import camera_frame, camera_info, watch_camera
 from langrobot.planning.rules import state_from_scene_map
 from langrobot.plans.limits import (
     DEFAULT_LIMITS,
@@ -329,11 +329,11 @@ class Dashboard:
                 }
             )
         current = client.current(self.conn)
-        cameras = {}
-        for view in VIEWS:
-            frame = m.loads(c.get(k.camera(view)))
-            if isinstance(frame, dict):
-                cameras[view] = {"seq": frame.get("seq"), "sim_time": frame.get("sim_time")}
+        cameras = {
+            view: {"seq": meta.get("seq"), "sim_time": meta.get("sim_time")}
+            for view, meta in camera_info(self.conn).items()
+            if view in VIEWS
+        }
         return {
             "current": current,
             "job": client.job(self.conn, current) if current else None,
