@@ -53,7 +53,20 @@ def dashboard(tmp_path_factory):
     )
     log = (tmp / "serve.log").open("w")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "langrobot", "serve", "--port", str(port), "--frame-hz", "8"],
+        [
+            sys.executable,
+            "-m",
+            "langrobot",
+            "serve",
+            "--port",
+            str(port),
+            "--frame-hz",
+            "8",
+            "--record-dir",
+            str(tmp / "recordings"),
+            "--record-format",
+            "gif",
+        ],
         env=env,
         stdout=log,
         stderr=subprocess.STDOUT,
@@ -136,6 +149,10 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard,
     expect(page.locator("#job-status")).to_contain_text("succeeded", timeout=10_000)
     expect(page.locator("#records tbody tr").first).to_contain_text(GOOD)
     expect(page.locator("#moves li").last).to_contain_text("-> red plane")
+    link = page.locator("#records tbody tr").first.locator("a.recording")
+    expect(link).to_have_count(1)  # the run's recording, linked
+    gif = httpx.get(f"{dashboard}{link.get_attribute('href')}")
+    assert gif.status_code == 200 and gif.content[:6] == b"GIF89a"
     expect(page.locator("#events")).to_contain_text("plan_ended status=succeeded")
     expect(other.locator("#tree-status")).to_have_text("SUCCESS")
     expect(other.locator("#records tbody tr").first).to_contain_text(GOOD)
