@@ -106,12 +106,16 @@ def test_config_file_then_environment_then_options(tmp_path):
         '[llm]\nbase_url = "http://localhost:11434/v1"\nmodel = "qwen2.5:7b"\n'
         'temperature = 0.2\nattempts = 5\napi_key_env = "MY_KEY"\nmode = "skills"\n'
     )
-    env = {"MY_KEY": "k-from-file-env", "LANGROBOT_LLM_MODEL": "llama3.1:8b"}
+    env = {
+        "MY_KEY": "k-from-file-env",
+        "LANGROBOT_LLM_MODEL": "llama3.1:8b",
+        "LANGROBOT_LLM_SEED": "3",
+    }
     cfg = load_config(path, env=env)
     assert cfg.base_url == "http://localhost:11434/v1"
     assert cfg.model == "llama3.1:8b"  # the environment wins over the file
     assert cfg.temperature == 0.2 and cfg.attempts == 5 and cfg.mode is LLMMode.SKILLS
-    assert cfg.api_key == "k-from-file-env"
+    assert cfg.api_key == "k-from-file-env" and cfg.seed == 3
     assert cfg.host == "localhost:11434"
     assert load_config(path, env=env, mode="program").mode is LLMMode.PROGRAM
 

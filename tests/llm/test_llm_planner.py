@@ -392,3 +392,18 @@ def test_a_request_too_long_for_the_model_is_reported_with_what_to_change(server
     assert len(server.chat_requests) == 1  # not mistaken for an unsupported output mode
     assert result.refusal_kind is RefusalKind.UNAVAILABLE
     assert "larger context window, or lower max_tokens" in result.plan["warning"]
+
+
+def test_a_seed_is_sent_when_configured_and_dropped_where_unsupported(server):
+    def reply(req):
+        if "seed" in req.body:
+            return error(400, "Unrecognized request argument supplied: seed")
+        return answer_json(GREEN_TO_RED)
+
+    server.then = reply
+    planner = LLMPlanner(config_for(server, seed=7))
+    assert not planner.plan("green from the right onto the red plane").refused
+    first, second = (r.body for r in server.chat_requests)
+    assert first["seed"] == 7 and "seed" not in second
+    assert second["response_format"]["type"] == "json_schema"
+    assert LLMPlanner(config_for(server)).request_body(planner.prompt("x")).get("seed") is None

@@ -3,7 +3,7 @@
 :class:`ChatClient` sends the messages with the strongest output constraint the
 server accepts (:data:`~langrobot.planning.llm.config.OUTPUT_LADDER`), learns from a
 400/422 what the server does not support (``response_format``, ``max_tokens``,
-``temperature``) and remembers it for its lifetime (the session), retries time-outs,
+``temperature``, ``seed``) and remembers it for its lifetime (the session), retries time-outs,
 rate limits (honouring ``Retry-After``) and server errors with exponential backoff,
 reads at most ``max_response_bytes`` of a response, and answers from the response
 cache when it has one. Every error message is passed through :meth:`ChatClient.redact`:
@@ -96,6 +96,7 @@ class ChatClient:
         """The strongest output mode this server has not rejected yet."""
         self.token_param: str | None = "max_tokens"
         self.send_temperature = True
+        self.send_seed = config.seed is not None
         self._sdk = openai.OpenAI(
             base_url=config.base_url,
             api_key=config.api_key or "no-key",
@@ -141,6 +142,8 @@ class ChatClient:
         body: JSON = {"model": self.model, "messages": messages}
         if self.send_temperature:
             body["temperature"] = self.config.temperature
+        if self.send_seed:
+            body["seed"] = self.config.seed
         if self.token_param:
             body[self.token_param] = self.config.max_tokens
         output = self.output
@@ -183,6 +186,8 @@ class ChatClient:
             self.token_param = None
         elif self.send_temperature and "temperature" in msg:
             self.send_temperature = False
+        elif self.send_seed and "seed" in msg:
+            self.send_seed = False
         elif self.output is not OutputMode.TEXT:
             weaker = OUTPUT_LADDER[OUTPUT_LADDER.index(self.output) + 1]
             log.info(

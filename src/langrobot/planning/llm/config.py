@@ -66,6 +66,9 @@ class LLMConfig:
     api_key: str | None = field(default=None, repr=False)
     """The API key (local servers need none). Never logged, recorded or shown."""
     temperature: float = 0.0
+    seed: int | None = None
+    """Sent as ``seed`` when set (OpenAI, vLLM, llama.cpp and Ollama take it): the same
+    request then gives the same answer where the server can promise that."""
     timeout_s: float = 120.0
     """Time limit of one HTTP request."""
     attempts: int = 3
@@ -135,6 +138,7 @@ ENV_VARS: dict[str, str] = {
     "LANGROBOT_LLM_MODEL": "model",
     "LANGROBOT_LLM_API_KEY": "api_key",
     "LANGROBOT_LLM_TEMPERATURE": "temperature",
+    "LANGROBOT_LLM_SEED": "seed",
     "LANGROBOT_LLM_TIMEOUT": "timeout_s",
     "LANGROBOT_LLM_ATTEMPTS": "attempts",
     "LANGROBOT_LLM_MODE": "mode",
@@ -165,14 +169,14 @@ def _coerce(name: str, value: Any, where: str) -> Any:
             return OutputMode(str(value))
         if "float" in kind:
             return float(value)
-        if kind == "int":
-            return int(value)
+        if kind.startswith("int"):
+            return None if value in ("", None) else int(value)
         return None if value in ("", None) else str(value)
     except ValueError:
         allowed = {
             "mode": choices(m.value for m in LLMMode),
             "output": choices(m.value for m in OutputMode),
-        }.get(name, "a number" if ("float" in kind or kind == "int") else "text")
+        }.get(name, "a number" if ("float" in kind or kind.startswith("int")) else "text")
         shown = "***" if name == "api_key" else repr(value)
         raise LLMError(f"{where}: {name} = {shown} is not allowed; allowed: {allowed}") from None
 
