@@ -35,7 +35,7 @@ OUTCOMES = ("correct", "refused", "wrong")
 
 def judge(task: SuiteTask) -> tuple[str, str]:
     """The outcome of one task and a short explanation."""
-    result = RulesPlanner(task.scene).plan(task.text, None, list(task.history))
+    result = RulesPlanner(task.scene).plan(task.text, task.scene_map(), list(task.history))
     record = record_from_plan_result(result, task.scene, instruction=task.text)
     verdict = check(task.expect, record)
     refused = "warning" in result.plan

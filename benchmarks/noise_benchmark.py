@@ -174,7 +174,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"- {noise:g} mm: T05 + T03 correct {ok} of {len(pair)}")
     wrong = [r for r in results if r["outcome"] == "silently wrong"]
     for r in wrong:
-        print(f"  silently wrong: {r['task']} seed {r['seed']} {r['noise_mm']:g} mm: {r['differences']}")
+        print(
+            f"  silently wrong: {r['task']} seed {r['seed']} {r['noise_mm']:g} mm: {r['differences']}"
+        )
     return 0
 
 

@@ -30,7 +30,7 @@ HEADER = """\
 
 
 def outcome(task) -> tuple[str, str]:
-    result = RulesPlanner(task.scene).plan(task.text, None, list(task.history))
+    result = RulesPlanner(task.scene).plan(task.text, task.scene_map(), list(task.history))
     verdict = check(task.expect, record_from_plan_result(result, task.scene))
     if verdict.ok:
         return "correct", ""

@@ -76,6 +76,15 @@ def load(yaml_text: str):
             ["(A)", "covers every location", "names 2 red; the scene has 2 blue"],
         ),
         ("- {id: A, text: hi, class: 3}", ["(A)", "'class' must be a string"]),
+        # the held cube comes off an exposed place of the scene
+        (
+            "- {id: A, text: hi, held: red-9}",
+            ["(A)", "'held' must name an exposed cube", "'red-1'"],
+        ),
+        (
+            "- {id: A, text: hi, held: red-1, scene: {cubes: {red plane: [red, blue]}}}",
+            ["(A)", "'held' must name an exposed cube", "'blue-1'"],
+        ),
         # the move history before the instruction must describe the scene
         ("- {id: A, text: hi, history: {cube: red-1}}", ["(A) history", "a list of moves"]),
         (
@@ -130,3 +139,13 @@ def test_a_history_is_kept_oldest_first_with_its_jobs():
         {"cube": "red-1", "color": "red", "from": "left", "to": "storage area", "job": "b"},
     )
     assert load("- {id: B, text: hi}").task("B").history == ()
+
+
+def test_a_held_cube_starts_on_the_tool_and_reaches_the_planner_in_the_scene_map():
+    suite = load("- {id: A, text: Put it down., held: green-2}")
+    task = suite.task("A")
+    state = task.initial_state()
+    assert state.held == "green-2" and state.held_from.value == "right"
+    assert state.location_of("green-2") is None
+    assert task.scene_map()["held"] == "green-2"
+    assert load("- {id: B, text: hi}").task("B").scene_map() is None

@@ -78,7 +78,7 @@ C155: 'refused: ''swap'' is not something this cell can do; the cell can only pi
 C156: 'refused: the word ''exchange'' is not in the planner''s vocabulary; did you mean ''unchanged''?'
 C158: 'refused: the word ''plate''s'' is not in the planner''s vocabulary; did you mean ''plates''?'
 C159: 'refused: could not understand the instruction from ''reverse it .'' on (no rule of the offline grammar accounts for these words)'
-C160: "WRONG (one move too many): the bottom cube goes via a free spot instead of straight to the green plate (6 moves, 5 needed)"
+C160: 'WRONG (one move too many): the bottom cube goes via a free spot instead of straight to the green plate (6 moves, 5 needed)'
 C161: 'refused: the word ''reversing'' is not in the planner''s vocabulary; did you mean ''returning'' or ''reverse'' or ''reversed''?'
 C162: 'refused: the word ''plate''s'' is not in the planner''s vocabulary; did you mean ''plates''?'
 C163: 'refused: the word ''upside'' is not in the planner''s vocabulary; did you mean ''side''?'
@@ -120,4 +120,7 @@ C248: 'refused: the instruction does not say where ''a red cube in the bottom zo
 C249: 'refused: ''the green one'' is ambiguous: the scene has 2 such cubes; say which one (by zone or stack) or say ''one'''
 C254: 'refused: could not understand the instruction from ''the ones from the center .'' on (no rule of the offline grammar accounts for these words; it got as far as '''
 C257: 'refused: the word ''plate''s'' is not in the planner''s vocabulary; did you mean ''plates''?'
+C263: 'refused: could not understand the instruction from ''where it came from .'' on (no rule of the offline grammar accounts for these words)'
+C264: 'refused: the cell has no ''gripper'': it only has red, green and blue cubes, four plates and five surface zones'
+C266: 'refused: ''it'' refers to cubes, but no earlier clause moved any and the cell''s move history is empty'
 X043: 'WRONG: ''the other cube'' with no antecedent is read as every cube not moved yet'

@@ -42,7 +42,7 @@ def test_the_corpus_has_the_size_and_spread_issue_11_asks_for():
 
 @pytest.mark.parametrize("task", _cases())
 def test_corpus_task(task):
-    result = RulesPlanner(task.scene).plan(task.text, None, list(task.history))
+    result = RulesPlanner(task.scene).plan(task.text, task.scene_map(), list(task.history))
     record = record_from_plan_result(result, task.scene, instruction=task.text)
     verdict = check(task.expect, record)
     assert verdict.ok, f"{task.id}: {task.text}\n" + "\n".join(verdict.failures)

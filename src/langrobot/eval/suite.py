@@ -26,6 +26,7 @@ import yaml
 
 from langrobot.errors import LangrobotError, choices
 from langrobot.eval.expect import Expectation, SuiteError, parse_expectation, selectors_of
+from langrobot.world.effects import pick
 from langrobot.world.locations import Color, Location, Plate, Zone, parse_color, parse_location
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
 from langrobot.world.state import WorldState
@@ -34,7 +35,7 @@ SUITES_DIR = Path(__file__).with_name("suites")
 """Where the shipped suites live."""
 BUILTIN_SUITES = ("thesis", "paraphrases", "refusals", "generalisation_a", "corpus")
 """Names accepted by :func:`load_suite` instead of a path."""
-TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "expect")
+TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "held", "expect")
 """The keys a task may have."""
 
 
@@ -58,10 +59,22 @@ class SuiteTask:
     """The cell's move history before the instruction (oldest first; ``{cube, color, from,
     to, job}`` per move), for instructions that refer to earlier ones ("undo that"); the
     scene is the cell as those moves left it. Give it to the planner as ``history``."""
+    held: str | None = None
+    """A cube the tool holds when the instruction comes (picked from its place in the
+    scene, which must expose it); None: the tool is empty."""
 
     def initial_state(self) -> WorldState:
-        """The world state the task starts in."""
-        return WorldState.from_scene(self.scene)
+        """The world state the task starts in (the held cube on the tool)."""
+        state = WorldState.from_scene(self.scene)
+        if self.held is not None:
+            state.selected = self.held
+            pick(state)
+        return state
+
+    def scene_map(self) -> dict[str, Any] | None:
+        """What to give the planner as ``scene_map``: None (the planner's own scene) unless
+        the tool holds a cube, which a scene file cannot say."""
+        return None if self.held is None else self.initial_state().to_dict()
 
 
 @dataclass(frozen=True)
@@ -208,7 +221,20 @@ def _task(data: Any, where: str) -> SuiteTask:
         expect = parse_expectation(data["expect"], f"{where} expect")
         _check_against_scene(expect, scene, f"{where} expect")
     history = _history(data["history"], scene, f"{where} history") if "history" in data else ()
-    return SuiteTask(str(task_id), " ".join(text.split()), klass, scene, expect, note, history)
+    held = data.get("held")
+    if held is not None:
+        state = WorldState.from_scene(scene)
+        pile = state.pile_of(str(held))
+        if pile is None or pile.top != str(held):
+            ids = sorted(c for c, _ in state.exposed())
+            raise SuiteError(
+                f"{where}: 'held' must name an exposed cube of the scene (the tool picked it "
+                f"from there); exposed cubes: {choices(ids)}"
+            )
+        held = str(held)
+    return SuiteTask(
+        str(task_id), " ".join(text.split()), klass, scene, expect, note, history, held
+    )
 
 
 def suite_from_data(data: Any, name: str, path: Path | None = None) -> Suite:

@@ -578,6 +578,25 @@
 - {id: C260, class: everyday, text: "Move the top cube of the red plate to the blue plate.", scene: *plates,
    expect: {final: {red plane: [green], blue plane: [blue, red]}, unchanged: [storage area, center], moves: 1}}
 
+# ---- putting down the cube the tool holds (`held`: the tool picked it from its place in the scene)
+- {id: C262, class: held, text: "Put down the cube you are holding on the green plate.", held: green-2,
+   expect: {final: {green plane: [green], right: [blue]}, unchanged: [center], moves: 1}}
+- {id: C263, class: held, text: "Put the held cube back where it came from.", held: green-2,
+   expect: {unchanged: [surface, any plate], moves: 0}}
+- {id: C264, class: held, text: "Place the cube in the gripper in storage.", held: blue-1,
+   expect: {final: {storage area: [blue], center: [red, red, green]}, unchanged: [right], moves: 1}}
+- {id: C265, class: held, text: "Sort the cubes.", scene: *plates, held: red-1,
+   note: "The held red cube came off the red plate, whose green bottom cube must leave before reds go there.",
+   expect: {final: *sorted2}}
+- {id: C266, class: held, text: "Put it down and then sort everything.", held: green-2,
+   expect: {final: *sorted2, moves: 6}}
+- {id: C267, class: held, text: "Set the cube you are holding down on the blue plate.", scene: *few, held: green-1,
+   expect: {final: {blue plane: [green], center: [green, green]}, unchanged: [left, right], moves: 1}}
+- {id: C268, class: held, text: "Put down the held cube in the bottom zone.", scene: *zones, held: red-2,
+   expect: {final: {bottom: [blue, red], top: []}, unchanged: [left, right, center], moves: 1}}
+- {id: C269, class: held, text: "Put the cube you hold on top of the storage stack.", scene: *tower, held: blue-2,
+   expect: {final: {storage area: [red, green, blue, blue], right: [red, green]}, moves: 1}}
+
 # ============================================================================================
 # Instructions that must be refused: nothing moves, and the reason names what is wrong.
 # ============================================================================================
