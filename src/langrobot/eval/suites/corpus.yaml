@@ -707,7 +707,7 @@
 - {id: X082, class: refuse places, text: "Stack the storage area on the red cube.", scene: *few, expect: {refused: true, reason_contains: [storage]}}
 - {id: X083, class: refuse places, text: "Put the green cube inside the red cube.", scene: *zones, expect: {refused: true, reason_contains: [inside]}}
 - {id: X084, class: refuse places, text: "Put the blue cube on the purple plate.", scene: *tower, expect: {refused: true, reason_contains: [purple]}}
-- {id: X085, class: refuse places, text: "Put a blue cube on the green cube on the red plate.", expect: {refused: true, reason_contains: [green, red plane, red plate]}}
+- {id: X085, class: refuse places, text: "Put a blue cube on the green cube that is on the red plate.", expect: {refused: true, reason_contains: [green, red plane, red plate]}}
 
 # ---- references to earlier instructions on a fresh cell (no move history)
 - {id: X086, class: refuse history, text: "Undo that.", expect: {refused: true, reason_contains: [history, earlier]}}
