@@ -198,3 +198,28 @@ def test_a_misspelt_instruction_gives_a_record_with_its_corrections(runner):
     assert record["status"] == "succeeded", record["message"]
     assert record["planning"]["corrections"] == [{"word": "cueb", "read_as": "cube"}]
     assert judge(typo.task("typo").expect, record).outcome is Outcome.CORRECT
+
+
+def test_several_seeds_give_the_matrix_and_the_worst_seeds(runner):
+    two = suite_from_data(
+        [{"id": t.id, "class": t.task_class, "text": t.text,
+          "expect": {"moves": 1} if t.id == "nonsense" else {"final": {"red plane": ["green"]}, "moves": 1}}
+         for t in SUITE.tasks if t.id in ("good", "nonsense")],
+        "seeds",
+    )  # fmt: skip
+    jobs = make_jobs(two, "m", seeds=[0, 1], noise_levels=[0.0], planner=PlannerKind.RULES)
+    assert [j.key for j in jobs] == ["good-s0", "good-s1", "nonsense-s0", "nonsense-s1"]
+    results = []
+    for job in jobs:
+        record = runner.run(job)
+        results.append(RunResult(job, record, judge(two.task(job.task_id).expect, record), "t", 0))
+    summary = build_summary(
+        results, meta={"suite": "seeds"}, seeds=[0, 1], noise_levels=[0.0], compare_thesis=False
+    )
+    cells = {c["seed"]: c for c in summary["matrix"]}
+    assert cells[0]["correct"] == cells[1]["correct"] == 1
+    assert cells[0]["not_correct"] == cells[1]["not_correct"] == ["nonsense"]
+    assert [c["seed"] for c in summary["worst_seeds"]] == [0, 1]
+    text = render_report(summary)
+    assert "| seed | A | all | wrong |" in text and "| 1 | 1/2 | 1/2 | 0 |" in text
+    assert "- seed 0 at 0 mm: 1/2 correct; not correct: nonsense" in text
