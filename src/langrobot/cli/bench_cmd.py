@@ -58,6 +58,17 @@ def _interrupt(signum: int, _frame: object) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # cancel the run, stop the workers
+    try:
+        return _run(args)
+    except KeyboardInterrupt:
+        print("langrobot bench: interrupted; the run was cancelled", file=sys.stderr)
+        return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _run(args: argparse.Namespace) -> int:
     from langrobot.eval.bench.coordinator import BenchOptions, run_bench
     from langrobot.eval.bench.runner import LLMOptions
     from langrobot.eval.suite import load_suite
@@ -81,20 +92,21 @@ def run(args: argparse.Namespace) -> int:
     except BusError as exc:
         print(f"langrobot bench: error: {exc}", file=sys.stderr)
         return ExitCode.UNAVAILABLE
-    previous = signal.signal(signal.SIGTERM, _interrupt)  # cancel the run, stop the workers
     try:
         with conn:
             result = run_bench(conn, options)
     except BusError as exc:
         print(f"langrobot bench: error: {exc}", file=sys.stderr)
         return ExitCode.UNAVAILABLE
-    except KeyboardInterrupt:
-        print("langrobot bench: interrupted; the run was cancelled", file=sys.stderr)
-        return 130
-    finally:
-        signal.signal(signal.SIGTERM, previous)
     s = result.summary
     t = s["totals"]
+    if not result.complete:
+        print(
+            f"langrobot bench: interrupted after {t['runs']} of {s['runs_expected']} runs; the "
+            f"run was cancelled; partial report: {result.out / 'report.md'}",
+            file=sys.stderr,
+        )
+        return 130
     noise = ", ".join(f"{mm_text(n)} mm" for n in options.noise_levels)
     print(
         f"{s['suite']}: {t['runs']} runs (planner {s['planner']}, noise {noise}, "

@@ -5,7 +5,8 @@
    (``langrobot worker``); workers on other machines may join at any time;
 3. read the results as they come, judge each record (:mod:`.judge`), write
    ``DIR/<key>.json`` and advance the progress bar;
-4. write ``DIR/summary.json``, the plots and ``DIR/report.md``.
+4. write ``DIR/summary.json``, the plots and ``DIR/report.md`` (after Ctrl-C or
+   SIGTERM too: the run is cancelled and the files cover the runs that finished).
 
 A worker process that dies leaves its job pending; another worker claims it and
 runs it (:class:`.queue.BenchWorker`). If every local worker has exited and no
@@ -88,6 +89,8 @@ class BenchOutcome:
     summary: JSON
     out: Path
     files: list[str]
+    complete: bool = True
+    """False when the run was interrupted: the files cover the runs that finished."""
 
 
 def is_thesis_suite(suite: Suite) -> bool:
@@ -266,6 +269,8 @@ def run_bench(
                     "left; are any workers running?"
                 )
         finished = True
+    except KeyboardInterrupt:  # Ctrl-C or SIGTERM: cancel, and report what has run
+        log.warning("bench interrupted after %d of %d runs", len(results), len(jobs))
     finally:
         wall = time.perf_counter() - started
         progress.close()
@@ -277,6 +282,8 @@ def run_bench(
     models = sorted({str(m) for m in (_model(r.record) for r in results.values()) if m})
     meta["model"] = ", ".join(models) or None
     meta["wall_seconds"] = round(wall, 3)
+    meta["complete"] = finished
+    meta["runs_expected"] = len(jobs)
     summary = build_summary(
         results.values(), meta=meta, seeds=options.seeds, noise_levels=options.noise_levels,
         compare_thesis=is_thesis_suite(suite),
@@ -285,4 +292,4 @@ def run_bench(
     plots = write_plots(summary, out)
     write_report(summary, out, plots)
     files = sorted(f"{k}.json" for k in results) + [SUMMARY_JSON, "report.md", *plots]
-    return BenchOutcome(summary, out, files)
+    return BenchOutcome(summary, out, files, complete=finished)

@@ -59,6 +59,12 @@ def _settings(s: JSON) -> list[str]:
         + (f"; started {s['started_at']}" if s.get("started_at") else ""),
         f"- langrobot {s.get('langrobot_version')}, {s.get('machine', '')}".rstrip(", "),
     ]
+    if s.get("complete") is False:
+        lines += [
+            "",
+            f"**Interrupted after {s['totals']['runs']} of {s.get('runs_expected')} runs: "
+            "the figures below cover only the runs that finished.**",
+        ]
     return [line for line in lines if line is not None]
 
 
