@@ -47,8 +47,9 @@ def _keys(**kw) -> list[str]:
 def test_record_names():
     assert _keys(seeds=None, noise_levels=[0.0]) == ["T1", "T2"]
     assert _keys(seeds=[4], noise_levels=[3.0]) == ["T1", "T2"]
-    assert _keys(seeds=[0, 1], noise_levels=[3.0]) == ["T1-s0", "T1-s1", "T2-s0", "T2-s1"]
-    assert _keys(seeds=[0], noise_levels=[0.0, 1.5]) == ["T1-n0", "T1-n1.5", "T2-n0", "T2-n1.5"]
+    # seed by seed, the whole suite each time: a run stopped early covers whole seeds
+    assert _keys(seeds=[0, 1], noise_levels=[3.0]) == ["T1-s0", "T2-s0", "T1-s1", "T2-s1"]
+    assert _keys(seeds=[0], noise_levels=[0.0, 1.5]) == ["T1-n0", "T2-n0", "T1-n1.5", "T2-n1.5"]
 
 
 def test_seeds_apply_to_the_task_scene_and_travel_as_json():

@@ -208,7 +208,7 @@ def test_several_seeds_give_the_matrix_and_the_worst_seeds(runner):
         "seeds",
     )  # fmt: skip
     jobs = make_jobs(two, "m", seeds=[0, 1], noise_levels=[0.0], planner=PlannerKind.RULES)
-    assert [j.key for j in jobs] == ["good-s0", "good-s1", "nonsense-s0", "nonsense-s1"]
+    assert [j.key for j in jobs] == ["good-s0", "nonsense-s0", "good-s1", "nonsense-s1"]
     results = []
     for job in jobs:
         record = runner.run(job)

@@ -139,17 +139,18 @@ def make_jobs(
     noise_levels: list[float],
     planner: PlannerKind,
 ) -> list[BenchJob]:
-    """Every (task, seed, noise level) of the run, task by task. ``seeds=None`` keeps
-    each task's own scene seed."""
+    """Every (task, seed, noise level) of the run: seed by seed, then noise level by
+    noise level, the whole suite in each, so that a run stopped early has covered whole
+    seeds. ``seeds=None`` keeps each task's own scene seed (one pass)."""
     check_ids(suite)
     levels = noise_levels or [0.0]
     n_seeds = len(seeds) if seeds else 1
     jobs = []
-    for task in suite.tasks:
-        for seed in seeds if seeds else [task.scene.seed]:
-            scene = task.scene.with_seed(seed)
-            for noise in levels:
-                key = record_key(task.id, seed, noise, seeds=n_seeds, levels=len(levels))
+    for seed in seeds if seeds else [None]:
+        for noise in levels:
+            for task in suite.tasks:
+                job_seed = task.scene.seed if seed is None else seed
+                key = record_key(task.id, job_seed, noise, seeds=n_seeds, levels=len(levels))
                 jobs.append(
                     BenchJob(
                         run=run,
@@ -157,8 +158,8 @@ def make_jobs(
                         task_id=task.id,
                         text=task.text,
                         task_class=task.task_class,
-                        scene=scene.to_dict(),
-                        seed=seed,
+                        scene=task.scene.with_seed(job_seed).to_dict(),
+                        seed=job_seed,
                         noise_mm=noise,
                         planner=planner,
                     )
