@@ -28,18 +28,18 @@ class View(StrEnum):
     OVERHEAD = "overhead"
     """The fixed overhead camera the skills scan with (image top = far side of the table)."""
     PERSPECTIVE = "perspective"
-    """A free camera beside the robot, looking down onto the work area."""
+    """A free camera across the table from the robot, looking down onto the work area and the arm."""
 
 
 @dataclass(frozen=True)
 class PerspectiveCamera:
     """Where the perspective view looks from (MuJoCo free-camera parameters)."""
 
-    azimuth: float = -30.0
+    azimuth: float = 200.0
     """Degrees around the vertical axis (0 looks along +x)."""
-    elevation: float = -38.0
+    elevation: float = -40.0
     """Degrees above (negative: looking down onto) the work area."""
-    distance: float = 3.0
+    distance: float = 2.9
     """Metres from the look-at point."""
     lookat_z: float = 0.4
     """Height of the look-at point (m), above the centre of the work grid."""
