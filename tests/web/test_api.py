@@ -422,3 +422,41 @@ def test_serve_refuses_a_port_in_use_before_starting_anything(capsys):
         assert main(["serve", "--port", str(port)]) == 2
     err = capsys.readouterr().err
     assert f"cannot listen on 127.0.0.1:{port}" in err and "--port" in err
+
+
+def test_the_planner_choice_reaches_an_llm_planner(web_redis_dir, fresh_prefix):
+    """The LLM planner (against a real chat-completions server on loopback) is one choice;
+    its answer is previewed like the offline planner's, and a server that fails gives a
+    refusal with the reason, never an error page."""
+    from langrobot.planning.llm import LLMConfig, LLMPlanner
+    from llm_server import ChatServer, answer_json, error
+
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    try:
+        with ChatServer([answer_json({"steps": [{"op": "sort"}]})], then=error(500)) as server:
+            config = LLMConfig(
+                model="test-model",
+                base_url=server.base_url,
+                api_key="sk-test",
+                timeout_s=2.0,
+                retries=0,
+            )
+            settings = Settings(
+                planners={
+                    "rules": lambda: default_planner(None),
+                    "llm": lambda: LLMPlanner(config),
+                }
+            )
+            api = TestClient(create_app(conn, settings), base_url="http://127.0.0.1:8765")
+            assert api.get("/api/info").json()["planners"] == ["rules", "llm"]
+            p = preview(api, instruction="tidy up by colour", planner="llm").json()
+            assert p["planner"]["name"] == "llm" and p["planner"]["model"] == "test-model"
+            assert p["program"]["steps"] == [{"op": "sort"}]
+            assert p["executable"] and len(p["steps"]) == 19
+            failed = preview(api, instruction="tidy up by colour", planner="llm").json()
+            assert failed["refused"] and not failed["executable"]
+            assert "500" in failed["plan"]["warning"] or "server" in failed["plan"]["warning"]
+            assert "sk-test" not in json.dumps(failed)
+    finally:
+        delete_prefix(conn)
+        conn.close()

@@ -227,8 +227,10 @@ class Session(cmd.Cmd):
         except InputLimitError as exc:
             print(f"error: {exc}")
             return None
-        result = self.planner.plan(
-            instruction, client.scene_map(self.conn), client.history(self.conn)
+        from langrobot.web.app import plan_safely
+
+        result = plan_safely(
+            self.planner, instruction, client.scene_map(self.conn), client.history(self.conn)
         )
         self.last = (instruction, result)
         return instruction, result

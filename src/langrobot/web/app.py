@@ -44,6 +44,7 @@ from langrobot.bus import client
 from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
 from langrobot.bus.frames import camera_frame, camera_info, watch_camera
+from langrobot.errors import PlanningError
 from langrobot.planning.rules import state_from_scene_map
 from langrobot.plans.limits import (
     DEFAULT_LIMITS,
@@ -130,6 +131,31 @@ def checked_instruction(value: Any) -> str:
     if any(ord(ch) < 32 and ch not in "\t\n\r" for ch in text):
         raise ApiError(422, "the instruction contains control characters")
     return text
+
+
+def plan_safely(
+    planner: InstructionPlanner, instruction: str, scene_map: JSON | None, history: list[JSON]
+) -> PlanResult:
+    """``planner.plan(...)``; a planner that raises (an LLM server down, a bug) gives a
+    refusal saying why, as the planner service does: nothing can move."""
+    t0 = time.perf_counter()
+    try:
+        return planner.plan(instruction, scene_map, history)
+    except PlanningError as exc:
+        reason = str(exc)
+    except Exception as exc:  # noqa: BLE001 - a planner bug must not take the view down
+        log.exception("planner raised")
+        reason = f"the planner failed: {type(exc).__name__}: {exc}"
+    return PlanResult(
+        plan=m.refusal(reason),
+        planner={"name": type(planner).__name__, "model": None},
+        planning={
+            "attempts": 1,
+            "seconds": round(time.perf_counter() - t0, 6),
+            "prompt_tokens": 0,
+            "completion_tokens": 0,
+        },
+    )
 
 
 def _check_id(value: Any, what: str = "job") -> str:
@@ -225,7 +251,9 @@ class Dashboard:
                 raise ApiError(422, "'planner' must be a string")
             planner = self.planner(name)
             with self._plan_lock:
-                result = planner.plan(instruction, self.scene_map(), client.history(self.conn))
+                result = plan_safely(
+                    planner, instruction, self.scene_map(), client.history(self.conn)
+                )
         preview_id = m.new_id()
         validation = result.validation or {}
         executable = not result.refused and bool(validation.get("ok"))
