@@ -24,7 +24,7 @@ from web_support import delete_prefix, open_conn
 from langrobot.bus import client as bus
 from langrobot.bus.connection import BusConfig, Connection
 from langrobot.pipeline import cell_views, default_executor, default_planner
-from langrobot.web.app import MAX_INSTRUCTION_CHARS, Settings, create_app
+from langrobot.web.app import MAX_INSTRUCTION_CHARS, TOKEN_COOKIE, Settings, create_app
 from langrobot.web.server import CellParts, InProcessExecutor, InProcessPlanner
 
 GOOD = "Pick up green cube and place it on red plane"
@@ -350,6 +350,11 @@ def test_token_is_required_on_every_request(web_redis_dir, fresh_prefix):
         page = api.get(f"/?token={TOKEN}")
         assert page.status_code == 200
         assert "httponly" in page.headers["set-cookie"].lower()
+        assert api.get("/api/info").status_code == 200
+        api.cookies.clear()
+        api.cookies.set(TOKEN_COOKIE, "an-old-token")
+        assert api.get("/api/info").status_code == 401
+        assert api.get(f"/?token={TOKEN}").status_code == 200  # the URL's token replaces it
         assert api.get("/api/info").status_code == 200
         api.cookies.clear()
         assert api.get(f"/?token={TOKEN}x").status_code == 401

@@ -30,7 +30,7 @@ import re
 import threading
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -66,9 +66,12 @@ MAX_PLAN_BYTES = DEFAULT_LIMITS.max_bytes
 MAX_BODY_BYTES = MAX_PLAN_BYTES + 64 * 1024
 """Largest request body (bytes): one plan and an instruction."""
 PREVIEW_TTL_S = 3600
+"""How long a preview can be executed (seconds)."""
 VIEWS = ("overhead", "perspective")
+"""The camera views the page shows (``langrobot.cell.views.View``)."""
 TOKEN_COOKIE = "langrobot_token"
 EVENTS_PAGE = 200
+"""Most events one ``/api/live`` answer carries."""
 _ID = re.compile(r"^\d{13}-[0-9a-f]{10}$")
 _ENTRY = re.compile(r"^\d{1,20}-\d{1,20}$")
 
@@ -95,8 +98,7 @@ class Settings:
     recording_dirs: tuple[Path, ...] = ()
     """Recordings are served only from inside these directories."""
     in_process_executor: bool = False
-    """Whether this process runs the cell's executor (shown on the page)."""
-    extra: dict[str, Any] = field(default_factory=dict)
+    """Whether this process runs the cell's executor (shown by ``/api/info``)."""
 
 
 BODY_LIMITS = JsonLimits(
@@ -562,10 +564,10 @@ def _guard_problem(request: Request, settings: Settings) -> tuple[int, str] | No
     if settings.loopback and host not in _LOOPBACK_HOSTS:
         return 403, f"host {host[:60]!r} is not this dashboard's loopback address"
     if settings.token:
-        given = (
-            _bearer(request.headers.get("authorization"))
+        given = (  # a token in the page's URL wins over an older cookie
+            (request.query_params.get("token") if request.url.path == "/" else None)
+            or _bearer(request.headers.get("authorization"))
             or request.cookies.get(TOKEN_COOKIE)
-            or (request.query_params.get("token") if request.url.path == "/" else None)
         )
         if not given:
             return 401, "this dashboard needs its token: open the URL langrobot serve printed"
