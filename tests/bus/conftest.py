@@ -40,13 +40,21 @@ def make_planner() -> Callable[[], object]:
 
 
 @pytest.fixture
-def make_executor() -> Callable[..., object]:
-    """``make_executor()`` -> a real executor (one simulated cell) for the bus tests."""
+def make_executor() -> Iterator[Callable[..., object]]:
+    """``make_executor()`` -> a real executor (one simulated cell) for the bus tests;
+    the cells are closed (their GL contexts released) at the end of the test."""
+    made: list[object] = []
 
     def make():
-        return _pipeline().default_executor(None, viewer=False)
+        executor = _pipeline().default_executor(None, viewer=False)
+        made.append(executor)
+        return executor
 
-    return make
+    yield make
+    for executor in made:
+        close = getattr(getattr(executor, "cell", None), "close", None)
+        if close is not None:
+            close()
 
 
 # ---------------------------------------------------------------------------------

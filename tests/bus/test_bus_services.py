@@ -203,7 +203,8 @@ def test_instruction_of_a_crashed_planner_is_planned_again(conn, services):
     assert client.get_record(conn, job) is None
     assert planner.run_once() == 1  # a new planner with the same name re-reads its pending entry
     assert executor.run_once() == 1
-    assert client.get_record(conn, job)["status"] == "succeeded"
+    rec = client.get_record(conn, job)
+    assert rec["status"] == "succeeded", (rec["message"], rec["execution"])
     assert conn.client.xpending(conn.keys.instructions, PLANNER_GROUP)["pending"] == 0
     executor.close()
 
