@@ -102,7 +102,7 @@ def test_plan_execute_reset_and_ctrl_c_stops_a_run(shell):
     child.expect_exact("reset to seed 3")
     child.expect(r"center\s+red, red, green, blue")
     child.expect_exact(PROMPT)
-    child.sendline("/history")
+    child.send("/hist\t\r")  # Tab completes the command
     child.expect_exact("no moves yet")
     child.expect_exact(PROMPT)
     child.sendline("/frobnicate")

@@ -120,6 +120,12 @@ class Session(cmd.Cmd):
     def emptyline(self) -> bool:
         return False
 
+    def completenames(self, text: str, *ignored: Any) -> list[str]:
+        """Tab completes the ``/`` commands (an instruction has no completion)."""
+        if not text.startswith("/"):
+            return []
+        return ["/" + name for name in super().completenames(text[1:], *ignored)]
+
     def default(self, line: str) -> bool:
         print(f"unknown command /{line.split()[0]}; /help lists the commands")
         return False
@@ -340,6 +346,7 @@ def _readline(path: Path):
     with contextlib.suppress(OSError):
         readline.read_history_file(path)
     readline.set_history_length(HISTORY_LINES)
+    readline.set_completer_delims(readline.get_completer_delims().replace("/", ""))
     return readline
 
 
