@@ -18,6 +18,7 @@ from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, load_scene
 
 if TYPE_CHECKING:
     from langrobot.bt.executor import SimExecutor
+    from langrobot.cell.views import CellViews
     from langrobot.planning.llm.config import LLMConfig
 
 
@@ -116,7 +117,7 @@ def default_executor(
     )
 
 
-def cell_views(executor: SimExecutor, *, width: int = 320, height: int = 240):
+def cell_views(executor: SimExecutor, *, width: int = 320, height: int = 240) -> CellViews:
     """Pictures of the executor's MuJoCo cell for people (dashboard frames, recordings):
     a ``langrobot.bus.frames.FrameSource``. Create it in the thread that runs the cell."""
     from langrobot.cell.sim import MujocoCell
