@@ -223,3 +223,18 @@ def test_several_seeds_give_the_matrix_and_the_worst_seeds(runner):
     text = render_report(summary)
     assert "| seed | A | all | wrong |" in text and "| 1 | 1/2 | 1/2 | 0 |" in text
     assert "- seed 0 at 0 mm: 1/2 correct; not correct: nonsense" in text
+
+
+def test_an_llm_that_cannot_be_reached_is_a_planning_refusal(runner):
+    from langrobot.planning.llm import LLMConfig, LLMPlanner
+
+    config = LLMConfig(
+        model="test-model", base_url="http://127.0.0.1:9/v1", api_key="sk-test", timeout_s=1.0,
+        retries=0, backoff_s=0.0, max_backoff_s=0.0,
+    )  # fmt: skip
+    job = _job(SUITE, "good")
+    record = runner.run(job, planner=LLMPlanner(config, scene=job.scene_spec()))
+    assert record["status"] == "rejected" and record["moves"] == []
+    verdict = judge(SUITE.task("good").expect, record)
+    assert verdict.outcome is Outcome.REFUSED and verdict.phase is Phase.PLANNING
+    assert verdict.reason == "the LLM could not be used"

@@ -66,8 +66,8 @@ class Verdict:
     phase: Phase | None = None
     """Planning or execution, for outcomes other than correct and unjudged."""
     reason: str | None = None
-    """A short category for the failure-reasons table: ``refused``, ``rejected by the
-    validator``, a wrong ``final`` state, ``order`` or ``move count``, or the
+    """A short category for the failure-reasons table: ``planner refused``, ``rejected
+    by the validator``, ``the LLM could not be used`` (server unreachable, bad key), a wrong ``final`` state, ``order`` or ``move count``, or the
     execution's ``failure_reason``."""
 
     def to_json(self) -> dict[str, Any]:
@@ -109,6 +109,9 @@ def wrong_reason(failure: str) -> str:
 
 
 def _refused_reason(record: Mapping[str, Any]) -> str:
+    planning = record.get("planning")
+    if isinstance(planning, Mapping) and planning.get("error"):
+        return "the LLM could not be used"
     plan = record.get("plan")
     if isinstance(plan, Mapping) and "warning" in plan:
         return "planner refused"
