@@ -282,6 +282,9 @@ def run_bench(
     models = sorted({str(m) for m in (_model(r.record) for r in results.values()) if m})
     meta["model"] = ", ".join(models) or None
     meta["wall_seconds"] = round(wall, 3)
+    busy = sum(r.seconds for r in results.values())
+    meta["worker_seconds"] = round(busy, 3)
+    meta["parallelism"] = round(busy / wall, 3) if wall > 0 else None
     meta["complete"] = finished
     meta["runs_expected"] = len(jobs)
     summary = build_summary(

@@ -54,7 +54,12 @@ def _settings(s: JSON) -> list[str]:
         "",
         f"- planner: {s.get('planner')}" + (f" (model {s['model']})" if s.get("model") else ""),
         f"- seeds: {seed_text}; perception noise: {noise}",
-        f"- workers: {s.get('workers')} ({s.get('redis')})",
+        f"- workers: {s.get('workers')} ({s.get('redis')} Redis)"
+        + (
+            f"; busy {s['worker_seconds']:.1f} s in all, {s['parallelism']:.2f} runs at a time"
+            if s.get("parallelism") is not None
+            else ""
+        ),
         f"- runs: {s['totals']['runs']}; wall time {_f(s.get('wall_seconds'))} s"
         + (f"; started {s['started_at']}" if s.get("started_at") else ""),
         f"- langrobot {s.get('langrobot_version')}, {s.get('machine', '')}".rstrip(", "),
