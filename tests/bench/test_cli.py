@@ -41,7 +41,7 @@ def test_outside_suite_without_expectations(conn, tmp_path):
     assert records["third"]["status"] == "rejected" and records["third"]["moves"] == []
     summary = json.loads((out / "summary.json").read_text())
     assert summary["totals"]["unjudged"] == 3 and summary["totals"]["judged"] == 0
-    assert 0 < summary["worker_seconds"] and 0 < summary["parallelism"] <= 2.05
+    assert summary["worker_seconds"] > 0 and 0 < summary["parallelism"] <= 2.05
     assert summary["complete"] is True and summary["runs_expected"] == 3
     assert {r["outcome"] for r in summary["runs"]} == {"unjudged"}
     results = conn.client.xrange(BenchKeys(conn.prefix).results(summary["run"]))
