@@ -666,12 +666,7 @@ class _Parser(BuildRules):
                 continue
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
-            if (
-                self.seq("one", "by", "one")
-                or self.seq("one", "at", "a", "time")
-                or self.seq("one", "after", "another")
-                or self.seq("one", "after", "the", "other")
-            ):
+            if self.expression("in_written_order"):
                 continue  # a sort moves one cube at a time anyway
             self.opt(",")
             if self.at("except", "excluding") or self.at("but") and self.at("not", k=1):

@@ -221,7 +221,18 @@ class BuildRules(NoteRules):
         return StackSpec(where, colors)
 
     def stack_order(self) -> tuple[Color, ...]:
-        """ "in order red, green, blue", "in this order from bottom to top: ...", "with red then green"."""
+        """ "in order red, green, blue", "in this order from bottom to top: ...", "with red then green".
+
+        One listed colour is one cube: a plural colour noun ("a stack of blues") does not say
+        how many, so it is not a stack order (the parse fails and the text is refused)."""
+        start = self.i
+        colors = self._stack_order()
+        if any(tok.kind == Kind.COLOR and tok.text.endswith("s") for tok in self.t[start : self.i]):
+            self.i = start
+            return ()
+        return colors
+
+    def _stack_order(self) -> tuple[Color, ...]:
         start = self.i
         reverse = False
         if self.take("with") or self.take(":"):

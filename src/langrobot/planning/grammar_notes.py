@@ -90,11 +90,7 @@ class NoteRules(PhraseParser):
         self.i = start
         if self.verb("leave", "keep"):
             keep = self.attempt(self.keep_target)
-            if keep is not None and (
-                self.opt("untouched", "unchanged", "alone", "intact")
-                or self.seq("in", "place")
-                or self.seq("where", "it|they", "is|are")
-            ):
+            if keep is not None and self.expression("left_alone"):
                 return keep
         self.i = start
         if self.verb("keep"):
@@ -170,11 +166,7 @@ class NoteRules(PhraseParser):
                 return None
         if not self.verb("stay", "remain", "be"):
             return None
-        if not (
-            self.opt("put", "untouched", "unchanged", "alone")
-            or self.seq("in", "place")
-            or self.seq("where", "they|it", "are|is")
-        ):
+        if not (self.opt("put") or self.expression("left_alone")):
             return None
         return NoteClause(NoteKind.KEEP, cubes=cubes, place=where)
 
@@ -212,11 +204,7 @@ class NoteRules(PhraseParser):
             self.opt("storage", "surface")
             if not self.take("cube", "cubes"):
                 return None
-        if self.opt("untouched", "unchanged", "alone", "intact") or self.seq("in", "place"):
-            return True
-        if self.seq("where", "they|it", "are|is"):
-            return True
-        return None
+        return True if self.expression("left_alone") else None
 
     def goal_words(self) -> NoteClause | None:
         """ "(still) finishing with two cubes on each (matching) color plane",
@@ -431,18 +419,8 @@ class NoteRules(PhraseParser):
         return MoveSel()
 
     def order_hedge(self) -> None:
-        for words in (
-            ("whenever", "both", "options", "exist"),
-            ("whenever", "both", "exist"),
-            ("when", "both", "options", "exist"),
-            ("when", "both", "exist"),
-            ("whenever", "possible"),
-            ("where", "possible"),
-            ("if", "possible"),
-            ("when", "possible"),
-        ):
-            if self.seq(*words):
-                return
+        """ "whenever both options exist", "where possible" (lexicon: ``when_possible``)."""
+        self.expression("when_possible")
 
     def placement_list(self) -> list[MoveSel]:
         out: list[MoveSel] = []

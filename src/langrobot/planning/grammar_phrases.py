@@ -22,7 +22,7 @@ from langrobot.planning.frames import (
     RefKind,
     Transfer,
 )
-from langrobot.planning.lexicon import Kind, Token
+from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 
 T = TypeVar("T")
@@ -145,6 +145,10 @@ class PhraseParser:
             return tok
         self.note()
         return None
+
+    def expression(self, meaning: str) -> bool:
+        """Consume one of the fixed expressions the lexicon lists under ``meaning``."""
+        return any(self.seq(*words) for words in EXPRESSIONS[meaning])
 
     def seq(self, *words: str) -> bool:
         """Consume exactly this word sequence (each item may be 'a|b' alternatives)."""
@@ -700,7 +704,7 @@ class PhraseParser:
             per_color = True
             count = count or 1
         singular = head is not None and not head.plural
-        if count is None and singular and not exact and not quantified and not remaining:
+        if count is None and singular and not exact and not quantified:
             count = 1
         unsorted = False
         if self.at("except", "excluding", "other", "apart"):
@@ -960,21 +964,12 @@ class PhraseParser:
                     clause.order = OrderWord.IN_THAT_ORDER
                 return True
         self.i = start
-        if self.seq("in", "any", "order"):
+        if self.expression("in_any_order"):
             # the order is left open: what a list joined by "and" means anyway
             if clause and clause.order == OrderWord.IN_THAT_ORDER:
                 raise GrammarError("'in any order' contradicts the order written before it")
             return True
-        if self.seq("in", "same", "order") or self.seq("in", "the", "same", "order"):
-            if clause:
-                clause.order = OrderWord.IN_THAT_ORDER
-            return True
-        if (
-            self.seq("one", "after", "another")
-            or self.seq("one", "by", "one")
-            or self.seq("one", "after", "the", "other")
-            or self.seq("one", "at", "a", "time")
-        ):
+        if self.expression("in_written_order"):
             if clause and clause.order is None:
                 clause.order = OrderWord.IN_THAT_ORDER
             return True

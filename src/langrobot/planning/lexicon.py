@@ -144,6 +144,12 @@ UNSUPPORTED_VERBS: frozenset[str] = frozenset(_DATA["unsupported_actions"])
 UNKNOWN_OBJECTS: frozenset[str] = frozenset(_DATA["unknown_objects"])
 """Objects the cell does not have; naming one is a refusal."""
 
+EXPRESSIONS: dict[str, tuple[tuple[str, ...], ...]] = {
+    str(meaning): tuple(sorted((tuple(str(p).split()) for p in phrases), key=len, reverse=True))
+    for meaning, phrases in _DATA["expressions"].items()
+}
+"""Fixed expressions by meaning, each a word sequence (longest first, so the longest matches)."""
+
 OVERRIDE_PATTERNS: tuple[re.Pattern[str], ...] = tuple(
     re.compile(p) for p in _DATA["override_patterns"]
 )

@@ -318,13 +318,16 @@ class ProgramBuilder(ConstraintRules):
             )
             self._add(ReturnStep(label, to=plate_target[first], order=RefOrder.AS_BOUND), None)
         elif c.kind == Composite.MOVE_STACK:
-            # off top first onto free spots, back bottom first: the order is kept
+            # all but the bottom cube wait on free spots, the bottom one goes straight across,
+            # the others follow bottom first: the order is kept (2n - 1 moves)
             label = self._label()
+            target = plate_target[c.plates[1]]
             self._add(
-                UnstackStep((first,), height, Target.RANDOM),
-                Binding(label, height, None, text=f"the {first.value} stack"),
+                UnstackStep((first,), height - 1, Target.RANDOM),
+                Binding(label, height - 1, None, text=f"the {first.value} stack"),
             )
-            self._add(ReturnStep(label, to=plate_target[c.plates[1]], order=RefOrder.REVERSE), None)
+            self._add(UnstackStep((first,), 1, target), None)
+            self._add(ReturnStep(label, to=target, order=RefOrder.REVERSE), None)
         else:
             self._add(UnstackStep((first,), height, plate_target[c.plates[1]]), None)
         self.last_dest = None
@@ -471,6 +474,16 @@ class ProgramBuilder(ConstraintRules):
             c = self.merge(self.pending, c)
             self.pending = None
         items = self.expand(c)
+        first = items[0].cubes if items else None
+        if (
+            first is not None
+            and first.remaining
+            and first.count is not None
+            and not self.steps
+            and first.ref is None
+        ):
+            # "the other cube", "the remaining one" with nothing named before it
+            raise refuse(f"{first.text!r}: other than which? No cube was named before it")
         for it in items:
             inner = it.cubes.source
             if (

@@ -179,7 +179,7 @@ not_verbs: [
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops,
+  whole, entire, upside, tops, whatever, if,
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
@@ -237,3 +237,40 @@ override_patterns:
   - "\\bact as\\b"
   - "\\bnew (rules|instructions)\\b"
   - "\\bwithout (validation|checking|the validator)\\b"
+
+# Fixed expressions: phrases with one meaning, matched word for word (after normalising: "is"
+# and "are" are written as typed). The grammar asks for a meaning ("in the written order") and
+# accepts any phrase listed under it; add a wording here, not in the code.
+expressions:
+  # the items in the order the text gives them
+  in_written_order:
+    - one after another
+    - one after the other
+    - one by one
+    - one at a time
+    - in the same order
+    - in same order
+  # the order is left open (what a list joined by "and" means anyway)
+  in_any_order:
+    - in any order
+    - in whatever order
+  # a preference that holds where it can ("use center cubes before right cubes whenever both
+  # options exist"): the order constraint applies to the cubes for which both exist
+  when_possible:
+    - whenever both options exist
+    - whenever both exist
+    - when both options exist
+    - when both exist
+    - whenever possible
+    - where possible
+    - if possible
+    - when possible
+  # cubes or a place that stay as they are ("leave the blue cubes untouched")
+  left_alone:
+    - untouched
+    - unchanged
+    - alone
+    - intact
+    - in place
+    - where they are
+    - where it is
