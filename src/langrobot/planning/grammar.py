@@ -109,6 +109,11 @@ class _Parser(BuildRules):
             if self.at("first", "firstly") and self.kind(1) == Kind.VERB:
                 self.i += 1
                 continue
+            save = self.i
+            if self.expression("in_written_order"):
+                if self.take(","):
+                    continue  # "one by one, put the blue cubes on the blue plate"
+                self.i = save
             if self.at("first", "firstly") and (self.kind(1) == Kind.COLOR or self.at("the", k=1)):
                 self.i += 1  # ": first the reds, then ...": the part after it is marked first
                 continue
@@ -382,6 +387,29 @@ class _Parser(BuildRules):
                         it.dest = late.dest
                 continue
             if self.opt("first", "afterward", "afterwards", "immediately", "instead"):
+                continue
+            if len(clause.items) == 1 and (
+                self.at("except", "excluding")
+                or self.at("apart")
+                and self.at("from", k=1)
+                or self.at("but")
+                and self.at("not", k=1)
+            ):
+                # "move all cubes to storage except the blue ones"
+                got = self.exception()
+                item = clause.items[0]
+                if got is None or item.cubes.ref is not None or item.cubes.count is not None:
+                    self.i = start
+                    return
+                excluded, elsewhere = got
+                cubes = item.cubes
+                if elsewhere is not None:
+                    if item.source is not None or cubes.source is not None:
+                        self.i = start
+                        return
+                    item.source = elsewhere
+                colors = tuple(c for c in cubes.colors if c not in excluded)
+                item.cubes = cubes.with_(exclude=cubes.exclude + excluded, colors=colors)
                 continue
             self.i = start
             return
@@ -666,8 +694,8 @@ class _Parser(BuildRules):
                 continue
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
-            if self.expression("in_written_order"):
-                continue  # a sort moves one cube at a time anyway
+            if self.expression("in_written_order") or self.expression("in_any_order"):
+                continue  # a sort moves one cube at a time anyway, in an order of its choosing
             self.opt(",")
             if self.at("except", "excluding") or self.at("but") and self.at("not", k=1):
                 got = self.exception()
@@ -944,6 +972,8 @@ class _Parser(BuildRules):
             return CompositeClause(Composite.SWAP_TOPS, (first, second))
         self.i = start
         if self.verb("reverse"):
+            if self.take("it"):  # the stack the instruction built before
+                return CompositeClause(Composite.REVERSE, ())
             self.opt("the")
             if self.seq("order", "of"):
                 self.opt("the")
@@ -956,7 +986,8 @@ class _Parser(BuildRules):
         self.i = start
         if self.verb("move", "transfer", "bring", "put"):
             self.opt("the")
-            if not self.opt("whole", "entire", "complete", "full"):
+            whole = self.opt("whole", "entire", "complete", "full")
+            if not whole and not self._names_a_stack():
                 return None
             if self.take("stack"):
                 if not self.take("from", "on", "of"):
@@ -978,6 +1009,8 @@ class _Parser(BuildRules):
                 if not self.take("order"):
                     return None
                 kind = Composite.MOVE_STACK_REVERSED
+            elif self.seq("as", "it", "is") or self.seq("as", "they", "are"):
+                pass
             elif self.at("keeping", "keep", "in"):
                 if self.seq("in", "the", "same", "order") or self.seq("in", "same", "order"):
                     pass
@@ -988,6 +1021,20 @@ class _Parser(BuildRules):
                         return None
             return CompositeClause(kind, (source, target))
         return None
+
+    def _names_a_stack(self) -> bool:
+        """ "the storage stack", "the storage tower", "the red plate stack", "the stack on the
+        storage area": a plate's whole stack as the object (not its top cube)."""
+        if self.at("stack"):
+            return self.at("on", "from", "of", k=1)
+        k = self.i
+        while k < len(self.t) and self.t[k].text not in ("to", "onto", "into", "on", ","):
+            if self.t[k].noun == "stack":
+                return True
+            if self.t[k].noun == "cube" or self.t[k].text in ("top", "bottom", "one"):
+                return False
+            k += 1
+        return False
 
     def _plate(self) -> Plate | None:
         where = self.place("src")

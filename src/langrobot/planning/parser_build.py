@@ -293,8 +293,20 @@ class ProgramBuilder(ConstraintRules):
 
     def composite(self, c: CompositeClause) -> None:
         """Swaps, reversals and whole-stack moves, spelt out in unstack and return steps."""
+        if not c.plates:  # "reverse it": the stack built before
+            built = next((b.built for b in reversed(self.bindings) if b.built is not None), None)
+            if built is None:
+                raise refuse("'reverse it' refers to a stack, but no earlier clause built one")
+            c = CompositeClause(c.kind, (built,))
+            height = sum(
+                len(s.order)
+                for s in _walk(self.steps)
+                if isinstance(s, StackStep) and s.at == built
+            )
+            height += len(self.state.stack(built))
+        else:
+            height = len(self.state.stack(c.plates[0]))
         first = c.plates[0]
-        height = len(self.state.stack(first))
         plate_target = {p: Target(p.value) for p in Plate}
         if c.kind == Composite.SWAP_TOPS:
             second = c.plates[1]
