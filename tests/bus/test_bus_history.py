@@ -12,14 +12,20 @@ from langrobot.bus.services import ExecutorService, PlannerService
 
 @pytest.fixture
 def services(make_planner, make_executor):
+    """``services(conn)`` -> a planner and an executor service; the executor's MuJoCo cell
+    is closed at the end (a process that leaks cells runs out of rendering contexts)."""
+    cells = []
+
     def make(conn):
         planner = PlannerService(conn, make_planner(), block_ms=0)
-        executor = ExecutorService(
-            conn, make_executor(), block_ms=0, json_channel=None, lock_wait_s=0
-        )
+        sim = make_executor()
+        cells.append(sim.cell)
+        executor = ExecutorService(conn, sim, block_ms=0, json_channel=None, lock_wait_s=0)
         return planner, executor
 
-    return make
+    yield make
+    for cell in cells:
+        cell.close()
 
 
 def run(conn, planner, executor, text: str) -> dict:
@@ -67,9 +73,9 @@ def test_put_it_back_returns_the_last_moved_cube(conn, services):
 
 def test_the_cubes_moved_last_time_go_back_where_they_came_from(conn, services):
     planner, executor = services(conn)
-    first = run(conn, planner, executor, "Move one red cube and one blue cube to the green plane.")
+    first = run(conn, planner, executor, "Move both cubes from the right zone to the green plane.")
     assert first["status"] == "succeeded", first["message"]
-    moved = {m["cube"]: m["from"] for m in first["moves"]}
+    moved = {m["cube"]: m["from"] for m in first["moves"]}  # cube -> where it came from
     back = run(
         conn,
         planner,
@@ -77,8 +83,15 @@ def test_the_cubes_moved_last_time_go_back_where_they_came_from(conn, services):
         "Move the cubes you moved last time back to where they came from.",
     )
     assert back["status"] == "succeeded", back["message"]
-    assert {m["cube"]: m["to"] for m in back["moves"]} == moved
-    assert back["final"]["green plane"] == []
+    assert (
+        {m["cube"]: m["to"] for m in back["moves"]}
+        == moved
+        == {"green-2": "right", "blue-2": "right"}
+    )
+    assert back["final"]["green plane"] == [] and sorted(back["final"]["right"]) == [
+        "blue",
+        "green",
+    ]
     executor.close()
 
 
