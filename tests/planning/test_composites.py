@@ -71,3 +71,20 @@ def test_nothing_to_swap_or_reverse_is_refused():
         in plan("Swap the top cubes of the green plate and the storage area.").plan["warning"]
     )
     assert plan("Reverse the stack on the blue plate.").refused
+
+
+def test_swap_two_cubes_in_zones_and_on_a_plate():
+    scene = {"center": ["green"], "right": ["blue"], "storage area": ["red", "blue"]}
+    planner = RulesPlanner(scene_from_dict({"cubes": scene}))
+    result = planner.plan("Swap the green cube in the center with the blue cube in the right zone.")
+    got = final(result)
+    assert got["center"] == ["blue"] and got["right"] == ["green"]
+    result = planner.plan(
+        "Swap the green cube in the center with the blue cube on top of the storage stack."
+    )
+    got = final(result)
+    assert got["storage area"] == ["red", "green"] and sorted(got["center"]) == ["blue"]
+    same = planner.plan(
+        "Swap the blue cube in the right zone with the blue cube on the storage area."
+    )
+    assert same.refused and "same colour" in same.plan["warning"]

@@ -382,6 +382,8 @@ class Composite(StrEnum):
     """"reverse the stack on the storage area": the same cubes, the other way up."""
     MOVE_STACK = "move_stack"
     """"move the whole stack from the storage area to the blue plate (keeping its order)"."""
+    SWAP_CUBES = "swap_cubes"
+    """"swap the green cube in the center with the blue cube in the right zone"."""
     MOVE_STACK_REVERSED = "move_stack_reversed"
     """"... reversing its order", "upside down": each top cube straight onto the other plate."""
 
@@ -394,6 +396,8 @@ class CompositeClause:
     """Which operation."""
     plates: tuple[Plate, ...]
     """The plates it works on, as written (two for a swap or a move, one for a reverse)."""
+    cubes: tuple[Cubes, ...] = ()
+    """For ``SWAP_CUBES``: the two cubes, each with the place it is at."""
 
 
 Clause = (

@@ -957,9 +957,11 @@ class _Parser(BuildRules):
         (keeping its order | reversing its order | upside down)"."""
         start = self.i
         if self.verb("swap", "exchange"):
+            save = self.i
             self.opt("the")
             if not (self.take("tops") or self.opt("top") and self.take("cubes", "cube")):
-                return None
+                self.i = save
+                return self._swap_cubes()
             if not self.take("of"):
                 return None
             first = self._plate()
@@ -1021,6 +1023,25 @@ class _Parser(BuildRules):
                         return None
             return CompositeClause(kind, (source, target))
         return None
+
+    def _swap_cubes(self) -> CompositeClause | None:
+        """ "swap the green cube in the center with the blue cube in the right zone"."""
+        cubes: list[Cubes] = []
+        for k in range(2):
+            if k == 1 and not self.take("with", "and"):
+                return None
+            got = self.attempt(self.selection)
+            if got is None:
+                return None
+            if got.source is None and self.take("on", "at"):
+                # "the blue cube on the blue plate", "... on top of the storage stack"
+                self.seq("top", "of")
+                where = self.place("src")
+                if where is None:
+                    return None
+                got = got.with_(source=where)
+            cubes.append(got)
+        return CompositeClause(Composite.SWAP_CUBES, (), cubes=tuple(cubes))
 
     def _names_a_stack(self) -> bool:
         """ "the storage stack", "the storage tower", "the red plate stack", "the stack on the

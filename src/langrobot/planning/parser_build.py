@@ -64,7 +64,7 @@ from langrobot.planning.program import (
     TaskProgram,
     UnstackStep,
 )
-from langrobot.world.locations import COLOR_PLATES, Color, Plate, plate_for
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 from langrobot.world.state import WorldState
 
 
@@ -291,8 +291,58 @@ class ProgramBuilder(ConstraintRules):
         else:
             self.pattern(c)
 
+    def _one_cube(self, cubes: Cubes) -> tuple[Color, Plate | Zone]:
+        """The colour and place of the one cube a phrase with a place names (for a swap)."""
+        where = cubes.source
+        if where is None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
+            raise refuse(f"{cubes.text!r}: say where that cube is (a zone or a plate)")
+        loc: Plate | Zone = where.plate if where.kind == PlaceKind.PLATE else where.zone  # type: ignore[assignment]
+        here = [self.state.cubes[i] for i in self.state.stack(loc)]
+        if isinstance(loc, Plate):
+            here = here[-1:]  # only the top of a stack can be taken
+        fits = [cube for cube in here if not cubes.colors or cube.color in cubes.colors]
+        if len(fits) != 1 or (cubes.count is not None and cubes.count != 1):
+            what = "no such cube" if not fits else f"{len(fits)} such cubes"
+            raise refuse(
+                f"{cubes.text!r}: the {loc.value} has {what} on top or in it; name one cube"
+            )
+        return fits[0].color, loc
+
+    def swap_cubes(self, first: Cubes, second: Cubes) -> None:
+        """Two cubes change places: a cube in a zone goes to a free spot of the other's zone,
+        a cube on a plate onto the other's plate (one waits on a free spot when both are on plates)."""
+        (ca, la), (cb, lb) = self._one_cube(first), self._one_cube(second)
+        if ca == cb:
+            raise refuse("the two cubes have the same colour: swapping them changes nothing")
+        if la == lb:
+            raise refuse(f"both cubes are at the {la.value}: swapping them changes nothing")
+
+        def move(color: Color, at: Plate | Zone, to: Plate | Zone) -> MoveStep:
+            return MoveStep(
+                Target(to.value), 1, CubeSet(colors=(color,), sources=(Source(at.value),))
+            )
+
+        if isinstance(la, Plate) and isinstance(lb, Plate):
+            aside = self._label()
+            self._add(
+                UnstackStep((la,), 1, Target.RANDOM, (ca,)),
+                Binding(aside, 1, (ca,), text=first.text),
+            )
+            self._add(UnstackStep((lb,), 1, Target(la.value), (cb,)), None)
+            self._add(ReturnStep(aside, to=Target(lb.value)), None)
+        elif isinstance(lb, Plate):  # the plate's top goes first, into the other's zone
+            self._add(move(cb, lb, la), None)
+            self._add(move(ca, la, lb), None)
+        else:
+            self._add(move(ca, la, lb), None)
+            self._add(move(cb, lb, la), None)
+        self.last_dest = None
+
     def composite(self, c: CompositeClause) -> None:
         """Swaps, reversals and whole-stack moves, spelt out in unstack and return steps."""
+        if c.kind == Composite.SWAP_CUBES:
+            self.swap_cubes(*c.cubes)
+            return
         if not c.plates:  # "reverse it": the stack built before
             built = next((b.built for b in reversed(self.bindings) if b.built is not None), None)
             if built is None:
