@@ -2,12 +2,8 @@
 # runs them as strict xfails). Remove a line when the task passes (scripts/corpus_not_yet.py
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
-C002: 'refused: the word ''mind'' is not in the planner''s vocabulary; did you mean ''and'' or ''bin'' or ''bins''?'
 C007: 'refused: could not understand the instruction from ''is it possible to put the'' on (no rule of the offline grammar accounts for these words)'
 C008: 'refused: the word ''i'' is not in the planner''s vocabulary'
-C010: 'refused: the word ''me'' is not in the planner''s vocabulary'
-C017: 'refused: could not understand the instruction from ''than you .'' on (no rule of the offline grammar accounts for these words) (read ''thank'' as ''than'')'
-C018: 'refused: the word ''hey'' is not in the planner''s vocabulary; did you mean ''her'' or ''they''?'
 C020: 'refused: could not understand the instruction from ''other on the blue plate .'' on (no rule of the offline grammar accounts for these words)'
 C040: 'refused: could not understand the instruction from ''build a tower of the red'' on (no rule of the offline grammar accounts for these words; it got as far as ''th'
 C042: 'refused: could not understand the instruction from ''make a tower on the red'' on (no rule of the offline grammar accounts for these words; it got as far as ''a'')'
@@ -98,7 +94,6 @@ C224: 'refused: could not understand the instruction from ''keep the right zone 
 C225: 'refused: could not understand the instruction from ''else in storage .'' on (no rule of the offline grammar accounts for these words)'
 C226: 'refused: could not understand the instruction from ''leave the cubes in the left'' on (no rule of the offline grammar accounts for these words; it got as far as '
 C227: 'refused: could not understand the instruction from ''leave the one in the right'' on (no rule of the offline grammar accounts for these words; it got as far as '''
-C229: 'refused: the word ''must'' is not in the planner''s vocabulary; did you mean ''just'' or ''most''?'
 C245: 'refused: ''red plane and green plane and blue plane'' is not a place a cube can be put'
 C246: 'refused: could not understand the instruction from ''of the table .'' on (no rule of the offline grammar accounts for these words)'
 C248: 'refused: the instruction does not say where ''a red cube in the bottom zone'' should go'

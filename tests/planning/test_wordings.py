@@ -115,3 +115,18 @@ def test_n_stacks_of_m():
 def test_gather_and_collect_are_moves():
     got = moved(plan("Gather all the red cubes on the storage plate."))
     assert got and all(c == "red" and dst == "storage area" for c, _, dst in got) and len(got) == 2
+
+
+def test_polite_requests():
+    sort = plan("Sort the cubes by colour.").program["steps"]
+    for text in (
+        "Will you sort the cubes by colour for me?",
+        "Please sort the cubes by colour, thank you.",
+        "Hey robot, can you sort the cubes by colour?",
+    ):
+        got = plan(text)
+        assert not got.refused and got.program["steps"] == sort, text
+    got = moved(
+        plan("Would you mind putting the green cube from the right zone on the green plate?")
+    )
+    assert got == [("green", "right", "green plane")]

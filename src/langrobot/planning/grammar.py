@@ -109,6 +109,9 @@ class _Parser(BuildRules):
             if self.at("first", "firstly") and self.kind(1) == Kind.VERB:
                 self.i += 1
                 continue
+            if self.at("mind") and self.kind(1) == Kind.VERB:
+                self.i += 1  # "would you mind putting ...": a request
+                continue
             save = self.i
             if self.expression("in_written_order"):
                 if self.take(","):
@@ -159,7 +162,7 @@ class _Parser(BuildRules):
         if tok is None or tok.kind != Kind.VERB or tok.verb is None or tok.text == tok.verb:
             return True
         before = self.t[self.i - 1].text if self.i > 0 else ""
-        gerund_ok = (",", "while", "by", "after", "once", "when", "before", "with", "still")
+        gerund_ok = (",", "while", "by", "after", "once", "when", "before", "with", "still", "mind")
         return tok.text.endswith("ing") and before in gerund_ok
 
     def fronted_place(self) -> tuple[str, Place] | None:

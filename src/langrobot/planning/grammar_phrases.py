@@ -101,6 +101,21 @@ LEADS = {
 _STACK_WORDS = ("stack", "stacks")
 
 
+def _without_courtesy(tokens: list[Token]) -> list[Token]:
+    """The tokens without the lexicon's courtesy phrases ("for me", "thank you")."""
+    out: list[Token] = []
+    k = 0
+    while k < len(tokens):
+        for words in EXPRESSIONS["courtesy"]:
+            if tuple(t.text for t in tokens[k : k + len(words)]) == words:
+                k += len(words)
+                break
+        else:
+            out.append(tokens[k])
+            k += 1
+    return out
+
+
 class GrammarError(PlanningError):
     """The grammar cannot account for the instruction; ``token`` is where it got stuck."""
 
@@ -124,7 +139,7 @@ class PhraseParser:
     """Phrase rules over one token list (no state survives the parse)."""
 
     def __init__(self, tokens: list[Token]) -> None:
-        self.t = [tok for tok in tokens if tok.kind != Kind.FILLER]
+        self.t = _without_courtesy([tok for tok in tokens if tok.kind != Kind.FILLER])
         self.i = 0
         self.stuck = 0
 

@@ -179,7 +179,7 @@ not_verbs: [
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops, whatever, if,
+  whole, entire, upside, tops, whatever, if, me, mind,
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
@@ -197,7 +197,8 @@ words: [
 
 # The only words the parser may skip: they carry nothing the cell acts on.
 fillers: [
-  would, kindly, robot, could, again, also, simply, can, just, please, will, you, shall, now
+  would, kindly, robot, could, again, also, simply, can, just, please, will, you, shall, now,
+  hey, thanks, thank, must
 ]
 
 # Colour words of no cube in the cell ('yellow' before plate/plane names the storage area).
@@ -265,6 +266,10 @@ expressions:
     - where possible
     - if possible
     - when possible
+  # courtesy that asks for nothing: skipped like the fillers
+  courtesy:
+    - for me
+    - thank you
   # cubes or a place that stay as they are ("leave the blue cubes untouched")
   left_alone:
     - untouched
