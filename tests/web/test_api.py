@@ -239,6 +239,7 @@ def test_execute_needs_a_known_preview(api):
 
 def test_preview_then_execute_runs_exactly_the_previewed_plan(api, cell_bus):
     conn, _ = cell_bus
+    api.get("/api/live?watch=1")  # a page is open: the executor sends pictures
     p = preview(api, instruction=GOOD).json()
     job = api.post("/api/execute", json={"preview": p["preview"]}).json()["job"]
     again = api.post("/api/execute", json={"preview": p["preview"]})
@@ -272,7 +273,7 @@ def test_preview_then_execute_runs_exactly_the_previewed_plan(api, cell_bus):
     assert frames <= record["recording"]["frames"]
     assert total_ms == record["recording"]["frames"] * 100
 
-    # a frame was published after the run, so an idle dashboard shows the cell
+    # a frame was published as the run ended, so the idle page shows the cell
     img = api.get("/api/camera/perspective")
     assert img.status_code == 200 and img.headers["content-type"] == "image/jpeg"
     assert iio.imread(img.content, extension=".jpg").shape == (240, 320, 3)

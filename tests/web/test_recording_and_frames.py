@@ -94,9 +94,8 @@ def test_frames_are_rendered_only_while_someone_watches(
         ex = WatchedExecutor(make_executor(), feed)
         record = ex.execute(SHORT_PLAN)
         assert record["execution"]["ticks"] > 20
-        assert feed.published == 1  # nobody watched: only the frame after the run
-        meta, jpeg = camera_frame(conn, "perspective")
-        assert meta["seq"] == 1 and jpeg[:2] == b"\xff\xd8"
+        assert feed.published == 0  # nobody watched: nothing rendered
+        assert camera_frame(conn, "perspective") is None
 
         watch_camera(conn)
         record = ex.execute(
@@ -109,8 +108,9 @@ def test_frames_are_rendered_only_while_someone_watches(
             }
         )
         assert record["status"] == "succeeded", record["message"]
-        watched = feed.published - 1
-        # several frames while watched, bounded by the rate (50 Hz) over the run's wall time
+        watched = feed.published
+        # several frames while watched, bounded by the rate (50 Hz) over the run's wall time,
+        # plus the one at the end
         assert 3 <= watched <= record["execution"]["wall_seconds"] * 50 + 2
         meta, jpeg = camera_frame(conn, "overhead")
         assert meta["seq"] == feed.published

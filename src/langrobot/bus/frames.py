@@ -4,9 +4,9 @@ A watcher (a dashboard) sets ``P camera:watch`` with a short TTL and refreshes
 it while it shows the camera. The executor's :class:`FrameFeed` looks at that
 key at most every ``watch_poll_s`` (one ``EXISTS``) and, only while it is set,
 renders every view of its :class:`FrameSource` at most ``max_hz`` times per wall
-second, after a tick, into ``P camera:<view>``. A run nobody watches pays one
-``EXISTS`` every half second and renders nothing. After every run (watched or
-not) one frame is published, so an idle dashboard shows how the cell was left.
+second, after a tick, into ``P camera:<view>``, and once more when the run ends
+(so an idle dashboard shows how the cell was left). A run nobody watches pays one
+``EXISTS`` every half second and renders nothing.
 
 Frames are rendered in the thread that ticks the tree (the cell's OpenGL
 context belongs to it); a :class:`FrameSource` never steps the simulation.
@@ -119,10 +119,11 @@ class FrameFeed:
         self._last_poll = -float("inf")
         self._watched = False
 
-    def watched(self) -> bool:
-        """Whether a watcher's key is set (looked up at most every ``watch_poll_s``)."""
+    def watched(self, *, fresh: bool = False) -> bool:
+        """Whether a watcher's key is set (looked up at most every ``watch_poll_s``, or now
+        with ``fresh``)."""
         now = self.clock()
-        if now - self._last_poll >= self.watch_poll_s:
+        if fresh or now - self._last_poll >= self.watch_poll_s:
             self._last_poll = now
             try:
                 self._watched = bool(self.conn.client.exists(self.conn.keys.camera_watch))
@@ -194,7 +195,8 @@ class WatchedExecutor:
                 hooks=chain_hooks(hooks, self.feed.hooks()),
             )
         finally:
-            self.feed.publish()
+            if self.feed.watched(fresh=True):  # how the run left the cell, for the watchers
+                self.feed.publish()
 
     def scene_map(self) -> JSON:
         return self.inner.scene_map()

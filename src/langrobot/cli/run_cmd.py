@@ -93,14 +93,17 @@ def run(args: argparse.Namespace) -> int:
     except BaseException:
         conn.close()
         raise
-    runner = executor
-    views = None
+    from langrobot.bus.frames import FrameFeed, WatchedExecutor
+    from langrobot.pipeline import cell_views
+
+    # a dashboard on the same Redis gets camera frames while it watches (nothing is
+    # rendered otherwise); --record renders the recording's frames
+    views = cell_views(executor)
+    runner = WatchedExecutor(executor, FrameFeed(conn, views))
     if args.record:
-        from langrobot.pipeline import cell_views
         from langrobot.web.recording import RecordingExecutor
 
-        views = cell_views(executor)
-        runner = RecordingExecutor(executor, views, path=args.record, fps=args.record_fps)
+        runner = RecordingExecutor(runner, views, path=args.record, fps=args.record_fps)
     out.say(f"redis: {conn.display_url} (prefix {conn.prefix!r})")
     hooks = ExecutionHooks(on_event=out.event)
     try:
@@ -116,8 +119,7 @@ def run(args: argparse.Namespace) -> int:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
     finally:
-        if views is not None:
-            views.close()
+        views.close()
         executor.cell.close()
     out.record(record, executor.last_tree_text or None)
     if record.get("recording") and not args.json:
