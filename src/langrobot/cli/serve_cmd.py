@@ -8,7 +8,9 @@ watches. See docs/dashboard.md.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -140,7 +142,8 @@ def run(args: argparse.Namespace) -> int:
         url = f"http://{host}:{args.port}/" + (f"?token={token}" if token else "")
         print(f"redis: {conn.display_url} (prefix {conn.prefix!r})", flush=True)
         print(f"dashboard: {url}", flush=True)
-        uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+        with _signals_exit():
+            uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     except BusError as exc:
         print(f"langrobot serve: error: {exc}", file=sys.stderr)
         return ExitCode.UNAVAILABLE
@@ -151,3 +154,21 @@ def run(args: argparse.Namespace) -> int:
             planner.stop()
         conn.close()
     return ExitCode.OK
+
+
+@contextlib.contextmanager
+def _signals_exit():
+    """uvicorn shuts down on SIGINT/SIGTERM and then raises the signal again; with these
+    handlers that ends in SystemExit(0) here, so the ``finally`` above still halts the
+    in-process executor (its record is stored) and closes the bus (the embedded Redis
+    stops when the dashboard was its last user)."""
+
+    def handler(_signum: int, _frame: object) -> None:
+        raise SystemExit(0)
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)

@@ -338,6 +338,10 @@ class Session(cmd.Cmd):
             signal.signal(signal.SIGINT, previous)
 
 
+def _exit(_signum: int, _frame: Any) -> None:
+    raise SystemExit(0)
+
+
 def _readline(path: Path):
     try:
         import readline
@@ -386,6 +390,7 @@ def run(args: argparse.Namespace) -> int:
             where = f"the cell of executor {running.get('name')} (pid {running.get('pid')})"
         print(f"redis: {conn.display_url} (prefix {conn.prefix!r}); {where}")
         print(f"planner: {describe_planner(planner)}")
+        signal.signal(signal.SIGTERM, _exit)  # end like /quit: history saved, the cell closed
         session.loop()
     except KeyboardInterrupt:
         print()
