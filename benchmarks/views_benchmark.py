@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import statistics
 import tempfile
 import time
@@ -92,6 +93,7 @@ def main() -> None:
         server = EmbeddedServer(str(tmp / "redis"))
         if server.is_running():
             server.shutdown()
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":
