@@ -130,3 +130,22 @@ def test_polite_requests():
         plan("Would you mind putting the green cube from the right zone on the green plate?")
     )
     assert got == [("green", "right", "green plane")]
+
+
+def test_stack_orders_with_plural_colours_and_articles():
+    result = plan(
+        "Build a stack on the blue plate with the reds at the bottom and the blues on top."
+    )
+    assert not result.refused, result.plan
+    assert result.validation["predicted_final"]["blue plane"] == ["red", "red", "blue", "blue"]
+    result = plan("Build a stack of blues on the red plate.")
+    assert result.validation["predicted_final"]["red plane"] == ["blue", "blue"]
+    result = plan(
+        "Make a tower on the red plate with a green block at the bottom and a blue block on top."
+    )
+    assert result.validation["predicted_final"]["red plane"] == ["green", "blue"]
+
+
+def test_ordinals_second_and_third():
+    got = moved(plan("Sort the cubes: first the blues, second the greens, third the reds."))
+    assert [c for c, _, _ in got] == ["blue", "blue", "green", "green", "red", "red"]

@@ -242,6 +242,8 @@ class StackSpec:
     """A size written ("a two-cube stack"); checked against ``colors``."""
     counted: bool = False
     """Written with its own "one"/"a"/"another" ("... and one mixed stack on the blue plane")."""
+    plural: tuple[Color, ...] = ()
+    """Colours written as plural nouns ("with the reds at the bottom"): every cube of each."""
 
 
 @dataclass

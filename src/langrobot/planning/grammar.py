@@ -121,7 +121,7 @@ class _Parser(BuildRules):
                 self.i += 1  # ": first the reds, then ...": the part after it is marked first
                 continue
             if self.at("second", "secondly", "third", "thirdly", "fourth") and (
-                self.at(",", k=1) or self.kind(1) == Kind.VERB
+                self.at(",", k=1) or self.kind(1) in (Kind.VERB, Kind.COLOR) or self.at("the", k=1)
             ):
                 self.i += 1
                 self.opt(",")
@@ -907,6 +907,10 @@ class _Parser(BuildRules):
             "next",
             "finally",
             "lastly",
+            "second",
+            "secondly",
+            "third",
+            "thirdly",
         ):
             return None
         # "..., then green", ": first the reds, then the greens, finally the blues"
@@ -918,6 +922,10 @@ class _Parser(BuildRules):
             "finally",
             "lastly",
             ":",
+            "second",
+            "secondly",
+            "third",
+            "thirdly",
         )
         self.opt("only")
         place_only = False

@@ -192,6 +192,7 @@ class BuildRules(NoteRules):
         return spec
 
     def stack_body(self, where: Place | None, colors: tuple[Color, ...] = ()) -> StackSpec | None:
+        self.plural = ()  # set by stack_order below, for this stack only
         for _ in range(3):
             if colors and where is not None:
                 break
@@ -218,18 +219,22 @@ class BuildRules(NoteRules):
             break
         if where is None or not colors or where.plate is None:
             return None
-        return StackSpec(where, colors)
+        plural, self.plural = getattr(self, "plural", ()), ()
+        return StackSpec(where, colors, plural=plural)
 
     def stack_order(self) -> tuple[Color, ...]:
         """ "in order red, green, blue", "in this order from bottom to top: ...", "with red then green".
 
-        One listed colour is one cube: a plural colour noun ("a stack of blues") does not say
-        how many, so it is not a stack order (the parse fails and the text is refused)."""
+        One listed colour is one cube; a plural colour noun ("a stack of blues", "with the
+        reds at the bottom") is every cube of that colour: :attr:`plural` records it, and the
+        program builder counts them in the scene."""
         start = self.i
         colors = self._stack_order()
-        if any(tok.kind == Kind.COLOR and tok.text.endswith("s") for tok in self.t[start : self.i]):
-            self.i = start
-            return ()
+        self.plural = tuple(
+            tok.value  # type: ignore[misc]
+            for tok in self.t[start : self.i]
+            if tok.kind == Kind.COLOR and tok.text.endswith("s")
+        )
         return colors
 
     def _stack_order(self) -> tuple[Color, ...]:
@@ -312,9 +317,11 @@ class BuildRules(NoteRules):
         top: Color | None = None
         while True:
             then = self.opt("then")
+            self.opt("the", "a", "an")
             c = self.color()
             if c is None:
                 return None
+            self.noun("cube")
             if self.seq("at", "the", "bottom") or self.seq("on", "the", "bottom"):
                 bottom = c
             elif self.seq("in", "the", "middle") or self.seq("in", "between"):

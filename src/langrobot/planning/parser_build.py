@@ -30,6 +30,7 @@ from langrobot.planning.frames import (
     Ref,
     RefKind,
     SortClause,
+    StackSpec,
     Transfer,
 )
 from langrobot.planning.history import MoveHistory
@@ -901,7 +902,7 @@ class ProgramBuilder(ConstraintRules):
             )
 
     def build(self, c: BuildClause) -> None:
-        specs = c.stacks
+        specs = [self._counted(spec) for spec in c.stacks]
         if c.count is not None and c.count != len(specs):
             raise refuse(f"the instruction announces {c.count} stacks but describes {len(specs)}")
         steps = []
@@ -937,6 +938,20 @@ class ProgramBuilder(ConstraintRules):
                 Binding(label, len(colors), colors, text="the stacks"),
             )
         self.last_dest = None
+
+    def _counted(self, spec: StackSpec) -> StackSpec:
+        """A stack whose order names plural colours ("the reds at the bottom"): each stands
+        for every cube of that colour the order does not name otherwise."""
+        if not spec.plural:
+            return spec
+        colors: list[Color] = []
+        for col in spec.colors:
+            if col in spec.plural:
+                singular = sum(1 for x in spec.colors if x == col) - 1
+                colors.extend([col] * max(self.color_total((col,)) - singular, 0))
+            else:
+                colors.append(col)
+        return replace(spec, colors=tuple(colors), plural=())
 
     def finish(self) -> TaskProgram:
         if self.marked_last is not None and self.marked_last[0] != len(self.steps) - 1:
