@@ -33,7 +33,14 @@ from langrobot.world.state import WorldState
 
 SUITES_DIR = Path(__file__).with_name("suites")
 """Where the shipped suites live."""
-BUILTIN_SUITES = ("thesis", "paraphrases", "refusals", "generalisation_a", "corpus")
+BUILTIN_SUITES = (
+    "thesis",
+    "paraphrases",
+    "refusals",
+    "generalisation_a",
+    "generalisation_b",
+    "corpus",
+)
 """Names accepted by :func:`load_suite` instead of a path."""
 TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "held", "expect")
 """The keys a task may have."""
