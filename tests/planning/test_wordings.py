@@ -149,3 +149,20 @@ def test_stack_orders_with_plural_colours_and_articles():
 def test_ordinals_second_and_third():
     got = moved(plan("Sort the cubes: first the blues, second the greens, third the reds."))
     assert [c for c, _, _ in got] == ["blue", "blue", "green", "green", "red", "red"]
+
+
+def test_clearing_with_a_gerund_and_onto_one_plate():
+    got = moved(
+        plan(
+            "Empty the right zone, putting the green cube on the green plate and the blue one in storage."
+        )
+    )
+    assert sorted(got) == [("blue", "right", "storage area"), ("green", "right", "green plane")]
+    got = moved(plan("Clear the center zone onto the storage area."))
+    assert len(got) == 4 and all(dst == "storage area" for _, _, dst in got)
+    got = moved(
+        plan(
+            "Clear the right zone: the blue cube onto the blue plate and the others onto the storage stack."
+        )
+    )
+    assert sorted(got) == [("blue", "right", "blue plane"), ("green", "right", "storage area")]

@@ -505,8 +505,22 @@ class _Parser(BuildRules):
         if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.ZONE):
             return None
         plates = where.plates or ((where.plate,) if where.plate else ())
-        if where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and self.take(":"):
-            return self.clear_items(where)
+        if where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and verb in ("clear", "empty"):
+            if self.take(":"):
+                return self.clear_items(where)
+            save = self.i
+            if self.take(",") and self.verb("put", "place", "move", "send", "bring"):
+                # "empty the right zone, putting the green cube on the green plate and ..."
+                if self.opt("its", "their") and self.take("cubes", "cube"):
+                    item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
+                    self.prepositions(item)
+                    if item.dest is None:
+                        return None
+                    return MoveClause("clear", [item], clears=where)
+                got = self.attempt(lambda: self.clear_items(where))
+                if got is not None:
+                    return got
+            self.i = save
         if self.take("by"):
             inner = self.attempt(self.move_clause) or self.attempt(self.sort_clause)
             if isinstance(inner, SortClause):
@@ -523,13 +537,14 @@ class _Parser(BuildRules):
                         it.source = where
             inner.each = plates  # type: ignore[assignment]
             return inner
-        if where.kind == PlaceKind.ZONE:
-            return None
         if verb == "unstack":
             return None
         item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
         self.prepositions(item)
-        clause = MoveClause("clear", [item], pick_only=item.dest is None)
+        if where.kind == PlaceKind.ZONE and item.dest is None:
+            return None  # a zone's cubes need somewhere to go
+        clears = where if where.kind == PlaceKind.ZONE else None
+        clause = MoveClause("clear", [item], pick_only=item.dest is None, clears=clears)
         self.move_trail(clause)
         return clause
 
@@ -545,6 +560,8 @@ class _Parser(BuildRules):
                 or self.seq("the", "rest")
                 or self.seq("all", "other", "cubes")
                 or self.seq("the", "other", "cubes")
+                or self.seq("all", "the", "others")
+                or self.seq("the", "others")
             ):
                 item = Transfer(Cubes("everything else", remaining=True))
                 self.prepositions(item)
@@ -1095,6 +1112,7 @@ class _Parser(BuildRules):
             self.opt("now")
         self.opt("down")
         if self.opt("back"):
+            _ = self.seq("where", "it", "came", "from") or self.seq("where", "it", "was")
             return HeldClause(Place(PlaceKind.ORIGIN))
         if self.take("to", "onto", "on", "in", "into"):
             where = self.place("dst")

@@ -120,6 +120,7 @@ verbs:
   return: [returns, returned, returning]
   swap: [swaps, swapped, swapping]
   gather: [gathers, gathered, gathering]
+  send: [sends, sent, sending]
   collect: [collects, collected, collecting]
   exchange: [exchanges, exchanged, exchanging]
   reverse: [reverses, reversed, reversing, inverse, invert]
