@@ -48,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
         planner = RulesPlanner(task.scene)
         times = []
         for _ in range(max(1, args.repeat)):
-            result = planner.plan(task.text, None)
+            result = planner.plan(task.text, task.scene_map(), list(task.history))
             times.append(float(result.planning["seconds"]))
         if result.refused:
             refused.append(task.id)
