@@ -238,3 +238,14 @@ def test_an_llm_that_cannot_be_reached_is_a_planning_refusal(runner):
     verdict = judge(SUITE.task("good").expect, record)
     assert verdict.outcome is Outcome.REFUSED and verdict.phase is Phase.PLANNING
     assert verdict.reason == "the LLM could not be used"
+
+
+def test_a_task_with_a_move_history_is_planned_with_it(runner):
+    # the corpus's "undo that" after both red cubes were stacked in storage
+    corpus = load_suite("corpus")
+    job = _job(corpus, "C195")
+    assert job.history == corpus.task("C195").history
+    assert BenchJob.from_json(job.to_json()) == job
+    record = runner.run(job)
+    assert record["status"] == "succeeded", record["message"]
+    assert judge(corpus.task("C195").expect, record).outcome is Outcome.CORRECT

@@ -93,6 +93,9 @@ class BenchJob:
     seed: int
     noise_mm: float
     planner: PlannerKind
+    history: tuple[dict[str, str], ...] = ()
+    """The cell's move history before the instruction (the task's ``history``): given to
+    the planner, so that "undo that" refers to it."""
 
     def scene_spec(self) -> SceneSpec:
         return scene_from_dict(self.scene)
@@ -100,6 +103,7 @@ class BenchJob:
     def to_json(self) -> dict[str, Any]:
         data = asdict(self)
         data["planner"] = self.planner.value
+        data["history"] = [dict(m) for m in self.history]
         return data
 
     @classmethod
@@ -115,6 +119,7 @@ class BenchJob:
                 seed=int(data["seed"]),
                 noise_mm=float(data["noise_mm"]),
                 planner=PlannerKind(data["planner"]),
+                history=tuple(dict(m) for m in data.get("history") or ()),
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise BenchError(f"malformed bench job {data!r}: {exc}") from None
@@ -162,6 +167,7 @@ def make_jobs(
                         seed=job_seed,
                         noise_mm=noise,
                         planner=planner,
+                        history=task.history,
                     )
                 )
     return jobs

@@ -154,7 +154,7 @@ class CellRunner:
         try:
             if planner is None:
                 planner = self.planner_factory(job.planner, scene)
-            result = planner.plan(job.text, executor.scene_map(), [])
+            result = planner.plan(job.text, executor.scene_map(), [dict(m) for m in job.history])
         except (BenchError, PlanningError) as exc:  # no such planner here, or it refused
             result = _planner_failure(job.planner, str(exc), started)
         except Exception as exc:  # a planner bug is this run's outcome, not the bench's end
