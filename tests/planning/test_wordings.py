@@ -166,3 +166,12 @@ def test_clearing_with_a_gerund_and_onto_one_plate():
         )
     )
     assert sorted(got) == [("blue", "right", "blue plane"), ("green", "right", "storage area")]
+
+
+def test_stacks_of_any_cubes():
+    result = plan("Build two stacks of two cubes: one on the red plate and one on the blue plate.")
+    fin = result.validation["predicted_final"]
+    assert len(fin["red plane"]) == 2 and len(fin["blue plane"]) == 2
+    result = plan("Build one stack of four on the storage area.")
+    assert len(result.validation["predicted_final"]["storage area"]) == 4
+    assert plan("Build two stacks of two cubes on the red plate.").refused  # one place named

@@ -10,9 +10,12 @@ from __future__ import annotations
 
 from langrobot.planning.frames import (
     BuildClause,
+    Cubes,
+    MoveClause,
     Place,
     PlaceKind,
     StackSpec,
+    Transfer,
 )
 from langrobot.planning.grammar_notes import NoteRules
 from langrobot.planning.grammar_phrases import (
@@ -86,6 +89,10 @@ class BuildRules(NoteRules):
             else:
                 size = n
                 self.opt("cubes", "cube")
+        if size is not None and not written:
+            counted = self.attempt(lambda: self.stacks_of_any(count, size))
+            if counted is not None:
+                return counted
         if self.take(":"):
             specs = self.stack_specs(size)
             if specs is None:
@@ -162,6 +169,61 @@ class BuildRules(NoteRules):
                 break
         self.build_trail()
         return specs
+
+    def stacks_of_any(self, count: int, size: int) -> MoveClause | None:
+        """ "build two stacks of two cubes: one on the red plate and one on the blue plate",
+        "build one stack of four on the storage area": ``size`` cubes of any colour onto each
+        plate (the compiler chooses which)."""
+        self.take(":") or self.take(",")
+        places: list[Place] = []
+        while True:
+            self.opt("and")
+            self.opt("one")
+            if not self.take("on", "onto", "in", "at"):
+                break
+            where = self.place("dst")
+            if where is None:
+                return None
+            if where.kind == PlaceKind.PLATE:
+                places.append(where)
+            elif where.kind == PlaceKind.STACKS and where.plates:
+                places.extend(Place(PlaceKind.PLATE, plate=plate) for plate in where.plates)
+            else:
+                return None
+            save = self.i
+            if not self.take(",", "and"):
+                break
+            if not self.at("one", "on", "and"):
+                self.i = save
+                break
+        if not places:
+            return None
+        source = None
+        if self.take("from", "using"):
+            self.opt("the")
+            self.take("cubes", "cube")
+            if self.take("in", "from", "on"):
+                pass
+            source = self.place("src")
+            if source is None:
+                return None
+        nxt = self.peek()
+        if nxt is not None and nxt.text not in (".", ";"):
+            # only when nothing about colours or order follows ("..., red on the bottom")
+            ends = nxt.text in (",", "and") and (self.kind(1) == Kind.VERB or self.at("then", k=1))
+            if not ends and nxt.text != "then":
+                return None
+        if len(places) != count:
+            raise GrammarError(
+                f"the instruction announces {count} stack(s) of {size} but names "
+                f"{len(places)} place(s)",
+                self.peek(),
+            )
+        items = [
+            Transfer(Cubes(f"{size} cubes", count=size, source=source), dest=where)
+            for where in places
+        ]
+        return MoveClause("stack", items)
 
     def stack_of_one_color(self, size: int) -> StackSpec | None:
         """ "(two stacks of two:) greens on the red plate": ``size`` cubes of one colour."""
