@@ -30,7 +30,7 @@ class RecoveryPolicy:
     """False: every failure ends the step at once (a drop fails with reason ``dropped``)."""
     search_rescans: int = 1
     """Rescans a TargetedSearch that found nothing may do before it fails."""
-    pick_retries: int = 2
+    pick_retries: int = 4
     """Extra pick attempts (each after a rescan) when the cube did not attach."""
     drop_recoveries: int = 2
     """Times a PlaceCube may find and pick again a cube dropped in transport."""
