@@ -98,10 +98,7 @@ def run_one(label: str, seed: int, noise_mm: float) -> dict[str, Any]:
         meets = check(task.expect, {**judged, "plan": record["plan"]}).ok
     right = not diff and meets
     status = record["status"]
-    if status == "succeeded":
-        outcome = "correct" if right else "silently wrong"
-    else:
-        outcome = "failed"
+    outcome = ("correct" if right else "silently wrong") if status == "succeeded" else "failed"
     recoveries = Counter(r["kind"] for r in record["execution"].get("recoveries", []))
     return {
         "task": label,

@@ -6,33 +6,11 @@ Usage: python scripts/export_program_schema.py [OUT]   (default docs/task-progra
 
 from __future__ import annotations
 
-import json
 import sys
-from pathlib import Path
+
+from schema_file import DOCS, export
 
 from langrobot.planning.program import program_schema
 
-DEFAULT_OUT = Path(__file__).resolve().parent.parent / "docs" / "task-program.schema.json"
-
-
-def render() -> str:
-    """The schema as published: 2-space indented JSON with a final newline."""
-    return json.dumps(program_schema(), indent=2) + "\n"
-
-
-def main(argv: list[str]) -> int:
-    if argv and argv[0] == "--check":
-        out = Path(argv[1]) if len(argv) > 1 else DEFAULT_OUT
-        if not out.exists() or out.read_text(encoding="utf-8") != render():
-            print(f"{out} is stale: run python scripts/export_program_schema.py", file=sys.stderr)
-            return 1
-        return 0
-    out = Path(argv[0]) if argv else DEFAULT_OUT
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(render(), encoding="utf-8")
-    print(f"wrote {out}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(export(sys.argv[1:], program_schema, DOCS / "task-program.schema.json"))
