@@ -75,10 +75,16 @@ def test_a_client_waits_while_redis_loads_its_data(own_embedded_dir):
     cfg = BusConfig(redis_dir=str(own_embedded_dir), keep_embedded=True)
     conn = Connection(cfg).open()
     pipe = conn.client.pipeline(transaction=False)
-    for i in range(20_000):  # incompressible values: about 12 MB on disk
-        pipe.set(f"k{i}", os.urandom(300).hex())
+    # large incompressible values, about 60 MB on disk: Redis answers clients (LOADING)
+    # only between chunks of the file it loads, so many chunks give many answers
+    for i in range(3_000):
+        pipe.set(f"k{i}", os.urandom(10_000).hex())
     pipe.execute()
-    last = conn.client.get("k19999")
+    last = conn.client.get("k2999")
+    wait_until(
+        lambda: not int(conn.client.info("persistence")["aof_rewrite_in_progress"]),
+        what="Redis's own AOF rewrite",
+    )
     conn.client.bgrewriteaof()  # an RDB preamble: the loader below is slowed per key
     wait_until(
         lambda: (
@@ -91,8 +97,9 @@ def test_a_client_waits_while_redis_loads_its_data(own_embedded_dir):
     conn.close()
 
     server = EmbeddedServer(str(own_embedded_dir))
-    # 100 microseconds per key: about 2 s (Redis answers LOADING every 2 MB loaded)
-    slow = server.config_text() + "key-load-delay 100\n"
+    # 1 ms per key: about 3 s of loading, answered LOADING about 8 times; a client
+    # that does not wait (one ping and redis-py's one quick retry) gives up
+    slow = server.config_text() + "key-load-delay 1000\n"
     server.config_text = lambda: slow  # type: ignore[method-assign]
     starter = threading.Thread(target=server.ensure_running)
     starter.start()
@@ -112,7 +119,7 @@ def test_a_client_waits_while_redis_loads_its_data(own_embedded_dir):
     try:
         wait_until(loading, timeout=30, what="the server to be loading")
         joined = Connection(cfg).open()  # must wait, not fail with "cannot reach"
-        assert joined.client.get("k19999") == last
+        assert joined.client.get("k2999") == last
         joined.close()
     finally:
         starter.join(30)
