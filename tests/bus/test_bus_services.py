@@ -273,6 +273,26 @@ def test_jobs_run_in_submission_order_whatever_their_kind(conn, services):
     executor.close()
 
 
+def test_a_json_commands_plan_waits_behind_instructions_queued_before_it(conn, services):
+    planner, executor = services(conn)
+    bridge = ExecutorService(conn, executor.executor, json_channel="json_commands").bridge
+    assert planner.run_once() == 0  # a planner serves the prefix (its heartbeat)
+    first = client.submit(conn, GOOD.format("green", "red"))
+    second = client.submit(conn, GOOD.format("blue", "green"))
+    published = bridge.handle(json.dumps(move_plan(("red", "blue"))))
+    scenes_planned_on = []
+    while len(client.records(conn)) < 3:
+        if planner.run_once():
+            scenes_planned_on.append(len(client.records(conn)))
+        executor.run_once()
+    records = client.records(conn)
+    assert [r["bus"]["id"] for r in records] == [first, second, published]
+    assert scenes_planned_on == [0, 1, 2]
+    assert records[2]["bus"]["source"] == "json_commands"
+    assert all(r["status"] == "succeeded" for r in records)
+    executor.close()
+
+
 def test_closing_the_in_process_bus_does_not_wait_for_a_blocked_read(
     conn, make_planner, make_executor
 ):

@@ -328,9 +328,14 @@ class PlannerService(_Service):
             pipe.execute()
             return True
         if fields.get("kind") == m.Source.PLAN.value:
-            # a plan queued with submit --plan: forwarded as it is, in submission order;
-            # the executor parses and validates it
-            self._publish(entry_id, job_id, m.Source.PLAN, fields.get("data") or "{}", None)
+            # a plan queued with submit --plan or published on json_commands: forwarded
+            # as it is, in submission order; the executor parses and validates it
+            source = (
+                m.Source.JSON_COMMANDS
+                if fields.get("source") == m.Source.JSON_COMMANDS.value
+                else m.Source.PLAN
+            )
+            self._publish(entry_id, job_id, source, fields.get("data") or "{}", None)
             return True
         if fields.get("kind") == m.PLANNED:
             # planned and previewed by a dashboard or shell: forwarded in submission order;
@@ -916,8 +921,14 @@ class _BusHooks:
 
 class JsonCommandsBridge:
     """The thesis's ``json_commands`` channel: each message (a plan JSON, as the
-    thesis's planner publishes it) goes into the plans stream with a fresh id, where
-    the executor validates and executes it like any other plan."""
+    thesis's planner publishes it) becomes a job with a fresh id, which the executor
+    validates and executes like any other plan.
+
+    While a planner service serves the prefix, the job joins the instructions queue,
+    so it runs in submission order after the instructions queued before it (the
+    planner forwards it unplanned at its turn). With no planner, nothing is waiting to
+    be planned, and the job goes straight to the plans stream, so that an executor
+    fed only by ``json_commands`` (the thesis's set-up) runs it."""
 
     def __init__(self, conn: Connection, channel: str = JSON_COMMANDS) -> None:
         self.conn = conn
@@ -944,6 +955,10 @@ class JsonCommandsBridge:
                 data = {"raw": decode_utf8(raw, "the plan")}
             except InputLimitError as exc:
                 data = {"error": str(exc)}
+        entry = {"id": job_id, "source": m.Source.JSON_COMMANDS.value, "data": m.dumps(data)}
+        behind_instructions = self._planner_serves()
+        if behind_instructions:
+            ensure_groups(self.conn)
         pipe = c.pipeline(transaction=True)
         pipe.hset(
             k.job(job_id),
@@ -953,13 +968,19 @@ class JsonCommandsBridge:
                 "submitted_at": f"{time.time():.6f}",
             },
         )
-        pipe.xadd(
-            k.plans,
-            {"id": job_id, "source": m.Source.JSON_COMMANDS.value, "data": m.dumps(data)},
-        )
+        if behind_instructions:
+            pipe.xadd(k.instructions, {**entry, "kind": m.Source.PLAN.value})
+        else:
+            pipe.xadd(k.plans, entry)
         pipe.execute()
-        log.info("json_commands: queued plan %s", job_id)
+        where = "the instructions queue" if behind_instructions else "the plans stream"
+        log.info("json_commands: queued plan %s in %s", job_id, where)
         return job_id
+
+    def _planner_serves(self) -> bool:
+        """Whether a planner service is alive on this prefix (its heartbeat key)."""
+        keys = self.conn.client.scan_iter(self.conn.keys.planner_alive("*"), count=100)
+        return next(iter(keys), None) is not None
 
     def serve(self, stop_event: threading.Event) -> None:
         """Listen until ``stop_event``; survives any payload and Redis restarts."""
