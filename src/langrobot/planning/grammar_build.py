@@ -55,16 +55,19 @@ class BuildRules(NoteRules):
         size = None
         storage = False
         written: tuple[Color, ...] = ()
+        every = False
         while True:
             if self.opt("mixed", "temporary", "intermediate", "new", "single", "colored"):
                 continue
             if self.kind() == Kind.COLOR and not written:
-                # "a red-green-blue stack": the colours bottom -> top as written
+                # "a red-green-blue stack": the colours bottom -> top as written;
+                # "a red stack": one colour alone is every cube of that colour
                 save = self.i
                 colors: list[Color] = []
                 while (c := self.color()) is not None:
                     colors.append(c)
-                if len(colors) < 2:
+                every = len(colors) == 1 and self.at("stack")
+                if len(colors) < 2 and not every:
                     self.i = save
                     return None
                 written = tuple(colors)
@@ -79,7 +82,7 @@ class BuildRules(NoteRules):
                 storage = True
                 continue
             break
-        if not self.take("stack", "stacks", "tower", "towers", "pile", "piles"):
+        if not self.take("stack", "stacks"):  # "tower", "pile": lexicon synonyms
             return None
         if self.take("of"):
             # "a tower of three cubes", "a stack of two"
@@ -108,6 +111,8 @@ class BuildRules(NoteRules):
         if spec is None:
             return None
         spec.size = size
+        if every:
+            spec.plural = written
         specs = [spec]
         while True:
             start = self.i
@@ -288,15 +293,17 @@ class BuildRules(NoteRules):
         """ "in order red, green, blue", "in this order from bottom to top: ...", "with red then green".
 
         One listed colour is one cube; a plural colour noun ("a stack of blues", "with the
-        reds at the bottom") is every cube of that colour: :attr:`plural` records it, and the
-        program builder counts them in the scene."""
+        reds at the bottom") or "of the red cubes" is every cube of that colour:
+        :attr:`plural` records it, and the program builder counts them in the scene."""
         start = self.i
+        self.every: tuple[Color, ...] = ()
         colors = self._stack_order()
-        self.plural = tuple(
+        nouns = tuple(
             tok.value  # type: ignore[misc]
             for tok in self.t[start : self.i]
             if tok.kind == Kind.COLOR and tok.text.endswith("s")
         )
+        self.plural = self.every + nouns
         return colors
 
     def _stack_order(self) -> tuple[Color, ...]:
@@ -313,8 +320,17 @@ class BuildRules(NoteRules):
             self.i = start
             return ()
         if self.take("of"):
-            # "a stack of red, green and blue on the storage plate"
+            # "a stack of red, green and blue on the storage plate"; "a stack of the red
+            # (and green) cubes": every cube of those colours, bottom -> top as written
+            the = self.opt("the")
             colors = self.color_list(allow_then=True)
+            if colors and the and not self.t[self.i - 1].text.endswith("s"):
+                head = self.noun("cube")
+                if head is None or not head.plural:
+                    self.i = start
+                    return ()
+                self.every = colors
+                return colors
             if colors:
                 return colors
             self.i = start

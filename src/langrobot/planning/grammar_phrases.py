@@ -22,7 +22,7 @@ from langrobot.planning.frames import (
     RefKind,
     Transfer,
 )
-from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token
+from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token, as_synonym
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 
 T = TypeVar("T")
@@ -139,7 +139,8 @@ class PhraseParser:
     """Phrase rules over one token list (no state survives the parse)."""
 
     def __init__(self, tokens: list[Token]) -> None:
-        self.t = _without_courtesy([tok for tok in tokens if tok.kind != Kind.FILLER])
+        kept = [as_synonym(tok) for tok in tokens if tok.kind != Kind.FILLER]
+        self.t = _without_courtesy(kept)
         self.i = 0
         self.stuck = 0
 

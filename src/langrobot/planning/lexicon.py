@@ -103,6 +103,10 @@ _DATA = _load(LEXICON_FILE)
 BRITISH_SPELLINGS: dict[str, str] = dict(_DATA["spellings"])
 """British -> American spellings, applied word by word before lookup."""
 
+SYNONYMS: dict[str, str] = dict(_DATA["synonyms"])
+"""Words the grammar reads as another of the same meaning ("tower" as "stack", "blocks" as
+"cubes"), so that a rule written for one covers both."""
+
 NUMBERS: dict[str, int] = {str(k): int(v) for k, v in _DATA["numbers"].items()}
 """Number words (digits are numbers too)."""
 
@@ -213,6 +217,16 @@ def classify(word: str) -> tuple[Kind, object]:
     if word in UNKNOWN_OBJECTS:
         return Kind.UNKNOWN_OBJECT, word
     return Kind.UNKNOWN, word
+
+
+def as_synonym(tok: Token) -> Token:
+    """The token read as the word :data:`SYNONYMS` maps it to ("tower" -> "stack"); its
+    index stays, so that a refusal quotes the words as written."""
+    word = SYNONYMS.get(tok.text)
+    if word is None:
+        return tok
+    kind, value = classify(word)
+    return Token(kind, value, word, tok.index)
 
 
 def tokenize(text: str) -> list[Token]:

@@ -19,6 +19,16 @@ spellings:
   favour: favor
   grey: gray
 
+# Words the grammar reads as another word of the same meaning (its rules name only the second):
+# every rule for "stack" is a rule for "tower", every rule for "cubes" one for "blocks".
+synonyms:
+  tower: stack
+  towers: stacks
+  pile: stack
+  piles: stacks
+  block: cube
+  blocks: cubes
+
 # Cardinals (digits are numbers too). 'one' is also a noun ('the green one'): the grammar decides.
 numbers:
   one: 1
