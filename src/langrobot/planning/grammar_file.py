@@ -1,0 +1,511 @@
+"""Grammar files: rules of the offline grammar written as data, and their interpreter.
+
+A grammar file (``planning/english/*.grammar``) is a list of rules, read top to bottom::
+
+    # a comment
+    stop_note =
+        | VERB(stop) "after" ["the|that|this"] "placement|step"    -> note(stop)
+        | VERB(stop) !"after" ["here|there|then"]                   -> note(stop)
+
+A rule starts at the first column with its name and ``=``; its alternatives follow,
+each starting with ``|``, and are tried in the order written: the first that matches
+wins (a parsing expression grammar). An alternative is a sequence of items:
+
+========================  ===========================================================
+``"word"``, ``"a|b"``     one token whose text is one of these words
+``VERB(stop|end)``        a verb with one of these lemmas (any inflection)
+``NOUN(cube)``            a noun with this lemma (cube, cubes, block, blocks ...)
+``COLOR`` ``NUMBER``      a token of that word class (its value: a colour, an int ...)
+``ORDINAL`` ``ZONE``
+``EXPR(left_alone)``      one of the lexicon's fixed expressions with that meaning
+``name``                  another rule of the file
+``$name``, ``$name(arg)`` a phrase rule written in Python (places, cube selections)
+``[x]``                   optional; ``x*`` any number of times; ``x+`` at least once
+``( a | b )``             a group of alternatives, first match wins
+``!x`` / ``&x``           x must not / must follow (nothing is consumed)
+``name=x``                the value of x, given to the alternative's action
+========================  ===========================================================
+
+An alternative may end in ``-> action`` or ``-> action(a, b, ...)``: the action (a
+Python function of the file's action table) builds the frame. It is called with a
+:class:`Match`, then its arguments in the order written: an argument that names a
+capture of the alternative is the captured value (None when an optional part was
+absent), any other is a constant word. Every capture must be an argument of the
+action: a capture left out is an error when the file is loaded, so a rule cannot
+consume words and drop their meaning. An action that returns None rejects the match
+(the parser goes on with the next alternative). An alternative without an action has
+the value of its only item, or True.
+
+The interpreter works on :class:`~langrobot.planning.grammar_phrases.PhraseParser`'s
+tokens and primitives, so a rule of a file and a rule written in Python can call each
+other. Files are read and checked once (names, actions, captures) when loaded.
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+from lark import Lark, Token, Transformer, v_args
+
+from langrobot.errors import PlanningError
+from langrobot.planning.grammar_phrases import PhraseParser
+from langrobot.planning.lexicon import Kind
+
+__all__ = ["GrammarFile", "GrammarFileError", "Match", "load_grammar"]
+
+ENGLISH = Path(__file__).with_name("english")
+
+_META = r"""
+start: rule*
+rule: RULENAME "=" choice
+choice: "|"? alt ("|" alt)*
+alt: item+ action?
+action: "->" NAME ("(" NAME ("," NAME)* ")")?
+?item: NAME "=" prefix -> bind
+     | prefix
+?prefix: "!" postfix -> not_
+       | "&" postfix -> and_
+       | postfix
+?postfix: atom "*" -> star
+        | atom "+" -> plus
+        | atom
+?atom: WORDS -> words
+     | "[" choice "]" -> optional
+     | "(" choice ")"
+     | CLASS "(" LEMMAS ")" -> lemma_class
+     | CLASS -> word_class
+     | "$" NAME ("(" NAME ")")? -> phrase
+     | NAME -> ref
+RULENAME.2: /^[a-z_][a-z0-9_]*(?=[ \t]*=)/m
+WORDS: /"[^"\n]+"/
+CLASS: /[A-Z][A-Z_]+/
+LEMMAS: /[a-z_]+(\|[a-z_]+)*(?=\))/
+NAME: /[a-z_][a-z0-9_]*/
+COMMENT: /#[^\n]*/
+%import common.WS
+%ignore WS
+%ignore COMMENT
+"""
+
+FAIL: Any = object()
+"""What a node returns when it does not match (None is a legitimate value)."""
+
+Node = Callable[[PhraseParser, dict[str, Any]], Any]
+"""A compiled item: matches at the parser's position, binds captures, returns a value or
+FAIL (and then leaves the position where it was)."""
+
+
+class GrammarFileError(PlanningError):
+    """A grammar file that cannot be loaded: the message says where and why."""
+
+
+@dataclass(frozen=True)
+class Match:
+    """What an action learns about the words its alternative matched."""
+
+    parser: PhraseParser
+    """The parser (its position is just after the match)."""
+    start: int
+    """Index of the first token matched."""
+
+    @property
+    def text(self) -> str:
+        """The words matched, as one string."""
+        return self.parser.text_from(self.start)
+
+
+# --- the file's syntax tree --------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Words:
+    words: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Class:
+    kind: str
+    lemmas: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class _Ref:
+    name: str
+
+
+@dataclass(frozen=True)
+class _Phrase:
+    name: str
+    arg: str | None
+
+
+@dataclass(frozen=True)
+class _Unary:
+    op: str  # optional, star, plus, not, and
+    inner: Any
+
+
+@dataclass(frozen=True)
+class _Bind:
+    name: str
+    inner: Any
+
+
+@dataclass(frozen=True)
+class _Alt:
+    items: tuple[Any, ...]
+    action: str | None
+    args: tuple[str, ...]
+    line: int
+
+
+@dataclass(frozen=True)
+class _Choice:
+    alts: tuple[_Alt, ...]
+
+
+@v_args(inline=True)
+class _Tree(Transformer):
+    def start(self, *rules: tuple[str, _Choice, int]) -> list[tuple[str, _Choice, int]]:
+        return list(rules)
+
+    def rule(self, name: Token, choice: _Choice) -> tuple[str, _Choice, int]:
+        return str(name), choice, name.line or 0
+
+    def choice(self, *alts: _Alt) -> _Choice:
+        return _Choice(tuple(alts))
+
+    def alt(self, *parts: Any) -> _Alt:
+        action: tuple[str, tuple[str, ...], int] | None = None
+        if parts and isinstance(parts[-1], tuple) and parts[-1][0] == "action":
+            action = parts[-1][1:]
+            parts = parts[:-1]
+        name, args = (action[0], action[1]) if action else (None, ())
+        return _Alt(tuple(parts), name, args, 0)
+
+    def action(self, name: Token, *args: Token) -> tuple[str, str, tuple[str, ...]]:
+        return ("action", str(name), tuple(str(a) for a in args))
+
+    def bind(self, name: Token, inner: Any) -> _Bind:
+        return _Bind(str(name), inner)
+
+    def not_(self, inner: Any) -> _Unary:
+        return _Unary("not", inner)
+
+    def and_(self, inner: Any) -> _Unary:
+        return _Unary("and", inner)
+
+    def star(self, inner: Any) -> _Unary:
+        return _Unary("star", inner)
+
+    def plus(self, inner: Any) -> _Unary:
+        return _Unary("plus", inner)
+
+    def optional(self, inner: _Choice) -> _Unary:
+        return _Unary("optional", inner)
+
+    def words(self, tok: Token) -> _Words:
+        return _Words(tuple(str(tok)[1:-1].split("|")))
+
+    def lemma_class(self, kind: Token, lemmas: Token) -> _Class:
+        return _Class(str(kind), tuple(str(lemmas).split("|")))
+
+    def word_class(self, kind: Token) -> _Class:
+        return _Class(str(kind))
+
+    def phrase(self, name: Token, arg: Token | None = None) -> _Phrase:
+        return _Phrase(str(name), str(arg) if arg is not None else None)
+
+    def ref(self, name: Token) -> _Ref:
+        return _Ref(str(name))
+
+
+@cache
+def _meta() -> Lark:
+    return Lark(_META, parser="lalr", maybe_placeholders=False)
+
+
+# --- compiling ---------------------------------------------------------------------------
+
+
+def _captures(item: Any) -> list[str]:
+    """The capture names bound anywhere inside ``item`` (not inside referenced rules)."""
+    if isinstance(item, _Bind):
+        return [item.name, *_captures(item.inner)]
+    if isinstance(item, _Unary):
+        return _captures(item.inner)
+    if isinstance(item, _Choice):  # an inner alternative with an action takes its own
+        return [n for a in item.alts if a.action is None for it in a.items for n in _captures(it)]
+    return []
+
+
+_CLASSES = {"COLOR": Kind.COLOR, "NUMBER": Kind.NUMBER, "ORDINAL": Kind.ORDINAL, "ZONE": Kind.ZONE}
+
+
+class GrammarFile:
+    """The rules of one grammar file, compiled; :meth:`run` matches one of them."""
+
+    def __init__(
+        self,
+        text: str,
+        actions: Mapping[str, Callable[..., Any]],
+        phrases: Mapping[str, Callable[..., Any]],
+        *,
+        name: str = "<grammar>",
+    ) -> None:
+        self.name = name
+        self._actions = actions
+        self._phrases = phrases
+        try:
+            rules = _Tree().transform(_meta().parse(text))
+        except Exception as exc:  # lark's errors say where
+            raise GrammarFileError(f"{name}: {exc}") from exc
+        self._source: dict[str, tuple[_Choice, int]] = {}
+        for rule, choice, line in rules:
+            if rule in self._source:
+                raise GrammarFileError(f"{name}:{line}: rule {rule!r} is defined twice")
+            self._source[rule] = (choice, line)
+        self._rules: dict[str, Node] = {}
+        for rule, (choice, line) in self._source.items():
+            self._rules[rule] = self._choice(choice, f"{name}:{line} ({rule})", top=True)
+
+    @property
+    def rules(self) -> tuple[str, ...]:
+        """The rule names, in the order of the file."""
+        return tuple(self._source)
+
+    def run(self, rule: str, parser: PhraseParser) -> Any:
+        """Match ``rule`` at the parser's position: its value, or None (position kept)."""
+        node = self._rules[rule]
+        start = parser.i
+        value = node(parser, {})
+        if value is FAIL:
+            parser.i = start
+            return None
+        return value
+
+    # --- node builders ---------------------------------------------------------------
+
+    def _choice(self, choice: _Choice, where: str, top: bool = False) -> Node:
+        alts = [self._alt(alt, where, top) for alt in choice.alts]
+        if len(alts) == 1:
+            return alts[0]
+
+        def first_match(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            for alt in alts:
+                value = alt(p, caps)
+                if value is not FAIL:
+                    return value
+            return FAIL
+
+        return first_match
+
+    def _alt(self, alt: _Alt, where: str, top: bool) -> Node:
+        items = [self._item(it, where) for it in alt.items]
+        names = [n for it in alt.items for n in _captures(it)]
+        if alt.action is None:
+            if top and names:
+                raise GrammarFileError(
+                    f"{where}: captures {', '.join(names)} but has no action to take them"
+                )
+
+            single = len(items) == 1
+
+            def sequence(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                start = p.i
+                scope = dict(caps) if names else caps
+                value: Any = True
+                for item in items:
+                    value = item(p, scope)
+                    if value is FAIL:
+                        p.i = start
+                        return FAIL
+                if names:
+                    caps.update(scope)
+                return value if single else True
+
+            return sequence
+        action = self._actions.get(alt.action)
+        if action is None:
+            raise GrammarFileError(
+                f"{where}: unknown action {alt.action!r}; the actions are "
+                + ", ".join(sorted(self._actions))
+            )
+        missing = [n for n in names if n not in alt.args]
+        if missing:
+            raise GrammarFileError(
+                f"{where}: the action {alt.action!r} does not take the capture(s) "
+                f"{', '.join(missing)}: every captured value must be used"
+            )
+        try:
+            inspect.signature(action).bind(None, *alt.args)
+        except TypeError as exc:
+            raise GrammarFileError(
+                f"{where}: the action {alt.action!r} cannot take ({', '.join(alt.args)}): {exc}"
+            ) from exc
+        captured = frozenset(names)
+        args = tuple((a in captured, a) for a in alt.args)
+
+        def act(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            start = p.i
+            scope: dict[str, Any] = dict.fromkeys(names)
+            for item in items:
+                if item(p, scope) is FAIL:
+                    p.i = start
+                    return FAIL
+            value = action(Match(p, start), *(scope[a] if cap else a for cap, a in args))
+            if value is None:
+                p.note()
+                p.i = start
+                return FAIL
+            return value
+
+        return act
+
+    def _item(self, item: Any, where: str) -> Node:  # noqa: C901 - one case per item kind
+        if isinstance(item, _Words):
+            words = item.words
+
+            def word(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                tok = p.take(*words)
+                return FAIL if tok is None else tok.text
+
+            return word
+        if isinstance(item, _Class):
+            return self._class(item, where)
+        if isinstance(item, _Ref):
+            name = item.name
+            if name not in self._source:
+                raise GrammarFileError(f"{where}: no rule {name!r} in {self.name}")
+            rules = self._rules
+
+            def ref(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                return rules[name](p, {})
+
+            return ref
+        if isinstance(item, _Phrase):
+            method = self._phrases.get(item.name)
+            if method is None:
+                raise GrammarFileError(
+                    f"{where}: unknown phrase ${item.name}; the phrases are "
+                    + ", ".join(f"${n}" for n in sorted(self._phrases))
+                )
+            args = () if item.arg is None else (item.arg,)
+
+            def phrase(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                start = p.i
+                value = method(p, *args)
+                if value is None:
+                    p.note()
+                    p.i = start
+                    return FAIL
+                return value
+
+            return phrase
+        if isinstance(item, _Bind):
+            inner = self._item(item.inner, where)
+            key = item.name
+
+            def bind(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                value = inner(p, caps)
+                if value is not FAIL:
+                    caps[key] = value
+                return value
+
+            return bind
+        if isinstance(item, _Choice):
+            return self._choice(item, where)
+        if isinstance(item, _Unary):
+            return self._unary(item, where)
+        raise GrammarFileError(f"{where}: cannot read {item!r}")  # pragma: no cover
+
+    def _class(self, item: _Class, where: str) -> Node:
+        kind, lemmas = item.kind, item.lemmas
+        if kind == "VERB" and lemmas:
+
+            def verb(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                got = p.verb(*lemmas)
+                return FAIL if got is None else got
+
+            return verb
+        if kind == "NOUN" and lemmas:
+
+            def noun(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                tok = p.noun(*lemmas)
+                return FAIL if tok is None else tok.text
+
+            return noun
+        if kind == "EXPR" and len(lemmas) == 1:
+            meaning = lemmas[0]
+
+            def expression(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                return True if p.expression(meaning) else FAIL
+
+            return expression
+        if kind in _CLASSES and not lemmas:
+            want = _CLASSES[kind]
+
+            def of_class(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                tok = p.peek()
+                if tok is None or tok.kind != want:
+                    p.note()
+                    return FAIL
+                p.i += 1
+                return int(tok.value) if want in (Kind.NUMBER, Kind.ORDINAL) else tok.value  # type: ignore[call-overload]
+
+            return of_class
+        raise GrammarFileError(
+            f"{where}: unknown word class {kind}"
+            + (f"({'|'.join(lemmas)})" if lemmas else "")
+            + "; the classes are VERB(...), NOUN(...), EXPR(...), "
+            + ", ".join(sorted(_CLASSES))
+        )
+
+    def _unary(self, item: _Unary, where: str) -> Node:
+        inner = self._item(item.inner, where)
+        op = item.op
+        if op == "optional":
+
+            def optional(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                value = inner(p, caps)
+                return None if value is FAIL else value
+
+            return optional
+        if op in ("star", "plus"):
+            at_least = 1 if op == "plus" else 0
+
+            def repeat(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                values: list[Any] = []
+                while True:
+                    before = p.i
+                    value = inner(p, caps)
+                    if value is FAIL or p.i == before:
+                        break
+                    values.append(value)
+                return values if len(values) >= at_least else FAIL
+
+            return repeat
+        want = op == "and"
+
+        def lookahead(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            start = p.i
+            matched = inner(p, {}) is not FAIL
+            p.i = start
+            return True if matched == want else FAIL
+
+        return lookahead
+
+
+def load_grammar(
+    filename: str,
+    actions: Mapping[str, Callable[..., Any]],
+    phrases: Mapping[str, Callable[..., Any]],
+) -> GrammarFile:
+    """Read and compile ``planning/english/<filename>``."""
+    path = ENGLISH / filename
+    return GrammarFile(path.read_text(encoding="utf-8"), actions, phrases, name=filename)
