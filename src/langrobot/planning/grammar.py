@@ -226,6 +226,7 @@ class _Parser(BuildRules):
             self.pattern_clause,
             self.ensure_clause,
             self.by_clause,
+            self.on_top_clause,
             self.build_clause,
             self.sort_clause,
             self.plate_sort_clause,

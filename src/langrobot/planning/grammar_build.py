@@ -25,6 +25,9 @@ from langrobot.planning.grammar_phrases import (
 from langrobot.planning.lexicon import Kind
 from langrobot.world.locations import Color, Plate
 
+ON_TOP_VERBS = ("put", "place", "set", "stack", "move")
+"""Verbs of :meth:`BuildRules.on_top_clause` ("put green on top of red on the blue plate")."""
+
 
 class BuildRules(NoteRules):
     """Rules of the build frame."""
@@ -42,9 +45,6 @@ class BuildRules(NoteRules):
             n = self.number()
             count = n if n is not None else 1
         if verb == "stack":
-            on_list = self.attempt(self.stack_on_list)
-            if on_list is not None:
-                return on_list
             self.opt("the")
             self.opt("cubes")
             spec = self.stack_body(None)
@@ -135,22 +135,85 @@ class BuildRules(NoteRules):
             )
         return BuildClause(specs, count=count if count > 1 else None)
 
-    def stack_on_list(self) -> BuildClause | None:
-        """ "Stack green on red on the blue plate": top first, the plate last."""
-        colors = [self.color()]
-        if colors[0] is None:
-            return None
-        while self.take("on", "onto"):
-            if self.kind() == Kind.COLOR and not self.at(
-                "plane", "plate", "stack", "planes", "plates", k=1
-            ):
-                colors.append(self.color())
-                continue
+    def on_top_clause(self) -> BuildClause | None:
+        """One stack named by its parts, top first, or with its top or bottom added:
+        "stack green on red on the blue plate", "put blue on top of red on the green plate",
+        "put the greens on top of the reds on the red plate", "on the red plate, put a blue
+        cube on top of a green cube", "put the red cubes on the green plane with a blue cube
+        on top", "on the red plate, stack the blues with a green at the bottom". A part is
+        one cube ("green", "a green cube") or every cube of a colour ("the greens", "the
+        green cubes"); the place is a plate, written last or fronted ("on the red plate, ...")."""
+        where = None
+        if self.take("on", "onto"):
             where = self.place("dst")
-            if where is None or where.kind != PlaceKind.PLATE or len(colors) < 2:
+            if where is None or where.kind != PlaceKind.PLATE or not self.take(","):
                 return None
-            order = tuple(c for c in reversed(colors) if c is not None)
-            return BuildClause([StackSpec(where, order)])
+        if self.verb(*ON_TOP_VERBS) is None:
+            return None
+        first = self.stack_part()
+        if first is None:
+            return None
+        parts = [first]  # top first
+        while True:
+            if self.seq("on", "top", "of"):
+                part = self.stack_part()
+                if part is None:
+                    return None
+                parts.append(part)
+                continue
+            save = self.i
+            if self.take("on", "onto"):
+                part = self.attempt(self.stack_part)
+                if part is not None:
+                    parts.append(part)
+                    continue
+            self.i = save
+            break
+        if where is None:
+            if not self.take("on", "onto", "in", "at"):
+                return None
+            where = self.place("dst")
+            if where is None or where.kind != PlaceKind.PLATE:
+                return None
+        if self.take("with"):
+            part = self.stack_part()
+            if part is None:
+                return None
+            if self.seq("on", "top") or self.seq("at", "the", "top"):
+                parts.insert(0, part)
+            elif self.seq("at|on", "the", "bottom"):
+                parts.append(part)
+            else:
+                return None
+        if len(parts) < 2:
+            return None
+        every = [c for c, all_of in parts if all_of]
+        if any(sum(1 for c, _ in parts if c == col) > 1 for col in every):
+            return None  # "the reds on top of a red": how many is not said
+        order = tuple(c for c, _ in reversed(parts))
+        return BuildClause([StackSpec(where, order, plural=tuple(every))])
+
+    def stack_part(self) -> tuple[Color, bool] | None:
+        """A part of :meth:`on_top_clause`: (colour, every cube of it?). "green", "a green
+        cube", "one green": one cube; "the greens", "greens", "the green cubes", "all the
+        green cubes": every cube of that colour; not "the green cube" (which one?)."""
+        one = self.opt("a", "an", "one")
+        quantified = not one and self.opt("all")
+        the = not one and self.opt("the")
+        tok = self.peek()
+        c = self.color()
+        if tok is None or c is None:
+            return None
+        noun = self.peek()
+        if noun is not None and noun.noun in ("plane", "stack", "area", "zone"):
+            return None  # "the red plate" is a place
+        if tok.text.endswith("s"):
+            return None if one else (c, True)
+        head = self.noun("cube")
+        if head is not None and head.plural:
+            return (c, True) if the or quantified else None
+        if one or not (the or quantified):
+            return (c, False)
         return None
 
     def stack_specs(self, size: int | None = None) -> list[StackSpec] | None:
