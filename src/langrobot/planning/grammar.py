@@ -13,6 +13,7 @@ word where it got stuck.
 from __future__ import annotations
 
 from langrobot.planning.frames import (
+    BuildClause,
     Clause,
     Composite,
     CompositeClause,
@@ -85,7 +86,7 @@ class _Parser(BuildRules):
 
     def clause(self) -> list[Clause] | None:
         out: list[Clause] = []
-        immediately = False
+        immediately = bottom_up = False
         while True:
             if self.opt("immediately", "directly"):
                 immediately = True
@@ -126,6 +127,9 @@ class _Parser(BuildRules):
                 self.i += 1
                 self.opt(",")
                 continue
+            if not out and self.seq("from", "the", "bottom", "up", ","):
+                bottom_up = True  # "from the bottom up, build red, blue, green on ..."
+                continue
             if self.at("after", "once", "when"):
                 recap = self.attempt(self.recap)
                 if recap is not None:
@@ -148,6 +152,14 @@ class _Parser(BuildRules):
                     it.dest = where
                 elif role == "src" and it.source is None:
                     it.source = where
+        if bottom_up:
+            # the order written is bottom -> top: one stack, or cubes onto one plate
+            if len(core) != 1:
+                return None
+            if isinstance(core[0], MoveClause) and self.onto_one_plate(core[0]):
+                core[0].order = core[0].order or OrderWord.IN_THAT_ORDER
+            elif not isinstance(core[0], BuildClause) or len(core[0].stacks) != 1:
+                return None
         if immediately:
             for c in core:
                 if isinstance(c, MoveClause):
@@ -390,6 +402,15 @@ class _Parser(BuildRules):
                     for it in clause.items:
                         it.dest = late.dest
                 continue
+            if self.seq("from", "the", "bottom", "up") or self.seq("bottom", "first"):
+                # "stack a blue, a green and a red cube on the red plate from the bottom up",
+                # "... in the order blue, green, red, bottom first": onto one plate, the first
+                # placed is the bottom
+                if not self.onto_one_plate(clause):
+                    self.i = start
+                    return
+                clause.order = clause.order or OrderWord.IN_THAT_ORDER
+                continue
             if self.opt("first", "afterward", "afterwards", "immediately", "instead"):
                 continue
             if len(clause.items) == 1 and (
@@ -417,6 +438,13 @@ class _Parser(BuildRules):
                 continue
             self.i = start
             return
+
+    @staticmethod
+    def onto_one_plate(clause: MoveClause) -> bool:
+        """True when every item of ``clause`` goes onto the same plate."""
+        dests = {it.dest for it in clause.items}
+        dest = next(iter(dests))
+        return len(dests) == 1 and dest is not None and dest.kind == PlaceKind.PLATE
 
     def unstack_order_clause(self) -> MoveClause | None:
         """ "perform (reverse) unstacking order: blue stack, green stack, red stack"."""

@@ -44,6 +44,12 @@ class BuildRules(NoteRules):
         else:
             n = self.number()
             count = n if n is not None else 1
+        if verb == "build" and self.kind() == Kind.COLOR:
+            # "build red, blue and green on the storage area": the colours bottom -> top
+            spec = self.attempt(lambda: self.stack_body(None))
+            if spec is not None and len(spec.colors) >= 2:
+                self.build_trail()
+                return BuildClause([spec])
         if verb == "stack":
             self.opt("the")
             self.opt("cubes")
@@ -444,36 +450,59 @@ class BuildRules(NoteRules):
         if not colors:
             self.i = start
             return ()
-        if self.seq("from", "bottom", "to", "top") or self.seq("bottom", "to", "top"):
+        # "..., bottom first" / "..., top first": which end the list starts with
+        if (
+            self.seq("from", "bottom", "to", "top")
+            or self.seq("bottom", "to", "top")
+            or self.seq(",", "bottom", "first")
+        ):
             pass
-        elif self.seq("from", "top", "to", "bottom") or self.seq("top", "to", "bottom"):
+        elif (
+            self.seq("from", "top", "to", "bottom")
+            or self.seq("top", "to", "bottom")
+            or self.seq(",", "top", "first")
+        ):
             reverse = not reverse
         return tuple(reversed(colors)) if reverse else colors
 
     def stack_positions(self) -> tuple[Color, ...] | None:
         """ "blue at the bottom, red in the middle and green on top",
-        "red at the bottom, then green, then blue on top"."""
+        "red at the bottom, then green, then blue on top", the ends in either order
+        ("the greens at the top and the reds at the bottom")."""
         bottom: Color | None = None
         middle: list[Color] = []
         top: Color | None = None
+        then = False
+        begin = sep = self.i
         while True:
+            item = self.i
             then = self.opt("then")
             self.opt("the", "a", "an")
             c = self.color()
-            if c is None:
-                return None
-            self.noun("cube")
-            if self.seq("at", "the", "bottom") or self.seq("on", "the", "bottom"):
+            place = None
+            if c is not None:
+                self.noun("cube")
+                if self.seq("at", "the", "bottom") or self.seq("on", "the", "bottom"):
+                    place = "bottom" if bottom is None else None
+                elif self.seq("in", "the", "middle") or self.seq("in", "between"):
+                    place = "middle"
+                elif self.seq("on", "top") or self.seq("at", "the", "top"):
+                    place = "top" if top is None else None
+                elif then and bottom is not None and top is None:
+                    place = "middle"
+            if place is None:
+                if item == begin:
+                    return None
+                self.i = sep  # the list ended before the separator
+                break
+            if place == "bottom":
                 bottom = c
-            elif self.seq("in", "the", "middle") or self.seq("in", "between"):
-                middle.append(c)
-            elif self.seq("on", "top") or self.seq("at", "the", "top"):
+            elif place == "top":
                 top = c
-            elif then and bottom is not None:
-                middle.append(c)
             else:
-                return None
-            if top is not None or not self.take(",", "and"):
+                middle.append(c)  # type: ignore[arg-type]
+            sep = self.i
+            if not self.take(",", "and"):
                 break
             self.opt("and")
         if top is None and then and middle:
