@@ -44,7 +44,7 @@ other. Files are read and checked once (names, actions, captures) when loaded.
 from __future__ import annotations
 
 import inspect
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -252,27 +252,30 @@ class GrammarFile:
 
     def __init__(
         self,
-        text: str,
+        sources: Sequence[tuple[str, str]],
         actions: Mapping[str, Callable[..., Any]],
         phrases: Mapping[str, Callable[..., Any]],
-        *,
-        name: str = "<grammar>",
     ) -> None:
-        self.name = name
+        """``sources``: (file name, text) pairs, read as one grammar (a rule of one file
+        may use the rules of the others)."""
+        self.name = " + ".join(name for name, _ in sources)
         self._actions = actions
         self._phrases = phrases
-        try:
-            rules = _Tree().transform(_meta().parse(text))
-        except Exception as exc:  # lark's errors say where
-            raise GrammarFileError(f"{name}: {exc}") from exc
-        self._source: dict[str, tuple[_Choice, int]] = {}
-        for rule, choice, line in rules:
-            if rule in self._source:
-                raise GrammarFileError(f"{name}:{line}: rule {rule!r} is defined twice")
-            self._source[rule] = (choice, line)
+        self._source: dict[str, tuple[_Choice, str]] = {}
+        for name, text in sources:
+            try:
+                rules = _Tree().transform(_meta().parse(text))
+            except Exception as exc:  # lark's errors say where
+                raise GrammarFileError(f"{name}: {exc}") from exc
+            for rule, choice, line in rules:
+                if rule in self._source:
+                    raise GrammarFileError(
+                        f"{name}:{line}: rule {rule!r} is already defined ({self._source[rule][1]})"
+                    )
+                self._source[rule] = (choice, f"{name}:{line}")
         self._rules: dict[str, Node] = {}
-        for rule, (choice, line) in self._source.items():
-            self._rules[rule] = self._choice(choice, f"{name}:{line} ({rule})", top=True)
+        for rule, (choice, where) in self._source.items():
+            self._rules[rule] = self._choice(choice, f"{where} ({rule})", top=True)
 
     @property
     def rules(self) -> tuple[str, ...]:
@@ -502,10 +505,10 @@ class GrammarFile:
 
 
 def load_grammar(
-    filename: str,
+    filenames: Sequence[str],
     actions: Mapping[str, Callable[..., Any]],
     phrases: Mapping[str, Callable[..., Any]],
 ) -> GrammarFile:
-    """Read and compile ``planning/english/<filename>``."""
-    path = ENGLISH / filename
-    return GrammarFile(path.read_text(encoding="utf-8"), actions, phrases, name=filename)
+    """Read and compile ``planning/english/<filename>`` for each name, as one grammar."""
+    sources = [(name, (ENGLISH / name).read_text(encoding="utf-8")) for name in filenames]
+    return GrammarFile(sources, actions, phrases)

@@ -1,0 +1,58 @@
+"""The offline planner's grammar as one whole: the grammar files of ``planning/english``
+with their action tables and the phrase rules still written in Python.
+
+A topic adds its file to :data:`FILES` and its actions to :data:`ACTION_TABLES`; an
+action name may be used by one table only, and a rule name by one file only (both are
+checked when the grammar is loaded).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from functools import cache
+from typing import Any
+
+from langrobot.planning.frames import Cubes, Transfer
+from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
+from langrobot.planning.grammar_phrases import PhraseParser
+from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
+
+__all__ = ["FILES", "PHRASES", "english_grammar"]
+
+FILES: tuple[str, ...] = ("notes.grammar",)
+"""The grammar files, in the order they are read."""
+
+ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (NOTE_ACTIONS,)
+"""The action tables of the files."""
+
+
+def _places(p: PhraseParser) -> Transfer:
+    """Whatever prepositional phrases follow ("from the right zone to the red plane")."""
+    item = Transfer(Cubes(""))
+    p.prepositions(item)
+    return item
+
+
+PHRASES: dict[str, Callable[..., Any]] = {
+    "place": PhraseParser.place,
+    "selection": PhraseParser.selection,
+    "color_list": PhraseParser.color_list,
+    "places": _places,
+}
+"""The phrase rules written in Python that the grammar files call as ``$name``."""
+
+
+def _actions() -> dict[str, Callable[..., Any]]:
+    merged: dict[str, Callable[..., Any]] = {}
+    for table in ACTION_TABLES:
+        for name, fn in table.items():
+            if name in merged and merged[name] is not fn:
+                raise GrammarFileError(f"two action tables define {name!r}")
+            merged[name] = fn
+    return merged
+
+
+@cache
+def english_grammar() -> GrammarFile:
+    """All grammar files, read and checked once."""
+    return load_grammar(FILES, _actions(), PHRASES)
