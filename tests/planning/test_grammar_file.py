@@ -1,0 +1,158 @@
+"""Grammar files (issue 11): the notation, its checks at load time, and the shipped
+grammar read as data."""
+
+from __future__ import annotations
+
+import re
+import textwrap
+
+import pytest
+
+from langrobot.planning.english_grammar import FILES, english_grammar
+from langrobot.planning.grammar_file import ENGLISH, GrammarFile, GrammarFileError, Match
+from langrobot.planning.grammar_phrases import PhraseParser
+from langrobot.planning.lexicon import tokenize
+from langrobot.planning.parser import parse_clauses_of
+from langrobot.planning.rules import RulesPlanner
+
+
+def _pair(m: Match, first: object, second: object) -> tuple[object, object]:
+    return (first, second)
+
+
+def _text(m: Match) -> str:
+    return m.text
+
+
+def _reject(m: Match, word: str | None) -> None:
+    return None
+
+
+ACTIONS = {"pair": _pair, "text": _text, "reject": _reject}
+
+
+def grammar(text: str, phrases: dict | None = None) -> GrammarFile:
+    return GrammarFile([("test.grammar", textwrap.dedent(text))], ACTIONS, phrases or {})
+
+
+def run(g: GrammarFile, rule: str, words: str) -> tuple[object, int]:
+    parser = PhraseParser(tokenize(words))
+    return g.run(rule, parser), parser.i
+
+
+def test_alternatives_are_tried_in_order_and_the_first_match_wins():
+    g = grammar(
+        """
+        goal =
+            | "move" c=COLOR                   -> pair(c, first)
+            | "move" c=COLOR "cube"            -> pair(c, second)
+        """
+    )
+    (color, which), end = run(g, "goal", "move red cube")
+    assert (color.value, which, end) == ("red", "first", 2)  # the first alternative, not the longer
+
+
+def test_optional_lookahead_repetition_and_values():
+    g = grammar(
+        """
+        goal = v=VERB(move|put) n=[NUMBER] (","|"and")* !"then" -> pair(v, n)
+        count = NUMBER+
+        """
+    )
+    assert run(g, "goal", "moving two , and")[0] == ("move", 2)
+    assert run(g, "goal", "put")[0] == ("put", None)
+    assert run(g, "goal", "put then") == (None, 0)  # the lookahead refuses; nothing consumed
+    assert run(g, "count", "one two three") == ([1, 2, 3], 3)
+    assert run(g, "count", "red") == (None, 0)
+
+
+def test_an_action_that_returns_none_rejects_the_match():
+    g = grammar(
+        """
+        goal =
+            | w="stop" -> reject(w)
+            | "stop"   -> text
+        """
+    )
+    assert run(g, "goal", "stop") == ("stop", 1)
+
+
+def test_phrase_rules_written_in_python_are_called_by_name():
+    g = grammar('goal = "to" p=$place(dst) -> pair(p, dst)', {"place": PhraseParser.place})
+    (place, role), end = run(g, "goal", "to the red plane")
+    assert (place.describe(), role, end) == ("red plane", "dst", 4)
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ('goal = c=COLOR "cube" -> text', "does not take the capture(s) c"),
+        ('goal = c=COLOR "cube"', "captures c but has no action"),
+        (
+            'goal = "cube" -> nowhere',
+            "unknown action 'nowhere'; the actions are pair, reject, text",
+        ),
+        ('goal = "cube" -> pair(a)', "cannot take (a)"),
+        ("goal = $nothing -> text", "unknown phrase $nothing"),
+        ("goal = COLOUR -> text", "unknown word class COLOUR"),
+        ("goal = other -> text", "no rule 'other'"),
+        ('goal = "cube"\ngoal = "cubes"', "rule 'goal' is already defined (test.grammar:1)"),
+        ('goal = ( "cube" -> text', "test.grammar"),
+    ],
+)
+def test_a_broken_file_is_refused_at_load_saying_where_and_why(text, message):
+    with pytest.raises(
+        GrammarFileError, match=message.replace("(", r"\(").replace(")", r"\)").replace("$", r"\$")
+    ):
+        grammar(text)
+
+
+def test_the_shipped_grammar_files_load_and_are_read_whole():
+    g = english_grammar()
+    assert set(FILES) == {p.name for p in ENGLISH.glob("*.grammar")}
+    assert {"note_clause", "order_clause", "pattern_clause", "ensure_clause"} <= set(g.rules)
+
+
+def test_every_rule_of_the_shipped_files_is_used():
+    """A rule that no rule refers to and no Python method runs is dead text."""
+    g = english_grammar()
+    bodies = []
+    for name in FILES:
+        for line in (ENGLISH / name).read_text().splitlines():
+            line = line.split("#", 1)[0]
+            head = re.match(r"^[a-z_][a-z0-9_]*\s*=", line)
+            bodies.append(line[head.end() :] if head else line)
+    text = "\n".join(bodies)
+    python = "\n".join(p.read_text() for p in ENGLISH.parent.glob("*.py"))
+    run_from_python = set(re.findall(r"\.run\(\s*\"(\w+)\"", python))
+    assert {"note_clause", "order_clause"} <= run_from_python
+    for rule in set(g.rules) - run_from_python:
+        assert re.search(rf"(?<![\w$\"]){rule}(?![\w=])", text), f"rule {rule!r} is never used"
+
+
+def test_notes_from_the_grammar_file_reach_the_program():
+    clauses = parse_clauses_of(
+        "Sort all cubes by color, blue first. Stop after the final placement."
+    )
+    assert [type(c).__name__ for c in clauses][-1] == "NoteClause"
+    result = RulesPlanner().plan(
+        "Sort all cubes by color. Finish all green placements before any blue placement.", None
+    )
+    assert not result.refused
+
+
+def test_a_position_the_plan_language_cannot_say_is_refused_not_dropped():
+    """ "consecutively, not at the start" without "in the middle": the old rule consumed
+    "not at the start" and dropped it; now nothing accounts for those words."""
+    ok = RulesPlanner().plan(
+        "Sort all cubes by color. Handle all right zone cubes consecutively in the middle of "
+        "the sequence, not at the end.",
+        None,
+    )
+    assert not ok.refused
+    dropped = RulesPlanner().plan(
+        "Sort all cubes by color. Handle all right zone cubes consecutively, not at the start.",
+        None,
+    )
+    assert dropped.refused
+    assert "not at the start" in dropped.plan["warning"]
