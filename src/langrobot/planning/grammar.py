@@ -114,6 +114,11 @@ class _Parser(BuildRules):
                 self.i += 1  # "would you mind putting ...": a request
                 continue
             save = self.i
+            if self.expression("request"):
+                if self.kind() == Kind.VERB:
+                    continue  # "is it possible to put ...", "I would like you to sort ..."
+                self.i = save
+            save = self.i
             if self.expression("in_written_order"):
                 if self.take(","):
                     continue  # "one by one, put the blue cubes on the blue plate"
@@ -246,6 +251,7 @@ class _Parser(BuildRules):
             self.buffer_clause,
             self.unstack_order_clause,
             self.undo_clause,
+            self.wish_clause,
             self.move_clause,
             self.process_clause,
             self.tidy_clause,
@@ -377,6 +383,18 @@ class _Parser(BuildRules):
             clause.put_only = True
         return clause
 
+    def wish_clause(self) -> MoveClause | None:
+        """ "I would like the green cubes on the storage area": a wish for cubes at a place is
+        a request to put them there (``would`` is a filler)."""
+        if not self.seq("i", "like"):
+            return None
+        item = self.transfer("put")
+        if item is None or item.dest is None:
+            return None
+        clause = MoveClause("put", [item])
+        self.move_trail(clause)
+        return clause
+
     def place_first(self, verb: str) -> Transfer | None:
         """ "Put on the red plane the green cube from the right zone": the place before the object."""
         lead = Transfer(Cubes(""))
@@ -412,6 +430,11 @@ class _Parser(BuildRules):
                 clause.order = clause.order or OrderWord.IN_THAT_ORDER
                 continue
             if self.opt("first", "afterward", "afterwards", "immediately", "instead"):
+                continue
+            if self.at("too") and any(
+                it.dest is not None and it.dest.kind == PlaceKind.REF for it in clause.items
+            ):
+                self.i += 1  # "... move the one from the right zone onto it too"
                 continue
             if len(clause.items) == 1 and (
                 self.at("except", "excluding")
@@ -599,6 +622,9 @@ class _Parser(BuildRules):
                 if got is None:
                     return None
                 item = got
+            if item.dest is None and self.verb("go"):
+                # "the blue cube goes to the blue plate and the rest to the red plate"
+                self.prepositions(item)
             if item.dest is None or (items and items[-1].cubes.text == "everything else"):
                 return None  # every item says where it goes; "everything else" comes last
             ref = item.cubes.ref
@@ -743,9 +769,9 @@ class _Parser(BuildRules):
                 continue
             if self.opt("first", "again", "afterward", "afterwards"):
                 continue
+            self.opt(",")
             if self.expression("in_written_order") or self.expression("in_any_order"):
                 continue  # a sort moves one cube at a time anyway, in an order of its choosing
-            self.opt(",")
             if self.at("except", "excluding") or self.at("but") and self.at("not", k=1):
                 got = self.exception()
                 if got is None or clause.cubes.exclude or clause.cubes.source:
@@ -1122,9 +1148,13 @@ class _Parser(BuildRules):
 
     def held_clause(self) -> HeldClause | None:
         """ "place the cube you are holding on the storage area", "put down the cube you hold",
-        "put the held cube back" (``you`` is a filler and never reaches the grammar)."""
+        "put the held cube back", "place the cube in the gripper in storage", "put it down"
+        (first words only) (``you`` is a filler and never reaches the grammar)."""
         if not self.verb("place", "put", "set", "drop"):
             return None
+        if self.i == 1 and self.seq("it", "down"):
+            # "put it down (and then ...)" as the instruction's first words: the held cube
+            return self.held_destination()
         self.opt("down")
         self.opt("the")
         if self.opt("held"):
@@ -1134,12 +1164,17 @@ class _Parser(BuildRules):
             cube = self.noun("cube")
             if cube is None or cube.plural:
                 return None
-            self.opt("that", "which")
-            self.verb("be")
-            if self.verb("hold") is None:
-                return None
-            self.opt("now")
+            if not self.seq("in", "the", "gripper"):  # "the cube in the gripper"
+                self.opt("that", "which")
+                self.verb("be")
+                if self.verb("hold") is None:
+                    return None
+                self.opt("now")
         self.opt("down")
+        return self.held_destination()
+
+    def held_destination(self) -> HeldClause | None:
+        """Where a held cube goes: "back (where it came from)", "to P", or nothing (back)."""
         if self.opt("back"):
             _ = self.seq("where", "it", "came", "from") or self.seq("where", "it", "was")
             return HeldClause(Place(PlaceKind.ORIGIN))

@@ -276,6 +276,9 @@ class PhraseParser:
             if self.take("color"):
                 return Place(PlaceKind.MATCHING)
         self.i = after_det
+        if self.noun("plane") and self.seq("of", "matching|corresponding", "color"):
+            return Place(PlaceKind.MATCHING)  # "the plates of matching colour"
+        self.i = after_det
         if self.noun("plane") and (
             self.seq("with|of", "the", "same", "color")
             or self.seq("that|which", "match|matches", "its|their", "color")
@@ -326,7 +329,8 @@ class PhraseParser:
             return zones
         if tok is not None and tok.kind == Kind.ZONE:
             self.i += 1
-            self.opt("zone", "area", "side")
+            if self.opt("zone", "area", "side"):
+                self.seq("of", "the", "table")  # "the left side of the table"
             return Place(PlaceKind.ZONE, zone=tok.value)  # type: ignore[arg-type]
         if self.at("top", "bottom"):
             word = self.peek()
@@ -809,11 +813,13 @@ class PhraseParser:
             kinds = (PlaceKind.ZONE, PlaceKind.SURFACE, PlaceKind.PLATE, PlaceKind.STACKS)
             return where if where is not None and where.kind in kinds else None
         if self.take("of"):
+            # "of the storage stack", "the cubes of the right zone"
             where = self.place("src")
             if where is not None and where.kind in (
                 PlaceKind.PLATE,
                 PlaceKind.STACKS,
                 PlaceKind.EACH,
+                PlaceKind.ZONE,
             ):
                 return where
             return None
@@ -894,6 +900,8 @@ class PhraseParser:
             if back:
                 if item.dest is None:
                     item.dest = Place(PlaceKind.ORIGIN)
+                    # "put it back where it was / where it came from"
+                    self.attempt(lambda: self.place("dst") if self.at("where") else None)
                 continue
             tok = self.peek()
             if (

@@ -148,11 +148,21 @@ UNSUPPORTED_VERBS: frozenset[str] = frozenset(_DATA["unsupported_actions"])
 UNKNOWN_OBJECTS: frozenset[str] = frozenset(_DATA["unknown_objects"])
 """Objects the cell does not have; naming one is a refusal."""
 
+
+def _phrase(text: str) -> tuple[str, ...]:
+    """A fixed expression as the grammar meets it: without the fillers it skips ("in any
+    order you like" is matched as "in any order like")."""
+    return tuple(w for w in text.split() if w not in FILLERS)
+
+
 EXPRESSIONS: dict[str, tuple[tuple[str, ...], ...]] = {
-    str(meaning): tuple(sorted((tuple(str(p).split()) for p in phrases), key=len, reverse=True))
+    str(meaning): tuple(
+        sorted((w for p in phrases if (w := _phrase(str(p)))), key=len, reverse=True)
+    )
     for meaning, phrases in _DATA["expressions"].items()
 }
-"""Fixed expressions by meaning, each a word sequence (longest first, so the longest matches)."""
+"""Fixed expressions by meaning, each a word sequence (longest first, so the longest matches);
+fillers are left out of them, as the grammar never sees fillers."""
 
 OVERRIDE_PATTERNS: tuple[re.Pattern[str], ...] = tuple(
     re.compile(p) for p in _DATA["override_patterns"]

@@ -112,6 +112,8 @@ nouns:
   everything: everything
   place: position
   places: position
+  step: step
+  steps: step
 
 # Verbs the grammar has a frame for: lemma -> its other forms.
 verbs:
@@ -190,7 +192,7 @@ not_verbs: [
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops, whatever, if, me, mind,
+  whole, entire, upside, tops, whatever, if, me, mind, i, like, gripper,
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
@@ -231,7 +233,7 @@ unsupported_actions: [
 unknown_objects: [
   arm, ball, balls, basket, bin, bins, bolt, bolts, bottle, bottles, box, boxes, brick, bricks,
   bucket, camera, cone, cones, conveyor, cup, cups, cylinder, cylinders, disc, discs, disk, disks,
-  door, floor, gear, gears, gripper, hand, human, item, items, object, objects, part, parts,
+  door, floor, gear, gears, hand, human, item, items, object, objects, part, parts,
   person, piece, pieces, pyramid, pyramids, ring, rings, screw, screws, shelf, sphere, spheres,
   thing, things, tool, tools, tray, trays, wall
 ]
@@ -264,6 +266,7 @@ expressions:
     - in same order
   # the order is left open (what a list joined by "and" means anyway)
   in_any_order:
+    - in any order you like
     - in any order
     - in whatever order
   # a preference that holds where it can ("use center cubes before right cubes whenever both
@@ -277,6 +280,12 @@ expressions:
     - where possible
     - if possible
     - when possible
+  # a request put as a question or a wish, before the clause it asks for ("is it possible to
+  # put ...", "I would like you to sort ...")
+  request:
+    - is it possible to
+    - i would like you to
+    - i would like to
   # courtesy that asks for nothing: skipped like the fillers
   courtesy:
     - for me
@@ -290,3 +299,5 @@ expressions:
     - in place
     - where they are
     - where it is
+    - as they are
+    - as it is
