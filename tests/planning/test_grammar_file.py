@@ -156,3 +156,30 @@ def test_a_position_the_plan_language_cannot_say_is_refused_not_dropped():
     )
     assert dropped.refused
     assert "not at the start" in dropped.plan["warning"]
+
+
+def test_a_readings_group_records_each_reading_and_takes_the_one_asked_for():
+    g = grammar(
+        """
+        goal = {
+            | c=COLOR "cube" -> pair(c, cube)   @"names one cube"
+            | c=COLOR        -> pair(c, colour) @"names a colour"
+        }
+        """
+    )
+    parser = PhraseParser(tokenize("red cube"))
+    (color, what) = g.run("goal", parser)
+    assert (color.value, what, parser.i) == ("red", "cube", 2)
+    [fork] = parser.forks
+    assert fork.chosen == 0
+    assert fork.readings == ((0, "'red cube' names one cube"), (1, "'red' names a colour"))
+    again = PhraseParser(tokenize("red cube"))
+    again.choices = {fork.key: 1}
+    assert g.run("goal", again)[1] == "colour" and again.i == 1
+    alone = PhraseParser(tokenize("red"))
+    assert g.run("goal", alone)[1] == "colour" and alone.forks == []  # one reading: no fork
+
+
+def test_every_reading_of_a_readings_group_must_say_what_it_means():
+    with pytest.raises(GrammarFileError, match="reading 2 of a readings group has no"):
+        grammar('goal = { "red" @"the colour" | "red" "cube" }')

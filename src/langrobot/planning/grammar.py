@@ -47,7 +47,7 @@ from langrobot.planning.grammar_phrases import (
 from langrobot.planning.lexicon import Kind, Token
 from langrobot.world.locations import Plate
 
-__all__ = ["GrammarError", "PUT_VERBS", "UNSTACK_VERBS", "parse_clauses"]
+__all__ = ["GrammarError", "PUT_VERBS", "UNSTACK_VERBS", "parse_clauses", "parse_readings"]
 
 
 class _Parser(BuildRules):
@@ -1210,3 +1210,37 @@ def _rank_fits(word: str, position: int, more: bool) -> bool:
 def parse_clauses(tokens: list[Token]) -> list[Clause]:
     """Parse tokens into clause frames; raises :class:`GrammarError` where no rule fits."""
     return _Parser(tokens).instruction()
+
+
+MAX_FORKS = 4
+"""At most this many points of ambiguity are read in their other ways."""
+
+
+def parse_readings(tokens: list[Token]) -> list[tuple[str, list[Clause]]]:
+    """The readings of the tokens, as (description, clause frames): the first parse, then
+    one parse for each other alternative of a readings group (``{ ... }`` in a grammar
+    file) that matched too. One reading: its description is empty. Raises
+    :class:`GrammarError` when the first parse fails; another reading that fails later on
+    is no reading."""
+    parser = _Parser(tokens)
+    clauses = parser.instruction()
+    forks = list({f.key: f for f in parser.forks}.values())[:MAX_FORKS]
+    readings: list[tuple[str, list[Clause]]] = []
+    seen = {repr(clauses)}
+    for fork in forks:
+        for alternative, description in fork.readings:
+            if alternative == fork.chosen:
+                continue
+            other = _Parser(tokens)
+            other.choices = {fork.key: alternative}
+            try:
+                got = other.instruction()
+            except GrammarError:
+                continue
+            if repr(got) not in seen:
+                seen.add(repr(got))
+                readings.append((description, got))
+    if not readings:
+        return [("", clauses)]
+    chosen = [d for f in forks for k, d in f.readings if k == f.chosen]
+    return [("; ".join(chosen), clauses), *readings]

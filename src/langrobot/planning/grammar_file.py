@@ -24,7 +24,15 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``( a | b )``             a group of alternatives, first match wins
 ``!x`` / ``&x``           x must not / must follow (nothing is consumed)
 ``name=x``                the value of x, given to the alternative's action
+``{ a @"..." | b @"..." }``  readings: English allows each alternative that matches
 ========================  ===========================================================
+
+A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
+every alternative that matches is a reading, described by its ``@"..."`` label. The
+parse takes the first (or the one ``PhraseParser.choices`` asks for) and records a
+:class:`~langrobot.planning.grammar_phrases.Fork`, so that the planner can parse the
+other readings too, compile them all, and refuse an instruction whose readings lead to
+different plans, naming them.
 
 An alternative may end in ``-> action`` or ``-> action(a, b, ...)``: the action (a
 Python function of the file's action table) builds the frame. It is called with a
@@ -53,7 +61,7 @@ from typing import Any
 from lark import Lark, Token, Transformer, v_args
 
 from langrobot.errors import PlanningError
-from langrobot.planning.grammar_phrases import PhraseParser
+from langrobot.planning.grammar_phrases import Fork, PhraseParser
 from langrobot.planning.lexicon import Kind
 
 __all__ = ["GrammarFile", "GrammarFileError", "Match", "load_grammar"]
@@ -64,8 +72,9 @@ _META = r"""
 start: rule*
 rule: RULENAME "=" choice
 choice: "|"? alt ("|" alt)*
-alt: item+ action?
+alt: item+ action? label?
 action: "->" NAME ("(" NAME ("," NAME)* ")")?
+label: "@" WORDS
 ?item: NAME "=" prefix -> bind
      | prefix
 ?prefix: "!" postfix -> not_
@@ -77,6 +86,7 @@ action: "->" NAME ("(" NAME ("," NAME)* ")")?
 ?atom: WORDS -> words
      | "[" choice "]" -> optional
      | "(" choice ")"
+     | "{" choice "}" -> readings
      | CLASS "(" LEMMAS ")" -> lemma_class
      | CLASS -> word_class
      | "$" NAME ("(" NAME ")")? -> phrase
@@ -161,12 +171,17 @@ class _Alt:
     items: tuple[Any, ...]
     action: str | None
     args: tuple[str, ...]
-    line: int
+    label: str | None
 
 
 @dataclass(frozen=True)
 class _Choice:
     alts: tuple[_Alt, ...]
+
+
+@dataclass(frozen=True)
+class _Readings:
+    choice: _Choice
 
 
 @v_args(inline=True)
@@ -181,12 +196,22 @@ class _Tree(Transformer):
         return _Choice(tuple(alts))
 
     def alt(self, *parts: Any) -> _Alt:
-        action: tuple[str, tuple[str, ...], int] | None = None
+        label = None
+        if parts and isinstance(parts[-1], tuple) and parts[-1][0] == "label":
+            label = parts[-1][1]
+            parts = parts[:-1]
+        action = None
         if parts and isinstance(parts[-1], tuple) and parts[-1][0] == "action":
             action = parts[-1][1:]
             parts = parts[:-1]
         name, args = (action[0], action[1]) if action else (None, ())
-        return _Alt(tuple(parts), name, args, 0)
+        return _Alt(tuple(parts), name, args, label)
+
+    def label(self, text: Token) -> tuple[str, str]:
+        return ("label", str(text)[1:-1])
+
+    def readings(self, choice: _Choice) -> _Readings:
+        return _Readings(choice)
 
     def action(self, name: Token, *args: Token) -> tuple[str, str, tuple[str, ...]]:
         return ("action", str(name), tuple(str(a) for a in args))
@@ -239,6 +264,8 @@ def _captures(item: Any) -> list[str]:
         return [item.name, *_captures(item.inner)]
     if isinstance(item, _Unary):
         return _captures(item.inner)
+    if isinstance(item, _Readings):
+        return _captures(item.choice)
     if isinstance(item, _Choice):  # an inner alternative with an action takes its own
         return [n for a in item.alts if a.action is None for it in a.items for n in _captures(it)]
     return []
@@ -274,6 +301,7 @@ class GrammarFile:
                     )
                 self._source[rule] = (choice, f"{name}:{line}")
         self._rules: dict[str, Node] = {}
+        self._groups: list[str] = []
         for rule, (choice, where) in self._source.items():
             self._rules[rule] = self._choice(choice, f"{where} ({rule})", top=True)
 
@@ -425,6 +453,8 @@ class GrammarFile:
             return self._choice(item, where)
         if isinstance(item, _Unary):
             return self._unary(item, where)
+        if isinstance(item, _Readings):
+            return self._readings(item.choice, where)
         raise GrammarFileError(f"{where}: cannot read {item!r}")  # pragma: no cover
 
     def _class(self, item: _Class, where: str) -> Node:
@@ -468,6 +498,45 @@ class GrammarFile:
             + "; the classes are VERB(...), NOUN(...), EXPR(...), "
             + ", ".join(sorted(_CLASSES))
         )
+
+    def _readings(self, choice: _Choice, where: str) -> Node:
+        labels = []
+        for k, alt in enumerate(choice.alts, start=1):
+            if alt.label is None:
+                raise GrammarFileError(
+                    f'{where}: reading {k} of a readings group has no @"..." label '
+                    "saying what it takes the words to mean"
+                )
+            labels.append(alt.label)
+        alts = [self._alt(alt, where, top=False) for alt in choice.alts]
+        group = f"{where}#{len(self._groups)}"
+        self._groups.append(group)
+
+        def readings(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            start = p.i
+            matched: list[tuple[int, int, Any, dict[str, Any]]] = []
+            for k, alt in enumerate(alts):
+                scope = dict(caps)
+                value = alt(p, scope)
+                if value is not FAIL:
+                    matched.append((k, p.i, value, scope))
+                p.i = start
+            if not matched:
+                return FAIL
+            key = f"{group}@{start}"
+            want = p.choices.get(key)
+            k, end, value, scope = next((m for m in matched if m[0] == want), matched[0])
+            if len(matched) > 1:
+                said = tuple(
+                    (j, f"'{' '.join(t.text for t in p.t[start:stop])}' {labels[j]}")
+                    for j, stop, _, _ in matched
+                )
+                p.forks.append(Fork(key, k, said))
+            p.i = end
+            caps.update(scope)
+            return value
+
+        return readings
 
     def _unary(self, item: _Unary, where: str) -> Node:
         inner = self._item(item.inner, where)

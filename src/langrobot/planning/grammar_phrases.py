@@ -9,6 +9,7 @@ or returns None (callers rewind with :meth:`PhraseParser.attempt`).
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import TypeVar
 
 from langrobot.errors import PlanningError
@@ -116,6 +117,19 @@ def _without_courtesy(tokens: list[Token]) -> list[Token]:
     return out
 
 
+@dataclass(frozen=True)
+class Fork:
+    """A point where the words can be read in more than one way (a readings group of a
+    grammar file, ``{ a | b }``, where more than one alternative matched)."""
+
+    key: str
+    """The group and the position (stable between parses of the same tokens)."""
+    chosen: int
+    """The alternative this parse took."""
+    readings: tuple[tuple[int, str], ...]
+    """(alternative, description) of every alternative that matched."""
+
+
 class GrammarError(PlanningError):
     """The grammar cannot account for the instruction; ``token`` is where it got stuck."""
 
@@ -143,6 +157,11 @@ class PhraseParser:
         self.t = _without_courtesy(kept)
         self.i = 0
         self.stuck = 0
+        self.forks: list[Fork] = []
+        """Where a readings group of a grammar file matched in more than one way."""
+        self.choices: dict[str, int] = {}
+        """Which alternative a readings group takes where (fork key -> index); the first
+        that matches, elsewhere."""
 
     # --- primitives -------------------------------------------------------------------
 

@@ -35,7 +35,7 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_clauses
+from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_readings
 from langrobot.planning.history import MoveHistory
 from langrobot.planning.lexicon import Kind, Token, override_attempt, tokenize
 from langrobot.planning.parser_build import ProgramBuilder
@@ -191,8 +191,14 @@ def read_tokens(text: str) -> tuple[list[Token], list[Correction]]:
 
 def clauses_of_tokens(tokens: list[Token]) -> list[Clause]:
     """Stage 2: the grammar (refuses with a reason)."""
+    return readings_of_tokens(tokens)[0][1]
+
+
+def readings_of_tokens(tokens: list[Token]) -> list[tuple[str, list[Clause]]]:
+    """Stage 2: the grammar, with every reading of the places where the grammar files
+    accept more than one (refuses with a reason)."""
     try:
-        return parse_clauses(tokens)
+        return parse_readings(tokens)
     except GrammarError as exc:
         if not exc.generic:
             raise refuse(str(exc)) from None
@@ -265,12 +271,16 @@ def _shared_sources(clauses: list[Clause]) -> list[Transfer]:
     ]
 
 
-def _readings(clauses: list[Clause]) -> list[tuple[str, list[Clause]]]:
-    """The readings of a list whose source is written once at its end ("one green cube and
-    one blue cube from the center"): every item takes it, or only the last one does."""
+def _readings(
+    grammar_readings: list[tuple[str, list[Clause]]],
+) -> list[tuple[str, list[Clause]]]:
+    """The grammar's readings, and those of a list whose source is written once at its end
+    ("one green cube and one blue cube from the center"): every item takes it, or only the
+    last one does."""
+    description, clauses = grammar_readings[0]
     shared = _shared_sources(clauses)
     if not shared:
-        return [("", clauses)]
+        return grammar_readings
     where = shared[0].source.describe() if shared[0].source else ""
     names = ", ".join(repr(it.cubes.text) for it in shared)
     own = copy.deepcopy(clauses)
@@ -279,6 +289,7 @@ def _readings(clauses: list[Clause]) -> list[tuple[str, list[Clause]]]:
     return [
         (f"'from {where}' also applies to {names}", clauses),
         (f"'from {where}' applies only to the item it follows, not to {names}", own),
+        *grammar_readings[1:],
     ]
 
 
@@ -291,7 +302,7 @@ def understand(text: str, state: WorldState, history: MoveHistory | None = None)
     corrections: list[Correction] = []
     try:
         tokens, corrections = read_tokens(text)
-        readings = _readings(clauses_of_tokens(tokens))
+        readings = _readings(readings_of_tokens(tokens))
         first, clauses = readings[0]
         program = program_of(copy.deepcopy(clauses), state, text, history)
     except PlanningError as exc:
