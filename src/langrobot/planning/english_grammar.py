@@ -12,6 +12,8 @@ from collections.abc import Callable, Mapping
 from functools import cache
 from typing import Any
 
+from langrobot.planning.clause_actions import ACTIONS as CLAUSE_ACTIONS
+from langrobot.planning.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.frames import Cubes, Transfer
 from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
 from langrobot.planning.grammar_phrases import PhraseParser
@@ -19,10 +21,10 @@ from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
 
 __all__ = ["FILES", "PHRASES", "english_grammar"]
 
-FILES: tuple[str, ...] = ("notes.grammar",)
+FILES: tuple[str, ...] = ("notes.grammar", "clauses.grammar")
 """The grammar files, in the order they are read."""
 
-ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (NOTE_ACTIONS,)
+ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (NOTE_ACTIONS, CLAUSE_ACTIONS)
 """The action tables of the files."""
 
 
@@ -33,11 +35,44 @@ def _places(p: PhraseParser) -> Transfer:
     return item
 
 
+def _rule(name: str) -> Callable[[PhraseParser], Any]:
+    """A clause rule still written in Python (a method of the grammar's parser)."""
+
+    def run(p: PhraseParser) -> Any:
+        return getattr(p, name)()
+
+    run.__name__ = name
+    return run
+
+
+PYTHON_CLAUSES = (
+    "held_clause",
+    "composite_clause",
+    "intro_clause",
+    "by_clause",
+    "on_top_clause",
+    "build_clause",
+    "sort_clause",
+    "plate_sort_clause",
+    "clear_clause",
+    "buffer_clause",
+    "unstack_order_clause",
+    "wish_clause",
+    "move_clause",
+    "process_clause",
+    "tidy_clause",
+    "describe_clause",
+    "elliptic_clause",
+)
+"""The clause rules still written in Python that ``core`` calls as ``$name``."""
+
 PHRASES: dict[str, Callable[..., Any]] = {
     "place": PhraseParser.place,
     "selection": PhraseParser.selection,
     "color_list": PhraseParser.color_list,
     "places": _places,
+    **CLAUSE_PHRASES,
+    **{name: _rule(name) for name in PYTHON_CLAUSES},
 }
 """The phrase rules written in Python that the grammar files call as ``$name``."""
 

@@ -12,6 +12,7 @@ word where it got stuck.
 
 from __future__ import annotations
 
+from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frames import (
     BuildClause,
     Clause,
@@ -26,7 +27,6 @@ from langrobot.planning.frames import (
     OrderWord,
     Place,
     PlaceKind,
-    Ref,
     RefKind,
     SortClause,
     Transfer,
@@ -36,7 +36,6 @@ from langrobot.planning.grammar_phrases import (
     BUILD_VERBS,
     DO_VERBS,
     LEADS,
-    MOVE_VERBS,
     PICK_VERBS,
     PROCESS_VERBS,
     PUT_VERBS,
@@ -75,14 +74,7 @@ class _Parser(BuildRules):
         return clauses
 
     def separators(self) -> bool:
-        seen = False
-        while True:
-            if self.take(",", ";", ".", "and", "but", ")", "while") is not None or self.seq(
-                "so", "that"
-            ):
-                seen = True
-                continue
-            return seen
+        return english_grammar().run("separators", self) is not None
 
     def clause(self) -> list[Clause] | None:
         out: list[Clause] = []
@@ -183,135 +175,26 @@ class _Parser(BuildRules):
         return tok.text.endswith("ing") and before in gerund_ok
 
     def fronted_place(self) -> tuple[str, Place] | None:
-        """ "Onto the red plane, put the green cube ...", "From the right zone, move ..."."""
-        role = "src" if self.take("from") else "dst" if self.take("to", "onto", "into") else None
-        if role is None:
-            return None
-        where = self.place(role)
-        if where is None or not self.take(","):
-            return None
-        return role, where
+        return english_grammar().run("fronted_place", self)
 
     def recap(self) -> list[Clause] | None:
-        """ "after sorting, ...", "after full sorting, ...", "after staging all three, ..."."""
-        if not self.take("after", "once", "when"):
-            return None
-        start = self.i
-        got = None
-        sorted_words = self.seq("everything|all|the", "is|are", "sorted") or self.seq(
-            "the|all", "cubes", "are", "sorted"
-        )
-        if sorted_words or self.noun_sorting() and self.at(",", "is", "are"):
-            got = [SortClause(Cubes("all cubes"), recap=True)]
-        else:
-            self.i = start
-            tok = self.peek()
-            if tok is None or tok.verb is None or not tok.text.endswith("ing"):
-                return None  # "after sorting", "after staging all three", not "after move"
-            core = self.attempt(self.core)
-            if core is None:
-                return None
-            for c in core:
-                if isinstance(c, MoveClause) and any(it.cubes.ref is None for it in c.items):
-                    return None  # only a recap of cubes already named can be skipped
-                if isinstance(c, SortClause | MoveClause):
-                    c.recap = True
-            got = core
-        self.seq("is|are", "done|complete|finished|built")
-        if not self.take(","):
-            return None
-        return got
+        return english_grammar().run("recap", self)
 
     def noun_sorting(self) -> bool:
-        """ "[the] [full|complete|color] sorting [is done]"."""
-        self.opt("the")
-        while self.opt("full", "complete", "color", "entire", "the"):
-            pass
-        if self.at("sorting", "sort"):
-            self.i += 1
-            self.seq("by", "color")
-            return True
-        return False
+        return english_grammar().run("noun_sorting", self) is not None
 
     def core(self) -> list[Clause] | None:
-        for rule in (
-            self.held_clause,
-            self.composite_clause,
-            self.intro_clause,
-            self.note_clause,
-            self.order_clause,
-            self.pattern_clause,
-            self.ensure_clause,
-            self.by_clause,
-            self.on_top_clause,
-            self.build_clause,
-            self.sort_clause,
-            self.plate_sort_clause,
-            self.clear_clause,
-            self.buffer_clause,
-            self.unstack_order_clause,
-            self.undo_clause,
-            self.wish_clause,
-            self.move_clause,
-            self.process_clause,
-            self.tidy_clause,
-            self.describe_clause,
-            self.elliptic_clause,
-        ):
-            got = self.attempt(rule)
-            if got is not None:
-                return got if isinstance(got, list) else [got]
-        return None
+        return english_grammar().run("core", self)
 
     # --- undo frame -------------------------------------------------------------------
 
     def undo_clause(self) -> MoveClause | None:
-        """ "undo that / it / the last instruction / what you did": every cube the latest
-        instruction moved goes back where it came from, the last moved first; "undo the
-        last move": the cube of the latest move. Both come from the cell's move history."""
-        tok = self.peek()
-        if tok is None or tok.verb != "undo":
-            return None
-        start = self.i
-        self.i += 1
-        if self.seq("the|your", "last|latest|previous", "move"):
-            kind = RefKind.IT
-        elif (
-            self.opt("that", "this", "it", "everything")
-            or self.seq("what", "did|moved")
-            or self.seq("the|your", "last|latest|previous", "instruction|command")
-        ):
-            kind = RefKind.THEM
-        else:
-            return None
-        cubes = Cubes(self.text_from(start), ref=Ref(kind, past=True))
-        return MoveClause(
-            "return",
-            [Transfer(cubes, dest=Place(PlaceKind.ORIGIN))],
-            order=OrderWord.REVERSE,
-        )
+        return english_grammar().run("undo_clause", self)
 
     # --- move frame -------------------------------------------------------------------
 
     def move_verb(self) -> str | None:
-        tok = self.peek()
-        if tok is None or tok.verb not in MOVE_VERBS:
-            return None
-        self.i += 1
-        verb = tok.verb
-        if verb == "pick":
-            self.opt("up")
-            if self.at("and") and self.peek(1) and self.peek(1).verb in ("place", "put", "move"):  # type: ignore[union-attr]
-                self.i += 2
-                verb = "move"
-        elif verb == "take":
-            if self.opt("away", "off"):
-                verb = "unstack"
-        elif verb == "carry" and self.at("out"):
-            return None
-        elif verb == "set" and self.opt("aside"):
-            verb = "unstack"
-        return verb
+        return english_grammar().run("move_verb", self)
 
     def move_clause(self) -> MoveClause | None:
         verb = self.move_verb()
