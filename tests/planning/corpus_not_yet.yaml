@@ -2,8 +2,6 @@
 # runs them as strict xfails). Remove a line when the task passes (scripts/corpus_not_yet.py
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
-C020: 'refused: could not understand the instruction from ''other on the blue plate .'' on (no rule of the offline grammar accounts for these words)'
-C047: 'refused: could not understand the instruction from ''take apart the tower on the'' on (no rule of the offline grammar accounts for these words; it got as far as '
 C050: 'refused: could not understand the instruction from ''in the center .'' on (no rule of the offline grammar accounts for these words)'
 C070: 'refused: a 3-cube stack cannot have the 2 colours green, blue'
 C083: 'refused: could not understand the instruction from ''build a tower on the green'' on (no rule of the offline grammar accounts for these words; it got as far as '''
@@ -20,17 +18,12 @@ C102: 'refused: could not understand the instruction from ''sort : first the sto
 C103: 'refused: could not understand the instruction from ''clear the center : first the'' on (no rule of the offline grammar accounts for these words)'
 C104: 'refused: could not understand the instruction from ''make two towers : first a'' on (no rule of the offline grammar accounts for these words; it got as far as ''a'
 C105: 'refused: could not understand the instruction from ''tower : first the blue cube'' on (no rule of the offline grammar accounts for these words)'
-C111: 'refused: could not understand the instruction from ''in any order .'' on (no rule of the offline grammar accounts for these words; a close wording it understands'
 C117: 'refused: could not understand the instruction from ''the rest in any order .'' on (no rule of the offline grammar accounts for these words; it got as far as ''in'''
 C121: 'refused: keeping ''one red cube'' where it is, and not the other red cubes, is not supported: name the cubes to keep by colour, zone or plate'
 C125: 'refused: could not understand the instruction from ''keep one in the center .'' on (no rule of the offline grammar accounts for these words)'
-C127: 'refused: could not understand the instruction from ''all cubes except the ones on'' on (no rule of the offline grammar accounts for these words)'
-C128: 'refused: could not understand the instruction from ''except the cubes in storage .'' on (no rule of the offline grammar accounts for these words)'
 C129: 'refused: could not understand the instruction from ''in the right zone .'' on (no rule of the offline grammar accounts for these words; a close wording it unders'
-C131: 'refused: could not understand the instruction from ''all but the blue cubes .'' on (no rule of the offline grammar accounts for these words)'
 C132: 'refused: keeping ''two green cubes'' where it is, and not the other green cubes, is not supported: name the cubes to keep by colour, zone or plate'
 C133: 'refused: could not understand the instruction from ''except the blue cube in the'' on (no rule of the offline grammar accounts for these words)'
-C136: 'refused: could not understand the instruction from ''except for the blue cubes ,'' on (no rule of the offline grammar accounts for these words)'
 C147: 'refused: could not understand the instruction from ''clear every zone : put the'' on (no rule of the offline grammar accounts for these words; it got as far as '''
 C165: 'refused: the word ''layout'' is not in the planner''s vocabulary'
 C166: 'refused: the word ''way'' is not in the planner''s vocabulary; did you mean ''away'' or ''was''?'

@@ -42,7 +42,7 @@ class PlaceKind(StrEnum):
     LAST = "last"
     """"on top" with nothing after it: on the stack the latest clause built or placed onto."""
     ELSEWHERE = "elsewhere"
-    """"except the ones in the right zone": anywhere but ``zone`` (as a source)."""
+    """"except the ones in the right zone": anywhere but ``zone`` or ``plate`` (as a source)."""
     UNDER = "under"
     """"the blue cube that was under it": where the latest clause took its cube from (source)."""
 

@@ -134,10 +134,19 @@ class _Parser(BuildRules):
                     continue
             break
         fronted = self.attempt(self.fronted_place)
+        save = self.i
+        unless = None
+        if self.at("except", "excluding"):
+            # "Except for the blue cubes, put everything on the storage plate"
+            unless = self.exception()
+            if unless is None or not self.take(","):
+                unless, self.i = None, save
         if not self.verb_form_fits():
             return None
         core = self.attempt(self.core)
         if core is None:
+            return None
+        if unless is not None and not self.except_in(core, *unless):
             return None
         if fronted is not None:
             role, where = fronted
@@ -162,6 +171,32 @@ class _Parser(BuildRules):
                 if isinstance(c, MoveClause):
                     c.immediately = True
         return out + core
+
+    @staticmethod
+    def except_in(core: list[Clause], excluded: tuple, elsewhere: Place | None) -> bool:
+        """A fronted exception applied to the one clause after it: a sort, or a move of one
+        selection of every cube ("everything", "all cubes"); False when there is no such
+        clause (or the selection names colours, a place or a count of its own)."""
+        if len(core) != 1:
+            return False
+        clause = core[0]
+        if isinstance(clause, SortClause):
+            cubes = clause.cubes
+        elif isinstance(clause, MoveClause) and len(clause.items) == 1:
+            item = clause.items[0]
+            if item.source is not None:
+                return False
+            cubes = item.cubes
+        else:
+            return False
+        if cubes.ref or cubes.count is not None or cubes.colors or cubes.exclude or cubes.source:
+            return False
+        cubes = cubes.with_(exclude=excluded, source=elsewhere)
+        if isinstance(clause, SortClause):
+            clause.cubes = cubes
+        else:
+            clause.items[0].cubes = cubes
+        return True
 
     def verb_form_fits(self) -> bool:
         """A clause opens with the verb's base form ("sort", "move"); an -ing form only after
@@ -340,6 +375,9 @@ class _Parser(BuildRules):
                         return
                     item.source = elsewhere
                 colors = tuple(c for c in cubes.colors if c not in excluded)
+                if cubes.colors and not colors:
+                    self.i = start  # "the red cubes except the red ones": nothing is left
+                    return
                 item.cubes = cubes.with_(exclude=cubes.exclude + excluded, colors=colors)
                 continue
             self.i = start
@@ -431,8 +469,11 @@ class _Parser(BuildRules):
         return clause
 
     def clear_clause(self) -> MoveClause | None:
-        """ "clear (only) the blue and red stacks by moving one top cube from each to random surface"."""
+        """ "clear (only) the blue and red stacks by moving one top cube from each to random surface",
+        "take apart the stack on the storage plate and put its cubes on the table"."""
         verb = self.verb("clear", "empty", "unload", "unstack")
+        if verb is None and self.verb("take") and self.opt("apart"):
+            verb = "clear"  # "take apart the tower on P": every cube of it leaves
         if verb is None:
             return None
         self.opt("only")
@@ -444,7 +485,7 @@ class _Parser(BuildRules):
             if self.take(":"):
                 return self.clear_items(where)
             save = self.i
-            if self.take(",") and self.verb("put", "place", "move", "send", "bring"):
+            if self.take(",", "and") and self.verb("put", "place", "move", "send", "bring"):
                 # "empty the right zone, putting the green cube on the green plate and ..."
                 if self.opt("its", "their") and self.take("cubes", "cube"):
                     item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
@@ -662,6 +703,9 @@ class _Parser(BuildRules):
                     return
                 excluded, elsewhere = got
                 colors = tuple(c for c in clause.cubes.colors if c not in excluded)
+                if clause.cubes.colors and not colors:
+                    self.i = start  # "sort the red cubes except the red ones": nothing is left
+                    return
                 clause.cubes = clause.cubes.with_(exclude=excluded, colors=colors, source=elsewhere)
                 continue
             self.i = start

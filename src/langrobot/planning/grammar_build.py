@@ -34,7 +34,7 @@ class BuildRules(NoteRules):
 
     # --- build frame ------------------------------------------------------------------
 
-    def build_clause(self) -> BuildClause | None:
+    def build_clause(self) -> BuildClause | MoveClause | None:
         verb = self.verb(*BUILD_VERBS)
         if verb is None:
             return None
@@ -44,20 +44,19 @@ class BuildRules(NoteRules):
         else:
             n = self.number()
             count = n if n is not None else 1
-        if verb == "build" and self.kind() == Kind.COLOR:
+        listed = self.kind() == Kind.COLOR
+        if verb == "build" and listed:
             # "build red, blue and green on the storage area": the colours bottom -> top
             spec = self.attempt(lambda: self.stack_body(None))
             if spec is not None and len(spec.colors) >= 2:
-                self.build_trail()
-                return BuildClause([spec])
+                return (self.any_order(spec) if listed else None) or self.built(spec)
         if verb == "stack":
             self.opt("the")
             self.opt("cubes")
             spec = self.stack_body(None)
             if spec is None:
                 return None
-            self.build_trail()
-            return BuildClause([spec])
+            return (self.any_order(spec) if listed else None) or self.built(spec)
         size = None
         storage = False
         written: tuple[Color, ...] = ()
@@ -140,6 +139,21 @@ class BuildRules(NoteRules):
                 self.peek(),
             )
         return BuildClause(specs, count=count if count > 1 else None)
+
+    def built(self, spec: StackSpec) -> BuildClause:
+        self.build_trail()
+        return BuildClause([spec])
+
+    def any_order(self, spec: StackSpec) -> MoveClause | None:
+        """ "stack red, green and blue on the storage area in any order": one cube of each
+        listed colour onto the plate, the order left open (not after a plural colour)."""
+        if spec.plural or not self.expression("in_any_order"):
+            return None
+        items = [
+            Transfer(Cubes(f"one {c.value} cube", count=1, colors=(c,)), dest=spec.place)
+            for c in spec.colors
+        ]
+        return MoveClause("stack", items)
 
     def on_top_clause(self) -> BuildClause | None:
         """One stack named by its parts, top first, or with its top or bottom added:

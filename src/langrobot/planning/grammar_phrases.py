@@ -280,6 +280,11 @@ class PhraseParser:
         ):
             self.i += 1
             return Place(PlaceKind.REF)
+        if self.at("stack") and self.at("on", "in", "at", k=1):
+            # "the stack on the storage plate": that plate's stack
+            self.i += 2
+            inner = self.place(role)
+            return inner if inner and inner.kind == PlaceKind.PLATE else None
         if self.seq("top", "of"):
             inner = self.place(role)
             ok = (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.REF)
@@ -598,6 +603,14 @@ class PhraseParser:
                 excluded, elsewhere = got
                 return Cubes(self.text_from(start), exclude=excluded, source=elsewhere)
             return Cubes("everything")
+        if self.at("all") and self.at("but", k=1) and not self.at("not", k=2):
+            # "sort all but the blue cubes"
+            self.i += 1
+            got = self.exception()
+            if got is not None:
+                excluded, elsewhere = got
+                return Cubes(self.text_from(start), exclude=excluded, source=elsewhere)
+            self.i = start
         if self.take(*_POSSESSIVES):
             source = Place(PlaceKind.EACH)
         elif self.opt("the"):
@@ -754,6 +767,8 @@ class PhraseParser:
             exclude.extend(excluded)
             if colors:
                 colors = [c for c in colors if c not in excluded]
+                if not colors:
+                    return None  # "the red cubes except the red ones": nothing is left
             if elsewhere is not None:
                 if source is not None:
                     return None
@@ -794,12 +809,14 @@ class PhraseParser:
         )
 
     def exception(self) -> tuple[tuple[Color, ...], Place | None] | None:
-        """ "except the blue cubes", "other than red", "except the ones in the right zone"."""
+        """ "except the blue cubes", "other than red", "except the ones in the right zone",
+        "except the ones on the storage area"."""
         if not (
             self.take("except", "excluding")
             or self.seq("other", "than")
             or self.seq("apart", "from")
             or self.seq("but", "not")
+            or self.take("but")  # "all but the blue cubes"
         ):
             return None
         self.opt("for")
@@ -811,6 +828,9 @@ class PhraseParser:
             if not (self.take("in", "on", "at", "from") or self.seq("that", "are", "in|on")):
                 return None
             where = self.place("src")
+            if where is not None and where.kind == PlaceKind.PLATE:
+                # "except the ones on the storage area", "except the cubes in storage"
+                return excluded, Place(PlaceKind.ELSEWHERE, plate=where.plate)
             if where is None or where.kind != PlaceKind.ZONE or where.zone is None:
                 return None
             elsewhere = Place(PlaceKind.ELSEWHERE, zone=where.zone)
@@ -897,6 +917,19 @@ class PhraseParser:
             while self.at("back", "out", "down", "over", "away"):
                 back = back or self.at("back")
                 self.i += 1
+            if (
+                item.dest is None
+                and item.cubes.count != 1
+                and self.seq("on", "top", "of", "each", "other", "on|onto")
+            ):
+                # "put the two blue cubes on top of each other on the blue plate": what
+                # putting several cubes on one plate does anyway
+                where = self.place("dst")
+                if where is None or where.kind != PlaceKind.PLATE:
+                    self.i = start
+                    return
+                item.dest = where
+                continue
             if self.at("on") and self.at("top", k=1) and not self.at("of", k=2):
                 if item.dest is not None:
                     self.i = start

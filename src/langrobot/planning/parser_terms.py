@@ -95,6 +95,9 @@ def source_of(place: Place) -> tuple[Source, ...]:
     if place.kind == PlaceKind.ELSEWHERE and place.zone is not None:
         others = tuple(_SOURCE_OF_ZONE[z] for z in Zone if z != place.zone)
         return (*others, Source.PLATES)
+    if place.kind == PlaceKind.ELSEWHERE and place.plate is not None:
+        plates = tuple(Source(p.value) for p in Plate if p != place.plate)
+        return (Source.SURFACE, *plates)
     if place.kind == PlaceKind.ZONE and place.zones:
         return tuple(_SOURCE_OF_ZONE[z] for z in place.zones)
     if place.kind == PlaceKind.ZONE and place.zone is not None:
