@@ -66,6 +66,18 @@ def test_optional_lookahead_repetition_and_values():
     assert run(g, "count", "red") == (None, 0)
 
 
+def test_any_word_and_lookaheads_that_do_not_count_as_reached():
+    g = grammar(
+        """
+        goal = w=WORD a=ANY &(ANY ANY "cube") -> pair(w, a)
+        """
+    )
+    parser = PhraseParser(tokenize("then red blue green"))
+    assert g.run("goal", parser) is None
+    assert parser.stuck == 0  # a lookahead reads ahead like PhraseParser.at: it reaches nothing
+    assert run(g, "goal", "then red blue green cube") == (("then", "red"), 2)
+
+
 def test_an_action_that_returns_none_rejects_the_match():
     g = grammar(
         """

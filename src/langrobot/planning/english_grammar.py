@@ -14,6 +14,7 @@ from typing import Any
 
 from langrobot.planning.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.clause_actions import PHRASES as CLAUSE_PHRASES
+from langrobot.planning.frame_actions import ACTIONS as FRAME_ACTIONS
 from langrobot.planning.frames import Cubes, Transfer
 from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
 from langrobot.planning.grammar_phrases import PhraseParser
@@ -21,10 +22,14 @@ from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
 
 __all__ = ["FILES", "PHRASES", "english_grammar"]
 
-FILES: tuple[str, ...] = ("notes.grammar", "clauses.grammar")
+FILES: tuple[str, ...] = ("notes.grammar", "clauses.grammar", "frames.grammar")
 """The grammar files, in the order they are read."""
 
-ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (NOTE_ACTIONS, CLAUSE_ACTIONS)
+ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
+    NOTE_ACTIONS,
+    CLAUSE_ACTIONS,
+    FRAME_ACTIONS,
+)
 """The action tables of the files."""
 
 
@@ -46,22 +51,16 @@ def _rule(name: str) -> Callable[[PhraseParser], Any]:
 
 
 PYTHON_CLAUSES = (
-    "held_clause",
-    "composite_clause",
     "intro_clause",
-    "by_clause",
     "on_top_clause",
     "build_clause",
     "sort_clause",
     "plate_sort_clause",
     "clear_clause",
     "buffer_clause",
-    "unstack_order_clause",
     "wish_clause",
     "move_clause",
     "process_clause",
-    "tidy_clause",
-    "describe_clause",
     "elliptic_clause",
 )
 """The clause rules still written in Python that ``core`` calls as ``$name``."""

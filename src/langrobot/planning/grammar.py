@@ -16,11 +16,7 @@ from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frames import (
     BuildClause,
     Clause,
-    Composite,
-    CompositeClause,
     Cubes,
-    DescribeClause,
-    HeldClause,
     MoveClause,
     NoteClause,
     NoteKind,
@@ -44,7 +40,6 @@ from langrobot.planning.grammar_phrases import (
     GrammarError,
 )
 from langrobot.planning.lexicon import Kind, Token
-from langrobot.world.locations import Plate
 
 __all__ = ["GrammarError", "PUT_VERBS", "UNSTACK_VERBS", "parse_clauses", "parse_readings"]
 
@@ -389,40 +384,6 @@ class _Parser(BuildRules):
         dests = {it.dest for it in clause.items}
         dest = next(iter(dests))
         return len(dests) == 1 and dest is not None and dest.kind == PlaceKind.PLATE
-
-    def unstack_order_clause(self) -> MoveClause | None:
-        """ "perform (reverse) unstacking order: blue stack, green stack, red stack"."""
-        if not self.verb("perform", "do", "use", "follow"):
-            return None
-        self.opt("the", "this", "a")
-        self.opt("reverse", "reversed")
-        if not self.at("unstacking", "unstack", "removal"):
-            return None
-        self.i += 1
-        self.opt("order", "sequence")
-        self.opt(":")
-        plates: list[Plate] = []
-        while True:
-            where = self.place("src")
-            if where is None or where.kind != PlaceKind.PLATE or where.plate is None:
-                return None
-            plates.append(where.plate)
-            if not (self.at(",", "then", "and") and self.kind(1) in (Kind.COLOR, Kind.WORD)):
-                break
-            save = self.i
-            while self.take(",", "then", "and"):
-                pass
-            if self.kind() != Kind.COLOR and not self.at("storage", "the"):
-                self.i = save
-                break
-        items = [
-            Transfer(
-                Cubes(f"top of {p.value}", count=1, top=True),
-                source=Place(PlaceKind.PLATE, plate=p),
-            )
-            for p in plates
-        ]
-        return MoveClause("unstack", items, order=OrderWord.IN_THAT_ORDER, pick_only=True)
 
     def buffer_clause(self) -> MoveClause | None:
         """ "use storage area as (a) temporary buffer for one blue cube and one green cube"."""
@@ -863,33 +824,6 @@ class _Parser(BuildRules):
         self.sort_mods(clause)
         return clause
 
-    def tidy_clause(self) -> SortClause | None:
-        """ "Tidy up so that every cube ends on the plate of its own colour"."""
-        if not self.verb("tidy", "clean"):
-            return None
-        self.opt("up")
-        self.opt("the")
-        self.take("cubes", "cell", "table")
-        if not self.seq("so", "that"):
-            return None
-        if self.sorted_goal() is None:
-            return None
-        return SortClause(Cubes("all cubes"))
-
-    def describe_clause(self) -> DescribeClause | None:
-        """ "The red plane holds the wrong cubes": names cubes for a later "them"."""
-        where = self.place("src")
-        if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.ZONE):
-            return None
-        if not self.verb("hold", "have", "contain", "carry", "be"):
-            return None
-        self.opt("the")
-        wrong = self.opt("wrong")
-        cubes = self.selection()
-        if cubes is None:
-            return None
-        return DescribeClause(where, cubes, wrong=wrong)
-
     def elliptic_clause(self) -> Clause | None:
         """After a sort: ", the blue ones first", ", the right-hand zone first", ", the cubes in
         storage included"."""
@@ -960,165 +894,6 @@ class _Parser(BuildRules):
         if not marked and (place_only or not after_then):
             return None
         return SortClause(part, first=first, elliptic=True)
-
-    def composite_clause(self) -> CompositeClause | None:
-        """ "swap the top cubes of the red plate and the storage area", "reverse the stack on
-        the storage area", "move the whole stack from the storage area to the blue plate
-        (keeping its order | reversing its order | upside down)"."""
-        start = self.i
-        if self.verb("swap", "exchange"):
-            save = self.i
-            self.opt("the")
-            if not (self.take("tops") or self.opt("top") and self.take("cubes", "cube")):
-                self.i = save
-                return self._swap_cubes()
-            if not self.take("of"):
-                return None
-            first = self._plate()
-            if first is None or not self.take("and", "with"):
-                return None
-            self.opt("of")
-            second = self._plate()
-            if second is None or second == first:
-                return None
-            return CompositeClause(Composite.SWAP_TOPS, (first, second))
-        self.i = start
-        if self.verb("reverse"):
-            if self.take("it"):  # the stack the instruction built before
-                return CompositeClause(Composite.REVERSE, ())
-            self.opt("the")
-            if self.seq("order", "of"):
-                self.opt("the")
-            if self.take("stack") and not self.take("on", "in", "at"):
-                return None
-            plate = self._plate()
-            if plate is None:
-                return None
-            return CompositeClause(Composite.REVERSE, (plate,))
-        self.i = start
-        if self.verb("move", "transfer", "bring", "put"):
-            self.opt("the")
-            whole = self.opt("whole", "entire", "complete", "full")
-            if not whole and not self._names_a_stack():
-                return None
-            if self.take("stack"):
-                if not self.take("from", "on", "of"):
-                    return None
-                source = self._plate()
-            else:
-                source = self._plate()
-            if source is None or not self.take("to", "onto"):
-                return None
-            target = self._plate()
-            if target is None or target == source:
-                return None
-            kind = Composite.MOVE_STACK
-            self.opt(",")
-            if self.seq("upside", "down") or self.seq("in", "reverse", "order"):
-                kind = Composite.MOVE_STACK_REVERSED
-            elif self.opt("reversing") or self.seq("and", "reverse"):
-                self.opt("its", "the")
-                if not self.take("order"):
-                    return None
-                kind = Composite.MOVE_STACK_REVERSED
-            elif self.seq("as", "it", "is") or self.seq("as", "they", "are"):
-                pass
-            elif self.at("keeping", "keep", "in"):
-                if self.seq("in", "the", "same", "order") or self.seq("in", "same", "order"):
-                    pass
-                else:
-                    self.i += 1
-                    self.opt("its", "the")
-                    if not self.take("order"):
-                        return None
-            return CompositeClause(kind, (source, target))
-        return None
-
-    def _swap_cubes(self) -> CompositeClause | None:
-        """ "swap the green cube in the center with the blue cube in the right zone"."""
-        cubes: list[Cubes] = []
-        for k in range(2):
-            if k == 1 and not self.take("with", "and"):
-                return None
-            got = self.attempt(self.selection)
-            if got is None:
-                return None
-            if got.source is None and self.take("on", "at"):
-                # "the blue cube on the blue plate", "... on top of the storage stack"
-                self.seq("top", "of")
-                where = self.place("src")
-                if where is None:
-                    return None
-                got = got.with_(source=where)
-            cubes.append(got)
-        return CompositeClause(Composite.SWAP_CUBES, (), cubes=tuple(cubes))
-
-    def _names_a_stack(self) -> bool:
-        """ "the storage stack", "the storage tower", "the red plate stack", "the stack on the
-        storage area": a plate's whole stack as the object (not its top cube)."""
-        if self.at("stack"):
-            return self.at("on", "from", "of", k=1)
-        k = self.i
-        while k < len(self.t) and self.t[k].text not in ("to", "onto", "into", "on", ","):
-            if self.t[k].noun == "stack":
-                return True
-            if self.t[k].noun == "cube" or self.t[k].text in ("top", "bottom", "one"):
-                return False
-            k += 1
-        return False
-
-    def _plate(self) -> Plate | None:
-        where = self.place("src")
-        if where is None or where.kind != PlaceKind.PLATE or where.plate is None:
-            return None
-        return where.plate
-
-    def held_clause(self) -> HeldClause | None:
-        """ "place the cube you are holding on the storage area", "put down the cube you hold",
-        "put the held cube back", "place the cube in the gripper in storage", "put it down"
-        (first words only) (``you`` is a filler and never reaches the grammar)."""
-        if not self.verb("place", "put", "set", "drop"):
-            return None
-        if self.i == 1 and self.seq("it", "down"):
-            # "put it down (and then ...)" as the instruction's first words: the held cube
-            return self.held_destination()
-        self.opt("down")
-        self.opt("the")
-        if self.opt("held"):
-            if not self.noun("cube"):
-                return None
-        else:
-            cube = self.noun("cube")
-            if cube is None or cube.plural:
-                return None
-            if not self.seq("in", "the", "gripper"):  # "the cube in the gripper"
-                self.opt("that", "which")
-                self.verb("be")
-                if self.verb("hold") is None:
-                    return None
-                self.opt("now")
-        self.opt("down")
-        return self.held_destination()
-
-    def held_destination(self) -> HeldClause | None:
-        """Where a held cube goes: "back (where it came from)", "to P", or nothing (back)."""
-        if self.opt("back"):
-            _ = self.seq("where", "it", "came", "from") or self.seq("where", "it", "was")
-            return HeldClause(Place(PlaceKind.ORIGIN))
-        if self.take("to", "onto", "on", "in", "into"):
-            where = self.place("dst")
-            if where is None:
-                return None
-            return HeldClause(where)
-        return HeldClause(None)
-
-    def by_clause(self) -> list[Clause] | None:
-        """ "finish by sorting both red cubes to red plane"."""
-        if not self.verb("finish", "end", "complete", "start", "begin"):
-            return None
-        if not self.take("by", "with"):
-            return None
-        return self.core()
 
 
 def _rank_fits(word: str, position: int, more: bool) -> bool:

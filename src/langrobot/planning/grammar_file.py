@@ -17,6 +17,8 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``NOUN(cube)``            a noun with this lemma (cube, cubes, block, blocks ...)
 ``COLOR`` ``NUMBER``      a token of that word class (its value: a colour, an int ...)
 ``ORDINAL`` ``ZONE``
+``WORD``                  a function word or adverb of the lexicon (its value: the lemma)
+``ANY``                   any one token (its value: the text)
 ``EXPR(left_alone)``      one of the lexicon's fixed expressions with that meaning
 ``name``                  another rule of the file
 ``$name``, ``$name(arg)`` a phrase rule written in Python (places, cube selections)
@@ -271,7 +273,13 @@ def _captures(item: Any) -> list[str]:
     return []
 
 
-_CLASSES = {"COLOR": Kind.COLOR, "NUMBER": Kind.NUMBER, "ORDINAL": Kind.ORDINAL, "ZONE": Kind.ZONE}
+_CLASSES = {
+    "COLOR": Kind.COLOR,
+    "NUMBER": Kind.NUMBER,
+    "ORDINAL": Kind.ORDINAL,
+    "ZONE": Kind.ZONE,
+    "WORD": Kind.WORD,
+}
 
 
 class GrammarFile:
@@ -480,6 +488,17 @@ class GrammarFile:
                 return True if p.expression(meaning) else FAIL
 
             return expression
+        if kind == "ANY" and not lemmas:
+
+            def any_token(p: PhraseParser, caps: dict[str, Any]) -> Any:
+                tok = p.peek()
+                if tok is None:
+                    p.note()
+                    return FAIL
+                p.i += 1
+                return tok.text
+
+            return any_token
         if kind in _CLASSES and not lemmas:
             want = _CLASSES[kind]
 
@@ -495,7 +514,7 @@ class GrammarFile:
         raise GrammarFileError(
             f"{where}: unknown word class {kind}"
             + (f"({'|'.join(lemmas)})" if lemmas else "")
-            + "; the classes are VERB(...), NOUN(...), EXPR(...), "
+            + "; the classes are VERB(...), NOUN(...), EXPR(...), ANY, "
             + ", ".join(sorted(_CLASSES))
         )
 
@@ -565,9 +584,11 @@ class GrammarFile:
         want = op == "and"
 
         def lookahead(p: PhraseParser, caps: dict[str, Any]) -> Any:
-            start = p.i
+            # a look ahead, like PhraseParser.at: it neither moves nor counts as a word
+            # the parse reached (where a refusal says it got stuck)
+            start, stuck = p.i, p.stuck
             matched = inner(p, {}) is not FAIL
-            p.i = start
+            p.i, p.stuck = start, stuck
             return True if matched == want else FAIL
 
         return lookahead
