@@ -19,16 +19,18 @@ from langrobot.planning.frames import Cubes, Transfer
 from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
 from langrobot.planning.grammar_phrases import PhraseParser
 from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
+from langrobot.planning.phrase_actions import ACTIONS as PHRASE_ACTIONS
 
 __all__ = ["FILES", "PHRASES", "english_grammar"]
 
-FILES: tuple[str, ...] = ("notes.grammar", "clauses.grammar", "frames.grammar")
+FILES: tuple[str, ...] = ("notes.grammar", "clauses.grammar", "frames.grammar", "phrases.grammar")
 """The grammar files, in the order they are read."""
 
 ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
     NOTE_ACTIONS,
     CLAUSE_ACTIONS,
     FRAME_ACTIONS,
+    PHRASE_ACTIONS,
 )
 """The action tables of the files."""
 

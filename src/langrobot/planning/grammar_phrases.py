@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 from langrobot.errors import PlanningError
 from langrobot.planning.frames import (
@@ -24,7 +24,10 @@ from langrobot.planning.frames import (
     Transfer,
 )
 from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token, as_synonym
-from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
+from langrobot.world.locations import Color, Plate, Zone
+
+if TYPE_CHECKING:
+    from langrobot.planning.grammar_file import GrammarFile
 
 T = TypeVar("T")
 
@@ -128,6 +131,13 @@ class Fork:
     """The alternative this parse took."""
     readings: tuple[tuple[int, str], ...]
     """(alternative, description) of every alternative that matched."""
+
+
+def _grammar() -> GrammarFile:
+    """The grammar files, read once (imported here: they are built on this module)."""
+    from langrobot.planning.english_grammar import english_grammar
+
+    return english_grammar()
 
 
 class GrammarError(PlanningError):
@@ -255,195 +265,20 @@ class PhraseParser:
 
     def plate_noun(self) -> bool:
         """plane | plate | stack | plane stack | color plane (after a colour word)."""
-        self.opt("color")
-        if self.noun("plane"):
-            self.opt("stack", "stacks")
-            return True
-        return self.take(*_STACK_WORDS) is not None
+        return _grammar().run("plate_noun", self) is not None
 
     def place(self, role: str) -> Place | None:
         """A location phrase; ``role`` is 'src' or 'dst'."""
-        start = self.i
-        possessive = self.take(*_POSSESSIVES) is not None
-        if not possessive:
-            self.opt(*_DETS)
-        after_det = self.i
-        if role == "dst" and not possessive and self.take("it", "them"):
-            return Place(PlaceKind.REF)
-        if role == "dst" and self.seq("where", "it|they", "was|were|came"):
-            self.opt("from")
-            return Place(PlaceKind.ORIGIN)  # "back to where it was"
-        if (
-            role == "dst"
-            and self.at("that")
-            and (self.peek(1) is None or self.kind(1) == Kind.PUNCT)
-        ):
-            self.i += 1
-            return Place(PlaceKind.REF)
-        if self.at("stack") and self.at("on", "in", "at", k=1):
-            # "the stack on the storage plate": that plate's stack
-            self.i += 2
-            inner = self.place(role)
-            return inner if inner and inner.kind == PlaceKind.PLATE else None
-        if self.seq("top", "of"):
-            inner = self.place(role)
-            ok = (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.REF)
-            return inner if inner and inner.kind in ok else None
-        if possessive or self.at("matching", "corresponding", "respective", "own"):
-            while self.opt("matching", "corresponding", "respective", "own", "color"):
-                pass
-            if self.noun("plane") or self.take(*_STACK_WORDS):
-                return Place(PlaceKind.MATCHING)
-            return None
-        if self.noun("plane") and self.seq("of", "its|their"):
-            self.opt("own")
-            if self.take("color"):
-                return Place(PlaceKind.MATCHING)
-        self.i = after_det
-        if self.noun("plane") and self.seq("of", "matching|corresponding", "color"):
-            return Place(PlaceKind.MATCHING)  # "the plates of matching colour"
-        self.i = after_det
-        if self.noun("plane") and (
-            self.seq("with|of", "the", "same", "color")
-            or self.seq("that|which", "match|matches", "its|their", "color")
-        ):
-            return Place(PlaceKind.MATCHING)
-        self.i = after_det
-        if self.opt("random"):
-            self.opt("free")
-            self.opt("surface")
-            self.noun("position")
-            self.seq("on|in", "the", "table|surface")
-            return Place(PlaceKind.RANDOM)
-        if self.at("free") and (self.at("surface", "position", "positions", "spot", "spots", k=1)):
-            self.i += 1
-            self.opt("surface")
-            self.noun("position")
-            self.seq("on|in", "the", "table|surface")
-            return Place(PlaceKind.RANDOM)
-        if self.noun("surface"):
-            if self.at("position", "positions", "spot", "spots"):
-                self.i += 1
-            return Place(PlaceKind.SURFACE)
-        if (
-            self.at("storage")
-            or self.at("yellow")
-            and self.at("plane", "plate", "stack", "area", "planes", k=1)
-        ):
-            self.i += 1
-            if self.at("plane", "plate", "stack", "area", "zone"):
-                self.i += 1
-                self.opt("stack")
-            return Place(PlaceKind.PLATE, plate=Plate.STORAGE)
-        tok = self.peek()
-        if tok is not None and tok.kind == Kind.COLOR:
-            colors = self.color_list()
-            if not colors:
-                return None
-            if len(colors) == 1 and role == "dst" and (self.noun("cube") or self.take("one")):
-                return Place(PlaceKind.ON_CUBE, color=colors[0])
-            if not self.plate_noun():
-                return None
-            plates = tuple(plate_for(c) for c in colors)
-            if len(plates) == 1:
-                return Place(PlaceKind.PLATE, plate=plates[0])
-            return Place(PlaceKind.STACKS, plates=plates)
-        zones = self.attempt(self.zone_list)
-        if zones is not None:
-            return zones
-        if tok is not None and tok.kind == Kind.ZONE:
-            self.i += 1
-            if self.opt("zone", "area", "side"):
-                self.seq("of", "the", "table")  # "the left side of the table"
-            return Place(PlaceKind.ZONE, zone=tok.value)  # type: ignore[arg-type]
-        if self.at("top", "bottom"):
-            word = self.peek()
-            assert word is not None
-            zone = Zone.TOP if word.text == "top" else Zone.BOTTOM
-            if self.at("zone", "area", k=1):
-                self.i += 2
-                return Place(PlaceKind.ZONE, zone=zone)
-            ends = (",", ".", ";", "to", "and", "onto", "into", "on", "in")
-            if role == "src" and (self.peek(1) is None or self.at(*ends, k=1)):
-                self.i += 1
-                return Place(PlaceKind.ZONE, zone=zone)
-            return None
-        if self.at("plate", "plates") or self.at("a", "any") and self.at("plate", k=1):
-            # "on a plate", "from the plates": any of the four plates
-            self.opt("a", "any")
-            self.i += 1
-            return Place(PlaceKind.STACKS, plates=tuple(Plate))
-        if self.opt("each", "every"):
-            if self.seq("of", "the"):
-                pass
-            self.opt("color")
-            self.take(*_STACK_WORDS, "plane", "planes")
-            return Place(PlaceKind.EACH)
-        if self.at("that", "this", "the") or self.i > start:
-            self.opt("that", "this", "the")
-            if self.opt("mixed", "temporary", "intermediate", "built"):
-                while self.opt("mixed", "temporary", "intermediate", "built"):
-                    pass
-                if self.take("stack"):
-                    if self.at("in", "on") and self.attempt(lambda: self.place_after_in()):
-                        pass
-                    return Place(PlaceKind.BUILT)
-                return None
-        self.i = start
-        self.opt(*_DETS)
-        n = None
-        n = self.number() if self.opt("all") else self.number()
-        self.opt("color", "plate")
-        if self.take("stacks") or (n is None and self.take("stack")):
-            if n is not None and n != 3:
-                return None
-            return Place(PlaceKind.STACKS, plates=COLOR_PLATES)
-        self.i = start
-        return None
-
-    def zone_list(self) -> Place | None:
-        """ "the left and right zones", "the top and bottom zones": several zones at once."""
-        zones: list[Zone] = []
-        while True:
-            tok = self.peek()
-            if tok is not None and tok.kind == Kind.ZONE:
-                zones.append(tok.value)  # type: ignore[arg-type]
-            elif tok is not None and tok.text in ("top", "bottom"):
-                zones.append(Zone(tok.text))
-            else:
-                return None
-            self.i += 1
-            if not self.take(",", "and", "or"):
-                break
-            self.opt("and", "or")
-            self.opt("the")
-        if len(zones) < 2 or not self.take("zones", "areas", "sides"):
-            return None
-        return Place(PlaceKind.ZONE, zones=tuple(zones))
-
-    def place_after_in(self) -> Place | None:
-        if not self.take("in", "on"):
-            return None
-        return self.place("src")
+        if role == "src":
+            return _grammar().run("place_src", self)
+        return _grammar().run("place_dst", self)
 
     def color_list(self, allow_then: bool = False) -> tuple[Color, ...]:
-        """COLOR ((, | and | , and | then | or) COLOR)*."""
-        first = self.color()
-        if first is None:
-            return ()
-        out = [first]
-        while True:
-            start = self.i
-            seps = 0
-            while self.take(",", "and", "or", *(("then", "followed") if allow_then else ())):
-                seps += 1
-                self.opt("by")
-            nxt = self.color() if seps else None
-            if nxt is None:
-                self.i = start
-                break
-            out.append(nxt)
-        return tuple(out)
+        """COLOR ((, | and | , and | or) COLOR)*; with ``allow_then`` "then" and "followed
+        by" separate too. No colour: ()."""
+        if allow_then:
+            return _grammar().run("color_list_then", self) or ()
+        return _grammar().run("color_list", self) or ()
 
     # --- cube phrases -----------------------------------------------------------------
 

@@ -1,0 +1,80 @@
+"""The phrase rules of ``english/phrases.grammar`` (places, colour lists), run through
+PhraseParser's methods as the Python rules call them."""
+
+from __future__ import annotations
+
+import pytest
+
+from langrobot.planning.frames import Place, PlaceKind
+from langrobot.planning.grammar_phrases import PhraseParser
+from langrobot.planning.lexicon import tokenize
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
+
+
+def parser(words: str) -> PhraseParser:
+    return PhraseParser(tokenize(words))
+
+
+@pytest.mark.parametrize(
+    ("role", "words", "place", "left"),
+    [
+        ("src", "the right zone", Place(PlaceKind.ZONE, zone=Zone.RIGHT), 0),
+        ("src", "the left side of the table", Place(PlaceKind.ZONE, zone=Zone.LEFT), 0),
+        (
+            "src",
+            "the top and bottom zones",
+            Place(PlaceKind.ZONE, zones=(Zone.TOP, Zone.BOTTOM)),
+            0,
+        ),
+        ("src", "the bottom , then", Place(PlaceKind.ZONE, zone=Zone.BOTTOM), 2),
+        ("src", "the storage stack", Place(PlaceKind.PLATE, plate=Plate.STORAGE), 0),
+        ("src", "the stack on the storage plate", Place(PlaceKind.PLATE, plate=Plate.STORAGE), 0),
+        ("src", "all three stacks", Place(PlaceKind.STACKS, plates=COLOR_PLATES), 0),
+        (
+            "dst",
+            "the red and blue planes",
+            Place(PlaceKind.STACKS, plates=(Plate.RED, Plate.BLUE)),
+            0,
+        ),
+        ("dst", "the green cube", Place(PlaceKind.ON_CUBE, color=Color.GREEN), 0),
+        ("dst", "their own color planes", Place(PlaceKind.MATCHING), 0),
+        ("dst", "where it was", Place(PlaceKind.ORIGIN), 0),
+        ("dst", "that .", Place(PlaceKind.REF), 1),
+        ("dst", "top of the red plate", Place(PlaceKind.PLATE, plate=Plate.RED), 0),
+        ("src", "the mixed stack on the red plate", Place(PlaceKind.BUILT), 0),
+    ],
+)
+def test_places(role: str, words: str, place: Place, left: int) -> None:
+    p = parser(words)
+    assert p.place(role) == place
+    assert len(p.t) - p.i == left
+
+
+@pytest.mark.parametrize(
+    ("role", "words"),
+    [
+        ("src", "the bottom cube"),  # "bottom" alone is a zone only before a boundary
+        ("dst", "the bottom ,"),
+        ("src", "the green cube"),  # a cube is a destination only
+        ("src", "two stacks"),  # the cell has three colour stacks
+        ("dst", "top of the right zone"),
+        ("dst", "that cube"),
+        ("src", "the stack on the right zone"),  # not "the stacks" with words left over
+    ],
+)
+def test_not_places(role: str, words: str) -> None:
+    p = parser(words)
+    assert p.place(role) is None
+    assert p.i == 0
+
+
+def test_colour_lists() -> None:
+    p = parser("red , green and blue cubes")
+    assert p.color_list() == (Color.RED, Color.GREEN, Color.BLUE)
+    assert p.t[p.i].text == "cubes"
+    p = parser("red then green")
+    assert p.color_list() == (Color.RED,)
+    assert p.color_list(allow_then=True) == ()  # the position stays after "red"
+    p = parser("red then green")
+    assert p.color_list(allow_then=True) == (Color.RED, Color.GREEN)
+    assert parser("the red").color_list() == ()
