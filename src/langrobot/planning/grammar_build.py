@@ -251,7 +251,8 @@ class BuildRules(NoteRules):
             while self.take(",", ";", "and"):
                 pass
             if not (
-                self.at("one", "the", "another", "a") or self.kind() in (Kind.ORDINAL, Kind.COLOR)
+                self.at("one", "the", "another", "a", "then")
+                or self.kind() in (Kind.ORDINAL, Kind.COLOR)
             ):
                 self.i = start
                 break
@@ -328,15 +329,28 @@ class BuildRules(NoteRules):
         return StackSpec(where, (tok.value,) * size, size=size)  # type: ignore[arg-type]
 
     def stack_item(self) -> StackSpec | None:
-        """ "first stack on red plane with red then green then blue", "one on green plane in order green, blue"."""
+        """ "first stack on red plane with red then green then blue", "one on green plane in
+        order green, blue", "(then) a red-green one on the storage area"."""
+        self.opt("then")
         self.opt("the")
         counted = self.at("one", "another", "a")
         if self.kind() == Kind.ORDINAL or counted:
             self.i += 1
+        if counted is False:
+            counted = self.opt("a", "an")
         while self.opt("mixed", "temporary"):
             pass
+        written: tuple[Color, ...] = ()
+        if self.kind() == Kind.COLOR and self.kind(1) == Kind.COLOR:
+            # "a red-green one", "a blue-blue one": its colours bottom -> top
+            colors: list[Color] = []
+            while (c := self.color()) is not None:
+                colors.append(c)
+            if not self.at("one", "stack"):
+                return None
+            written = tuple(colors)
         self.take("stack", "one")
-        spec = self.stack_body(None)
+        spec = self.stack_body(None, written)
         if spec is not None:
             spec.counted = counted
         return spec
@@ -397,6 +411,10 @@ class BuildRules(NoteRules):
             positions = self.attempt(self.stack_positions)
             if positions:
                 return positions
+            # ": first a red cube, second a blue cube, third a green cube" (placed in turn)
+            marked = self.attempt(self.marked_colors)
+            if marked:
+                return marked
             colors = self.color_list(allow_then=True)
             if colors:
                 return colors

@@ -103,6 +103,21 @@ LEADS = {
     "now": "then",
 }
 _STACK_WORDS = ("stack", "stacks")
+_MARKS = {
+    "first": "first",
+    "firstly": "first",
+    "second": "second",
+    "secondly": "second",
+    "third": "third",
+    "thirdly": "third",
+    "fourth": "fourth",
+    "then": "next",
+    "next": "next",
+    "finally": "last",
+    "lastly": "last",
+}
+"""Words that mark an item of a written sequence, by the rank they give it."""
+_RANKS = {"first": 0, "second": 1, "third": 2, "fourth": 3}
 
 
 def _without_courtesy(tokens: list[Token]) -> list[Token]:
@@ -257,6 +272,32 @@ class PhraseParser:
             return tok.value  # type: ignore[return-value]
         self.note()
         return None
+
+    def list_mark(self) -> str | None:
+        """The marker before an item of a written sequence, read as its rank ("first",
+        "second", "third", "fourth"; "then"/"next" for any later item, "finally"/"lastly"
+        for the last), or None; a comma after it is part of it ("first, move ...")."""
+        self.opt("and")
+        tok = self.peek()
+        rank = _MARKS.get(tok.text) if tok is not None else None
+        if rank is not None:
+            self.i += 1
+            self.opt(",")
+        return rank
+
+    @staticmethod
+    def marks_fit(marks: list[str | None]) -> bool:
+        """Whether the markers of a sequence agree with where their items are written."""
+        for pos, mark in enumerate(marks):
+            if mark is None:
+                continue
+            if mark in _RANKS and _RANKS[mark] != pos:
+                return False
+            if mark in ("next", "last") and pos == 0:
+                return False
+            if mark == "last" and pos != len(marks) - 1:
+                return False
+        return True
 
     def text_from(self, start: int) -> str:
         return " ".join(tok.text for tok in self.t[start : self.i])
@@ -903,7 +944,44 @@ class PhraseParser:
                         clause.order_colors = colors
                     return True
         self.i = start
+        if self.take("in") and self.opt("this", "the", "that") and self.seq("order", ":"):
+            # "in this order: first the blue ones, then the green ones, then the red ones"
+            colors = self.attempt(self.marked_colors)
+            if colors is not None:
+                if clause:
+                    clause.order = OrderWord.COLORS
+                    clause.order_colors = colors
+                return True
+        self.i = start
         return False
+
+    def marked_colors(self, noun: str = "cube") -> tuple[Color, ...] | None:
+        """A sequence of colours with markers, the first marked: "first the blue ones, then
+        the green ones, then the red ones", "first a red cube, second a blue cube, third a
+        green cube"; with ``noun="plane"``: "first the red plate, second the green plate"."""
+        colors: list[Color] = []
+        marks: list[str | None] = []
+        while True:
+            marks.append(self.list_mark())
+            self.opt("the", "a", "an")
+            color = self.color()
+            if color is None:
+                return None
+            if noun == "plane":
+                if self.noun("plane") is None:
+                    return None
+            else:
+                self.noun("cube", "one")
+            colors.append(color)
+            save = self.i
+            if not self.take(",", "and", ";"):
+                break
+            if self.kind() != Kind.COLOR and not self.at(*_MARKS, "and", "the", "a", "an"):
+                self.i = save
+                break
+        if len(colors) < 2 or marks[0] != "first" or not self.marks_fit(marks):
+            return None
+        return tuple(colors)
 
     @staticmethod
     def distribute(items: list[Transfer]) -> None:

@@ -714,6 +714,20 @@ class ProgramBuilder(ConstraintRules):
                         )
                     )
                 continue
+            if c.order == OrderWord.COLORS:
+                # "move the cubes to storage in order blue, green, red": every cube of each
+                # colour in turn; an order that does not name each colour once is refused
+                cols = [
+                    col for col in it.cubes.colors or tuple(Color) if col not in it.cubes.exclude
+                ]
+                if it.cubes.count is not None or sorted(c.order_colors) != sorted(cols):
+                    raise refuse(
+                        f"the order {', '.join(col.value for col in c.order_colors)} does not "
+                        f"name each colour of {it.cubes.text!r} once"
+                    )
+                for col in c.order_colors:
+                    out.append(replace(it, cubes=it.cubes.with_(colors=(col,), exclude=())))
+                continue
             out.append(it)
         ranked = [k for k, it in enumerate(out) if it.rank is not None]
         if len(ranked) > 1:
