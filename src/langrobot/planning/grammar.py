@@ -51,6 +51,11 @@ class _Parser(BuildRules):
 
     def instruction(self) -> list[Clause]:
         clauses: list[Clause] = []
+        announced = None
+        if self.kind() == Kind.NUMBER and self.at("step", "steps", k=1) and self.at(":", k=2):
+            announced = self.number()  # "two steps: first, move ...; second, move ..."
+            self.i += 2
+        parts = 0
         while True:
             had_sep = self.separators()
             if self.end():
@@ -66,6 +71,11 @@ class _Parser(BuildRules):
                 furthest = self.t[self.stuck] if self.stuck < len(self.t) else None
                 raise GrammarError("no rule of the grammar fits", self.peek(), True, furthest)
             clauses.extend(got)
+            parts += 1
+        if announced is not None and announced != parts:
+            raise GrammarError(
+                f"the instruction announces {announced} step(s) but gives {parts}", self.t[0]
+            )
         return clauses
 
     def separators(self) -> bool:
@@ -442,7 +452,7 @@ class _Parser(BuildRules):
         if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.ZONE):
             return None
         plates = where.plates or ((where.plate,) if where.plate else ())
-        if where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and verb in ("clear", "empty"):
+        if where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and verb in ("clear", "empty", "unload"):
             if self.take(":"):
                 return self.clear_items(where)
             save = self.i
@@ -488,9 +498,12 @@ class _Parser(BuildRules):
     def clear_items(self, where: Place) -> MoveClause | None:
         """ "clear the right zone: the green cube to the green plate and everything else to
         storage": each item from the place cleared, "everything else" (last) the cubes still
-        there; in the written order."""
+        there; in the written order, which markers may restate ("first the blue cube to the
+        blue plate, then ...", "first ..., second ..., third ...")."""
         items: list[Transfer] = []
+        marks: list[str | None] = []
         while True:
+            marks.append(self.list_mark())
             if (
                 self.seq("everything", "else")
                 or self.seq("all", "the", "rest")
@@ -529,6 +542,8 @@ class _Parser(BuildRules):
             if not self.take(",", "and", ";"):
                 break
             self.opt("and")
+        if not self.marks_fit(marks):
+            return None
         return MoveClause("move", items, order=OrderWord.IN_THAT_ORDER, clears=where)
 
     # --- sort frame -------------------------------------------------------------------
@@ -589,6 +604,15 @@ class _Parser(BuildRules):
         more = self.attempt(self.sort_gapping) if clause.dest is not None else None
         if more:
             return [clause, *more]
+        save = self.i
+        if self.take(":") and not clause.plate_order:
+            # "sort everything: first the red plate, second the green plate, third the blue
+            # plate": the plates completed in that order
+            plates = self.attempt(lambda: self.marked_colors("plane"))
+            if plates is not None:
+                clause.plate_order = plates
+                return clause
+        self.i = save
         if self.take(":"):
             plan = self.elaboration()
             if plan is None:
