@@ -12,6 +12,7 @@ from collections.abc import Callable
 from typing import Any
 
 from langrobot.planning.frames import (
+    BuildClause,
     Clause,
     Cubes,
     MoveClause,
@@ -24,13 +25,35 @@ from langrobot.planning.frames import (
     Transfer,
 )
 from langrobot.planning.grammar_file import Match
-from langrobot.planning.grammar_phrases import PhraseParser
-from langrobot.planning.note_actions import value
+from langrobot.planning.grammar_phrases import GrammarError, PhraseParser
+from langrobot.planning.lexicon import Kind
+from langrobot.planning.note_actions import listed, value
+from langrobot.world.locations import Color
 
-__all__ = ["ACTIONS", "PHRASES"]
+__all__ = ["ACTIONS", "PHRASES", "onto_one_plate"]
 
 
 # --- tests of a token's form (phrases) --------------------------------------------------
+
+
+def end(p: PhraseParser) -> bool | None:
+    """The end of the instruction."""
+    return True if p.end() else None
+
+
+GERUND_OK = (",", "while", "by", "after", "once", "when", "before", "with", "still", "mind")
+"""The words after which a clause may open with a verb's -ing form."""
+
+
+def verb_form_fits(p: PhraseParser) -> bool | None:
+    """A clause opens with the verb's base form ("sort", "move"); an -ing form only after
+    a comma or a word that asks for one ("while taking", "by moving", ", starting with");
+    "sorted", "moves", "made" never open a clause. Anything but a verb fits."""
+    tok = p.peek()
+    if tok is None or tok.kind != Kind.VERB or tok.verb is None or tok.text == tok.verb:
+        return True
+    before = p.t[p.i - 1].text if p.i > 0 else ""
+    return True if tok.text.endswith("ing") and before in GERUND_OK else None
 
 
 def gerund(p: PhraseParser) -> bool | None:
@@ -41,7 +64,111 @@ def gerund(p: PhraseParser) -> bool | None:
     return True
 
 
+# --- instruction -------------------------------------------------------------------------
+
+
+def instruction(
+    m: Match, announced: int | None, first: list[Clause] | None, rest: list[list[Clause]]
+) -> list[Clause]:
+    """The clauses of the instruction, in the order written; as many clause parts as
+    announced ("two steps: ..."), if the instruction announces them."""
+    parts = [first, *rest] if first is not None else rest
+    if announced is not None and announced != len(parts):
+        raise GrammarError(
+            f"the instruction announces {announced} step(s) but gives {len(parts)}", m.parser.t[0]
+        )
+    return [c for clauses in parts for c in clauses]
+
+
+def no_separator(m: Match) -> None:
+    """A clause follows the previous one without a separator or an order word: refused."""
+    raise GrammarError("a new clause starts without a separator", m.parser.peek(), True)
+
+
+def no_rule_fits(m: Match) -> None:
+    """No clause rule accounts for the words here: refused, naming where the clause got
+    stuck and the furthest word any rule reached."""
+    p = m.parser
+    furthest = p.t[p.stuck] if p.stuck < len(p.t) else None
+    raise GrammarError("no rule of the grammar fits", p.peek(), True, furthest)
+
+
 # --- clause ------------------------------------------------------------------------------
+
+
+def except_in(core: list[Clause], excluded: tuple[Color, ...], elsewhere: Place | None) -> bool:
+    """A fronted exception applied to the one clause after it: a sort, or a move of one
+    selection of every cube ("everything", "all cubes"); False when there is no such
+    clause (or the selection names colours, a place or a count of its own)."""
+    if len(core) != 1:
+        return False
+    clause = core[0]
+    if isinstance(clause, SortClause):
+        cubes = clause.cubes
+    elif isinstance(clause, MoveClause) and len(clause.items) == 1:
+        item = clause.items[0]
+        if item.source is not None:
+            return False
+        cubes = item.cubes
+    else:
+        return False
+    if cubes.ref or cubes.count is not None or cubes.colors or cubes.exclude or cubes.source:
+        return False
+    cubes = cubes.with_(exclude=excluded, source=elsewhere)
+    if isinstance(clause, SortClause):
+        clause.cubes = cubes
+    else:
+        clause.items[0].cubes = cubes
+    return True
+
+
+def lead(m: Match, word: str) -> str:
+    """An opening word that changes the clause (``immediately``, ``bottom_up``)."""
+    return word
+
+
+def clause_leads(m: Match, early: list[Any], late: list[Any] | None) -> list[Any]:
+    """The opening words of a clause, in the order written."""
+    return [*early, *(late or [])]
+
+
+def clause(
+    m: Match,
+    leads: list[Any],
+    fronted: tuple[str, Place] | None,
+    unless: tuple[tuple[Color, ...], Place | None] | None,
+    core: list[Clause],
+) -> list[Clause] | None:
+    """The clause rule's clauses after the recaps of the opening words. A fronted
+    exception limits the one clause after it; a fronted place goes to the one move
+    clause's items that lack one; "from the bottom up" orders one stack, or cubes onto
+    one plate, bottom first; "immediately" marks the moves."""
+    out = [c for lead in leads if isinstance(lead, list) for c in lead]
+    if unless is not None and not except_in(core, *unless):
+        return None
+    if fronted is not None:
+        role, where = fronted
+        movers = [c for c in core if isinstance(c, MoveClause)]
+        if len(movers) != 1:
+            return None
+        for it in movers[0].items:
+            if role == "dst" and it.dest is None:
+                it.dest = where
+            elif role == "src" and it.source is None:
+                it.source = where
+    if "bottom_up" in leads:
+        # the order written is bottom -> top: one stack, or cubes onto one plate
+        if len(core) != 1:
+            return None
+        if isinstance(core[0], MoveClause) and onto_one_plate(core[0]):
+            core[0].order = core[0].order or OrderWord.IN_THAT_ORDER
+        elif not isinstance(core[0], BuildClause) or len(core[0].stacks) != 1:
+            return None
+    if "immediately" in leads:
+        for c in core:
+            if isinstance(c, MoveClause):
+                c.immediately = True
+    return out + core
 
 
 def clause_list(m: Match, got: Clause | list[Clause]) -> list[Clause]:
@@ -85,6 +212,13 @@ def undo(m: Match, kind: str) -> MoveClause:
 # --- move frame --------------------------------------------------------------------------
 
 
+def onto_one_plate(clause: MoveClause) -> bool:
+    """True when every item of ``clause`` goes onto the same plate."""
+    dests = {it.dest for it in clause.items}
+    dest = next(iter(dests))
+    return len(dests) == 1 and dest is not None and dest.kind == PlaceKind.PLATE
+
+
 def verb_as(m: Match, verb: str) -> str:
     """The verb a phrasal verb stands for ("pick up and place" -> move)."""
     return verb
@@ -94,6 +228,13 @@ ACTIONS: dict[str, Callable[..., Any]] = {
     fn.__name__: fn
     for fn in (
         value,
+        listed,
+        instruction,
+        no_separator,
+        no_rule_fits,
+        lead,
+        clause_leads,
+        clause,
         clause_list,
         fronted,
         recap_sort,
@@ -104,5 +245,5 @@ ACTIONS: dict[str, Callable[..., Any]] = {
 }
 """The actions by the name the grammar uses."""
 
-PHRASES: dict[str, Callable[..., Any]] = {"gerund": gerund}
+PHRASES: dict[str, Callable[..., Any]] = {fn.__name__: fn for fn in (end, verb_form_fits, gerund)}
 """Tests of a token's form, called as ``$name``."""

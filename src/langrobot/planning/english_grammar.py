@@ -72,6 +72,7 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "selection": PhraseParser.selection,
     "color_list": PhraseParser.color_list,
     "places": _places,
+    "exception": PhraseParser.exception,
     **CLAUSE_PHRASES,
     **{name: _rule(name) for name in PYTHON_CLAUSES},
 }

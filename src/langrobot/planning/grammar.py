@@ -12,9 +12,9 @@ word where it got stuck.
 
 from __future__ import annotations
 
+from langrobot.planning.clause_actions import onto_one_plate
 from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frames import (
-    BuildClause,
     Clause,
     Cubes,
     MoveClause,
@@ -31,7 +31,6 @@ from langrobot.planning.grammar_build import BuildRules
 from langrobot.planning.grammar_phrases import (
     BUILD_VERBS,
     DO_VERBS,
-    LEADS,
     PICK_VERBS,
     PROCESS_VERBS,
     PUT_VERBS,
@@ -50,169 +49,14 @@ class _Parser(BuildRules):
     # --- instruction and clauses --------------------------------------------------------
 
     def instruction(self) -> list[Clause]:
-        clauses: list[Clause] = []
-        announced = None
-        if self.kind() == Kind.NUMBER and self.at("step", "steps", k=1) and self.at(":", k=2):
-            announced = self.number()  # "two steps: first, move ...; second, move ..."
-            self.i += 2
-        parts = 0
-        while True:
-            had_sep = self.separators()
-            if self.end():
-                break
-            if (
-                clauses
-                and not had_sep
-                and not self.at(*LEADS, "after", "only", "immediately", "first")
-            ):
-                raise GrammarError("a new clause starts without a separator", self.peek(), True)
-            got = self.clause()
-            if got is None:
-                furthest = self.t[self.stuck] if self.stuck < len(self.t) else None
-                raise GrammarError("no rule of the grammar fits", self.peek(), True, furthest)
-            clauses.extend(got)
-            parts += 1
-        if announced is not None and announced != parts:
-            raise GrammarError(
-                f"the instruction announces {announced} step(s) but gives {parts}", self.t[0]
-            )
-        return clauses
+        """The instruction's clauses; raises :class:`GrammarError` where no rule fits."""
+        return english_grammar().run("instruction", self)
 
     def separators(self) -> bool:
         return english_grammar().run("separators", self) is not None
 
     def clause(self) -> list[Clause] | None:
-        out: list[Clause] = []
-        immediately = bottom_up = False
-        while True:
-            if self.opt("immediately", "directly"):
-                immediately = True
-                continue
-            if (
-                self.seq("after", "that|this")
-                or self.seq("only", "then")
-                or self.seq("and", "then")
-            ):
-                self.opt(",")
-                continue
-            if (
-                self.at(*LEADS)
-                and not self.at("first", k=0)
-                or self.at("first")
-                and self.at(",", k=1)
-            ):
-                self.i += 1
-                self.opt(",")
-                continue
-            if self.at("first", "firstly") and self.kind(1) == Kind.VERB:
-                self.i += 1
-                continue
-            if self.at("mind") and self.kind(1) == Kind.VERB:
-                self.i += 1  # "would you mind putting ...": a request
-                continue
-            save = self.i
-            if self.expression("request"):
-                if self.kind() == Kind.VERB:
-                    continue  # "is it possible to put ...", "I would like you to sort ..."
-                self.i = save
-            save = self.i
-            if self.expression("in_written_order"):
-                if self.take(","):
-                    continue  # "one by one, put the blue cubes on the blue plate"
-                self.i = save
-            if self.at("first", "firstly") and (self.kind(1) == Kind.COLOR or self.at("the", k=1)):
-                self.i += 1  # ": first the reds, then ...": the part after it is marked first
-                continue
-            if self.at("second", "secondly", "third", "thirdly", "fourth") and (
-                self.at(",", k=1) or self.kind(1) in (Kind.VERB, Kind.COLOR) or self.at("the", k=1)
-            ):
-                self.i += 1
-                self.opt(",")
-                continue
-            if not out and self.seq("from", "the", "bottom", "up", ","):
-                bottom_up = True  # "from the bottom up, build red, blue, green on ..."
-                continue
-            if self.at("after", "once", "when"):
-                recap = self.attempt(self.recap)
-                if recap is not None:
-                    out.extend(recap)
-                    continue
-            break
-        fronted = self.attempt(self.fronted_place)
-        save = self.i
-        unless = None
-        if self.at("except", "excluding"):
-            # "Except for the blue cubes, put everything on the storage plate"
-            unless = self.exception()
-            if unless is None or not self.take(","):
-                unless, self.i = None, save
-        if not self.verb_form_fits():
-            return None
-        core = self.attempt(self.core)
-        if core is None:
-            return None
-        if unless is not None and not self.except_in(core, *unless):
-            return None
-        if fronted is not None:
-            role, where = fronted
-            movers = [c for c in core if isinstance(c, MoveClause)]
-            if len(movers) != 1:
-                return None
-            for it in movers[0].items:
-                if role == "dst" and it.dest is None:
-                    it.dest = where
-                elif role == "src" and it.source is None:
-                    it.source = where
-        if bottom_up:
-            # the order written is bottom -> top: one stack, or cubes onto one plate
-            if len(core) != 1:
-                return None
-            if isinstance(core[0], MoveClause) and self.onto_one_plate(core[0]):
-                core[0].order = core[0].order or OrderWord.IN_THAT_ORDER
-            elif not isinstance(core[0], BuildClause) or len(core[0].stacks) != 1:
-                return None
-        if immediately:
-            for c in core:
-                if isinstance(c, MoveClause):
-                    c.immediately = True
-        return out + core
-
-    @staticmethod
-    def except_in(core: list[Clause], excluded: tuple, elsewhere: Place | None) -> bool:
-        """A fronted exception applied to the one clause after it: a sort, or a move of one
-        selection of every cube ("everything", "all cubes"); False when there is no such
-        clause (or the selection names colours, a place or a count of its own)."""
-        if len(core) != 1:
-            return False
-        clause = core[0]
-        if isinstance(clause, SortClause):
-            cubes = clause.cubes
-        elif isinstance(clause, MoveClause) and len(clause.items) == 1:
-            item = clause.items[0]
-            if item.source is not None:
-                return False
-            cubes = item.cubes
-        else:
-            return False
-        if cubes.ref or cubes.count is not None or cubes.colors or cubes.exclude or cubes.source:
-            return False
-        cubes = cubes.with_(exclude=excluded, source=elsewhere)
-        if isinstance(clause, SortClause):
-            clause.cubes = cubes
-        else:
-            clause.items[0].cubes = cubes
-        return True
-
-    def verb_form_fits(self) -> bool:
-        """A clause opens with the verb's base form ("sort", "move"); an -ing form only after
-        a comma or a word that asks for one ("while taking", "by moving", ", starting with");
-        "sorted", "moves", "made" never open a clause."""
-        tok = self.peek()
-        if tok is None or tok.kind != Kind.VERB or tok.verb is None or tok.text == tok.verb:
-            return True
-        before = self.t[self.i - 1].text if self.i > 0 else ""
-        gerund_ok = (",", "while", "by", "after", "once", "when", "before", "with", "still", "mind")
-        return tok.text.endswith("ing") and before in gerund_ok
+        return english_grammar().run("clause", self)
 
     def fronted_place(self) -> tuple[str, Place] | None:
         return english_grammar().run("fronted_place", self)
@@ -347,7 +191,7 @@ class _Parser(BuildRules):
                 # "stack a blue, a green and a red cube on the red plate from the bottom up",
                 # "... in the order blue, green, red, bottom first": onto one plate, the first
                 # placed is the bottom
-                if not self.onto_one_plate(clause):
+                if not onto_one_plate(clause):
                     self.i = start
                     return
                 clause.order = clause.order or OrderWord.IN_THAT_ORDER
@@ -387,13 +231,6 @@ class _Parser(BuildRules):
                 continue
             self.i = start
             return
-
-    @staticmethod
-    def onto_one_plate(clause: MoveClause) -> bool:
-        """True when every item of ``clause`` goes onto the same plate."""
-        dests = {it.dest for it in clause.items}
-        dest = next(iter(dests))
-        return len(dests) == 1 and dest is not None and dest.kind == PlaceKind.PLATE
 
     def buffer_clause(self) -> MoveClause | None:
         """ "use storage area as (a) temporary buffer for one blue cube and one green cube"."""

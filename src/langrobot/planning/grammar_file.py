@@ -14,6 +14,7 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ========================  ===========================================================
 ``"word"``, ``"a|b"``     one token whose text is one of these words
 ``VERB(stop|end)``        a verb with one of these lemmas (any inflection)
+``VERB``                  any verb of the lexicon (its value: the lemma)
 ``NOUN(cube)``            a noun with this lemma (cube, cubes, block, blocks ...)
 ``COLOR`` ``NUMBER``      a token of that word class (its value: a colour, an int ...)
 ``ORDINAL`` ``ZONE``
@@ -24,7 +25,8 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``$name``, ``$name(arg)`` a phrase rule written in Python (places, cube selections)
 ``[x]``                   optional; ``x*`` any number of times; ``x+`` at least once
 ``( a | b )``             a group of alternatives, first match wins
-``!x`` / ``&x``           x must not / must follow (nothing is consumed)
+``!x`` / ``&x``           x must not / must follow (nothing is consumed, and a look
+                          that fails is not where the parse got stuck)
 ``name=x``                the value of x, given to the alternative's action
 ``{ a @"..." | b @"..." }``  readings: English allows each alternative that matches
 ========================  ===========================================================
@@ -279,6 +281,7 @@ _CLASSES = {
     "ORDINAL": Kind.ORDINAL,
     "ZONE": Kind.ZONE,
     "WORD": Kind.WORD,
+    "VERB": Kind.VERB,
 }
 
 
