@@ -244,6 +244,8 @@ class StackSpec:
     """Written with its own "one"/"a"/"another" ("... and one mixed stack on the blue plane")."""
     plural: tuple[Color, ...] = ()
     """Colours written as plural nouns ("with the reds at the bottom"): every cube of each."""
+    source: Place | None = None
+    """Where its cubes come from ("using the cubes in the right zone"); None: the surface."""
 
 
 @dataclass

@@ -542,6 +542,14 @@ class _Parser(BuildRules):
                     if len(colors) >= 2:
                         clause.plate_order = colors
                         continue
+                self.i = start + 1
+                n = self.number()
+                if n is not None and self.take("rounds") and self.take(":"):
+                    # "in three rounds: first red, second green, third blue"
+                    colors = self.attempt(self.marked_colors) or ()
+                    if len(colors) == n:
+                        clause.plate_order = colors
+                        continue
                 self.i = start
                 return
             if self.at("with", "using", "following") and self.attempt(self.constraint_intro):

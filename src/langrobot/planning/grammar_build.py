@@ -129,7 +129,7 @@ class BuildRules(NoteRules):
                 self.i = start
                 break
             specs.append(more)
-        self.build_trail()
+        self.build_trail(specs)
         if count > 1 and (count != len(specs) or any(x.counted for x in specs[1:])):
             # "build two mixed stacks on the red plane in order ...": one stack described;
             # "build two stacks ... and one stack ...": the count is the first item's
@@ -141,7 +141,7 @@ class BuildRules(NoteRules):
         return BuildClause(specs, count=count if count > 1 else None)
 
     def built(self, spec: StackSpec) -> BuildClause:
-        self.build_trail()
+        self.build_trail([spec])
         return BuildClause([spec])
 
     def any_order(self, spec: StackSpec) -> MoveClause | None:
@@ -235,6 +235,20 @@ class BuildRules(NoteRules):
         if one or not (the or quantified):
             return (c, False)
         return None
+
+    def stack_source(self) -> Place | None:
+        """ "using the cubes in the right zone", "from the cubes on the storage plate"."""
+        if not self.take("using", "from"):
+            return None
+        self.opt("the")
+        if not self.take("cubes"):
+            return None
+        if not self.take("in", "on", "at", "from"):
+            return None
+        where = self.place("src")
+        if where is None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE, PlaceKind.SURFACE):
+            return None
+        return where
 
     def stack_specs(self, size: int | None = None) -> list[StackSpec] | None:
         specs: list[StackSpec] = []
@@ -397,8 +411,10 @@ class BuildRules(NoteRules):
         colors = self._stack_order()
         nouns = tuple(
             tok.value  # type: ignore[misc]
-            for tok in self.t[start : self.i]
-            if tok.kind == Kind.COLOR and tok.text.endswith("s")
+            for k, tok in enumerate(self.t[start : self.i], start)
+            if tok.kind == Kind.COLOR
+            and tok.text.endswith("s")
+            and self.t[k - 1].kind != Kind.NUMBER  # "two reds" are two
         )
         self.plural = self.every + nouns
         return colors
@@ -415,6 +431,13 @@ class BuildRules(NoteRules):
             marked = self.attempt(self.marked_colors)
             if marked:
                 return marked
+            # ": from the bottom, red, green, blue", ": from the top, blue, green, red"
+            end = "bottom" if self.seq("from", "the", "bottom", ",") else None
+            end = end or ("top" if self.seq("from", "the", "top", ",") else None)
+            if end is not None:
+                colors = self.color_list(allow_then=True)
+                if len(colors) >= 2:
+                    return colors if end == "bottom" else tuple(reversed(colors))
             colors = self.color_list(allow_then=True)
             if colors:
                 return colors
@@ -500,55 +523,71 @@ class BuildRules(NoteRules):
     def stack_positions(self) -> tuple[Color, ...] | None:
         """ "blue at the bottom, red in the middle and green on top",
         "red at the bottom, then green, then blue on top", the ends in either order
-        ("the greens at the top and the reds at the bottom")."""
-        bottom: Color | None = None
+        ("the greens at the top and the reds at the bottom"), a count ("green on the bottom
+        and two reds above it")."""
+        bottom: tuple[Color, ...] = ()
         middle: list[Color] = []
-        top: Color | None = None
+        top: tuple[Color, ...] = ()
         then = False
         begin = sep = self.i
         while True:
             item = self.i
             then = self.opt("then")
             self.opt("the", "a", "an")
+            n = self.number()
+            tok = self.peek()
             c = self.color()
             place = None
-            if c is not None:
+            if c is not None and (n is None or n == 1 or tok and tok.text.endswith("s")):
                 self.noun("cube")
                 if self.seq("at", "the", "bottom") or self.seq("on", "the", "bottom"):
-                    place = "bottom" if bottom is None else None
+                    place = "bottom" if not bottom else None
                 elif self.seq("in", "the", "middle") or self.seq("in", "between"):
                     place = "middle"
                 elif self.seq("on", "top") or self.seq("at", "the", "top"):
-                    place = "top" if top is None else None
-                elif then and bottom is not None and top is None:
+                    place = "top" if not top else None
+                elif self.seq("above|over", "it|them") or self.seq("on", "top", "of", "it|them"):
+                    place = "top" if bottom and not top else None
+                elif then and bottom and not top:
                     place = "middle"
             if place is None:
                 if item == begin:
                     return None
                 self.i = sep  # the list ended before the separator
                 break
+            got = (c,) * (n or 1)
             if place == "bottom":
-                bottom = c
+                bottom = got  # type: ignore[assignment]
             elif place == "top":
-                top = c
+                top = got  # type: ignore[assignment]
             else:
-                middle.append(c)  # type: ignore[arg-type]
+                middle.extend(got)  # type: ignore[arg-type]
             sep = self.i
             if not self.take(",", "and"):
                 break
             self.opt("and")
-        if top is None and then and middle:
-            top = middle.pop()  # "..., then green": the last one named is the top
-        if bottom is None or top is None:
+        if not top and then and middle:
+            top = (middle.pop(),)  # "..., then green": the last one named is the top
+        if not bottom or not top:
             return None
-        return (bottom, *middle, top)
+        return (*bottom, *middle, *top)
 
-    def build_trail(self) -> None:
+    def build_trail(self, specs: list[StackSpec] | None = None) -> None:
+        """What may follow a stack: "using one cube per colour", "first", "in that order",
+        "from the bottom up"; for one stack, where its cubes come from ("using the cubes in
+        the right zone", "from the cubes on the storage plate")."""
         while True:
             start = self.i
             self.opt(",")
             if self.take("using") and self.attempt(self.one_per_color_words):
                 continue
+            self.i = start
+            self.opt(",")
+            if specs is not None and len(specs) == 1 and specs[0].source is None:
+                where = self.attempt(self.stack_source)
+                if where is not None:
+                    specs[0].source = where
+                    continue
             self.i = start
             self.opt(",")
             if self.opt("first"):

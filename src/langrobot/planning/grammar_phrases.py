@@ -662,10 +662,13 @@ class PhraseParser:
             if where is not None:
                 source = where
         else:
+            post = self.i
             where = self.attempt(self.postmodifier)
             if where is not None:
                 if source is not None and source != where:
                     return None  # "the bottom cube of the storage stack": two places
+                if source is None and self.t[post].text in ("in", "on", "at"):
+                    self.located = (start, post, self.i)  # see :meth:`transfer`
                 source = where
         if anaphoric or top:
             exact = False  # "the top two cubes of the storage stack" need not be all of them
@@ -761,7 +764,10 @@ class PhraseParser:
         return None
 
     def transfer(self, verb: str) -> Transfer | None:
+        self.located: tuple[int, int, int] | None = None
+        start = self.i
         cubes = self.cubes()
+        located, self.located = self.located, None
         if cubes is None and verb in UNSTACK_VERBS:
             where = self.attempt(lambda: self.place("src"))
             if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
@@ -771,7 +777,27 @@ class PhraseParser:
             return None
         else:
             item = Transfer(cubes)
+        end = self.i
         self.prepositions(item)
+        if (
+            item.dest is None
+            and item.source is None
+            and verb in ("put", "place", "set", "drop")
+            and located is not None
+            and located[0] == start
+            and located[2] == end
+        ):
+            # "put a red cube in the bottom zone": with no other destination, the place
+            # after the cubes is where they go (where they lie would leave them nowhere)
+            self.i = located[1]
+            placed = Transfer(cubes.with_(source=None, text=self.text_from(start)))
+            self.i = located[1]
+            self.prepositions(placed)
+            if placed.dest is not None and self.i == end:
+                item = placed
+            else:
+                self.i = end
+                self.prepositions(item)
         if self.at("("):
             return self.parenthetical(item, verb)
         return item

@@ -934,7 +934,11 @@ class ProgramBuilder(ConstraintRules):
                     raise refuse(
                         f"the stacks need {need} {col.value} cube(s), but the scene has {have}"
                     )
-            steps.append(StackStep(spec.place.plate, spec.colors))
+            if spec.source is None:
+                steps.append(StackStep(spec.place.plate, spec.colors))
+            else:
+                sources = self.sources(spec.source)
+                steps.append(StackStep(spec.place.plate, spec.colors, sources=sources))
         if len(steps) == 1:
             label = self._label()
             spec = specs[0]
