@@ -23,7 +23,7 @@ from langrobot.planning.grammar_phrases import (
     GrammarError,
 )
 from langrobot.planning.lexicon import Kind
-from langrobot.world.locations import Color, Plate
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, plate_for
 
 ON_TOP_VERBS = ("put", "place", "set", "stack", "move")
 """Verbs of :meth:`BuildRules.on_top_clause` ("put green on top of red on the blue plate")."""
@@ -273,32 +273,17 @@ class BuildRules(NoteRules):
         self.build_trail()
         return specs
 
-    def stacks_of_any(self, count: int, size: int) -> MoveClause | None:
+    def stacks_of_any(self, count: int, size: int) -> MoveClause | BuildClause | None:
         """ "build two stacks of two cubes: one on the red plate and one on the blue plate",
         "build one stack of four on the storage area": ``size`` cubes of any colour onto each
-        plate (the compiler chooses which)."""
+        plate (the compiler chooses which); the places also as "on the storage area and the
+        red plate", "one on each colour plate", "one per plate except the storage area".
+        What each holds may follow: ", each with red at the bottom, green in the middle and
+        blue on top" (that stack on each), ", each with one red cube and one blue cube" (those
+        cubes, in any order), ", each with cubes of its own colour"."""
+        self.opt("each")  # "3 stacks of 2 cubes each"
         self.take(":") or self.take(",")
-        places: list[Place] = []
-        while True:
-            self.opt("and")
-            self.opt("one")
-            if not self.take("on", "onto", "in", "at"):
-                break
-            where = self.place("dst")
-            if where is None:
-                return None
-            if where.kind == PlaceKind.PLATE:
-                places.append(where)
-            elif where.kind == PlaceKind.STACKS and where.plates:
-                places.extend(Place(PlaceKind.PLATE, plate=plate) for plate in where.plates)
-            else:
-                return None
-            save = self.i
-            if not self.take(",", "and"):
-                break
-            if not self.at("one", "on", "and"):
-                self.i = save
-                break
+        places = self.stack_places()
         if not places:
             return None
         source = None
@@ -310,6 +295,7 @@ class BuildRules(NoteRules):
             source = self.place("src")
             if source is None:
                 return None
+        holds = self.attempt(lambda: self.each_holds(size)) if source is None else None
         nxt = self.peek()
         if nxt is not None and nxt.text not in (".", ";"):
             # only when nothing about colours or order follows ("..., red on the bottom")
@@ -322,11 +308,100 @@ class BuildRules(NoteRules):
                 f"{len(places)} place(s)",
                 self.peek(),
             )
+        if holds is not None:
+            kind, colors = holds
+            if kind == "order":
+                return BuildClause([StackSpec(where, colors) for where in places], count=count)
+            if kind == "own":
+                if any(where.plate not in COLOR_PLATES for where in places):
+                    return None
+                own = {plate_for(c): c for c in Color}
+                items = [
+                    Transfer(
+                        Cubes(f"{size} cubes", count=size, colors=(own[where.plate],)), dest=where
+                    )  # type: ignore[index]
+                    for where in places
+                ]
+                return MoveClause("stack", items)
+            items = [
+                Transfer(Cubes(f"one {c.value} cube", count=1, colors=(c,)), dest=where)
+                for where in places
+                for c in colors
+            ]
+            return MoveClause("stack", items)
         items = [
             Transfer(Cubes(f"{size} cubes", count=size, source=source), dest=where)
             for where in places
         ]
         return MoveClause("stack", items)
+
+    def stack_places(self) -> list[Place]:
+        """The plates of :meth:`stacks_of_any`, one stack on each."""
+        places: list[Place] = []
+        if self.seq("one", "on", "each") or self.seq("one", "on", "every"):
+            self.opt("color")
+            return (
+                [Place(PlaceKind.PLATE, plate=p) for p in COLOR_PLATES]
+                if self.noun("plane")
+                else []
+            )
+        if self.seq("one", "per") and self.noun("plane"):
+            plates = list(Plate)
+            if self.take("except", "excluding"):
+                where = self.place("src")
+                if where is None or where.kind != PlaceKind.PLATE:
+                    return []
+                plates.remove(where.plate)  # type: ignore[arg-type]
+            return [Place(PlaceKind.PLATE, plate=p) for p in plates]
+        while True:
+            self.opt("and")
+            self.opt("one")
+            if not (self.take("on", "onto", "in", "at") or places and self.at("the")):
+                break
+            where = self.place("dst")
+            if where is None:
+                return []
+            if where.kind == PlaceKind.PLATE:
+                places.append(where)
+            elif where.kind == PlaceKind.STACKS and where.plates:
+                places.extend(Place(PlaceKind.PLATE, plate=plate) for plate in where.plates)
+            else:
+                return []
+            save = self.i
+            if not self.take(",", "and"):
+                break
+            if not self.at("one", "on", "and", "the"):
+                self.i = save
+                break
+        return places
+
+    def each_holds(self, size: int) -> tuple[str, tuple[Color, ...]] | None:
+        """ ", each with ...": ("order", bottom -> top), ("cubes", colours in any order) or
+        ("own", ()) for "cubes of its own colour"; the count must be ``size``."""
+        if not (self.seq(",", "each", "with") or self.seq("each", "with")):
+            return None
+        if (
+            self.seq("cubes", "of", "its|their")
+            and (self.opt("own") or True)
+            and self.take("color")
+        ):
+            return "own", ()
+        positions = self.attempt(self.stack_positions)
+        if positions:
+            return ("order", positions) if len(positions) == size else None
+        colors: list[Color] = []
+        while True:
+            if not self.opt("one", "a", "an"):
+                return None
+            c = self.color()
+            if c is None:
+                return None
+            self.noun("cube")
+            colors.append(c)
+            if not self.take("and", ","):
+                break
+            self.opt("and")
+        return ("cubes", tuple(colors)) if len(colors) == size else None
 
     def stack_of_one_color(self, size: int) -> StackSpec | None:
         """ "(two stacks of two:) greens on the red plate": ``size`` cubes of one colour."""
