@@ -78,3 +78,60 @@ def test_colour_lists() -> None:
     p = parser("red then green")
     assert p.color_list(allow_then=True) == (Color.RED, Color.GREEN)
     assert parser("the red").color_list() == ()
+
+
+@pytest.mark.parametrize(
+    ("words", "text", "kind", "count", "left"),
+    [
+        ("them both", "them both", "them", 2, 0),
+        ("both from storage", "both", "them", 2, 2),
+        ("all three of them", "all three of them", "them", 3, 0),
+        ("those two red cubes", "those two red cubes", "them", 2, 0),
+        ("the same cube", "the same cube", "it", None, 0),
+        ("the cubes you moved last time", "the cubes moved last time", "them", None, 0),
+        ("blue to the blue plane", "blue", "color", None, 4),
+    ],
+)
+def test_references(words: str, text: str, kind: str, count: int | None, left: int) -> None:
+    p = parser(words)
+    got = p.cubes()
+    assert got is not None and got.ref is not None
+    assert (got.text, got.ref.kind.value, got.ref.count) == (text, kind, count)
+    assert len(p.t) - p.i == left
+
+
+def test_both_before_a_noun_selects() -> None:
+    got = parser("both red cubes").cubes()
+    assert got is not None and got.ref is None and got.count == 2
+
+
+def test_exceptions_and_postmodifiers() -> None:
+    assert parser("except the blue ones").exception() == ((Color.BLUE,), None)
+    assert parser("except the ones in the right zone").exception() == (
+        (),
+        Place(PlaceKind.ELSEWHERE, zone=Zone.RIGHT),
+    )
+    assert parser("except the ones on the surface").exception() is None
+    assert parser("that was under it").postmodifier() == Place(PlaceKind.UNDER)
+    assert parser("on the red plane").postmodifier() is None  # a destination
+    assert parser("on the red plane to").postmodifier() == Place(PlaceKind.PLATE, plate=Plate.RED)
+    assert parser("at the top of the red plate first").postmodifier() is None
+
+
+@pytest.mark.parametrize(
+    ("words", "order", "colors"),
+    [
+        ("in that order", "in_that_order", ()),
+        ("in reverse order", "reverse", ()),
+        ("in order blue , then green , then red", "colors", (Color.BLUE, Color.GREEN, Color.RED)),
+        ("one by one", "in_that_order", ()),
+    ],
+)
+def test_order_words_set_the_order(words: str, order: str, colors: tuple) -> None:
+    from langrobot.planning.frames import MoveClause
+
+    clause = MoveClause("move", [])
+    assert parser(words).order_words(clause)
+    assert clause.order is not None and clause.order.value == order
+    assert tuple(clause.order_colors or ()) == colors
+    assert not parser("in the order from left").order_words(None)

@@ -71,6 +71,7 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "place": PhraseParser.place,
     "selection": PhraseParser.selection,
     "color_list": PhraseParser.color_list,
+    "marked_colors": PhraseParser.marked_colors,
     "places": _places,
     "exception": PhraseParser.exception,
     **CLAUSE_PHRASES,

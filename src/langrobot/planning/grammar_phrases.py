@@ -19,8 +19,6 @@ from langrobot.planning.frames import (
     OrderWord,
     Place,
     PlaceKind,
-    Ref,
-    RefKind,
     Transfer,
 )
 from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token, as_synonym
@@ -325,143 +323,7 @@ class PhraseParser:
 
     def cubes(self) -> Cubes | None:
         """A cube phrase: a reference or a selection."""
-        return self.attempt(self.reference) or self.attempt(self.selection)
-
-    def history_reference(self) -> Cubes | None:
-        """ "the cubes (that) you moved last time / before / earlier / in the last
-        instruction": the cell's move history ("you" and "just" are fillers)."""
-        start = self.i
-        if not self.opt("the"):
-            return None
-        head = self.noun("cube", "one")
-        if head is None:
-            return None
-        self.opt("that", "which")
-        if not self.opt("moved", "placed", "put", "stacked", "took"):
-            return None
-        if not (
-            self.seq("last", "time")
-            or self.opt("before", "earlier", "previously", "last")
-            or self.seq("in|with|by", "the|your", "last|previous", "instruction|command")
-        ):
-            return None
-        kind = RefKind.THEM if head.plural else RefKind.IT
-        return Cubes(self.text_from(start), ref=Ref(kind, past=True))
-
-    def reference(self) -> Cubes | None:
-        start = self.i
-        past = self.attempt(self.history_reference)
-        if past is not None:
-            return past
-        if self.opt("it"):
-            return Cubes("it", ref=Ref(RefKind.IT))
-        if self.opt("them"):
-            if self.opt("both"):
-                return Cubes("them both", ref=Ref(RefKind.THEM, count=2))
-            if self.opt("all"):
-                return Cubes("them all", ref=Ref(RefKind.THEM))
-            return Cubes("them", ref=Ref(RefKind.THEM))
-        if self.seq("both", "of", "them"):
-            return Cubes("both of them", ref=Ref(RefKind.THEM, count=2))
-        if self.at("both") and not self.at_noun_phrase(1) and not self.at("of", k=1):
-            # "move both from storage": "both" alone points back; "both cubes" selects
-            self.i += 1
-            return Cubes("both", ref=Ref(RefKind.THEM, count=2))
-        if self.at("all") and self.kind(1) == Kind.NUMBER and not self.at_noun_phrase(2):
-            self.i += 1
-            n = self.number()
-            self.opt("of")
-            self.opt("them")
-            return Cubes(self.text_from(start), ref=Ref(RefKind.THEM, count=n))
-        if self.seq("all", "of", "them"):
-            return Cubes("all of them", ref=Ref(RefKind.THEM))
-        if self.at("that", "this", "those", "these") or (self.at("the") and self.at("same", k=1)):
-            det = self.peek().text  # type: ignore[union-attr]
-            self.i += 1
-            same = self.opt("same")
-            n = self.number()
-            color = self.color()
-            source = None
-            if self.opt("storage"):
-                source = Place(PlaceKind.PLATE, plate=Plate.STORAGE)
-            while self.opt("picked", "removed", "staged", "unstacked", "moved"):
-                pass
-            head = self.noun("cube", "one")
-            if head is None:
-                return None
-            plural = det in ("those", "these") or head.plural or (n or 1) > 1
-            if det == "the" and not same:
-                return None
-            return Cubes(
-                self.text_from(start),
-                ref=Ref(RefKind.THEM if plural else RefKind.IT, color=color, count=n),
-                source=source,
-            )
-        self.i = start
-        if self.at("each", "every", "all", "the") and self.at(
-            "picked", "removed", "staged", "unstacked", k=1
-        ):
-            self.i += 2
-            self.noun("cube", "one")
-            return Cubes(self.text_from(start), ref=Ref(RefKind.THEM))
-        if (
-            self.at("all", "the")
-            and self.kind(1) == Kind.NUMBER
-            and self.at("picked", "removed", "staged", "unstacked", k=2)
-        ):
-            self.i += 1
-            n = self.number()
-            self.i += 1
-            self.noun("cube", "one")
-            return Cubes(self.text_from(start), ref=Ref(RefKind.THEM, count=n))
-        # a bare colour used as a noun: "return blue to blue plane"
-        self.opt("the")
-        self.opt("only")
-        tok = self.peek()
-        if tok is not None and tok.kind == Kind.COLOR and not self.at_noun_phrase(1):
-            nxt = self.peek(1)
-            after_noun = (
-                "to",
-                "onto",
-                "into",
-                "back",
-                "and",
-                "then",
-                "from",
-                "on",
-                "first",
-                "last",
-            )
-            if nxt is None or nxt.kind in (Kind.PUNCT, Kind.ORDINAL) or nxt.text in after_noun:
-                self.i += 1
-                return Cubes(tok.text, ref=Ref(RefKind.COLOR, color=tok.value))  # type: ignore[arg-type]
-        return None
-
-    def at_noun_phrase(self, k: int) -> bool:
-        """True when the token at offset ``k`` continues a noun phrase (adjective or noun)."""
-        tok = self.peek(k)
-        if tok is None:
-            return False
-        if tok.kind in (Kind.COLOR, Kind.ZONE):
-            nxt = self.peek(k + 1)
-            return nxt is not None and (
-                nxt.noun in ("cube", "zone", "area", "plane", "stack", "one")
-                or nxt.kind in (Kind.COLOR, Kind.ZONE)
-                or nxt.text in ("top", "and", ",", "non")
-            )
-        return tok.noun in ("cube", "one") or tok.text in (
-            "picked",
-            "removed",
-            "staged",
-            "unstacked",
-            "top",
-            "remaining",
-            "non",
-            "storage",
-            "surface",
-            "other",
-            "center",
-        )
+        return _grammar().run("cubes", self)
 
     def selection(self) -> Cubes | None:
         """Quantity, adjectives, head noun and post-modifiers: "both center red cubes",
@@ -688,80 +550,12 @@ class PhraseParser:
         )
 
     def exception(self) -> tuple[tuple[Color, ...], Place | None] | None:
-        """ "except the blue cubes", "other than red", "except the ones in the right zone",
-        "except the ones on the storage area"."""
-        if not (
-            self.take("except", "excluding")
-            or self.seq("other", "than")
-            or self.seq("apart", "from")
-            or self.seq("but", "not")
-            or self.take("but")  # "all but the blue cubes"
-        ):
-            return None
-        self.opt("for")
-        self.opt("the")
-        excluded = self.color_list()
-        self.opt("cubes", "cube", "ones", "one")
-        elsewhere = None
-        if not excluded:
-            if not (self.take("in", "on", "at", "from") or self.seq("that", "are", "in|on")):
-                return None
-            where = self.place("src")
-            if where is not None and where.kind == PlaceKind.PLATE:
-                # "except the ones on the storage area", "except the cubes in storage"
-                return excluded, Place(PlaceKind.ELSEWHERE, plate=where.plate)
-            if where is None or where.kind != PlaceKind.ZONE or where.zone is None:
-                return None
-            elsewhere = Place(PlaceKind.ELSEWHERE, zone=where.zone)
-        return excluded, elsewhere
+        """ "except the blue cubes", "other than red", "except the ones in the right zone"."""
+        return _grammar().run("exception", self)
 
     def postmodifier(self) -> Place | None:
-        """Where a cube phrase's cubes lie: "in the left zone", "lying on the table",
-        "of the storage stack", "that was under it", "in storage (to ...)"."""
-        self.opt("lying", "sitting", "standing")
-        relative = self.seq("that|which", "was|is|were|are")
-        if self.take("under", "beneath", "below", "underneath"):
-            return Place(PlaceKind.UNDER) if self.take("it", "them") else None
-        if relative:
-            # "every cube that is on a plate", "the cubes that are in the left zone"
-            self.opt("still", "now", "currently")
-            if not self.take("in", "on", "at"):
-                return None
-            where = self.place("src")
-            kinds = (PlaceKind.ZONE, PlaceKind.SURFACE, PlaceKind.PLATE, PlaceKind.STACKS)
-            return where if where is not None and where.kind in kinds else None
-        if self.take("of"):
-            # "of the storage stack", "the cubes of the right zone"
-            where = self.place("src")
-            if where is not None and where.kind in (
-                PlaceKind.PLATE,
-                PlaceKind.STACKS,
-                PlaceKind.EACH,
-                PlaceKind.ZONE,
-            ):
-                return where
-            return None
-        if self.seq("on|at", "top", "of") or self.seq("at", "the", "top", "of"):
-            where = self.place("src")
-            ok = where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.STACKS)
-            # only when a destination follows: "put the green cube on top of the storage stack"
-            return where if ok and self.at("to", "onto", "into", "on", "in", "back") else None
-        if not self.take("in", "on", "at"):
-            return None
-        if self.at("top", "bottom") and not self.at("zone", "area", k=1):
-            return None  # "on top" is a destination, not a zone
-        where = self.place("src")
-        if where is None:
-            return None
-        if where.kind in (PlaceKind.ZONE, PlaceKind.SURFACE):
-            return where
-        # "the cubes in storage included", "the cube on the red plane to ...": only when
-        # the phrase goes on, so that "stage one red cube in storage area" keeps its destination
-        if where.kind == PlaceKind.PLATE and self.at(
-            "to", "onto", "into", "included", "too", "first", "last", "back"
-        ):
-            return where
-        return None
+        """Where a cube phrase's cubes lie: "in the left zone", "of the storage stack"."""
+        return _grammar().run("postmodifier", self)
 
     def transfer(self, verb: str) -> Transfer | None:
         self.located: tuple[int, int, int] | None = None
@@ -877,18 +671,10 @@ class PhraseParser:
             return
 
     def appositive(self, item: Transfer) -> None:
-        """ ", on top of the green one" after a plate: the colour the cube will land on;
-        ", one on top of the other": what putting several cubes on one plate does anyway."""
-        start = self.i
-        if self.seq(",", "one", "on", "top", "of", "the", "other"):
-            return
-        if self.seq(",", "on", "top", "of") or self.seq("on", "top", "of"):
-            self.opt("the")
-            color = self.color()
-            if color is not None and (self.noun("cube", "one") or self.take("one")):
-                item.over = color
-                return
-        self.i = start
+        """ ", on top of the green one" after a plate: the colour the cube will land on."""
+        got = _grammar().run("appositive", self)
+        if isinstance(got, Color):
+            item.over = got
 
     def parenthetical(self, item: Transfer, verb: str) -> Transfer | None:
         """ "(both from center)" or "(one from center and one from right)"."""
@@ -928,58 +714,27 @@ class PhraseParser:
         return item
 
     def order_words(self, clause: MoveClause | None) -> bool:
-        """ "in that order", "in reverse order", "in order blue, green, red", "one after another"."""
-        start = self.i
-        if (
-            self.seq("in", "that|this|the", "order")
-            and not self.at(":")
-            or self.opt("respectively")
-        ):
-            if self.at("from") or (self.kind() == Kind.COLOR):
-                self.i = start
-            else:
-                if clause:
-                    clause.order = OrderWord.IN_THAT_ORDER
-                return True
-        self.i = start
-        if self.expression("in_any_order"):
-            # the order is left open: what a list joined by "and" means anyway
-            if clause and clause.order == OrderWord.IN_THAT_ORDER:
+        """ "in that order", "in reverse order", "in order blue, green, red", "one after
+        another": True when they follow; they set the clause's order (when given one)."""
+        got = _grammar().run("order_words", self)
+        if got is None:
+            return False
+        if clause is None:
+            return True
+        if got[0] == "that":
+            clause.order = OrderWord.IN_THAT_ORDER
+        elif got[0] == "any":
+            if clause.order == OrderWord.IN_THAT_ORDER:
                 raise GrammarError("'in any order' contradicts the order written before it")
-            return True
-        if self.expression("in_written_order"):
-            if clause and clause.order is None:
+        elif got[0] == "written":
+            if clause.order is None:
                 clause.order = OrderWord.IN_THAT_ORDER
-            return True
-        self.i = start
-        if self.take("in"):
-            self.opt("the")
-            if self.opt("reverse", "reversed", "opposite") and self.take("order"):
-                if clause:
-                    clause.order = OrderWord.REVERSE
-                return True
-        self.i = start
-        if self.take("in"):
-            self.opt("the")
-            if self.take("order"):
-                self.opt(":")
-                colors = self.color_list(allow_then=True)
-                if len(colors) >= 2:
-                    if clause:
-                        clause.order = OrderWord.COLORS
-                        clause.order_colors = colors
-                    return True
-        self.i = start
-        if self.take("in") and self.opt("this", "the", "that") and self.seq("order", ":"):
-            # "in this order: first the blue ones, then the green ones, then the red ones"
-            colors = self.attempt(self.marked_colors)
-            if colors is not None:
-                if clause:
-                    clause.order = OrderWord.COLORS
-                    clause.order_colors = colors
-                return True
-        self.i = start
-        return False
+        elif got[0] == "reverse":
+            clause.order = OrderWord.REVERSE
+        else:
+            clause.order = OrderWord.COLORS
+            clause.order_colors = got[1]
+        return True
 
     def marked_colors(self, noun: str = "cube") -> tuple[Color, ...] | None:
         """A sequence of colours with markers, the first marked: "first the blue ones, then
