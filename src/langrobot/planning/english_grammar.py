@@ -15,6 +15,7 @@ from typing import Any
 from langrobot.planning.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.frame_actions import ACTIONS as FRAME_ACTIONS
+from langrobot.planning.frame_actions import PHRASES as FRAME_PHRASES
 from langrobot.planning.frames import Cubes, Transfer
 from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
 from langrobot.planning.grammar_phrases import PhraseParser
@@ -53,17 +54,12 @@ def _rule(name: str) -> Callable[[PhraseParser], Any]:
 
 
 PYTHON_CLAUSES = (
-    "intro_clause",
     "on_top_clause",
     "build_clause",
-    "sort_clause",
-    "plate_sort_clause",
     "clear_clause",
     "buffer_clause",
     "wish_clause",
     "move_clause",
-    "process_clause",
-    "elliptic_clause",
 )
 """The clause rules still written in Python that ``core`` calls as ``$name``."""
 
@@ -73,8 +69,10 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "color_list": PhraseParser.color_list,
     "marked_colors": PhraseParser.marked_colors,
     "places": _places,
+    "marked_colors": PhraseParser.marked_colors,
     "exception": PhraseParser.exception,
     **CLAUSE_PHRASES,
+    **FRAME_PHRASES,
     **{name: _rule(name) for name in PYTHON_CLAUSES},
 }
 """The phrase rules written in Python that the grammar files call as ``$name``."""

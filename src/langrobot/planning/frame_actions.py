@@ -11,12 +11,15 @@ from collections.abc import Callable
 from typing import Any
 
 from langrobot.planning.frames import (
+    Clause,
     Composite,
     CompositeClause,
     Cubes,
     DescribeClause,
     HeldClause,
     MoveClause,
+    NoteClause,
+    NoteKind,
     OrderWord,
     Place,
     PlaceKind,
@@ -24,9 +27,10 @@ from langrobot.planning.frames import (
     Transfer,
 )
 from langrobot.planning.grammar_file import Match
-from langrobot.world.locations import Plate
+from langrobot.planning.grammar_phrases import GrammarError, PhraseParser
+from langrobot.world.locations import Color, Plate
 
-__all__ = ["ACTIONS"]
+__all__ = ["ACTIONS", "PHRASES"]
 
 
 # --- places ------------------------------------------------------------------------------
@@ -149,6 +153,266 @@ def sort_everything(m: Match) -> SortClause:
     return SortClause(Cubes("all cubes"))
 
 
+# --- sort frame --------------------------------------------------------------------------
+
+Mod = tuple[str, Any]
+"""What a sort says after its object: (kind, value)."""
+
+
+def sort_cubes(m: Match, cubes: Cubes | None) -> SortClause:
+    """Sort these cubes (all cubes when the sort names none)."""
+    return SortClause(cubes or Cubes("all cubes"))
+
+
+def sort_as_stacks(
+    m: Match, full: list[str], count: int | None, where: Place | None
+) -> SortClause | None:
+    """ "build the three color stacks (on their matching plates)": a sort of every cube.
+    Any other count, or another place than the matching plates, is not a sort."""
+    if not (full or count):
+        return None
+    if where is not None and where.kind != PlaceKind.MATCHING:
+        return None
+    return SortClause(Cubes("all cubes"))
+
+
+def three(m: Match, count: int) -> int | None:
+    """ "(build the) three (color stacks)": one stack per colour; another count is not a sort."""
+    return count if count == 3 else None
+
+
+def cubes_at(m: Match, where: Place) -> Cubes | None:
+    """ "the storage area", "the center zone" as what to sort: the cubes at that place."""
+    if where.kind not in (PlaceKind.PLATE, PlaceKind.ZONE):
+        return None
+    return Cubes(f"the cubes at {where.describe()}", source=where)
+
+
+def sort_part(m: Match, cubes: Cubes, where: Place) -> SortClause:
+    """ "(, and) the blue cubes onto the blue plane": another sort, the verb shared."""
+    return SortClause(cubes, dest=where)
+
+
+def sort_mod(m: Match, kind: str, value: Any = None) -> Mod | None:
+    """One thing a sort says after its object; "in the order" needs two colours or more."""
+    if kind == "plate_order" and len(value) < 2:
+        return None
+    return (kind, value)
+
+
+def rounds(m: Match, count: int, colors: tuple[Color, ...]) -> Mod | None:
+    """ "in three rounds: first red, second green, third blue": the plates filled in this
+    order, one colour per round named."""
+    return ("plate_order", colors) if len(colors) == count else None
+
+
+def _apply_mods(clause: SortClause, mods: list[Mod]) -> bool:
+    """Applies the modifiers in the order written; False when one contradicts the cubes
+    named before it (a second source, a second exception, an exception of every colour
+    named)."""
+    for kind, value in mods:
+        cubes = clause.cubes
+        if kind == "dest":
+            clause.dest = value
+        elif kind == "source":
+            if cubes.source is not None:
+                return False
+            clause.cubes = cubes.with_(source=value)
+        elif kind == "exception":
+            excluded, elsewhere = value
+            if cubes.exclude or cubes.source:
+                return False
+            colors = tuple(c for c in cubes.colors if c not in excluded)
+            if cubes.colors and not colors:
+                return False  # "sort the red cubes except the red ones": nothing is left
+            clause.cubes = cubes.with_(exclude=excluded, colors=colors, source=elsewhere)
+        elif kind == "last":
+            clause.last = True
+        elif kind == "plate_order":
+            clause.plate_order = value
+        elif kind == "plan":
+            clause.plan.extend(value)
+    return True
+
+
+def late_selection(m: Match, cubes: Cubes, mods: list[Mod]) -> tuple[Cubes, list[Mod]]:
+    """ "(sort by colour) all the cubes in the left zone": the object after the modifiers."""
+    return cubes, mods
+
+
+def sort(
+    m: Match,
+    clause: SortClause,
+    mods: list[Mod],
+    late: tuple[Cubes, list[Mod]] | None,
+    gaps: list[SortClause],
+    plates: tuple[Color, ...] | None,
+    plan: list[Clause] | None,
+) -> SortClause | list[Clause] | None:
+    """The sort with its modifiers; an object written after them only where the verb named
+    none ("sort by colour all the cubes ..."); more sorts sharing the verb only after a sort
+    that says where its cubes go; then (not after such sorts) ": first the red plate, ..."
+    (the plates in order, where no order was given before) or ": <clauses>" (its plan)."""
+    if not _apply_mods(clause, mods):
+        return None
+    if late is not None:
+        if clause.cubes.text != "all cubes" or clause.cubes.colors:
+            return None
+        clause.cubes, more_mods = late
+        if not _apply_mods(clause, more_mods):
+            return None
+    if gaps:
+        if clause.dest is None or plates is not None or plan is not None:
+            return None
+        return [clause, *gaps]
+    if plates is not None:
+        if clause.plate_order:
+            return None
+        clause.plate_order = plates
+    if plan is not None:
+        clause.plan = plan
+    return clause
+
+
+def process(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
+    """ "process right-zone cubes (first)": a sort of these cubes."""
+    clause = SortClause(cubes)
+    return clause if _apply_mods(clause, mods) else None
+
+
+def elaboration(m: Match, first: list[Clause], more: list[list[Clause]]) -> list[Clause]:
+    """The clauses of a colon's elaboration, in the order written."""
+    return [c for got in (first, *more) for c in got]
+
+
+# --- plates named in order ---------------------------------------------------------------
+
+_INITIAL = ("initialize", "start", "begin")
+
+Part = tuple[tuple[Color, ...], str | None, bool | None, str | None]
+
+
+def plate_part(m: Match, colors: tuple[Color, ...], rank: str | None, more: bool | None) -> Part:
+    """One part of "the blue plane first, then the green plane": colours, rank word, whether
+    another part follows."""
+    return colors, rank, more, None
+
+
+def with_rest(m: Match, part: Part, rest: str | None) -> Part:
+    """A part to sort, "with the remaining cubes" or not."""
+    return part[0], part[1], part[2], rest
+
+
+def _rank_fits(word: str, position: int, more: bool) -> bool:
+    """Whether a rank word written on the part at ``position`` (0-based) agrees with it."""
+    if word == "first":
+        return position == 0
+    if word == "second":
+        return position == 1
+    if word == "third":
+        return position == 2
+    if word == "last":
+        return position > 0 and not more
+    return position > 0  # "next"
+
+
+def plate_sort(
+    m: Match, verb: str, first: Part, more: list[Part], unfinished: bool | None
+) -> list[Clause] | None:
+    """Each part a sort of its colours (or, after "initialize", one cube of them onto its
+    plate), in the order written. A rank word that contradicts that order is refused; a
+    list that goes on with words no part fits is not this clause."""
+    parts = [first, *more]
+    for position, (colors, rank, follows, _) in enumerate(parts):
+        if rank is not None and not _rank_fits(rank, position, bool(follows)):
+            raise GrammarError(
+                f"'{' and '.join(c.value for c in colors)} {rank}' contradicts the "
+                "order the parts are written in"
+            )
+    if unfinished:
+        return None
+    out: list[Clause] = []
+    for colors, _, _, rest in parts:
+        text = " and ".join(c.value for c in colors)
+        if verb in _INITIAL:
+            cubes = Cubes(f"one {text} cube", count=1, colors=colors)
+            out.append(MoveClause(verb, [Transfer(cubes, dest=Place(PlaceKind.MATCHING))]))
+        else:
+            cubes = Cubes(f"{text} cubes", colors=colors)
+            out.append(SortClause(cubes.with_(remaining=True) if rest is not None else cubes))
+    return out
+
+
+# --- parts of a sort ---------------------------------------------------------------------
+
+_BREAKS = frozenset(
+    (",", ";", "then", "and", "but", ":", "first", "firstly", "next", "finally", "lastly")
+    + ("second", "secondly", "third", "thirdly")
+)
+_ORDERING = _BREAKS - {",", ";", "and", "but"}
+
+
+def after_break(p: PhraseParser) -> bool | None:
+    """(A phrase) The word before is a separator or an order word: a part of a sort may
+    follow (", the blue ones first", "then green")."""
+    return True if p.i > 0 and p.t[p.i - 1].text in _BREAKS else None
+
+
+def part_named(m: Match, cubes: Cubes) -> tuple[Cubes, bool] | None:
+    """A part named by a cube selection ("the blue ones"); a part names some of the cubes
+    (by colour or place), not cubes named before."""
+    if cubes.ref is not None or not (cubes.colors or cubes.exclude or cubes.source):
+        return None
+    return cubes, False
+
+
+def part_colors(m: Match, colors: tuple[Color, ...]) -> tuple[Cubes, bool]:
+    """A part named by colours only ("green", "red and blue cubes")."""
+    return Cubes(" and ".join(c.value for c in colors), colors=colors), False
+
+
+def part_place(m: Match, where: Place) -> tuple[Cubes, bool] | None:
+    """A part named by a plate or zone ("the right-hand zone")."""
+    if where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
+        return None
+    return Cubes(where.describe(), source=where), True
+
+
+def part_mark(m: Match, mark: str) -> tuple[str, str | None, str | None]:
+    """ "included" / "too" / "as well" (``included``) or "last" (``last``)."""
+    return mark, None, None
+
+
+def part_order(
+    m: Match, first: str | None, next_: str | None
+) -> tuple[str, str | None, str | None]:
+    """ "first", "next", "second" ... or nothing, before the end of the part."""
+    return "order", first, next_
+
+
+def elliptic(
+    m: Match, part: tuple[Cubes, bool], tail: tuple[str, str | None, str | None]
+) -> Clause | None:
+    """A part of the sort before it: "included" restates it; "last", "first", "next" order
+    it; an unmarked part only continues a sequence ("blue first, then green"), and a bare
+    place needs its marker ("the right zone first")."""
+    cubes, place_only = part
+    if not (cubes.colors or cubes.exclude or cubes.source):
+        return None  # a part names some of the cubes
+    mark, first_word, next_word = tail
+    if mark == "included":
+        return NoteClause(NoteKind.RESTATE)
+    part_cubes = cubes.with_(count=None, anaphoric=False, exact=False)
+    if mark == "last":
+        return SortClause(part_cubes, last=True, elliptic=True)
+    before = m.parser.t[m.start - 1].text
+    first = first_word is not None or before in ("first", "firstly")
+    marked = next_word is not None or first
+    if not marked and (place_only or before not in _ORDERING):
+        return None
+    return SortClause(part_cubes, first=first, elliptic=True)
+
+
 ACTIONS: dict[str, Callable[..., Any]] = {
     fn.__name__: fn
     for fn in (
@@ -170,6 +434,30 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         held_here,
         describe,
         sort_everything,
+        sort_cubes,
+        sort_as_stacks,
+        cubes_at,
+        sort_part,
+        sort_mod,
+        rounds,
+        late_selection,
+        sort,
+        process,
+        elaboration,
+        plate_part,
+        with_rest,
+        three,
+        plate_sort,
+        part_named,
+        part_colors,
+        part_place,
+        part_mark,
+        part_order,
+        elliptic,
     )
 }
 """The actions by the name the grammar uses."""
+
+
+PHRASES: dict[str, Callable[..., Any]] = {"after_break": after_break}
+"""Tests of the words around the parser's position, called as ``$name``."""
