@@ -69,7 +69,6 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "color_list": PhraseParser.color_list,
     "marked_colors": PhraseParser.marked_colors,
     "places": _places,
-    "marked_colors": PhraseParser.marked_colors,
     "exception": PhraseParser.exception,
     **CLAUSE_PHRASES,
     **FRAME_PHRASES,

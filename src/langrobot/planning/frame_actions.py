@@ -360,10 +360,21 @@ def after_break(p: PhraseParser) -> bool | None:
 
 def part_named(m: Match, cubes: Cubes) -> tuple[Cubes, bool] | None:
     """A part named by a cube selection ("the blue ones"); a part names some of the cubes
-    (by colour or place), not cubes named before."""
-    if cubes.ref is not None or not (cubes.colors or cubes.exclude or cubes.source):
+    (by colour or place), not cubes named before; "the rest" after an order word ("then
+    the rest") is the cubes not named yet."""
+    if cubes.ref is not None:
+        return None
+    rest = cubes.remaining and not cubes.colors and m.parser.t[m.start - 1].text in _ORDERING
+    if not (cubes.colors or cubes.exclude or cubes.source or rest):
         return None
     return cubes, False
+
+
+def part_from(m: Match, cubes: Cubes, where: Place) -> tuple[Cubes, bool] | None:
+    """A part named by a selection and where it lies ("the ones from the center")."""
+    if cubes.source is not None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
+        return None
+    return part_named(m, cubes.with_(source=where))
 
 
 def part_colors(m: Match, colors: tuple[Color, ...]) -> tuple[Cubes, bool]:
@@ -397,8 +408,8 @@ def elliptic(
     it; an unmarked part only continues a sequence ("blue first, then green"), and a bare
     place needs its marker ("the right zone first")."""
     cubes, place_only = part
-    if not (cubes.colors or cubes.exclude or cubes.source):
-        return None  # a part names some of the cubes
+    if not (cubes.colors or cubes.exclude or cubes.source or cubes.remaining):
+        return None  # a part names some of the cubes (or "the rest", see part_named)
     mark, first_word, next_word = tail
     if mark == "included":
         return NoteClause(NoteKind.RESTATE)
@@ -449,6 +460,7 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         three,
         plate_sort,
         part_named,
+        part_from,
         part_colors,
         part_place,
         part_mark,
