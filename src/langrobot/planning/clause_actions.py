@@ -25,12 +25,18 @@ from langrobot.planning.frames import (
     Transfer,
 )
 from langrobot.planning.grammar_file import Match
-from langrobot.planning.grammar_phrases import GrammarError, PhraseParser
+from langrobot.planning.grammar_phrases import (
+    PICK_VERBS,
+    PUT_VERBS,
+    UNSTACK_VERBS,
+    GrammarError,
+    PhraseParser,
+)
 from langrobot.planning.lexicon import Kind
 from langrobot.planning.note_actions import listed, value
 from langrobot.world.locations import Color
 
-__all__ = ["ACTIONS", "PHRASES", "onto_one_plate"]
+__all__ = ["ACTIONS", "PHRASES", "finish_move", "onto_one_plate", "take_trail_part"]
 
 
 # --- tests of a token's form (phrases) --------------------------------------------------
@@ -120,11 +126,6 @@ def except_in(core: list[Clause], excluded: tuple[Color, ...], elsewhere: Place 
     else:
         clause.items[0].cubes = cubes
     return True
-
-
-def lead(m: Match, word: str) -> str:
-    """An opening word that changes the clause (``immediately``, ``bottom_up``)."""
-    return word
 
 
 def clause_leads(m: Match, early: list[Any], late: list[Any] | None) -> list[Any]:
@@ -219,9 +220,128 @@ def onto_one_plate(clause: MoveClause) -> bool:
     return len(dests) == 1 and dest is not None and dest.kind == PlaceKind.PLATE
 
 
-def verb_as(m: Match, verb: str) -> str:
-    """The verb a phrasal verb stands for ("pick up and place" -> move)."""
-    return verb
+def places_first(p: PhraseParser) -> Transfer | None:
+    """The places written before a move's object ("put on the red plane the green cube"):
+    a source or a destination, or nothing."""
+    lead = Transfer(Cubes(""))
+    p.prepositions(lead)
+    if lead.dest is None and lead.source is None:
+        return None
+    return lead
+
+
+def constant(m: Match, word: str) -> str:
+    """A word the rule stands for ("pick up and place" -> move, "after that" -> then)."""
+    return word
+
+
+def place_first(m: Match, lead: Transfer, item: Transfer) -> Transfer:
+    """The item with the places written before it, where it has none of its own."""
+    item.dest = item.dest or lead.dest
+    item.source = item.source or lead.source
+    return item
+
+
+def next_item(m: Match, join: list[str], item: Transfer) -> tuple[bool, bool, Transfer, int]:
+    """Another item: whether "and" or "then" joined it to the one before, and where its
+    join starts (its words are given back if it is not an item after all)."""
+    then = "then" in join
+    return "and" in join or then, then, item, m.start
+
+
+def each_dest(m: Match, shared: Transfer) -> Place | None:
+    """ "(and) each to the red plate": the destination of the items without one."""
+    return shared.dest
+
+
+def move_items(
+    m: Match,
+    verb: str,
+    first: Transfer,
+    more: list[tuple[bool, bool, Transfer, int]],
+    each: Place | None,
+) -> MoveClause:
+    """The move clause of these items. A source or destination written once at the end
+    goes to the items before it without one. After items that all say where they go, a
+    last item without a destination (", blue first", ", the one from the right first")
+    is not an item: its words are given back to the parser for the trail or the next
+    clause; but joined by "and" or "then" ("... and then the one from the right") it goes
+    where the item before it goes."""
+    clause = MoveClause(verb, [])
+    items, starts, conjoined = [first], [m.parser.i], [False]
+    for joined, then, item, start in more:
+        if then:
+            clause.order = OrderWord.IN_THAT_ORDER
+        items.append(item)
+        starts.append(start)
+        conjoined.append(joined)
+    if each is not None:
+        for it in items:
+            if it.dest is None:
+                it.dest = each
+    PhraseParser.distribute(items)
+    while len(items) > 1 and items[-1].dest is None and all(it.dest for it in items[:-1]):
+        last = items[-1]
+        bare = last.cubes.ref is not None and last.cubes.ref.kind == RefKind.COLOR
+        if last.rank is None and conjoined[-1] and not bare:
+            last.dest = items[-2].dest
+            break
+        items.pop()
+        conjoined.pop()
+        m.parser.i = starts.pop()
+    clause.items = items
+    return clause
+
+
+def trail_exception(
+    m: Match, got: tuple[tuple[Color, ...], Place | None]
+) -> tuple[str, tuple[tuple[Color, ...], Place | None]]:
+    """ "except the blue ones", "apart from the ones in the right zone"."""
+    return "except", got
+
+
+def take_trail_part(clause: MoveClause, part: Any) -> bool:
+    """Apply a part of a move clause's trail (move_trail_part); False when it does not fit
+    the clause (the clause then ends before it)."""
+    if part == "bottom_up":
+        if not onto_one_plate(clause):
+            return False
+        clause.order = clause.order or OrderWord.IN_THAT_ORDER
+        return True
+    if part == "restated":
+        return True
+    if part == "too":
+        return any(it.dest is not None and it.dest.kind == PlaceKind.REF for it in clause.items)
+    _, (excluded, elsewhere) = part
+    if len(clause.items) != 1:
+        return False
+    item = clause.items[0]
+    if item.cubes.ref is not None or item.cubes.count is not None:
+        return False
+    cubes = item.cubes
+    if elsewhere is not None:
+        if item.source is not None or cubes.source is not None:
+            return False
+        item.source = elsewhere
+    colors = tuple(c for c in cubes.colors if c not in excluded)
+    if cubes.colors and not colors:
+        return False  # "the red cubes except the red ones": nothing is left
+    item.cubes = cubes.with_(exclude=cubes.exclude + excluded, colors=colors)
+    return True
+
+
+def finish_move(clause: MoveClause) -> MoveClause:
+    """A move clause whose items say nowhere to go picks only (pick, take, unstack ...);
+    "pick" with a destination moves; "put it / them ..." puts down what was picked."""
+    verb, items = clause.verb, clause.items
+    if all(it.dest is None for it in items):
+        if verb in PICK_VERBS or verb in UNSTACK_VERBS:
+            clause.pick_only = True
+    elif verb in PICK_VERBS and verb != "take":
+        clause.verb = "move"
+    if verb in PUT_VERBS and all(it.cubes.ref is not None for it in items):
+        clause.put_only = True
+    return clause
 
 
 ACTIONS: dict[str, Callable[..., Any]] = {
@@ -232,7 +352,6 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         instruction,
         no_separator,
         no_rule_fits,
-        lead,
         clause_leads,
         clause,
         clause_list,
@@ -240,10 +359,17 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         recap_sort,
         recap_core,
         undo,
-        verb_as,
+        constant,
+        place_first,
+        next_item,
+        each_dest,
+        move_items,
+        trail_exception,
     )
 }
 """The actions by the name the grammar uses."""
 
-PHRASES: dict[str, Callable[..., Any]] = {fn.__name__: fn for fn in (end, verb_form_fits, gerund)}
-"""Tests of a token's form, called as ``$name``."""
+PHRASES: dict[str, Callable[..., Any]] = {
+    fn.__name__: fn for fn in (end, verb_form_fits, gerund, places_first)
+}
+"""Tests of a token's form, and the places before a move's object, called as ``$name``."""

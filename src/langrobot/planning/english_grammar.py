@@ -70,6 +70,7 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "marked_colors": PhraseParser.marked_colors,
     "places": _places,
     "exception": PhraseParser.exception,
+    "transfer": PhraseParser.transfer,
     **CLAUSE_PHRASES,
     **FRAME_PHRASES,
     **{name: _rule(name) for name in PYTHON_CLAUSES},

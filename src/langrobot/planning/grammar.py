@@ -12,7 +12,7 @@ word where it got stuck.
 
 from __future__ import annotations
 
-from langrobot.planning.clause_actions import onto_one_plate
+from langrobot.planning.clause_actions import finish_move, take_trail_part
 from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frames import (
     Clause,
@@ -27,7 +27,6 @@ from langrobot.planning.frames import (
 )
 from langrobot.planning.grammar_build import BuildRules
 from langrobot.planning.grammar_phrases import (
-    PICK_VERBS,
     PUT_VERBS,
     UNSTACK_VERBS,
     GrammarError,
@@ -71,78 +70,13 @@ class _Parser(BuildRules):
 
     # --- move frame -------------------------------------------------------------------
 
-    def move_verb(self) -> str | None:
-        return english_grammar().run("move_verb", self)
-
     def move_clause(self) -> MoveClause | None:
-        verb = self.move_verb()
-        if verb is None:
+        """The move frame (``move_items`` of clauses.grammar), then its trail."""
+        clause = english_grammar().run("move_items", self)
+        if clause is None:
             return None
-        clause = MoveClause(verb, [])
-        first = self.transfer(verb) or self.attempt(lambda: self.place_first(verb))
-        if first is None:
-            return None
-        items = [first]
-        starts = [self.i]
-        conjoined = [False]
-        while True:
-            start = self.i
-            then = False
-            seen = False
-            joined = False
-            while True:
-                if self.take(",", "and"):
-                    seen = True
-                    joined = joined or self.t[self.i - 1].text == "and"
-                elif self.take("then") or self.seq("after", "that"):
-                    seen = then = True
-                else:
-                    break
-            if not seen:
-                break
-            if self.at("each") and self.at("to", "onto", "on", "in", "into", k=1):
-                self.i += 1
-                shared = Transfer(Cubes("each"))
-                self.prepositions(shared)
-                if shared.dest is None:
-                    self.i = start
-                    break
-                for it in items:
-                    if it.dest is None:
-                        it.dest = shared.dest
-                break
-            nxt = self.attempt(lambda: self.transfer(verb))
-            if nxt is None:
-                self.i = start
-                break
-            if then:
-                clause.order = OrderWord.IN_THAT_ORDER
-            items.append(nxt)
-            starts.append(start)
-            conjoined.append(joined or then)
-        self.distribute(items)
-        # ", blue first" after items that all say where they go is not another item;
-        # "... to the green plane and then the one from the right" goes there too
-        while len(items) > 1 and items[-1].dest is None and all(it.dest for it in items[:-1]):
-            last = items[-1]
-            bare = last.cubes.ref is not None and last.cubes.ref.kind == RefKind.COLOR
-            if last.rank is None and conjoined[-1] and not bare:
-                last.dest = items[-2].dest
-                break
-            items.pop()
-            conjoined.pop()
-            self.i = starts.pop()
-        clause.items = items
-        clause.items = items
         self.move_trail(clause)
-        if all(it.dest is None for it in items):
-            if verb in PICK_VERBS or verb in UNSTACK_VERBS:
-                clause.pick_only = True
-        elif verb in PICK_VERBS and verb != "take":
-            clause.verb = "move"
-        if verb in PUT_VERBS and all(it.cubes.ref is not None for it in items):
-            clause.put_only = True
-        return clause
+        return finish_move(clause)
 
     def wish_clause(self) -> MoveClause | None:
         """ "I would like the green cubes on the storage area": a wish for cubes at a place is
@@ -156,75 +90,25 @@ class _Parser(BuildRules):
         self.move_trail(clause)
         return clause
 
-    def place_first(self, verb: str) -> Transfer | None:
-        """ "Put on the red plane the green cube from the right zone": the place before the object."""
-        lead = Transfer(Cubes(""))
-        self.prepositions(lead)
-        if lead.dest is None and lead.source is None:
-            return None
-        item = self.transfer(verb)
-        if item is None:
-            return None
-        item.dest = item.dest or lead.dest
-        item.source = item.source or lead.source
-        return item
-
     def move_trail(self, clause: MoveClause) -> None:
+        """What follows a move clause's items: order words ("in that order"; then, if no
+        item says where it goes, their destination: "unstack it in order blue, green,
+        red to random spots"), and the parts of ``move_trail_part`` that fit the clause."""
         while True:
             start = self.i
             self.opt(",")
             if self.order_words(clause):
-                # "unstack it in order blue, green, red to random spots"
                 if clause.items and all(it.dest is None for it in clause.items):
                     late = Transfer(Cubes(""))
                     self.prepositions(late)
                     for it in clause.items:
                         it.dest = late.dest
                 continue
-            if self.seq("from", "the", "bottom", "up") or self.seq("bottom", "first"):
-                # "stack a blue, a green and a red cube on the red plate from the bottom up",
-                # "... in the order blue, green, red, bottom first": onto one plate, the first
-                # placed is the bottom
-                if not onto_one_plate(clause):
-                    self.i = start
-                    return
-                clause.order = clause.order or OrderWord.IN_THAT_ORDER
-                continue
-            if self.opt("first", "afterward", "afterwards", "immediately", "instead"):
-                continue
-            if self.at("too") and any(
-                it.dest is not None and it.dest.kind == PlaceKind.REF for it in clause.items
-            ):
-                self.i += 1  # "... move the one from the right zone onto it too"
-                continue
-            if len(clause.items) == 1 and (
-                self.at("except", "excluding")
-                or self.at("apart")
-                and self.at("from", k=1)
-                or self.at("but")
-                and self.at("not", k=1)
-            ):
-                # "move all cubes to storage except the blue ones"
-                got = self.exception()
-                item = clause.items[0]
-                if got is None or item.cubes.ref is not None or item.cubes.count is not None:
-                    self.i = start
-                    return
-                excluded, elsewhere = got
-                cubes = item.cubes
-                if elsewhere is not None:
-                    if item.source is not None or cubes.source is not None:
-                        self.i = start
-                        return
-                    item.source = elsewhere
-                colors = tuple(c for c in cubes.colors if c not in excluded)
-                if cubes.colors and not colors:
-                    self.i = start  # "the red cubes except the red ones": nothing is left
-                    return
-                item.cubes = cubes.with_(exclude=cubes.exclude + excluded, colors=colors)
-                continue
             self.i = start
-            return
+            part = english_grammar().run("move_trail_part", self)
+            if part is None or not take_trail_part(clause, part):
+                self.i = start
+                return
 
     def buffer_clause(self) -> MoveClause | None:
         """ "use storage area as (a) temporary buffer for one blue cube and one green cube"."""
