@@ -340,6 +340,8 @@ class PhraseParser:
                     return None
                 excluded, elsewhere = got
                 return Cubes(self.text_from(start), exclude=excluded, source=elsewhere)
+            if self.opt("else"):
+                return Cubes("everything else", remaining=True)  # what "the rest" means
             return Cubes("everything")
         if self.at("all") and self.at("but", k=1) and not self.at("not", k=2):
             # "sort all but the blue cubes"
@@ -436,7 +438,7 @@ class PhraseParser:
                 self.i += 1
                 top = has_adj = True
                 continue
-            if tok.text == "rest" and definite:
+            if tok.text in ("rest", "others") and definite and not colors:
                 # "the rest (of the cubes)"
                 self.i += 1
                 self.seq("of", "the")
