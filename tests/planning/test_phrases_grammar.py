@@ -135,3 +135,68 @@ def test_order_words_set_the_order(words: str, order: str, colors: tuple) -> Non
     assert clause.order is not None and clause.order.value == order
     assert tuple(clause.order_colors or ()) == colors
     assert not parser("in the order from left").order_words(None)
+
+
+def _item(count: int | None = None):
+    from langrobot.planning.frames import Cubes, Transfer
+
+    return Transfer(Cubes("x", count=count))
+
+
+@pytest.mark.parametrize(
+    ("words", "count", "source", "dest", "left"),
+    [
+        ("from the right zone to the red plane", None, "right zone", "red plane", 0),
+        ("back", 1, None, "origin", 0),
+        ("back where it came from", 1, None, "origin", 0),
+        ("on top", 1, None, "last", 0),
+        ("down", 1, None, None, 0),
+        ("from the right zone from the left zone", 1, "right zone", None, 4),  # a second source
+        ("to the red plane to the blue plane", 1, None, "red plane", 4),  # a second destination
+        ("to the moon", 1, None, None, 3),  # no place after "to": nothing is added
+        ("on top of each other on the blue plate", 2, None, "blue plane", 0),
+        ("on top of each other on the blue plate", 1, None, "each", 5),
+        ("out of", 1, None, None, 2),
+    ],
+)
+def test_prepositions(words: str, count, source, dest, left) -> None:
+    p = parser(words)
+    item = _item(count)
+    p.prepositions(item)
+    assert (item.source.describe() if item.source else None) == source
+    assert (item.dest.describe() if item.dest else None) == dest
+    assert len(p.t) - p.i == left
+
+
+def test_a_rank_and_the_colour_landed_on() -> None:
+    p = parser("to the red plane , on top of the green one second")
+    item = _item(1)
+    p.prepositions(item)
+    assert (item.dest, item.over, item.rank) == (
+        Place(PlaceKind.PLATE, plate=Plate.RED),
+        Color.GREEN,
+        2,
+    )
+    p = parser("first red cube")
+    item = _item(1)
+    p.prepositions(item)
+    assert p.i == 0 and item.rank is None
+
+
+def test_parentheses() -> None:
+    from langrobot.planning.grammar_phrases import GrammarError
+
+    p = parser("( one from center and one from right )")
+    item = p.parenthetical(_item(2), "move")
+    assert item is not None and item.cubes.split == (
+        (1, Place(PlaceKind.ZONE, zone=Zone.CENTER)),
+        (1, Place(PlaceKind.ZONE, zone=Zone.RIGHT)),
+    )
+    assert parser("( both from center )").parenthetical(_item(2), "move").source == Place(
+        PlaceKind.ZONE, zone=Zone.CENTER
+    )
+    p = parser("( both red )")
+    assert p.parenthetical(_item(2), "move") is not None and p.i == 0
+    assert parser("( one from center from right )").parenthetical(_item(1), "move") is None
+    with pytest.raises(GrammarError, match="splits"):
+        parser("( one from center )").parenthetical(_item(2), "move")

@@ -21,6 +21,7 @@ from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_
 from langrobot.planning.grammar_phrases import PhraseParser
 from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
 from langrobot.planning.phrase_actions import ACTIONS as PHRASE_ACTIONS
+from langrobot.planning.phrase_actions import PHRASES as PHRASE_TESTS
 
 __all__ = ["FILES", "PHRASES", "english_grammar"]
 
@@ -73,6 +74,7 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "transfer": PhraseParser.transfer,
     **CLAUSE_PHRASES,
     **FRAME_PHRASES,
+    **PHRASE_TESTS,
     **{name: _rule(name) for name in PYTHON_CLAUSES},
 }
 """The phrase rules written in Python that the grammar files call as ``$name``."""

@@ -599,78 +599,14 @@ class PhraseParser:
         return item
 
     def prepositions(self, item: Transfer) -> None:
-        while True:
-            start = self.i
-            if self.order_words(None):
-                self.i = start
-                return
-            if self.take("from", "off") or self.seq("out", "of"):
-                where = self.place("src")
-                if where is None or item.source is not None:
-                    self.i = start
-                    return
-                item.source = where
-                continue
-            back = False
-            while self.at("back", "out", "down", "over", "away"):
-                back = back or self.at("back")
-                self.i += 1
-            if (
-                item.dest is None
-                and item.cubes.count != 1
-                and self.seq("on", "top", "of", "each", "other", "on|onto")
-            ):
-                # "put the two blue cubes on top of each other on the blue plate": what
-                # putting several cubes on one plate does anyway
-                where = self.place("dst")
-                if where is None or where.kind != PlaceKind.PLATE:
-                    self.i = start
-                    return
-                item.dest = where
-                continue
-            if self.at("on") and self.at("top", k=1) and not self.at("of", k=2):
-                if item.dest is not None:
-                    self.i = start
-                    return
-                self.i += 2
-                item.dest = Place(PlaceKind.LAST)
-                continue
-            if (
-                self.seq("on", "top", "of")
-                or self.seq("on", "to")
-                or self.take("to", "onto", "into", "on", "in", "at")
-            ):
-                where = self.place("dst")
-                if where is None or item.dest is not None:
-                    self.i = start
-                    return
-                item.dest = where
-                self.appositive(item)
-                continue
-            if back:
-                if item.dest is None:
-                    item.dest = Place(PlaceKind.ORIGIN)
-                    # "put it back where it was / where it came from"
-                    self.attempt(lambda: self.place("dst") if self.at("where") else None)
-                continue
-            tok = self.peek()
-            if (
-                tok is not None
-                and tok.kind == Kind.ORDINAL
-                and tok.text != "first"
-                or self.at("first", "last")
-            ):
-                nxt = self.peek(1)
-                if (
-                    nxt is not None
-                    and nxt.kind in (Kind.NOUN, Kind.COLOR, Kind.VERB)
-                    and not (tok and tok.text == "first" and nxt.kind == Kind.VERB)
-                ):
-                    return
-                self.i += 1
-                item.rank = {"first": 1, "second": 2, "third": 3, "last": 99}.get(tok.text, 1)  # type: ignore[union-attr]
-                continue
-            return
+        """The prepositional phrases after a cube phrase ("from the right zone to the red
+        plane"), added to ``item``; they stop before one that contradicts it."""
+        from langrobot.planning.phrase_actions import apply_prepositions
+
+        additions = _grammar().run("prepositions", self)
+        stop = apply_prepositions(item, additions)
+        if stop is not None:
+            self.i = stop
 
     def appositive(self, item: Transfer) -> None:
         """ ", on top of the green one" after a plate: the colour the cube will land on."""
@@ -681,38 +617,22 @@ class PhraseParser:
     def parenthetical(self, item: Transfer, verb: str) -> Transfer | None:
         """ "(both from center)" or "(one from center and one from right)"."""
         start = self.i
-        self.take("(")
-        if self.opt("both", "all", "each"):
-            if not self.take("from"):
-                self.i = start
-                return item
-            where = self.place("src")
-            if where is None or not self.take(")"):
-                return None
-            item.source = where
-            return item
-        subs: list[Transfer] = []
-        while True:
-            n = self.number()
-            if n is None:
-                return None
-            self.noun("cube")
-            sub = Transfer(Cubes(f"{n}", count=n))
-            self.prepositions(sub)
-            subs.append(sub)
-            if self.take(")"):
-                break
-            if not self.take(",", "and"):
-                return None
-            self.opt("and")
-        total = sum(s.cubes.count or 0 for s in subs)
-        if item.cubes.count is not None and total != item.cubes.count:
-            raise GrammarError(
-                f"the parenthesis splits {item.cubes.text!r} into {total} cubes, "
-                f"but the phrase names {item.cubes.count}",
-                self.t[start],
-            )
-        item.cubes = item.cubes.with_(split=tuple((s.cubes.count, s.source) for s in subs))  # type: ignore[call-arg]
+        got = _grammar().run("parenthetical", self)
+        if got is None:
+            return None
+        what, value = got
+        if what == "source":
+            item.source = value
+        elif what == "split":
+            total = sum(s.cubes.count or 0 for s in value)
+            if item.cubes.count is not None and total != item.cubes.count:
+                raise GrammarError(
+                    f"the parenthesis splits {item.cubes.text!r} into {total} cubes, "
+                    f"but the phrase names {item.cubes.count}",
+                    self.t[start],
+                )
+            split = tuple((s.cubes.count, s.source) for s in value)
+            item.cubes = item.cubes.with_(split=split)  # type: ignore[call-arg]
         return item
 
     def order_words(self, clause: MoveClause | None) -> bool:

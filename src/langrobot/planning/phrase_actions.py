@@ -11,12 +11,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from langrobot.planning.frames import Cubes, Place, PlaceKind, Ref, RefKind
+from langrobot.planning.frames import Cubes, Place, PlaceKind, Ref, RefKind, Transfer
 from langrobot.planning.grammar_file import Match
-from langrobot.planning.lexicon import NOUNS
+from langrobot.planning.grammar_phrases import PhraseParser
+from langrobot.planning.lexicon import NOUNS, Kind
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 
-__all__ = ["ACTIONS"]
+__all__ = ["ACTIONS", "PHRASES", "apply_prepositions"]
 
 
 # --- places ------------------------------------------------------------------------------
@@ -236,6 +237,123 @@ def post_in(m: Match, where: Place, goes_on: bool | None) -> Place | None:
 # --- transfer items ----------------------------------------------------------------------
 
 
+Addition = tuple[str, int, Any]
+"""What one prepositional phrase adds to a transfer item: (what, where it starts, value)."""
+
+
+def listed_prepositions(m: Match, items: list[Addition]) -> list[Addition]:
+    """The additions of the prepositional phrases, in the order written."""
+    return items
+
+
+def prep_source(m: Match, where: Place) -> Addition:
+    """ "from the right zone", "off the storage stack", "out of storage": the source."""
+    return ("source", m.start, where)
+
+
+def prep_each_other(m: Match, each_at: int, where: Place | None) -> Addition:
+    """ "on top of each other on the blue plate": the plate (for several cubes)."""
+    return ("each_other", m.start, (each_at, where))
+
+
+def prep_on_top(m: Match) -> Addition:
+    """ "on top": on the stack the latest clause built or placed onto."""
+    return ("dest", m.start, (Place(PlaceKind.LAST), None))
+
+
+def prep_dest(m: Match, dest: tuple[Place, Color | None] | None) -> Addition:
+    """ "to the red plane", "onto the blue cube": the destination (None: no place follows
+    the preposition, which ends the phrases)."""
+    return ("dest", m.start, dest)
+
+
+def dest_appositive(
+    m: Match, where: Place, over: Color | bool | None
+) -> tuple[Place, Color | None]:
+    """A destination and the colour of the cube it lands on (", on top of the green one")."""
+    return where, over if isinstance(over, Color) else None
+
+
+def prep_back(m: Match, where_at: int | None) -> Addition:
+    """ "back (where it was)": back where the cubes came from (``where_at``: where the
+    words "where it was" start)."""
+    return ("back", m.start, where_at)
+
+
+def back_where(m: Match, where_at: int, where: Place) -> int:
+    """ "(back) where it came from": it restates "back"; the value is where it starts."""
+    return where_at
+
+
+def here(m: Match) -> int:
+    """The position of the next word."""
+    return m.start
+
+
+def prep_rank(m: Match, word: str) -> Addition:
+    """ "first", "second", "last": the item's rank in the clause's order."""
+    return ("rank", m.start, {"first": 1, "second": 2, "third": 3, "last": 99}.get(word, 1))
+
+
+def apply_prepositions(item: Transfer, additions: list[Addition]) -> int | None:
+    """Add the prepositional phrases to ``item``, in order. Returns where the phrases stop
+    when one contradicts the item (a second source or destination) or names no place:
+    the parser goes back there; None when all apply."""
+    for what, start, value in additions:
+        if what == "source":
+            if item.source is not None:
+                return start
+            item.source = value
+        elif what == "dest":
+            if value is None or item.dest is not None:
+                return start
+            item.dest, over = value
+            if over is not None:
+                item.over = over
+        elif what == "each_other":
+            each_at, where = value
+            if item.dest is not None:
+                return start
+            if item.cubes.count == 1:
+                # one cube: "on top of each": the phrases end before "other"
+                item.dest = Place(PlaceKind.EACH)
+                return each_at + 1
+            if where is None or where.kind != PlaceKind.PLATE:
+                return start
+            item.dest = where
+        elif what == "back":
+            if item.dest is None:
+                item.dest = Place(PlaceKind.ORIGIN)
+            elif value is not None:
+                return value  # "where it was" restates a destination already given
+        elif what == "rank":
+            item.rank = value
+    return None
+
+
+def paren_source(m: Match, where: Place) -> tuple[str, Place]:
+    """ "(both from center)": where all the cubes come from."""
+    return ("source", where)
+
+
+def paren_unchanged(m: Match) -> tuple[str, None]:
+    """ "(both ..." without "from": the phrase is left as it is."""
+    return ("unchanged", None)
+
+
+def paren_part(m: Match, count: int, additions: list[Addition]) -> Transfer | None:
+    """ "one from center": so many cubes and where they come from."""
+    sub = Transfer(Cubes(f"{count}", count=count))
+    if apply_prepositions(sub, additions) is not None:
+        return None
+    return sub
+
+
+def paren_split(m: Match, first: Transfer, more: list[Transfer]) -> tuple[str, list[Transfer]]:
+    """ "(one from center and one from right)": the phrase split by source."""
+    return ("split", [first, *more])
+
+
 def appositive_restates(m: Match) -> bool:
     """ ", one on top of the other": what putting several cubes on one plate does anyway."""
     return True
@@ -304,6 +422,20 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         post_top_of,
         post_in,
         appositive_restates,
+        listed_prepositions,
+        prep_source,
+        prep_each_other,
+        prep_on_top,
+        prep_dest,
+        dest_appositive,
+        prep_back,
+        back_where,
+        here,
+        prep_rank,
+        paren_source,
+        paren_unchanged,
+        paren_part,
+        paren_split,
         order_that,
         order_any,
         order_written,
@@ -312,3 +444,19 @@ ACTIONS: dict[str, Callable[..., Any]] = {
     )
 }
 """The actions by the name the grammar uses."""
+
+
+def noun_word(p: PhraseParser) -> bool | None:
+    """The next word is a noun of the cell (the class of the word, not a lemma)."""
+    tok = p.peek()
+    return True if tok is not None and tok.kind == Kind.NOUN else None
+
+
+def verb_word(p: PhraseParser) -> bool | None:
+    """The next word is a verb the grammar has a frame for."""
+    tok = p.peek()
+    return True if tok is not None and tok.kind == Kind.VERB else None
+
+
+PHRASES: dict[str, Callable[..., Any]] = {"noun_word": noun_word, "verb_word": verb_word}
+"""Tests of the next word's class that the file calls as ``$name`` (they consume nothing)."""
