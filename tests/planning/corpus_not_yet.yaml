@@ -24,7 +24,6 @@ C190: 'refused: could not understand the instruction from ''on top of that red c
 C193: 'refused: could not understand the instruction from ''to the red plate .'' on (no rule of the offline grammar accounts for these words)'
 C207: 'refused: could not understand the instruction from ''moved on the green plate .'' on (no rule of the offline grammar accounts for these words)'
 C219: 'refused: could not understand the instruction from ''make two stacks of 3 :'' on (no rule of the offline grammar accounts for these words; it got as far as ''gree'
-C226: 'refused: could not understand the instruction from ''leave the cubes in the left'' on (no rule of the offline grammar accounts for these words; it got as far as '
 C227: 'refused: could not understand the instruction from ''leave the one in the right'' on (no rule of the offline grammar accounts for these words; it got as far as '''
 C245: 'refused: ''red plane and green plane and blue plane'' is not a place a cube can be put'
 C249: 'refused: ''the green one'' is ambiguous: the scene has 2 such cubes; say which one (by zone or stack) or say ''one'''

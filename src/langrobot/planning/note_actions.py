@@ -74,8 +74,16 @@ def keep_place(m: Match, where: Place) -> NoteClause | None:
 
 
 def keep_cubes(m: Match, cubes: Cubes) -> NoteClause | None:
-    """ "(leave) the blue cubes (alone)": cubes named by colour must not move."""
-    if not (cubes.colors or cubes.exclude) or cubes.ref is not None:
+    """ "(leave) the blue cubes (alone)": cubes named by colour must not move; "(leave) the
+    cubes in the left zone (where they are)": every cube of a zone or plate, which keeps
+    that place as it is."""
+    if cubes.ref is not None:
+        return None
+    if not (cubes.colors or cubes.exclude):
+        where = cubes.source
+        every = cubes.count is None and not cubes.anaphoric and not cubes.top
+        if every and where is not None and where.kind in (PlaceKind.PLATE, PlaceKind.ZONE):
+            return NoteClause(NoteKind.KEEP, place=where)
         return None
     return NoteClause(NoteKind.KEEP, cubes=cubes)
 
