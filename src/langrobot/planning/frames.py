@@ -45,6 +45,8 @@ class PlaceKind(StrEnum):
     """"except the ones in the right zone": anywhere but ``zone`` or ``plate`` (as a source)."""
     UNDER = "under"
     """"the blue cube that was under it": where the latest clause took its cube from (source)."""
+    BESIDE = "beside"
+    """"the green cube that was next to it": the zone the latest clause took its cube from."""
 
 
 @dataclass(frozen=True)

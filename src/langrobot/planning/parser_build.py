@@ -552,7 +552,7 @@ class ProgramBuilder(ConstraintRules):
             if (
                 it.source is not None
                 and inner is not None
-                and inner.kind not in (PlaceKind.EACH, PlaceKind.UNDER)
+                and inner.kind not in (PlaceKind.EACH, PlaceKind.UNDER, PlaceKind.BESIDE)
                 and inner != it.source
             ):
                 # "one bottom cube from the red stack": two places to take one cube from
@@ -639,7 +639,7 @@ class ProgramBuilder(ConstraintRules):
             if (
                 it.source is None
                 and cube_src
-                and cube_src.kind in (PlaceKind.EACH, PlaceKind.UNDER)
+                and cube_src.kind in (PlaceKind.EACH, PlaceKind.UNDER, PlaceKind.BESIDE)
             ):
                 it = replace(it, source=cube_src, cubes=it.cubes.with_(source=None))
             if it.cubes.split:
@@ -901,6 +901,12 @@ class ProgramBuilder(ConstraintRules):
                     return source_of(b.source)
                 break
             raise refuse("'under it' only makes sense after taking a cube off a plate's stack")
+        if place.kind == PlaceKind.BESIDE:
+            for b in reversed(self.bindings):
+                if b.source is not None and b.source.kind == PlaceKind.ZONE:
+                    return source_of(b.source)
+                break
+            raise refuse("'next to it' only makes sense after taking a cube from a zone")
         return source_of(place)
 
     def check_over(self, it: Transfer) -> None:

@@ -206,6 +206,12 @@ def place_under(m: Match) -> Place:
     return Place(PlaceKind.UNDER)
 
 
+def place_beside(m: Match) -> Place:
+    """ "(the green cube that was) next to it / beside it": in the zone the latest clause
+    took its cube from."""
+    return Place(PlaceKind.BESIDE)
+
+
 def post_relative(m: Match, where: Place) -> Place | None:
     """ "that is on a plate", "that are in the left zone": a zone, the surface or plates."""
     kinds = (PlaceKind.ZONE, PlaceKind.SURFACE, PlaceKind.PLATE, PlaceKind.STACKS)
@@ -417,6 +423,7 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         exception_colors,
         exception_place,
         place_under,
+        place_beside,
         post_relative,
         post_of,
         post_top_of,

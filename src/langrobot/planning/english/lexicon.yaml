@@ -194,7 +194,7 @@ not_verbs: [
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops, whatever, if, me, mind, i, like, gripper, above,
+  whole, entire, upside, tops, whatever, if, me, mind, i, like, gripper, above, sitting, standing, beside,
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
