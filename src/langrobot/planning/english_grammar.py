@@ -12,6 +12,7 @@ from collections.abc import Callable, Mapping
 from functools import cache
 from typing import Any
 
+from langrobot.planning.build_actions import ACTIONS as BUILD_ACTIONS
 from langrobot.planning.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.frame_actions import ACTIONS as FRAME_ACTIONS
@@ -25,7 +26,13 @@ from langrobot.planning.phrase_actions import PHRASES as PHRASE_TESTS
 
 __all__ = ["FILES", "PHRASES", "english_grammar"]
 
-FILES: tuple[str, ...] = ("notes.grammar", "clauses.grammar", "frames.grammar", "phrases.grammar")
+FILES: tuple[str, ...] = (
+    "notes.grammar",
+    "clauses.grammar",
+    "frames.grammar",
+    "phrases.grammar",
+    "build.grammar",
+)
 """The grammar files, in the order they are read."""
 
 ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
@@ -33,6 +40,7 @@ ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
     CLAUSE_ACTIONS,
     FRAME_ACTIONS,
     PHRASE_ACTIONS,
+    BUILD_ACTIONS,
 )
 """The action tables of the files."""
 
@@ -55,8 +63,6 @@ def _rule(name: str) -> Callable[[PhraseParser], Any]:
 
 
 PYTHON_CLAUSES = (
-    "on_top_clause",
-    "build_clause",
     "clear_clause",
     "buffer_clause",
     "wish_clause",

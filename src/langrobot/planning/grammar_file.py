@@ -67,6 +67,7 @@ from lark import Lark, Token, Transformer, v_args
 from langrobot.errors import PlanningError
 from langrobot.planning.grammar_phrases import Fork, PhraseParser
 from langrobot.planning.lexicon import Kind
+from langrobot.planning.lexicon import Token as LexToken
 
 __all__ = ["GrammarFile", "GrammarFileError", "Match", "load_grammar"]
 
@@ -131,6 +132,11 @@ class Match:
     def text(self) -> str:
         """The words matched, as one string."""
         return self.parser.text_from(self.start)
+
+    @property
+    def tokens(self) -> list[LexToken]:
+        """The tokens matched."""
+        return self.parser.t[self.start : self.parser.i]
 
 
 # --- the file's syntax tree --------------------------------------------------------------
