@@ -16,7 +16,6 @@ C147: 'refused: could not understand the instruction from ''clear every zone : p
 C165: 'refused: the word ''layout'' is not in the planner''s vocabulary'
 C166: 'refused: the word ''way'' is not in the planner''s vocabulary; did you mean ''away'' or ''was''?'
 C167: 'refused: the word ''original'' is not in the planner''s vocabulary'
-C184: 'refused: step 2 (move to blue plane): needs 1 blue cube from stacks not already there, but 0 match (none); exposed cubes: red at center, green at center, green'
 C190: 'refused: could not understand the instruction from ''on top of that red cube'' on (no rule of the offline grammar accounts for these words)'
 C193: 'refused: could not understand the instruction from ''to the red plate .'' on (no rule of the offline grammar accounts for these words)'
 C207: 'refused: could not understand the instruction from ''moved on the green plate .'' on (no rule of the offline grammar accounts for these words)'

@@ -565,6 +565,19 @@ class ProgramBuilder(ConstraintRules):
         for k, it in enumerate(items):
             if it.cubes.anaphoric and not it.cubes.colors and prev is not None:
                 items[k] = it = replace(it, cubes=it.cubes.with_(colors=prev.colors))
+            last = self.last_dest
+            if (
+                k == 0
+                and it.cubes.anaphoric
+                and it.cubes.top
+                and it.source is None
+                and it.cubes.source is None
+                and last is not None
+                and last.kind == PlaceKind.PLATE
+            ):
+                # "stack the blue cubes on the storage area, then move the top one ...": the
+                # top one of those cubes, on the plate they were just put on
+                items[k] = it = replace(it, source=last)
             if k > 0 and it.dest is not None and it.dest.kind in (PlaceKind.REF, PlaceKind.LAST):
                 # "..., and the green one from the center on top of it": the item before
                 before = items[k - 1]
