@@ -17,7 +17,7 @@ from langrobot.planning.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.frame_actions import ACTIONS as FRAME_ACTIONS
 from langrobot.planning.frame_actions import PHRASES as FRAME_PHRASES
-from langrobot.planning.frames import Cubes, Transfer
+from langrobot.planning.frames import Cubes, Place, PlaceKind, Transfer
 from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
 from langrobot.planning.grammar_phrases import PhraseParser
 from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
@@ -45,9 +45,11 @@ ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
 """The action tables of the files."""
 
 
-def _places(p: PhraseParser) -> Transfer:
-    """Whatever prepositional phrases follow ("from the right zone to the red plane")."""
-    item = Transfer(Cubes(""))
+def _places(p: PhraseParser, sourced: str | None = None) -> Transfer:
+    """Whatever prepositional phrases follow ("from the right zone to the red plane");
+    ``$places(sourced)``: after an item that already says where its cubes are (a source
+    is not read again)."""
+    item = Transfer(Cubes(""), source=Place(PlaceKind.ORIGIN) if sourced else None)
     p.prepositions(item)
     return item
 

@@ -8,6 +8,7 @@ rule that called it), or None to reject the match.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 from langrobot.planning.frames import (
@@ -23,14 +24,15 @@ from langrobot.planning.frames import (
     OrderWord,
     Place,
     PlaceKind,
+    RefKind,
     SortClause,
     Transfer,
 )
 from langrobot.planning.grammar_file import Match
-from langrobot.planning.grammar_phrases import GrammarError, PhraseParser
+from langrobot.planning.grammar_phrases import _MARKS, GrammarError, PhraseParser
 from langrobot.world.locations import Color, Plate
 
-__all__ = ["ACTIONS", "PHRASES"]
+__all__ = ["ACTIONS", "PHRASES", "Trailing"]
 
 
 # --- places ------------------------------------------------------------------------------
@@ -61,6 +63,163 @@ def unstack_order(m: Match, first: Plate, more: list[Plate]) -> MoveClause:
         for p in (first, *more)
     ]
     return MoveClause("unstack", items, order=OrderWord.IN_THAT_ORDER, pick_only=True)
+
+
+# --- buffer and clear --------------------------------------------------------------------
+
+
+@dataclass
+class Trailing:
+    """A move clause whose trail the move frame reads next (``move_trail``, still Python),
+    then :meth:`finish`."""
+
+    clause: MoveClause
+    fill: Place | None = None
+    """Where the items that still say nowhere to go go, after the trail (a buffer)."""
+
+    def finish(self) -> MoveClause:
+        """The clause, its items without a destination sent to ``fill``."""
+        if self.fill is not None:
+            for it in self.clause.items:
+                if it.dest is None:
+                    it.dest = self.fill
+        return self.clause
+
+
+def stage_items(m: Match, first: Transfer, more: list[Transfer]) -> MoveClause:
+    """Transfers without a verb; a place written once at the end goes to the others."""
+    items = [first, *more]
+    PhraseParser.distribute(items)
+    return MoveClause("stage", items)
+
+
+def buffer(m: Match, where: Place, clause: MoveClause) -> Trailing:
+    """The staged items go to the buffer unless they say otherwise."""
+    return Trailing(clause, fill=where)
+
+
+def take_apart(m: Match) -> str:
+    """ "take apart" clears."""
+    return "clear"
+
+
+def cleared_place(m: Match, where: Place) -> Place | None:
+    """Accepts a plate, several plates or a zone (what can be cleared)."""
+    if where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.ZONE):
+        return None
+    return where
+
+
+def _lists_items(verb: str, where: Place) -> bool:
+    """Whether "clear/empty/unload P" may go on with what happens to P's cubes."""
+    return where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and verb in ("clear", "empty", "unload")
+
+
+def _sourced(cubes: Cubes, where: Place, places: Transfer) -> Transfer:
+    return Transfer(cubes, source=where, dest=places.dest, rank=places.rank, over=places.over)
+
+
+def clear_putting(m: Match, verb: str, where: Place, places: Transfer) -> MoveClause | None:
+    """ "empty the right zone, putting its cubes on the red plate": all of them go there."""
+    if not _lists_items(verb, where) or places.dest is None:
+        return None
+    item = _sourced(Cubes(f"all cubes of {where.describe()}"), where, places)
+    return MoveClause("clear", [item], clears=where)
+
+
+def list_mark(m: Match, word: str | None) -> str:
+    """The rank a marker gives its item ("" when there is none)."""
+    return _MARKS[word] if word is not None else ""
+
+
+def everything_else(m: Match, places: Transfer) -> Transfer:
+    """ "everything else (to storage)": the cubes still there."""
+    return Transfer(
+        Cubes("everything else", remaining=True),
+        source=places.source,
+        dest=places.dest,
+        rank=places.rank,
+        over=places.over,
+    )
+
+
+def clear_item(
+    m: Match, mark: str, item: Transfer, goes: Transfer | str
+) -> tuple[str, Transfer] | None:
+    """An item of a cleared place's list, with its marker; "the blue cube goes to the
+    blue plate" (only where nothing said before where it goes; ``none``: no "goes")."""
+    if isinstance(goes, Transfer):
+        if item.dest is not None:
+            return None
+        item.dest = goes.dest
+        item.source = item.source or goes.source
+        item.rank = goes.rank if goes.rank is not None else item.rank
+        item.over = goes.over or item.over
+    return mark, item
+
+
+def clear_listed(
+    m: Match, verb: str, where: Place, listed: list[tuple[str, Transfer]]
+) -> MoveClause | None:
+    """Each item from the place cleared, in the written order: every item says where it
+    goes, "everything else" comes last, "reds to the red plate" are the place's cubes of
+    that colour, and the markers agree with where their items are written."""
+    if not _lists_items(verb, where):
+        return None
+    items: list[Transfer] = []
+    for _, item in listed:
+        if item.dest is None or (items and items[-1].cubes.text == "everything else"):
+            return None
+        ref = item.cubes.ref
+        if ref is not None and ref.kind == RefKind.COLOR and ref.color is not None:
+            plural = item.cubes.text.endswith("s")
+            item.cubes = Cubes(item.cubes.text, count=None if plural else 1, colors=(ref.color,))
+        elif ref is not None:
+            return None
+        own = item.source or item.cubes.source
+        if own is not None and own != where:
+            return None
+        item.source, item.cubes = where, item.cubes.with_(source=None)
+        items.append(item)
+    if not PhraseParser.marks_fit([mark or None for mark, _ in listed]):
+        return None
+    return MoveClause("move", items, order=OrderWord.IN_THAT_ORDER, clears=where)
+
+
+def clear_by(m: Match, where: Place, inner: Clause | list[Clause]) -> Clause | None:
+    """ "clear P by moving ... from each ...": the inner clause, "each" being P (or each
+    of P's plates)."""
+    plates = where.plates or ((where.plate,) if where.plate else ())
+    if isinstance(inner, SortClause):
+        if inner.cubes.source is not None and inner.cubes.source.kind == PlaceKind.EACH:
+            inner.cubes = inner.cubes.with_(source=where)
+        return inner
+    if not isinstance(inner, MoveClause):
+        return None
+    if where.kind == PlaceKind.ZONE or len(plates) == 1:
+        for it in inner.items:
+            if it.cubes.source is not None and it.cubes.source.kind == PlaceKind.EACH:
+                it.cubes = it.cubes.with_(source=where)
+            if it.source is not None and it.source.kind == PlaceKind.EACH:
+                it.source = where
+    inner.each = plates
+    return inner
+
+
+def clear_all(
+    m: Match, verb: str, where: Place, listed: bool | None, places: Transfer
+) -> Trailing | None:
+    """Every cube of the place, to where the words after it say (a zone's cubes need
+    somewhere to go; a plate's are picked up when nothing says where). Not after
+    "unstack", nor where the place's cubes are listed (": ...", ", putting its cubes
+    ..."): a list that does not fit refuses the clause."""
+    if verb == "unstack" or (listed and _lists_items(verb, where)):
+        return None
+    item = _sourced(Cubes(f"all cubes of {where.describe()}"), where, places)
+    if where.kind == PlaceKind.ZONE and item.dest is None:
+        return None
+    clears = where if where.kind == PlaceKind.ZONE else None
+    return Trailing(MoveClause("clear", [item], pick_only=item.dest is None, clears=clears))
 
 
 # --- composite moves ---------------------------------------------------------------------
@@ -429,6 +588,17 @@ ACTIONS: dict[str, Callable[..., Any]] = {
     for fn in (
         plate_of,
         plate_or_zone,
+        stage_items,
+        buffer,
+        take_apart,
+        cleared_place,
+        clear_putting,
+        list_mark,
+        everything_else,
+        clear_item,
+        clear_listed,
+        clear_by,
+        clear_all,
         unstack_order,
         swap_tops,
         swap_selected,

@@ -12,17 +12,16 @@ word where it got stuck.
 
 from __future__ import annotations
 
+from typing import Any
+
 from langrobot.planning.clause_actions import finish_move, take_trail_part
 from langrobot.planning.english_grammar import english_grammar
+from langrobot.planning.frame_actions import Trailing
 from langrobot.planning.frames import (
     Clause,
     Cubes,
     MoveClause,
-    OrderWord,
     Place,
-    PlaceKind,
-    RefKind,
-    SortClause,
     Transfer,
 )
 from langrobot.planning.grammar_build import BuildRules
@@ -111,160 +110,17 @@ class _Parser(BuildRules):
                 return
 
     def buffer_clause(self) -> MoveClause | None:
-        """ "use storage area as (a) temporary buffer for one blue cube and one green cube"."""
-        if not self.verb("use"):
-            return None
-        where = self.place("dst")
-        if where is None or not self.take("as"):
-            return None
-        self.opt("a", "an", "the")
-        while self.opt("temporary", "intermediate"):
-            pass
-        if not (self.noun("buffer", "storage") or self.seq("staging", "area")):
-            return None
-        if not self.take("for"):
-            return None
-        clause = self.attempt(lambda: self.items_only("stage"))
-        if clause is None:
-            return None
-        for it in clause.items:
-            if it.dest is None:
-                it.dest = where
-        return clause
+        return self.trailed(english_grammar().run("buffer_clause", self))
 
-    def items_only(self, verb: str) -> MoveClause | None:
-        """A list of transfers without a verb (after "for", "by ...ing")."""
-        first = self.transfer(verb)
-        if first is None:
-            return None
-        items = [first]
-        while True:
-            start = self.i
-            if not (self.take(",", "and") or self.take("then")):
-                break
-            while self.take(",", "and", "then"):
-                pass
-            nxt = self.attempt(lambda: self.transfer(verb))
-            if nxt is None:
-                self.i = start
-                break
-            items.append(nxt)
-        self.distribute(items)
-        clause = MoveClause(verb, items)
-        self.move_trail(clause)
-        return clause
+    def clear_clause(self) -> Clause | None:
+        return self.trailed(english_grammar().run("clear_clause", self))
 
-    def clear_clause(self) -> MoveClause | None:
-        """ "clear (only) the blue and red stacks by moving one top cube from each to random surface",
-        "take apart the stack on the storage plate and put its cubes on the table"."""
-        verb = self.verb("clear", "empty", "unload", "unstack")
-        if verb is None and self.verb("take") and self.opt("apart"):
-            verb = "clear"  # "take apart the tower on P": every cube of it leaves
-        if verb is None:
-            return None
-        self.opt("only")
-        where = self.place("src")
-        if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS, PlaceKind.ZONE):
-            return None
-        plates = where.plates or ((where.plate,) if where.plate else ())
-        if where.kind in (PlaceKind.PLATE, PlaceKind.ZONE) and verb in ("clear", "empty", "unload"):
-            if self.take(":"):
-                return self.clear_items(where)
-            save = self.i
-            if self.take(",", "and") and self.verb("put", "place", "move", "send", "bring"):
-                # "empty the right zone, putting the green cube on the green plate and ..."
-                if self.opt("its", "their") and self.take("cubes", "cube"):
-                    item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
-                    self.prepositions(item)
-                    if item.dest is None:
-                        return None
-                    return MoveClause("clear", [item], clears=where)
-                got = self.attempt(lambda: self.clear_items(where))
-                if got is not None:
-                    return got
-            self.i = save
-        if self.take("by"):
-            inner = self.attempt(self.move_clause) or self.attempt(self.sort_clause)
-            if isinstance(inner, SortClause):
-                if inner.cubes.source is not None and inner.cubes.source.kind == PlaceKind.EACH:
-                    inner.cubes = inner.cubes.with_(source=where)
-                return inner
-            if not isinstance(inner, MoveClause):
-                return None
-            if where.kind == PlaceKind.ZONE or len(plates) == 1:
-                for it in inner.items:
-                    if it.cubes.source is not None and it.cubes.source.kind == PlaceKind.EACH:
-                        it.cubes = it.cubes.with_(source=where)
-                    if it.source is not None and it.source.kind == PlaceKind.EACH:
-                        it.source = where
-            inner.each = plates  # type: ignore[assignment]
-            return inner
-        if verb == "unstack":
-            return None
-        item = Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
-        self.prepositions(item)
-        if where.kind == PlaceKind.ZONE and item.dest is None:
-            return None  # a zone's cubes need somewhere to go
-        clears = where if where.kind == PlaceKind.ZONE else None
-        clause = MoveClause("clear", [item], pick_only=item.dest is None, clears=clears)
-        self.move_trail(clause)
-        return clause
-
-    def clear_items(self, where: Place) -> MoveClause | None:
-        """ "clear the right zone: the green cube to the green plate and everything else to
-        storage": each item from the place cleared, "everything else" (last) the cubes still
-        there; in the written order, which markers may restate ("first the blue cube to the
-        blue plate, then ...", "first ..., second ..., third ...")."""
-        items: list[Transfer] = []
-        marks: list[str | None] = []
-        while True:
-            marks.append(self.list_mark())
-            if (
-                self.seq("everything", "else")
-                or self.seq("all", "the", "rest")
-                or self.seq("the", "rest")
-                or self.seq("all", "other", "cubes")
-                or self.seq("the", "other", "cubes")
-                or self.seq("all", "the", "others")
-                or self.seq("the", "others")
-            ):
-                item = Transfer(Cubes("everything else", remaining=True))
-                self.prepositions(item)
-            else:
-                got = self.attempt(lambda: self.transfer("move"))
-                if got is None:
-                    return None
-                item = got
-            if item.dest is None and self.verb("go"):
-                # "the blue cube goes to the blue plate and the rest to the red plate"
-                self.prepositions(item)
-            if item.dest is None or (items and items[-1].cubes.text == "everything else"):
-                return None  # every item says where it goes; "everything else" comes last
-            ref = item.cubes.ref
-            if ref is not None and ref.kind == RefKind.COLOR and ref.color is not None:
-                # "reds to the red plate": the place's cubes of that colour, not a reference
-                plural = item.cubes.text.endswith("s")
-                item.cubes = Cubes(
-                    item.cubes.text, count=None if plural else 1, colors=(ref.color,)
-                )
-            elif ref is not None:
-                return None
-            own = item.source or item.cubes.source
-            if own is not None and own != where:
-                return None
-            item.source, item.cubes = where, item.cubes.with_(source=None)
-            items.append(item)
-            if not self.take(",", "and", ";"):
-                break
-            self.opt("and")
-        if not self.marks_fit(marks):
-            return None
-        return MoveClause("move", items, order=OrderWord.IN_THAT_ORDER, clears=where)
-
-    # --- sort frame -------------------------------------------------------------------
-
-    def sort_clause(self) -> SortClause | list[Clause] | None:
-        return english_grammar().run("sort_clause", self)
+    def trailed(self, got: Any) -> Any:
+        """A clause of frames.grammar, then the move frame's trail where it has one."""
+        if not isinstance(got, Trailing):
+            return got
+        self.move_trail(got.clause)
+        return got.finish()
 
 
 def parse_clauses(tokens: list[Token]) -> list[Clause]:
