@@ -492,6 +492,10 @@ class PhraseParser:
             # "the one in the left zone", "... and one to the blue plane": the cube phrase
             # before supplies the noun and its colour
             anaphoric = True
+        if self.at("on") and self.at("top", k=1) and self.at("to", "onto", "into", k=2):
+            # "move the one on top to the red plate": the top cube (a destination follows)
+            self.i += 2
+            top = has_adj = True
         if self.seq("of", "each|every", "color") or self.seq("per", "color"):
             per_color = True
             count = count or 1
