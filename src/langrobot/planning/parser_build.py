@@ -562,6 +562,7 @@ class ProgramBuilder(ConstraintRules):
                     "stack can be taken"
                 )
         prev = self.last_cubes
+        chained = False  # an item goes on top of the one before: the written order holds
         for k, it in enumerate(items):
             if it.cubes.anaphoric and not it.cubes.colors and prev is not None:
                 items[k] = it = replace(it, cubes=it.cubes.with_(colors=prev.colors))
@@ -581,6 +582,10 @@ class ProgramBuilder(ConstraintRules):
             if k > 0 and it.dest is not None and it.dest.kind in (PlaceKind.REF, PlaceKind.LAST):
                 # "..., and the green one from the center on top of it": the item before
                 before = items[k - 1]
+                chained = True
+                named = it.dest.color
+                if named is not None and before.cubes.colors != (named,):
+                    raise refuse(f"'that {named.value} cube': the cube before is not {named.value}")
                 dest = before.dest
                 one_color = len(before.cubes.colors) == 1
                 if dest is not None and dest.kind != PlaceKind.PLATE and one_color:
@@ -621,7 +626,9 @@ class ProgramBuilder(ConstraintRules):
         if len(steps) == 1:
             self._add(steps[0], binding)
         else:
-            ordered = c.order is not None or any(it.rank is not None for it in c.items[1:])
+            ordered = (
+                c.order is not None or chained or any(it.rank is not None for it in c.items[1:])
+            )
             self._add(GroupStep(tuple(steps), ordered=ordered), binding)
         self.last_sorting = all(to_own_plate(it) for it in items)
         self.last_dest = items[-1].dest
@@ -892,6 +899,11 @@ class ProgramBuilder(ConstraintRules):
         for b in reversed(self.bindings):
             if b.selection is not None:
                 continue
+            if place.color is not None and (b.count != 1 or b.colors != (place.color,)):
+                raise refuse(
+                    f"'that {place.color.value} cube': the clause before did not move one "
+                    f"{place.color.value} cube"
+                )
             if b.built is not None:
                 return target_of(Place(PlaceKind.PLATE, plate=b.built))
             dest = b.dest

@@ -40,6 +40,11 @@ def place_ref(m: Match) -> Place:
     return Place(PlaceKind.REF)
 
 
+def place_ref_cube(m: Match, color: Color) -> Place:
+    """ "that red cube": where the one cube of the latest clause went, which must be red."""
+    return Place(PlaceKind.REF, color=color)
+
+
 def place_origin(m: Match) -> Place:
     """ "where it was", "where they came from": back where the cubes came from."""
     return Place(PlaceKind.ORIGIN)
@@ -423,6 +428,7 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         exception_colors,
         exception_place,
         place_under,
+        place_ref_cube,
         place_beside,
         post_relative,
         post_of,
