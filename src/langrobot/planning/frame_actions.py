@@ -314,8 +314,8 @@ def sort_everything(m: Match) -> SortClause:
 
 # --- sort frame --------------------------------------------------------------------------
 
-Mod = tuple[str, Any]
-"""What a sort says after its object: (kind, value)."""
+Mod = tuple[str, Any, int]
+"""What a sort says after its object: (kind, value, where its words start)."""
 
 
 def sort_cubes(m: Match, cubes: Cubes | None) -> SortClause:
@@ -347,43 +347,44 @@ def cubes_at(m: Match, where: Place) -> Cubes | None:
     return Cubes(f"the cubes at {where.describe()}", source=where)
 
 
-def sort_part(m: Match, cubes: Cubes, where: Place) -> SortClause:
-    """ "(, and) the blue cubes onto the blue plane": another sort, the verb shared."""
-    return SortClause(cubes, dest=where)
+def sort_part(m: Match, cubes: Cubes, where: Place) -> tuple[SortClause, int]:
+    """ "(, and) the blue cubes onto the blue plane": another sort, the verb shared (and
+    where its words start)."""
+    return SortClause(cubes, dest=where), m.start
 
 
 def sort_mod(m: Match, kind: str, value: Any = None) -> Mod | None:
     """One thing a sort says after its object; "in the order" needs two colours or more."""
     if kind == "plate_order" and len(value) < 2:
         return None
-    return (kind, value)
+    return (kind, value, m.start)
 
 
 def rounds(m: Match, count: int, colors: tuple[Color, ...]) -> Mod | None:
     """ "in three rounds: first red, second green, third blue": the plates filled in this
     order, one colour per round named."""
-    return ("plate_order", colors) if len(colors) == count else None
+    return ("plate_order", colors, m.start) if len(colors) == count else None
 
 
-def _apply_mods(clause: SortClause, mods: list[Mod]) -> bool:
-    """Applies the modifiers in the order written; False when one contradicts the cubes
+def _apply_mods(clause: SortClause, mods: list[Mod]) -> int | None:
+    """Applies the modifiers in the order written, up to one that contradicts the cubes
     named before it (a second source, a second exception, an exception of every colour
-    named)."""
-    for kind, value in mods:
+    named): where its words start, or None when every modifier fits."""
+    for kind, value, start in mods:
         cubes = clause.cubes
         if kind == "dest":
             clause.dest = value
         elif kind == "source":
             if cubes.source is not None:
-                return False
+                return start
             clause.cubes = cubes.with_(source=value)
         elif kind == "exception":
             excluded, elsewhere = value
             if cubes.exclude or cubes.source:
-                return False
+                return start
             colors = tuple(c for c in cubes.colors if c not in excluded)
             if cubes.colors and not colors:
-                return False  # "sort the red cubes except the red ones": nothing is left
+                return start  # "sort the red cubes except the red ones": nothing is left
             clause.cubes = cubes.with_(exclude=excluded, colors=colors, source=elsewhere)
         elif kind == "last":
             clause.last = True
@@ -391,52 +392,73 @@ def _apply_mods(clause: SortClause, mods: list[Mod]) -> bool:
             clause.plate_order = value
         elif kind == "plan":
             clause.plan.extend(value)
-    return True
+    return None
 
 
-def late_selection(m: Match, cubes: Cubes, mods: list[Mod]) -> tuple[Cubes, list[Mod]]:
+def late_selection(m: Match, cubes: Cubes, mods: list[Mod]) -> tuple[Cubes, list[Mod], int]:
     """ "(sort by colour) all the cubes in the left zone": the object after the modifiers."""
-    return cubes, mods
+    return cubes, mods, m.start
+
+
+def sort_colon(m: Match, kind: str, value: Any) -> tuple[str, Any, int]:
+    """What follows a sort's colon: the plates in order (``plates``) or its plan (``plan``)."""
+    return kind, value, m.start
+
+
+def _give_back(m: Match, clause: SortClause, start: int) -> SortClause:
+    """The sort ends before the words from ``start`` on: they are given back to the parser
+    (for the next clause, or a refusal that quotes them)."""
+    m.parser.i = start
+    return clause
 
 
 def sort(
     m: Match,
     clause: SortClause,
     mods: list[Mod],
-    late: tuple[Cubes, list[Mod]] | None,
-    gaps: list[SortClause],
-    plates: tuple[Color, ...] | None,
-    plan: list[Clause] | None,
+    late: tuple[Cubes, list[Mod], int] | None,
+    gaps: list[tuple[SortClause, int]],
+    colon: tuple[str, Any, int] | None,
 ) -> SortClause | list[Clause] | None:
     """The sort with its modifiers; an object written after them only where the verb named
     none ("sort by colour all the cubes ..."); more sorts sharing the verb only after a sort
     that says where its cubes go; then (not after such sorts) ": first the red plate, ..."
-    (the plates in order, where no order was given before) or ": <clauses>" (its plan)."""
-    if not _apply_mods(clause, mods):
-        return None
+    (the plates in order, where no order was given before) or ": <clauses>" (its plan).
+    Where the words do not fit, the sort ends before them."""
+    stop = _apply_mods(clause, mods)
+    if stop is not None:
+        return _give_back(m, clause, stop)
     if late is not None:
+        cubes, more_mods, start = late
         if clause.cubes.text != "all cubes" or clause.cubes.colors:
-            return None
-        clause.cubes, more_mods = late
-        if not _apply_mods(clause, more_mods):
-            return None
+            return _give_back(m, clause, start)
+        clause.cubes = cubes
+        stop = _apply_mods(clause, more_mods)
+        if stop is not None:
+            return _give_back(m, clause, stop)
     if gaps:
-        if clause.dest is None or plates is not None or plan is not None:
-            return None
-        return [clause, *gaps]
-    if plates is not None:
-        if clause.plate_order:
-            return None
-        clause.plate_order = plates
-    if plan is not None:
-        clause.plan = plan
+        if clause.dest is None:
+            return _give_back(m, clause, gaps[0][1])
+        if colon is not None:
+            m.parser.i = colon[2]
+        return [clause, *(gap for gap, _ in gaps)]
+    if colon is not None:
+        kind, value, _ = colon
+        if kind == "plates":
+            if clause.plate_order:
+                return None  # an order given twice
+            clause.plate_order = value
+        else:
+            clause.plan = value
     return clause
 
 
 def process(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
-    """ "process right-zone cubes (first)": a sort of these cubes."""
+    """ "process right-zone cubes (first)": a sort of these cubes (up to a modifier that
+    contradicts them)."""
     clause = SortClause(cubes)
-    return clause if _apply_mods(clause, mods) else None
+    stop = _apply_mods(clause, mods)
+    return clause if stop is None else _give_back(m, clause, stop)
 
 
 def elaboration(m: Match, first: list[Clause], more: list[list[Clause]]) -> list[Clause]:
@@ -622,6 +644,7 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         sort_mod,
         rounds,
         late_selection,
+        sort_colon,
         sort,
         process,
         elaboration,
