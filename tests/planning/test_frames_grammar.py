@@ -72,3 +72,18 @@ def test_plates_in_order_and_ranks_that_contradict_it():
 def test_refused(text):
     with pytest.raises(PlanningError):
         parse_clauses_of(text)
+
+
+@pytest.mark.parametrize(
+    "text, quoted",
+    [
+        ("sort the cubes in the left zone except the blue ones", "'except the blue ones'"),
+        ("sort the red cubes in the left zone from the storage area", "'from the storage area'"),
+        ("sort the red cubes by colour the green cubes", "'the green cubes'"),
+        ("sort the green cubes, and the blue cubes onto the blue plane", "'the blue cubes onto"),
+    ],
+)
+def test_a_sort_ends_before_words_that_contradict_it(text, quoted):
+    """The words a sort cannot take are given back: the refusal quotes them."""
+    with pytest.raises(PlanningError, match=f"from {quoted}"):
+        parse_clauses_of(text)
