@@ -16,7 +16,6 @@ C147: 'refused: could not understand the instruction from ''clear every zone : p
 C165: 'refused: the word ''layout'' is not in the planner''s vocabulary'
 C166: 'refused: the word ''way'' is not in the planner''s vocabulary; did you mean ''away'' or ''was''?'
 C167: 'refused: the word ''original'' is not in the planner''s vocabulary'
-C207: 'refused: could not understand the instruction from ''moved on the green plate .'' on (no rule of the offline grammar accounts for these words)'
 C219: 'refused: could not understand the instruction from ''make two stacks of 3 :'' on (no rule of the offline grammar accounts for these words; it got as far as ''gree'
 C227: 'refused: could not understand the instruction from ''leave the one in the right'' on (no rule of the offline grammar accounts for these words; it got as far as '''
 C245: 'refused: ''red plane and green plane and blue plane'' is not a place a cube can be put'

@@ -153,6 +153,20 @@ def _grammar() -> GrammarFile:
     return english_grammar()
 
 
+def _just_moved(tokens: list[Token], k: int, kept: list[Token]) -> bool:
+    """True for the filler "just" in "the cubes (that) you just moved": there it says which
+    cubes (the latest instruction's), so the grammar sees it."""
+    if tokens[k].text != "just" or not kept:
+        return False
+    before = kept[-1]
+    after = next((t for t in tokens[k + 1 :] if t.kind != Kind.FILLER), None)
+    return (
+        (before.noun in ("cube", "one") or before.text in ("that", "which"))
+        and after is not None
+        and after.text in ("moved", "placed", "put", "stacked")
+    )
+
+
 class GrammarError(PlanningError):
     """The grammar cannot account for the instruction; ``token`` is where it got stuck."""
 
@@ -176,7 +190,10 @@ class PhraseParser:
     """Phrase rules over one token list (no state survives the parse)."""
 
     def __init__(self, tokens: list[Token]) -> None:
-        kept = [as_synonym(tok) for tok in tokens if tok.kind != Kind.FILLER]
+        kept: list[Token] = []
+        for k, tok in enumerate(tokens):
+            if tok.kind != Kind.FILLER or _just_moved(tokens, k, kept):
+                kept.append(as_synonym(tok))
         self.t = _without_courtesy(kept)
         self.i = 0
         self.stuck = 0
