@@ -64,7 +64,7 @@ from typing import Any
 
 from lark import Lark, Token, Transformer, v_args
 
-from langrobot.errors import PlanningError
+from langrobot.errors import LangrobotError
 from langrobot.planning.grammar_phrases import Fork, PhraseParser
 from langrobot.planning.lexicon import Kind
 from langrobot.planning.lexicon import Token as LexToken
@@ -115,8 +115,9 @@ Node = Callable[[PhraseParser, dict[str, Any]], Any]
 FAIL (and then leaves the position where it was)."""
 
 
-class GrammarFileError(PlanningError):
-    """A grammar file that cannot be loaded: the message says where and why."""
+class GrammarFileError(LangrobotError):
+    """A grammar file that cannot be loaded: the message says where and why. It is an
+    error of the installation, not of the instruction, so it is not a refusal."""
 
 
 @dataclass(frozen=True)

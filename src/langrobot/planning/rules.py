@@ -16,6 +16,7 @@ from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
 from langrobot.planning.compiler import CompileResult, compile_program
+from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.history import read_history
 from langrobot.planning.parser import Understood, understand
 from langrobot.plans.refusal import refusal_plan
@@ -46,6 +47,7 @@ class RulesPlanner:
         """The scene planned on when :meth:`plan` gets no scene map."""
         self.registry = registry or load_registry()
         """The skill registry plans are checked against."""
+        english_grammar()  # the grammar files are read and checked now, not at the first plan
 
     def plan(
         self,
