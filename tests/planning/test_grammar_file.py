@@ -8,6 +8,7 @@ import textwrap
 
 import pytest
 
+from langrobot.errors import PlanningError
 from langrobot.planning.english_grammar import FILES, english_grammar
 from langrobot.planning.grammar_file import ENGLISH, GrammarFile, GrammarFileError, Match
 from langrobot.planning.grammar_phrases import PhraseParser
@@ -113,6 +114,8 @@ def test_phrase_rules_written_in_python_are_called_by_name():
     ],
 )
 def test_a_broken_file_is_refused_at_load_saying_where_and_why(text, message):
+    # an error of the installation, never mistaken for a refusal of an instruction
+    assert not issubclass(GrammarFileError, PlanningError)
     with pytest.raises(
         GrammarFileError, match=message.replace("(", r"\(").replace(")", r"\)").replace("$", r"\$")
     ):
