@@ -31,12 +31,13 @@ from langrobot.planning.grammar_phrases import (
     UNSTACK_VERBS,
     GrammarError,
     PhraseParser,
+    apply_order,
 )
 from langrobot.planning.lexicon import Kind
 from langrobot.planning.note_actions import listed, value
 from langrobot.world.locations import Color
 
-__all__ = ["ACTIONS", "PHRASES", "finish_move", "onto_one_plate", "take_trail_part"]
+__all__ = ["ACTIONS", "PHRASES", "onto_one_plate", "take_trail"]
 
 
 # --- tests of a token's form (phrases) --------------------------------------------------
@@ -293,26 +294,48 @@ def move_items(
     return clause
 
 
-def trail_exception(
-    m: Match, got: tuple[tuple[Color, ...], Place | None]
-) -> tuple[str, tuple[tuple[Color, ...], Place | None]]:
-    """ "except the blue ones", "apart from the ones in the right zone"."""
-    return "except", got
+def trail_part(m: Match, kind: str, got: Any) -> tuple[str, Any, int]:
+    """A part of a move clause's trail, its value, and where it starts."""
+    return kind, got, m.start
 
 
-def take_trail_part(clause: MoveClause, part: Any) -> bool:
-    """Apply a part of a move clause's trail (move_trail_part); False when it does not fit
-    the clause (the clause then ends before it)."""
-    if part == "bottom_up":
+def trail_word(m: Match, kind: str) -> tuple[str, Any, int]:
+    """A part of a move clause's trail that is a word or two, and where it starts."""
+    return kind, None, m.start
+
+
+def take_trail(p: PhraseParser, clause: MoveClause, parts: list[tuple[str, Any, int]]) -> None:
+    """Apply the parts of a move clause's trail in turn; before the first that does not
+    fit the clause, the clause ends: the parser goes back to where that part starts."""
+    previous = None
+    for kind, got, start in parts:
+        if not _take_trail_part(clause, kind, got, previous):
+            p.i = start
+            return
+        previous = kind
+
+
+def _take_trail_part(clause: MoveClause, kind: str, got: Any, previous: str | None) -> bool:
+    if kind == "order":
+        apply_order(clause, got)
+        return True
+    if kind == "dest":
+        # only right after order words, where no item says where it goes
+        if previous != "order" or not all(it.dest is None for it in clause.items):
+            return False
+        for it in clause.items:
+            it.dest = got.dest
+        return True
+    if kind == "bottom_up":
         if not onto_one_plate(clause):
             return False
         clause.order = clause.order or OrderWord.IN_THAT_ORDER
         return True
-    if part == "restated":
+    if kind == "restated":
         return True
-    if part == "too":
+    if kind == "too":
         return any(it.dest is not None and it.dest.kind == PlaceKind.REF for it in clause.items)
-    _, (excluded, elsewhere) = part
+    excluded, elsewhere = got
     if len(clause.items) != 1:
         return False
     item = clause.items[0]
@@ -328,6 +351,12 @@ def take_trail_part(clause: MoveClause, part: Any) -> bool:
         return False  # "the red cubes except the red ones": nothing is left
     item.cubes = cubes.with_(exclude=cubes.exclude + excluded, colors=colors)
     return True
+
+
+def move_clause(m: Match, clause: MoveClause, trail: list[tuple[str, Any, int]]) -> MoveClause:
+    """The move clause with the parts of its trail that fit it."""
+    take_trail(m.parser, clause, trail)
+    return finish_move(clause)
 
 
 def finish_move(clause: MoveClause) -> MoveClause:
@@ -364,7 +393,9 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         next_item,
         each_dest,
         move_items,
-        trail_exception,
+        trail_part,
+        trail_word,
+        move_clause,
     )
 }
 """The actions by the name the grammar uses."""

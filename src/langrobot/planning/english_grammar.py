@@ -68,7 +68,6 @@ PYTHON_CLAUSES = (
     "clear_clause",
     "buffer_clause",
     "wish_clause",
-    "move_clause",
 )
 """The clause rules still written in Python that ``core`` calls as ``$name``."""
 

@@ -14,15 +14,13 @@ from __future__ import annotations
 
 from typing import Any
 
-from langrobot.planning.clause_actions import finish_move, take_trail_part
+from langrobot.planning.clause_actions import take_trail
 from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frame_actions import Trailing
 from langrobot.planning.frames import (
     Clause,
-    Cubes,
     MoveClause,
     Place,
-    Transfer,
 )
 from langrobot.planning.grammar_build import BuildRules
 from langrobot.planning.grammar_phrases import (
@@ -70,12 +68,7 @@ class _Parser(BuildRules):
     # --- move frame -------------------------------------------------------------------
 
     def move_clause(self) -> MoveClause | None:
-        """The move frame (``move_items`` of clauses.grammar), then its trail."""
-        clause = english_grammar().run("move_items", self)
-        if clause is None:
-            return None
-        self.move_trail(clause)
-        return finish_move(clause)
+        return english_grammar().run("move_clause", self)
 
     def wish_clause(self) -> MoveClause | None:
         """ "I would like the green cubes on the storage area": a wish for cubes at a place is
@@ -90,24 +83,7 @@ class _Parser(BuildRules):
         return clause
 
     def move_trail(self, clause: MoveClause) -> None:
-        """What follows a move clause's items: order words ("in that order"; then, if no
-        item says where it goes, their destination: "unstack it in order blue, green,
-        red to random spots"), and the parts of ``move_trail_part`` that fit the clause."""
-        while True:
-            start = self.i
-            self.opt(",")
-            if self.order_words(clause):
-                if clause.items and all(it.dest is None for it in clause.items):
-                    late = Transfer(Cubes(""))
-                    self.prepositions(late)
-                    for it in clause.items:
-                        it.dest = late.dest
-                continue
-            self.i = start
-            part = english_grammar().run("move_trail_part", self)
-            if part is None or not take_trail_part(clause, part):
-                self.i = start
-                return
+        take_trail(self, clause, english_grammar().run("move_trail", self))
 
     def buffer_clause(self) -> MoveClause | None:
         return self.trailed(english_grammar().run("buffer_clause", self))

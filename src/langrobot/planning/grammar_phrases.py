@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from langrobot.errors import PlanningError
 from langrobot.planning.frames import (
@@ -144,6 +144,23 @@ class Fork:
     """The alternative this parse took."""
     readings: tuple[tuple[int, str], ...]
     """(alternative, description) of every alternative that matched."""
+
+
+def apply_order(clause: MoveClause, got: tuple[Any, ...]) -> None:
+    """Set the order of ``clause`` as the value of the ``order_words`` rule says."""
+    if got[0] == "that":
+        clause.order = OrderWord.IN_THAT_ORDER
+    elif got[0] == "any":
+        if clause.order == OrderWord.IN_THAT_ORDER:
+            raise GrammarError("'in any order' contradicts the order written before it")
+    elif got[0] == "written":
+        if clause.order is None:
+            clause.order = OrderWord.IN_THAT_ORDER
+    elif got[0] == "reverse":
+        clause.order = OrderWord.REVERSE
+    else:
+        clause.order = OrderWord.COLORS
+        clause.order_colors = got[1]
 
 
 def _grammar() -> GrammarFile:
@@ -662,21 +679,8 @@ class PhraseParser:
         got = _grammar().run("order_words", self)
         if got is None:
             return False
-        if clause is None:
-            return True
-        if got[0] == "that":
-            clause.order = OrderWord.IN_THAT_ORDER
-        elif got[0] == "any":
-            if clause.order == OrderWord.IN_THAT_ORDER:
-                raise GrammarError("'in any order' contradicts the order written before it")
-        elif got[0] == "written":
-            if clause.order is None:
-                clause.order = OrderWord.IN_THAT_ORDER
-        elif got[0] == "reverse":
-            clause.order = OrderWord.REVERSE
-        else:
-            clause.order = OrderWord.COLORS
-            clause.order_colors = got[1]
+        if clause is not None:
+            apply_order(clause, got)
         return True
 
     def marked_colors(self, noun: str = "cube") -> tuple[Color, ...] | None:
