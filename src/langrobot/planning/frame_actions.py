@@ -461,6 +461,14 @@ def process(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
     return clause if stop is None else _give_back(m, clause, stop)
 
 
+def first_one(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
+    """ "(sort the cubes:) the first one should be a green cube": one cube sorted before the
+    others, as "starting with a green cube"; only right after the colon of a sort."""
+    if cubes.count != 1 or cubes.ref is not None or m.parser.t[m.start - 1].text != ":":
+        return None
+    return process(m, cubes, mods)
+
+
 def elaboration(m: Match, first: list[Clause], more: list[list[Clause]]) -> list[Clause]:
     """The clauses of a colon's elaboration, in the order written."""
     return [c for got in (first, *more) for c in got]
@@ -654,6 +662,7 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         plate_sort,
         part_named,
         part_from,
+        first_one,
         part_colors,
         part_place,
         part_mark,

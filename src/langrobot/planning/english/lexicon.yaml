@@ -213,7 +213,7 @@ words: [
 # The only words the parser may skip: they carry nothing the cell acts on.
 fillers: [
   would, kindly, robot, could, again, also, simply, can, just, please, will, you, shall, now,
-  hey, thanks, thank, must
+  hey, thanks, thank, must, should
 ]
 
 # Colour words of no cube in the cell ('yellow' before plate/plane names the storage area).
