@@ -353,6 +353,18 @@ def _take_trail_part(clause: MoveClause, kind: str, got: Any, previous: str | No
     return True
 
 
+def placed_item(m: Match, item: Transfer) -> Transfer | None:
+    """An item that says where it goes."""
+    return item if item.dest is not None else None
+
+
+def wish(m: Match, item: Transfer, trail: list[tuple[str, Any, int]]) -> MoveClause:
+    """A request to put the cubes where the wish has them."""
+    clause = MoveClause("put", [item])
+    take_trail(m.parser, clause, trail)
+    return clause
+
+
 def move_clause(m: Match, clause: MoveClause, trail: list[tuple[str, Any, int]]) -> MoveClause:
     """The move clause with the parts of its trail that fit it."""
     take_trail(m.parser, clause, trail)
@@ -396,6 +408,8 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         trail_part,
         trail_word,
         move_clause,
+        placed_item,
+        wish,
     )
 }
 """The actions by the name the grammar uses."""

@@ -67,7 +67,6 @@ def _rule(name: str) -> Callable[[PhraseParser], Any]:
 PYTHON_CLAUSES = (
     "clear_clause",
     "buffer_clause",
-    "wish_clause",
 )
 """The clause rules still written in Python that ``core`` calls as ``$name``."""
 

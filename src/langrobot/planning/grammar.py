@@ -70,18 +70,6 @@ class _Parser(BuildRules):
     def move_clause(self) -> MoveClause | None:
         return english_grammar().run("move_clause", self)
 
-    def wish_clause(self) -> MoveClause | None:
-        """ "I would like the green cubes on the storage area": a wish for cubes at a place is
-        a request to put them there (``would`` is a filler)."""
-        if not self.seq("i", "like"):
-            return None
-        item = self.transfer("put")
-        if item is None or item.dest is None:
-            return None
-        clause = MoveClause("put", [item])
-        self.move_trail(clause)
-        return clause
-
     def move_trail(self, clause: MoveClause) -> None:
         take_trail(self, clause, english_grammar().run("move_trail", self))
 
