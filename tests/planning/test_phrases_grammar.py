@@ -200,3 +200,52 @@ def test_parentheses() -> None:
     assert parser("( one from center from right )").parenthetical(_item(1), "move") is None
     with pytest.raises(GrammarError, match="splits"):
         parser("( one from center )").parenthetical(_item(2), "move")
+
+
+@pytest.mark.parametrize(
+    ("words", "fields", "left"),
+    [
+        (
+            "both center red cubes",
+            dict(count=2, exact=True, colors=("red",), source="center zone"),
+            0,
+        ),
+        ("the other blue cube", dict(count=1, remaining=True, colors=("blue",), definite=True), 0),
+        ("two of the red cubes", dict(count=2, colors=("red",), definite=True), 0),
+        ("the one in the left zone", dict(count=1, anaphoric=True, source="left zone"), 0),
+        ("the reds and the greens", dict(count=None, colors=("red", "green")), 0),
+        ("one cube of each color", dict(count=1, per_color=True), 0),
+        ("the rest of the cubes", dict(remaining=True), 0),
+        ("everything except the blue cubes", dict(exclude=("blue",)), 0),
+        ("all .", dict(count=None, colors=()), 1),
+        ("the red cube in storage to", dict(source="storage area"), 1),
+        ("all non-red cubes not yet sorted", dict(exclude=("red",), unsorted=True), 0),
+        ("the top two cubes of the storage stack", dict(count=2, top=True, exact=False), 0),
+    ],
+)
+def test_selections(words: str, fields: dict, left: int) -> None:
+    p = parser(words)
+    got = p.selection()
+    assert got is not None
+    for name, want in fields.items():
+        value = getattr(got, name)
+        if name in ("colors", "exclude"):
+            value = tuple(c.value for c in value)
+        elif name == "source":
+            value = value.describe() if value is not None else None
+        assert value == want, name
+    assert len(p.t) - p.i == left
+
+
+@pytest.mark.parametrize(
+    "words",
+    [
+        "green blue cube",  # one cube has one colour
+        "the non cube",
+        "a second cube",  # an ordinal after "the" only
+        "the red cubes except the red ones",  # nothing is left
+        "the bottom cube of the storage stack in the left zone",  # two places
+    ],
+)
+def test_not_selections(words: str) -> None:
+    assert parser(words).selection() is None
