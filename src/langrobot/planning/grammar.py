@@ -8,6 +8,10 @@ the list). Noun phrases are compositional: a quantity, adjectives (colours,
 a list can share a trailing source or destination. Every token must be consumed
 by some rule: if parsing stops before the end, :class:`GrammarError` names the
 word where it got stuck.
+
+The rules are grammar files (``planning/english/*.grammar``, read as one by
+:mod:`english_grammar`): ``instruction`` and the clause rules in ``clauses.grammar``.
+This module is the parser they run on and the entry points.
 """
 
 from __future__ import annotations
@@ -20,7 +24,6 @@ from langrobot.planning.frame_actions import Trailing
 from langrobot.planning.frames import (
     Clause,
     MoveClause,
-    Place,
 )
 from langrobot.planning.grammar_build import BuildRules
 from langrobot.planning.grammar_phrases import (
@@ -42,35 +45,8 @@ class _Parser(BuildRules):
         """The instruction's clauses; raises :class:`GrammarError` where no rule fits."""
         return english_grammar().run("instruction", self)
 
-    def separators(self) -> bool:
-        return english_grammar().run("separators", self) is not None
-
-    def clause(self) -> list[Clause] | None:
-        return english_grammar().run("clause", self)
-
-    def fronted_place(self) -> tuple[str, Place] | None:
-        return english_grammar().run("fronted_place", self)
-
-    def recap(self) -> list[Clause] | None:
-        return english_grammar().run("recap", self)
-
-    def noun_sorting(self) -> bool:
-        return english_grammar().run("noun_sorting", self) is not None
-
-    def core(self) -> list[Clause] | None:
-        return english_grammar().run("core", self)
-
-    # --- undo frame -------------------------------------------------------------------
-
-    def undo_clause(self) -> MoveClause | None:
-        return english_grammar().run("undo_clause", self)
-
-    # --- move frame -------------------------------------------------------------------
-
-    def move_clause(self) -> MoveClause | None:
-        return english_grammar().run("move_clause", self)
-
     def move_trail(self, clause: MoveClause) -> None:
+        """The move frame's trail (``move_trail``) after a clause a Python rule built."""
         take_trail(self, clause, english_grammar().run("move_trail", self))
 
     def buffer_clause(self) -> MoveClause | None:
