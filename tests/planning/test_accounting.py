@@ -24,7 +24,7 @@ from langrobot.eval.suite import load_suite
 from langrobot.planning.rules import RulesPlanner
 from langrobot.runtime import PlanResult
 
-SUITES = ("thesis", "paraphrases", "generalisation_a")
+SUITES = ("thesis", "paraphrases", "generalisation_a", "corpus")
 """The suites whose accepted instructions are checked (add new corpus files here)."""
 
 DELETE = {
