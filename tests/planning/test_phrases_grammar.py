@@ -249,3 +249,37 @@ def test_selections(words: str, fields: dict, left: int) -> None:
 )
 def test_not_selections(words: str) -> None:
     assert parser(words).selection() is None
+
+
+def test_transfer_items() -> None:
+    p = parser("the red cube from the right zone to the blue plane ( both from center )")
+    item = p.transfer("move")
+    assert item is not None and item.cubes.colors == (Color.RED,)
+    assert item.source == Place(PlaceKind.ZONE, zone=Zone.CENTER)  # the parenthesis's
+    assert item.dest == Place(PlaceKind.PLATE, plate=Plate.BLUE)
+    item = parser("the storage stack to the red plane").transfer("unstack")
+    assert (
+        item is not None
+        and item.cubes.top
+        and item.source == Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+    )
+    assert parser("the storage stack to the red plane").transfer("move") is None
+    assert parser("the right zone to the red plane").transfer("unstack") is None
+    item = parser("a red cube in the bottom zone").transfer("put")
+    assert item is not None and item.dest == Place(PlaceKind.ZONE, zone=Zone.BOTTOM)
+
+
+def test_a_place_written_once_applies_to_the_items_before_it() -> None:
+    from langrobot.planning.frames import Cubes, Ref, RefKind, Transfer
+
+    items = [
+        Transfer(Cubes("a")),
+        Transfer(Cubes("it", ref=Ref(RefKind.IT))),
+        Transfer(
+            Cubes("b"), source=Place(PlaceKind.ZONE, zone=Zone.LEFT), dest=Place(PlaceKind.RANDOM)
+        ),
+    ]
+    PhraseParser.distribute(items)
+    assert [it.dest for it in items] == [Place(PlaceKind.RANDOM)] * 3
+    assert [it.source is not None for it in items] == [True, False, True]
+    assert items[0].shared_source and not items[2].shared_source

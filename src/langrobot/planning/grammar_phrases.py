@@ -1,9 +1,13 @@
-"""The grammar's phrase rules: primitives, places, cube phrases and transfer items.
+"""The grammar's primitives, and the phrase rules by name: places, cube phrases and
+transfer items.
 
-:class:`PhraseParser` holds the token list and a cursor and parses the phrases
-clauses are made of; :mod:`langrobot.planning.grammar` adds the clause rules on
-top. Every rule either consumes the words it accounts for and returns a frame,
-or returns None (callers rewind with :meth:`PhraseParser.attempt`).
+:class:`PhraseParser` holds the token list and a cursor, and the primitives the
+interpreter of the grammar files (:mod:`langrobot.planning.grammar_file`) is built on
+(``peek``, ``take``, ``seq``, ``verb``, ``noun`` ...). The phrase rules themselves are
+data, in ``planning/english/phrases.grammar`` (actions in :mod:`phrase_actions`); the
+methods of the same names (``place("src")``, ``selection()``, ``prepositions(item)``
+...) run them for the rules still written in Python. Every rule either consumes the
+words it accounts for and returns a frame, or returns None (the position is kept).
 """
 
 from __future__ import annotations
@@ -18,7 +22,6 @@ from langrobot.planning.frames import (
     MoveClause,
     OrderWord,
     Place,
-    PlaceKind,
     Transfer,
 )
 from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token, as_synonym
@@ -373,19 +376,18 @@ class PhraseParser:
         return _grammar().run("postmodifier", self)
 
     def transfer(self, verb: str) -> Transfer | None:
+        """One item of a move: what it moves (``transfer_item``, or ``transfer_unstacked``
+        after "unstack", "remove", "unload"), where from and where to, a parenthesis."""
         self.located: tuple[int, int, int] | None = None
         start = self.i
-        cubes = self.cubes()
-        located, self.located = self.located, None
-        if cubes is None and verb in UNSTACK_VERBS:
-            where = self.attempt(lambda: self.place("src"))
-            if where is None or where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
-                return None
-            item = Transfer(Cubes(where.describe(), count=1, top=True), source=where)
-        elif cubes is None:
-            return None
+        if verb in UNSTACK_VERBS:
+            item = _grammar().run("transfer_unstacked", self)
         else:
-            item = Transfer(cubes)
+            item = _grammar().run("transfer_item", self)
+        located, self.located = self.located, None
+        if item is None:
+            return None
+        cubes = item.cubes
         end = self.i
         self.prepositions(item)
         if (
@@ -488,14 +490,8 @@ class PhraseParser:
 
     @staticmethod
     def distribute(items: list[Transfer]) -> None:
-        """A source or destination written once at the end applies to earlier items without one."""
-        for attr in ("dest", "source"):
-            later = None
-            for it in reversed(items):
-                value = getattr(it, attr)
-                if value is not None:
-                    later = value
-                elif later is not None and not (attr == "source" and it.cubes.ref is not None):
-                    setattr(it, attr, later)
-                    if attr == "source":
-                        it.shared_source = True
+        """A source or destination written once at the end applies to earlier items without
+        one (:func:`~langrobot.planning.phrase_actions.distribute`)."""
+        from langrobot.planning.phrase_actions import distribute
+
+        distribute(items)

@@ -17,7 +17,7 @@ from langrobot.planning.grammar_phrases import PhraseParser
 from langrobot.planning.lexicon import NOUNS, Kind
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 
-__all__ = ["ACTIONS", "PHRASES", "apply_prepositions"]
+__all__ = ["ACTIONS", "PHRASES", "apply_prepositions", "distribute"]
 
 
 # --- places ------------------------------------------------------------------------------
@@ -583,6 +583,34 @@ def post_in(m: Match, where: Place, goes_on: bool | None) -> Place | None:
 # --- transfer items ----------------------------------------------------------------------
 
 
+def transfer_of(m: Match, cubes: Cubes) -> Transfer:
+    """A transfer item of these cubes (where from and where to follow)."""
+    return Transfer(cubes)
+
+
+def transfer_top_of(m: Match, where: Place) -> Transfer | None:
+    """ "(unstack) the storage stack": the top cube of a plate's stack or of the stacks."""
+    if where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
+        return None
+    return Transfer(Cubes(where.describe(), count=1, top=True), source=where)
+
+
+def distribute(items: list[Transfer]) -> None:
+    """A source or destination written once at the end applies to the earlier items
+    without one ("the red cube and the blue cube to the storage area"); a shared source
+    is marked, and a reference keeps its own."""
+    for attr in ("dest", "source"):
+        later = None
+        for it in reversed(items):
+            value = getattr(it, attr)
+            if value is not None:
+                later = value
+            elif later is not None and not (attr == "source" and it.cubes.ref is not None):
+                setattr(it, attr, later)
+                if attr == "source":
+                    it.shared_source = True
+
+
 Addition = tuple[str, int, Any]
 """What one prepositional phrase adds to a transfer item: (what, where it starts, value)."""
 
@@ -803,6 +831,8 @@ ACTIONS: dict[str, Callable[..., Any]] = {
         post_top_of,
         post_in,
         appositive_restates,
+        transfer_of,
+        transfer_top_of,
         listed_prepositions,
         prep_source,
         prep_each_other,
