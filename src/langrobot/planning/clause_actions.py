@@ -43,11 +43,6 @@ __all__ = ["ACTIONS", "PHRASES", "onto_one_plate", "take_trail"]
 # --- tests of a token's form (phrases) --------------------------------------------------
 
 
-def end(p: PhraseParser) -> bool | None:
-    """The end of the instruction."""
-    return True if p.end() else None
-
-
 GERUND_OK = (",", "while", "by", "after", "once", "when", "before", "with", "still", "mind")
 """The words after which a clause may open with a verb's -ing form."""
 
@@ -415,6 +410,6 @@ ACTIONS: dict[str, Callable[..., Any]] = {
 """The actions by the name the grammar uses."""
 
 PHRASES: dict[str, Callable[..., Any]] = {
-    fn.__name__: fn for fn in (end, verb_form_fits, gerund, places_first)
+    fn.__name__: fn for fn in (verb_form_fits, gerund, places_first)
 }
 """Tests of a token's form, and the places before a move's object, called as ``$name``."""
