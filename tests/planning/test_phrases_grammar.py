@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frames import Place, PlaceKind
 from langrobot.planning.grammar_phrases import PhraseParser
 from langrobot.planning.lexicon import tokenize
@@ -13,6 +14,10 @@ from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 
 def parser(words: str) -> PhraseParser:
     return PhraseParser(tokenize(words))
+
+
+def run(rule: str, p: PhraseParser):
+    return english_grammar().run(rule, p)
 
 
 @pytest.mark.parametrize(
@@ -94,14 +99,14 @@ def test_colour_lists() -> None:
 )
 def test_references(words: str, text: str, kind: str, count: int | None, left: int) -> None:
     p = parser(words)
-    got = p.cubes()
+    got = run("cubes", p)
     assert got is not None and got.ref is not None
     assert (got.text, got.ref.kind.value, got.ref.count) == (text, kind, count)
     assert len(p.t) - p.i == left
 
 
 def test_both_before_a_noun_selects() -> None:
-    got = parser("both red cubes").cubes()
+    got = run("cubes", parser("both red cubes"))
     assert got is not None and got.ref is None and got.count == 2
 
 
@@ -112,10 +117,12 @@ def test_exceptions_and_postmodifiers() -> None:
         Place(PlaceKind.ELSEWHERE, zone=Zone.RIGHT),
     )
     assert parser("except the ones on the surface").exception() is None
-    assert parser("that was under it").postmodifier() == Place(PlaceKind.UNDER)
-    assert parser("on the red plane").postmodifier() is None  # a destination
-    assert parser("on the red plane to").postmodifier() == Place(PlaceKind.PLATE, plate=Plate.RED)
-    assert parser("at the top of the red plate first").postmodifier() is None
+    assert run("postmodifier", parser("that was under it")) == Place(PlaceKind.UNDER)
+    assert run("postmodifier", parser("on the red plane")) is None  # a destination
+    assert run("postmodifier", parser("on the red plane to")) == Place(
+        PlaceKind.PLATE, plate=Plate.RED
+    )
+    assert run("postmodifier", parser("at the top of the red plate first")) is None
 
 
 @pytest.mark.parametrize(
@@ -129,12 +136,15 @@ def test_exceptions_and_postmodifiers() -> None:
 )
 def test_order_words_set_the_order(words: str, order: str, colors: tuple) -> None:
     from langrobot.planning.frames import MoveClause
+    from langrobot.planning.grammar_phrases import apply_order
 
     clause = MoveClause("move", [])
-    assert parser(words).order_words(clause)
+    got = run("order_words", parser(words))
+    assert got is not None
+    apply_order(clause, got)
     assert clause.order is not None and clause.order.value == order
     assert tuple(clause.order_colors or ()) == colors
-    assert not parser("in the order from left").order_words(None)
+    assert run("order_words", parser("in the order from left")) is None
 
 
 def _item(count: int | None = None):

@@ -339,10 +339,6 @@ class PhraseParser:
 
     # --- places -------------------------------------------------------------------------
 
-    def plate_noun(self) -> bool:
-        """plane | plate | stack | plane stack | color plane (after a colour word)."""
-        return _grammar().run("plate_noun", self) is not None
-
     def place(self, role: str) -> Place | None:
         """A location phrase; ``role`` is 'src' or 'dst'."""
         if role == "src":
@@ -358,10 +354,6 @@ class PhraseParser:
 
     # --- cube phrases -----------------------------------------------------------------
 
-    def cubes(self) -> Cubes | None:
-        """A cube phrase: a reference or a selection."""
-        return _grammar().run("cubes", self)
-
     def selection(self) -> Cubes | None:
         """Quantity, adjectives, head noun and post-modifiers: "both center red cubes",
         "the other blue cube", "two of the red cubes", "the one in the left zone", "the reds"."""
@@ -370,10 +362,6 @@ class PhraseParser:
     def exception(self) -> tuple[tuple[Color, ...], Place | None] | None:
         """ "except the blue cubes", "other than red", "except the ones in the right zone"."""
         return _grammar().run("exception", self)
-
-    def postmodifier(self) -> Place | None:
-        """Where a cube phrase's cubes lie: "in the left zone", "of the storage stack"."""
-        return _grammar().run("postmodifier", self)
 
     def transfer(self, verb: str) -> Transfer | None:
         """One item of a move: what it moves (``transfer_item``, or ``transfer_unstacked``
@@ -423,12 +411,6 @@ class PhraseParser:
         if stop is not None:
             self.i = stop
 
-    def appositive(self, item: Transfer) -> None:
-        """ ", on top of the green one" after a plate: the colour the cube will land on."""
-        got = _grammar().run("appositive", self)
-        if isinstance(got, Color):
-            item.over = got
-
     def parenthetical(self, item: Transfer, verb: str) -> Transfer | None:
         """ "(both from center)" or "(one from center and one from right)"."""
         start = self.i
@@ -449,16 +431,6 @@ class PhraseParser:
             split = tuple((s.cubes.count, s.source) for s in value)
             item.cubes = item.cubes.with_(split=split)  # type: ignore[call-arg]
         return item
-
-    def order_words(self, clause: MoveClause | None) -> bool:
-        """ "in that order", "in reverse order", "in order blue, green, red", "one after
-        another": True when they follow; they set the clause's order (when given one)."""
-        got = _grammar().run("order_words", self)
-        if got is None:
-            return False
-        if clause is not None:
-            apply_order(clause, got)
-        return True
 
     def marked_colors(self, noun: str = "cube") -> tuple[Color, ...] | None:
         """A sequence of colours with markers, the first marked: "first the blue ones, then
