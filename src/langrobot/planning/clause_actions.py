@@ -2,8 +2,11 @@
 
 Each function is named in the grammar after ``->``; it gets the :class:`Match` and the
 alternative's arguments in the order written, and returns a frame (or a value for the
-rule that called it), or None to reject the match. :data:`PHRASES` are the few tests of
-a token's form that the file calls as ``$name`` (what a word class cannot say).
+rule that called it), or None to reject the match. Two actions give words back to the
+parser (set its position back): :func:`move_items` for a last item that is not one, and
+:func:`take_trail` for the trail parts that do not fit the clause, where the Python rules
+stopped reading. :data:`PHRASES` are the few tests that the file calls as ``$name``
+(what a word class cannot say: a verb's form, the word before it).
 """
 
 from __future__ import annotations
@@ -311,6 +314,7 @@ def take_trail(p: PhraseParser, clause: MoveClause, parts: list[tuple[str, Any, 
 
 
 def _take_trail_part(clause: MoveClause, kind: str, got: Any, previous: str | None) -> bool:
+    """Apply one part of the trail (after the part ``previous``); False if it does not fit."""
     if kind == "order":
         apply_order(clause, got)
         return True
@@ -412,4 +416,4 @@ ACTIONS: dict[str, Callable[..., Any]] = {
 PHRASES: dict[str, Callable[..., Any]] = {
     fn.__name__: fn for fn in (verb_form_fits, gerund, places_first)
 }
-"""Tests of a token's form, and the places before a move's object, called as ``$name``."""
+"""Tests of a token's form and the places before a move's object, called as ``$name``."""
