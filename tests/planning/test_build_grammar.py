@@ -3,12 +3,13 @@ refuses."""
 
 from __future__ import annotations
 
+import importlib.util
+
 import pytest
 
 from langrobot.errors import PlanningError
 from langrobot.planning.english_grammar import english_grammar
 from langrobot.planning.frames import BuildClause, MoveClause, PlaceKind
-from langrobot.planning.grammar_build import BuildRules
 from langrobot.planning.parser import parse_clauses_of
 from langrobot.world.locations import Color, Plate, Zone
 
@@ -26,9 +27,8 @@ def test_the_build_rules_are_data():
     rules = english_grammar().rules
     for name in ("build_clause", "on_top_clause", "stack_body", "stack_positions"):
         assert name in rules
-    # the Python class only names the clause rules
-    own = {k for k in vars(BuildRules) if not k.startswith("_")}
-    assert own == {"build_clause", "on_top_clause"}
+    # no Python rule of the build frame is left
+    assert importlib.util.find_spec("langrobot.planning.grammar_build") is None
 
 
 @pytest.mark.parametrize(

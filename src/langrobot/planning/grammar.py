@@ -25,7 +25,7 @@ from langrobot.planning.frames import (
     Clause,
     MoveClause,
 )
-from langrobot.planning.grammar_build import BuildRules
+from langrobot.planning.grammar_notes import NoteRules
 from langrobot.planning.grammar_phrases import (
     PUT_VERBS,
     UNSTACK_VERBS,
@@ -36,7 +36,7 @@ from langrobot.planning.lexicon import Token
 __all__ = ["GrammarError", "PUT_VERBS", "UNSTACK_VERBS", "parse_clauses", "parse_readings"]
 
 
-class _Parser(BuildRules):
+class _Parser(NoteRules):
     """Clause rules on top of the phrase and note rules."""
 
     # --- instruction and clauses --------------------------------------------------------
