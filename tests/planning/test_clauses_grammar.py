@@ -7,7 +7,8 @@ import pytest
 
 from langrobot.errors import PlanningError
 from langrobot.planning.frames import MoveClause, OrderWord, PlaceKind, SortClause
-from langrobot.planning.parser import parse_clauses_of
+from langrobot.planning.grammar import GrammarError, parse_clauses
+from langrobot.planning.parser import parse_clauses_of, read_tokens
 
 
 def refusal(text: str) -> str:
@@ -31,6 +32,27 @@ def test_a_look_ahead_is_not_where_the_parse_got_stuck():
 def test_a_clause_without_a_separator_is_refused():
     message = refusal("Put the red cube on the red plane put the blue cube on the blue plane.")
     assert "from 'put the blue cube on the' on" in message
+
+
+@pytest.mark.parametrize(
+    ("text", "message", "token", "furthest"),
+    [
+        (
+            "Put the red cube on the red plane put the blue cube on the blue plane.",
+            "a new clause starts without a separator",
+            "put",
+            None,
+        ),
+        ("then the red plate blue", "no rule of the grammar fits", "the", "blue"),
+    ],
+)
+def test_the_grammar_errors_name_the_clause_and_the_furthest_word(text, message, token, furthest):
+    with pytest.raises(GrammarError) as exc:
+        parse_clauses(read_tokens(text)[0])
+    err = exc.value
+    assert (str(err), err.generic) == (message, True)
+    assert err.token is not None and err.token.text == token
+    assert (err.furthest.text if err.furthest else None) == furthest
 
 
 def test_an_announced_count_of_steps_must_match():
