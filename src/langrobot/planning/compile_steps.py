@@ -107,6 +107,10 @@ class Context:
     """Cube id -> where its latest transfer picked it (for ``origin``)."""
     moved: frozenset[str]
     """Every cube the program moved so far."""
+    set_aside: frozenset[str] = frozenset()
+    """Cubes that the latest step to move them moved more than once (set aside to reach
+    another cube and put back): their latest pick-up spot is not where they were before
+    that step, so ``origin`` cannot send them back."""
 
 
 @dataclass(frozen=True)
@@ -176,6 +180,12 @@ def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where
         return plate_for(world.color_of(cube)).value
     if to == Target.ORIGIN:
         origin = ctx.last_source.get(cube)
+        if cube in ctx.set_aside:
+            raise StepRefusal(
+                f"{where}: {cube} was moved more than once by the step before (set aside "
+                "and put back), so 'back where it was' does not say where it goes; name the "
+                "destination (a plate, 'matching' or 'random')"
+            )
         if origin is None:
             raise StepRefusal(
                 f"{where}: {cube} has not been moved by this program, so it has no origin to "

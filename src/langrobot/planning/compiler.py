@@ -61,6 +61,7 @@ from langrobot.planning.program import (
     ReturnStep,
     SortStep,
     StartsWithConstraint,
+    Target,
     TaskProgram,
 )
 from langrobot.plans.refusal import refusal_plan
@@ -223,7 +224,16 @@ class _Search:
         )
         labels = tuple(sorted(node.ctx.labels.items()))
         origins = tuple(sorted((k, v.value) for k, v in node.ctx.last_source.items()))
-        return (piles, w.random_placements, labels, origins, node.ctx.moved, node.items, node.run)
+        return (
+            piles,
+            w.random_placements,
+            labels,
+            origins,
+            node.ctx.moved,
+            node.ctx.set_aside,
+            node.items,
+            node.run,
+        )
 
     def dfs(self, node: _Node) -> _Node | None:
         self.nodes += 1
@@ -319,10 +329,14 @@ class _Search:
                 step_ids=run.unit.step_ids,
             )
             transfers = (*node.transfers, transfer)
+            again = opt.cube in run.moved  # this step moved it before: set aside, put back
             ctx = Context(
                 labels=node.ctx.labels,
                 last_source={**node.ctx.last_source, opt.cube: source},
                 moved=node.ctx.moved | {opt.cube},
+                set_aside=(node.ctx.set_aside | {opt.cube})
+                if again
+                else node.ctx.set_aside - {opt.cube},
             )
             run2 = advance(run, opt.cube)
             why = self.checker.partial(transfers, ctx.labels, future(run2, world))
@@ -499,12 +513,23 @@ def compile_program(
                     "instruction on this cell moved a cube"
                 )
             past.check_against(state, label)
+        for step in program.steps:
+            if isinstance(step, ReturnStep) and step.to == Target.ORIGIN and step.ref in used:
+                again = [c for c in past.labels.get(step.ref, ()) if c in past.set_aside]
+                if again:
+                    raise PlanningError(
+                        f"{', '.join(again)} {'was' if len(again) == 1 else 'were'} moved more "
+                        "than once by the last instruction (set aside and put back), so "
+                        "returning each cube to where it came from would not restore that "
+                        "layout; say where the cubes go"
+                    )
     except PlanningError as exc:
         return _refuse(state, str(exc), started, 0)
     base = Context(
         labels={k: v for k, v in past.labels.items() if k in used},
         last_source=dict(past.origins),
         moved=frozenset(),
+        set_aside=past.set_aside,
     )
     if state.held is None:
         if isinstance(program.steps[0], PlaceHeldStep):

@@ -51,6 +51,10 @@ class MoveHistory:
     """``last_move`` and ``last_instruction`` -> cube ids (empty when no history)."""
     origins: Mapping[str, Location] = field(default_factory=dict)
     """Cube id -> where it was before the latest instruction that moved it."""
+    set_aside: frozenset[str] = frozenset()
+    """Cubes the latest instruction that moved them moved more than once (set aside and
+    put back): returning each cube once to its origin would not restore that layout
+    (a stack would come back in another order), so ``origin`` refuses them."""
 
     @property
     def empty(self) -> bool:
@@ -109,15 +113,19 @@ def read_history(history: Sequence[Any] | None) -> MoveHistory:
             instruction.append(m.cube)
     origins: dict[str, Location] = {}
     seen_in_job: dict[str, str | None] = {}
+    times: dict[str, int] = {}
     for m in moves:  # the first move of each cube within the latest job that moved it
         if seen_in_job.get(m.cube, object()) != m.job:
             origins[m.cube] = m.source
             seen_in_job[m.cube] = m.job
+            times[m.cube] = 0
+        times[m.cube] += 1
     labels = {
         HistoryLabel.LAST_MOVE.value: (moves[-1].cube,),
         HistoryLabel.LAST_INSTRUCTION.value: tuple(instruction),
     }
-    return MoveHistory(moves, labels, origins)
+    set_aside = frozenset(cube for cube, n in times.items() if n > 1)
+    return MoveHistory(moves, labels, origins, set_aside)
 
 
 __all__ = ["HistoryMove", "MoveHistory", "read_history"]
