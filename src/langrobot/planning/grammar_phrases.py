@@ -88,8 +88,6 @@ PROCESS_VERBS = frozenset({"finish", "process", "handle", "complete", "do"})
 BUILD_VERBS = frozenset({"build", "create", "make", "construct", "stack"})
 """Verbs of the build frame."""
 
-_DETS = ("the", "a", "an")
-_POSSESSIVES = ("its", "their", "his", "her")
 LEADS = {
     "first": "first",
     "firstly": "first",
@@ -103,7 +101,6 @@ LEADS = {
     "and": "and",
     "now": "then",
 }
-_STACK_WORDS = ("stack", "stacks")
 _MARKS = {
     "first": "first",
     "firstly": "first",
@@ -217,6 +214,10 @@ class PhraseParser:
         self.t = _without_courtesy(kept)
         self.i = 0
         self.stuck = 0
+        self.located: tuple[int, int, int] | None = None
+        """Set by the selection rule when a cube phrase ends with where its cubes lie
+        ("in the bottom zone"): (phrase start, where those words start, phrase end), which
+        :meth:`transfer` may read as where they go."""
         self.forks: list[Fork] = []
         """Where a readings group of a grammar file matched in more than one way."""
         self.choices: dict[str, int] = {}
@@ -366,7 +367,7 @@ class PhraseParser:
     def transfer(self, verb: str) -> Transfer | None:
         """One item of a move: what it moves (``transfer_item``, or ``transfer_unstacked``
         after "unstack", "remove", "unload"), where from and where to, a parenthesis."""
-        self.located: tuple[int, int, int] | None = None
+        self.located = None
         start = self.i
         if verb in UNSTACK_VERBS:
             item = _grammar().run("transfer_unstacked", self)

@@ -507,7 +507,7 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
             if source is None and m.parser.t[post].text in ("in", "on", "at"):
                 # where the cubes lie, which PhraseParser.transfer may read as where they
                 # go ("put a red cube in the bottom zone")
-                m.parser.located = (m.start, post, m.parser.i)  # type: ignore[attr-defined]
+                m.parser.located = (m.start, post, m.parser.i)
             source = where
     exact = st["exact"] and not (st["anaphoric"] or st["top"])
     return Cubes(
