@@ -54,22 +54,6 @@ def _places(p: PhraseParser, sourced: str | None = None) -> Transfer:
     return item
 
 
-def _rule(name: str) -> Callable[[PhraseParser], Any]:
-    """A clause rule still written in Python (a method of the grammar's parser)."""
-
-    def run(p: PhraseParser) -> Any:
-        return getattr(p, name)()
-
-    run.__name__ = name
-    return run
-
-
-PYTHON_CLAUSES = (
-    "clear_clause",
-    "buffer_clause",
-)
-"""The clause rules still written in Python that ``core`` calls as ``$name``."""
-
 PHRASES: dict[str, Callable[..., Any]] = {
     "place": PhraseParser.place,
     "selection": PhraseParser.selection,
@@ -81,7 +65,6 @@ PHRASES: dict[str, Callable[..., Any]] = {
     **CLAUSE_PHRASES,
     **FRAME_PHRASES,
     **PHRASE_TESTS,
-    **{name: _rule(name) for name in PYTHON_CLAUSES},
 }
 """The phrase rules written in Python that the grammar files call as ``$name``."""
 

@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from langrobot.planning.clause_actions import take_trail
 from langrobot.planning.frames import (
     Clause,
     Composite,
@@ -70,8 +71,8 @@ def unstack_order(m: Match, first: Plate, more: list[Plate]) -> MoveClause:
 
 @dataclass
 class Trailing:
-    """A move clause whose trail the move frame reads next (``move_trail``, still Python),
-    then :meth:`finish`."""
+    """A move clause whose trail the move frame reads next (``move_trail`` of
+    clauses.grammar), then :meth:`finish`."""
 
     clause: MoveClause
     fill: Place | None = None
@@ -84,6 +85,12 @@ class Trailing:
                 if it.dest is None:
                     it.dest = self.fill
         return self.clause
+
+
+def trailed(m: Match, got: Trailing, trail: list[tuple[str, Any, int]]) -> MoveClause:
+    """The clause with the parts of the move frame's trail that fit it, then finished."""
+    take_trail(m.parser, got.clause, trail)
+    return got.finish()
 
 
 def stage_items(m: Match, first: Transfer, more: list[Transfer]) -> MoveClause:
@@ -618,6 +625,7 @@ ACTIONS: dict[str, Callable[..., Any]] = {
     for fn in (
         plate_of,
         plate_or_zone,
+        trailed,
         stage_items,
         buffer,
         take_apart,

@@ -16,14 +16,9 @@ This module is the parser they run on and the entry points.
 
 from __future__ import annotations
 
-from typing import Any
-
-from langrobot.planning.clause_actions import take_trail
 from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.frame_actions import Trailing
 from langrobot.planning.frames import (
     Clause,
-    MoveClause,
 )
 from langrobot.planning.grammar_notes import NoteRules
 from langrobot.planning.grammar_phrases import (
@@ -44,23 +39,6 @@ class _Parser(NoteRules):
     def instruction(self) -> list[Clause]:
         """The instruction's clauses; raises :class:`GrammarError` where no rule fits."""
         return english_grammar().run("instruction", self)
-
-    def move_trail(self, clause: MoveClause) -> None:
-        """The move frame's trail (``move_trail``) after a clause a Python rule built."""
-        take_trail(self, clause, english_grammar().run("move_trail", self))
-
-    def buffer_clause(self) -> MoveClause | None:
-        return self.trailed(english_grammar().run("buffer_clause", self))
-
-    def clear_clause(self) -> Clause | None:
-        return self.trailed(english_grammar().run("clear_clause", self))
-
-    def trailed(self, got: Any) -> Any:
-        """A clause of frames.grammar, then the move frame's trail where it has one."""
-        if not isinstance(got, Trailing):
-            return got
-        self.move_trail(got.clause)
-        return got.finish()
 
 
 def parse_clauses(tokens: list[Token]) -> list[Clause]:
