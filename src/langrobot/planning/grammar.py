@@ -1,4 +1,4 @@
-"""The grammar: tokens -> clause frames, by recursive descent with backtracking.
+"""The grammar: tokens -> clause frames, by grammar rules tried in order (first match wins).
 
 An instruction is a sequence of clauses joined by punctuation, "and", "but" and
 order adverbs (first, then, next, after that, finally ...). Each clause starts
@@ -10,16 +10,15 @@ by some rule: if parsing stops before the end, :class:`GrammarError` names the
 word where it got stuck.
 
 The rules are grammar files (``planning/english/*.grammar``, read as one by
-:mod:`english_grammar`): ``instruction`` and the clause rules in ``clauses.grammar``.
-This module is the parser they run on and the entry points.
+:mod:`english_grammar`; the notation in :mod:`grammar_file`): ``instruction`` and the
+clause rules start in ``clauses.grammar``. This module is the parser they run on and
+the entry points.
 """
 
 from __future__ import annotations
 
 from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.frames import (
-    Clause,
-)
+from langrobot.planning.frames import Clause
 from langrobot.planning.grammar_notes import NoteRules
 from langrobot.planning.grammar_phrases import (
     PUT_VERBS,
@@ -32,7 +31,7 @@ __all__ = ["GrammarError", "PUT_VERBS", "UNSTACK_VERBS", "parse_clauses", "parse
 
 
 class _Parser(NoteRules):
-    """Clause rules on top of the phrase and note rules."""
+    """The parser the grammar files run on (tokens, primitives, the Python phrase rules)."""
 
     # --- instruction and clauses --------------------------------------------------------
 
