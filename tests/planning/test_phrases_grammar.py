@@ -293,3 +293,19 @@ def test_a_place_written_once_applies_to_the_items_before_it() -> None:
     assert [it.dest for it in items] == [Place(PlaceKind.RANDOM)] * 3
     assert [it.source is not None for it in items] == [True, False, True]
     assert items[0].shared_source and not items[2].shared_source
+
+
+@pytest.mark.parametrize(
+    "text", ["Move two of the rest to the red plane.", "Move both of the others to the blue plane."]
+)
+def test_a_count_of_the_rest_is_refused_not_dropped(text: str) -> None:
+    """The Python rule read "two of the rest" as "the rest" and moved every remaining cube;
+    the phrase cannot keep the count, so nothing accounts for it now."""
+    from langrobot.planning.rules import RulesPlanner
+
+    assert RulesPlanner().plan(text, None).refused
+    assert (
+        not RulesPlanner()
+        .plan("Sort the red cubes, then move the rest to the storage area.", None)
+        .refused
+    )

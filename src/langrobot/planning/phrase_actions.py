@@ -406,8 +406,12 @@ def definite_lead(m: Match, lead: dict) -> dict | None:
 
 def sel_rest(
     m: Match, lead: dict, of: str | None, adjectives: list[tuple[str, Any]] | None
-) -> Cubes:
-    """ "the rest (of the cubes)", "the others": every cube not named before."""
+) -> Cubes | None:
+    """ "the rest (of the cubes)", "the others": every cube not named before. A count
+    ("two of the rest", "both of the others") is not one this phrase can keep: no match
+    (the planner used to drop it and move every remaining cube)."""
+    if _lead(lead, of)["count"] is not None:
+        return None
     return Cubes(m.text, remaining=True)
 
 
