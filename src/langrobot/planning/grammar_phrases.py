@@ -32,32 +32,6 @@ if TYPE_CHECKING:
 
 T = TypeVar("T")
 
-MOVE_VERBS = frozenset(
-    [
-        "move",
-        "place",
-        "put",
-        "bring",
-        "transfer",
-        "carry",
-        "take",
-        "stage",
-        "return",
-        "unstack",
-        "remove",
-        "unload",
-        "pick",
-        "lift",
-        "grab",
-        "drop",
-        "set",
-        "stack",
-        "restore",
-        "gather",
-        "collect",
-    ]
-)
-"""Verbs of the move frame: VERB items [from PLACE] [to PLACE]."""
 PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
 """Verbs that pick without placing unless a destination follows."""
 PUT_VERBS = frozenset(
@@ -79,28 +53,7 @@ PUT_VERBS = frozenset(
 """Verbs that may put down cubes picked by the previous clause."""
 UNSTACK_VERBS = frozenset({"unstack", "remove", "unload"})
 """Verbs that take the top cube of a stack."""
-SORT_VERBS = frozenset({"sort", "organize", "arrange"})
-"""Verbs of the sort frame."""
-DO_VERBS = frozenset({"complete", "perform", "do", "carry", "create", "finish", "make", "start"})
-"""Verbs that take "sorting" as object ("complete full color sorting")."""
-PROCESS_VERBS = frozenset({"finish", "process", "handle", "complete", "do"})
-"""Verbs that, with cubes as object and no destination, mean "sort these"."""
-BUILD_VERBS = frozenset({"build", "create", "make", "construct", "stack"})
-"""Verbs of the build frame."""
 
-LEADS = {
-    "first": "first",
-    "firstly": "first",
-    "then": "then",
-    "next": "then",
-    "finally": "then",
-    "lastly": "then",
-    "afterward": "then",
-    "afterwards": "then",
-    "also": "and",
-    "and": "and",
-    "now": "then",
-}
 _MARKS = {
     "first": "first",
     "firstly": "first",
