@@ -65,6 +65,9 @@ class Place:
     """The stacks named, for ``STACKS``/``EACH`` ("all three stacks", "the blue and red stacks")."""
     zones: tuple[Zone, ...] = ()
     """Several zones, for ``ZONE`` ("the left and right zones"; then ``zone`` is None)."""
+    definite: bool = False
+    """For ``ON_CUBE``: "the red cube" (one cube, which the text must single out), not
+    "a red cube" (any exposed red cube)."""
 
     def describe(self) -> str:
         """A short English name for messages."""

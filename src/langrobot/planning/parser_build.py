@@ -894,6 +894,8 @@ class ProgramBuilder(ConstraintRules):
 
     def target(self, place: Place) -> Target:
         """A destination phrase -> program target ("onto it" uses the latest clause)."""
+        if place.kind == PlaceKind.ON_CUBE and place.definite and place.color is not None:
+            place = self._the_cube_to_land_on(place.color)
         if place.kind not in (PlaceKind.REF, PlaceKind.LAST):
             return target_of(place)
         for b in reversed(self.bindings):
@@ -917,6 +919,21 @@ class ProgramBuilder(ConstraintRules):
                 return target_of(Place(PlaceKind.ON_CUBE, color=color))
             break
         raise refuse("cannot tell where 'on top of it' is: the clause before has no single place")
+
+    def _the_cube_to_land_on(self, color: Color) -> Place:
+        """ "(onto) the green cube": the green cube an earlier clause moved, if one did (then
+        where it went); else the only green cube of the scene. With several and none moved,
+        the text does not say which: refused (before, any exposed one was taken)."""
+        for b in reversed(self.bindings):
+            if b.selection is None and b.count == 1 and b.colors == (color,):
+                return Place(PlaceKind.REF, color=color)
+        n = self.color_total((color,))
+        if n > 1:
+            raise refuse(
+                f"'the {color.value} cube' to put a cube on is ambiguous: there are {n} "
+                f"{color.value} cubes; say which one, or 'a {color.value} cube' for any"
+            )
+        return Place(PlaceKind.ON_CUBE, color=color)
 
     def sources(self, place: Place) -> tuple[Source, ...]:
         """A source phrase -> program sources ("that was under it" uses the latest clause)."""

@@ -70,9 +70,10 @@ def place_storage(m: Match) -> Place:
     return Place(PlaceKind.PLATE, plate=Plate.STORAGE)
 
 
-def place_on_cube(m: Match, color: Color) -> Place:
-    """ "(onto) the red cube": on top of an exposed cube of that colour."""
-    return Place(PlaceKind.ON_CUBE, color=color)
+def place_on_cube(m: Match, determiner: str | None, color: Color) -> Place:
+    """ "(onto) a red cube": on top of an exposed cube of that colour; "the red cube" names
+    one cube (``definite``: it must be the only one, or the one the instruction moved)."""
+    return Place(PlaceKind.ON_CUBE, color=color, definite=determiner == "the")
 
 
 def place_plates(m: Match, colors: tuple[Color, ...]) -> Place:
