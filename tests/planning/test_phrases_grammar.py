@@ -47,7 +47,7 @@ def run(rule: str, p: PhraseParser):
         ("dst", "where it was", Place(PlaceKind.ORIGIN), 0),
         ("dst", "that .", Place(PlaceKind.REF), 1),
         ("dst", "top of the red plate", Place(PlaceKind.PLATE, plate=Plate.RED), 0),
-        ("src", "the mixed stack on the red plate", Place(PlaceKind.BUILT), 0),
+        ("src", "the mixed stack on the red plate", Place(PlaceKind.BUILT, plate=Plate.RED), 0),
     ],
 )
 def test_places(role: str, words: str, place: Place, left: int) -> None:

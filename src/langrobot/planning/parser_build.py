@@ -811,6 +811,7 @@ class ProgramBuilder(ConstraintRules):
         src = it.source or cubes.source
         if src is not None and src.kind == PlaceKind.BUILT:
             b = self.resolve(cubes.with_(ref=Ref(RefKind.STACK)))
+            self._built_where_said(src, b)
             if cubes.count is None and not cubes.colors:
                 return ReturnStep(b.label, to=to), b.count, None
             cs = CubeSet(colors=cubes.colors, ref=b.label)
@@ -871,6 +872,7 @@ class ProgramBuilder(ConstraintRules):
             n = ref.count
         src = it.source or cubes.source
         if src is not None and src.kind == PlaceKind.BUILT:
+            self._built_where_said(src, b)
             src = None
         if b.selection is not None:
             cs = replace(b.selection, colors=colors or b.selection.colors)
@@ -919,6 +921,15 @@ class ProgramBuilder(ConstraintRules):
                 return target_of(Place(PlaceKind.ON_CUBE, color=color))
             break
         raise refuse("cannot tell where 'on top of it' is: the clause before has no single place")
+
+    @staticmethod
+    def _built_where_said(place: Place, b: Binding) -> None:
+        """ "the mixed stack on the blue plate": refused when that stack stands elsewhere."""
+        if place.plate is not None and b.built is not None and place.plate != b.built:
+            raise refuse(
+                f"'the stack on the {place.plate.value}': the stack this refers to was built "
+                f"on the {b.built.value}"
+            )
 
     def _the_cube_to_land_on(self, color: Color) -> Place:
         """ "(onto) the green cube": the green cube an earlier clause moved, if one did (then

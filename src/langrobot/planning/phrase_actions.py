@@ -104,10 +104,15 @@ def place_each(m: Match) -> Place:
     return Place(PlaceKind.EACH)
 
 
-def place_built(m: Match, where: Place | None) -> Place:
-    """ "the mixed stack (on the red plate)": the stack an earlier clause built; where it
-    stands is already known from that clause, so the place after it only restates it."""
-    return Place(PlaceKind.BUILT)
+def place_built(m: Match, where: Place | None) -> Place | None:
+    """ "the mixed stack (on the red plate)": the stack an earlier clause built. The plate
+    after it restates where that stack stands, and the builder checks that it does; any
+    other place (a zone) is no place for a stack."""
+    if where is None:
+        return Place(PlaceKind.BUILT)
+    if where.kind != PlaceKind.PLATE or where.plate is None:
+        return None
+    return Place(PlaceKind.BUILT, plate=where.plate)
 
 
 def place_color_stacks(m: Match, count: int | None = None) -> Place | None:
