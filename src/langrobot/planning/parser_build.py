@@ -986,7 +986,7 @@ class ProgramBuilder(ConstraintRules):
                     f"a {spec.size}-cube stack cannot have the {len(spec.colors)} colours "
                     f"{', '.join(col.value for col in spec.colors)}"
                 )
-            for col in set(spec.colors):
+            for col in dict.fromkeys(spec.colors):  # in the order written (a set is not)
                 need = sum(1 for x in specs for y in x.colors if y == col)
                 have = self.color_total((col,))
                 if need > have:
