@@ -7,7 +7,6 @@ rule that called it), or None to reject the match.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,7 +19,7 @@ from langrobot.planning.frames import (
     StackSpec,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match
+from langrobot.planning.grammar_file import Match, by_name
 from langrobot.planning.grammar_phrases import GrammarError
 from langrobot.planning.lexicon import Kind
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, plate_for
@@ -599,62 +598,59 @@ def on_top(
     return BuildClause([StackSpec(where, order, plural=tuple(every))])
 
 
-ACTIONS: dict[str, Callable[..., Any]] = {
-    fn.__name__: fn
-    for fn in (
-        listed_any_order,
-        listed_stack,
-        stack_any_order,
-        one_stack,
-        one_stack_count,
-        stacks_of_any,
-        stacks_listed,
-        stacks_described,
-        written_colours,
-        every_cube_of,
-        head_size,
-        storage_head,
-        stack_head,
-        head_of_kind,
-        head_stack,
-        storage_stack,
-        coloured_stack,
-        plain_stack,
-        any_colour_plate,
-        any_colour_list,
-        each_colour_plate,
-        one_per_plate,
-        any_colour_places,
-        holds_own,
-        holds_order,
-        holds_cubes,
-        stack_source,
-        one_colour_stack,
-        item_counted,
-        stack_item,
-        coloured_item,
-        stack_spec,
-        build_plate,
-        listed_order,
-        build_order,
-        every_cube_listed,
-        colours_of,
-        two_or_more,
-        two_or_more_top_down,
-        top_down,
-        direction,
-        in_order,
-        position_item,
-        stack_end,
-        position_at,
-        position_then,
-        position_chain,
-        stack_positions,
-        one_cube_part,
-        every_cube_part,
-        stack_top,
-        stack_bottom,
-        on_top,
-    )
-}
+ACTIONS = by_name(
+    listed_any_order,
+    listed_stack,
+    stack_any_order,
+    one_stack,
+    one_stack_count,
+    stacks_of_any,
+    stacks_listed,
+    stacks_described,
+    written_colours,
+    every_cube_of,
+    head_size,
+    storage_head,
+    stack_head,
+    head_of_kind,
+    head_stack,
+    storage_stack,
+    coloured_stack,
+    plain_stack,
+    any_colour_plate,
+    any_colour_list,
+    each_colour_plate,
+    one_per_plate,
+    any_colour_places,
+    holds_own,
+    holds_order,
+    holds_cubes,
+    stack_source,
+    one_colour_stack,
+    item_counted,
+    stack_item,
+    coloured_item,
+    stack_spec,
+    build_plate,
+    listed_order,
+    build_order,
+    every_cube_listed,
+    colours_of,
+    two_or_more,
+    two_or_more_top_down,
+    top_down,
+    direction,
+    in_order,
+    position_item,
+    stack_end,
+    position_at,
+    position_then,
+    position_chain,
+    stack_positions,
+    one_cube_part,
+    every_cube_part,
+    stack_top,
+    stack_bottom,
+    on_top,
+)
 """The actions by the name the grammar uses."""

@@ -11,7 +11,6 @@ stopped reading. :data:`PHRASES` are the few tests that the file calls as ``$nam
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
 from langrobot.planning.frames import (
@@ -27,7 +26,7 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match
+from langrobot.planning.grammar_file import Match, by_name
 from langrobot.planning.grammar_phrases import (
     PICK_VERBS,
     PUT_VERBS,
@@ -384,36 +383,31 @@ def finish_move(clause: MoveClause) -> MoveClause:
     return clause
 
 
-ACTIONS: dict[str, Callable[..., Any]] = {
-    fn.__name__: fn
-    for fn in (
-        value,
-        listed,
-        instruction,
-        no_separator,
-        no_rule_fits,
-        clause_leads,
-        clause,
-        clause_list,
-        fronted,
-        recap_sort,
-        recap_core,
-        undo,
-        constant,
-        place_first,
-        next_item,
-        each_dest,
-        move_items,
-        trail_part,
-        trail_word,
-        move_clause,
-        placed_item,
-        wish,
-    )
-}
+ACTIONS = by_name(
+    value,
+    listed,
+    instruction,
+    no_separator,
+    no_rule_fits,
+    clause_leads,
+    clause,
+    clause_list,
+    fronted,
+    recap_sort,
+    recap_core,
+    undo,
+    constant,
+    place_first,
+    next_item,
+    each_dest,
+    move_items,
+    trail_part,
+    trail_word,
+    move_clause,
+    placed_item,
+    wish,
+)
 """The actions by the name the grammar uses."""
 
-PHRASES: dict[str, Callable[..., Any]] = {
-    fn.__name__: fn for fn in (verb_form_fits, gerund, places_first)
-}
+PHRASES = by_name(verb_form_fits, gerund, places_first)
 """Tests of a token's form and the places before a move's object, called as ``$name``."""

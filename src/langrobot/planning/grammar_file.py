@@ -69,7 +69,7 @@ from langrobot.planning.grammar_phrases import Fork, PhraseParser
 from langrobot.planning.lexicon import Kind
 from langrobot.planning.lexicon import Token as LexToken
 
-__all__ = ["GrammarFile", "GrammarFileError", "Match", "load_grammar"]
+__all__ = ["GrammarFile", "GrammarFileError", "Match", "by_name", "load_grammar"]
 
 ENGLISH = Path(__file__).with_name("english")
 
@@ -602,6 +602,12 @@ class GrammarFile:
             return True if matched == want else FAIL
 
         return lookahead
+
+
+def by_name(*functions: Callable[..., Any]) -> dict[str, Callable[..., Any]]:
+    """An action (or phrase) table: each function under its own name, as the grammar
+    files call it."""
+    return {fn.__name__: fn for fn in functions}
 
 
 def load_grammar(

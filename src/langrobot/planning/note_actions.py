@@ -7,7 +7,6 @@ rule that called it), or None to reject the match.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
 from langrobot.planning.frames import (
@@ -25,7 +24,7 @@ from langrobot.planning.frames import (
     PlaceKind,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match
+from langrobot.planning.grammar_file import Match, by_name
 from langrobot.planning.grammar_phrases import GrammarError
 from langrobot.world.locations import COLOR_PLATES, Color
 
@@ -217,32 +216,29 @@ def consecutive(
     return PatternClause(PatternKind.MIDDLE if middle else PatternKind.CONSECUTIVE, sel)
 
 
-ACTIONS: dict[str, Callable[..., Any]] = {
-    fn.__name__: fn
-    for fn in (
-        value,
-        listed,
-        note,
-        limited,
-        do_not_move,
-        keep_place,
-        keep_cubes,
-        matching,
-        goal_per_plate,
-        colour_placed,
-        ensure,
-        move_sel,
-        before_cubes,
-        before_all,
-        before_one,
-        at_least_before,
-        ordinal,
-        last,
-        each_plate,
-        placement,
-        placement_on,
-        alternate,
-        consecutive,
-    )
-}
+ACTIONS = by_name(
+    value,
+    listed,
+    note,
+    limited,
+    do_not_move,
+    keep_place,
+    keep_cubes,
+    matching,
+    goal_per_plate,
+    colour_placed,
+    ensure,
+    move_sel,
+    before_cubes,
+    before_all,
+    before_one,
+    at_least_before,
+    ordinal,
+    last,
+    each_plate,
+    placement,
+    placement_on,
+    alternate,
+    consecutive,
+)
 """The actions by the name the grammar uses."""
