@@ -6,19 +6,27 @@ overall, the median and the 95th percentile of the time per instruction (parse +
 compile + validate, as ``PlanResult.planning["seconds"]`` measures it), and the
 slowest tasks. Prints a Markdown table that docs/offline-planner.md quotes.
 
+It also times the grammar alone: reading and checking the grammar files once, and
+parsing each task's tokens with every reading (``readings_of_tokens``; the best of the
+repeats; tasks the screen refuses before any grammar runs are left out).
+
     python benchmarks/planning_benchmark.py [--suite thesis] [--repeat 5]
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import platform
 import statistics
 import sys
 import time
 from collections import defaultdict
 
+from langrobot.errors import PlanningError
 from langrobot.eval.suite import load_suite
+from langrobot.planning.english_grammar import english_grammar
+from langrobot.planning.parser import read_tokens, readings_of_tokens
 from langrobot.planning.rules import RulesPlanner
 
 
@@ -40,6 +48,23 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     suite = load_suite(args.suite)
+    english_grammar.cache_clear()
+    t0 = time.perf_counter()
+    english_grammar()
+    load_s = time.perf_counter() - t0
+    parse: list[float] = []
+    for task in suite.tasks:
+        try:
+            tokens = read_tokens(task.text)[0]
+        except PlanningError:
+            continue
+        best = float("inf")
+        for _ in range(max(1, args.repeat)):
+            t0 = time.perf_counter()
+            with contextlib.suppress(PlanningError):
+                readings_of_tokens(tokens)
+            best = min(best, time.perf_counter() - t0)
+        parse.append(best)
     per_task: dict[str, float] = {}
     classes: dict[str, list[float]] = defaultdict(list)
     refused: list[str] = []
@@ -73,6 +98,12 @@ def main(argv: list[str] | None = None) -> int:
     slowest = sorted(per_task.items(), key=lambda kv: -kv[1])[:5]
     print("\nSlowest: " + ", ".join(f"{tid} {s * 1000:.1f} ms" for tid, s in slowest))
     print(f"Refused: {', '.join(refused) if refused else 'none'}")
+    print(f"\nGrammar files read and checked in {load_s * 1000:.0f} ms (once per process).")
+    if parse:
+        print(
+            f"Parsing alone ({len(parse)} tasks): median {statistics.median(parse) * 1000:.2f} ms, "
+            f"p95 {percentile(parse, 0.95) * 1000:.2f} ms, max {max(parse) * 1000:.2f} ms"
+        )
     return 0
 
 
