@@ -7,7 +7,8 @@ from __future__ import annotations
 import pytest
 
 from langrobot.bus import client
-from langrobot.bus.services import ExecutorService, PlannerService
+from langrobot.bus.executor_service import ExecutorService
+from langrobot.bus.planner_service import PlannerService
 
 
 @pytest.fixture

@@ -15,8 +15,10 @@ import pytest
 from bus_support import GOOD, langrobot, move_plan, wait_until
 
 from langrobot.bus import client
+from langrobot.bus.executor_service import ExecutorService
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
-from langrobot.bus.services import MAX_DELIVERIES, ExecutorService, PlannerService
+from langrobot.bus.planner_service import PlannerService
+from langrobot.bus.service import MAX_DELIVERIES
 from record_schema import assert_valid_record
 
 DEEP = "[" * 100_000 + "]" * 100_000

@@ -13,7 +13,8 @@ from redis.retry import Retry
 
 from langrobot.bus import client
 from langrobot.bus.connection import AOF_REWRITE_MIN_BYTES, BusConfig, Connection, EmbeddedServer
-from langrobot.bus.services import ExecutorService, PlannerService
+from langrobot.bus.executor_service import ExecutorService
+from langrobot.bus.planner_service import PlannerService
 
 
 def test_old_records_jobs_and_plans_are_removed_and_queues_hold_only_pending_work(

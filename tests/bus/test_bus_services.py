@@ -9,9 +9,11 @@ import pytest
 from bus_support import GOOD, LONG_PLAN, move_plan, wait_until
 
 from langrobot.bus import client
+from langrobot.bus.executor_service import ExecutorService
 from langrobot.bus.inprocess import InProcessBus, run_instruction
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
-from langrobot.bus.services import ExecutorService, PlannerService, executor_idle
+from langrobot.bus.planner_service import PlannerService
+from langrobot.bus.service import executor_idle
 
 
 @pytest.fixture

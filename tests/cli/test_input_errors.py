@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from langrobot.bus.connection import BusConfig, Connection
-from langrobot.bus.services import ExecutorService
+from langrobot.bus.executor_service import ExecutorService
 from langrobot.cli.common import ExitCode
 from langrobot.pipeline import default_executor
 

@@ -12,7 +12,7 @@ from llm_helpers import KEY, config_for
 
 from langrobot.bus import client, connect
 from langrobot.bus.inprocess import InProcessBus
-from langrobot.bus.services import PlannerService
+from langrobot.bus.planner_service import PlannerService
 from langrobot.cli.common import ExitCode
 from langrobot.cli.main import main
 from langrobot.planning.llm import LLMPlanner

@@ -12,14 +12,11 @@ from langrobot.bus.client import (
     wait_record,
 )
 from langrobot.bus.connection import BusConfig, Connection, EmbeddedServer, connect
+from langrobot.bus.executor_service import CellBusyError, ExecutorService
 from langrobot.bus.inprocess import InProcessBus, run_instruction
+from langrobot.bus.json_bridge import JsonCommandsBridge
 from langrobot.bus.keys import Keys
-from langrobot.bus.services import (
-    CellBusyError,
-    ExecutorService,
-    JsonCommandsBridge,
-    PlannerService,
-)
+from langrobot.bus.planner_service import PlannerService
 
 __all__ = [
     "BusConfig",

@@ -12,7 +12,7 @@ import redis
 from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
-from langrobot.bus.services import STOP_TTL_S, ensure_groups
+from langrobot.bus.service import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
 from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError
 from langrobot.runtime import HISTORY_LIMIT, JSON, PlanResult

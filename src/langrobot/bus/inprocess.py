@@ -24,7 +24,8 @@ import redis
 
 from langrobot.bus import client
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
-from langrobot.bus.services import ExecutorService, PlannerService
+from langrobot.bus.executor_service import ExecutorService
+from langrobot.bus.planner_service import PlannerService
 from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanExecutor
 
 

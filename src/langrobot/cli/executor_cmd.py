@@ -46,7 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     out = Output("executor")
-    from langrobot.bus.services import CellBusyError, ExecutorService
+    from langrobot.bus.executor_service import CellBusyError, ExecutorService
 
     try:
         conn = from_args(args, role="executor")

@@ -38,7 +38,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     out = Output("planner")
-    from langrobot.bus.services import PlannerService
+    from langrobot.bus.planner_service import PlannerService
 
     try:
         conn = from_args(args, role="planner")

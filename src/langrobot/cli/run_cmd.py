@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.bus.services import CellBusyError
+from langrobot.bus.executor_service import CellBusyError
 from langrobot.cli.common import (
     ExitCode,
     Output,

@@ -23,8 +23,9 @@ from pathlib import Path
 
 from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
+from langrobot.bus.executor_service import ExecutorService
 from langrobot.bus.frames import DEFAULT_MAX_HZ, FrameFeed, FrameSource, WatchedExecutor
-from langrobot.bus.services import ExecutorService, PlannerService
+from langrobot.bus.planner_service import PlannerService
 from langrobot.errors import BusError
 from langrobot.runtime import InstructionPlanner, PlanExecutor
 from langrobot.web.recording import RecordingExecutor, RecordingFormat

@@ -1,0 +1,213 @@
+"""The planner service: consumes instructions, calls the planner, publishes plans."""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from collections.abc import Callable
+
+from langrobot.bus import messages as m
+from langrobot.bus.connection import Connection
+from langrobot.bus.keys import PLANNER_GROUP
+from langrobot.bus.service import JOB_TTL_S, MAX_DELIVERIES, Service, ensure_groups, executor_idle
+from langrobot.errors import LangrobotError, PlanningError
+from langrobot.plans.limits import InputLimitError, check_instruction
+from langrobot.runtime import HISTORY_LIMIT, JSON, InstructionPlanner, PlanResult
+
+log = logging.getLogger(__name__)
+
+
+class PlannerService(Service):
+    """Consumes instructions, calls the planner, publishes plans (refusals too).
+
+    By default an instruction is planned only when the executor has finished every
+    plan before it, so that the planner sees the scene as that instruction will find
+    it; ``plan_ahead=True`` plans as soon as instructions arrive.
+    """
+
+    def __init__(
+        self,
+        conn: Connection,
+        planner: InstructionPlanner,
+        *,
+        name: str = "planner",
+        block_ms: int = 1000,
+        plan_ahead: bool = False,
+        claim_idle_ms: int = 60_000,
+        select: Callable[[str], InstructionPlanner] | None = None,
+    ) -> None:
+        super().__init__(conn, name, block_ms)
+        self.planner = planner
+        self.select = select
+        """Gives the planner a job asks for by name (``submit --planner``); it may raise
+        a ``LangrobotError`` saying why that planner is not available. None: jobs that
+        ask for a planner by name are refused."""
+        self.plan_ahead = plan_ahead
+        self.claim_idle_ms = claim_idle_ms
+        self._setup = False
+        self._last_claim = 0.0
+
+    def setup(self) -> None:
+        ensure_groups(self.conn)
+        self._setup = True
+        self._recover = True
+
+    def run_once(self, block_ms: int | None = None) -> int:
+        """Plan at most one instruction; returns how many were handled (0 or 1)."""
+        block = self.block_ms if block_ms is None else block_ms
+        if not self._setup or self._recover:
+            self.setup()
+        k, c = self.conn.keys, self.conn.client
+        c.set(k.planner_alive(self.name), str(os.getpid()), px=max(3 * block, 5000))
+        now = time.monotonic()
+        if now - self._last_claim > self.claim_idle_ms / 2000:
+            self._last_claim = now
+            self._claim_all(k.instructions, PLANNER_GROUP, self.claim_idle_ms)
+        entries = self._read(k.instructions, PLANNER_GROUP, block, claim_from_others=False)
+        handled = 0
+        for entry_id, fields in entries:
+            if self.handle(entry_id, fields):
+                handled += 1
+            else:  # it waits for the executor: read it again once a record is stored
+                self._wait_for_record(block)
+        return handled
+
+    def _wait_for_record(self, block_ms: int) -> None:
+        """Block until a run record is stored (or ``block_ms``), then re-check."""
+        k, c = self.conn.keys, self.conn.client
+        last = c.xrevrange(k.records, count=1)
+        last_id = last[0][0] if last else "0-0"
+        if executor_idle(self.conn) or block_ms <= 0:
+            return
+        c.xread({k.records: last_id}, count=1, block=block_ms)
+
+    def handle(self, entry_id: str, fields: dict[str, str]) -> bool:
+        """Plan one queued job (or forward a queued plan); False when it must wait
+        for the executor (the entry stays pending and is read again first)."""
+        k, c = self.conn.keys, self.conn.client
+        job_id = fields.get("id") or m.new_id()
+        if c.exists(k.plan(job_id)):  # planned before a crash, not yet acknowledged
+            pipe = c.pipeline(transaction=True)
+            self._done(pipe, k.instructions, PLANNER_GROUP, entry_id)
+            pipe.execute()
+            return True
+        if fields.get("kind") == m.Source.PLAN.value:
+            # a plan queued with submit --plan or published on json_commands: forwarded
+            # as it is, in submission order; the executor parses and validates it
+            source = (
+                m.Source.JSON_COMMANDS
+                if fields.get("source") == m.Source.JSON_COMMANDS.value
+                else m.Source.PLAN
+            )
+            self._publish(entry_id, job_id, source, fields.get("data") or "{}", None)
+            return True
+        if fields.get("kind") == m.PLANNED:
+            # planned and previewed by a dashboard or shell: forwarded in submission order;
+            # the executor validates it again on the cell as it is then
+            self._publish(entry_id, job_id, m.Source.INSTRUCTION, fields.get("data") or "{}", None)
+            return True
+        if not self.plan_ahead and not executor_idle(self.conn):
+            # a job before this one is still queued or running: plan on the scene it leaves
+            self._recover = True
+            return False
+        attempts = self._attempt(k.instructions, entry_id)
+        instruction = fields.get("instruction", "")
+        dead: str | None = None
+        if attempts > MAX_DELIVERIES:
+            dead = (
+                f"the planner stopped {attempts - 1} times while planning this instruction; "
+                f"it was moved to the dead-letter stream {k.dead!r} and is not planned again"
+            )
+            result = self._refusal(dead, 0.0)
+        else:
+            try:
+                instruction = check_instruction(instruction)
+            except InputLimitError as exc:
+                result = self._refusal(str(exc), 0.0)
+            else:
+                scene = m.loads(c.get(k.scene))
+                history = [
+                    {**m.loads(f["move"]), "job": f.get("id")}
+                    for _, f in reversed(c.xrevrange(k.moves, count=HISTORY_LIMIT))
+                ]
+                result = self._plan(instruction, scene, history, fields.get("planner") or None)
+        if len(instruction) > 4000:  # an over-long instruction is not copied everywhere
+            instruction = instruction[:4000] + "..."
+        payload = {"instruction": instruction, **m.result_to_json(result)}
+        self._publish(
+            entry_id,
+            job_id,
+            m.Source.INSTRUCTION,
+            m.dumps(payload),
+            result,
+            dead=(dead, fields) if dead else None,
+        )
+        return True
+
+    def _publish(
+        self,
+        entry_id: str,
+        job_id: str,
+        source: m.Source,
+        data: str,
+        result: PlanResult | None,
+        dead: tuple[str, dict[str, str]] | None = None,
+    ) -> None:
+        """Publish the plan, store ``P plan:<id>`` and acknowledge the job: one transaction."""
+        k, c = self.conn.keys, self.conn.client
+        pipe = c.pipeline(transaction=True)
+        pipe.set(k.plan(job_id), data, ex=JOB_TTL_S)
+        pipe.xadd(k.plans, {"id": job_id, "source": source.value, "data": data})
+        job = {"status": m.JobStatus.PLANNED.value, "planned_at": f"{time.time():.6f}"}
+        if result is not None:
+            job["refused"] = int(result.refused)
+        pipe.hset(k.job(job_id), mapping=job)
+        if dead is not None:
+            self._dead_letter(pipe, k.instructions, entry_id, dead[1], dead[0])
+        self._done(pipe, k.instructions, PLANNER_GROUP, entry_id)
+        pipe.execute()
+        what = "forwarded" if result is None else ("refused" if result.refused else "ok")
+        log.info("%s: planned %s (%s)", self.name, job_id, what)
+
+    def _refusal(self, reason: str, seconds: float) -> PlanResult:
+        return PlanResult(
+            plan=m.refusal(reason),
+            planner={"name": type(self.planner).__name__, "model": None},
+            planning={
+                "attempts": 1,
+                "seconds": round(seconds, 6),
+                "prompt_tokens": 0,
+                "completion_tokens": 0,
+            },
+        )
+
+    def _plan(
+        self,
+        instruction: str,
+        scene: JSON | None,
+        history: list[JSON],
+        requested: str | None = None,
+    ) -> PlanResult:
+        t0 = time.perf_counter()
+        planner = self.planner
+        try:
+            if requested is not None:
+                if self.select is None:
+                    raise PlanningError(
+                        f"the job asks for the {requested!r} planner, but planner service "
+                        f"{self.name!r} serves only its own; start it with --planner {requested}"
+                    )
+                planner = self.select(requested)
+            result = planner.plan(instruction, scene, history)
+            if not isinstance(result, PlanResult):
+                raise TypeError(f"planner returned {type(result).__name__}, not PlanResult")
+            return result
+        except PlanningError as exc:
+            reason = str(exc)
+        except LangrobotError as exc:  # the requested planner is not available here
+            reason = f"planner {requested!r} is not available: {exc}"
+        except Exception as exc:  # a planner bug must not kill the service
+            log.exception("%s: planner raised", self.name)
+            reason = f"the planner failed: {type(exc).__name__}: {exc}"
+        return self._refusal(reason, time.perf_counter() - t0)
