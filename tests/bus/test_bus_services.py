@@ -145,6 +145,25 @@ def test_stop_halts_the_running_plan_at_the_next_step(conn, services):
     executor.close()
 
 
+def test_the_event_given_to_stop_when_halts_a_plan_driven_by_run_once(conn, services):
+    planner, executor = services(conn)
+    stop = threading.Event()
+    executor.stop_when(stop)
+    assert not executor.stopping
+    job = client.submit_plan(conn, LONG_PLAN)
+    planner.run_once()
+    t = threading.Thread(target=executor.run_once)
+    t.start()
+    wait_until(lambda: client.current(conn) == job, what="the plan to start")
+    stop.set()
+    assert executor.stopping
+    record = client.wait_record(conn, job, timeout=10)
+    t.join(10)
+    assert record["status"] == "failed"
+    assert record["execution"]["failure_reason"] == "stopped"
+    executor.close()
+
+
 def test_json_commands_message_is_validated_and_executed(conn, services):
     _, executor = services(conn)
     bridge_exec = ExecutorService(conn, executor.executor, json_channel="json_commands")

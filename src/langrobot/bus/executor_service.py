@@ -185,7 +185,7 @@ class ExecutorService(Service):
     # -- the loop -------------------------------------------------------------------
 
     def serve(self, stop_event: threading.Event) -> None:
-        self._stop_event = stop_event
+        self.stop_when(stop_event)
         self._retry("start", self.start)
         self.start_bridge(stop_event)
         super().serve(stop_event)
@@ -455,8 +455,7 @@ class _BusHooks:
         extra = service.extra_hooks
         if extra and extra.should_stop():
             return True
-        ev = service._stop_event
-        if service.halt_on_shutdown and ev is not None and ev.is_set():
+        if service.halt_on_shutdown and service.stopping:
             return True
         if self.stop:
             return True

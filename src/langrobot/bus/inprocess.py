@@ -62,7 +62,7 @@ class InProcessBus:
         )
         self.executor_thread = executor_thread
         self.executor.start()  # take the cell's lock now: fail fast if another executor runs
-        self.executor._stop_event = self.stop_event
+        self.executor.stop_when(self.stop_event)
         self._threads = [
             threading.Thread(target=self.planner.serve, args=(self.stop_event,), daemon=True)
         ]
@@ -99,7 +99,7 @@ class InProcessBus:
             except CONNECTION_ERRORS:
                 time.sleep(delay)
                 delay = min(delay * 2, 2.0)
-                self.executor._reconnect()
+                self.executor.reconnect()
 
     def run(self, instruction: str, timeout: float | None = None) -> JSON:
         return self.wait(self.submit(instruction), timeout)

@@ -115,15 +115,28 @@ class Service:
         self.name = name
         self.block_ms = block_ms
         self._stop_event: threading.Event | None = None
+        """Set when the service is asked to stop: see :meth:`stop_when`."""
         self._recover = True
         """Re-read this consumer's pending entries before new ones (at start, after a reconnect)."""
 
     def run_once(self, block_ms: int | None = None) -> int:  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def stop_when(self, stop_event: threading.Event) -> None:
+        """Stop when ``stop_event`` is set: :meth:`serve` ends, a retried Redis write
+        gives up, and (for the executor) the running tree halts at its next tick.
+        :meth:`serve` calls this itself; a caller that drives :meth:`run_once` on its
+        own calls it to have its event obeyed."""
+        self._stop_event = stop_event
+
+    @property
+    def stopping(self) -> bool:
+        """Whether the event given to :meth:`stop_when` (or :meth:`serve`) is set."""
+        return self._stop_event is not None and self._stop_event.is_set()
+
     def serve(self, stop_event: threading.Event) -> None:
         """Work until ``stop_event`` is set; survive Redis restarts."""
-        self._stop_event = stop_event
+        self.stop_when(stop_event)
         delay = self.backoff_initial
         while not stop_event.is_set():
             try:
@@ -134,7 +147,7 @@ class Service:
                 if stop_event.wait(delay):
                     break
                 delay = min(delay * 2, self.backoff_max)
-                self._reconnect()
+                self.reconnect()
             except redis.ResponseError as exc:
                 if "NOGROUP" not in str(exc):
                     raise
@@ -146,7 +159,8 @@ class Service:
                 delay = min(delay * 2, self.backoff_max)
         self.close()
 
-    def _reconnect(self) -> None:
+    def reconnect(self) -> None:
+        """Open a new connection to Redis (after it went away); failures are logged."""
         try:
             self.conn.reconnect()
         except CONNECTION_ERRORS as exc:
@@ -202,12 +216,12 @@ class Service:
             try:
                 return fn()
             except CONNECTION_ERRORS as exc:
-                if self._stop_event is not None and self._stop_event.is_set():
+                if self.stopping:
                     raise
                 log.warning("%s: cannot %s (%s); retrying in %.2f s", self.name, what, exc, delay)
                 time.sleep(delay)
                 delay = min(delay * 2, self.backoff_max)
-                self._reconnect()
+                self.reconnect()
 
     def _read(
         self, stream: str, group: str, block_ms: int, claim_from_others: bool
