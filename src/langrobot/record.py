@@ -25,7 +25,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import ConfigDict, Field, TypeAdapter
 
-JSON = dict[str, Any]
+from langrobot.runtime import JSON
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 

@@ -13,6 +13,7 @@ from enum import StrEnum
 from typing import Any, Protocol
 
 JSON = dict[str, Any]
+"""A JSON object as it crosses a layer: the one alias every layer imports from here."""
 
 
 class RefusalKind(StrEnum):

@@ -50,7 +50,7 @@ from langrobot.errors import LangrobotError, PlanError
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import ValidationResult, parse_plan, validate_plan
 from langrobot.record import conform
-from langrobot.runtime import ExecutionHooks, PlanResult
+from langrobot.runtime import JSON, ExecutionHooks, PlanResult
 from langrobot.skills.context import Memory, RecoveryPolicy, SkillContext
 from langrobot.skills.perceive import perceive, scene_map_json
 from langrobot.world.effects import FailureReason
@@ -60,7 +60,6 @@ from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
 
-JSON = dict[str, Any]
 
 SCENE_MAP_VERSION = 1
 """Version of the scene map file this executor writes."""

@@ -16,10 +16,8 @@ from typing import Any
 import py_trees
 
 from langrobot.record import RunRecord
-from langrobot.runtime import PlanResult
+from langrobot.runtime import JSON, PlanResult
 from langrobot.world.locations import ALL_LOCATIONS, is_plate
-
-JSON = dict[str, Any]
 
 
 class RunStatus(StrEnum):

@@ -9,11 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
 
-from langrobot.runtime import ExecutionHooks
-
-JSON = dict[str, Any]
+from langrobot.runtime import JSON, ExecutionHooks
 
 
 @dataclass

@@ -18,9 +18,8 @@ import sys
 from enum import IntEnum
 from typing import Any, TextIO
 
+from langrobot.runtime import JSON
 from langrobot.world.scene import SceneSpec
-
-JSON = dict[str, Any]
 
 
 class ExitCode(IntEnum):

@@ -29,14 +29,13 @@ from py_trees.common import Access, Status
 
 from langrobot.cell.interface import Operation, OpResult, OpStatus
 from langrobot.errors import LangrobotError, PlanError
+from langrobot.runtime import JSON
 from langrobot.skills.context import SkillContext, StepFailure
 from langrobot.skills.perceive import cube_xyz, perceive, scene_map_json, source_of
 from langrobot.world import effects
 from langrobot.world.effects import FailureReason, SkillFailure
 from langrobot.world.locations import Color, Location, Plate, is_plate, parse_color
 from langrobot.world.state import Pile, WorldState
-
-JSON = dict[str, Any]
 
 
 class Phase(StrEnum):

@@ -16,10 +16,9 @@ from typing import Any
 
 from langrobot.cell.interface import Cell
 from langrobot.plans.registry import Registry, load_registry
+from langrobot.runtime import JSON
 from langrobot.world.effects import FailureReason
 from langrobot.world.state import WorldState
-
-JSON = dict[str, Any]
 
 
 @dataclass(frozen=True)

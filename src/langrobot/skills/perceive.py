@@ -12,18 +12,16 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
-from typing import Any
 
 from langrobot.perception import scan, scene_map_dict
 from langrobot.perception.observe import SeenPlate
+from langrobot.runtime import JSON
 from langrobot.skills.context import Memory, SkillContext
 from langrobot.world.layout import CellLayout
 from langrobot.world.locations import Color, Plate, is_plate
 from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
-
-JSON = dict[str, Any]
 
 
 @dataclass

@@ -50,11 +50,11 @@ from langrobot.eval.bench.report import write_report
 from langrobot.eval.bench.runner import CellRunner, LLMOptions
 from langrobot.eval.bench.summary import RunResult, build_summary
 from langrobot.eval.suite import SUITES_DIR, Suite, load_suite
+from langrobot.runtime import JSON
 from langrobot.world.scene import DEFAULT_SCENE
 
 log = logging.getLogger(__name__)
 
-JSON = dict[str, Any]
 
 SUMMARY_JSON = "summary.json"
 WORKER_GRACE_S = 10.0

@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
 
-JSON = dict[str, Any]
+from langrobot.runtime import JSON
 
 SUCCESS_PNG = "success_by_class.png"
 PLANNING_PNG = "planning_per_task.png"

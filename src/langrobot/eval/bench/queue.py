@@ -32,7 +32,6 @@ import socket
 import threading
 import time
 from dataclasses import dataclass
-from typing import Any
 
 import redis
 
@@ -40,10 +39,10 @@ from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.messages import dumps, loads, pid_alive
 from langrobot.eval.bench.jobs import BenchError, BenchJob
 from langrobot.eval.bench.runner import CellRunner, error_record
+from langrobot.runtime import JSON
 
 log = logging.getLogger(__name__)
 
-JSON = dict[str, Any]
 
 GROUP = "bench-workers"
 """The consumer group of the jobs stream."""

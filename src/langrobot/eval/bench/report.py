@@ -13,8 +13,7 @@ from typing import Any
 from langrobot.eval.bench.jobs import mm_text
 from langrobot.eval.bench.judge import Outcome
 from langrobot.eval.bench.plots import FAILURES_PNG, PLANNING_PNG, SUCCESS_PNG
-
-JSON = dict[str, Any]
+from langrobot.runtime import JSON
 
 REPORT_MD = "report.md"
 MAX_LISTED = 60

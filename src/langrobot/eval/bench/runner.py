@@ -21,7 +21,7 @@ from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind
 from langrobot.pipeline import default_executor
 from langrobot.pipeline import make_planner as pipeline_planner
 from langrobot.record import RunRecord
-from langrobot.runtime import InstructionPlanner, PlanResult
+from langrobot.runtime import JSON, InstructionPlanner, PlanResult
 from langrobot.world.scene import SceneSpec
 
 if TYPE_CHECKING:
@@ -29,7 +29,6 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-JSON = dict[str, Any]
 ERROR_REASON = "error"
 """``execution.failure_reason`` of a run that raised (a bug, not a robot failure)."""
 PlannerFactory = Callable[[PlannerKind, SceneSpec], InstructionPlanner]

@@ -23,8 +23,7 @@ from langrobot.eval.bench.thesis import (
     THESIS_TYPICAL_PLANNING,
 )
 from langrobot.record import PlanningRecord, RunRecord
-
-JSON = dict[str, Any]
+from langrobot.runtime import JSON
 
 SUMMARY_VERSION = 1
 """Bumped when a field of summary.json changes meaning."""
