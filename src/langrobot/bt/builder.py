@@ -14,8 +14,8 @@ from typing import Any
 import py_trees
 
 from langrobot.errors import PlanError, RegistryError
-from langrobot.skills.behaviours import Skill
 from langrobot.skills.context import SkillContext
+from langrobot.skills.skill import Skill
 
 ROOT_NAME = "plan"
 """Name of the root Sequence."""

@@ -18,7 +18,7 @@ import py_trees
 
 from langrobot.bt.builder import ROOT_NAME
 from langrobot.errors import PlanError
-from langrobot.skills.behaviours import node_name
+from langrobot.skills.skill import node_name
 
 PictureFormat = Literal["dot", "svg", "png"]
 FORMATS: tuple[PictureFormat, ...] = ("dot", "svg", "png")

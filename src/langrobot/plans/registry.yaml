@@ -9,7 +9,7 @@
 version: 1
 skills:
   - name: ScanSearchArea
-    class: langrobot.skills.behaviours.ScanSearchArea
+    class: langrobot.skills.scan_search_area.ScanSearchArea
     description: Scan the work area with the overhead camera and rebuild the scene map (plates and cubes by colour).
     params:
       colors:
@@ -23,7 +23,7 @@ skills:
     time_limit_s: 5.0
 
   - name: StackingInit
-    class: langrobot.skills.behaviours.StackingInit
+    class: langrobot.skills.stacking_init.StackingInit
     description: Start a colour sequence for stacking (does not move the robot).
     params:
       stack_color_order:
@@ -42,7 +42,7 @@ skills:
     time_limit_s: 1.0
 
   - name: StackingAdvance
-    class: langrobot.skills.behaviours.StackingAdvance
+    class: langrobot.skills.stacking_advance.StackingAdvance
     description: Advance the stacking sequence to its next colour.
     params: {}
     blackboard:
@@ -51,7 +51,7 @@ skills:
     time_limit_s: 1.0
 
   - name: TargetedSearch
-    class: langrobot.skills.behaviours.TargetedSearch
+    class: langrobot.skills.targeted_search.TargetedSearch
     description: Select the next cube to pick from the scene map, by colour and zone; only an exposed (top) cube is ever selected.
     params:
       target_color:
@@ -70,7 +70,7 @@ skills:
     time_limit_s: 1.0
 
   - name: PickUpCube
-    class: langrobot.skills.behaviours.PickUpCube
+    class: langrobot.skills.pick_up_cube.PickUpCube
     description: Pick the targeted cube with the vacuum cup (sensor-guided descent, suction, lift, confirm by the proximity sensor).
     params: {}
     blackboard:
@@ -79,7 +79,7 @@ skills:
     time_limit_s: 30.0
 
   - name: PlaceCube
-    class: langrobot.skills.behaviours.PlaceCube
+    class: langrobot.skills.place_cube.PlaceCube
     description: Place the held cube at the target location.
     params:
       target_loc:
