@@ -7,7 +7,9 @@ be read and tested on its own; :mod:`langrobot.skills.place_cube` calls them.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
+from langrobot.skills.context import RecoveryPolicy
 from langrobot.world.locations import Color, Location, Plate, is_plate
 from langrobot.world.state import Pile, WorldState
 
@@ -19,6 +21,78 @@ CHECK_RADIUS = 0.06
 """A surface pile counts as the destination when perceived this close (m) to the place point."""
 FALL_RADIUS = 0.30
 """A rebuild looks for fallen cubes this close (m) to the place point."""
+
+
+@dataclass
+class PlaceCheck:
+    """What the check after one place looks for, and what the probe read."""
+
+    cube: str
+    """The cube that was placed."""
+    location: Location
+    """Where it was placed."""
+    xy: tuple[float, float]
+    """The place point (after a rebuild: where the fallen cube was put back)."""
+    expected: list[str]
+    """The destination pile's colours by the world model, bottom -> top."""
+    sensor: float | None = None
+    """The proximity sensor's reading at the probe (None: no reading)."""
+    pick_failed: str | None = None
+    """Why a rebuild's pick failed, when the check runs again after one (no probe then)."""
+
+
+@dataclass(frozen=True)
+class Sight:
+    """What the check saw at the destination, by the sensor and by the fresh scan."""
+
+    main: Pile | None
+    """The perceived pile that best matches the expected one."""
+    others: list[Pile]
+    """Other piles on the destination plate (a plate holds one)."""
+    actual: list[str]
+    """The colours of ``main``, bottom -> top."""
+    sensor_ok: bool
+    camera_ok: bool
+
+    @property
+    def ok(self) -> bool:
+        """Both the sensor and the camera agree with the world model."""
+        return self.sensor_ok and self.camera_ok
+
+
+def sight(state: WorldState, check: PlaceCheck, *, after_failed_pick: bool) -> Sight:
+    """Compare the sensor reading and the scanned piles with what ``check`` expects.
+
+    After a rebuild's failed pick there is no probe: the camera alone decides.
+    """
+    expected = check.expected
+    main, others = destination_piles(state, check.location, check.xy, expected)
+    actual = [state.color_of(c).value for c in main.cubes] if main else []
+    reading = check.sensor
+    sensor_ok = reading is not None and abs(reading - PROBE_CLEARANCE) <= PROBE_TOLERANCE
+    camera_ok = actual == expected and not others
+    if after_failed_pick and camera_ok:
+        sensor_ok = True
+    return Sight(main, others, actual, sensor_ok, camera_ok)
+
+
+def rebuild_refusal(
+    what: str, seen: Sight, expected: list[str], rebuilds: int, policy: RecoveryPolicy
+) -> str | None:
+    """Why a failed check cannot be mended by putting fallen cubes back (None: it can).
+
+    ``what`` is :func:`describe_check`'s sentence; a refusal starts with it.
+    """
+    actual = seen.actual
+    if not policy.enabled:
+        return what
+    if actual != expected[: len(actual)]:
+        return f"{what}; a wrong cube is in the pile"
+    if not expected[len(actual) :]:
+        return what
+    if rebuilds >= policy.place_rebuilds:
+        return f"{what}; {rebuilds} cube(s) were put back already"
+    return None
 
 
 def destination_piles(

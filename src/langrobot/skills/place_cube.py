@@ -1,21 +1,47 @@
-"""PlaceCube: carry and put down the held cube, check the place, recover from a drop or a fall."""
+"""PlaceCube: carry and put down the held cube, check the place, recover from a drop or a fall.
+
+The skill runs as a chain of named steps, one per :class:`Phase`
+(:data:`PlaceCube.steps`). A tick runs the current phase's step; a step returns
+a status to end the tick, or None when it has moved to the next phase and that
+phase's step should run in the same tick. The phases, in the order a place
+goes through them:
+
+- ``START`` (:meth:`PlaceCube.set_off`): resolve the destination, start the
+  place operation;
+- ``TRANSPORT`` (:meth:`PlaceCube.carry`): carry and release; a drop on the way
+  goes to :meth:`PlaceCube.dropped`;
+- ``PROBE`` (:meth:`PlaceCube.probe`) and ``CHECK_HOME``
+  (:meth:`PlaceCube.look`): the check after the release, by the proximity
+  sensor and then the camera, judged by :meth:`PlaceCube.judge`;
+- ``REBUILD_PICK`` (:meth:`PlaceCube.pick_fallen`) and ``REBUILD_PLACE``
+  (:meth:`PlaceCube.put_back`): a cube that fell off the pile is put back, then
+  the check runs again;
+- ``RESCAN``, ``REFIND`` (:meth:`PlaceCube.refind`) and ``REPICK``
+  (:meth:`PlaceCube.repick`): after a drop, find the cube where it fell and pick
+  it again, then set off once more.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import ClassVar
+
 from py_trees.common import Status
 
-from langrobot.cell.interface import OpStatus
+from langrobot.cell.interface import OpResult, OpStatus
 from langrobot.errors import LangrobotError
-from langrobot.skills.context import JSON
 from langrobot.skills.perceive import cube_xyz, perceive
 from langrobot.skills.place_check import (
     PROBE_CLEARANCE,
-    PROBE_TOLERANCE,
+    PlaceCheck,
+    Sight,
     adopt_dropped,
     describe_check,
-    destination_piles,
     find_dropped,
     find_fallen,
+    rebuild_refusal,
+    sight,
 )
 from langrobot.skills.skill import Phase, Skill
 from langrobot.world import effects
@@ -23,8 +49,31 @@ from langrobot.world.effects import FailureReason
 from langrobot.world.locations import Color, Location
 from langrobot.world.state import Pile
 
-CHECK_PHASES = frozenset({Phase.PROBE, Phase.CHECK_HOME, Phase.REBUILD_PICK, Phase.REBUILD_PLACE})
-"""PlaceCube phases of the check after a place and of the rebuild."""
+
+@dataclass(frozen=True)
+class Drop:
+    """A cube that fell off the cup in transport, and the memory's piles when it fell."""
+
+    cube: str
+    color: str
+    held_from: Location | None
+    """Where the cube had been picked (it keeps that origin when picked again)."""
+    before: list[tuple[tuple[float, float], str | None]]
+    """Every non-empty pile's position and top cube at the drop."""
+    known: set[str]
+    """The cubes the memory knew at the drop."""
+
+
+@dataclass(frozen=True)
+class Rebuild:
+    """A fallen cube being put back on the destination pile."""
+
+    cube: str
+    color: str
+    main: Pile | None
+    """The pile it goes back on (None: nothing is left there; a new pile is made)."""
+    xy: tuple[float, float]
+    release_z: float
 
 
 class PlaceCube(Skill):
@@ -57,47 +106,45 @@ class PlaceCube(Skill):
         self.rebuilds = 0
         self.dest: effects.Destination | None = None
         self._released = False
-        self._drop: JSON = {}
-        self._check: JSON = {}
+        self._drop: Drop | None = None
+        self._check: PlaceCheck | None = None
+        self._rebuild: Rebuild | None = None
         self._before = [(p.xy, p.top, len(p.cubes)) for p in self.state.piles if p.cubes]
         self._known = {c for p in self.state.piles for c in p.cubes}
 
     def tick_skill(self) -> Status:
-        """Carry and put down the held cube; then check the place; recover from a drop."""
-        if self.phase in CHECK_PHASES:
-            return self.tick_check()
-        if self.phase == Phase.RESCAN and not self.tick_rescan():
-            return Status.RUNNING
-        if self.phase == Phase.REFIND:
-            status = self.refind()
+        """Run the current phase's step, and the next one's while a step hands over."""
+        while True:
+            status = self.steps[self.phase](self)
             if status is not None:
                 return status
-        if self.phase == Phase.REPICK:
-            result = self.advance()
-            if not result.done:
-                return Status.RUNNING
-            if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
-                return self.fail(
-                    FailureReason.DROPPED,
-                    f"the dropped {self._drop['color']} cube could not be picked again: "
-                    f"{result.reason or 'not attached'}",
-                )
-            effects.pick(self.state)
-            self.state.held_from = self._drop["held_from"]
-            self.phase = Phase.START
-        if self.phase == Phase.START:
-            if self.state.held is None:
-                return self.fail(
-                    FailureReason.PLACE_INVALID, "nothing is held: a PickUpCube must come first"
-                )
-            if not self.ctx.cell.holding():
-                return self.dropped()
-            self.dest = effects.resolve_destination(self.state, self.params.get("target_loc"))
-            layout = self.ctx.cell.layout
-            release_z = layout.support_z(self.dest.location) + self.dest.level * layout.cube_size
-            self.op = self.ctx.cell.place(self.dest.xy[0], self.dest.xy[1], release_z)
-            self._released = False
-            self.phase = Phase.TRANSPORT
+
+    @property
+    def check(self) -> PlaceCheck:
+        """The check of the last release (set once the cube is placed)."""
+        assert self._check is not None, "PlaceCube has not placed its cube yet"
+        return self._check
+
+    # --- carrying and putting down ------------------------------------------------------
+
+    def set_off(self) -> Status | None:
+        """START: resolve the destination and start carrying the held cube there."""
+        if self.state.held is None:
+            return self.fail(
+                FailureReason.PLACE_INVALID, "nothing is held: a PickUpCube must come first"
+            )
+        if not self.ctx.cell.holding():
+            return self.dropped()
+        self.dest = effects.resolve_destination(self.state, self.params.get("target_loc"))
+        layout = self.ctx.cell.layout
+        release_z = layout.support_z(self.dest.location) + self.dest.level * layout.cube_size
+        self.op = self.ctx.cell.place(self.dest.xy[0], self.dest.xy[1], release_z)
+        self._released = False
+        self.phase = Phase.TRANSPORT
+        return None
+
+    def carry(self) -> Status:
+        """TRANSPORT: one tick of the place operation; a cube lost before the release is a drop."""
         cell = self.ctx.cell
         if not self._released and not cell.vacuum():
             return self.dropped()  # the suction went off between ticks: not our release
@@ -111,6 +158,7 @@ class PlaceCube(Skill):
             return Status.RUNNING
         if result.status is OpStatus.SUCCEEDED and not cell.holding():
             return self.placed()
+        assert self.dest is not None
         return self.fail(
             FailureReason.PLACE_INVALID,
             f"placing {self.state.held} at {self.dest.location.value} failed: {result.reason}",
@@ -149,147 +197,77 @@ class PlaceCube(Skill):
                 }
             )
         pile = self.state.pile_of(cube)
-        self._check = {
-            "cube": cube,
-            "location": dest.location,
-            "xy": release_xy or dest.xy,
-            "expected": [self.state.color_of(c).value for c in pile.cubes] if pile else [],
-        }
+        self._check = PlaceCheck(
+            cube=cube,
+            location=dest.location,
+            xy=release_xy or dest.xy,
+            expected=[self.state.color_of(c).value for c in pile.cubes] if pile else [],
+        )
         return self.begin_check()
 
-    # --- the check after a place, and the rebuild -------------------------------------
+    # --- the check after a place ----------------------------------------------------------
 
     def begin_check(self) -> Status:
         """Hold the proximity sensor just above where the pile's top must be."""
-        check = self._check
+        check = self.check
         layout = self.ctx.cell.layout
-        top_z = layout.support_z(check["location"]) + len(check["expected"]) * layout.cube_size
-        check["probe_z"] = top_z + PROBE_CLEARANCE
-        x, y = check["xy"]
-        self.op = self.ctx.cell.move_tool(x, y, check["probe_z"])
+        top_z = layout.support_z(check.location) + len(check.expected) * layout.cube_size
+        x, y = check.xy
+        self.op = self.ctx.cell.move_tool(x, y, top_z + PROBE_CLEARANCE)
         self.phase = Phase.PROBE
         self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
         return Status.RUNNING
 
-    def tick_check(self) -> Status:
-        """One tick of the check after a place (sensor probe, camera) and of a rebuild."""
-        if self.phase == Phase.PROBE:
-            result = self.advance()
-            if not result.done:
-                return Status.RUNNING
-            reading = self.ctx.cell.proximity() if result.status is OpStatus.SUCCEEDED else None
-            self._check["sensor"] = reading
-            self.op = self.ctx.cell.go_home()
-            self.phase = Phase.CHECK_HOME
-            return Status.RUNNING
-        if self.phase == Phase.CHECK_HOME:
-            result = self.advance()
-            if not result.done:
-                return Status.RUNNING
-            try:
-                perceive(self.ctx)
-            except LangrobotError as exc:
-                return self.fail(
-                    FailureReason.PLACE_UNCONFIRMED,
-                    f"the check after placing {self._check['cube']} could not read the scene: {exc}",
-                )
-            self.write_map()
-            return self.judge()
-        if self.phase == Phase.REBUILD_PICK:
-            result = self.advance()
-            if not result.done:
-                return Status.RUNNING
-            if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
-                if self.ctx.cell.vacuum():
-                    self.ctx.cell.set_vacuum(False)
-                why = (
-                    f"rebuilding the {self._check['location'].value} pile: the fallen "
-                    f"{self._rebuild['color']} cube could not be picked: "
-                    f"{result.reason or 'not attached'}"
-                )
-                self.state.selected = None
-                if self.rebuilds >= self.ctx.recovery.place_rebuilds:
-                    return self.fail(FailureReason.PLACE_UNCONFIRMED, why)
-                # look again: the next check finds the cube where it lies now and retries
-                self._check["sensor"] = None
-                self._check["pick_failed"] = why
-                self.op = self.ctx.cell.go_home()
-                self.phase = Phase.CHECK_HOME
-                self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
-                return Status.RUNNING
-            pile = self.state.pile_of(self._rebuild["cube"])
-            effects.pick(self.state)
-            if pile is not None and not pile.cubes and pile is not self._rebuild["main"]:
-                self.state.piles.remove(pile)
-            self.op = self.ctx.cell.place(*self._rebuild["xy"], self._rebuild["release_z"])
-            self.phase = Phase.REBUILD_PLACE
-            return Status.RUNNING
-        assert self.phase == Phase.REBUILD_PLACE
+    def probe(self) -> Status:
+        """PROBE: once the cup is above the pile, read the sensor, then move out of view."""
         result = self.advance()
         if not result.done:
             return Status.RUNNING
-        cube = self.state.held
-        if result.status is OpStatus.SUCCEEDED and not self.ctx.cell.holding():
-            main = self._rebuild["main"]
-            if main is None:
-                main = Pile(self._check["location"], self._rebuild["xy"])
-                self.state.piles.append(main)
-            main.cubes.append(cube)
-            self.state.held, self.state.held_from, self.state.selected = None, None, None
-        else:
-            if self.ctx.cell.vacuum():
-                self.ctx.cell.set_vacuum(False)
-            self.state.held, self.state.held_from = None, None  # the next scan finds it
-        self.write("picked_up", False)
-        self._check["xy"] = self._rebuild["xy"]
-        return self.begin_check()
+        reading = self.ctx.cell.proximity() if result.status is OpStatus.SUCCEEDED else None
+        self.check.sensor = reading
+        self.op = self.ctx.cell.go_home()
+        self.phase = Phase.CHECK_HOME
+        return Status.RUNNING
 
-    def judge(self) -> Status:
-        """Compare the sensor reading and the fresh scan with the world model's pile."""
-        check = self._check
-        loc: Location = check["location"]
-        expected: list[str] = check["expected"]
-        main, others = destination_piles(self.state, loc, check["xy"], expected)
-        actual = [self.state.color_of(c).value for c in main.cubes] if main else []
-        reading = check["sensor"]
-        sensor_ok = reading is not None and abs(reading - PROBE_CLEARANCE) <= PROBE_TOLERANCE
-        if check.pop("pick_failed", None) is not None and actual == expected and not others:
-            sensor_ok = True  # no probe after a failed rebuild pick; the camera decides
-        camera_ok = actual == expected and not others
-        self.ctx.emit(
-            {
-                "type": "place_check",
-                "step": self.index,
-                "cube": check["cube"],
-                "location": loc.value,
-                "expected": expected,
-                "seen": actual,
-                "beside": [[self.state.color_of(c).value for c in p.cubes] for p in others],
-                "sensor_m": None if reading is None else round(reading, 4),
-                "ok": sensor_ok and camera_ok,
-            }
-        )
-        if sensor_ok and camera_ok:
-            return Status.SUCCESS
-        what = describe_check(loc, expected, actual, others, self.state, reading, sensor_ok)
-        policy = self.ctx.recovery
-        if not policy.enabled:
-            return self.fail(FailureReason.PLACE_UNCONFIRMED, what)
-        if actual != expected[: len(actual)]:
-            return self.fail(
-                FailureReason.PLACE_UNCONFIRMED, f"{what}; a wrong cube is in the pile"
-            )
-        missing = expected[len(actual) :]
-        if not missing:
-            return self.fail(FailureReason.PLACE_UNCONFIRMED, what)
-        if self.rebuilds >= policy.place_rebuilds:
+    def look(self) -> Status:
+        """CHECK_HOME: once the arm is out of view, scan and judge the place."""
+        result = self.advance()
+        if not result.done:
+            return Status.RUNNING
+        try:
+            perceive(self.ctx)
+        except LangrobotError as exc:
             return self.fail(
                 FailureReason.PLACE_UNCONFIRMED,
-                f"{what}; {self.rebuilds} cube(s) were put back already",
+                f"the check after placing {self.check.cube} could not read the scene: {exc}",
             )
-        color = Color(missing[0])
+        self.write_map()
+        return self.judge()
+
+    def judge(self) -> Status:
+        """SUCCESS when the sensor and the scan agree with the world model; else rebuild or fail."""
+        check = self.check
+        after_failed_pick = check.pick_failed is not None
+        check.pick_failed = None
+        seen = sight(self.state, check, after_failed_pick=after_failed_pick)
+        self.emit_check(seen)
+        if seen.ok:
+            return Status.SUCCESS
+        what = describe_check(
+            check.location,
+            check.expected,
+            seen.actual,
+            seen.others,
+            self.state,
+            check.sensor,
+            seen.sensor_ok,
+        )
+        refusal = rebuild_refusal(what, seen, check.expected, self.rebuilds, self.ctx.recovery)
+        if refusal is not None:
+            return self.fail(FailureReason.PLACE_UNCONFIRMED, refusal)
+        color = Color(check.expected[len(seen.actual)])
         found = find_fallen(
-            self.state, color, self._before, self._known, exclude=main, near=check["xy"]
+            self.state, color, self._before, self._known, exclude=seen.main, near=check.xy
         )
         if found is None:
             return self.fail(
@@ -297,24 +275,49 @@ class PlaceCube(Skill):
                 f"{what}; no {color.value} cube that fell is in view to put back",
             )
         cube, pile = found
+        return self.begin_rebuild(seen, color, cube, pile, what)
+
+    def emit_check(self, seen: Sight) -> None:
+        """The ``place_check`` event: what the check expected and what it saw."""
+        check = self.check
+        self.ctx.emit(
+            {
+                "type": "place_check",
+                "step": self.index,
+                "cube": check.cube,
+                "location": check.location.value,
+                "expected": check.expected,
+                "seen": seen.actual,
+                "beside": [[self.state.color_of(c).value for c in p.cubes] for p in seen.others],
+                "sensor_m": None if check.sensor is None else round(check.sensor, 4),
+                "ok": seen.ok,
+            }
+        )
+
+    # --- the rebuild: a cube that fell off the pile is put back -----------------------------
+
+    def begin_rebuild(self, seen: Sight, color: Color, cube: str, pile: Pile, what: str) -> Status:
+        """Record the ``rebuild_stack`` recovery and start picking the fallen ``cube`` off ``pile``."""
+        check = self.check
+        main = seen.main
         self.rebuilds += 1
         layout = self.ctx.cell.layout
         height = len(main.cubes) if main else 0
-        xy = main.xy if main else check["xy"]
-        self._rebuild = {
-            "cube": cube,
-            "color": color.value,
-            "main": main,
-            "xy": (float(xy[0]), float(xy[1])),
-            "release_z": layout.support_z(loc) + height * layout.cube_size,
-        }
+        xy = main.xy if main else check.xy
+        self._rebuild = Rebuild(
+            cube=cube,
+            color=color.value,
+            main=main,
+            xy=(float(xy[0]), float(xy[1])),
+            release_z=layout.support_z(check.location) + height * layout.cube_size,
+        )
         self.ctx.record_recovery(
             "rebuild_stack",
             self.index,
             self.skill_name,
-            location=loc.value,
-            expected=expected,
-            seen=actual,
+            location=check.location.value,
+            expected=check.expected,
+            seen=seen.actual,
             cube=cube,
             color=color.value,
             found_at=pile.location.value,
@@ -327,6 +330,67 @@ class PlaceCube(Skill):
         self.op = self.ctx.cell.pick(*pile.xy)
         self.phase = Phase.REBUILD_PICK
         return Status.RUNNING
+
+    def pick_fallen(self) -> Status:
+        """REBUILD_PICK: once the fallen cube is on the cup, carry it back to the pile."""
+        result = self.advance()
+        if not result.done:
+            return Status.RUNNING
+        if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
+            return self.fallen_pick_failed(result)
+        rebuild = self._rebuild
+        assert rebuild is not None
+        pile = self.state.pile_of(rebuild.cube)
+        effects.pick(self.state)
+        if pile is not None and not pile.cubes and pile is not rebuild.main:
+            self.state.piles.remove(pile)
+        self.op = self.ctx.cell.place(*rebuild.xy, rebuild.release_z)
+        self.phase = Phase.REBUILD_PLACE
+        return Status.RUNNING
+
+    def fallen_pick_failed(self, result: OpResult) -> Status:
+        """The fallen cube could not be picked: fail, or look again and retry from the check."""
+        if self.ctx.cell.vacuum():
+            self.ctx.cell.set_vacuum(False)
+        assert self._rebuild is not None
+        why = (
+            f"rebuilding the {self.check.location.value} pile: the fallen "
+            f"{self._rebuild.color} cube could not be picked: "
+            f"{result.reason or 'not attached'}"
+        )
+        self.state.selected = None
+        if self.rebuilds >= self.ctx.recovery.place_rebuilds:
+            return self.fail(FailureReason.PLACE_UNCONFIRMED, why)
+        # look again: the next check finds the cube where it lies now and retries
+        self.check.sensor = None
+        self.check.pick_failed = why
+        self.op = self.ctx.cell.go_home()
+        self.phase = Phase.CHECK_HOME
+        self.extend_budget(self.ctx.registry.skill("ScanSearchArea").time_limit_s)
+        return Status.RUNNING
+
+    def put_back(self) -> Status:
+        """REBUILD_PLACE: once released, the cube is on the pile again (or lost); check again."""
+        result = self.advance()
+        if not result.done:
+            return Status.RUNNING
+        rebuild = self._rebuild
+        assert rebuild is not None
+        cube = self.state.held
+        if result.status is OpStatus.SUCCEEDED and not self.ctx.cell.holding():
+            main = rebuild.main
+            if main is None:
+                main = Pile(self.check.location, rebuild.xy)
+                self.state.piles.append(main)
+            main.cubes.append(cube)
+            self.state.held, self.state.held_from, self.state.selected = None, None, None
+        else:
+            if self.ctx.cell.vacuum():
+                self.ctx.cell.set_vacuum(False)
+            self.state.held, self.state.held_from = None, None  # the next scan finds it
+        self.write("picked_up", False)
+        self.check.xy = rebuild.xy
+        return self.begin_check()
 
     # --- drop recovery ------------------------------------------------------------------
 
@@ -349,13 +413,13 @@ class PlaceCube(Skill):
                 + ("" if not policy.enabled else f" {self.drops + 1} times"),
             )
         self.drops += 1
-        self._drop = {
-            "cube": cube,
-            "color": color.value,
-            "held_from": self.state.held_from,
-            "before": [(p.xy, p.top) for p in self.state.piles if p.cubes],
-            "known": {c for p in self.state.piles for c in p.cubes},
-        }
+        self._drop = Drop(
+            cube=cube,
+            color=color.value,
+            held_from=self.state.held_from,
+            before=[(p.xy, p.top) for p in self.state.piles if p.cubes],
+            known={c for p in self.state.piles for c in p.cubes},
+        )
         self.ctx.record_recovery(
             "dropped", self.index, self.skill_name, cube=cube, color=color.value, attempt=self.drops
         )
@@ -365,24 +429,58 @@ class PlaceCube(Skill):
         self.begin_rescan(then=Phase.REFIND)
         return Status.RUNNING
 
+    def rescan(self) -> Status | None:
+        """RESCAN: the arm moves out of view, then the camera looks again (then REFIND)."""
+        return None if self.tick_rescan() else Status.RUNNING
+
     def refind(self) -> Status | None:
-        """Find the dropped cube in the fresh scan (same colour, where it fell) and pick it."""
+        """REFIND: find the dropped cube in the fresh scan (same colour, where it fell) and pick it."""
         drop = self._drop
-        found = find_dropped(
-            self.state, drop["cube"], Color(drop["color"]), drop["before"], drop["known"]
-        )
+        assert drop is not None
+        found = find_dropped(self.state, drop.cube, Color(drop.color), drop.before, drop.known)
         if found is None:
             self.state.held, self.state.held_from = None, None
             self.write("picked_up", False)
             return self.fail(
                 FailureReason.DROPPED,
-                f"{drop['cube']} ({drop['color']}) fell off the suction cup and a rescan did not "
+                f"{drop.cube} ({drop.color}) fell off the suction cup and a rescan did not "
                 "find a cube of that colour where it fell",
             )
         cube, pile = found
-        adopt_dropped(self.state, drop["cube"], cube, pile)
+        adopt_dropped(self.state, drop.cube, cube, pile)
         self.ctx.recoveries[-1]["found_at"] = pile.location.value
         x, y = pile.xy
         self.op = self.ctx.cell.pick(x, y)
         self.phase = Phase.REPICK
         return None
+
+    def repick(self) -> Status | None:
+        """REPICK: once the dropped cube is on the cup again, set off once more."""
+        result = self.advance()
+        if not result.done:
+            return Status.RUNNING
+        drop = self._drop
+        assert drop is not None
+        if result.status is not OpStatus.SUCCEEDED or not self.ctx.cell.holding():
+            return self.fail(
+                FailureReason.DROPPED,
+                f"the dropped {drop.color} cube could not be picked again: "
+                f"{result.reason or 'not attached'}",
+            )
+        effects.pick(self.state)
+        self.state.held_from = drop.held_from
+        self.phase = Phase.START
+        return None
+
+    steps: ClassVar[dict[Phase, Callable[[PlaceCube], Status | None]]] = {
+        Phase.START: set_off,
+        Phase.TRANSPORT: carry,
+        Phase.PROBE: probe,
+        Phase.CHECK_HOME: look,
+        Phase.REBUILD_PICK: pick_fallen,
+        Phase.REBUILD_PLACE: put_back,
+        Phase.RESCAN: rescan,
+        Phase.REFIND: refind,
+        Phase.REPICK: repick,
+    }
+    """The step each phase runs; :meth:`tick_skill` dispatches on it."""
