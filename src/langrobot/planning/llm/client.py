@@ -19,13 +19,14 @@ import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
-
-import openai
+from typing import TYPE_CHECKING, Any
 
 from langrobot.errors import LLMError
 from langrobot.planning.llm.cache import ResponseCache
 from langrobot.planning.llm.config import OUTPUT_LADDER, LLMConfig, OutputMode
+
+if TYPE_CHECKING:
+    import openai
 
 log = logging.getLogger(__name__)
 
@@ -97,12 +98,9 @@ class ChatClient:
         self.token_param: str | None = "max_tokens"
         self.send_temperature = True
         self.send_seed = config.seed is not None
-        self._sdk = openai.OpenAI(
-            base_url=config.base_url,
-            api_key=config.api_key or "no-key",
-            timeout=config.timeout_s,
-            max_retries=0,
-        )
+        self._sdk: openai.OpenAI | None = None
+        """Made at the first request: importing the SDK costs most of a second, which a
+        session that never sends (the ``auto`` planner's rules answered) does not pay."""
 
     # --- public ------------------------------------------------------------------
 
@@ -166,7 +164,8 @@ class ChatClient:
         return _KEYLIKE.sub("***", text)
 
     def close(self) -> None:
-        self._sdk.close()
+        if self._sdk is not None:
+            self._sdk.close()
 
     # --- internals -----------------------------------------------------------------
 
@@ -206,6 +205,8 @@ class ChatClient:
 
     def _send(self, body: JSON) -> tuple[JSON, int]:
         """POST one request with retries; returns the response JSON and the tries made."""
+        import openai
+
         cfg, host = self.config, self.config.host
         tries = 0
         while True:
@@ -264,6 +265,15 @@ class ChatClient:
             self.sleep(delay)
 
     def _post(self, body: JSON) -> JSON:
+        import openai
+
+        if self._sdk is None:
+            self._sdk = openai.OpenAI(
+                base_url=self.config.base_url,
+                api_key=self.config.api_key or "no-key",
+                timeout=self.config.timeout_s,
+                max_retries=0,
+            )
         limit = self.config.max_response_bytes
         deadline = time.monotonic() + self.config.timeout_s
         with self._sdk.chat.completions.with_streaming_response.create(**body) as response:
