@@ -24,7 +24,7 @@ def test_plan_prints_program_plan_verdict_and_prediction(capsys):
     code = main(["plan", "Pick up green cube and place it on red plane"])
     out = capsys.readouterr().out
     assert code == ExitCode.OK
-    assert "planner: rules (offline, no LLM)" in out
+    assert "planner: rules (offline; no LLM configured)" in out
     assert "TargetedSearch(target_color='green', zone='center')" in out
     assert "validation: ok" in out
     assert "red plane     green" in out

@@ -17,7 +17,8 @@ from langrobot.cli.common import (
     corrections_lines,
     scene_from_args,
 )
-from langrobot.cli.planner_args import add_planner_arguments, planner_from_args
+from langrobot.cli.planner_args import add_planner_arguments, planner_choice
+from langrobot.pipeline import PlannerKind
 from langrobot.plans.limits import check_instruction
 from langrobot.runtime import RefusalKind
 from langrobot.world.state import WorldState
@@ -82,7 +83,12 @@ def run(args: argparse.Namespace) -> int:
 
         picture_format(args.tree)  # a bad file name is a usage error before planning
     scene = scene_from_args(args)
-    planner = planner_from_args(args, scene)
+    choice = planner_choice(args)
+    if not args.json and not args.show_prompt:
+        # the first lines come before anything slow (the grammar, the SDK)
+        print(f"planner: {choice.describe()}", flush=True)
+        print(f"instruction: {args.instruction}", flush=True)
+    planner = choice.build(scene)
     state = WorldState.from_scene(scene)
     if args.show_prompt:
         return show_prompt(args, planner, state)
@@ -107,11 +113,13 @@ def run(args: argparse.Namespace) -> int:
         Output("plan", json_mode=True).result(out)
         return code
     name = result.planner.get("name")
-    print(
-        f"planner: {name} (offline, no LLM)"
-        if name == "rules"
-        else f"planner: {name} {result.planner.get('model') or ''} at {result.planner.get('host')}"
-    )
+    if choice.kind is PlannerKind.AUTO:
+        print(
+            f"planned by: {name} (offline, no LLM)"
+            if name == "rules"
+            else f"planned by: {name} {result.planner.get('model') or ''} "
+            f"at {result.planner.get('host')}"
+        )
     for line in corrections_lines(result.planning):
         print(line)
     if name == "llm":

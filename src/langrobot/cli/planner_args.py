@@ -5,11 +5,16 @@ from __future__ import annotations
 import argparse
 import logging
 from collections.abc import Callable
+from dataclasses import dataclass
 from types import ModuleType
+from typing import TYPE_CHECKING
 
 from langrobot.pipeline import PLANNER_ENV, PlannerKind, make_planner, planner_kind
 from langrobot.runtime import InstructionPlanner
 from langrobot.world.scene import SceneSpec
+
+if TYPE_CHECKING:
+    from langrobot.planning.llm.config import LLMConfig
 
 log = logging.getLogger(__name__)
 
@@ -44,31 +49,68 @@ def add_planner_arguments(p: argparse.ArgumentParser, *, llm_options: bool = Tru
     )
 
 
-def planner_from_args(
+RULES_DESCRIPTION = "rules (offline; no LLM configured)"
+
+
+@dataclass(frozen=True)
+class PlannerChoice:
+    """The planner the options ask for, before it is built: enough to name it (building
+    the offline planner reads its grammar; the LLM planner loads the model's SDK)."""
+
+    kind: PlannerKind
+    llm_config: LLMConfig | None = None
+    """The model's settings, for ``llm`` and ``auto``."""
+    module: ModuleType | None = None
+    """A ``--pipeline`` module whose ``default_planner`` stands in for the offline planner."""
+
+    def describe(self) -> str:
+        """One line naming the planner, for progress output (never a key)."""
+        if self.kind is PlannerKind.RULES or self.llm_config is None:
+            return RULES_DESCRIPTION
+        if self.kind is PlannerKind.AUTO:
+            return f"auto (offline planner first; {self.llm_config.describe()} for the rest)"
+        return f"llm {self.llm_config.describe()}"
+
+    def build(self, scene: SceneSpec | None) -> InstructionPlanner:
+        rules = self.module.default_planner(scene) if self.module is not None else None
+        if self.kind is PlannerKind.RULES:
+            return rules if rules is not None else make_planner(self.kind, scene)
+        return make_planner(self.kind, scene, llm_config=self.llm_config, rules=rules)
+
+
+def planner_choice(
     args: argparse.Namespace,
-    scene: SceneSpec | None,
     module: ModuleType | None = None,
     kind: PlannerKind | str | None = None,
-) -> InstructionPlanner:
-    """The planner the options ask for; ``module`` is a ``--pipeline`` module whose
-    ``default_planner`` stands in for the offline planner. Raises ``LangrobotError``
-    (exit 2) for a bad choice or a missing LLM configuration."""
+) -> PlannerChoice:
+    """What ``--planner`` (or ``kind``) and the LLM options ask for. Raises
+    ``LangrobotError`` (exit 2) for a bad choice or a bad LLM configuration."""
     kind = PlannerKind(kind) if kind is not None else planner_kind(getattr(args, "planner", None))
-    rules = module.default_planner(scene) if module is not None else None
     if kind is PlannerKind.RULES:
-        return rules if rules is not None else make_planner(kind, scene)
-    from langrobot.planning.llm import load_config
+        return PlannerChoice(kind, module=module)
+    from langrobot.planning.llm.config import load_config
 
     config = load_config(
         getattr(args, "llm_config", None),
         cache_dir=getattr(args, "llm_cache", None),
         mode=getattr(args, "llm_mode", None),
     )
-    return make_planner(kind, scene, llm_config=config, rules=rules)
+    config.require_model()  # no model: the error comes before anything is printed
+    return PlannerChoice(kind, llm_config=config, module=module)
+
+
+def planner_from_args(
+    args: argparse.Namespace,
+    scene: SceneSpec | None,
+    module: ModuleType | None = None,
+    kind: PlannerKind | str | None = None,
+) -> InstructionPlanner:
+    """The planner the options ask for, built (see :func:`planner_choice`)."""
+    return planner_choice(args, module, kind).build(scene)
 
 
 def describe_planner(planner: InstructionPlanner) -> str:
-    """One line naming the planner, for progress output (never a key)."""
+    """One line naming a built planner, for progress output (never a key)."""
     from langrobot.planning.llm import AutoPlanner, LLMPlanner
 
     if isinstance(planner, AutoPlanner):
@@ -76,7 +118,7 @@ def describe_planner(planner: InstructionPlanner) -> str:
         return f"auto (offline planner first; {inner.removeprefix('llm ')} for the rest)"
     if isinstance(planner, LLMPlanner):
         return f"llm {planner.config.describe()}"
-    return "rules (offline; no LLM configured)"
+    return RULES_DESCRIPTION
 
 
 def planner_exit_code(record: dict) -> int | None:

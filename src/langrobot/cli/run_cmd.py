@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.bus.services import CellBusyError
 from langrobot.cli.common import (
     ExitCode,
     Output,
@@ -22,9 +21,8 @@ from langrobot.cli.common import (
 )
 from langrobot.cli.planner_args import (
     add_planner_arguments,
-    describe_planner,
+    planner_choice,
     planner_exit_code,
-    planner_from_args,
 )
 from langrobot.errors import BusError
 from langrobot.pipeline import default_executor
@@ -79,14 +77,18 @@ def run(args: argparse.Namespace) -> int:
             out.error(str(exc))
             return ExitCode.USAGE
     scene = scene_from_args(args)
-    planner = planner_from_args(args, scene)
-    out.say(f"planner: {describe_planner(planner)}")
+    choice = planner_choice(args)
+    # the first lines come before anything slow (the grammar, the cell, the SDK)
+    out.say(f"planner: {choice.describe()}")
+    out.say(f"instruction: {args.instruction}")
+    planner = choice.build(scene)
     try:
         conn = from_args(args, role="run")
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
     from langrobot.bus.inprocess import run_instruction
+    from langrobot.bus.services import CellBusyError
 
     try:
         executor = default_executor(scene, viewer=args.viewer, noise_mm=args.noise_mm)
@@ -108,7 +110,6 @@ def run(args: argparse.Namespace) -> int:
     hooks = ExecutionHooks(on_event=out.event)
     try:
         with conn:
-            out.say(f"instruction: {args.instruction}")
             record = run_instruction(
                 conn, planner, runner, args.instruction, timeout=args.timeout, hooks=hooks
             )
