@@ -1,10 +1,13 @@
-"""Rewrite tests/planning/corpus_not_yet.yaml from the offline planner's current outcomes.
+"""Rewrite tests/planning/<suite>_not_yet.yaml from the offline planner's current outcomes.
+
+The corpus by default; ``--suite generalisation_a|b|c`` for the generalisation sets
+(tests/planning/test_suite_generalisation.py).
 
 Tasks that now pass leave the list; tasks that do not pass keep their reason (a reason
 written by hand stays), new ones get the planner's refusal or the checker's failures, and
 wrong executions are marked WRONG. Prints the figure (correct / refused / wrong).
 
-    python scripts/corpus_not_yet.py [--check]
+    python scripts/corpus_not_yet.py [--suite corpus] [--check]
 """
 
 from __future__ import annotations
@@ -20,13 +23,22 @@ from langrobot.eval.checker import check, record_from_plan_result
 from langrobot.eval.suite import load_suite
 from langrobot.planning.rules import RulesPlanner
 
-LIST = Path(__file__).resolve().parents[1] / "tests" / "planning" / "corpus_not_yet.yaml"
+TESTS = Path(__file__).resolve().parents[1] / "tests" / "planning"
 HEADER = """\
-# Corpus tasks the offline planner does not pass yet (tests/planning/test_suite_corpus.py
+# {what} tasks the offline planner does not pass yet ({test}
 # runs them as strict xfails). Remove a line when the task passes (scripts/corpus_not_yet.py
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
 """
+
+
+def header(suite: str) -> str:
+    """The list file's opening comment for ``suite``."""
+    if suite == "corpus":
+        return HEADER.format(what="Corpus", test="tests/planning/test_suite_corpus.py")
+    return HEADER.format(
+        what=f"Suite {suite!r}", test="tests/planning/test_suite_generalisation.py"
+    )
 
 
 def outcome(task) -> tuple[str, str]:
@@ -47,10 +59,12 @@ def outcome(task) -> tuple[str, str]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suite", default="corpus", help="a shipped suite's name")
     parser.add_argument("--check", action="store_true", help="only report; exit 1 if stale")
     args = parser.parse_args(argv)
-    old: dict[str, str] = yaml.safe_load(LIST.read_text()) or {} if LIST.exists() else {}
-    suite = load_suite("corpus")
+    list_file = TESTS / f"{args.suite}_not_yet.yaml"
+    old: dict[str, str] = yaml.safe_load(list_file.read_text()) or {} if list_file.exists() else {}
+    suite = load_suite(args.suite)
     counts: Counter[str] = Counter()
     new: dict[str, str] = {}
     for task in suite.tasks:
@@ -62,17 +76,17 @@ def main(argv: list[str] | None = None) -> int:
         same_kind = kept is not None and kept.startswith("WRONG") == (kind == "wrong")
         new[task.id] = kept if same_kind else why
     print(
-        f"corpus: {counts['correct']} correct, {counts['refused']} refused, {counts['wrong']} wrong "
+        f"{args.suite}: {counts['correct']} correct, {counts['refused']} refused, {counts['wrong']} wrong "
         f"of {len(suite)}"
     )
     if args.check:
         return 0 if new == old else 1
-    lines = [HEADER.rstrip("\n")]
+    lines = [header(args.suite).rstrip("\n")]
     lines += [
         f"{k}: {yaml.safe_dump(v, width=10_000).strip().removesuffix('...').strip()}"
         for k, v in new.items()
     ]
-    LIST.write_text("\n".join(lines) + "\n")
+    list_file.write_text("\n".join(lines) + "\n")
     return 0
 
 

@@ -39,6 +39,7 @@ BUILTIN_SUITES = (
     "refusals",
     "generalisation_a",
     "generalisation_b",
+    "generalisation_c",
     "corpus",
 )
 """Names accepted by :func:`load_suite` instead of a path."""
