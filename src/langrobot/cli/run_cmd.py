@@ -87,8 +87,8 @@ def run(args: argparse.Namespace) -> int:
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
-    from langrobot.bus.inprocess import run_instruction
     from langrobot.bus.executor_service import CellBusyError
+    from langrobot.bus.inprocess import run_instruction
 
     try:
         executor = default_executor(scene, viewer=args.viewer, noise_mm=args.noise_mm)
