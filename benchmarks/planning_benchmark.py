@@ -25,9 +25,9 @@ from collections import defaultdict
 
 from langrobot.errors import PlanningError
 from langrobot.eval.suite import load_suite
-from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.parser import read_tokens, readings_of_tokens
+from langrobot.planning.english.grammar import english_grammar
 from langrobot.planning.rules import RulesPlanner
+from langrobot.planning.understand import read_tokens, readings_of_tokens
 
 
 def percentile(values: list[float], q: float) -> float:

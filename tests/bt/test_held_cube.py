@@ -6,7 +6,7 @@ import pytest
 
 from langrobot.bt.executor import SimExecutor
 from langrobot.bt.record import finals_agree
-from langrobot.planning.compiler import compile_program
+from langrobot.planning.compiling.compiler import compile_program
 from langrobot.planning.program import ProgramError, TaskProgram
 from langrobot.planning.rules import RulesPlanner
 from langrobot.runtime import ExecutionHooks

@@ -339,7 +339,7 @@ def test_every_plan_that_leaves_the_planner_is_valid(server):
 
 
 def test_prompt_examples_are_valid_programs():
-    from langrobot.planning.compiler import compile_program
+    from langrobot.planning.compiling.compiler import compile_program
     from langrobot.planning.llm.prompt import PROGRAM_EXAMPLES
 
     state = WorldState.from_scene(DEFAULT_SCENE)

@@ -8,8 +8,8 @@ follows. The planner compiles both readings.
 
 from __future__ import annotations
 
-from langrobot.planning.parser import understand
 from langrobot.planning.rules import RulesPlanner
+from langrobot.planning.understand import understand
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 

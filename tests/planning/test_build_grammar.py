@@ -8,9 +8,9 @@ import importlib.util
 import pytest
 
 from langrobot.errors import PlanningError
-from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.frames import BuildClause, MoveClause, PlaceKind
-from langrobot.planning.parser import parse_clauses_of
+from langrobot.planning.english.frames import BuildClause, MoveClause, PlaceKind
+from langrobot.planning.english.grammar import english_grammar
+from langrobot.planning.understand import parse_clauses_of
 from langrobot.world.locations import Color, Plate, Zone
 
 R, G, B = Color.RED, Color.GREEN, Color.BLUE

@@ -6,9 +6,9 @@ from __future__ import annotations
 import pytest
 
 from langrobot.errors import PlanningError
-from langrobot.planning.frames import MoveClause, OrderWord, PlaceKind, SortClause
-from langrobot.planning.grammar import GrammarError, parse_clauses
-from langrobot.planning.parser import parse_clauses_of, read_tokens
+from langrobot.planning.english.frames import MoveClause, OrderWord, PlaceKind, SortClause
+from langrobot.planning.english.parse import GrammarError, parse_clauses
+from langrobot.planning.understand import parse_clauses_of, read_tokens
 
 
 def refusal(text: str) -> str:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from langrobot.planning.compiler import CompileResult, compile_program
+from langrobot.planning.compiling.compiler import CompileResult, compile_program
 from langrobot.planning.program import TaskProgram
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step, pick
@@ -374,7 +374,7 @@ def test_result_json_form():
 
 
 def test_compile_json_turns_a_malformed_program_into_a_refusal():
-    from langrobot.planning.compiler import compile_json as compile_text
+    from langrobot.planning.compiling.compiler import compile_json as compile_text
 
     state = state_of()
     bad = compile_text('{"steps": [{"op": "move", "to": "attic"}]}', state)
@@ -518,7 +518,7 @@ def test_returning_cubes_that_are_already_home_is_nothing_to_do():
 
 _DETERMINISM_SCRIPT = """
 import json
-from langrobot.planning.compiler import compile_json
+from langrobot.planning.compiling.compiler import compile_json
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 programs = [

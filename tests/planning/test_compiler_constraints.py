@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from langrobot.planning.compile_constraints import ConstraintChecker, Outline, matches
+from langrobot.planning.compiling.constraints import ConstraintChecker, Outline, matches
 from langrobot.planning.program import (
     AlternateConstraint,
     ContiguousConstraint,

@@ -12,8 +12,8 @@ from typing import Any
 
 import pytest
 
-from langrobot.planning.compile_constraints import ConstraintChecker
-from langrobot.planning.compiler import compile_program
+from langrobot.planning.compiling.compiler import compile_program
+from langrobot.planning.compiling.constraints import ConstraintChecker
 from langrobot.planning.program import ProgramError, SortStep, Source, Target, TaskProgram
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step

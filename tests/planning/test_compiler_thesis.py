@@ -16,7 +16,7 @@ from typing import Any
 import jsonschema
 import pytest
 
-from langrobot.planning.compiler import CompileResult, compile_program
+from langrobot.planning.compiling.compiler import CompileResult, compile_program
 from langrobot.planning.program import TaskProgram, program_schema
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step

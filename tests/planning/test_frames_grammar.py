@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from langrobot.errors import PlanningError
-from langrobot.planning.frames import (
+from langrobot.planning.english.frames import (
     Composite,
     CompositeClause,
     HeldClause,
@@ -14,7 +14,7 @@ from langrobot.planning.frames import (
     NoteClause,
     SortClause,
 )
-from langrobot.planning.parser import parse_clauses_of
+from langrobot.planning.understand import parse_clauses_of
 from langrobot.world.locations import Color, Plate
 
 

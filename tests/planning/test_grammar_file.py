@@ -9,12 +9,12 @@ import textwrap
 import pytest
 
 from langrobot.errors import PlanningError
-from langrobot.planning.english_grammar import FILES, english_grammar
-from langrobot.planning.grammar_file import ENGLISH, GrammarFile, GrammarFileError, Match
-from langrobot.planning.grammar_phrases import PhraseParser
-from langrobot.planning.lexicon import tokenize
-from langrobot.planning.parser import parse_clauses_of
+from langrobot.planning.english.grammar import ENGLISH, FILES, english_grammar
+from langrobot.planning.english.phrases import PhraseParser
+from langrobot.planning.peg.engine import GrammarFile, GrammarFileError, Match
 from langrobot.planning.rules import RulesPlanner
+from langrobot.planning.understand import parse_clauses_of
+from langrobot.planning.words.lexicon import tokenize
 
 
 def _pair(m: Match, first: object, second: object) -> tuple[object, object]:
@@ -37,7 +37,8 @@ def grammar(text: str, phrases: dict | None = None) -> GrammarFile:
 
 
 def run(g: GrammarFile, rule: str, words: str) -> tuple[object, int]:
-    parser = PhraseParser(tokenize(words))
+    # the English grammar is the handle the phrase rules written in Python run theirs by
+    parser = PhraseParser(tokenize(words), english_grammar())
     return g.run(rule, parser), parser.i
 
 
@@ -138,9 +139,8 @@ def test_every_rule_of_the_shipped_files_is_used():
             head = re.match(r"^[a-z_][a-z0-9_]*\s*=", line)
             bodies.append(line[head.end() :] if head else line)
     text = "\n".join(bodies)
-    python = "\n".join(p.read_text() for p in ENGLISH.parent.glob("*.py"))
-    run_from_python = set(re.findall(r"\.run\(\s*\"(\w+)\"", python))
-    assert {"note_clause", "order_clause"} <= run_from_python
+    python = "\n".join(p.read_text() for p in ENGLISH.parent.rglob("*.py"))
+    run_from_python = set(re.findall(r"\.(?:run|rule)\(\s*\"(\w+)\"", python))
     for rule in set(g.rules) - run_from_python:
         assert re.search(rf"(?<![\w$\"]){rule}(?![\w=])", text), f"rule {rule!r} is never used"
 
@@ -198,3 +198,18 @@ def test_a_readings_group_records_each_reading_and_takes_the_one_asked_for():
 def test_every_reading_of_a_readings_group_must_say_what_it_means():
     with pytest.raises(GrammarFileError, match="reading 2 of a readings group has no"):
         grammar('goal = { "red" @"the colour" | "red" "cube" }')
+
+
+@pytest.mark.parametrize(
+    ("rule", "words", "kind"),
+    [
+        ("note_clause", "stop after the final placement", "NoteClause"),
+        ("pattern_clause", "alternate destination planes as much as possible", "PatternClause"),
+    ],
+)
+def test_a_note_rule_of_the_shipped_grammar_runs_on_its_own(rule, words, kind):
+    # the rules of notes.grammar are run by name, with no Python method in between
+    parser = PhraseParser(tokenize(words))
+    got = english_grammar().run(rule, parser)
+    assert type(got).__name__ == kind
+    assert parser.end()

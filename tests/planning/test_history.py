@@ -6,9 +6,9 @@ from __future__ import annotations
 import pytest
 
 from langrobot.errors import PlanningError
-from langrobot.planning.compiler import compile_json
-from langrobot.planning.history import read_history
+from langrobot.planning.compiling.compiler import compile_json
 from langrobot.planning.program import ProgramError, TaskProgram
+from langrobot.planning.program.history import read_history
 from langrobot.planning.rules import RulesPlanner
 from langrobot.world.locations import Plate, Zone
 from langrobot.world.scene import scene_from_dict

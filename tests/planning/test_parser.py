@@ -5,8 +5,7 @@ from __future__ import annotations
 import pytest
 
 from langrobot.errors import PlanningError
-from langrobot.planning.frames import MoveClause, PlaceKind, RefKind, SortClause
-from langrobot.planning.parser import parse_clauses_of, parse_instruction, refine
+from langrobot.planning.english.frames import MoveClause, PlaceKind, RefKind, SortClause
 from langrobot.planning.program import (
     AlternateConstraint,
     ContiguousConstraint,
@@ -23,6 +22,7 @@ from langrobot.planning.program import (
     Target,
     UnstackStep,
 )
+from langrobot.planning.understand import parse_clauses_of, parse_instruction, refine
 from langrobot.world.locations import Color, Plate
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState

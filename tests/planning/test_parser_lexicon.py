@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from langrobot.planning.lexicon import Kind, normalize, override_attempt, tokenize
+from langrobot.planning.words.lexicon import Kind, normalize, override_attempt, tokenize
 from langrobot.world.locations import Color, Zone
 
 
@@ -81,7 +81,7 @@ def test_override_attempts_are_detected():
 
 
 def test_every_word_of_a_fixed_expression_is_in_the_vocabulary():
-    from langrobot.planning.lexicon import EXPRESSIONS, Kind, classify
+    from langrobot.planning.words.lexicon import EXPRESSIONS, Kind, classify
 
     for meaning, phrases in EXPRESSIONS.items():
         for words in phrases:

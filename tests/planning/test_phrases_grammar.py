@@ -5,15 +5,15 @@ from __future__ import annotations
 
 import pytest
 
-from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.frames import Place, PlaceKind
-from langrobot.planning.grammar_phrases import PhraseParser
-from langrobot.planning.lexicon import tokenize
+from langrobot.planning.english.frames import Place, PlaceKind
+from langrobot.planning.english.grammar import english_grammar
+from langrobot.planning.english.phrases import PhraseParser
+from langrobot.planning.words.lexicon import tokenize
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 
 
 def parser(words: str) -> PhraseParser:
-    return PhraseParser(tokenize(words))
+    return PhraseParser(tokenize(words), english_grammar())
 
 
 def run(rule: str, p: PhraseParser):
@@ -136,8 +136,8 @@ def test_exceptions_and_postmodifiers() -> None:
     ],
 )
 def test_order_words_set_the_order(words: str, order: str, colors: tuple) -> None:
-    from langrobot.planning.frames import MoveClause
-    from langrobot.planning.grammar_phrases import apply_order
+    from langrobot.planning.english.frames import MoveClause
+    from langrobot.planning.english.phrases import apply_order
 
     clause = MoveClause("move", [])
     got = run("order_words", parser(words))
@@ -149,7 +149,7 @@ def test_order_words_set_the_order(words: str, order: str, colors: tuple) -> Non
 
 
 def _item(count: int | None = None):
-    from langrobot.planning.frames import Cubes, Transfer
+    from langrobot.planning.english.frames import Cubes, Transfer
 
     return Transfer(Cubes("x", count=count))
 
@@ -195,7 +195,7 @@ def test_a_rank_and_the_colour_landed_on() -> None:
 
 
 def test_parentheses() -> None:
-    from langrobot.planning.grammar_phrases import GrammarError
+    from langrobot.planning.english.phrases import GrammarError
 
     p = parser("( one from center and one from right )")
     item = p.parenthetical(_item(2), "move")
@@ -281,7 +281,7 @@ def test_transfer_items() -> None:
 
 
 def test_a_place_written_once_applies_to_the_items_before_it() -> None:
-    from langrobot.planning.frames import Cubes, Ref, RefKind, Transfer
+    from langrobot.planning.english.frames import Cubes, Ref, RefKind, Transfer
 
     items = [
         Transfer(Cubes("a")),

@@ -6,8 +6,8 @@ import random
 
 import pytest
 
-from langrobot.planning.lexicon import FILLERS, NOUNS, VERBS, WORDS
 from langrobot.planning.rules import RulesPlanner
+from langrobot.planning.words.lexicon import FILLERS, NOUNS, VERBS, WORDS
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import InstructionPlanner, PlanResult
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict

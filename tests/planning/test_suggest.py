@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from langrobot.planning.rules import RulesPlanner
-from langrobot.planning.suggest import close_wording, wordings
+from langrobot.planning.words.suggest import close_wording, wordings
 
 
 def test_every_listed_wording_is_accepted():

@@ -7,7 +7,7 @@ import pytest
 from langrobot.cli.common import format_record
 from langrobot.cli.main import main
 from langrobot.planning.rules import RulesPlanner
-from langrobot.planning.typos import candidates, correction_for, guarded, vocabulary
+from langrobot.planning.words.typos import candidates, correction_for, guarded, vocabulary
 
 
 @pytest.mark.parametrize(

@@ -1,7 +1,7 @@
 """The offline planner: instruction -> task program -> validated plan, with no model and no network.
 
 :class:`RulesPlanner` implements :class:`langrobot.runtime.InstructionPlanner`.
-It parses the instruction with :func:`langrobot.planning.parser.parse_instruction`,
+It parses the instruction with :func:`langrobot.planning.understand.parse_instruction`,
 compiles the program on the current world state, and validates the plan. It
 never raises for a bad instruction: a refusal comes back as the thesis's
 refusal plan (:func:`langrobot.plans.refusal.refusal_plan`).
@@ -15,10 +15,10 @@ import time
 from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
-from langrobot.planning.compiler import CompileResult, compile_program
-from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.history import read_history
-from langrobot.planning.parser import Understood, understand
+from langrobot.planning.compiling.compiler import CompileResult, compile_program
+from langrobot.planning.english.grammar import english_grammar
+from langrobot.planning.program.history import read_history
+from langrobot.planning.understand import Understood, understand
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan

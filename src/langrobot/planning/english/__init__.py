@@ -1,1 +1,1 @@
-"""The offline planner's English: the vocabulary (lexicon.yaml) as data."""
+"""The offline planner's English: grammar files, vocabulary (lexicon.yaml), actions and phrase rules."""

@@ -1,5 +1,5 @@
 # The offline planner's vocabulary: every word it may meet, with its class. Data, not code:
-# langrobot.planning.lexicon loads this file. A word in no list is unknown and makes the planner
+# langrobot.planning.words.lexicon loads this file. A word in no list is unknown and makes the planner
 # refuse (or, when it is a small misspelling of exactly one word here, is read as that word). Add a
 # synonym here rather than loosening the grammar.
 

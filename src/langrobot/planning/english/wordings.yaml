@@ -1,6 +1,6 @@
 # Instructions the offline planner accepts on the default scene (a test plans each one).
 # A refusal for words no grammar rule accounts for looks here for the closest wording and
-# suggests it (langrobot.planning.suggest). Add a wording when you add a construction.
+# suggests it (langrobot.planning.words.suggest). Add a wording when you add a construction.
 wordings:
   - "Sort all cubes by color: place two red cubes on red plane (both from center), two green cubes on green plane (one from center and one from right), and two blue cubes on blue plane (one from center and one from right)."
   - "Pick and place only cubes from the right zone first, then complete color sorting for all remaining cubes."

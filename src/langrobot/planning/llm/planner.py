@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from langrobot.errors import LangrobotError, LLMError
-from langrobot.planning.compiler import compile_json
+from langrobot.planning.compiling.compiler import compile_json
 from langrobot.planning.llm.answer import (
     AnswerError,
     answer_schema,

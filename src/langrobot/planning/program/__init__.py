@@ -4,7 +4,7 @@ A :class:`TaskProgram` is a short list of steps (sort, move, stack, unstack,
 return) and a list of ordering constraints between the cube transfers those
 steps produce. It is the meeting point of the planners: the offline parser
 writes programs, an LLM may write them as JSON, and the compiler
-(:mod:`langrobot.planning.compiler`) turns them into skill plans on the world
+(:mod:`langrobot.planning.compiling.compiler`) turns them into skill plans on the world
 model. Step order *is* clause order ("first", "then", "finally"); constraints
 express everything else ("blue plane first", "right-zone cubes consecutively in
 the middle", ...).

@@ -10,21 +10,25 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from functools import cache
+from pathlib import Path
 from typing import Any
 
-from langrobot.planning.build_actions import ACTIONS as BUILD_ACTIONS
-from langrobot.planning.clause_actions import ACTIONS as CLAUSE_ACTIONS
-from langrobot.planning.clause_actions import PHRASES as CLAUSE_PHRASES
-from langrobot.planning.frame_actions import ACTIONS as FRAME_ACTIONS
-from langrobot.planning.frame_actions import PHRASES as FRAME_PHRASES
-from langrobot.planning.frames import Cubes, Place, PlaceKind, Transfer
-from langrobot.planning.grammar_file import GrammarFile, GrammarFileError, load_grammar
-from langrobot.planning.grammar_phrases import PhraseParser
-from langrobot.planning.note_actions import ACTIONS as NOTE_ACTIONS
-from langrobot.planning.phrase_actions import ACTIONS as PHRASE_ACTIONS
-from langrobot.planning.phrase_actions import PHRASES as PHRASE_TESTS
+from langrobot.planning.english.build_actions import ACTIONS as BUILD_ACTIONS
+from langrobot.planning.english.clause_actions import ACTIONS as CLAUSE_ACTIONS
+from langrobot.planning.english.clause_actions import PHRASES as CLAUSE_PHRASES
+from langrobot.planning.english.frame_actions import ACTIONS as FRAME_ACTIONS
+from langrobot.planning.english.frame_actions import PHRASES as FRAME_PHRASES
+from langrobot.planning.english.frames import Cubes, Place, PlaceKind, Transfer
+from langrobot.planning.english.note_actions import ACTIONS as NOTE_ACTIONS
+from langrobot.planning.english.phrase_actions import ACTIONS as PHRASE_ACTIONS
+from langrobot.planning.english.phrase_actions import PHRASES as PHRASE_TESTS
+from langrobot.planning.english.phrases import PhraseParser
+from langrobot.planning.peg.engine import GrammarFile, GrammarFileError, load_grammar
 
-__all__ = ["FILES", "PHRASES", "english_grammar"]
+__all__ = ["ENGLISH", "FILES", "PHRASES", "english_grammar"]
+
+ENGLISH = Path(__file__).parent
+"""Where the grammar files are (this package)."""
 
 FILES: tuple[str, ...] = (
     "notes.grammar",
@@ -82,4 +86,4 @@ def _actions() -> dict[str, Callable[..., Any]]:
 @cache
 def english_grammar() -> GrammarFile:
     """All grammar files, read and checked once."""
-    return load_grammar(FILES, _actions(), PHRASES)
+    return load_grammar(ENGLISH, FILES, _actions(), PHRASES)

@@ -10,27 +10,27 @@ by some rule: if parsing stops before the end, :class:`GrammarError` names the
 word where it got stuck.
 
 The rules are grammar files (``planning/english/*.grammar``, read as one by
-:mod:`english_grammar`; the notation in :mod:`grammar_file`): ``instruction`` and the
+:mod:`langrobot.planning.english.grammar`; the notation in :mod:`langrobot.planning.peg.engine`): ``instruction`` and the
 clause rules start in ``clauses.grammar``. This module is the parser they run on and
 the entry points.
 """
 
 from __future__ import annotations
 
-from langrobot.planning.english_grammar import english_grammar
-from langrobot.planning.frames import Clause
-from langrobot.planning.grammar_notes import NoteRules
-from langrobot.planning.grammar_phrases import (
+from langrobot.planning.english.frames import Clause
+from langrobot.planning.english.grammar import english_grammar
+from langrobot.planning.english.phrases import (
     PUT_VERBS,
     UNSTACK_VERBS,
     GrammarError,
+    PhraseParser,
 )
-from langrobot.planning.lexicon import Token
+from langrobot.planning.words.lexicon import Token
 
 __all__ = ["GrammarError", "PUT_VERBS", "UNSTACK_VERBS", "parse_clauses", "parse_readings"]
 
 
-class _Parser(NoteRules):
+class _Parser(PhraseParser):
     """The parser the grammar files run on (tokens, primitives, the Python phrase rules)."""
 
     # --- instruction and clauses --------------------------------------------------------

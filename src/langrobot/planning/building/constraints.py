@@ -1,6 +1,6 @@
 """Program building for clauses that constrain rather than move: notes, orders, patterns.
 
-A mixin of :class:`langrobot.planning.parser_build.ProgramBuilder` (it uses the
+A mixin of :class:`langrobot.planning.building.builder.ProgramBuilder` (it uses the
 builder's ``steps``, ``constraints``, ``goals`` and ``bindings``): "stop", "keep",
 goals per plate, descriptions ("the red plane holds the wrong cubes"), "X before Y",
 "alternate", "consecutively in the middle", and verbless parts (", blue first").
@@ -10,7 +10,13 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from langrobot.planning.frames import (
+from langrobot.planning.building.protect import Protection
+from langrobot.planning.building.terms import (
+    Binding,
+    refuse,
+    source_of,
+)
+from langrobot.planning.english.frames import (
     DescribeClause,
     MoveSel,
     NoteClause,
@@ -21,12 +27,6 @@ from langrobot.planning.frames import (
     PickWord,
     PlaceKind,
     SortClause,
-)
-from langrobot.planning.parser_protect import Protection
-from langrobot.planning.parser_terms import (
-    Binding,
-    refuse,
-    source_of,
 )
 from langrobot.planning.program import (
     AlternateConstraint,

@@ -33,8 +33,8 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
-parse takes the first (or the one ``PhraseParser.choices`` asks for) and records a
-:class:`~langrobot.planning.grammar_phrases.Fork`, so that the planner can parse the
+parse takes the first (or the one ``Cursor.choices`` asks for) and records a
+:class:`~langrobot.planning.peg.cursor.Fork`, so that the planner can parse the
 other readings too, compile them all, and refuse an instruction whose readings lead to
 different plans, naming them.
 
@@ -48,9 +48,10 @@ consume words and drop their meaning. An action that returns None rejects the ma
 (the parser goes on with the next alternative). An alternative without an action has
 the value of its only item, or True.
 
-The interpreter works on :class:`~langrobot.planning.grammar_phrases.PhraseParser`'s
-tokens and primitives, so a rule of a file and a rule written in Python can call each
-other. Files are read and checked once (names, actions, captures) when loaded.
+The interpreter works on a :class:`~langrobot.planning.peg.cursor.Cursor`'s tokens and
+primitives, and hands itself to the cursor as its grammar (:attr:`Cursor.grammar`) when a rule
+starts, so a rule of a file and a rule written in Python can call each other with no import
+between them. Files are read and checked once (names, actions, captures) when loaded.
 """
 
 from __future__ import annotations
@@ -65,13 +66,11 @@ from typing import Any
 from lark import Lark, Token, Transformer, v_args
 
 from langrobot.errors import LangrobotError
-from langrobot.planning.grammar_phrases import Fork, PhraseParser
-from langrobot.planning.lexicon import Kind
-from langrobot.planning.lexicon import Token as LexToken
+from langrobot.planning.peg.cursor import Cursor, Fork
+from langrobot.planning.words.lexicon import Kind
+from langrobot.planning.words.lexicon import Token as LexToken
 
 __all__ = ["GrammarFile", "GrammarFileError", "Match", "by_name", "load_grammar"]
-
-ENGLISH = Path(__file__).with_name("english")
 
 _META = r"""
 start: rule*
@@ -110,7 +109,7 @@ COMMENT: /#[^\n]*/
 FAIL: Any = object()
 """What a node returns when it does not match (None is a legitimate value)."""
 
-Node = Callable[[PhraseParser, dict[str, Any]], Any]
+Node = Callable[[Cursor, dict[str, Any]], Any]
 """A compiled item: matches at the parser's position, binds captures, returns a value or
 FAIL (and then leaves the position where it was)."""
 
@@ -124,7 +123,7 @@ class GrammarFileError(LangrobotError):
 class Match:
     """What an action learns about the words its alternative matched."""
 
-    parser: PhraseParser
+    parser: Cursor
     """The parser (its position is just after the match)."""
     start: int
     """Index of the first token matched."""
@@ -328,9 +327,11 @@ class GrammarFile:
         """The rule names, in the order of the file."""
         return tuple(self._source)
 
-    def run(self, rule: str, parser: PhraseParser) -> Any:
+    def run(self, rule: str, parser: Cursor) -> Any:
         """Match ``rule`` at the parser's position: its value, or None (position kept)."""
         node = self._rules[rule]
+        if parser.grammar is None:
+            parser.grammar = self
         start = parser.i
         value = node(parser, {})
         if value is FAIL:
@@ -345,7 +346,7 @@ class GrammarFile:
         if len(alts) == 1:
             return alts[0]
 
-        def first_match(p: PhraseParser, caps: dict[str, Any]) -> Any:
+        def first_match(p: Cursor, caps: dict[str, Any]) -> Any:
             for alt in alts:
                 value = alt(p, caps)
                 if value is not FAIL:
@@ -365,7 +366,7 @@ class GrammarFile:
 
             single = len(items) == 1
 
-            def sequence(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def sequence(p: Cursor, caps: dict[str, Any]) -> Any:
                 start = p.i
                 scope = dict(caps) if names else caps
                 value: Any = True
@@ -400,7 +401,7 @@ class GrammarFile:
         captured = frozenset(names)
         args = tuple((a in captured, a) for a in alt.args)
 
-        def act(p: PhraseParser, caps: dict[str, Any]) -> Any:
+        def act(p: Cursor, caps: dict[str, Any]) -> Any:
             start = p.i
             scope: dict[str, Any] = dict.fromkeys(names)
             for item in items:
@@ -420,7 +421,7 @@ class GrammarFile:
         if isinstance(item, _Words):
             words = item.words
 
-            def word(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def word(p: Cursor, caps: dict[str, Any]) -> Any:
                 tok = p.take(*words)
                 return FAIL if tok is None else tok.text
 
@@ -433,7 +434,7 @@ class GrammarFile:
                 raise GrammarFileError(f"{where}: no rule {name!r} in {self.name}")
             rules = self._rules
 
-            def ref(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def ref(p: Cursor, caps: dict[str, Any]) -> Any:
                 return rules[name](p, {})
 
             return ref
@@ -446,7 +447,7 @@ class GrammarFile:
                 )
             args = () if item.arg is None else (item.arg,)
 
-            def phrase(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def phrase(p: Cursor, caps: dict[str, Any]) -> Any:
                 start = p.i
                 value = method(p, *args)
                 if value is None:
@@ -460,7 +461,7 @@ class GrammarFile:
             inner = self._item(item.inner, where)
             key = item.name
 
-            def bind(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def bind(p: Cursor, caps: dict[str, Any]) -> Any:
                 value = inner(p, caps)
                 if value is not FAIL:
                     caps[key] = value
@@ -479,14 +480,14 @@ class GrammarFile:
         kind, lemmas = item.kind, item.lemmas
         if kind == "VERB" and lemmas:
 
-            def verb(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def verb(p: Cursor, caps: dict[str, Any]) -> Any:
                 got = p.verb(*lemmas)
                 return FAIL if got is None else got
 
             return verb
         if kind == "NOUN" and lemmas:
 
-            def noun(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def noun(p: Cursor, caps: dict[str, Any]) -> Any:
                 tok = p.noun(*lemmas)
                 return FAIL if tok is None else tok.text
 
@@ -494,13 +495,13 @@ class GrammarFile:
         if kind == "EXPR" and len(lemmas) == 1:
             meaning = lemmas[0]
 
-            def expression(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def expression(p: Cursor, caps: dict[str, Any]) -> Any:
                 return True if p.expression(meaning) else FAIL
 
             return expression
         if kind == "ANY" and not lemmas:
 
-            def any_token(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def any_token(p: Cursor, caps: dict[str, Any]) -> Any:
                 tok = p.peek()
                 if tok is None:
                     p.note()
@@ -512,7 +513,7 @@ class GrammarFile:
         if kind in _CLASSES and not lemmas:
             want = _CLASSES[kind]
 
-            def of_class(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def of_class(p: Cursor, caps: dict[str, Any]) -> Any:
                 tok = p.peek()
                 if tok is None or tok.kind != want:
                     p.note()
@@ -541,7 +542,7 @@ class GrammarFile:
         group = f"{where}#{len(self._groups)}"
         self._groups.append(group)
 
-        def readings(p: PhraseParser, caps: dict[str, Any]) -> Any:
+        def readings(p: Cursor, caps: dict[str, Any]) -> Any:
             start = p.i
             matched: list[tuple[int, int, Any, dict[str, Any]]] = []
             for k, alt in enumerate(alts):
@@ -572,7 +573,7 @@ class GrammarFile:
         op = item.op
         if op == "optional":
 
-            def optional(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def optional(p: Cursor, caps: dict[str, Any]) -> Any:
                 value = inner(p, caps)
                 return None if value is FAIL else value
 
@@ -580,7 +581,7 @@ class GrammarFile:
         if op in ("star", "plus"):
             at_least = 1 if op == "plus" else 0
 
-            def repeat(p: PhraseParser, caps: dict[str, Any]) -> Any:
+            def repeat(p: Cursor, caps: dict[str, Any]) -> Any:
                 values: list[Any] = []
                 while True:
                     before = p.i
@@ -593,8 +594,8 @@ class GrammarFile:
             return repeat
         want = op == "and"
 
-        def lookahead(p: PhraseParser, caps: dict[str, Any]) -> Any:
-            # a look ahead, like PhraseParser.at: it neither moves nor counts as a word
+        def lookahead(p: Cursor, caps: dict[str, Any]) -> Any:
+            # a look ahead, like Cursor.at: it neither moves nor counts as a word
             # the parse reached (where a refusal says it got stuck)
             start, stuck = p.i, p.stuck
             matched = inner(p, {}) is not FAIL
@@ -611,10 +612,11 @@ def by_name(*functions: Callable[..., Any]) -> dict[str, Callable[..., Any]]:
 
 
 def load_grammar(
+    directory: Path,
     filenames: Sequence[str],
     actions: Mapping[str, Callable[..., Any]],
     phrases: Mapping[str, Callable[..., Any]],
 ) -> GrammarFile:
-    """Read and compile ``planning/english/<filename>`` for each name, as one grammar."""
-    sources = [(name, (ENGLISH / name).read_text(encoding="utf-8")) for name in filenames]
+    """Read and compile ``directory/<filename>`` for each name, as one grammar."""
+    sources = [(name, (directory / name).read_text(encoding="utf-8")) for name in filenames]
     return GrammarFile(sources, actions, phrases)

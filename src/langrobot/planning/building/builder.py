@@ -13,7 +13,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from langrobot.errors import PlanningError
-from langrobot.planning.frames import (
+from langrobot.planning.building.constraints import ConstraintRules
+from langrobot.planning.building.protect import Protection
+from langrobot.planning.building.terms import (
+    Binding,
+    place_of,
+    refuse,
+    source_of,
+    target_of,
+    to_own_plate,
+)
+from langrobot.planning.english.frames import (
     BuildClause,
     Clause,
     Composite,
@@ -32,17 +42,6 @@ from langrobot.planning.frames import (
     SortClause,
     StackSpec,
     Transfer,
-)
-from langrobot.planning.history import MoveHistory
-from langrobot.planning.parser_constraints import ConstraintRules
-from langrobot.planning.parser_protect import Protection
-from langrobot.planning.parser_terms import (
-    Binding,
-    place_of,
-    refuse,
-    source_of,
-    target_of,
-    to_own_plate,
 )
 from langrobot.planning.program import (
     Constraint,
@@ -65,6 +64,7 @@ from langrobot.planning.program import (
     TaskProgram,
     UnstackStep,
 )
+from langrobot.planning.program.history import MoveHistory
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 from langrobot.world.state import WorldState
 

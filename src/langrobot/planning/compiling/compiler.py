@@ -34,8 +34,8 @@ from itertools import permutations
 from typing import Any
 
 from langrobot.errors import PlanningError
-from langrobot.planning.compile_constraints import ConstraintChecker, describe
-from langrobot.planning.compile_steps import (
+from langrobot.planning.compiling.constraints import ConstraintChecker, describe
+from langrobot.planning.compiling.steps import (
     Context,
     Run,
     StepRefusal,
@@ -48,7 +48,6 @@ from langrobot.planning.compile_steps import (
     options,
     target_loc_for,
 )
-from langrobot.planning.history import MoveHistory, read_history
 from langrobot.planning.program import (
     AlternateConstraint,
     CountGoal,
@@ -64,6 +63,7 @@ from langrobot.planning.program import (
     Target,
     TaskProgram,
 )
+from langrobot.planning.program.history import MoveHistory, read_history
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan

@@ -22,8 +22,8 @@ from functools import cache
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from langrobot.planning import lexicon
-from langrobot.planning.lexicon import Kind, Token, classify
+from langrobot.planning.words import lexicon
+from langrobot.planning.words.lexicon import Kind, Token, classify
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 
 Frames are the parse, not the task: they say which cubes a clause names, from
 where, to where, and with which order words, in the sentence's own terms
-("it", "the remaining cubes", "each stack"). :mod:`langrobot.planning.parser`
+("it", "the remaining cubes", "each stack"). :mod:`langrobot.planning.understand`
 resolves them against each other and against the scene into a task program.
 """
 

@@ -4,7 +4,7 @@
 
 1. screening: rule-override attempts, unknown words, colours and objects the cell
    does not have, and actions outside the skill registry are refused with a reason;
-2. the grammar (:mod:`langrobot.planning.grammar`) turns the tokens into one frame
+2. the grammar (:mod:`langrobot.planning.english.parse`) turns the tokens into one frame
    per clause, or refuses naming the word where no rule fits;
 3. sorting refinements: a "sort all cubes" followed by clauses that only say in
    which order the sorting goes ("Complete the blue plane first, then ...") is
@@ -23,7 +23,9 @@ import copy
 from dataclasses import dataclass, replace
 
 from langrobot.errors import PlanningError, choices
-from langrobot.planning.frames import (
+from langrobot.planning.building.builder import ProgramBuilder
+from langrobot.planning.building.terms import SKILL_SUMMARY, not_understood, refuse
+from langrobot.planning.english.frames import (
     Clause,
     Cubes,
     MoveClause,
@@ -35,16 +37,14 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.grammar import PUT_VERBS, GrammarError, parse_readings
-from langrobot.planning.history import MoveHistory
-from langrobot.planning.lexicon import Kind, Token, override_attempt, tokenize
-from langrobot.planning.parser_build import ProgramBuilder
-from langrobot.planning.parser_terms import SKILL_SUMMARY, not_understood, refuse
+from langrobot.planning.english.parse import PUT_VERBS, GrammarError, parse_readings
 from langrobot.planning.program import (
     TaskProgram,
 )
-from langrobot.planning.suggest import close_wording
-from langrobot.planning.typos import Correction, correct_tokens, suggestion
+from langrobot.planning.program.history import MoveHistory
+from langrobot.planning.words.lexicon import Kind, Token, override_attempt, tokenize
+from langrobot.planning.words.suggest import close_wording
+from langrobot.planning.words.typos import Correction, correct_tokens, suggestion
 from langrobot.world.locations import Color, plate_for
 from langrobot.world.state import WorldState
 

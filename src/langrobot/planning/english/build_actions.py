@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from langrobot.planning.frames import (
+from langrobot.planning.english.frames import (
     BuildClause,
     Cubes,
     MoveClause,
@@ -19,9 +19,9 @@ from langrobot.planning.frames import (
     StackSpec,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match, by_name
-from langrobot.planning.grammar_phrases import GrammarError
-from langrobot.planning.lexicon import Kind
+from langrobot.planning.english.phrases import GrammarError
+from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.words.lexicon import Kind
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, plate_for
 
 __all__ = ["ACTIONS"]

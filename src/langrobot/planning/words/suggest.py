@@ -16,9 +16,9 @@ from pathlib import Path
 import yaml
 from rapidfuzz import fuzz
 
-from langrobot.planning.lexicon import normalize
+from langrobot.planning.words.lexicon import normalize
 
-WORDINGS_FILE = Path(__file__).with_name("english") / "wordings.yaml"
+WORDINGS_FILE = Path(__file__).parent.parent / "english" / "wordings.yaml"
 """Instructions the planner accepts, as examples of the wordings it supports."""
 
 MIN_SCORE = 80.0

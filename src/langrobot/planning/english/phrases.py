@@ -1,36 +1,32 @@
-"""The grammar's primitives, and the phrase rules by name: places, cube phrases and
-transfer items.
+"""The English cursor, and the phrase rules still written in Python: places, cube
+phrases and transfer items.
 
-:class:`PhraseParser` holds the token list and a cursor, and the primitives the
-interpreter of the grammar files (:mod:`langrobot.planning.grammar_file`) is built on
-(``peek``, ``take``, ``seq``, ``verb``, ``noun`` ...). The phrase rules themselves are
-data, in ``planning/english/phrases.grammar`` (actions in :mod:`phrase_actions`); the
-methods of the same names (``place("src")``, ``selection()``, ``prepositions(item)``
-...) run them for the rules still written in Python. Every rule either consumes the
-words it accounts for and returns a frame, or returns None (the position is kept).
+:class:`PhraseParser` is the :class:`~langrobot.planning.peg.cursor.Cursor` the English
+grammar runs on (fillers and courtesy phrases dropped, synonyms mapped). The phrase rules
+themselves are data, in ``planning/english/phrases.grammar`` (actions in
+:mod:`langrobot.planning.english.phrase_actions`); the methods of the same names
+(``place("src")``, ``selection()``, ``prepositions(item)`` ...) run them through the
+cursor's handle (:meth:`~langrobot.planning.peg.cursor.Cursor.rule`) for the rules still
+written in Python, so this module imports no grammar. Every rule either consumes the words
+it accounts for and returns a frame, or returns None (the position is kept).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any
 
 from langrobot.errors import PlanningError
-from langrobot.planning.frames import (
+from langrobot.planning.english.frames import (
     Cubes,
     MoveClause,
     OrderWord,
     Place,
+    PlaceKind,
     Transfer,
 )
-from langrobot.planning.lexicon import EXPRESSIONS, Kind, Token, as_synonym
+from langrobot.planning.peg.cursor import Cursor, Rules
+from langrobot.planning.words.lexicon import EXPRESSIONS, Kind, Token, as_synonym
 from langrobot.world.locations import Color
-
-if TYPE_CHECKING:
-    from langrobot.planning.grammar_file import GrammarFile
-
-T = TypeVar("T")
 
 PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
 """Verbs that pick without placing unless a destination follows."""
@@ -86,19 +82,6 @@ def _without_courtesy(tokens: list[Token]) -> list[Token]:
     return out
 
 
-@dataclass(frozen=True)
-class Fork:
-    """A point where the words can be read in more than one way (a readings group of a
-    grammar file, ``{ a | b }``, where more than one alternative matched)."""
-
-    key: str
-    """The group and the position (stable between parses of the same tokens)."""
-    chosen: int
-    """The alternative this parse took."""
-    readings: tuple[tuple[int, str], ...]
-    """(alternative, description) of every alternative that matched."""
-
-
 def apply_order(clause: MoveClause, got: tuple[Any, ...]) -> None:
     """Set the order of ``clause`` as the value of the ``order_words`` rule says."""
     if got[0] == "that":
@@ -114,13 +97,6 @@ def apply_order(clause: MoveClause, got: tuple[Any, ...]) -> None:
     else:
         clause.order = OrderWord.COLORS
         clause.order_colors = got[1]
-
-
-def _grammar() -> GrammarFile:
-    """The grammar files, read once (imported here: they are built on this module)."""
-    from langrobot.planning.english_grammar import english_grammar
-
-    return english_grammar()
 
 
 def _just_moved(tokens: list[Token], k: int, kept: list[Token]) -> bool:
@@ -156,111 +132,20 @@ class GrammarError(PlanningError):
         """The furthest word any rule reached (None: the end of the text)."""
 
 
-class PhraseParser:
-    """Phrase rules over one token list (no state survives the parse)."""
+class PhraseParser(Cursor):
+    """The cursor of the English grammar, and the phrase rules still written in Python
+    (no state survives the parse)."""
 
-    def __init__(self, tokens: list[Token]) -> None:
+    def __init__(self, tokens: list[Token], grammar: Rules | None = None) -> None:
         kept: list[Token] = []
         for k, tok in enumerate(tokens):
             if tok.kind != Kind.FILLER or _just_moved(tokens, k, kept):
                 kept.append(as_synonym(tok))
-        self.t = _without_courtesy(kept)
-        self.i = 0
-        self.stuck = 0
+        super().__init__(_without_courtesy(kept), grammar)
         self.located: tuple[int, int, int] | None = None
         """Set by the selection rule when a cube phrase ends with where its cubes lie
         ("in the bottom zone"): (phrase start, where those words start, phrase end), which
         :meth:`transfer` may read as where they go."""
-        self.forks: list[Fork] = []
-        """Where a readings group of a grammar file matched in more than one way."""
-        self.choices: dict[str, int] = {}
-        """Which alternative a readings group takes where (fork key -> index); the first
-        that matches, elsewhere."""
-
-    # --- primitives -------------------------------------------------------------------
-
-    def peek(self, k: int = 0) -> Token | None:
-        j = self.i + k
-        return self.t[j] if j < len(self.t) else None
-
-    def at(self, *words: str, k: int = 0) -> bool:
-        tok = self.peek(k)
-        return tok is not None and tok.text in words
-
-    def take(self, *words: str) -> Token | None:
-        tok = self.peek()
-        if tok is not None and tok.text in words:
-            self.i += 1
-            return tok
-        self.note()
-        return None
-
-    def expression(self, meaning: str) -> bool:
-        """Consume one of the fixed expressions the lexicon lists under ``meaning``."""
-        return any(self.seq(*words) for words in EXPRESSIONS[meaning])
-
-    def seq(self, *words: str) -> bool:
-        """Consume exactly this word sequence (each item may be 'a|b' alternatives)."""
-        for k, alts in enumerate(words):
-            if not self.at(*alts.split("|"), k=k):
-                self.stuck = max(self.stuck, self.i + k)
-                return False
-        self.i += len(words)
-        return True
-
-    def opt(self, *words: str) -> bool:
-        return self.take(*words) is not None
-
-    def note(self) -> None:
-        self.stuck = max(self.stuck, self.i)
-
-    def attempt(self, rule: Callable[[], T | None]) -> T | None:
-        """Run a rule; on failure rewind to where it started."""
-        start = self.i
-        out = rule()
-        if out is None:
-            self.note()
-            self.i = start
-        return out
-
-    def end(self) -> bool:
-        return self.i >= len(self.t)
-
-    def kind(self, k: int = 0) -> Kind | None:
-        tok = self.peek(k)
-        return tok.kind if tok else None
-
-    def verb(self, *lemmas: str) -> str | None:
-        tok = self.peek()
-        if tok is not None and tok.verb in lemmas:
-            self.i += 1
-            return tok.verb
-        self.note()
-        return None
-
-    def noun(self, *lemmas: str) -> Token | None:
-        tok = self.peek()
-        if tok is not None and tok.noun in lemmas and tok.kind != Kind.NUMBER:
-            self.i += 1
-            return tok
-        self.note()
-        return None
-
-    def number(self) -> int | None:
-        tok = self.peek()
-        if tok is not None and tok.kind == Kind.NUMBER:
-            self.i += 1
-            return int(tok.value)  # type: ignore[call-overload]
-        self.note()
-        return None
-
-    def color(self) -> Color | None:
-        tok = self.peek()
-        if tok is not None and tok.kind == Kind.COLOR:
-            self.i += 1
-            return tok.value  # type: ignore[return-value]
-        self.note()
-        return None
 
     def list_mark(self) -> str | None:
         """The marker before an item of a written sequence, read as its rank ("first",
@@ -288,34 +173,31 @@ class PhraseParser:
                 return False
         return True
 
-    def text_from(self, start: int) -> str:
-        return " ".join(tok.text for tok in self.t[start : self.i])
-
     # --- places -------------------------------------------------------------------------
 
     def place(self, role: str) -> Place | None:
         """A location phrase; ``role`` is 'src' or 'dst'."""
         if role == "src":
-            return _grammar().run("place_src", self)
-        return _grammar().run("place_dst", self)
+            return self.rule("place_src")
+        return self.rule("place_dst")
 
     def color_list(self, allow_then: bool = False) -> tuple[Color, ...]:
         """COLOR ((, | and | , and | or) COLOR)*; with ``allow_then`` "then" and "followed
         by" separate too. No colour: ()."""
         if allow_then:
-            return _grammar().run("color_list_then", self) or ()
-        return _grammar().run("color_list", self) or ()
+            return self.rule("color_list_then") or ()
+        return self.rule("color_list") or ()
 
     # --- cube phrases -----------------------------------------------------------------
 
     def selection(self) -> Cubes | None:
         """Quantity, adjectives, head noun and post-modifiers: "both center red cubes",
         "the other blue cube", "two of the red cubes", "the one in the left zone", "the reds"."""
-        return _grammar().run("selection", self)
+        return self.rule("selection")
 
     def exception(self) -> tuple[tuple[Color, ...], Place | None] | None:
         """ "except the blue cubes", "other than red", "except the ones in the right zone"."""
-        return _grammar().run("exception", self)
+        return self.rule("exception")
 
     def transfer(self, verb: str) -> Transfer | None:
         """One item of a move: what it moves (``transfer_item``, or ``transfer_unstacked``
@@ -323,9 +205,9 @@ class PhraseParser:
         self.located = None
         start = self.i
         if verb in UNSTACK_VERBS:
-            item = _grammar().run("transfer_unstacked", self)
+            item = self.rule("transfer_unstacked")
         else:
-            item = _grammar().run("transfer_item", self)
+            item = self.rule("transfer_item")
         located, self.located = self.located, None
         if item is None:
             return None
@@ -358,9 +240,7 @@ class PhraseParser:
     def prepositions(self, item: Transfer) -> None:
         """The prepositional phrases after a cube phrase ("from the right zone to the red
         plane"), added to ``item``; they stop before one that contradicts it."""
-        from langrobot.planning.phrase_actions import apply_prepositions
-
-        additions = _grammar().run("prepositions", self)
+        additions = self.rule("prepositions")
         stop = apply_prepositions(item, additions)
         if stop is not None:
             self.i = stop
@@ -368,7 +248,7 @@ class PhraseParser:
     def parenthetical(self, item: Transfer, verb: str) -> Transfer | None:
         """ "(both from center)" or "(one from center and one from right)"."""
         start = self.i
-        got = _grammar().run("parenthetical", self)
+        got = self.rule("parenthetical")
         if got is None:
             return None
         what, value = got
@@ -417,7 +297,61 @@ class PhraseParser:
     @staticmethod
     def distribute(items: list[Transfer]) -> None:
         """A source or destination written once at the end applies to earlier items without
-        one (:func:`~langrobot.planning.phrase_actions.distribute`)."""
-        from langrobot.planning.phrase_actions import distribute
-
+        one (:func:`distribute`)."""
         distribute(items)
+
+
+Addition = tuple[str, int, Any]
+"""What one prepositional phrase adds to a transfer item: (what, where it starts, value)."""
+
+
+def distribute(items: list[Transfer]) -> None:
+    """A source or destination written once at the end applies to the earlier items
+    without one ("the red cube and the blue cube to the storage area"); a shared source
+    is marked, and a reference keeps its own."""
+    for attr in ("dest", "source"):
+        later = None
+        for it in reversed(items):
+            value = getattr(it, attr)
+            if value is not None:
+                later = value
+            elif later is not None and not (attr == "source" and it.cubes.ref is not None):
+                setattr(it, attr, later)
+                if attr == "source":
+                    it.shared_source = True
+
+
+def apply_prepositions(item: Transfer, additions: list[Addition]) -> int | None:
+    """Add the prepositional phrases to ``item``, in order. Returns where the phrases stop
+    when one contradicts the item (a second source or destination) or names no place:
+    the parser goes back there; None when all apply."""
+    for what, start, value in additions:
+        if what == "source":
+            if item.source is not None:
+                return start
+            item.source = value
+        elif what == "dest":
+            if value is None or item.dest is not None:
+                return start
+            item.dest, over = value
+            if over is not None:
+                item.over = over
+        elif what == "each_other":
+            each_at, where = value
+            if item.dest is not None:
+                return start
+            if item.cubes.count == 1:
+                # one cube: "on top of each": the phrases end before "other"
+                item.dest = Place(PlaceKind.EACH)
+                return each_at + 1
+            if where is None or where.kind != PlaceKind.PLATE:
+                return start
+            item.dest = where
+        elif what == "back":
+            if item.dest is None:
+                item.dest = Place(PlaceKind.ORIGIN)
+            elif value is not None:
+                return value  # "where it was" restates a destination already given
+        elif what == "rank":
+            item.rank = value
+    return None

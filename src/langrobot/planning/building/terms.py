@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from langrobot.errors import NotUnderstoodError, PlanningError
-from langrobot.planning.frames import (
+from langrobot.planning.english.frames import (
     Place,
     PlaceKind,
     Transfer,

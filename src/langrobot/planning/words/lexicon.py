@@ -86,7 +86,7 @@ class Token:
         return self.noun is not None and self.text.endswith("s") and self.text != "stack"
 
 
-LEXICON_FILE = Path(__file__).with_name("english") / "lexicon.yaml"
+LEXICON_FILE = Path(__file__).parent.parent / "english" / "lexicon.yaml"
 """The vocabulary as data: word classes, forms, synonyms (read once, at import)."""
 
 

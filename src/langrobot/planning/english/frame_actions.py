@@ -11,8 +11,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from langrobot.planning.clause_actions import take_trail
-from langrobot.planning.frames import (
+from langrobot.planning.english.clause_actions import take_trail
+from langrobot.planning.english.frames import (
     Clause,
     Composite,
     CompositeClause,
@@ -29,8 +29,8 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match, by_name
-from langrobot.planning.grammar_phrases import _MARKS, GrammarError, PhraseParser
+from langrobot.planning.english.phrases import _MARKS, GrammarError, PhraseParser
+from langrobot.planning.peg.engine import Match, by_name
 from langrobot.world.locations import Color, Plate
 
 __all__ = ["ACTIONS", "PHRASES", "Trailing"]

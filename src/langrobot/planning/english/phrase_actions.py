@@ -11,10 +11,15 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from langrobot.planning.frames import Cubes, Place, PlaceKind, Ref, RefKind, Transfer
-from langrobot.planning.grammar_file import Match, by_name
-from langrobot.planning.grammar_phrases import PhraseParser
-from langrobot.planning.lexicon import NOUNS, Kind
+from langrobot.planning.english.frames import Cubes, Place, PlaceKind, Ref, RefKind, Transfer
+from langrobot.planning.english.phrases import (
+    Addition,
+    PhraseParser,
+    apply_prepositions,
+    distribute,
+)
+from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.words.lexicon import NOUNS, Kind
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 
 __all__ = ["ACTIONS", "PHRASES", "apply_prepositions", "distribute"]
@@ -605,26 +610,6 @@ def transfer_top_of(m: Match, where: Place) -> Transfer | None:
     return Transfer(Cubes(where.describe(), count=1, top=True), source=where)
 
 
-def distribute(items: list[Transfer]) -> None:
-    """A source or destination written once at the end applies to the earlier items
-    without one ("the red cube and the blue cube to the storage area"); a shared source
-    is marked, and a reference keeps its own."""
-    for attr in ("dest", "source"):
-        later = None
-        for it in reversed(items):
-            value = getattr(it, attr)
-            if value is not None:
-                later = value
-            elif later is not None and not (attr == "source" and it.cubes.ref is not None):
-                setattr(it, attr, later)
-                if attr == "source":
-                    it.shared_source = True
-
-
-Addition = tuple[str, int, Any]
-"""What one prepositional phrase adds to a transfer item: (what, where it starts, value)."""
-
-
 def listed_prepositions(m: Match, items: list[Addition]) -> list[Addition]:
     """The additions of the prepositional phrases, in the order written."""
     return items
@@ -677,42 +662,6 @@ def here(m: Match) -> int:
 def prep_rank(m: Match, word: str) -> Addition:
     """ "first", "second", "last": the item's rank in the clause's order."""
     return ("rank", m.start, {"first": 1, "second": 2, "third": 3, "last": 99}.get(word, 1))
-
-
-def apply_prepositions(item: Transfer, additions: list[Addition]) -> int | None:
-    """Add the prepositional phrases to ``item``, in order. Returns where the phrases stop
-    when one contradicts the item (a second source or destination) or names no place:
-    the parser goes back there; None when all apply."""
-    for what, start, value in additions:
-        if what == "source":
-            if item.source is not None:
-                return start
-            item.source = value
-        elif what == "dest":
-            if value is None or item.dest is not None:
-                return start
-            item.dest, over = value
-            if over is not None:
-                item.over = over
-        elif what == "each_other":
-            each_at, where = value
-            if item.dest is not None:
-                return start
-            if item.cubes.count == 1:
-                # one cube: "on top of each": the phrases end before "other"
-                item.dest = Place(PlaceKind.EACH)
-                return each_at + 1
-            if where is None or where.kind != PlaceKind.PLATE:
-                return start
-            item.dest = where
-        elif what == "back":
-            if item.dest is None:
-                item.dest = Place(PlaceKind.ORIGIN)
-            elif value is not None:
-                return value  # "where it was" restates a destination already given
-        elif what == "rank":
-            item.rank = value
-    return None
 
 
 def paren_source(m: Match, where: Place) -> tuple[str, Place]:

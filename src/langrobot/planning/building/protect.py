@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from langrobot.planning.parser_terms import refuse
+from langrobot.planning.building.terms import refuse
 from langrobot.planning.program import (
     GroupStep,
     MoveStep,

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from langrobot.planning.frames import (
+from langrobot.planning.english.frames import (
     BuildClause,
     Clause,
     Cubes,
@@ -26,8 +26,8 @@ from langrobot.planning.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match, by_name
-from langrobot.planning.grammar_phrases import (
+from langrobot.planning.english.note_actions import listed, value
+from langrobot.planning.english.phrases import (
     PICK_VERBS,
     PUT_VERBS,
     UNSTACK_VERBS,
@@ -35,8 +35,8 @@ from langrobot.planning.grammar_phrases import (
     PhraseParser,
     apply_order,
 )
-from langrobot.planning.lexicon import Kind
-from langrobot.planning.note_actions import listed, value
+from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.words.lexicon import Kind
 from langrobot.world.locations import Color
 
 __all__ = ["ACTIONS", "PHRASES", "onto_one_plate", "take_trail"]

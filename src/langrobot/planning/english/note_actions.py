@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from langrobot.planning.frames import (
+from langrobot.planning.english.frames import (
     Cubes,
     MoveClause,
     MoveSel,
@@ -24,8 +24,8 @@ from langrobot.planning.frames import (
     PlaceKind,
     Transfer,
 )
-from langrobot.planning.grammar_file import Match, by_name
-from langrobot.planning.grammar_phrases import GrammarError
+from langrobot.planning.english.phrases import GrammarError
+from langrobot.planning.peg.engine import Match, by_name
 from langrobot.world.locations import COLOR_PLATES, Color
 
 __all__ = ["ACTIONS"]

@@ -3,7 +3,7 @@
 A step is started with :func:`begin` (which fixes what the step works on, or
 refuses), then asked repeatedly for its :func:`options` (the transfers it may
 make next, each one a cube that a ``TargetedSearch`` will really select) until
-:func:`done`. The search in :mod:`langrobot.planning.compiler` chooses among the
+:func:`done`. The search in :mod:`langrobot.planning.compiling.compiler` chooses among the
 options; everything here is a pure function of the world state and the
 :class:`Context` (labels, origins, cubes moved so far).
 """
@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
-from langrobot.planning.compile_constraints import Outline
+from langrobot.planning.compiling.constraints import Outline
 from langrobot.planning.program import (
     CubeSet,
     MoveStep,

@@ -1,0 +1,1 @@
+"""Clause frames -> task program: references resolved, counts checked against the scene, constraints."""

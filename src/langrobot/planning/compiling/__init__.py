@@ -1,0 +1,1 @@
+"""Task program + world model -> skill plan (docs/task-programs.md)."""

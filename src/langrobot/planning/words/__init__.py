@@ -1,0 +1,1 @@
+"""Tokens: the vocabulary (``english/lexicon.yaml``) loaded and applied, misspellings, suggested wordings."""
