@@ -34,6 +34,7 @@ from itertools import permutations
 from typing import Any
 
 from langrobot.errors import PlanningError
+from langrobot.planning.compiling.begin import begin
 from langrobot.planning.compiling.constraints import ConstraintChecker, describe
 from langrobot.planning.compiling.steps import (
     Context,
@@ -42,7 +43,6 @@ from langrobot.planning.compiling.steps import (
     Transfer,
     Unit,
     advance,
-    begin,
     done,
     future,
     options,

@@ -1,7 +1,7 @@
 """What each task program step may do next: the compiler's step semantics.
 
-A step is started with :func:`begin` (which fixes what the step works on, or
-refuses), then asked repeatedly for its :func:`options` (the transfers it may
+A step is started with :func:`~langrobot.planning.compiling.begin.begin` (which fixes what
+the step works on, or refuses), then asked repeatedly for its :func:`options` (the transfers it may
 make next, each one a cube that a ``TargetedSearch`` will really select) until
 :func:`done`. The search in :mod:`langrobot.planning.compiling.compiler` chooses among the
 options; everything here is a pure function of the world state and the
@@ -18,7 +18,6 @@ from langrobot.planning.compiling.constraints import Outline
 from langrobot.planning.program import (
     CubeSet,
     MoveStep,
-    RefOrder,
     ReturnStep,
     SimpleStep,
     SortStep,
@@ -33,7 +32,6 @@ from langrobot.world.effects import (
     select_target,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Location, Plate, Zone, plate_for
-from langrobot.world.scene import MAX_STACK_HEIGHT
 from langrobot.world.state import WorldState
 
 
@@ -161,7 +159,7 @@ def _exposed(world: WorldState) -> set[str]:
     return {cube for cube, _ in world.exposed()}
 
 
-def _matches(cs: CubeSet, cube: str, world: WorldState, ctx: Context) -> bool:
+def matches(cs: CubeSet, cube: str, world: WorldState, ctx: Context) -> bool:
     loc = world.location_of(cube)
     if loc is None:
         return False
@@ -195,7 +193,7 @@ def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where
     return to.value
 
 
-def _fixed_destination(target_loc: str) -> Plate | None:
+def fixed_destination(target_loc: str) -> Plate | None:
     for plate in Plate:
         if plate.value == target_loc:
             return plate
@@ -207,14 +205,14 @@ def _fixed_location(target_loc: str) -> Location | None:
     for zone in Zone:
         if zone.value == target_loc:
             return zone
-    return _fixed_destination(target_loc)
+    return fixed_destination(target_loc)
 
 
-def _eligible(step: MoveStep, cube: str, world: WorldState, ctx: Context, where: str) -> bool:
-    if not _matches(step.cubes, cube, world, ctx):
+def is_eligible(step: MoveStep, cube: str, world: WorldState, ctx: Context, where: str) -> bool:
+    if not matches(step.cubes, cube, world, ctx):
         return False
     try:
-        dest = _fixed_destination(target_loc_for(step.to, cube, world, ctx, where))
+        dest = fixed_destination(target_loc_for(step.to, cube, world, ctx, where))
     except StepRefusal:
         return True  # it qualifies; placing it will refuse with the reason
     return dest is None or world.location_of(cube) != dest
@@ -230,27 +228,6 @@ def as_move(step: ReturnStep) -> MoveStep:
         id=step.id,
         bind=step.bind,
     )
-
-
-def _check_capacity(world: WorldState, incoming: dict[Plate, int], where: str) -> None:
-    """Refuse early when a step would put more cubes on a plate than it holds."""
-    for plate, n in incoming.items():
-        pile = world.plate_pile(plate)
-        height = len(pile.cubes) if pile else 0
-        if n and height + n > MAX_STACK_HEIGHT:
-            raise StepRefusal(
-                f"{where}: the {plate.value} would hold {height + n} cubes ({height} now, {n} more); "
-                f"a plate stack holds at most {MAX_STACK_HEIGHT}"
-            )
-
-
-def _incoming(world: WorldState, cubes: list[str], target_locs: list[str]) -> dict[Plate, int]:
-    out: dict[Plate, int] = {}
-    for cube, loc in zip(cubes, target_locs, strict=True):
-        plate = _fixed_destination(loc)
-        if plate is not None and world.location_of(cube) != plate:
-            out[plate] = out.get(plate, 0) + 1
-    return out
 
 
 def unsettled(cubes: set[str] | frozenset[str] | tuple[str, ...], world: WorldState) -> list[str]:
@@ -272,116 +249,6 @@ def unsettled(cubes: set[str] | frozenset[str] | tuple[str, ...], world: WorldSt
             ok = False
             out.append(c)
     return out
-
-
-# --- begin -------------------------------------------------------------------------
-
-
-def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
-    """Start a step: fix what it works on, or refuse."""
-    step = unit.step
-    where = unit.where
-    if isinstance(step, SortStep):
-        missing = [
-            c for c in step.cubes.colors if c not in {world.color_of(x) for x in world.cubes}
-        ]
-        if missing and len(missing) == len(step.cubes.colors):
-            have = sorted({world.color_of(x).value for x in world.cubes})
-            raise StepRefusal(
-                f"{where}: there is no {'/'.join(c.value for c in missing)} cube in the scene "
-                f"(colours present: {', '.join(have) or 'none'})"
-            )
-        selected = {c for c in world.cubes if _matches(step.cubes, c, world, ctx)}
-        pending = tuple(sorted(unsettled(selected, world)))
-        for plate in COLOR_PLATES:
-            kept = [c for c in world.stack(plate) if c not in pending]
-            coming = [c for c in pending if plate_for(world.color_of(c)) == plate]
-            if len(kept) + len(coming) > MAX_STACK_HEIGHT:
-                raise StepRefusal(
-                    f"{where}: the {plate.value} would end with {len(kept) + len(coming)} cubes; "
-                    f"a plate stack holds at most {MAX_STACK_HEIGHT}"
-                )
-        return Run(unit, pending=pending)
-    if isinstance(step, ReturnStep):
-        if not ctx.labels.get(step.ref):
-            raise StepRefusal(
-                f"{where}: {step.ref!r} names no cube (the step that bound it moved none)"
-            )
-        step = as_move(step)
-    if isinstance(step, MoveStep):
-        eligible = [c for c in sorted(world.cubes) if _eligible(step, c, world, ctx, where)]
-        wanted = len(eligible) if step.count == "all" else step.count
-        if not eligible and step.count == "all" and step.cubes.ref is not None:
-            named = [c for c in world.cubes if _matches(step.cubes, c, world, ctx)]
-            if named:  # the reference's cubes are all there already: nothing to do
-                return Run(unit, pending=())
-        if not eligible or len(eligible) < wanted:
-            what = step.cubes.describe()
-            have = ", ".join(f"{c} at {world.location_of(c).value}" for c in eligible) or "none"
-            raise StepRefusal(
-                f"{where}: needs {'at least one' if step.count == 'all' else wanted} {what}"
-                f" not already there, but {len(eligible)} match ({have}); "
-                f"exposed cubes: {describe_exposed(world, None)}"
-            )
-        sequence = None
-        if step.order != RefOrder.ANY and step.cubes.ref is not None:
-            bound = [c for c in ctx.labels.get(step.cubes.ref, ()) if c in eligible]
-            if step.order == RefOrder.REVERSE:
-                bound.reverse()
-            sequence = tuple(bound[:wanted])
-        if step.count == "all" or step.to not in (Target.MATCHING, Target.ORIGIN):
-            chosen = eligible if step.count == "all" else eligible[:wanted]
-            try:
-                locs = [target_loc_for(step.to, c, world, ctx, where) for c in chosen]
-            except StepRefusal:
-                locs = []
-            if locs:
-                _check_capacity(world, _incoming(world, chosen, locs), where)
-        if step.count == "all":
-            return Run(unit, pending=tuple(eligible), sequence=sequence)
-        return Run(unit, sequence=sequence, count=wanted)
-    if isinstance(step, StackStep):
-        pile = world.plate_pile(step.at)
-        if pile is not None and pile.cubes and not step.on_top:
-            raise StepRefusal(
-                f"{where}: the {step.at.value} already holds {len(pile.cubes)} cube(s) "
-                f"({', '.join(world.color_of(c).value for c in pile.cubes)}, bottom -> top); "
-                "build on an empty plate, clear it first, or set on_top: true"
-            )
-        _check_capacity(world, {step.at: len(step.order)}, where)
-        for color in sorted(set(step.order)):
-            need = step.order.count(color)
-            have = [
-                c
-                for c in world.cubes
-                if world.color_of(c) == color
-                and (loc := world.location_of(c)) is not None
-                and loc != step.at
-                and any(s.covers(loc) for s in step.sources)
-            ]
-            if len(have) < need:
-                src = "/".join(s.value for s in step.sources)
-                raise StepRefusal(
-                    f"{where}: the order {[c.value for c in step.order]} needs {need} {color.value} "
-                    f"cube(s) from {src}, but only {len(have)} are there "
-                    f"(exposed {color.value} cubes: {describe_exposed(world, color)})"
-                )
-        return Run(unit, sequence=tuple(step.order))
-    assert isinstance(step, UnstackStep)
-    plates = tuple(p for p in step.sources for _ in range(step.count))
-    if step.colors and len(step.colors) not in (1, len(plates)):
-        raise StepRefusal(
-            f"{where}: colors lists {len(step.colors)} colours for {len(plates)} removals; "
-            "give one colour (for all) or one per removal"
-        )
-    expected = (
-        tuple(step.colors[0] for _ in plates)
-        if len(step.colors) == 1
-        else tuple(step.colors)
-        if step.colors
-        else tuple(None for _ in plates)
-    )
-    return Run(unit, sequence=plates, expected=expected)
 
 
 # --- options -----------------------------------------------------------------------
@@ -449,14 +316,14 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
             cands = [
                 c
                 for c in sorted(exposed)
-                if c not in run.moved and _eligible(move, c, world, ctx, where)
+                if c not in run.moved and is_eligible(move, c, world, ctx, where)
             ]
             if not cands:
                 what = move.cubes.describe()
                 covered = [
                     _covered_note(world, c)
                     for c in sorted(world.cubes)
-                    if c not in run.moved and _eligible(move, c, world, ctx, where)
+                    if c not in run.moved and is_eligible(move, c, world, ctx, where)
                 ]
                 notes = f"; {'; '.join(covered)}" if covered else ""
                 raise StepRefusal(
