@@ -16,6 +16,17 @@ JSON = dict[str, Any]
 """A JSON object as it crosses a layer: the one alias every layer imports from here."""
 
 
+REFUSAL_PREFIX = "instruction unclear or invalid: "
+"""The thesis's refusal text starts with this."""
+
+
+def refusal_plan(reason: str) -> JSON:
+    """The thesis's refusal plan for ``reason``: ``{"warning": REFUSAL_PREFIX + reason}``
+    (the prefix is added once, never twice)."""
+    text = reason if reason.startswith(REFUSAL_PREFIX) else REFUSAL_PREFIX + reason
+    return {"warning": text}
+
+
 class RefusalKind(StrEnum):
     """Why a planner refused, when it knows (``PlanResult.refusal_kind``).
 
@@ -57,6 +68,61 @@ class PlanResult:
     @property
     def refused(self) -> bool:
         return "warning" in self.plan
+
+    @classmethod
+    def of(
+        cls,
+        plan: JSON,
+        *,
+        planner: str,
+        attempts: int = 1,
+        seconds: float = 0.0,
+        program: JSON | None = None,
+        validation: JSON | None = None,
+        refusal_kind: RefusalKind | None = None,
+        extra: JSON | None = None,
+    ) -> PlanResult:
+        """A result that cost no LLM tokens (``planner`` is the ``name``, ``model`` is
+        None). ``attempts`` is 0 for a plan no planner made (written by hand, received
+        on ``json_commands``); ``extra`` adds fields to ``planning`` (e.g. the offline
+        planner's ``corrections``)."""
+        planning: JSON = {
+            "attempts": attempts,
+            "seconds": round(seconds, 6),
+            "prompt_tokens": 0,
+            "completion_tokens": 0,
+        }
+        if extra:
+            planning.update(extra)
+        return cls(
+            plan=plan,
+            planner={"name": planner, "model": None},
+            planning=planning,
+            program=program,
+            validation=validation,
+            refusal_kind=refusal_kind,
+        )
+
+    @classmethod
+    def refusal(
+        cls,
+        reason: str,
+        *,
+        planner: str,
+        seconds: float = 0.0,
+        attempts: int = 1,
+        kind: RefusalKind | None = None,
+    ) -> PlanResult:
+        """The refusal of ``reason`` (:func:`refusal_plan`) by ``planner``, which spent
+        ``seconds`` and no tokens on it: how every planner that is not the LLM's, and
+        every service that plans for one, says no."""
+        return cls.of(
+            refusal_plan(reason),
+            planner=planner,
+            attempts=attempts,
+            seconds=seconds,
+            refusal_kind=kind,
+        )
 
 
 HISTORY_LIMIT = 200

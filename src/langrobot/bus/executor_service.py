@@ -319,17 +319,8 @@ class ExecutorService(Service):
                 plan, reason = m.parse_plan_text(raw if isinstance(raw, str) else m.dumps(raw))
             if plan is None:
                 plan = m.refusal(f"{m.source_label(source)} refused: {reason}")
-            result = PlanResult(
-                plan=plan,
-                planner={"name": "manual" if source == m.Source.PLAN else source, "model": None},
-                planning={
-                    "attempts": 0,
-                    "seconds": 0.0,
-                    "prompt_tokens": 0,
-                    "completion_tokens": 0,
-                },
-            )
-            return result, plan
+            planner = "manual" if source == m.Source.PLAN else source
+            return PlanResult.of(plan, planner=planner, attempts=0), plan
         try:
             result = m.result_from_json(data)
             if not isinstance(result.plan, dict):

@@ -171,16 +171,7 @@ class PlannerService(Service):
         log.info("%s: planned %s (%s)", self.name, job_id, what)
 
     def _refusal(self, reason: str, seconds: float) -> PlanResult:
-        return PlanResult(
-            plan=m.refusal(reason),
-            planner={"name": type(self.planner).__name__, "model": None},
-            planning={
-                "attempts": 1,
-                "seconds": round(seconds, 6),
-                "prompt_tokens": 0,
-                "completion_tokens": 0,
-            },
-        )
+        return PlanResult.refusal(reason, planner=type(self.planner).__name__, seconds=seconds)
 
     def _plan(
         self,

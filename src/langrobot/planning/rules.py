@@ -205,19 +205,13 @@ class RulesPlanner:
         kind: RefusalKind | None = None,
         corrections: list[JSON] | None = None,
     ) -> PlanResult:
-        planning: JSON = {
-            "attempts": 1,
-            "seconds": round(time.perf_counter() - started, 6),
-            "prompt_tokens": 0,
-            "completion_tokens": 0,
-        }
-        if corrections:  # misspelt words read as vocabulary words (run record: planning)
-            planning["corrections"] = corrections
-        return PlanResult(
-            plan=plan,
-            planner={"name": "rules", "model": None},
-            planning=planning,
+        return PlanResult.of(
+            plan,
+            planner="rules",
+            seconds=time.perf_counter() - started,
             program=program,
             validation=validation,
             refusal_kind=kind,
+            # misspelt words read as vocabulary words (run record: planning)
+            extra={"corrections": corrections} if corrections else None,
         )

@@ -1,18 +1,13 @@
-"""The thesis's refusal plan: ``{"warning": "instruction unclear or invalid: <reason>"}``.
+"""The thesis's refusal plan: ``{"warning": REFUSAL_PREFIX + reason}``.
 
-The one place its prefix is written; every planner, the compiler and the bus build
-refusals with :func:`refusal_plan`.
+Every planner, the compiler and the bus build refusals with :func:`refusal_plan`.
+Its prefix is written once, in :mod:`langrobot.runtime` (the contract between the
+layers, where :meth:`PlanResult.refusal <langrobot.runtime.PlanResult.refusal>` needs
+it); the plan contract names both here.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from langrobot.runtime import REFUSAL_PREFIX, refusal_plan
 
-REFUSAL_PREFIX = "instruction unclear or invalid: "
-"""The thesis's refusal text starts with this."""
-
-
-def refusal_plan(reason: str) -> dict[str, Any]:
-    """The refusal plan for ``reason`` (the prefix is added once, never twice)."""
-    text = reason if reason.startswith(REFUSAL_PREFIX) else REFUSAL_PREFIX + reason
-    return {"warning": text}
+__all__ = ["REFUSAL_PREFIX", "refusal_plan"]

@@ -148,15 +148,8 @@ def plan_safely(
     except Exception as exc:  # noqa: BLE001 - a planner bug must not take the view down
         log.exception("planner raised")
         reason = f"the planner failed: {type(exc).__name__}: {exc}"
-    return PlanResult(
-        plan=m.refusal(reason),
-        planner={"name": type(planner).__name__, "model": None},
-        planning={
-            "attempts": 1,
-            "seconds": round(time.perf_counter() - t0, 6),
-            "prompt_tokens": 0,
-            "completion_tokens": 0,
-        },
+    return PlanResult.refusal(
+        reason, planner=type(planner).__name__, seconds=time.perf_counter() - t0
     )
 
 
@@ -300,12 +293,7 @@ class Dashboard:
         validation = validate_plan(plan, self.state())
         if not validation.ok and validation.predicted is None:  # not even a well-formed plan
             raise ApiError(422, f"malformed plan: {validation.message}")
-        result = PlanResult(
-            plan=plan,
-            planner={"name": "manual", "model": None},
-            planning={"attempts": 0, "seconds": 0.0, "prompt_tokens": 0, "completion_tokens": 0},
-            validation=validation.to_dict(),
-        )
+        result = PlanResult.of(plan, planner="manual", attempts=0, validation=validation.to_dict())
         return result, instruction
 
     def execute(self, body: JSON) -> JSON:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from langrobot.bt.executor import SimExecutor
-from langrobot.bus.messages import bus_record, refusal
+from langrobot.bus.messages import bus_record
 from langrobot.errors import PlanningError
 from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind
 from langrobot.pipeline import default_executor
@@ -72,16 +72,7 @@ def make_planner(
 
 
 def _planner_failure(kind: PlannerKind, reason: str, started: float) -> PlanResult:
-    return PlanResult(
-        plan=refusal(reason),
-        planner={"name": kind.value, "model": None},
-        planning={
-            "attempts": 1,
-            "seconds": round(time.perf_counter() - started, 6),
-            "prompt_tokens": 0,
-            "completion_tokens": 0,
-        },
-    )
+    return PlanResult.refusal(reason, planner=kind.value, seconds=time.perf_counter() - started)
 
 
 def error_record(job: BenchJob, message: str, *, plan: Any = None) -> JSON:
