@@ -221,7 +221,7 @@ class Session(cmd.Cmd):
     # --- helpers ------------------------------------------------------------------------
 
     def _state(self):
-        from langrobot.planning.rules import state_from_scene_map
+        from langrobot.world.scene_map import state_from_scene_map
         from langrobot.world.state import WorldState
 
         sm = client.scene_map(self.conn)

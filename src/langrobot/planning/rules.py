@@ -23,20 +23,11 @@ from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, PlanResult, RefusalKind
-from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
+from langrobot.world.scene_map import state_from_scene_map
 from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
-
-
-def state_from_scene_map(scene_map: JSON) -> WorldState:
-    """A world state from a scene map: the executor's persisted scene map (with ``state``),
-    a ``WorldState.to_dict()`` form, or a scene file's form."""
-    if isinstance(scene_map.get("state"), dict):
-        scene_map = scene_map["state"]
-    if "piles" in scene_map:
-        return WorldState.from_dict(scene_map)
-    return WorldState.from_scene(scene_from_dict(scene_map))
 
 
 class RulesPlanner:

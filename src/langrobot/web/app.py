@@ -45,7 +45,6 @@ from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
 from langrobot.bus.frames import camera_frame, camera_info, watch_camera
 from langrobot.errors import PlanningError
-from langrobot.planning.rules import state_from_scene_map
 from langrobot.plans.limits import (
     DEFAULT_LIMITS,
     MAX_INSTRUCTION_CHARS,
@@ -57,6 +56,7 @@ from langrobot.plans.limits import (
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult
 from langrobot.world.scene import DEFAULT_SCENE
+from langrobot.world.scene_map import state_from_scene_map
 from langrobot.world.state import WorldState
 
 log = logging.getLogger(__name__)
