@@ -138,7 +138,7 @@ class PlanningRecord:
     """Misspelt words the offline planner read as vocabulary words (empty when none)."""
 
 
-@dataclass
+@dataclass(slots=True)
 class ExecutionRecord:
     """How the Behaviour Tree ran. Null figures mean the execution's outcome is unknown."""
 
@@ -220,7 +220,7 @@ class RecordingRecord:
     """Frames sampled: ``floor(sim_seconds * fps) + 1`` (a GIF merges repeated ones)."""
 
 
-@dataclass
+@dataclass(slots=True)
 class RunRecord:
     """One execution's record: what was asked, planned, done, and where the cubes ended.
 
@@ -333,6 +333,19 @@ class RunRecord:
             final=None,
         )
 
+    def set_ground_truth(
+        self,
+        *,
+        moves: list[JSON] | None,
+        final: dict[str, list[str]] | None,
+        loose_cubes: list[JSON],
+    ) -> None:
+        """What the cell's ground truth says happened, from its JSON forms (``moves`` and
+        ``final`` None: the cell's state is unknown)."""
+        self.moves = None if moves is None else [_load(MoveRecord, m) for m in moves]
+        self.final = None if final is None else _load(dict[str, list[str]], final)
+        self.loose_cubes = [_load(LooseCubeRecord, c) for c in loose_cubes]
+
     # --- JSON form -----------------------------------------------------------------
 
     def to_json(self) -> JSON:
@@ -354,12 +367,12 @@ def conform(record: JSON) -> JSON:
     return RunRecord.from_json(record).to_json()
 
 
-def _load(cls: type, data: JSON) -> Any:
+def _load(cls: Any, data: Any) -> Any:
     return _adapter_of(cls).validate_python(data)
 
 
 @cache
-def _adapter_of(cls: type) -> TypeAdapter[Any]:
+def _adapter_of(cls: Any) -> TypeAdapter[Any]:
     return TypeAdapter(cls)
 
 

@@ -65,6 +65,36 @@ def test_a_field_written_outside_the_definition_is_refused():
         conform(record)
 
 
+def test_a_field_the_executor_misspells_while_running_fails_at_once():
+    record = RunRecord.new(instruction=None, scene=None, plan={"children": []})
+    with pytest.raises(AttributeError):
+        record.exection = None  # type: ignore[attr-defined]
+    with pytest.raises(AttributeError):
+        record.execution.failed_stp = 2  # type: ignore[attr-defined]
+
+
+def test_the_ground_truth_is_set_from_its_json_forms():
+    record = RunRecord.new(instruction=None, scene=None, plan={"children": []})
+    move = {"cube": "green-1", "color": "green", "from": "center", "to": "red plane"}
+    loose = {
+        "cube": "red-1",
+        "color": "red",
+        "where": "left",
+        "position": [0.1, 0.2, 0.03],
+        "reason": "tilted 38 deg",
+    }
+    record.set_ground_truth(moves=[move], final={"red plane": ["green"]}, loose_cubes=[loose])
+    data = record.to_json()
+    assert data["moves"] == [move] and data["loose_cubes"] == [loose]
+    assert data["final"] == {"red plane": ["green"]}
+    record.set_ground_truth(moves=None, final=None, loose_cubes=[])
+    assert record.to_json()["moves"] is None and record.to_json()["final"] is None
+    with pytest.raises(ValueError, match="from"):
+        record.set_ground_truth(
+            moves=[{"cube": "g", "color": "g", "to": "x"}], final={}, loose_cubes=[]
+        )
+
+
 def test_a_bad_status_or_move_is_refused():
     record = _record()
     record["status"] = "done"

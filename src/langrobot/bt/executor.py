@@ -39,17 +39,17 @@ from langrobot.bt.record import (
     RunStatus,
     final_difference,
     moves_since,
-    new_record,
     node_statuses,
     placed_message,
     scene_of_final,
     tree_text,
 )
+from langrobot.bt.run import Emitter, RunStart, Ticked, parse_given_plan
 from langrobot.cell.interface import Cell, CellTruth, GroundTruth
 from langrobot.errors import LangrobotError, PlanError
 from langrobot.plans.registry import Registry, load_registry
-from langrobot.plans.validator import ValidationResult, parse_plan, validate_plan
-from langrobot.record import conform
+from langrobot.plans.validator import ValidationResult, validate_plan
+from langrobot.record import RunRecord
 from langrobot.runtime import JSON, ExecutionHooks, PlanResult
 from langrobot.skills.context import Memory, RecoveryPolicy, SkillContext
 from langrobot.skills.perceive import perceive, scene_map_json
@@ -227,7 +227,7 @@ class SimExecutor:
         record = self._execute(
             plan, instruction=instruction, planning=planning, hooks=hooks, validate=validate
         )
-        return conform(record)
+        return record.to_json()
 
     def _execute(
         self,
@@ -237,74 +237,65 @@ class SimExecutor:
         planning: PlanResult | None,
         hooks: ExecutionHooks | None,
         validate: bool,
-    ) -> JSON:
+    ) -> RunRecord:
         hooks = hooks or ExecutionHooks()
-        wall0 = time.perf_counter()
-        sim0 = self.cell.time()
-        moves0 = self._gt_moves()
-        if self.runs == 0:
-            start_scene: JSON | None = self.scene.to_dict()
-        else:
-            truth = self._gt()
-            start_scene = (
-                scene_of_final(truth.final(), self.scene.seed) if truth is not None else None
-            )
-        self.runs += 1
-        record = new_record(
-            instruction=instruction, scene=start_scene, plan=plan, planning=planning
+        run = RunStart(wall0=time.perf_counter(), sim0=self.cell.time(), moves0=self._gt_moves())
+        record = RunRecord.new(
+            instruction=instruction,
+            scene=self._start_scene(),
+            plan=plan,
+            planner=dict(planning.planner) if planning is not None else None,
+            planning=dict(planning.planning) if planning is not None else None,
         )
-        events: list[JSON] = []
-
-        def emit(event: JSON) -> None:
-            events.append(event)
-            try:
-                hooks.on_event(event)
-            except Exception:  # a watcher must not break the run
-                log.exception("on_event hook failed")
-
+        self.runs += 1
+        emit = Emitter(hooks)
         if self.runs == 1 and self.held_at_start is not None:
-            record["execution"]["held_at_start"] = self.held_at_start["cube"] or "unknown cube"
+            record.execution.held_at_start = self.held_at_start["cube"] or "unknown cube"
             emit({"type": "held_at_start", **self.held_at_start})
 
         try:
             if not isinstance(plan, dict):
                 try:
-                    if not isinstance(plan, str | bytes):
-                        raise ValueError(
-                            'a plan is a JSON object: {"children": [...]} or {"warning": "..."}'
-                        )
-                    plan = parse_plan(plan)
+                    plan = parse_given_plan(plan)
                 except ValueError as exc:
-                    return self._rejected(record, str(exc), None, wall0, sim0, moves0)
-                record["plan"] = plan
+                    return self._rejected(record, str(exc), None, run)
+                record.plan = plan
             if planning is not None and planning.program is not None:
-                record["program"] = planning.program
-            record["validation"] = None
+                record.program = planning.program
+            record.validation = None
             if validate or "warning" in plan:
                 validation = validate_plan(plan, self.memory.state, self.registry)
-                record["validation"] = validation.to_dict()
+                record.validation = validation.to_dict()
                 if not validation.ok:
-                    return self._rejected(
-                        record, validation.message, validation, wall0, sim0, moves0
-                    )
-            self._run(plan, record, hooks, emit, wall0, sim0)
+                    return self._rejected(record, validation.message, validation, run)
+            self._run(plan, record, hooks, emit, run)
         finally:
-            record["events"] = events
-        record["execution"]["bt_steps"] = sum(
+            record.events = emit.events
+        record.execution.bt_steps = sum(
             1
-            for e in events
+            for e in emit.events
             if e.get("type") == "step_ended" and e.get("status") in ("success", "failure")
         )
-        self._fill_ground_truth(record, moves0)
+        self._fill_ground_truth(record, run.moves0)
         self._hold_to_prediction(record, emit)
-        record["execution"]["sim_seconds"] = round(self.cell.time() - sim0, 3)
-        record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
+        record.execution.sim_seconds = round(self.cell.time() - run.sim0, 3)
+        record.execution.wall_seconds = round(time.perf_counter() - run.wall0, 3)
         self._persist()
         return record
 
+    def _start_scene(self) -> JSON | None:
+        """The scene this run starts from: the executor's for its first run, then the
+        ground truth's (None without one)."""
+        if self.runs == 0:
+            return self.scene.to_dict()
+        truth = self._gt()
+        return scene_of_final(truth.final(), self.scene.seed) if truth is not None else None
+
     # --- running ----------------------------------------------------------------------
 
-    def _run(self, plan: JSON, record: JSON, hooks: ExecutionHooks, emit, wall0, sim0) -> None:
+    def _run(
+        self, plan: JSON, record: RunRecord, hooks: ExecutionHooks, emit: Emitter, run: RunStart
+    ) -> None:
         bb = RunBlackboard(self.registry)
         ctx = SkillContext(
             cell=self.cell,
@@ -317,7 +308,7 @@ class SimExecutor:
             rng=self.rng,
             emit=emit,
         )
-        execution = record["execution"]
+        execution = record.execution
         root = None
         try:
             bb.seed(self._blackboard_seed())
@@ -327,118 +318,148 @@ class SimExecutor:
                 self._fill_rejected(record, str(exc), None)
                 return
             self.last_tree = root
-            tick = 0
-            stopped = False
-            stopped_before: int | None = None
-            while True:
-                if hooks.should_stop():
-                    stopped = True
-                    break
-                stopped_before = _tick_until_stop(root, hooks)
-                tick += 1
-                if stopped_before is not None:
-                    stopped = True
-                    break
-                try:
-                    hooks.on_tick(
-                        {"tick": tick, "nodes": node_statuses(root), "blackboard": bb.snapshot()}
-                    )
-                except Exception:
-                    log.exception("on_tick hook failed")
-                if root.status in (Status.SUCCESS, Status.FAILURE):
-                    break
-                if self.cell.time() - sim0 > self.max_sim_seconds:
-                    break
-            execution["ticks"] = tick
+            ticked = self._tick(root, bb, hooks, run)
+            execution.ticks = ticked.ticks
             self.last_tree_text = tree_text(root)
-            skills = skills_of(root)
-            failed = next((s for s in skills if s.status == Status.FAILURE), None)
-            running = next((s for s in skills if s.status == Status.RUNNING), None)
-            if root.status == Status.SUCCESS:
-                record["status"] = RunStatus.SUCCEEDED.value
-                record["message"] = placed_message(len(ctx.stack_history))
-            elif stopped or root.status == Status.RUNNING:
-                why = FailureReason.STOPPED if stopped else FailureReason.TIMEOUT
-                where = running.name if running is not None else "between steps"
-                record["status"] = RunStatus.FAILED.value
-                execution["failure_reason"] = why.value
-                if running is not None:
-                    execution["failed_behaviour"] = running.skill_name
-                    execution["failed_step"] = running.index
-                if stopped_before is not None:
-                    execution["failed_step"] = stopped_before
-                    execution["failed_behaviour"] = skills[stopped_before - 1].skill_name
-                    record["message"] = f"stopped before step {skills[stopped_before - 1].name}"
-                elif stopped:
-                    record["message"] = (
-                        f"stopped during step {running.name}"
-                        if running is not None
-                        else "stopped before the first tick"
-                    )
-                else:
-                    record["message"] = (
-                        f"the run exceeded {self.max_sim_seconds:g} s of simulated time at {where}"
-                    )
-                if self.memory.state.held is not None:
-                    record["message"] += f"; {self.memory.state.held} is still on the suction cup"
-                root.stop(Status.INVALID)  # halt: the arm stops where it is, the vacuum stays
-                emit({"type": "halted", "reason": why.value, "step": execution["failed_step"]})
-            else:
-                record["status"] = RunStatus.FAILED.value
-                if failed is not None and failed.failure is not None:
-                    execution["failed_behaviour"] = failed.skill_name
-                    execution["failed_step"] = failed.index
-                    execution["failure_reason"] = failed.failure.reason.value
-                    record["message"] = (
-                        f"step {failed.index} {failed.skill_name} failed: {failed.failure.message}"
-                    )
-                else:  # pragma: no cover - a FAILURE always comes from a skill
-                    record["message"] = "the tree ended in FAILURE"
+            self._conclude(record, root, ticked, len(ctx.stack_history), emit)
         except Exception as exc:  # anything unexpected: report it, keep the executor usable
             log.exception("execution failed")
             emit({"type": "error", "message": f"{type(exc).__name__}: {exc}"})
-            record["status"] = RunStatus.FAILED.value
-            execution["failure_reason"] = FailureReason.INTERRUPTED.value
-            record["message"] = f"execution error: {type(exc).__name__}: {exc}"
+            record.status = RunStatus.FAILED.value
+            execution.failure_reason = FailureReason.INTERRUPTED.value
+            record.message = f"execution error: {type(exc).__name__}: {exc}"
             if root is not None:
                 root.stop(Status.INVALID)
         finally:
-            execution["recoveries"] = list(ctx.recoveries)
+            execution.recoveries = list(ctx.recoveries)
             held = self.memory.state.held
-            execution["holding"] = (
+            execution.holding = (
                 held if held is not None else ("unknown cube" if self.cell.holding() else None)
             )
-            record["history"] = list(ctx.stack_history)
+            record.history = list(ctx.stack_history)
             for entry in ctx.stack_history:
-                self.history.append(
-                    {"run": self.runs, "instruction": record["instruction"], **entry}
-                )
+                self.history.append({"run": self.runs, "instruction": record.instruction, **entry})
             if root is not None:
                 shutdown_tree(root)
             bb.close()
 
-    def _hold_to_prediction(self, record: JSON, emit) -> None:
-        """``succeeded`` is a promise: a ground truth unlike the prediction makes the run ``failed``."""
-        validation = record.get("validation") or {}
-        predicted = validation.get("predicted_final")
-        if record["status"] != RunStatus.SUCCEEDED.value or predicted is None:
-            return
-        if self.truth is None:
-            return  # no ground truth (a real robot): the skills' own checks are all there is
-        diff = final_difference(record["final"], predicted)
-        for cube in record["loose_cubes"]:
-            diff.append(
-                f"{cube['cube']} ({cube['color']}) is loose over {cube['where']}: {cube['reason']}"
+    def _tick(
+        self,
+        root: py_trees.behaviour.Behaviour,
+        bb: RunBlackboard,
+        hooks: ExecutionHooks,
+        run: RunStart,
+    ) -> Ticked:
+        """Tick ``root`` until it ends, a stop is asked or the simulated time runs out."""
+        ticked = Ticked()
+        while True:
+            if hooks.should_stop():
+                ticked.stopped = True
+                return ticked
+            ticked.stopped_before = _tick_until_stop(root, hooks)
+            ticked.ticks += 1
+            if ticked.stopped_before is not None:
+                ticked.stopped = True
+                return ticked
+            try:
+                hooks.on_tick(
+                    {
+                        "tick": ticked.ticks,
+                        "nodes": node_statuses(root),
+                        "blackboard": bb.snapshot(),
+                    }
+                )
+            except Exception:
+                log.exception("on_tick hook failed")
+            if root.status in (Status.SUCCESS, Status.FAILURE):
+                return ticked
+            if self.cell.time() - run.sim0 > self.max_sim_seconds:
+                return ticked
+
+    def _conclude(
+        self,
+        record: RunRecord,
+        root: py_trees.behaviour.Behaviour,
+        ticked: Ticked,
+        placements: int,
+        emit: Emitter,
+    ) -> None:
+        """The record's status and message from how the tree ended."""
+        if root.status == Status.SUCCESS:
+            record.status = RunStatus.SUCCEEDED.value
+            record.message = placed_message(placements)
+        elif ticked.stopped or root.status == Status.RUNNING:
+            self._halted(record, root, ticked, emit)
+        else:
+            record.status = RunStatus.FAILED.value
+            failed = next((s for s in skills_of(root) if s.status == Status.FAILURE), None)
+            if failed is not None and failed.failure is not None:
+                record.execution.failed_behaviour = failed.skill_name
+                record.execution.failed_step = failed.index
+                record.execution.failure_reason = failed.failure.reason.value
+                record.message = (
+                    f"step {failed.index} {failed.skill_name} failed: {failed.failure.message}"
+                )
+            else:  # pragma: no cover - a FAILURE always comes from a skill
+                record.message = "the tree ended in FAILURE"
+
+    def _halted(
+        self,
+        record: RunRecord,
+        root: py_trees.behaviour.Behaviour,
+        ticked: Ticked,
+        emit: Emitter,
+    ) -> None:
+        """A tree stopped on request or out of simulated time: ``failed``, and halted."""
+        execution = record.execution
+        skills = skills_of(root)
+        running = next((s for s in skills if s.status == Status.RUNNING), None)
+        why = FailureReason.STOPPED if ticked.stopped else FailureReason.TIMEOUT
+        where = running.name if running is not None else "between steps"
+        record.status = RunStatus.FAILED.value
+        execution.failure_reason = why.value
+        if running is not None:
+            execution.failed_behaviour = running.skill_name
+            execution.failed_step = running.index
+        if ticked.stopped_before is not None:
+            execution.failed_step = ticked.stopped_before
+            execution.failed_behaviour = skills[ticked.stopped_before - 1].skill_name
+            record.message = f"stopped before step {skills[ticked.stopped_before - 1].name}"
+        elif ticked.stopped:
+            record.message = (
+                f"stopped during step {running.name}"
+                if running is not None
+                else "stopped before the first tick"
             )
+        else:
+            record.message = (
+                f"the run exceeded {self.max_sim_seconds:g} s of simulated time at {where}"
+            )
+        if self.memory.state.held is not None:
+            record.message += f"; {self.memory.state.held} is still on the suction cup"
+        root.stop(Status.INVALID)  # halt: the arm stops where it is, the vacuum stays
+        emit({"type": "halted", "reason": why.value, "step": execution.failed_step})
+
+    def _hold_to_prediction(self, record: RunRecord, emit: Emitter) -> None:
+        """``succeeded`` is a promise: a ground truth unlike the prediction makes the run ``failed``."""
+        validation = record.validation or {}
+        predicted = validation.get("predicted_final")
+        if record.status != RunStatus.SUCCEEDED.value or predicted is None:
+            return
+        if self.truth is None or record.final is None:
+            return  # no ground truth (a real robot): the skills' own checks are all there is
+        diff = final_difference(record.final, predicted)
+        for cube in record.loose_cubes:
+            diff.append(f"{cube.cube} ({cube.color}) is loose over {cube.where}: {cube.reason}")
         if not diff:
             return
-        record["status"] = RunStatus.FAILED.value
-        record["execution"]["failure_reason"] = FailureReason.RESULT_MISMATCH.value
-        record["message"] = (
+        record.status = RunStatus.FAILED.value
+        record.execution.failure_reason = FailureReason.RESULT_MISMATCH.value
+        record.message = (
             "every step succeeded but the cubes did not end as the plan predicted: "
             + "; ".join(diff)
         )
-        log.warning("run %d: %s", self.runs, record["message"])
+        log.warning("run %d: %s", self.runs, record.message)
         emit({"type": "result_mismatch", "differences": diff})
 
     def _blackboard_seed(self) -> JSON:
@@ -464,25 +485,26 @@ class SimExecutor:
     # --- rejected plans ---------------------------------------------------------------
 
     def _fill_rejected(
-        self, record: JSON, message: str, validation: ValidationResult | None
+        self, record: RunRecord, message: str, validation: ValidationResult | None
     ) -> None:
-        record["status"] = RunStatus.REJECTED.value
-        execution = record["execution"]
+        record.status = RunStatus.REJECTED.value
         if validation is not None and validation.refusal is not None:
-            record["message"] = message
+            record.message = message
             return
-        record["message"] = f"invalid plan: {message}"
-        execution["failure_reason"] = FailureReason.INVALID_PLAN.value
+        record.message = f"invalid plan: {message}"
+        record.execution.failure_reason = FailureReason.INVALID_PLAN.value
         if validation is not None and validation.errors:
             first = validation.errors[0]
-            execution["failed_behaviour"] = first.behaviour
-            execution["failed_step"] = first.step
+            record.execution.failed_behaviour = first.behaviour
+            record.execution.failed_step = first.step
 
-    def _rejected(self, record, message, validation, wall0, sim0, moves0) -> JSON:
+    def _rejected(
+        self, record: RunRecord, message: str, validation: ValidationResult | None, run: RunStart
+    ) -> RunRecord:
         self._fill_rejected(record, message, validation)
-        self._fill_ground_truth(record, moves0)
-        record["execution"]["wall_seconds"] = round(time.perf_counter() - wall0, 3)
-        record["execution"]["holding"] = self.memory.state.held
+        self._fill_ground_truth(record, run.moves0)
+        record.execution.wall_seconds = round(time.perf_counter() - run.wall0, 3)
+        record.execution.holding = self.memory.state.held
         return record
 
     # --- ground truth and persistence ---------------------------------------------------
@@ -495,7 +517,7 @@ class SimExecutor:
             return None
         return [m.as_record() for m in self.truth.truth_moves()]
 
-    def _fill_ground_truth(self, record: JSON, moves0: list[JSON] | None) -> None:
+    def _fill_ground_truth(self, record: RunRecord, moves0: list[JSON] | None) -> None:
         """``moves``, ``final`` and ``loose_cubes`` from the cell's ground truth only.
 
         A cell without ground truth (a real robot) leaves ``moves`` and ``final`` null:
@@ -504,11 +526,11 @@ class SimExecutor:
         truth = self._gt()
         moves = self._gt_moves()
         if truth is None or moves is None or moves0 is None:
-            record["moves"], record["final"], record["loose_cubes"] = None, None, []
+            record.set_ground_truth(moves=None, final=None, loose_cubes=[])
             return
-        record["moves"] = moves_since(moves0, moves)
-        record["final"] = truth.final()
-        record["loose_cubes"] = truth.loose_records()
+        record.set_ground_truth(
+            moves=moves_since(moves0, moves), final=truth.final(), loose_cubes=truth.loose_records()
+        )
 
     def _persist(self) -> None:
         if self.scene_map_path is not None:

@@ -4,19 +4,18 @@ The record's fields are defined once, in :class:`langrobot.record.RunRecord` (DE
 "The run record" plus ``execution.recoveries``, ``execution.ticks``,
 ``execution.failed_step``, ``execution.holding``, ``loose_cubes`` (ground truth: cubes
 neither in a plate's stack nor flat in a zone, with where and why), ``validation``,
-``history`` and ``events``); the executor passes every record through :func:`langrobot.record.conform`.
+``history`` and ``events``); the executor fills in a :class:`~langrobot.record.RunRecord`
+as the run goes and serialises it once, at the end.
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from enum import StrEnum
-from typing import Any
 
 import py_trees
 
-from langrobot.record import RunRecord
-from langrobot.runtime import JSON, PlanResult
+from langrobot.runtime import JSON
 from langrobot.world.locations import ALL_LOCATIONS, is_plate
 
 
@@ -29,24 +28,6 @@ class RunStatus(StrEnum):
     """The tree ran and ended in FAILURE, or was stopped."""
     REJECTED = "rejected"
     """The plan was refused or invalid: nothing moved."""
-
-
-def new_record(
-    *,
-    instruction: str | None,
-    scene: JSON,
-    plan: Any,
-    planning: PlanResult | None,
-) -> JSON:
-    """A record with every field (:class:`langrobot.record.RunRecord`), filled in as far as
-    known before running; without ``planning`` it is a hand-written plan's (``manual``)."""
-    return RunRecord.new(
-        instruction=instruction,
-        scene=scene,
-        plan=plan,
-        planner=dict(planning.planner) if planning is not None else None,
-        planning=dict(planning.planning) if planning is not None else None,
-    ).to_json()
 
 
 def moves_since(before: list[JSON], after: list[JSON]) -> list[JSON]:
