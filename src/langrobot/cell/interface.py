@@ -153,12 +153,19 @@ class CameraFrame:
 
     def point_cloud(self) -> np.ndarray:
         """(H, W, 3) world coordinates of every pixel (vectorised ``pixel_to_world``)."""
+        return self._camera_points() @ self.cam_rot.T + self.cam_pos
+
+    def heights(self) -> np.ndarray:
+        """(H, W) world z of every pixel: the third coordinate of :meth:`point_cloud`,
+        without computing the other two."""
+        return self._camera_points() @ self.cam_rot[2] + self.cam_pos[2]
+
+    def _camera_points(self) -> np.ndarray:
         h, w = self.depth.shape
         u = np.arange(w, dtype=np.float64)[None, :]
         v = np.arange(h, dtype=np.float64)[:, None]
         d = self.depth.astype(np.float64)
-        pc = np.stack([(u - self.cx) / self.fx * d, -(v - self.cy) / self.fy * d, -d], axis=-1)
-        return pc @ self.cam_rot.T + self.cam_pos
+        return np.stack([(u - self.cx) / self.fx * d, -(v - self.cy) / self.fy * d, -d], axis=-1)
 
 
 class Cell(ABC):

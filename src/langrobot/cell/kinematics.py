@@ -148,9 +148,9 @@ def solve_ik(
     q5 = math.pi / 2 - theta
     # tool yaw = q1 - q6 for a downward tool with q4 = 0; no wrapping, so q6 stays continuous
     q6 = q1 - _wrap(yaw)
-    q = np.array([q1, q2, q3, q4, q5, q6])
-    check_limits(q, arm)
-    return q
+    values = [q1, q2, q3, q4, q5, q6]
+    _check_limits(values, arm)  # on the floats: numpy scalars would make this the slow part
+    return np.array(values)
 
 
 def _wrap(a: float) -> float:
@@ -159,6 +159,10 @@ def _wrap(a: float) -> float:
 
 def check_limits(q: np.ndarray, arm: ArmGeometry = DEFAULT_ARM) -> None:
     """Raise :class:`CellError` naming the first joint outside its limits."""
+    _check_limits(np.asarray(q, dtype=float).tolist(), arm)
+
+
+def _check_limits(q: list[float], arm: ArmGeometry) -> None:
     for i, (v, lo, hi) in enumerate(zip(q, arm.q_min, arm.q_max, strict=True)):
         if not lo - 1e-9 <= v <= hi + 1e-9:
             raise CellError(

@@ -3,7 +3,7 @@
 Method (all array operations, no Python loop over pixels):
 
 1. Every pixel gets a world point from the depth image, the intrinsics and the
-   camera pose (:meth:`CameraFrame.point_cloud`); its height is the world z.
+   camera pose; its height is the world z (:meth:`CameraFrame.heights`).
 2. A pixel is *flat* when the height varies by less than ``flat_tol`` across
    its 3 x 3 neighbourhood. Cube tops and plates are flat; the vertical sides of
    cubes, which a straight-down camera still sees near the image border, are not.
@@ -159,7 +159,40 @@ def _flat_mask(z: np.ndarray, tol: float) -> np.ndarray:
 
 
 def _components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
-    return cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    """``cv2.connectedComponentsWithStats`` of ``mask`` (8-connected), run on the bounding
+    box of its pixels only: OpenCV's statistics cost a pass over every pixel it is given,
+    and a colour class covers a small part of the image. The labels, statistics and
+    centroids returned are the whole image's, bit for bit, for every component from 1 on
+    (row 0, the background, describes the box; nothing reads it)."""
+    rows = np.flatnonzero(mask.any(axis=1))
+    if rows.size == 0:
+        return cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    cols = np.flatnonzero(mask.any(axis=0))
+    # even corners: OpenCV labels 2 x 2 pixel blocks in raster order, so a box that keeps
+    # the image's block grid keeps the image's label numbers
+    y0, y1 = int(rows[0]) & ~1, int(rows[-1]) + 1
+    x0, x1 = int(cols[0]) & ~1, int(cols[-1]) + 1
+    box = mask[y0:y1, x0:x1].astype(np.uint8)
+    n, box_labels, stats, cents = cv2.connectedComponentsWithStats(box, connectivity=8)
+    labels = np.zeros(mask.shape, dtype=box_labels.dtype)
+    labels[y0:y1, x0:x1] = box_labels
+    stats[:, cv2.CC_STAT_LEFT] += x0
+    stats[:, cv2.CC_STAT_TOP] += y0
+    # OpenCV's centroid is (sum of the pixels' x) / area, the sum exact in a double: the
+    # box's sums are recovered exactly, shifted by area * x0 and divided again
+    area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
+    cents[:, 0] = (np.rint(cents[:, 0] * area) + area * x0) / area
+    cents[:, 1] = (np.rint(cents[:, 1] * area) + area * y0) / area
+    return n, labels, stats, cents
+
+
+def _blob_median(values: np.ndarray, labels: np.ndarray, stats: np.ndarray, i: int) -> float:
+    """The median of ``values`` over component ``i``'s pixels, looked for inside its
+    bounding box only (the same pixels as over the whole image, in a fraction of the time)."""
+    x, y = int(stats[i, cv2.CC_STAT_LEFT]), int(stats[i, cv2.CC_STAT_TOP])
+    w, h = int(stats[i, cv2.CC_STAT_WIDTH]), int(stats[i, cv2.CC_STAT_HEIGHT])
+    box = np.s_[y : y + h, x : x + w]
+    return float(np.median(values[box][labels[box] == i]))
 
 
 _RANK = {loc: i for i, loc in enumerate(ALL_LOCATIONS)}
@@ -187,7 +220,7 @@ def observe(
     hsv = cv2.cvtColor(np.ascontiguousarray(frame.rgb), cv2.COLOR_RGB2HSV)
     h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
     depth = frame.depth.astype(np.float64)
-    z = frame.point_cloud()[..., 2]
+    z = frame.heights()
     flat = _flat_mask(z, params.flat_tol) & np.isfinite(depth) & (depth > 0)
     rejected: list[str] = []
 
@@ -202,7 +235,7 @@ def observe(
         for i in range(1, n):
             area = int(stats[i, cv2.CC_STAT_AREA])
             u, vv = float(cents[i, 0]), float(cents[i, 1])
-            d = float(np.median(depth[labels == i]))
+            d = _blob_median(depth, labels, stats, i)
             p = frame.pixel_to_world(u, vv, d)
             what = f"{color.value} blob at pixel ({u:.0f}, {vv:.0f})"
             if area < params.min_top_fraction * area_at(layout.cube_size, d):
@@ -250,7 +283,7 @@ def observe(
             continue
         i = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
         area = int(stats[i, cv2.CC_STAT_AREA])
-        d = float(np.median(depth[labels == i]))
+        d = _blob_median(depth, labels, stats, i)
         if area < params.min_plate_fraction * area_at(layout.plate_size, d):
             continue
         x0, y0 = stats[i, cv2.CC_STAT_LEFT], stats[i, cv2.CC_STAT_TOP]
