@@ -57,6 +57,11 @@ from langrobot.cell.camera import OverheadRenderer
 from langrobot.cell.operations import CellOperation
 from langrobot.cell.sim import MujocoCell
 from langrobot.cell.views import CellViews
+from langrobot.skills.place_cube import PlaceCube
+from langrobot.skills.skill import Phase
+
+CHECK_PHASES = {Phase.PROBE, Phase.CHECK_HOME, Phase.REBUILD_PICK, Phase.REBUILD_PLACE}
+"""PlaceCube's phases of the check after the release and of a rebuild."""
 
 MAIN_JOB = (
     "Sort all cubes by color. Complete the blue plane first, then the green plane, "
@@ -118,13 +123,12 @@ class Split:
         setattr(owner, name, self.timed(part, getattr(owner, name), root=root))
 
     def patch_check(self) -> None:
-        """The check after a place, inclusive: its wall and its simulated seconds."""
-        from langrobot.skills import behaviours
+        """The check after a place (and a rebuild), inclusive: its wall and simulated seconds."""
+        original = PlaceCube.tick_skill
 
-        place = behaviours.PlaceCube
-        original = place.tick_check
-
-        def tick_check(skill: Any) -> Any:
+        def tick_skill(skill: Any) -> Any:
+            if skill.phase not in CHECK_PHASES:
+                return original(skill)
             t0, s0 = time.perf_counter(), skill.ctx.cell.time()
             try:
                 return original(skill)
@@ -132,7 +136,7 @@ class Split:
                 self.check_seconds += time.perf_counter() - t0
                 self.check_sim_seconds += skill.ctx.cell.time() - s0
 
-        place.tick_check = tick_check
+        PlaceCube.tick_skill = tick_skill
 
 
 def install(split: Split, root: tuple[Any, str]) -> None:
