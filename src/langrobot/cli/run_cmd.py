@@ -89,7 +89,6 @@ def run(args: argparse.Namespace) -> int:
         return ExitCode.UNAVAILABLE
     from langrobot.bus.executor_service import CellBusyError
     from langrobot.bus.inprocess import run_instruction
-    from langrobot.bus.executor_service import CellBusyError
 
     try:
         executor = default_executor(scene, viewer=args.viewer, noise_mm=args.noise_mm)
