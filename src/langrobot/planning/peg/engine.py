@@ -59,52 +59,17 @@ from __future__ import annotations
 import inspect
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from functools import cache
 from pathlib import Path
-from typing import Any
-
-from lark import Lark, Token, Transformer, v_args
+from typing import Any, Literal
 
 from langrobot.errors import LangrobotError
 from langrobot.planning.peg.cursor import Cursor, Fork
+from langrobot.planning.peg.syntax_cache import SyntaxCache
 from langrobot.planning.words.lexicon import Kind
 from langrobot.planning.words.lexicon import Token as LexToken
 
 __all__ = ["GrammarFile", "GrammarFileError", "Match", "by_name", "load_grammar"]
 
-_META = r"""
-start: rule*
-rule: RULENAME "=" choice
-choice: "|"? alt ("|" alt)*
-alt: item+ action? label?
-action: "->" NAME ("(" NAME ("," NAME)* ")")?
-label: "@" WORDS
-?item: NAME "=" prefix -> bind
-     | prefix
-?prefix: "!" postfix -> not_
-       | "&" postfix -> and_
-       | postfix
-?postfix: atom "*" -> star
-        | atom "+" -> plus
-        | atom
-?atom: WORDS -> words
-     | "[" choice "]" -> optional
-     | "(" choice ")"
-     | "{" choice "}" -> readings
-     | CLASS "(" LEMMAS ")" -> lemma_class
-     | CLASS -> word_class
-     | "$" NAME ("(" NAME ")")? -> phrase
-     | NAME -> ref
-RULENAME.2: /^[a-z_][a-z0-9_]*(?=[ \t]*=)/m
-WORDS: /"[^"\n]+"/
-CLASS: /[A-Z][A-Z_]+/
-LEMMAS: /[a-z_]+(\|[a-z_]+)*(?=\))/
-NAME: /[a-z_][a-z0-9_]*/
-COMMENT: /#[^\n]*/
-%import common.WS
-%ignore WS
-%ignore COMMENT
-"""
 
 FAIL: Any = object()
 """What a node returns when it does not match (None is a legitimate value)."""
@@ -194,75 +159,12 @@ class _Readings:
     choice: _Choice
 
 
-@v_args(inline=True)
-class _Tree(Transformer):
-    def start(self, *rules: tuple[str, _Choice, int]) -> list[tuple[str, _Choice, int]]:
-        return list(rules)
+def _parse(name: str, text: str) -> list[tuple[str, _Choice, int]]:
+    """One file's rules: (name, alternatives, line) each. The notation's parser (lark)
+    is loaded only when a file has to be parsed: not when its trees come from the cache."""
+    from langrobot.planning.peg.notation import parse
 
-    def rule(self, name: Token, choice: _Choice) -> tuple[str, _Choice, int]:
-        return str(name), choice, name.line or 0
-
-    def choice(self, *alts: _Alt) -> _Choice:
-        return _Choice(tuple(alts))
-
-    def alt(self, *parts: Any) -> _Alt:
-        label = None
-        if parts and isinstance(parts[-1], tuple) and parts[-1][0] == "label":
-            label = parts[-1][1]
-            parts = parts[:-1]
-        action = None
-        if parts and isinstance(parts[-1], tuple) and parts[-1][0] == "action":
-            action = parts[-1][1:]
-            parts = parts[:-1]
-        name, args = (action[0], action[1]) if action else (None, ())
-        return _Alt(tuple(parts), name, args, label)
-
-    def label(self, text: Token) -> tuple[str, str]:
-        return ("label", str(text)[1:-1])
-
-    def readings(self, choice: _Choice) -> _Readings:
-        return _Readings(choice)
-
-    def action(self, name: Token, *args: Token) -> tuple[str, str, tuple[str, ...]]:
-        return ("action", str(name), tuple(str(a) for a in args))
-
-    def bind(self, name: Token, inner: Any) -> _Bind:
-        return _Bind(str(name), inner)
-
-    def not_(self, inner: Any) -> _Unary:
-        return _Unary("not", inner)
-
-    def and_(self, inner: Any) -> _Unary:
-        return _Unary("and", inner)
-
-    def star(self, inner: Any) -> _Unary:
-        return _Unary("star", inner)
-
-    def plus(self, inner: Any) -> _Unary:
-        return _Unary("plus", inner)
-
-    def optional(self, inner: _Choice) -> _Unary:
-        return _Unary("optional", inner)
-
-    def words(self, tok: Token) -> _Words:
-        return _Words(tuple(str(tok)[1:-1].split("|")))
-
-    def lemma_class(self, kind: Token, lemmas: Token) -> _Class:
-        return _Class(str(kind), tuple(str(lemmas).split("|")))
-
-    def word_class(self, kind: Token) -> _Class:
-        return _Class(str(kind))
-
-    def phrase(self, name: Token, arg: Token | None = None) -> _Phrase:
-        return _Phrase(str(name), str(arg) if arg is not None else None)
-
-    def ref(self, name: Token) -> _Ref:
-        return _Ref(str(name))
-
-
-@cache
-def _meta() -> Lark:
-    return Lark(_META, parser="lalr", maybe_placeholders=False)
+    return parse(name, text)
 
 
 # --- compiling ---------------------------------------------------------------------------
@@ -299,18 +201,21 @@ class GrammarFile:
         sources: Sequence[tuple[str, str]],
         actions: Mapping[str, Callable[..., Any]],
         phrases: Mapping[str, Callable[..., Any]],
+        *,
+        cache: SyntaxCache | None = None,
     ) -> None:
         """``sources``: (file name, text) pairs, read as one grammar (a rule of one file
-        may use the rules of the others)."""
+        may use the rules of the others); ``cache`` keeps their parse between processes."""
         self.name = " + ".join(name for name, _ in sources)
         self._actions = actions
         self._phrases = phrases
         self._source: dict[str, tuple[_Choice, str]] = {}
-        for name, text in sources:
-            try:
-                rules = _Tree().transform(_meta().parse(text))
-            except Exception as exc:  # lark's errors say where
-                raise GrammarFileError(f"{name}: {exc}") from exc
+        trees = cache.get(sources) if cache is not None else None
+        if trees is None:
+            trees = [(name, _parse(name, text)) for name, text in sources]
+            if cache is not None:
+                cache.put(sources, trees)
+        for name, rules in trees:
             for rule, choice, line in rules:
                 if rule in self._source:
                     raise GrammarFileError(
@@ -616,7 +521,15 @@ def load_grammar(
     filenames: Sequence[str],
     actions: Mapping[str, Callable[..., Any]],
     phrases: Mapping[str, Callable[..., Any]],
+    *,
+    cache: SyntaxCache | None | Literal["env"] = "env",
 ) -> GrammarFile:
-    """Read and compile ``directory/<filename>`` for each name, as one grammar."""
+    """Read and compile ``directory/<filename>`` for each name, as one grammar; the
+    files' parse comes from ``cache`` when it has them (by default the user's cache
+    folder, :func:`~langrobot.planning.peg.syntax_cache.default_folder`)."""
     sources = [(name, (directory / name).read_text(encoding="utf-8")) for name in filenames]
-    return GrammarFile(sources, actions, phrases)
+    if cache == "env":
+        here = Path(__file__).parent  # the code that makes the trees is part of their key
+        code = (here / "engine.py").read_bytes() + (here / "notation.py").read_bytes()
+        cache = SyntaxCache.from_env(code)
+    return GrammarFile(sources, actions, phrases, cache=cache)
