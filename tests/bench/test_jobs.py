@@ -12,6 +12,7 @@ from langrobot.eval.bench.jobs import (
     parse_noise,
     parse_seeds,
 )
+from langrobot.eval.expect import SuiteError
 from langrobot.eval.suite import suite_from_data
 
 SUITE = suite_from_data(
@@ -64,7 +65,9 @@ def test_seeds_apply_to_the_task_scene_and_travel_as_json():
 
 
 def test_ids_that_cannot_name_a_file():
-    for bad in ("../up", "summary", ".hidden"):
-        suite = suite_from_data([{"id": bad, "text": "sort all cubes"}], "bad")
-        with pytest.raises(BenchError, match="cannot name a record file"):
-            make_jobs(suite, "r", seeds=None, noise_levels=[0.0], planner=PlannerKind.RULES)
+    for bad in ("../up", ".hidden", "a" * 65):  # refused by the suite loader
+        with pytest.raises(SuiteError, match="is not a string of 1 to 64 letters"):
+            suite_from_data([{"id": bad, "text": "sort all cubes"}], "bad")
+    suite = suite_from_data([{"id": "summary", "text": "sort all cubes"}], "bad")
+    with pytest.raises(BenchError, match="cannot name a record file"):
+        make_jobs(suite, "r", seeds=None, noise_levels=[0.0], planner=PlannerKind.RULES)

@@ -128,3 +128,105 @@ def test_unreachable_redis_messages_name_the_right_server(env, tmp_path):
     embedded.client.close()
     assert message.startswith("cannot reach the embedded Redis at unix://")
     assert "Redis at embedded" not in message and "--redis-url" not in message
+
+
+# --- hostile input (issue 19 D1, D2, D7 small ones) ---------------------------------------
+
+SURROGATE_PLAN = '{"children": [{"behaviour": "Scan\\ud800SearchArea"}]}'
+"""Valid ASCII JSON whose string escapes half a character (a lone surrogate)."""
+
+
+def bounded(limit_bytes: int = 1 << 31):
+    """preexec_fn: a command that read /dev/zero whole would die of MemoryError here
+    (with a traceback) long before the machine ran short."""
+    import resource
+
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (limit_bytes, limit_bytes))
+
+    return limit
+
+
+def bounded_langrobot(env, *args: str, stdin=None) -> subprocess.CompletedProcess:
+    cmd = [sys.executable, "-m", "langrobot.cli.main", *args]
+    done = subprocess.run(
+        cmd, env=env, capture_output=True, timeout=300, stdin=stdin, preexec_fn=bounded()
+    )
+    done.stderr_text = done.stderr.decode("utf-8", "replace")  # type: ignore[attr-defined]
+    assert "Traceback" not in done.stderr_text, done.stderr_text[-2000:]
+    return done
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["plan", "--scene", "/dev/zero", "sort"], "scene file '/dev/zero' is larger than 1,048,"),
+        (["execute", "/dev/zero"], "the plan file '/dev/zero' is larger than 1,048,576 bytes"),
+        (["submit", "--plan", "/dev/zero"], "the plan file /dev/zero is larger than 1,048,576"),
+        (["bench", "--suite", "/dev/zero", "--out", "OUT"], "suite '/dev/zero' is larger than"),
+    ],
+)
+def test_endless_files_are_refused_after_the_limit(env, tmp_path, args, words):
+    args = [str(tmp_path / "out") if a == "OUT" else a for a in args]
+    done = bounded_langrobot(env, *args)
+    assert done.returncode == ExitCode.USAGE, done.stderr_text[-2000:]
+    assert words in done.stderr_text
+    assert "at most" in done.stderr_text
+    assert not (tmp_path / "out").exists()
+    assert no_server_left(env)
+
+
+def test_endless_standard_input_is_refused_after_the_limit(env):
+    with open("/dev/zero", "rb") as zero:
+        done = bounded_langrobot(env, "submit", "--plan", "-", stdin=zero)
+    assert done.returncode == ExitCode.USAGE
+    assert "the plan on standard input is larger than 1,048,576 bytes" in done.stderr_text
+    assert no_server_left(env)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        SURROGATE_PLAN,
+        '{"warning": "unclear \\udfff"}',
+        '{"children": [{"behaviour": "ScanSearchArea", "col\\ud800ors": ["red"]}]}',
+    ],
+)
+def test_execute_a_plan_with_a_lone_surrogate_escape(env, tmp_path, text):
+    plan = tmp_path / "half.json"
+    plan.write_text(text)
+    done = langrobot(env, "execute", str(plan))
+    assert done.returncode == ExitCode.USAGE, done.stderr_text
+    assert "lone surrogate escape" in done.stderr_text
+
+
+def test_submit_a_plan_with_a_lone_surrogate_escape(env, tmp_path):
+    """Queued like any plan, refused by the executor with the reason: a rejected record."""
+    import threading
+
+    from langrobot.bus.services import PlannerService
+    from langrobot.pipeline import default_planner
+
+    plan = tmp_path / "half.json"
+    plan.write_text(SURROGATE_PLAN)
+    conn = Connection(BusConfig(redis_dir=env["LANGROBOT_REDIS_DIR"]), role="test").open()
+    executor = default_executor(None, viewer=False)
+    services = [
+        PlannerService(conn, default_planner(None), block_ms=50),
+        ExecutorService(conn, executor, json_channel=None, lock_wait_s=0, block_ms=50),
+    ]
+    stop = threading.Event()
+    threads = [threading.Thread(target=s.serve, args=(stop,), daemon=True) for s in services]
+    for t in threads:
+        t.start()
+    try:
+        done = langrobot(env, "submit", "--plan", str(plan), "--timeout", "120")
+    finally:
+        stop.set()
+        for t in threads:
+            t.join(30)
+        executor.cell.close()
+        conn.close()
+    assert done.returncode == ExitCode.REJECTED, done.stderr_text
+    assert "lone surrogate escape" in done.stdout_text
+    assert "nothing moved" in done.stdout_text

@@ -98,6 +98,11 @@ def test_plan_execute_reset_and_ctrl_c_stops_a_run(shell):
     child.expect_exact("failed: stopped during step")
     child.expect_exact(PROMPT)
 
+    child.sendline("/reset seed abc")
+    child.expect_exact(
+        "cannot reset: a seed must be a non-negative integer, got 'abc' (e.g. /reset seed 3)"
+    )
+    child.expect_exact(PROMPT)
     child.sendline("/reset seed 3")
     child.expect_exact("reset to seed 3")
     child.expect(r"center\s+red, red, green, blue")

@@ -149,3 +149,51 @@ def test_a_held_cube_starts_on_the_tool_and_reaches_the_planner_in_the_scene_map
     assert state.location_of("green-2") is None
     assert task.scene_map()["held"] == "green-2"
     assert load("- {id: B, text: hi}").task("B").scene_map() is None
+
+
+# --- hostile suites (issue 19 D3): refused on load, before anything runs ------------------
+
+
+@pytest.mark.parametrize(
+    ("raw", "words"),
+    [
+        (b"[" * 100_000 + b"]" * 100_000, ["nests too deeply"]),
+        (b"- {id: A, text: sort the cubes \xff}\n", ["not valid UTF-8 (byte 0xff at offset 31)"]),
+        (b"- {id: " + b"7" * 5000 + b", text: hi}\n", ["a number too long to read"]),
+        (
+            b"- {id: " + b"a" * 300 + b", text: hi}\n",
+            ["(300 characters) is not a string of 1 to 64 letters, digits", "T05"],
+        ),
+        (b"- {id: true, text: hi}\n", ["the id True is a bool", "quote it"]),
+        (b"- {id: 7, text: hi}\n", ["the id 7 is a int", "id: '7'"]),
+        (b"- {id: ../up, text: hi}\n", ["'../up'", "starting with a letter or a digit"]),
+        (b"- {id: 'a/b', text: hi}\n", ["'a/b'", "letters, digits, '.', '_', '-' and spaces"]),
+    ],
+)
+def test_hostile_suite_files_are_refused_with_the_problem_named(tmp_path, raw, words):
+    path = tmp_path / "hostile.yaml"
+    path.write_bytes(raw)
+    with pytest.raises(SuiteError) as info:
+        load_suite(path)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_a_suite_has_at_most_2000_tasks():
+    from langrobot.eval.suite import MAX_SUITE_TASKS
+
+    tasks = [{"id": f"t{i}", "text": "sort all cubes"} for i in range(MAX_SUITE_TASKS)]
+    assert len(suite_from_data(tasks, "big")) == MAX_SUITE_TASKS == 2000
+    tasks.append({"id": "one-more", "text": "sort all cubes"})
+    with pytest.raises(SuiteError, match="has 2,001 tasks; at most 2,000 are allowed"):
+        suite_from_data(tasks, "big")
+
+
+def test_a_suite_file_has_at_most_4_mib(tmp_path):
+    """(``bench --suite /dev/zero``, read at most one byte over, is tests/cli's.)"""
+    from langrobot.eval.suite import MAX_SUITE_FILE_BYTES
+
+    path = tmp_path / "big.yaml"
+    path.write_bytes(b"- {id: A, text: hi}\n" + b" " * MAX_SUITE_FILE_BYTES)
+    with pytest.raises(SuiteError, match="larger than 4,194,304 bytes; at most 4,194,304"):
+        load_suite(path)

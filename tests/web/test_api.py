@@ -466,3 +466,179 @@ def test_the_planner_choice_reaches_an_llm_planner(web_redis_dir, fresh_prefix):
     finally:
         delete_prefix(conn)
         conn.close()
+
+
+# --- hostile input (issue 19 D1, D5, D6, D7) ----------------------------------------------
+
+SURROGATE_PLAN = '{"children": [{"behaviour": "Scan\\ud800SearchArea"}]}'
+"""Valid ASCII JSON whose string escapes half a character (a lone surrogate)."""
+
+
+def test_a_stored_record_with_a_lone_surrogate_does_not_break_the_records_views(
+    web_redis_dir, fresh_prefix
+):
+    from langrobot.bus import messages as m
+
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    try:
+        api = make_client(conn)
+        bad, good = m.new_id(), m.new_id()
+        for job_id, warning in ((bad, "odd \ud800 text"), (good, "fine")):
+            record = {"instruction": "x", "status": "rejected", "message": warning}
+            text = m.dumps(record)  # ASCII: the surrogate travels as an escape
+            conn.client.set(conn.keys.record(job_id), text)
+            conn.client.xadd(
+                conn.keys.records, {"id": job_id, "status": "rejected", "record": text}
+            )
+        listed = api.get("/api/records")
+        assert listed.status_code == 200, listed.text
+        assert [r["id"] for r in listed.json()] == [good]
+        one = api.get(f"/api/records/{bad}")
+        assert one.status_code == 422
+        assert "lone surrogate" in one.json()["error"]
+        assert api.get(f"/api/records/{good}").json()["message"] == "fine"
+    finally:
+        delete_prefix(conn)
+        conn.close()
+
+
+@pytest.mark.parametrize(
+    ("body", "status"),
+    [
+        ('{"plan": ' + SURROGATE_PLAN + "}", 400),
+        ('{"plan": {"warning": "no \\udc00"}}', 400),
+        ('{"instruction": "sort \\ud800 all"}', 400),
+        ('{"plan": ' + json.dumps(SURROGATE_PLAN) + "}", 422),
+    ],
+)
+def test_a_preview_with_a_lone_surrogate_escape_is_refused(api, body, status):
+    r = api.post("/api/preview", content=body, headers={"Content-Type": "application/json"})
+    assert r.status_code == status, r.text
+    assert "lone surrogate escape" in r.json()["error"]
+
+
+def test_a_chunked_body_is_read_only_up_to_the_limit(web_redis_dir, fresh_prefix):
+    """A body without Content-Length is refused once it passes the limit, not read whole."""
+    import asyncio
+
+    from langrobot.web.app import MAX_BODY_BYTES
+
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    app = create_app(conn, Settings(planners={"rules": lambda: default_planner(None)}))
+    chunk = b"a" * 65536
+    offered = 4 * MAX_BODY_BYTES // len(chunk)
+    sent = 0
+    answer: dict = {}
+
+    async def receive():
+        nonlocal sent
+        sent += 1
+        return {"type": "http.request", "body": chunk, "more_body": sent < offered}
+
+    async def send(message):
+        if message["type"] == "http.response.start":
+            answer["status"] = message["status"]
+        elif message["type"] == "http.response.body":
+            answer["body"] = answer.get("body", b"") + message.get("body", b"")
+
+    scope = {
+        "type": "http",
+        "asgi": {"version": "3.0"},
+        "http_version": "1.1",
+        "method": "POST",
+        "scheme": "http",
+        "path": "/api/preview",
+        "raw_path": b"/api/preview",
+        "query_string": b"",
+        "root_path": "",
+        "headers": [
+            (b"host", b"127.0.0.1:8765"),
+            (b"content-type", b"application/json"),
+            (b"transfer-encoding", b"chunked"),
+        ],
+        "client": ("127.0.0.1", 50000),
+        "server": ("127.0.0.1", 8765),
+    }
+    try:
+        asyncio.run(app(scope, receive, send))
+    finally:
+        delete_prefix(conn)
+        conn.close()
+    assert answer["status"] == 413
+    assert b"over the limit" in answer["body"]
+    assert sent <= MAX_BODY_BYTES // len(chunk) + 2  # not the 4 MiB offered
+
+
+def test_any_loopback_address_is_usable_and_odd_host_headers_are_not(web_redis_dir, fresh_prefix):
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    try:
+        api = make_client(conn, token=TOKEN)  # langrobot serve --host 127.0.0.2 --token ...
+        auth = {"Authorization": f"Bearer {TOKEN}"}
+        for host in ("127.0.0.2:8765", "127.0.0.2", "localhost:8765", "[::1]:8765", "[::1]"):
+            r = api.get("/api/info", headers={"Host": host, **auth})
+            assert r.status_code == 200, (host, r.text)
+        for host in ("localhost:evil.example", "[::1]evil.example", "evil.example", "10.0.0.1"):
+            r = api.get("/api/info", headers={"Host": host, **auth})
+            assert r.status_code == 403, host
+            assert "loopback" in r.json()["error"]
+    finally:
+        delete_prefix(conn)
+        conn.close()
+
+
+def test_a_slow_llm_preview_does_not_hold_up_another_preview(web_redis_dir, fresh_prefix):
+    """While one browser's LLM preview waits on a server that has not answered, another
+    browser's preview (rules, and a second LLM one) is planned at once."""
+    import threading
+
+    from langrobot.planning.llm import LLMConfig, LLMPlanner
+    from llm_server import ChatServer, answer_json
+
+    arrived, release = threading.Event(), threading.Event()
+
+    def stalled(_request):
+        arrived.set()
+        release.wait(120)
+        return answer_json({"steps": [{"op": "sort"}]})
+
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    try:
+        with ChatServer([stalled], then=answer_json({"steps": [{"op": "sort"}]})) as server:
+            config = LLMConfig(
+                model="test-model",
+                base_url=server.base_url,
+                api_key="sk-test",
+                timeout_s=120.0,
+                retries=0,
+            )
+            settings = Settings(
+                planners={"rules": lambda: default_planner(None), "llm": lambda: LLMPlanner(config)}
+            )
+            api = TestClient(create_app(conn, settings), base_url="http://127.0.0.1:8765")
+            slow: dict = {}
+            first = threading.Thread(
+                target=lambda: slow.update(r=preview(api, instruction="tidy up", planner="llm"))
+            )
+            first.start()
+            try:
+                assert arrived.wait(60)
+                others: dict = {}
+                done = threading.Event()
+
+                def second() -> None:
+                    others["rules"] = preview(api, instruction=GOOD, planner="rules")
+                    others["llm"] = preview(api, instruction="tidy up", planner="llm")
+                    done.set()
+
+                threading.Thread(target=second, daemon=True).start()
+                assert done.wait(60), "a preview waited for the stalled LLM preview"
+                assert not release.is_set() and "r" not in slow
+                assert others["rules"].json()["executable"]
+                assert others["llm"].json()["program"]["steps"] == [{"op": "sort"}]
+            finally:
+                release.set()
+                first.join(60)
+            assert slow["r"].json()["executable"]
+    finally:
+        delete_prefix(conn)
+        conn.close()

@@ -19,6 +19,8 @@ from langrobot.cli.common import (
     exit_code,
     scene_from_args,
 )
+from langrobot.files import FileTooLargeError, read_limited
+from langrobot.plans.limits import DEFAULT_LIMITS
 from langrobot.plans.validator import parse_plan
 from langrobot.runtime import ExecutionHooks
 
@@ -48,9 +50,13 @@ def run(args: argparse.Namespace) -> int:
     out = Output("execute", json_mode=args.json)
     path = Path(args.plan)
     try:
-        text = path.read_bytes()  # decoded under the plan limits (UTF-8 checked)
+        # decoded under the plan limits (UTF-8 checked); at most one byte over the size
+        text = read_limited(path, DEFAULT_LIMITS.max_bytes, f"the plan file {str(path)!r}")
     except OSError as exc:
         out.error(f"cannot read {str(path)!r}: {exc.strerror}")
+        return ExitCode.USAGE
+    except FileTooLargeError as exc:
+        out.error(str(exc))
         return ExitCode.USAGE
     try:
         plan = parse_plan(text)

@@ -19,6 +19,7 @@ import cmd
 import contextlib
 import json
 import os
+import re
 import signal
 import sys
 import threading
@@ -36,10 +37,10 @@ from langrobot.cli.common import (
     scene_from_args,
 )
 from langrobot.cli.planner_args import add_planner_arguments, describe_planner, planner_from_args
-from langrobot.errors import BusError, LangrobotError
+from langrobot.errors import BusError, LangrobotError, SceneError
 from langrobot.plans.limits import InputLimitError, check_instruction
 from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanResult
-from langrobot.world.scene import SceneSpec, load_scene
+from langrobot.world.scene import SceneSpec, check_seed, load_scene
 
 PROMPT = "langrobot> "
 HISTORY_LINES = 1000
@@ -72,6 +73,15 @@ def history_path(arg: str | None) -> Path:
         return Path(arg)
     base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
     return Path(base) / "langrobot" / "shell_history"
+
+
+def reset_seed(word: str) -> int:
+    """The N of ``/reset seed N``: digits only (a seed is a non-negative integer)."""
+    if not re.fullmatch(r"[0-9]{1,18}", word):
+        raise SceneError(
+            f"a seed must be a non-negative integer, got {word[:40]!r} (e.g. /reset seed 3)"
+        )
+    return check_seed(int(word))
 
 
 class Session(cmd.Cmd):
@@ -188,7 +198,7 @@ class Session(cmd.Cmd):
             if not words:
                 scene = self.scene
             elif words[0] == "seed" and len(words) == 2:
-                scene = self.scene.with_seed(int(words[1]))
+                scene = self.scene.with_seed(reset_seed(words[1]))
             elif len(words) == 1:
                 scene = load_scene(words[0])
             else:

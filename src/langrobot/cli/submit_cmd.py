@@ -11,8 +11,14 @@ from langrobot.bus.connection import add_arguments, from_args
 from langrobot.cli.common import ExitCode, Output, add_parser, exit_code, format_event
 from langrobot.cli.planner_args import add_planner_arguments
 from langrobot.errors import BusError, LangrobotError
+from langrobot.files import FileTooLargeError, read_limited
 from langrobot.pipeline import PLANNER_ENV, planner_kind
-from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError, check_instruction, decode_utf8
+from langrobot.plans.limits import (
+    DEFAULT_LIMITS,
+    InputLimitError,
+    check_instruction,
+    decode_utf8,
+)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -58,17 +64,19 @@ def run(args: argparse.Namespace) -> int:
     raw = None
     try:
         if args.plan:
+            what = (
+                "the plan on standard input" if args.plan == "-" else f"the plan file {args.plan}"
+            )
             try:
-                data = sys.stdin.buffer.read() if args.plan == "-" else Path(args.plan).read_bytes()
+                source = sys.stdin.buffer if args.plan == "-" else Path(args.plan)
+                data = read_limited(source, DEFAULT_LIMITS.max_bytes, what)
             except OSError as exc:
-                out.error(f"cannot read {args.plan}: {exc}")
+                out.error(f"cannot read {args.plan}: {exc.strerror or exc}")
                 return ExitCode.USAGE
-            if len(data) > DEFAULT_LIMITS.max_bytes:
-                raise InputLimitError(
-                    f"the plan is {len(data):,} bytes; at most "
-                    f"{DEFAULT_LIMITS.max_bytes:,} bytes are allowed"
-                )
-            raw = decode_utf8(data, f"the plan file {args.plan}")
+            except FileTooLargeError as exc:
+                out.error(str(exc))
+                return ExitCode.USAGE
+            raw = decode_utf8(data, what)  # parsed and checked by the executor, in turn
         else:
             check_instruction(args.instruction)
     except InputLimitError as exc:  # nothing was queued

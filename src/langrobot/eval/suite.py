@@ -16,6 +16,7 @@ can be loaded by name.
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -26,6 +27,7 @@ import yaml
 
 from langrobot.errors import LangrobotError, choices
 from langrobot.eval.expect import Expectation, SuiteError, parse_expectation, selectors_of
+from langrobot.files import FileTooLargeError, read_limited
 from langrobot.world.effects import pick
 from langrobot.world.locations import Color, Location, Plate, Zone, parse_color, parse_location
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
@@ -45,6 +47,20 @@ BUILTIN_SUITES = (
 """Names accepted by :func:`load_suite` instead of a path."""
 TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "held", "expect")
 """The keys a task may have."""
+MAX_SUITE_FILE_BYTES = 4 << 20
+"""A suite file larger than this (4 MiB) is refused after reading one byte more; the
+largest shipped suite (``corpus``) has 78 KB."""
+MAX_SUITE_TASKS = 2000
+"""Tasks in one suite; the largest shipped suite has 357. A bench run of 2,000 tasks
+takes hours on one worker, so a larger list is a mistake, or a job for several suites."""
+MAX_ID_CHARS = 64
+"""Characters of a task id (it names the bench's ``<id>.json`` file)."""
+TASK_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9._ -]*")
+TASK_ID_FORM = (
+    f"a string of 1 to {MAX_ID_CHARS} letters, digits, '.', '_', '-' and spaces, starting "
+    "with a letter or a digit (e.g. T05 or my-task.2)"
+)
+"""What a task id may be, as error messages say it."""
 
 
 @dataclass(frozen=True)
@@ -200,12 +216,28 @@ def _counts(counter: Counter[Color]) -> str:
     return ", ".join(f"{n} {c.value}" for c, n in sorted(counter.items())) or "no cubes"
 
 
+def check_task_id(value: Any, where: str) -> str:
+    """A task id of the safe form (:data:`TASK_ID_FORM`); raises :class:`SuiteError`."""
+    if value is None:
+        raise SuiteError(f"{where}: every task needs an 'id', {TASK_ID_FORM}")
+    if not isinstance(value, str):
+        shown = repr(value) if not isinstance(value, int) or value.bit_length() < 64 else "a number"
+        raise SuiteError(
+            f"{where}: the id {shown[:40]} is a {type(value).__name__}; an id is {TASK_ID_FORM} "
+            "(quote it in YAML: id: '7')"
+        )
+    if len(value) > MAX_ID_CHARS or not TASK_ID.fullmatch(value):
+        raise SuiteError(
+            f"{where}: the id {value[:40]!r}{'...' if len(value) > 40 else ''} "
+            f"({len(value):,} characters) is not {TASK_ID_FORM}"
+        )
+    return value
+
+
 def _task(data: Any, where: str) -> SuiteTask:
     if not isinstance(data, Mapping):
         raise SuiteError(f"{where}: a task is a mapping with keys {choices(TASK_KEYS)}")
-    task_id = data.get("id")
-    if not isinstance(task_id, str | int) or not str(task_id).strip():
-        raise SuiteError(f"{where}: every task needs an 'id'")
+    task_id = check_task_id(data.get("id"), where)
     where = f"{where} ({task_id})"
     unknown = sorted(set(map(str, data)) - set(TASK_KEYS))
     if unknown:
@@ -249,6 +281,11 @@ def suite_from_data(data: Any, name: str, path: Path | None = None) -> Suite:
     """Validate parsed YAML (a list of tasks) into a :class:`Suite`."""
     if not isinstance(data, list) or not data:
         raise SuiteError(f"suite {name!r}: a suite is a non-empty YAML list of tasks")
+    if len(data) > MAX_SUITE_TASKS:
+        raise SuiteError(
+            f"suite {name!r} has {len(data):,} tasks; at most {MAX_SUITE_TASKS:,} are allowed "
+            "(split it into several suites)"
+        )
     tasks = tuple(_task(item, f"suite {name!r} task {i + 1}") for i, item in enumerate(data))
     seen: set[str] = set()
     for t in tasks:
@@ -268,15 +305,34 @@ def suite_path(name_or_path: str | Path) -> Path:
 def load_suite(name_or_path: str | Path) -> Suite:
     """Read and validate a suite file (or a shipped suite by name)."""
     path = suite_path(name_or_path)
+    shown = repr(str(path))
     try:
-        text = path.read_text()
+        raw = read_limited(path, MAX_SUITE_FILE_BYTES, f"suite {shown}")
     except OSError as exc:
         raise SuiteError(
-            f"cannot read suite {str(path)!r}: {exc.strerror}; "
-            f"shipped suites: {choices(BUILTIN_SUITES)}"
+            f"cannot read suite {shown}: {exc.strerror}; shipped suites: {choices(BUILTIN_SUITES)}"
+        ) from None
+    except FileTooLargeError as exc:
+        raise SuiteError(str(exc)) from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SuiteError(
+            f"suite {shown} is not valid UTF-8 (byte 0x{raw[exc.start]:02x} at offset "
+            f"{exc.start}); save it as UTF-8"
         ) from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise SuiteError(f"suite {str(path)!r} is not valid YAML: {exc}") from None
+        raise SuiteError(f"suite {shown} is not valid YAML: {exc}") from None
+    except RecursionError:
+        raise SuiteError(
+            f"suite {shown} nests too deeply to read; a suite is a list of tasks, each a "
+            "mapping a few levels deep (docs/suites.md)"
+        ) from None
+    except ValueError as exc:  # Python's limit on the digits of an integer
+        what = (
+            "a number too long to read" if "digits" in str(exc) else "a value that cannot be read"
+        )
+        raise SuiteError(f"suite {shown} holds {what}; numbers in a suite are short") from None
     return suite_from_data(data, path.stem, path)

@@ -18,6 +18,10 @@ limit                         default    applies to
 ``MAX_INSTRUCTION_CHARS``     2,000      characters of one instruction
 ============================  =========  ==========================================
 
+A string (or key) that escapes half a character, a lone surrogate such as
+``"\\ud800"``, is refused as well: it is valid ASCII JSON, but no UTF-8 text can
+hold it, so it would fail later wherever the value is written out.
+
 A thesis plan nests four levels deep (``{"children": [{"colors": [...]}]}``) and
 its longest instruction has a few hundred characters, so the limits leave a wide
 margin for real input.
@@ -56,6 +60,8 @@ MAX_INSTRUCTION_CHARS = 2000
 """Characters of one instruction; checked before a planner sees it."""
 
 _STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
+_SURROGATE_ESCAPE = re.compile(r"\\u[dD][89a-fA-F]")
+_SURROGATE = re.compile("[\ud800-\udfff]")
 _BRACKET = re.compile(r"[\[\]{}]")
 
 
@@ -92,6 +98,26 @@ def _depth(text: str) -> int:
     return deepest
 
 
+def _lone_surrogate(value: Any) -> str | None:
+    """Where a parsed JSON value holds a lone surrogate (``"\\ud800"`` escapes to half
+    a character, which no UTF-8 text can hold), as ``children[0].behaviour``; else None.
+    An explicit stack: the depth limit is checked before, but no recursion is needed."""
+    stack: list[tuple[str, Any]] = [("", value)]
+    while stack:
+        where, item = stack.pop()
+        if isinstance(item, str):
+            if _SURROGATE.search(item):
+                return where or "the top level"
+        elif isinstance(item, dict):
+            for key, child in item.items():
+                if _SURROGATE.search(key):
+                    return f"{where}.{key!a}".lstrip(".") + " (a key)"
+                stack.append((f"{where}.{key}".lstrip("."), child))
+        elif isinstance(item, list):
+            stack.extend((f"{where}[{i}]", child) for i, child in enumerate(item))
+    return None
+
+
 def loads_json(
     data: bytes | str, limits: JsonLimits = DEFAULT_LIMITS, *, what: str = "the plan"
 ) -> Any:
@@ -125,7 +151,7 @@ def loads_json(
         raise InputLimitError(f"{what} holds {name}, which is not JSON; use a finite number")
 
     try:
-        return json.loads(
+        value = json.loads(
             text,
             parse_int=number(int),
             parse_float=number(float),
@@ -137,6 +163,14 @@ def loads_json(
         ) from None
     except RecursionError:  # pragma: no cover - the depth check comes first
         raise InputLimitError(f"{what} nests too deeply") from None
+    if _SURROGATE_ESCAPE.search(text):  # only then can a parsed string hold half a character
+        where = _lone_surrogate(value)
+        if where is not None:
+            raise InputLimitError(
+                f"{what} holds a lone surrogate escape (such as \\ud800) at {where}: half of "
+                "a character, which UTF-8 text cannot hold; escape whole characters only"
+            )
+    return value
 
 
 def check_instruction(text: Any, *, max_chars: int = MAX_INSTRUCTION_CHARS) -> str:

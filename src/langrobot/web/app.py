@@ -25,11 +25,14 @@ HTML.
 from __future__ import annotations
 
 import hmac
+import ipaddress
+import json
 import logging
 import re
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -74,6 +77,16 @@ EVENTS_PAGE = 200
 """Most events one ``/api/live`` answer carries."""
 _ID = re.compile(r"^\d{13}-[0-9a-f]{10}$")
 _ENTRY = re.compile(r"^\d{1,20}-\d{1,20}$")
+
+
+class AsciiJSONResponse(JSONResponse):
+    """JSON with every non-ASCII character escaped: text that holds half a character (a
+    lone surrogate, as an old record may) still makes a valid answer instead of a 500."""
+
+    def render(self, content: Any) -> bytes:
+        return json.dumps(
+            content, ensure_ascii=True, allow_nan=False, separators=(",", ":")
+        ).encode("ascii")
 
 
 class ApiError(Exception):
@@ -122,6 +135,19 @@ def parse_body(raw: bytes) -> JSON:
     if not isinstance(data, dict):
         raise ApiError(400, "the request body must be a JSON object")
     return data
+
+
+async def read_body(request: Request) -> bytes:
+    """The request body, read chunk by chunk and refused (413) as soon as it passes
+    :data:`MAX_BODY_BYTES`: a chunked body has no Content-Length to check beforehand."""
+    chunks: list[bytes] = []
+    size = 0
+    async for chunk in request.stream():
+        size += len(chunk)
+        if size > MAX_BODY_BYTES:
+            raise ApiError(413, f"the request body is over the limit of {MAX_BODY_BYTES:,} bytes")
+        chunks.append(chunk)
+    return b"".join(chunks)
 
 
 def checked_instruction(value: Any) -> str:
@@ -214,8 +240,10 @@ class Dashboard:
             raise ValueError("the dashboard needs at least one planner")
         self.conn = conn
         self.settings = settings
-        self._planners: dict[str, InstructionPlanner] = {}
-        self._plan_lock = threading.Lock()
+        self._idle: dict[str, list[InstructionPlanner]] = {}
+        """Planners not planning now, by name; a preview borrows one (or makes one)."""
+        self._idle_lock = threading.Lock()
+        """Held only to take or give back a planner, never while one plans."""
 
     # --- reading the cell -------------------------------------------------------------
 
@@ -232,15 +260,25 @@ class Dashboard:
 
     # --- previews ------------------------------------------------------------------------
 
-    def planner(self, name: str) -> InstructionPlanner:
+    @contextmanager
+    def borrowed_planner(self, name: str) -> Iterator[InstructionPlanner]:
+        """A planner of this name for one preview alone: an idle one, or a new one when
+        every one is busy (a slow LLM answer for one browser never holds up another)."""
         factories = self.settings.planners
         if name not in factories:
             raise ApiError(
                 422, f"unknown planner {name!r}; the planners are: {', '.join(factories)}"
             )
-        if name not in self._planners:
-            self._planners[name] = factories[name]()
-        return self._planners[name]
+        with self._idle_lock:
+            idle = self._idle.setdefault(name, [])
+            planner = idle.pop() if idle else None
+        if planner is None:
+            planner = factories[name]()
+        try:
+            yield planner
+        finally:
+            with self._idle_lock:
+                self._idle[name].append(planner)
 
     def preview(self, body: JSON) -> JSON:
         position = self.records_position()
@@ -251,8 +289,7 @@ class Dashboard:
             name = body.get("planner") or next(iter(self.settings.planners))
             if not isinstance(name, str):
                 raise ApiError(422, "'planner' must be a string")
-            planner = self.planner(name)
-            with self._plan_lock:
+            with self.borrowed_planner(name) as planner:
                 result = plan_safely(
                     planner, instruction, self.scene_map(), client.history(self.conn)
                 )
@@ -381,13 +418,17 @@ class Dashboard:
         for _, f in items:
             try:
                 record = m.loads(f.get("record")) or {}
-            except ValueError:
+            except ValueError as exc:
+                log.warning("skipping run record %s: %s", f.get("id", "?"), exc)
                 continue
             out.append(_record_summary(f.get("id", ""), record))
         return out
 
     def record(self, job_id: str) -> JSON:
-        record = client.get_record(self.conn, _check_id(job_id))
+        try:
+            record = client.get_record(self.conn, _check_id(job_id))
+        except ValueError as exc:  # stored by something else, or an older version
+            raise ApiError(422, f"the run record of job {job_id} cannot be read: {exc}") from None
         if record is None:
             raise ApiError(404, f"no run record for job {job_id}")
         return record
@@ -416,20 +457,26 @@ def _static_dir() -> Path:
 def create_app(conn: Connection, settings: Settings) -> FastAPI:
     """The dashboard application on one bus connection."""
     dash = Dashboard(conn, settings)
-    app = FastAPI(title="langrobot dashboard", version=__version__, docs_url=None, redoc_url=None)
+    app = FastAPI(
+        title="langrobot dashboard",
+        version=__version__,
+        docs_url=None,
+        redoc_url=None,
+        default_response_class=AsciiJSONResponse,
+    )
     app.state.dashboard = dash
     static = _static_dir()
 
     @app.exception_handler(ApiError)
     async def api_error(_request: Request, exc: ApiError) -> JSONResponse:
-        return JSONResponse({"error": exc.message}, status_code=exc.status)
+        return AsciiJSONResponse({"error": exc.message}, status_code=exc.status)
 
     @app.middleware("http")
     async def guard(request: Request, call_next):
         problem = _guard_problem(request, settings)
         if problem is not None:
             status, message = problem
-            return JSONResponse({"error": message}, status_code=status)
+            return AsciiJSONResponse({"error": message}, status_code=status)
         response = await call_next(request)
         response.headers["X-Content-Type-Options"] = "nosniff"
         response.headers["Referrer-Policy"] = "no-referrer"
@@ -470,17 +517,17 @@ def create_app(conn: Connection, settings: Settings) -> FastAPI:
 
     @app.post("/api/preview")
     async def preview(request: Request) -> JSON:
-        body = parse_body(await request.body())
+        body = parse_body(await read_body(request))
         return await _threaded(dash.preview, body)
 
     @app.post("/api/execute")
     async def execute(request: Request) -> JSON:
-        body = parse_body(await request.body())
+        body = parse_body(await read_body(request))
         return await _threaded(dash.execute, body)
 
     @app.post("/api/stop")
     async def stop(request: Request) -> JSON:
-        body = parse_body(await request.body() or b"{}")
+        body = parse_body(await read_body(request) or b"{}")
         job = body.get("job")
         if job is not None:
             _check_id(job)
@@ -553,16 +600,36 @@ async def _threaded(fn: Callable[[JSON], JSON], body: JSON) -> JSON:
     return await run_in_threadpool(fn, body)
 
 
-_LOOPBACK_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
+_HOST_HEADER = re.compile(r"^(?:\[(?P<v6>[0-9A-Fa-f:.]+)\]|(?P<name>[^:\[\]]+))(?::\d{1,5})?$")
+
+
+def host_header_name(value: str) -> str | None:
+    """The host a Host header names (``127.0.0.2:8765`` -> ``127.0.0.2``, ``[::1]:80`` ->
+    ``::1``), or None when it is not of the form ``HOST[:PORT]`` (``localhost:evil.example``,
+    ``[::1]evil.example``)."""
+    match = _HOST_HEADER.match(value)
+    if match is None:
+        return None
+    return match.group("v6") or match.group("name").lower()
+
+
+def names_loopback(host: str) -> bool:
+    """Whether a Host header's host is ``localhost`` or a loopback address (any of
+    127.0.0.0/8 and ::1, as ``langrobot serve`` counts them)."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
 
 
 def _guard_problem(request: Request, settings: Settings) -> tuple[int, str] | None:
     """Why a request is refused (status, message), or None."""
-    host = (request.headers.get("host") or "").rsplit(":", 1)[0]
-    if request.headers.get("host", "").startswith("[::1]"):
-        host = "[::1]"
-    if settings.loopback and host not in _LOOPBACK_HOSTS:
-        return 403, f"host {host[:60]!r} is not this dashboard's loopback address"
+    header = request.headers.get("host") or ""
+    host = host_header_name(header)
+    if settings.loopback and (host is None or not names_loopback(host)):
+        return 403, f"host {header[:60]!r} is not this dashboard's loopback address"
     if settings.token:
         given = (  # a token in the page's URL wins over an older cookie
             (request.query_params.get("token") if request.url.path == "/" else None)

@@ -22,6 +22,7 @@ from typing import Any
 import yaml
 
 from langrobot.errors import SceneError, choices
+from langrobot.files import FileTooLargeError, read_limited
 from langrobot.world.locations import (
     ALL_LOCATIONS,
     Color,
@@ -38,7 +39,7 @@ MAX_STACK_HEIGHT = 6
 
 
 MAX_SCENE_FILE_BYTES = 1 << 20
-"""A scene file larger than this (1 MiB) is refused unread."""
+"""A scene file larger than this (1 MiB) is refused after reading one byte more."""
 
 
 def check_seed(seed: object) -> int:
@@ -150,14 +151,11 @@ def load_scene(path: str | Path) -> SceneSpec:
     """Read a scene from a ``.yaml``, ``.yml`` or ``.json`` file."""
     p = Path(path)
     try:
-        raw = p.read_bytes()
+        raw = read_limited(p, MAX_SCENE_FILE_BYTES, f"scene file {str(p)!r}")
     except OSError as exc:
         raise SceneError(f"cannot read scene file {str(p)!r}: {exc.strerror}") from None
-    if len(raw) > MAX_SCENE_FILE_BYTES:
-        raise SceneError(
-            f"scene file {str(p)!r} is {len(raw):,} bytes; at most "
-            f"{MAX_SCENE_FILE_BYTES:,} bytes are allowed"
-        )
+    except FileTooLargeError as exc:
+        raise SceneError(str(exc)) from None
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
