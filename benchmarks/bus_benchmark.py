@@ -208,7 +208,6 @@ def measure_thesis(config: BusConfig, limit: int | None = None) -> dict:
 
             executor.reset(task.scene)
             planner = default_planner(task.scene)
-            conn.client.delete(conn.keys.moves)  # the same (empty) history as direct
             t0 = time.perf_counter()
             record = run_instruction(conn, planner, executor, task.text, timeout=600)
             bus_s.append(time.perf_counter() - t0)

@@ -272,6 +272,9 @@ class RunRecord:
     for an interrupted plan, ``interrupted``."""
     recording: RecordingRecord | None = None
     """The execution's video, when one was recorded."""
+    cell_session: str | None = None
+    """The cell session whose move history this execution's moves joined (set by the
+    executor service; ``langrobot.bus.history``); null without the bus."""
 
     # --- building ------------------------------------------------------------------
 

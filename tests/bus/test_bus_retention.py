@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import threading
 
+import pytest
 import redis
 from bus_support import GOOD, wait_until
 from redis.backoff import NoBackoff
@@ -15,6 +16,7 @@ from langrobot.bus import client
 from langrobot.bus.connection import AOF_REWRITE_MIN_BYTES, BusConfig, Connection, EmbeddedServer
 from langrobot.bus.executor_service import ExecutorService
 from langrobot.bus.planner_service import PlannerService
+from langrobot.errors import BusError
 
 
 def test_old_records_jobs_and_plans_are_removed_and_queues_hold_only_pending_work(
@@ -98,9 +100,9 @@ def test_a_client_waits_while_redis_loads_its_data(own_embedded_dir):
     conn.close()
 
     server = EmbeddedServer(str(own_embedded_dir))
-    # 1 ms per key: about 3 s of loading, answered LOADING about 8 times; a client
+    # 2 ms per key: about 6 s of loading, answered LOADING about 8 times; a client
     # that does not wait (one ping and redis-py's one quick retry) gives up
-    slow = server.config_text() + "key-load-delay 1000\n"
+    slow = server.config_text() + "key-load-delay 2000\n"
     server.config_text = lambda: slow  # type: ignore[method-assign]
     starter = threading.Thread(target=server.ensure_running)
     starter.start()
@@ -119,6 +121,12 @@ def test_a_client_waits_while_redis_loads_its_data(own_embedded_dir):
 
     try:
         wait_until(loading, timeout=30, what="the server to be loading")
+        # the control: with no time to wait, opening fails, and says why (not "cannot
+        # reach"): the server is loading now, and the wait is bounded (a client that
+        # does not wait fails here with another message, one that waits for ever hangs)
+        with pytest.raises(BusError, match="is still loading its data after 0 s"):
+            Connection(cfg).open(loading_timeout=0)
+        assert server.is_running()  # a failed open leaves a server it did not start
         joined = Connection(cfg).open()  # must wait, not fail with "cannot reach"
         assert joined.client.get("k2999") == last
         joined.close()

@@ -204,7 +204,7 @@ def test_submit_a_plan_with_a_lone_surrogate_escape(env, tmp_path):
     """Queued like any plan, refused by the executor with the reason: a rejected record."""
     import threading
 
-    from langrobot.bus.services import PlannerService
+    from langrobot.bus.planner_service import PlannerService
     from langrobot.pipeline import default_planner
 
     plan = tmp_path / "half.json"
@@ -230,3 +230,32 @@ def test_submit_a_plan_with_a_lone_surrogate_escape(env, tmp_path):
     assert done.returncode == ExitCode.REJECTED, done.stderr_text
     assert "lone surrogate escape" in done.stdout_text
     assert "nothing moved" in done.stdout_text
+
+
+def test_a_run_after_a_noisy_run_on_one_data_folder_plans_normally(env):
+    """Issue 19 A: T05 with 10 mm of noise on seed 2 knocks a cube loose. Before, the
+    history kept a move to 'loose' and every later run on the data folder was refused.
+    Now each run is a cell of its own, with a history of its own."""
+    import json
+
+    t05 = (
+        "Build two mixed stacks: first stack on red plane with red then green then blue; "
+        "second stack on blue plane with red then green then blue."
+    )
+    noisy = langrobot(env, "run", "--json", "--noise-mm", "10", "--seed", "2", t05)
+    first = json.loads(noisy.stdout_text)
+    assert noisy.returncode == ExitCode.OK, first["message"]
+    assert any(m["to"] == "loose" for m in first["moves"])
+    after = langrobot(env, "run", "--json", "Put it back.")
+    second = json.loads(after.stdout_text)
+    # a fresh cell: nothing to put back (not "the move history is invalid")
+    assert after.returncode == ExitCode.REJECTED
+    assert "history is invalid" not in second["message"] and "history" in second["message"]
+    sort = langrobot(env, "run", "--json", GOOD)
+    assert sort.returncode == ExitCode.OK, sort.stderr_text
+    sessions = {
+        first["cell_session"],
+        second["cell_session"],
+        json.loads(sort.stdout_text)["cell_session"],
+    }
+    assert len(sessions) == 3 and None not in sessions

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import pytest
 
-from langrobot.errors import PlanningError
 from langrobot.planning.compiling.compiler import compile_json
 from langrobot.planning.program import ProgramError, TaskProgram
 from langrobot.planning.program.history import read_history
@@ -73,9 +72,11 @@ def test_the_origin_is_where_the_cube_was_before_its_latest_instruction():
 @pytest.mark.parametrize(
     "entry", [{"cube": "red-1"}, "red-1", {"cube": "r", "color": "pink", "from": "x", "to": "y"}]
 )
-def test_a_broken_history_is_an_error_that_names_the_entry(entry):
-    with pytest.raises(PlanningError, match="move history entry 1"):
-        read_history([entry])
+def test_a_broken_entry_is_skipped_with_a_warning_that_names_it(entry, caplog):
+    with caplog.at_level("WARNING", logger="langrobot.planning.history"):
+        past = read_history([entry, *HISTORY])
+    assert "move history entry 1 is not a" in caplog.text
+    assert past.moves == read_history(HISTORY).moves
 
 
 def test_history_labels_cannot_be_bound_by_a_step():
@@ -185,8 +186,35 @@ def test_without_history_the_references_are_refused(history):
 
 
 def test_a_malformed_history_is_a_refusal_not_a_crash():
-    result = RulesPlanner().plan("Put it back.", SCENE_MAP, [{"cube": 3}])
+    result = RulesPlanner().plan("Put it back.", SCENE_MAP, {"cube": 3})
     assert "the move history is invalid" in result.plan["warning"]
+
+
+def test_an_unreadable_entry_is_skipped_with_a_warning_naming_it(caplog):
+    """Issue 19 A: one entry that cannot be read (here a move to 'loose', as older
+    versions wrote for a cube knocked loose) never makes later instructions fail."""
+    bad = {"cube": "blue-1", "color": "blue", "from": "left", "to": "loose", "job": "j0"}
+    with caplog.at_level("WARNING", logger="langrobot.planning.history"):
+        result = RulesPlanner().plan("Put it back.", SCENE_MAP, [bad, *HISTORY])
+    assert moves_of(result) == [("green-2", "red plane", "right")]
+    assert "move history entry 1 is not a move" in caplog.text
+    assert "unknown location 'loose'" in caplog.text and "job j0" in caplog.text
+    sort = RulesPlanner().plan("Sort all cubes by color.", SCENE_MAP, [bad])
+    assert "warning" not in sort.plan
+
+
+def test_a_cube_that_came_to_rest_nowhere_cannot_be_referred_to():
+    loose = {
+        "event": "left_locations",
+        "cube": "red-2",
+        "color": "red",
+        "from": "center",
+        "to": "unknown",
+        "job": "j9",
+    }
+    result = RulesPlanner().plan("Put it back.", SCENE_MAP, [*HISTORY, loose])
+    assert "came to rest in no location" in result.plan["warning"]
+    assert "warning" not in RulesPlanner().plan("Sort all cubes.", SCENE_MAP, [loose]).plan
 
 
 SCENE_MAP = state().to_dict()

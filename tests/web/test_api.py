@@ -642,3 +642,26 @@ def test_a_slow_llm_preview_does_not_hold_up_another_preview(web_redis_dir, fres
     finally:
         delete_prefix(conn)
         conn.close()
+
+
+def test_the_moves_listed_are_the_current_cells_only(web_redis_dir, fresh_prefix):
+    """Issue 19 A: moves of cells that no longer exist are not listed."""
+    conn = open_conn(web_redis_dir, fresh_prefix)
+    move = {"cube": "green-2", "color": "green", "from": "right", "to": "red plane"}
+    try:
+        api = make_client(conn)
+        # the one stream older versions kept for every cell of the prefix
+        conn.client.xadd(f"{fresh_prefix}moves", {"id": "old", "move": json.dumps(move)})
+        assert api.get("/api/moves").json() == []
+        from langrobot.bus.history import add_moves, start_cell_session
+
+        gone = start_cell_session(conn)
+        pipe = conn.client.pipeline()
+        add_moves(pipe, conn, gone, "job-1", [move])
+        pipe.execute()
+        assert [m["id"] for m in api.get("/api/moves").json()] == ["job-1"]
+        start_cell_session(conn)  # another cell (or a reset)
+        assert api.get("/api/moves").json() == []
+    finally:
+        delete_prefix(conn)
+        conn.close()

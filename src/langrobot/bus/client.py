@@ -11,6 +11,7 @@ import redis
 
 from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
+from langrobot.bus.history import session_moves
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
 from langrobot.bus.service import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
@@ -169,13 +170,9 @@ def tree(conn: Connection) -> JSON | None:
 
 
 def moves(conn: Connection, count: int | None = None) -> list[JSON]:
-    """The cell's move history, oldest first (``count``: only the last ones)."""
-    k, c = conn.keys, conn.client
-    if count is None:
-        items = c.xrange(k.moves)
-    else:
-        items = list(reversed(c.xrevrange(k.moves, count=count)))
-    return [{**m.loads(f["move"]), "id": f["id"]} for _, f in items]
+    """The current cell session's move history, oldest first (``count``: only the last
+    ones), each with the ``id`` of the job that made it."""
+    return [{**mv, "id": mv.pop("job")} for mv in session_moves(conn, count)]
 
 
 def records(conn: Connection, count: int | None = None) -> list[JSON]:
@@ -278,9 +275,9 @@ def submit_planned(
 
 
 def history(conn: Connection, count: int = HISTORY_LIMIT) -> list[JSON]:
-    """The cell's latest moves as planners get them (oldest first, each with its ``job``)."""
-    items = reversed(conn.client.xrevrange(conn.keys.moves, count=count))
-    return [{**m.loads(f["move"]), "job": f.get("id")} for _, f in items]
+    """The current cell session's latest moves as planners get them (oldest first, each
+    with its ``job``)."""
+    return session_moves(conn, count)
 
 
 def job(conn: Connection, job_id: str) -> JSON:

@@ -13,13 +13,13 @@ import redis
 
 from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
+from langrobot.bus.history import add_moves, start_cell_session
 from langrobot.bus.json_bridge import JsonCommandsBridge
 from langrobot.bus.keys import EXECUTOR_GROUP, JSON_COMMANDS
 from langrobot.bus.service import (
     EVENTS_MAXLEN,
     JOB_TTL_S,
     MAX_DELIVERIES,
-    MOVES_MAXLEN,
     RECORDS_KEEP,
     REPLY_TTL_S,
     Service,
@@ -72,6 +72,8 @@ class ExecutorService(Service):
         self.extra_hooks = hooks
         self.bridge = JsonCommandsBridge(conn, json_channel) if json_channel else None
         self._started = False
+        self.cell_session: str | None = None
+        """This cell's session (``langrobot.bus.history``): set by :meth:`start`."""
         self._token = m.new_id()
         self._lock_lost = threading.Event()
         self._heartbeat_stop = threading.Event()
@@ -97,6 +99,7 @@ class ExecutorService(Service):
             return
         self._acquire_lock()
         ensure_groups(self.conn)
+        self.new_cell_session()
         self._publish_scene()
         self._claim_all(self.conn.keys.plans, EXECUTOR_GROUP)
         self._recover = True
@@ -104,6 +107,12 @@ class ExecutorService(Service):
         t = threading.Thread(target=self._heartbeat, name=f"{self.name}-heartbeat", daemon=True)
         t.start()
         self._threads.append(t)
+
+    def new_cell_session(self) -> str:
+        """A new cell session with an empty history (at start, and after a reset of the
+        cell); planners then see only this cell's moves."""
+        self.cell_session = start_cell_session(self.conn)
+        return self.cell_session
 
     def start_bridge(self, stop_event: threading.Event) -> threading.Thread | None:
         """Listen on ``json_commands`` in a thread until ``stop_event``."""
@@ -355,6 +364,7 @@ class ExecutorService(Service):
         dead: tuple[str, dict[str, str]] | None = None,
     ) -> None:
         k = self.conn.keys
+        record["cell_session"] = self.cell_session
         scene = None
         if publish_scene:
             try:
@@ -369,13 +379,7 @@ class ExecutorService(Service):
             pipe = c.pipeline(transaction=True)
             pipe.set(k.record(job_id), text, ex=JOB_TTL_S)
             pipe.xadd(k.records, {"id": job_id, "status": status, "record": text})
-            for move in record.get("moves") or []:
-                pipe.xadd(
-                    k.moves,
-                    {"id": job_id, "move": m.dumps(move)},
-                    maxlen=MOVES_MAXLEN,
-                    approximate=True,
-                )
+            add_moves(pipe, self.conn, self.cell_session, job_id, record.get("moves") or [])
             if scene is not None:
                 pipe.set(k.scene, m.dumps(scene))
             pipe.delete(k.running(job_id), k.stop(job_id))

@@ -39,9 +39,19 @@ class Keys:
     def records(self) -> str:
         return self._k("records")
 
+    def moves(self, session: str) -> str:
+        """The move history of one cell session (``langrobot.bus.history``)."""
+        return self._k(f"moves:{session}")
+
     @property
-    def moves(self) -> str:
+    def moves_before_sessions(self) -> str:
+        """The one history every cell shared before cell sessions; deleted when one starts."""
         return self._k("moves")
+
+    @property
+    def cell_session(self) -> str:
+        """String: the id of the current cell session (whose history planners see)."""
+        return self._k("cell_session")
 
     @property
     def dead(self) -> str:

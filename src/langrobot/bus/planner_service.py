@@ -9,11 +9,12 @@ from collections.abc import Callable
 
 from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
+from langrobot.bus.history import planner_history
 from langrobot.bus.keys import PLANNER_GROUP
 from langrobot.bus.service import JOB_TTL_S, MAX_DELIVERIES, Service, ensure_groups, executor_idle
 from langrobot.errors import LangrobotError, PlanningError
-from langrobot.plans.limits import InputLimitError, check_instruction
-from langrobot.runtime import HISTORY_LIMIT, JSON, InstructionPlanner, PlanResult
+from langrobot.plans.limits import InputLimitError, check_instruction, displayable
+from langrobot.runtime import JSON, InstructionPlanner, PlanResult
 
 log = logging.getLogger(__name__)
 
@@ -125,12 +126,10 @@ class PlannerService(Service):
                 instruction = check_instruction(instruction)
             except InputLimitError as exc:
                 result = self._refusal(str(exc), 0.0)
+                instruction = displayable(instruction)  # echoed in the record, readable
             else:
                 scene = m.loads(c.get(k.scene))
-                history = [
-                    {**m.loads(f["move"]), "job": f.get("id")}
-                    for _, f in reversed(c.xrevrange(k.moves, count=HISTORY_LIMIT))
-                ]
+                history = planner_history(self.conn)
                 result = self._plan(instruction, scene, history, fields.get("planner") or None)
         if len(instruction) > 4000:  # an over-long instruction is not copied everywhere
             instruction = instruction[:4000] + "..."

@@ -27,8 +27,6 @@ log = logging.getLogger(__name__)
 
 EVENTS_MAXLEN = 20_000
 """The events stream is trimmed (approximately) to this many entries (about 250 runs)."""
-MOVES_MAXLEN = 10_000
-"""The moves stream is trimmed (approximately) to this many moves."""
 RECORDS_KEEP = 500
 """Run records kept: the records stream and ``P record:/job:/plan:<id>`` of the newest
 this many jobs; older ones are deleted when a new record is stored."""

@@ -209,11 +209,9 @@ class Session(cmd.Cmd):
         self.executor.reset(scene)
         self.scene = scene
         self.last = None
-        c, k = self.conn.client, self.conn.keys
-        pipe = c.pipeline(transaction=True)
-        pipe.set(k.scene, m.dumps(self.executor.scene_map()))
-        pipe.xtrim(k.moves, maxlen=0)
-        pipe.execute()
+        self.conn.client.set(self.conn.keys.scene, m.dumps(self.executor.scene_map()))
+        if self.bus is not None:  # a reset cell begins a new history
+            self.bus.executor.new_cell_session()
         print(f"reset to seed {scene.seed}")
         self.do_scene("")
 

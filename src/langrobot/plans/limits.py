@@ -86,6 +86,21 @@ def decode_utf8(data: bytes | str, what: str = "the text") -> str:
         ) from None
 
 
+def displayable(text: str) -> str:
+    """``text`` as it can be stored and shown: an undecodable byte (a lone surrogate, as
+    ``surrogateescape`` makes of one) becomes U+FFFD. For echoing refused input in a
+    record; never for accepting it."""
+    try:
+        text.encode("utf-8")
+        return text
+    except UnicodeEncodeError:
+        pass
+    try:
+        return text.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+    except UnicodeEncodeError:  # surrogates that are no escaped bytes
+        return text.encode("utf-8", "replace").decode("utf-8")
+
+
 def _depth(text: str) -> int:
     """Maximum nesting of ``[`` / ``{`` outside strings (a linear scan, no recursion)."""
     depth = deepest = 0

@@ -13,6 +13,13 @@ instruction that moved it (the ``from`` of its first move in that instruction). 
 ``return`` to ``origin`` of ``last_instruction`` in ``reverse`` order undoes that
 instruction.
 
+An entry may also be an **event** (``{"event": ..., "cube", "color", "from", "to"}``):
+the cube came to rest in no location (``to`` is ``"unknown"``), or was taken from
+none (``from`` is ``"unknown"``). It is read as a move with that end unknown: a
+reference to a cube whose latest entry leaves it nowhere known is refused, and a cube
+taken from nowhere known has no origin. An entry that cannot be read at all is
+skipped with a warning naming it; it never makes every later instruction fail.
+
 The history comes from the simulator's ground truth and the scene map from the
 executor's memory; when they disagree about where a referenced cube now is (the cell
 was reset, or something moved it since), the reference is refused rather than guessed.
@@ -20,6 +27,7 @@ was reset, or something moved it since), the reference is refused rather than gu
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -29,6 +37,11 @@ from langrobot.planning.program import HistoryLabel
 from langrobot.world.locations import Color, Location, parse_location
 from langrobot.world.state import WorldState
 
+log = logging.getLogger(__name__)
+
+UNKNOWN = "unknown"
+"""An event's ``from`` / ``to`` when the cube was in no location."""
+
 
 @dataclass(frozen=True)
 class HistoryMove:
@@ -36,10 +49,14 @@ class HistoryMove:
 
     cube: str
     color: Color
-    source: Location
-    destination: Location
+    source: Location | None
+    """None: the cube was in no location (an event's ``from: unknown``)."""
+    destination: Location | None
+    """None: the cube came to rest in no location (an event's ``to: unknown``)."""
     job: str | None
     """The job (instruction) that made the move; None when the history does not say."""
+    event: str | None = None
+    """What the entry says happened when it is not a move between locations."""
 
 
 @dataclass(frozen=True)
@@ -69,6 +86,12 @@ class MoveHistory:
         for cube in self.labels.get(label, ()):
             last = [m for m in self.moves if m.cube == cube][-1]
             now = state.location_of(cube)
+            if last.destination is None:
+                raise PlanningError(
+                    f"the move history says {cube} came to rest in no location (it was "
+                    "knocked loose or dropped between places), so where it is now is not known "
+                    "from the history and it cannot be referred to; name the cube instead"
+                )
             if now != last.destination:
                 where = "nowhere in the scene map" if now is None else f"at the {now.value}"
                 raise PlanningError(
@@ -78,29 +101,57 @@ class MoveHistory:
                 )
 
 
+def _end(value: Any, event: str | None) -> Location | None:
+    """A move's ``from``/``to``; an event's may be ``unknown`` (None)."""
+    if event is not None and str(value) == UNKNOWN:
+        return None
+    return parse_location(str(value))
+
+
 def _move(entry: Any, i: int) -> HistoryMove:
     if not isinstance(entry, Mapping):
-        raise PlanningError(f"move history entry {i + 1} is not a mapping: {entry!r}")
+        raise PlanningError(f"move history entry {i + 1} is not a mapping: {str(entry)[:80]}")
     try:
-        job = entry.get("job")
-        return HistoryMove(
+        job, event = entry.get("job"), entry.get("event")
+        event = None if event is None else str(event)
+        move = HistoryMove(
             cube=str(entry["cube"]),
             color=Color(str(entry["color"])),
-            source=parse_location(str(entry["from"])),
-            destination=parse_location(str(entry["to"])),
+            source=_end(entry["from"], event),
+            destination=_end(entry["to"], event),
             job=None if job is None else str(job),
+            event=event,
         )
     except (KeyError, ValueError, LangrobotError) as exc:
         raise PlanningError(
             f"move history entry {i + 1} is not a move ({{cube, color, from, to}}): {exc}"
         ) from None
+    return move
+
+
+def _readable(history: Sequence[Any]) -> tuple[HistoryMove, ...]:
+    """The entries that can be read; each other one is skipped with a warning."""
+    moves: list[HistoryMove] = []
+    for i, entry in enumerate(history):
+        try:
+            moves.append(_move(entry, i))
+        except PlanningError as exc:
+            job = entry.get("job") if isinstance(entry, Mapping) else None
+            log.warning("%s; skipped (job %s), the rest of the history is used", exc, job)
+    return tuple(moves)
 
 
 def read_history(history: Sequence[Any] | None) -> MoveHistory:
-    """Read the planner's ``history`` argument (oldest first); raises :class:`PlanningError`."""
-    if not history:
+    """Read the planner's ``history`` argument (oldest first). Entries that cannot be read
+    are skipped with a warning naming them; a ``history`` that is no list at all raises
+    :class:`PlanningError`."""
+    if history is not None and (
+        isinstance(history, str | bytes | Mapping) or not isinstance(history, Sequence)
+    ):
+        raise PlanningError("the move history is a list of moves, oldest first")
+    moves = _readable(history or ())
+    if not moves:
         return MoveHistory()
-    moves = tuple(_move(e, i) for i, e in enumerate(history))
     last_job = moves[-1].job
     job_moves: list[HistoryMove] = []
     for m in reversed(moves):  # the trailing run of moves of the latest job
@@ -116,7 +167,10 @@ def read_history(history: Sequence[Any] | None) -> MoveHistory:
     times: dict[str, int] = {}
     for m in moves:  # the first move of each cube within the latest job that moved it
         if seen_in_job.get(m.cube, object()) != m.job:
-            origins[m.cube] = m.source
+            if m.source is not None:
+                origins[m.cube] = m.source
+            else:  # taken from no location: nothing to return it to
+                origins.pop(m.cube, None)
             seen_in_job[m.cube] = m.job
             times[m.cube] = 0
         times[m.cube] += 1
@@ -128,4 +182,4 @@ def read_history(history: Sequence[Any] | None) -> MoveHistory:
     return MoveHistory(moves, labels, origins, set_aside)
 
 
-__all__ = ["HistoryMove", "MoveHistory", "read_history"]
+__all__ = ["UNKNOWN", "HistoryMove", "MoveHistory", "read_history"]
