@@ -24,8 +24,6 @@ HTML.
 
 from __future__ import annotations
 
-import hmac
-import ipaddress
 import json
 import logging
 import re
@@ -59,6 +57,7 @@ from langrobot.plans.limits import (
 )
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult
+from langrobot.web.guard import TOKEN_COOKIE, guard_problem
 from langrobot.world.scene import DEFAULT_SCENE
 from langrobot.world.state import WorldState
 
@@ -72,7 +71,6 @@ PREVIEW_TTL_S = 3600
 """How long a preview can be executed (seconds)."""
 VIEWS = ("overhead", "perspective")
 """The camera views the page shows (``langrobot.cell.views.View``)."""
-TOKEN_COOKIE = "langrobot_token"
 EVENTS_PAGE = 200
 """Most events one ``/api/live`` answer carries."""
 _ID = re.compile(r"^\d{13}-[0-9a-f]{10}$")
@@ -473,7 +471,12 @@ def create_app(conn: Connection, settings: Settings) -> FastAPI:
 
     @app.middleware("http")
     async def guard(request: Request, call_next):
-        problem = _guard_problem(request, settings)
+        problem = guard_problem(
+            request,
+            token=settings.token,
+            loopback=settings.loopback,
+            max_body_bytes=MAX_BODY_BYTES,
+        )
         if problem is not None:
             status, message = problem
             return AsciiJSONResponse({"error": message}, status_code=status)
@@ -598,62 +601,3 @@ async def _threaded(fn: Callable[[JSON], JSON], body: JSON) -> JSON:
     from starlette.concurrency import run_in_threadpool
 
     return await run_in_threadpool(fn, body)
-
-
-_HOST_HEADER = re.compile(r"^(?:\[(?P<v6>[0-9A-Fa-f:.]+)\]|(?P<name>[^:\[\]]+))(?::\d{1,5})?$")
-
-
-def host_header_name(value: str) -> str | None:
-    """The host a Host header names (``127.0.0.2:8765`` -> ``127.0.0.2``, ``[::1]:80`` ->
-    ``::1``), or None when it is not of the form ``HOST[:PORT]`` (``localhost:evil.example``,
-    ``[::1]evil.example``)."""
-    match = _HOST_HEADER.match(value)
-    if match is None:
-        return None
-    return match.group("v6") or match.group("name").lower()
-
-
-def names_loopback(host: str) -> bool:
-    """Whether a Host header's host is ``localhost`` or a loopback address (any of
-    127.0.0.0/8 and ::1, as ``langrobot serve`` counts them)."""
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
-
-
-def _guard_problem(request: Request, settings: Settings) -> tuple[int, str] | None:
-    """Why a request is refused (status, message), or None."""
-    header = request.headers.get("host") or ""
-    host = host_header_name(header)
-    if settings.loopback and (host is None or not names_loopback(host)):
-        return 403, f"host {header[:60]!r} is not this dashboard's loopback address"
-    if settings.token:
-        given = (  # a token in the page's URL wins over an older cookie
-            (request.query_params.get("token") if request.url.path == "/" else None)
-            or _bearer(request.headers.get("authorization"))
-            or request.cookies.get(TOKEN_COOKIE)
-        )
-        if not given:
-            return 401, "this dashboard needs its token: open the URL langrobot serve printed"
-        if not hmac.compare_digest(given.encode(), settings.token.encode()):
-            return 401, "wrong token: open the URL langrobot serve printed"
-    if request.method == "POST":
-        ctype = request.headers.get("content-type", "")
-        if ctype.split(";")[0].strip().lower() != "application/json":
-            return 415, "POST requests must send JSON (Content-Type: application/json)"
-        origin = request.headers.get("origin")
-        if origin and origin.split("://", 1)[-1] != request.headers.get("host"):
-            return 403, "cross-origin requests are not allowed"
-    length = request.headers.get("content-length")
-    if length and length.isdigit() and int(length) > MAX_BODY_BYTES:
-        return 413, f"request body of {length} bytes is over the limit of {MAX_BODY_BYTES}"
-    return None
-
-
-def _bearer(value: str | None) -> str | None:
-    if value and value.lower().startswith("bearer "):
-        return value[7:].strip()
-    return None
