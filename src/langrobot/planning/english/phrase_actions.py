@@ -607,7 +607,7 @@ def transfer_top_of(m: Match, where: Place) -> Transfer | None:
     """ "(unstack) the storage stack": the top cube of a plate's stack or of the stacks."""
     if where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
         return None
-    return Transfer(Cubes(where.describe(), count=1, top=True), source=where)
+    return Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
 
 
 def listed_prepositions(m: Match, items: list[Addition]) -> list[Addition]:
