@@ -13,7 +13,6 @@ GC09: 'refused: could not understand the instruction from ''with the greens last
 GC10: 'refused: could not understand the instruction from ''with the red ones at the'' on (no rule of the offline grammar accounts for these words)'
 GC11: 'refused: could not understand the instruction from ''build a stack on the blue'' on (no rule of the offline grammar accounts for these words; it got as far as ''t'
 GC13: 'refused: cannot tell what ''the one on the right'' should do'
-GC14: 'WRONG: final right: expected [green], got []; expected exactly 2 moves, got 3; first: move 1 (blue-1 center -> storage area) should match {color: blue, from:'
 GC16: 'refused: the word ''different'' is not in the planner''s vocabulary'
 GC17: 'refused: the word ''gren'' is not in the planner''s vocabulary; did you mean ''green'' or ''grey''?'
 GC18: 'refused: the word ''colur'' is not in the planner''s vocabulary; did you mean ''color'' or ''colour''?'

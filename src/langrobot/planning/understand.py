@@ -139,7 +139,8 @@ def refine(clauses: list[Clause]) -> list[Clause]:
             if any(isinstance(p, SortClause | MoveClause) for p in parts):
                 assert isinstance(c, SortClause)
                 parts = [
-                    replace(p, elliptic=False) if isinstance(p, SortClause) else p for p in parts
+                    replace(p, elliptic=False, starting=False) if isinstance(p, SortClause) else p
+                    for p in parts
                 ]
                 firsts = [p for p in parts if not (isinstance(p, SortClause) and p.last)]
                 lasts = [p for p in parts if isinstance(p, SortClause) and p.last]

@@ -291,6 +291,9 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules)
             self.marked_last = (len(self.steps), f"{c.cubes.text} last")
         if c.elliptic and not self.elliptic(c):
             return
+        if c.starting and self.steps:
+            self.starting_with(c)
+            return
         cubes = c.cubes
         colors = cubes.colors or tuple(col for col in Color if col not in cubes.exclude)
         if not cubes.exclude and not cubes.colors:

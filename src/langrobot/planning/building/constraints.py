@@ -39,11 +39,26 @@ from langrobot.planning.program import (
     OrderConstraint,
     Pick,
     Position,
+    Source,
     StackStep,
+    StartsWithConstraint,
     Step,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 from langrobot.world.state import WorldState
+
+_WIDE: dict[Source, tuple[Source, ...]] = {
+    Source.SURFACE: (Source.LEFT, Source.RIGHT, Source.TOP, Source.BOTTOM, Source.CENTER),
+    Source.STACKS: (Source.RED_PLANE, Source.GREEN_PLANE, Source.BLUE_PLANE),
+    Source.PLATES: (Source.RED_PLANE, Source.GREEN_PLANE, Source.BLUE_PLANE, Source.STORAGE),
+}
+CONCRETE_SOURCES = tuple(s for s in Source if s not in _WIDE)
+"""The nine places a cube can be picked from."""
+
+
+def _covered(sources: tuple[Source, ...]) -> set[Source]:
+    """The concrete places the sources stand for."""
+    return {one for s in sources for one in _WIDE.get(s, (s,))}
 
 
 class ConstraintRules:
@@ -111,6 +126,42 @@ class ConstraintRules:
         groups = (these, others) if c.first or not c.last else (others, these)
         self.constraints.append(OrderConstraint(groups))
         return False
+
+    def starting_with(self, c: SortClause) -> None:
+        """ ", starting with the one in the centre" after a step: the cubes it names come
+        first among that step's transfers (one cube: the step's first transfer). It must
+        name cubes of that step; it never becomes a step of its own."""
+        prev = self.steps[-1]
+        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
+        named: set[Color] = set()
+        for s in subs:
+            cubes = getattr(s, "cubes", None)
+            if cubes is None or not cubes.colors:
+                named = set(Color)
+                break
+            named.update(cubes.colors)
+        part = set(c.cubes.colors) or (named if c.cubes.anaphoric else set(Color))
+        if not part <= named or c.cubes.ref is not None or c.cubes.exclude or c.dest:
+            raise refuse(f"'starting with {c.cubes.text}' must name cubes the step before it moves")
+        sid = self._step_id(len(self.steps) - 1)
+        # colours every cube of the step has anyway say nothing more
+        colors = () if part == named else tuple(col for col in Color if col in part)
+        sources = self.sources(c.cubes.source) if c.cubes.source is not None else ()
+        these = MoveSet(colors=colors, sources=sources, step=sid)
+        if c.cubes.count == 1:
+            self.constraints.append(StartsWithConstraint((these,), within=sid))
+            return
+        if c.cubes.count is not None or (colors and sources):
+            raise refuse(
+                f"'starting with {c.cubes.text}': name the cubes that come first by colour "
+                "or by place, or one cube"
+            )
+        if sources:
+            rest = tuple(s for s in CONCRETE_SOURCES if s not in _covered(sources))
+            others = MoveSet(sources=rest, step=sid)
+        else:
+            others = MoveSet(colors=tuple(col for col in Color if col not in part), step=sid)
+        self.constraints.append(OrderConstraint((these, others)))
 
     def note(self, c: NoteClause) -> None:
         if c.kind == NoteKind.STOP:

@@ -468,6 +468,17 @@ def process(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
     return clause if stop is None else _give_back(m, clause, stop)
 
 
+def start_with(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
+    """ "(move the blue cubes to storage,) starting with the one in the centre": the part
+    that comes first. After another clause it orders that clause's cubes and moves nothing
+    of its own (``SortClause.starting``); as the first clause it is a sort of these cubes."""
+    clause = process(m, cubes, mods)
+    if clause is not None and m.start > 0 and m.parser.t[m.start - 1].text == ",":
+        clause.starting = True
+        clause.first = True
+    return clause
+
+
 def first_one(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
     """ "(sort the cubes:) the first one should be a green cube": one cube sorted before the
     others, as "starting with a green cube"; only right after the colon of a sort."""
@@ -674,6 +685,7 @@ ACTIONS = by_name(
     part_mark,
     part_order,
     elliptic,
+    start_with,
 )
 """The actions by the name the grammar uses."""
 

@@ -233,6 +233,10 @@ class SortClause:
     elliptic: bool = False
     """Written without a verb (", the blue ones first", ", then green"): only a part of the
     sorting or moving before it."""
+    starting: bool = False
+    """Written as "starting / beginning with X" after another clause: orders the cubes of
+    the step before it and never moves a cube of its own (before a whole sort it is the
+    part sorted first)."""
 
 
 @dataclass
