@@ -77,3 +77,9 @@ def test_as_the_first_clause_it_still_sorts_those_cubes_first():
     moves = _moves("Start with the blue cubes, then sort the rest.")
     assert [m[0] for m in moves[:2]] == ["blue-1", "blue-2"]
     assert len(moves) == 6
+
+
+def test_x_first_naming_cubes_the_clause_does_not_move_is_refused():
+    result = _plan("Put the red cubes on the red plate, the blue ones first.")
+    assert result.refused  # before: the blue cubes were sorted, after the red ones
+    assert "the blue ones" in result.plan["warning"]

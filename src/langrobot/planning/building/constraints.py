@@ -111,7 +111,7 @@ class ConstraintRules:
         part = set(c.cubes.colors) or set(Color)
         marked = c.first or c.last
         after_sort = self.last_sort == len(self.steps) - 1
-        if (after_sort and not marked) or (self.last_sorting and marked and not part & named):
+        if (after_sort and not marked) or (self.last_sorting and c.last and not part & named):
             return True
         if not (c.first or c.last) or not part <= named:
             raise refuse(f"cannot tell what {c.cubes.text!r} should do")
