@@ -83,3 +83,8 @@ def test_x_first_naming_cubes_the_clause_does_not_move_is_refused():
     result = _plan("Put the red cubes on the red plate, the blue ones first.")
     assert result.refused  # before: the blue cubes were sorted, after the red ones
     assert "the blue ones" in result.plan["warning"]
+
+
+def test_x_last_naming_cubes_the_clause_does_not_move_is_refused():
+    result = _plan("Put the red cubes on the red plate, the blue ones last.")
+    assert result.refused  # before: the blue cubes were sorted as a step of their own

@@ -73,7 +73,6 @@ class ConstraintRules:
     stopped: str | None
     sort_ids: int
     last_sort: int | None
-    last_sorting: bool
     protections: list[Protection]
     forbidden: str | None
 
@@ -95,8 +94,10 @@ class ConstraintRules:
 
     def elliptic(self, c: SortClause) -> bool:
         """A verbless part (", blue first", ", red cubes last") after a clause that is not a
-        whole sort: orders the cubes of the step before it, or (after a sorting-like move of
-        other colours) sorts these cubes next. Returns True when ``c`` is to be a sort step."""
+        whole sort: orders the cubes of the step before it (it must name cubes of that step:
+        an order word never moves cubes of its own), or after a partial sort with no order
+        word (", then the blue ones") sorts these cubes next. Returns True when ``c`` is to be
+        a sort step."""
         if not self.steps:
             raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
         prev = self.steps[-1]
@@ -111,7 +112,7 @@ class ConstraintRules:
         part = set(c.cubes.colors) or set(Color)
         marked = c.first or c.last
         after_sort = self.last_sort == len(self.steps) - 1
-        if (after_sort and not marked) or (self.last_sorting and c.last and not part & named):
+        if after_sort and not marked:
             return True
         if not (c.first or c.last) or not part <= named:
             raise refuse(f"cannot tell what {c.cubes.text!r} should do")
