@@ -7,7 +7,7 @@ import pytest
 from langrobot.cli.common import format_record
 from langrobot.cli.main import main
 from langrobot.planning.rules import RulesPlanner
-from langrobot.planning.words.typos import candidates, correction_for, guarded, vocabulary
+from langrobot.planning.words.typos import candidates, correction_for, guarded, meanings, vocabulary
 
 
 @pytest.mark.parametrize(
@@ -28,21 +28,25 @@ from langrobot.planning.words.typos import candidates, correction_for, guarded, 
     ],
 )
 def test_a_small_misspelling_of_one_word_is_read_as_it(typed: str, read_as: str):
-    assert correction_for(typed) == read_as
+    """The nearest meaning; "cubez" and "sortt" also have a second form one edit away
+    ("cubes", "sorts"), which the sentence may fit instead."""
+    assert meanings(typed)[0] == read_as
+    if typed not in ("cubez", "sortt"):
+        assert correction_for(typed) == read_as
 
 
 @pytest.mark.parametrize(
     ("typed", "why"),
     [
-        ("bleu", "a colour is never guessed"),
-        ("gren", "a colour is never guessed (and green/grey are both near)"),
-        ("redd", "a colour is never guessed"),
-        ("lefft", "a place is never guessed"),
-        ("cneter", "a place is never guessed"),
-        ("storag", "a place is never guessed"),
-        ("tow", "too short to correct (three letters)"),
-        ("tree", "near 'three' and 'free': a number is never guessed"),
-        ("fiev", "a number is never guessed"),
+        ("bleu", "a colour is read only when the sentence fits it"),
+        ("gren", "green and grey are both near: the sentence decides"),
+        ("redd", "a colour is read only when the sentence fits it"),
+        ("lefft", "a place is read only when the sentence fits it"),
+        ("cneter", "a place is read only when the sentence fits it"),
+        ("storag", "a place is read only when the sentence fits it"),
+        ("tow", "two, to, top, too ...: the sentence decides"),
+        ("tree", "near 'three' and 'free': the sentence decides"),
+        ("fiev", "a number is read only when the sentence fits it"),
         ("srot", "near 'sort' and 'spot': two words"),
         ("yelow", "near 'yellow' and 'below': two words"),
         ("zigzag", "no word is near"),
@@ -61,7 +65,7 @@ def test_known_words_are_never_changed():
         assert result.refused and "corrections" not in result.planning
 
 
-def test_corrections_never_produce_a_colour_number_or_place():
+def test_the_word_alone_never_gives_a_colour_number_or_place():
     for word in vocabulary():
         for typo in {word[1:] + word[0], word[:-1], word + word[-1]}:
             fixed = correction_for(typo) if typo not in vocabulary() else None
@@ -87,11 +91,72 @@ def test_a_refusal_after_a_correction_says_what_was_read():
     assert result.planning["corrections"] == [{"word": "sotr", "read_as": "sort"}]
 
 
-def test_a_guarded_word_is_refused_with_the_suggestion():
-    warning = RulesPlanner().plan("Put the bleu cube on the red plate.", None).plan["warning"]
-    assert "'bleu'" in warning and "did you mean 'blue'?" in warning
-    warning = RulesPlanner().plan("Move tree cubes to storage.", None).plan["warning"]
-    assert "'three'" in warning and "'free'" in warning
+@pytest.mark.parametrize(
+    ("typed", "clean", "read"),
+    [
+        (
+            "Put the bleu cube from the right zone on the red plate.",
+            "Put the blue cube from the right zone on the red plate.",
+            [("bleu", "blue")],
+        ),
+        # "grey" is near too, but no cube is grey: only "green" fits the sentence
+        (
+            "Put the gren cube from the right zone on the blue plate.",
+            "Put the green cube from the right zone on the blue plate.",
+            [("gren", "green")],
+        ),
+        ("Sort the cubes by colur.", "Sort the cubes by colour.", [("colur", "colour")]),
+        (
+            "Move the red cubes from the cneter to the lfet zone.",
+            "Move the red cubes from the center to the left zone.",
+            [("cneter", "center"), ("lfet", "left")],
+        ),
+        # "sors": "sort" and "sorts" are one edit away; only "sort" fits
+        ("Sors the cubes by colour.", "Sort the cubes by colour.", [("sors", "sort")]),
+        ("Sort teh cubes by colour.", "Sort the cubes by colour.", [("teh", "the")]),
+    ],
+)
+def test_a_word_is_read_as_the_one_meaning_that_fits_the_sentence(typed, clean, read):
+    planner = RulesPlanner()
+    got, want = planner.plan(typed, None), planner.plan(clean, None)
+    assert not got.refused, got.plan["warning"]
+    assert got.plan == want.plan
+    assert got.planning["corrections"] == [{"word": w, "read_as": r} for w, r in read]
+
+
+def test_readings_that_differ_in_meaning_are_asked_about():
+    result = RulesPlanner().plan("Move tow cubes to the storage area.", None)
+    assert result.refused  # "two cubes" or "the top cubes"? / "to cubes"
+    warning = result.plan["warning"]
+    assert "say which" in warning and "read 'tow' as 'two'" in warning
+
+
+def test_readings_with_one_meaning_are_not_asked_about():
+    """'colur' is 'colour' or 'color': one meaning, so it is read, not asked."""
+    result = RulesPlanner().plan("Sort the cubes by colur.", None)
+    assert not result.refused
+    assert "corrections" in result.planning
+
+
+@pytest.mark.parametrize(
+    ("typed", "wrong"),
+    [
+        ("I want the red cubes on the red plate.", "went"),
+        ("Put the warm cubes on the storage area.", "the cell has no 'arm'"),
+        ("Sort the colored cubes.", "did you mean 'coloured'"),
+        ("Don't touch the coloured plates and sort the cubes.", "did you mean 'coloured'"),
+    ],
+)
+def test_a_reading_that_does_not_fit_is_not_made(typed, wrong):
+    """Before: 'want' was read as 'went' and refused as 'i went the ...'; 'warm' as 'arm'
+    (the cell has no arm); 'colored' got "did you mean 'coloured'" (its own spelling)."""
+    result = RulesPlanner().plan(typed, None)
+    assert result.refused
+    assert "corrections" not in result.planning
+    assert "read 'want' as" not in result.plan["warning"]
+    assert wrong not in result.plan["warning"].split("did you mean")[0] or wrong == "went"
+    assert "did you mean 'coloured'" not in result.plan["warning"]
+    assert "the cell has no 'arm'" not in result.plan["warning"]
 
 
 def test_candidates_are_nearest_first():
@@ -101,8 +166,8 @@ def test_candidates_are_nearest_first():
 def test_the_command_line_reports_the_correction(capsys):
     code = main(["plan", "Pick up the grene cube and plcae it on the red plane"])
     out = capsys.readouterr().out
-    assert code == 3  # 'grene' is a colour word: refused, with the suggestion
-    assert "did you mean 'green'" in out
+    assert code == 3  # only 'green' fits, but the scene has two green cubes: which one?
+    assert "read 'grene' as 'green'" in out and "ambiguous" in out
     code = main(["plan", "Pick up green cube and plcae it on red plane"])
     out = capsys.readouterr().out
     assert code == 0

@@ -20,6 +20,7 @@ partial program.
 from __future__ import annotations
 
 import copy
+import json
 from dataclasses import dataclass, replace
 
 from langrobot.errors import PlanningError, choices
@@ -45,6 +46,7 @@ from langrobot.planning.program.history import MoveHistory
 from langrobot.planning.words.lexicon import Kind, Token, override_attempt, tokenize
 from langrobot.planning.words.suggest import close_wording
 from langrobot.planning.words.typos import Correction, correct_tokens, suggestion
+from langrobot.planning.words.typos import readings as typo_readings
 from langrobot.world.locations import Color, plate_for
 from langrobot.world.state import WorldState
 
@@ -248,6 +250,9 @@ class Understood:
     compiles them all and refuses when they do not lead to the same plan)."""
     reading: str = ""
     """How ``program`` reads the text, when there are alternatives."""
+    words_failed: bool = False
+    """Refused before a program was built (screening or the grammar): the words, as read,
+    do not fit the sentence."""
 
 
 @dataclass(frozen=True)
@@ -298,19 +303,80 @@ def understand(text: str, state: WorldState, history: MoveHistory | None = None)
     """Turn an instruction into a task program for ``state``, with the corrections made on
     the way; a refusal is returned, not raised (its reason mentions the corrections).
 
+    A misspelt word is read as the one meaning that fits the sentence (``typos.readings``):
+    each reading is screened, parsed and built; a reading the words do not fit (an unknown
+    object, no grammar rule) is dropped. One program (or several readings with the same
+    program): that reading. Readings with different programs: refused, naming them.
+
     ``history`` (the cell's move history, read) gives "it" and "them" a meaning when no
     earlier clause of the instruction moved a cube ("put it back")."""
-    corrections: list[Correction] = []
+    if not text or not text.strip():
+        return Understood(None, (), refuse("the instruction is empty"))
+    attempt = override_attempt(text)
+    if attempt is not None:
+        return Understood(
+            None,
+            (),
+            refuse(
+                f"the instruction tries to change the planner's rules ({attempt!r}); "
+                "only tasks for the cell are accepted"
+            ),
+        )
+    tokens = tokenize(text)
+    options = typo_readings(tokens)
+    if len(options) == 1 and not options[0][1]:
+        return _understand_tokens(*options[0], text, state, history)
+    fits: list[Understood] = []
+    refused: list[Understood] = []
+    for read, corrections in options:
+        got = _understand_tokens(read, corrections, text, state, history)
+        if got.program is not None:
+            fits.append(got)
+        elif got.refusal is not None and not got.words_failed:
+            refused.append(got)
+    for found in (fits, refused):
+        distinct = {json.dumps(u.program.to_dict() if u.program else str(u.refusal)) for u in found}
+        if len(distinct) == 1:
+            return found[0]
+        if len(distinct) > 1:
+            return Understood(None, (), _which_reading(found))
+    # no reading fits the words: what the words as typed are refused for (a word the cell
+    # cannot act on, else the first unknown word, with the words it is close to)
     try:
-        tokens, corrections = read_tokens(text)
+        screen([t for t in tokens if t.kind != Kind.UNKNOWN])
+    except PlanningError as exc:
+        return Understood(None, (), exc)
+    return _understand_tokens(tokens, [], text, state, history)
+
+
+def _which_reading(found: list[Understood]) -> PlanningError:
+    """The question when readings of misspelt words differ in meaning."""
+    described = [", ".join(c.describe() for c in u.corrections) for u in found]
+    return not_understood(
+        "misspelt words can be read in ways that mean different things: "
+        + "; or ".join(dict.fromkeys(described))
+        + "; say which"
+    )
+
+
+def _understand_tokens(
+    tokens: list[Token],
+    corrections: list[Correction],
+    text: str,
+    state: WorldState,
+    history: MoveHistory | None,
+) -> Understood:
+    """One reading of the words: screening, the grammar, the program."""
+    try:
+        screen(tokens)
         readings = _readings(readings_of_tokens(tokens))
+    except PlanningError as exc:
+        return Understood(None, tuple(corrections), _noted(exc, corrections), words_failed=True)
+    try:
         first, clauses = readings[0]
         program = program_of(copy.deepcopy(clauses), state, text, history)
     except PlanningError as exc:
-        if corrections:
-            note = "; ".join(c.describe() for c in corrections)
-            exc = type(exc)(f"{exc} ({note})")
-        return Understood(None, tuple(corrections), exc)
+        return Understood(None, tuple(corrections), _noted(exc, corrections))
     others: list[Reading] = []
     for description, clauses in readings[1:]:
         try:
@@ -321,6 +387,14 @@ def understand(text: str, state: WorldState, history: MoveHistory | None = None)
         if other != program:
             others.append(Reading(description, other))
     return Understood(program, tuple(corrections), alternatives=tuple(others), reading=first)
+
+
+def _noted(exc: PlanningError, corrections: list[Correction]) -> PlanningError:
+    """The refusal, saying which misspelt words were read as what."""
+    if not corrections:
+        return exc
+    note = "; ".join(c.describe() for c in corrections)
+    return type(exc)(f"{exc} ({note})")
 
 
 def program_of(

@@ -1,26 +1,29 @@
-"""Misspelt words: an unknown word a small edit away from exactly one vocabulary word is read as it.
+"""Misspelt words: an unknown word a small edit away from vocabulary words, and its readings.
 
-The distance is the optimal string alignment distance (Levenshtein plus transpositions,
-from rapidfuzz): "cubse" -> "cubes", "sotr" -> "sort", "plaec" -> "place". The bound grows
-with the word: none for words of up to three letters, one edit up to seven, two from eight.
-Only a word within the bound of *exactly one* vocabulary word is corrected; with two or more
-it stays unknown, and the refusal names the candidates.
+The distance is the Damerau-Levenshtein distance (edits and transpositions, from rapidfuzz):
+"cubse" -> "cubes", "sotr" -> "sort", "gren" -> "green". The bound grows with the word: none
+for words of one or two letters, one edit up to seven, two from eight.
 
-A correction never produces a colour, number or place word: a wrong guess there would move
-other cubes or put them somewhere else ("bleu", "tree", "lefft" are not read as "blue",
-"three", "left"). Such a word is refused, and the refusal suggests the word it is close to.
-Known words are never changed, whatever class they are in ("yellow" stays a colour the cell
-does not have).
+The candidates of a word are grouped by meaning: the forms of one word are one meaning (the
+nearest wins, then the one made of the same letters: "cubse" is "cubes", "sortt" is "sort"),
+and so are the British and American spellings of a word ("colur": "colour" or "color").
+:func:`meanings` gives one word per meaning. The parser (``parser.understand``) tries each
+reading of the sentence and reads the word as the one meaning that fits it (the sentence
+parses and builds a program): "gren" is "green", not "grey" (no grey cube), and "want" is
+not "went". When two meanings fit with different programs ("tree": "three" or "free"), it
+asks, naming both. Known words are never changed, whatever class they are in ("yellow"
+stays a colour the cell does not have).
 """
 
 from __future__ import annotations
 
+import itertools
 from collections import Counter
 from dataclasses import dataclass
 from functools import cache
 
 from rapidfuzz import process
-from rapidfuzz.distance import OSA
+from rapidfuzz.distance import DamerauLevenshtein
 
 from langrobot.planning.words import lexicon
 from langrobot.planning.words.lexicon import Kind, Token, classify
@@ -45,7 +48,7 @@ class Correction:
 
 def max_edits(word: str) -> int:
     """How many edits a word of this length may be away from the word it is read as."""
-    if len(word) <= 3:
+    if len(word) <= 2:
         return 0
     return 1 if len(word) <= 7 else 2
 
@@ -65,7 +68,9 @@ def vocabulary() -> tuple[str, ...]:
 
 @cache
 def guarded() -> frozenset[str]:
-    """Words that name one colour, number or place: never the result of a correction."""
+    """Words that name one colour, number or place: read only when the sentence fits (a
+    wrong guess there would move other cubes or put them elsewhere), never from the word
+    alone."""
     words: set[str] = set(lexicon.COLORS) | {c + "s" for c in lexicon.COLORS}
     words |= set(lexicon.NUMBERS) | set(lexicon.ORDINALS) | set(lexicon.ZONES)
     words |= set(lexicon.FOREIGN_COLORS)
@@ -74,49 +79,107 @@ def guarded() -> frozenset[str]:
 
 
 def lemma(word: str) -> str:
-    """The word's lemma, so that the forms of one word count as one ("cube", "cubes")."""
+    """The word's meaning key: its lemma ("cube", "cubes"), one for both spellings
+    ("colour", "color")."""
+    word = lexicon.BRITISH_SPELLINGS.get(word, word)
     return lexicon.VERBS.get(word) or lexicon.NOUNS.get(word) or word
 
 
 def candidates(word: str) -> list[str]:
     """The vocabulary words within :func:`max_edits` of ``word``, nearest first."""
-    bound = max_edits(word)
+    bound = max_edits(word.replace("'", ""))
     if bound == 0:
         return []
-    found = process.extract(word, vocabulary(), scorer=OSA.distance, score_cutoff=bound, limit=None)
-    return [w for w, _, _ in sorted(found, key=lambda f: (f[1], f[0]))]
+    found = process.extract(
+        word, vocabulary(), scorer=DamerauLevenshtein.distance, score_cutoff=bound, limit=None
+    )
+    return [w for w, _, _ in sorted(found, key=lambda f: (f[1], f[0])) if w != word]
 
 
-def correction_for(word: str) -> str | None:
-    """The word ``word`` is read as, or None (not exactly one candidate word, or a guarded one).
+def meanings(word: str) -> list[str]:
+    """The vocabulary words ``word`` may be a misspelling of, nearest first, one per spelling
+    ("colour" and "color" are one: the one the lexicon reads).
 
-    The forms of one word count as one word; among them the nearest wins, then the one made
-    of the same letters ("cubse" is "cubes", not "cube"; "sortt" is "sort", not "sorts")."""
-    near = candidates(word)
-    if not near or len({lemma(w) for w in near}) != 1:
-        return None
+    Of the forms of one word only the nearest are kept, and of those the ones made of the
+    same letters when there are any ("cubse" is "cubes", not "cube"); otherwise each nearest
+    form is a reading of its own ("cubev": "cube" or "cubes"), for the sentence to decide."""
     letters = Counter(word)
 
     def rank(w: str) -> tuple[int, int, str]:
         other = Counter(w)
-        return (OSA.distance(word, w), sum(((letters - other) + (other - letters)).values()), w)
+        diff = sum(((letters - other) + (other - letters)).values())
+        return (DamerauLevenshtein.distance(word, w), diff, w)
 
-    best = min(near, key=rank)
-    if best in guarded():
+    spelt: dict[str, str] = {}
+    for w in candidates(word):
+        american = lexicon.BRITISH_SPELLINGS.get(w, w)
+        if classify(american)[0] == Kind.UNKNOWN:
+            continue  # a spelling of this very word ("colored" for "coloured")
+        if american not in spelt or rank(w) < rank(spelt[american]):
+            spelt[american] = w
+    groups: dict[str, list[str]] = {}
+    for w in spelt.values():
+        groups.setdefault(lemma(w), []).append(w)
+    out: list[str] = []
+    for forms in groups.values():
+        nearest = min(rank(w)[0] for w in forms)
+        forms = [w for w in forms if rank(w)[0] == nearest]
+        anagrams = [w for w in forms if rank(w)[1] == 0]
+        out.extend(anagrams or forms)
+    return sorted(out, key=rank)
+
+
+def correction_for(word: str) -> str | None:
+    """The word ``word`` is read as when it has exactly one meaning (whatever the sentence),
+    or None. A colour, number or place word is read only when the sentence fits it (the
+    parser's choice among readings), so it is None here."""
+    near = meanings(word)
+    if len(near) != 1 or near[0] in guarded():
         return None
-    return best
+    return near[0]
+
+
+def token_as(tok: Token, word: str) -> Token:
+    """The token ``tok`` read as the vocabulary word ``word``."""
+    kind, value = classify(lexicon.BRITISH_SPELLINGS.get(word, word))
+    return Token(kind, value, lexicon.BRITISH_SPELLINGS.get(word, word), tok.index)
+
+
+MAX_READINGS = 32
+"""At most this many readings of one sentence are tried (the nearest meanings first)."""
+
+
+def readings(tokens: list[Token]) -> list[tuple[list[Token], list[Correction]]]:
+    """Every reading of the sentence's misspelt words: each unknown word that has meanings
+    read as one of them (nearest first), with the corrections it makes. The first reading
+    takes each word's nearest meaning; a sentence with no such word has one reading."""
+    choices: list[tuple[int, list[str]]] = []
+    for k, tok in enumerate(tokens):
+        if tok.kind == Kind.UNKNOWN and tok.text.isalpha():
+            near = meanings(tok.text)
+            if near:
+                choices.append((k, near))
+    out: list[tuple[list[Token], list[Correction]]] = []
+    for combo in itertools.islice(itertools.product(*(near for _, near in choices)), MAX_READINGS):
+        read = list(tokens)
+        corrections = []
+        for (k, _), word in zip(choices, combo, strict=True):
+            read[k] = token_as(tokens[k], word)
+            corrections.append(Correction(tokens[k].text, word))
+        out.append((read, corrections))
+    return out
 
 
 def correct_tokens(tokens: list[Token]) -> tuple[list[Token], list[Correction]]:
-    """Read each unknown word that is a small misspelling of exactly one known word as that word."""
+    """Read each unknown word that has exactly one meaning (not a colour, number or place
+    word: those need the sentence, ``parser.understand``) as that word."""
     out: list[Token] = []
     corrections: list[Correction] = []
     for tok in tokens:
         if tok.kind == Kind.UNKNOWN and tok.text.isalpha():
             fixed = correction_for(tok.text)
             if fixed is not None:
-                kind, value = classify(fixed)
-                out.append(Token(kind, value, fixed, tok.index))
+                out.append(token_as(tok, fixed))
                 corrections.append(Correction(tok.text, fixed))
                 continue
         out.append(tok)
@@ -124,20 +187,22 @@ def correct_tokens(tokens: list[Token]) -> tuple[list[Token], list[Correction]]:
 
 
 def suggestion(word: str) -> str | None:
-    """For a refusal: 'did you mean ...?' when ``word`` is close to known words."""
-    near = candidates(word) or _loose_candidates(word)
+    """For a refusal: 'did you mean ...?' when ``word`` is close to known words (never the
+    word itself, nor another spelling of it)."""
+    same = lemma(word)
+    near = [w for w in candidates(word) or _loose_candidates(word) if lemma(w) != same]
     if not near:
         return None
     quoted = " or ".join(repr(w) for w in near[:3])
-    if len({lemma(w) for w in near}) == 1 and any(w in guarded() for w in near):
-        return f"did you mean {quoted}? (colour, number and place words are never guessed)"
     return f"did you mean {quoted}?"
 
 
 def _loose_candidates(word: str) -> list[str]:
     """Words one edit further than :func:`max_edits` allows (only suggested, never read)."""
-    if len(word) < 3:
+    if len(word.replace("'", "")) <= 3:
         return []
     bound = max_edits(word) + 1
-    found = process.extract(word, vocabulary(), scorer=OSA.distance, score_cutoff=bound, limit=None)
-    return [w for w, _, _ in sorted(found, key=lambda f: (f[1], f[0]))]
+    found = process.extract(
+        word, vocabulary(), scorer=DamerauLevenshtein.distance, score_cutoff=bound, limit=None
+    )
+    return [w for w, _, _ in sorted(found, key=lambda f: (f[1], f[0])) if w != word]
