@@ -39,11 +39,26 @@ from langrobot.planning.program import (
     OrderConstraint,
     Pick,
     Position,
+    Source,
     StackStep,
+    StartsWithConstraint,
     Step,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 from langrobot.world.state import WorldState
+
+_WIDE: dict[Source, tuple[Source, ...]] = {
+    Source.SURFACE: (Source.LEFT, Source.RIGHT, Source.TOP, Source.BOTTOM, Source.CENTER),
+    Source.STACKS: (Source.RED_PLANE, Source.GREEN_PLANE, Source.BLUE_PLANE),
+    Source.PLATES: (Source.RED_PLANE, Source.GREEN_PLANE, Source.BLUE_PLANE, Source.STORAGE),
+}
+CONCRETE_SOURCES = tuple(s for s in Source if s not in _WIDE)
+"""The nine places a cube can be picked from."""
+
+
+def _covered(sources: tuple[Source, ...]) -> set[Source]:
+    """The concrete places the sources stand for."""
+    return {one for s in sources for one in _WIDE.get(s, (s,))}
 
 
 class ConstraintRules:
@@ -58,7 +73,6 @@ class ConstraintRules:
     stopped: str | None
     sort_ids: int
     last_sort: int | None
-    last_sorting: bool
     protections: list[Protection]
     forbidden: str | None
 
@@ -80,8 +94,10 @@ class ConstraintRules:
 
     def elliptic(self, c: SortClause) -> bool:
         """A verbless part (", blue first", ", red cubes last") after a clause that is not a
-        whole sort: orders the cubes of the step before it, or (after a sorting-like move of
-        other colours) sorts these cubes next. Returns True when ``c`` is to be a sort step."""
+        whole sort: orders the cubes of the step before it (it must name cubes of that step:
+        an order word never moves cubes of its own), or after a partial sort with no order
+        word (", then the blue ones") sorts these cubes next. Returns True when ``c`` is to be
+        a sort step."""
         if not self.steps:
             raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
         prev = self.steps[-1]
@@ -96,7 +112,7 @@ class ConstraintRules:
         part = set(c.cubes.colors) or set(Color)
         marked = c.first or c.last
         after_sort = self.last_sort == len(self.steps) - 1
-        if (after_sort and not marked) or (self.last_sorting and marked and not part & named):
+        if after_sort and not marked:
             return True
         if not (c.first or c.last) or not part <= named:
             raise refuse(f"cannot tell what {c.cubes.text!r} should do")
@@ -111,6 +127,42 @@ class ConstraintRules:
         groups = (these, others) if c.first or not c.last else (others, these)
         self.constraints.append(OrderConstraint(groups))
         return False
+
+    def starting_with(self, c: SortClause) -> None:
+        """ ", starting with the one in the centre" after a step: the cubes it names come
+        first among that step's transfers (one cube: the step's first transfer). It must
+        name cubes of that step; it never becomes a step of its own."""
+        prev = self.steps[-1]
+        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
+        named: set[Color] = set()
+        for s in subs:
+            cubes = getattr(s, "cubes", None)
+            if cubes is None or not cubes.colors:
+                named = set(Color)
+                break
+            named.update(cubes.colors)
+        part = set(c.cubes.colors) or (named if c.cubes.anaphoric else set(Color))
+        if not part <= named or c.cubes.ref is not None or c.cubes.exclude or c.dest:
+            raise refuse(f"'starting with {c.cubes.text}' must name cubes the step before it moves")
+        sid = self._step_id(len(self.steps) - 1)
+        # colours every cube of the step has anyway say nothing more
+        colors = () if part == named else tuple(col for col in Color if col in part)
+        sources = self.sources(c.cubes.source) if c.cubes.source is not None else ()
+        these = MoveSet(colors=colors, sources=sources, step=sid)
+        if c.cubes.count == 1:
+            self.constraints.append(StartsWithConstraint((these,), within=sid))
+            return
+        if c.cubes.count is not None or (colors and sources):
+            raise refuse(
+                f"'starting with {c.cubes.text}': name the cubes that come first by colour "
+                "or by place, or one cube"
+            )
+        if sources:
+            rest = tuple(s for s in CONCRETE_SOURCES if s not in _covered(sources))
+            others = MoveSet(sources=rest, step=sid)
+        else:
+            others = MoveSet(colors=tuple(col for col in Color if col not in part), step=sid)
+        self.constraints.append(OrderConstraint((these, others)))
 
     def note(self, c: NoteClause) -> None:
         if c.kind == NoteKind.STOP:
