@@ -1,0 +1,189 @@
+"""A goal -> a checked skill plan: solve it, write the moves as skills, validate the plan.
+
+The solver (:mod:`langrobot.planning.goal_solver`) gives moves between the model's places
+by label. This module replays them on a copy of the world state with the world model's
+own effects, choosing for each move the cube and the ``TargetedSearch`` zone that the
+selection rule really picks, and for each set-aside move a free surface zone (one with
+no exposed cube of the same colour first, so that a later search cannot take the wrong
+cube). The plan is then validated (:func:`langrobot.plans.validator.validate_plan`), and
+the validator's predicted state must meet the goal; otherwise nothing is returned but a
+refusal.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from langrobot.planning.compile_steps import Transfer
+from langrobot.planning.compiler import CompileResult, build_plan
+from langrobot.planning.goal_model import GoalModel, PlaceKind, build_model
+from langrobot.planning.goal_solver import DEFAULT_MAX_NODES, SolveStatus, solve
+from langrobot.planning.program.goals import Goal, KeepGoal
+from langrobot.plans.refusal import refusal_plan
+from langrobot.plans.registry import Registry, load_registry
+from langrobot.plans.validator import validate_plan
+from langrobot.world.effects import SearchZone, SkillFailure, pick, place, select_target
+from langrobot.world.effects import targeted_search as search
+from langrobot.world.locations import Plate, Zone
+from langrobot.world.state import WorldState
+
+
+@dataclass
+class GoalResult(CompileResult):
+    """A compiled goal: the plan and prediction, and how good the plan is."""
+
+    status: SolveStatus = SolveStatus.REFUSED
+    """``optimal``, ``bounded`` or ``refused``."""
+    bound: int = 0
+    """A proven lower bound on the number of moves."""
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        out = super().to_dict()
+        out.update(status=self.status.value, bound=self.bound, moves=len(self.transfers))
+        return out
+
+
+class _WriteError(Exception):
+    """A solver move cannot be written as skills on this world (the message says why)."""
+
+
+def goal_met(goal: Goal, start: WorldState, end: WorldState) -> str | None:
+    """Why ``end`` does not meet ``goal`` (reached from ``start``), or None when it does."""
+    model = build_model(goal, start)
+    probe = build_model(goal, end)
+    if probe.held is not None:
+        return f"{end.held} is still on the suction cup"
+    if not model.is_goal(probe.start):
+        return f"the final state does not meet the goal ({goal.describe()})"
+    moved = {m.cube for m in end.moves[len(start.moves) :]}
+    for c in goal.conditions:
+        if not isinstance(c, KeepGoal):
+            continue
+        for cube in c.cubes:
+            if cube in moved:
+                return f"{cube} was to be kept, but it moved"
+        for loc in c.places:
+            if start.stack(loc) != end.stack(loc):
+                return f"{loc.value} was to be kept, but it changed"
+    return None
+
+
+def _pick_spot(model: GoalModel, world: WorldState, index: int, label: str) -> tuple[str, Zone]:
+    """The cube with this label at the place, and the zone whose search selects it."""
+    color = model.colors[label]
+    for zone in model.places[index].zones:
+        for cube, pile in world.exposed():
+            if pile.location != zone or model.label_of[cube] != label:
+                continue
+            chosen = select_target(world, color, SearchZone(zone.value))
+            if model.label_of[chosen] == label:
+                return chosen, zone
+            raise _WriteError(
+                f"a {label} cube in the {zone.value} zone cannot be singled out: the search "
+                f"selects {chosen} there first"
+            )
+    raise _WriteError(f"no {label} cube is exposed at {model.places[index].name}")
+
+
+def _set_aside(model: GoalModel, world: WorldState, index: int, color: str) -> Zone:
+    """Put the held cube in a free zone of the buffer; returns the zone."""
+    zones = model.places[index].zones
+
+    def rank(zone: Zone) -> tuple[int, int, int]:
+        same = any(p.location == zone and world.color_of(c) == color for c, p in world.exposed())
+        return (int(same), len(world.stack(zone)), zones.index(zone))
+
+    for zone in sorted(zones, key=rank):
+        try:
+            place(world, zone.value)
+        except SkillFailure:
+            continue
+        return zone
+    raise _WriteError("no free spot is left in any free surface zone")
+
+
+def write_moves(
+    model: GoalModel, moves: tuple, state: WorldState
+) -> tuple[list[Transfer], WorldState]:
+    """Replay the solver's moves on a copy of ``state``; the transfers and the end state."""
+    world = state.copy()
+    world.selected = None
+    out: list[Transfer] = []
+    for label, src, dst in moves:
+        if src == -1:
+            cube, source, zone = world.held, world.held_from, None
+        else:
+            where = model.places[src]
+            if where.kind == PlaceKind.PLATE:
+                assert isinstance(where.location, Plate)
+                cube = world.stack(where.location)[-1]
+                source, zone = where.location, SearchZone(where.location.value)
+            else:
+                cube, z = _pick_spot(model, world, src, label)
+                source, zone = z, SearchZone(z.value)
+            search(world, world.color_of(cube), zone)
+            pick(world)
+        assert cube is not None and source is not None
+        target = model.places[dst]
+        if target.kind == PlaceKind.BUFFER:
+            dest = _set_aside(model, world, dst, model.colors[label])
+        else:
+            assert target.location is not None
+            dest = target.location
+            place(world, dest.value)
+        out.append(Transfer(cube, world.color_of(cube), source, zone, dest.value, dest, step="1"))
+    return out, world
+
+
+def _refused(state: WorldState, reason: str, started: float, nodes: int = 0) -> GoalResult:
+    return GoalResult(
+        ok=False,
+        plan=refusal_plan(reason),
+        predicted=state.copy(),
+        reason=reason,
+        seconds=time.perf_counter() - started,
+        nodes=nodes,
+    )
+
+
+def compile_goal(
+    goal: Goal,
+    state: WorldState,
+    registry: Registry | None = None,
+    *,
+    max_nodes: int = DEFAULT_MAX_NODES,
+) -> GoalResult:
+    """Plan ``goal`` from ``state`` (not changed) into a validated skill plan, or refuse."""
+    started = time.perf_counter()
+    solved = solve(goal, state, max_nodes=max_nodes)
+    if not solved.ok or solved.model is None:
+        return _refused(state, solved.reason or "refused", started, solved.nodes)
+    try:
+        transfers, world = write_moves(solved.model, solved.moves, state)
+    except (_WriteError, SkillFailure) as exc:
+        return _refused(state, f"the plan cannot be written as skills: {exc}", started)
+    plan = build_plan(transfers)
+    verdict = validate_plan(plan, state, registry or load_registry())
+    if not verdict.ok or verdict.predicted is None:
+        return _refused(
+            state, f"internal error: the goal plan failed validation: {verdict.message}", started
+        )
+    miss = goal_met(goal, state, verdict.predicted)
+    if miss is not None or verdict.predicted.final() != world.final():
+        return _refused(
+            state, f"internal error: the validated plan misses the goal: {miss}", started
+        )
+    return GoalResult(
+        ok=True,
+        plan=plan,
+        predicted=verdict.predicted,
+        transfers=transfers,
+        seconds=time.perf_counter() - started,
+        nodes=solved.nodes,
+        status=solved.status,
+        bound=solved.bound,
+        notes=list(solved.notes),
+    )
