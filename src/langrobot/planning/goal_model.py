@@ -257,6 +257,9 @@ class GoalModel:
     """Cube id -> label."""
     buffer: int | None
     """Index of the buffer place, if there is one."""
+    _cache: dict[tuple[int, Entry], tuple[list[str], list[str], list[tuple[str, object]]]] = field(
+        default_factory=dict, repr=False
+    )
     forced: dict[str, int] = field(default_factory=dict)
     """Label -> the one plate it can end on (a sorted rule, or every cube of its colour is
     needed on that plate)."""
@@ -275,13 +278,30 @@ class GoalModel:
             return list(entry)  # type: ignore[arg-type]
         return [lb for pile in entry for lb in pile]  # type: ignore[union-attr]
 
+    def _place_info(
+        self, i: int, entry: Entry
+    ) -> tuple[list[str], list[str], list[tuple[str, object]]]:
+        """(may stay, must leave, still needed) for one place's contents, remembered: the
+        same contents recur in many states."""
+        key = (i, entry)
+        info = self._cache.get(key)
+        if info is None:
+            keep, leave = self._fine_entry(i, entry, set())
+            spec = self.specs[i]
+            needs = spec.needs(keep, self.colors) if spec is not None else []
+            info = self._cache[key] = (keep, leave, needs)
+        return info
+
     def _fine(self, state: State, i: int, needed_ids: set[str]) -> tuple[list[str], list[str]]:
         """(labels that may stay, labels that must leave) at place ``i``."""
+        return self._fine_entry(i, state[i], needed_ids)
+
+    def _fine_entry(self, i: int, entry: Entry, needed_ids: set[str]) -> tuple[list[str], list[str]]:
         spec = self.specs[i]
         tracker = spec.tracker(self.colors) if spec is not None else None
         keep: list[str] = []
         leave: list[str] = []
-        piles = [state[i]] if self.places[i].kind == PlaceKind.PLATE else list(state[i])
+        piles = [entry] if self.places[i].kind == PlaceKind.PLATE else list(entry)
         for pile in piles:
             blocked = False
             for label in pile:  # type: ignore[union-attr]
@@ -319,11 +339,9 @@ class GoalModel:
         """
         wanted_ids: dict[str, int] = {}
         needs_all: list[tuple[int, tuple[str, object]]] = []
-        first = [self._fine(state, i, set()) for i in range(len(self.places))]
-        for i, spec in enumerate(self.specs):
-            if spec is None:
-                continue
-            for need in spec.needs(first[i][0], self.colors):
+        first = [self._place_info(i, entry) for i, entry in enumerate(state)]
+        for i, (_, _, needs) in enumerate(first):
+            for need in needs:
                 needs_all.append((i, need))
                 if need[0] == "id":
                     wanted_ids[need[1]] = i  # type: ignore[index]
@@ -333,7 +351,7 @@ class GoalModel:
         edges: dict[int, int] = {}
         dirty: set[int] = set()
         for i, place in enumerate(self.places):
-            keep, leave = first[i]
+            keep, leave, _ = first[i]
             if wanted and wanted.intersection(keep):
                 _, leave = self._fine(state, i, wanted)
             for label in leave:
