@@ -95,9 +95,7 @@ class Oracle:
         for z in ZONES:
             key = z if z in self.zones else TABLE
             out[key].extend(self.label(c) for c in state.stack(z))  # type: ignore[arg-type]
-        return tuple(
-            tuple(out[p]) if p in PLATES else tuple(sorted(out[p])) for p in self.places
-        )
+        return tuple(tuple(out[p]) if p in PLATES else tuple(sorted(out[p])) for p in self.places)
 
     def met(self, s: tuple[tuple[str, ...], ...]) -> bool:
         at = dict(zip(self.places, s, strict=True))
@@ -136,9 +134,11 @@ class Oracle:
     def sorted_ok(self, c: dict[str, Any], at: dict[str, tuple[str, ...]]) -> bool:
         for place, labels in at.items():
             for lb in labels:
-                chosen = (not c.get("colors") and not c.get("cubes")) or colour(lb) in c.get(
-                    "colors", []
-                ) or lb in c.get("cubes", [])
+                chosen = (
+                    (not c.get("colors") and not c.get("cubes"))
+                    or colour(lb) in c.get("colors", [])
+                    or lb in c.get("cubes", [])
+                )
                 if not chosen:
                     continue
                 own = f"{colour(lb)} plane"
@@ -228,7 +228,9 @@ def main(argv: list[str] | None = None) -> int:
         oracle = Oracle(task["goal"], state)
         if not reachable:
             unrefused += int(result.ok)
-            rows.append((task["id"], "refused" if not result.ok else "NOT REFUSED", "", "", result.reason))
+            rows.append(
+                (task["id"], "refused" if not result.ok else "NOT REFUSED", "", "", result.reason)
+            )
             continue
         times.append(result.seconds)
         if not result.ok:
@@ -244,21 +246,31 @@ def main(argv: list[str] | None = None) -> int:
         moves += n
         optimum += ref
         opt = f"{best}" if best is not None else f">={lower}"
-        rows.append((task["id"], result.status.value, str(n), opt, f"{result.seconds * 1000:.1f} ms"))
-    print(f"goal benchmark: {len(tasks)} tasks ({sum(1 for t in tasks if t.get('reachable', True))} reachable), "
-          f"python {platform.python_version()}, best of {args.repeat}")
+        rows.append(
+            (task["id"], result.status.value, str(n), opt, f"{result.seconds * 1000:.1f} ms")
+        )
+    print(
+        f"goal benchmark: {len(tasks)} tasks ({sum(1 for t in tasks if t.get('reachable', True))} reachable), "
+        f"python {platform.python_version()}, best of {args.repeat}"
+    )
     print()
     print("| task | solver | moves | optimum | time / reason |")
     print("|---|---|---|---|---|")
     for row in rows:
         print("| " + " | ".join(str(x) for x in row) + " |")
     print()
-    print(f"refused among reachable: {refused}; unreachable not refused: {unrefused}; wrong: {wrong}")
-    print(f"moves {moves} against optimum {optimum} (a lower bound where the oracle stopped): "
-          f"ratio {moves / optimum:.3f}")
+    print(
+        f"refused among reachable: {refused}; unreachable not refused: {unrefused}; wrong: {wrong}"
+    )
+    print(
+        f"moves {moves} against optimum {optimum} (a lower bound where the oracle stopped): "
+        f"ratio {moves / optimum:.3f}"
+    )
     print(f"status: {dict(statuses)}")
-    print(f"planning time: p50 {statistics.median(times) * 1000:.1f} ms, "
-          f"p95 {percentile(times, 0.95) * 1000:.1f} ms, max {max(times) * 1000:.1f} ms")
+    print(
+        f"planning time: p50 {statistics.median(times) * 1000:.1f} ms, "
+        f"p95 {percentile(times, 0.95) * 1000:.1f} ms, max {max(times) * 1000:.1f} ms"
+    )
     return 0 if refused == 0 and wrong == 0 and unrefused == 0 else 1
 
 

@@ -157,33 +157,77 @@ def compile_goal(
     max_nodes: int = DEFAULT_MAX_NODES,
 ) -> GoalResult:
     """Plan ``goal`` from ``state`` (not changed) into a validated skill plan, or refuse."""
+    return compile_goals([goal], state, registry, max_nodes=max_nodes)
+
+
+def _replay(state: WorldState, transfers: list[Transfer]) -> WorldState:
+    world = state.copy()
+    world.selected = None
+    for t in transfers:
+        if t.zone is not None:
+            search(world, t.color, t.zone)
+            pick(world)
+        place(world, t.target_loc)
+    return world
+
+
+def compile_goals(
+    goals: list[Goal],
+    state: WorldState,
+    registry: Registry | None = None,
+    *,
+    max_nodes: int = DEFAULT_MAX_NODES,
+    names: list[str] | None = None,
+) -> GoalResult:
+    """Reach the goals one after the other (the end state of the first before the second),
+    each by a shortest plan from where the one before ended; one validated plan, or refuse.
+
+    The result is ``optimal`` only when every stage is; ``bound`` is the sum of the stages'
+    bounds. ``names`` ("step 2 (goal)") prefix a stage's refusal reason.
+    """
     started = time.perf_counter()
-    solved = solve(goal, state, max_nodes=max_nodes)
-    if not solved.ok or solved.model is None:
-        return _refused(state, solved.reason or "refused", started, solved.nodes)
-    try:
-        transfers, world = write_moves(solved.model, solved.moves, state)
-    except (_WriteError, SkillFailure) as exc:
-        return _refused(state, f"the plan cannot be written as skills: {exc}", started)
+    world = state.copy()
+    world.selected = None
+    transfers: list[Transfer] = []
+    status, bound, nodes, notes = SolveStatus.OPTIMAL, 0, 0, []
+    stages: list[tuple[Goal, int, int]] = []
+    for k, goal in enumerate(goals):
+        where = f"{names[k]}: " if names else ""
+        solved = solve(goal, world, max_nodes=max_nodes)
+        nodes += solved.nodes
+        if not solved.ok or solved.model is None:
+            return _refused(state, where + (solved.reason or "refused"), started, nodes)
+        try:
+            more, world = write_moves(solved.model, solved.moves, world)
+        except (_WriteError, SkillFailure) as exc:
+            reason = f"{where}the plan cannot be written as skills: {exc}"
+            return _refused(state, reason, started, nodes)
+        stages.append((goal, len(transfers), len(transfers) + len(more)))
+        transfers += more
+        bound += solved.bound
+        notes += [where + n for n in solved.notes]
+        if solved.status == SolveStatus.BOUNDED:
+            status = SolveStatus.BOUNDED
     plan = build_plan(transfers)
     verdict = validate_plan(plan, state, registry or load_registry())
     if not verdict.ok or verdict.predicted is None:
-        return _refused(
-            state, f"internal error: the goal plan failed validation: {verdict.message}", started
-        )
-    miss = goal_met(goal, state, verdict.predicted)
-    if miss is not None or verdict.predicted.final() != world.final():
-        return _refused(
-            state, f"internal error: the validated plan misses the goal: {miss}", started
-        )
+        reason = f"internal error: the goal plan failed validation: {verdict.message}"
+        return _refused(state, reason, started, nodes)
+    # each stage's goal holds where that stage ends, replayed from the start
+    for goal, begin, end in stages:
+        miss = goal_met(goal, _replay(state, transfers[:begin]), _replay(state, transfers[:end]))
+        if miss is not None:
+            return _refused(state, f"internal error: the plan misses the goal: {miss}", started)
+    if verdict.predicted.final() != world.final():
+        return _refused(state, "internal error: the validator and the solver disagree", started)
     return GoalResult(
         ok=True,
         plan=plan,
         predicted=verdict.predicted,
         transfers=transfers,
         seconds=time.perf_counter() - started,
-        nodes=solved.nodes,
-        status=solved.status,
-        bound=solved.bound,
-        notes=list(solved.notes),
+        nodes=nodes,
+        status=status,
+        bound=bound,
+        notes=notes,
     )

@@ -296,7 +296,9 @@ class GoalModel:
         """(labels that may stay, labels that must leave) at place ``i``."""
         return self._fine_entry(i, state[i], needed_ids)
 
-    def _fine_entry(self, i: int, entry: Entry, needed_ids: set[str]) -> tuple[list[str], list[str]]:
+    def _fine_entry(
+        self, i: int, entry: Entry, needed_ids: set[str]
+    ) -> tuple[list[str], list[str]]:
         spec = self.specs[i]
         tracker = spec.tracker(self.colors) if spec is not None else None
         keep: list[str] = []

@@ -164,10 +164,16 @@ class _Search:
     exhausted: bool = False
 
     def penalty(self, move: Move) -> int:
-        """1 when the move takes a cube off a plate no condition names: among plans of one
-        length, the search prefers the one that leaves such places alone (a tie-break)."""
-        src = move[1]
-        return 1 if src >= 0 and not self.model.places[src].receives else 0
+        """A tie-break among plans of one length: 1 when the move takes a cube off a plate
+        no condition names, or sets a cube aside on a plate that a sorted condition names
+        for other cubes only; the search prefers plans that leave such places alone."""
+        label, src, dst = move
+        m = self.model
+        out = 1 if src >= 0 and not m.places[src].receives else 0
+        if m.places[dst].kind == PlaceKind.PLATE and m.specs[dst] is None:
+            allowed = m.allowed.get(label)
+            out += 1 if allowed is None or dst not in allowed else 0
+        return out
 
     def run(self) -> list[Move] | None:
         m = self.model
@@ -184,13 +190,13 @@ class _Search:
                     best[s] = 1
                     parent[s] = (None, move)
                     h = m.bound(s)
-                    heapq.heappush(heap, (1 + h, h, 0, next(tie), 1, s, (m.held, j)))
+                    heapq.heappush(heap, (1 + h, 0, h, next(tie), 1, s, (m.held, j)))
         else:
             best[m.start] = 0
             h = m.bound(m.start)
-            heap.append((h, h, 0, next(tie), 0, m.start, None))
+            heap.append((h, 0, h, next(tie), 0, m.start, None))
         while heap:
-            f, _, pen, _, g, state, last = heapq.heappop(heap)
+            f, pen, _, _, g, state, last = heapq.heappop(heap)
             if g > best.get(state, _INF):
                 continue
             self.lower = max(self.lower, f)
@@ -208,7 +214,7 @@ class _Search:
                 h = bounds.get(s)
                 if h is None:
                     h = bounds[s] = m.bound(s)
-                key = (g + 1 + h, h, pen + self.penalty(move), next(tie))
+                key = (g + 1 + h, pen + self.penalty(move), h, next(tie))
                 heapq.heappush(heap, (*key, g + 1, s, (move[0], move[2])))
         self.exhausted = True
         return None

@@ -51,6 +51,7 @@ from langrobot.planning.compiling.steps import (
 from langrobot.planning.program import (
     AlternateConstraint,
     CountGoal,
+    GoalStep,
     GroupStep,
     HistoryLabel,
     MoveStep,
@@ -503,6 +504,8 @@ def compile_program(
     docstring).
     """
     started = time.perf_counter()
+    if any(isinstance(step, GoalStep) for step in program.steps):
+        return _compile_goals(program, state, registry, started)
     try:
         past = history if isinstance(history, MoveHistory) else read_history(history)
         used = _history_refs(program)
@@ -574,6 +577,31 @@ def compile_program(
         started,
         nodes,
     )
+
+
+def _compile_goals(
+    program: TaskProgram, state: WorldState, registry: Registry | None, started: float
+) -> CompileResult:
+    """A program of goal steps: the goal solver plans each from where the one before ends."""
+    from langrobot.planning.goal_compile import compile_goals  # it builds on this module
+
+    others = [i for i, s in enumerate(program.steps, 1) if not isinstance(s, GoalStep)]
+    if others or program.constraints or program.goals:
+        what = (
+            f"step {others[0]} ({program.steps[others[0] - 1].op})"
+            if others
+            else ("ordering constraints" if program.constraints else "count goals")
+        )
+        return _refuse(
+            state,
+            f"a program with goal steps has only goal steps; {what} cannot be combined with "
+            "them yet (state the whole end state as goal conditions)",
+            started,
+            0,
+        )
+    goals = [s.goal for s in program.steps if isinstance(s, GoalStep)]
+    names = [f"step {i} (goal)" for i in range(1, len(goals) + 1)]
+    return compile_goals(goals, state, registry, names=names)
 
 
 def _compile(

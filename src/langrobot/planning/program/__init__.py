@@ -16,6 +16,8 @@ The package, one concept per module, each with its own JSON form:
 - :mod:`.selections`: :class:`CubeSet` (which cubes) and :class:`MoveSet` (which transfers);
 - :mod:`.steps`: the steps;
 - :mod:`.constraints`: ordering constraints and final-state goals;
+- :mod:`.goals`: goal conditions (end states) for the ``goal`` step, planned by the goal
+  solver (:mod:`langrobot.planning.goal_solver`);
 - :mod:`.task`: :class:`TaskProgram` and the checks over a whole program;
 - :mod:`.schema`: :func:`program_schema`, the JSON Schema generated from the dataclasses
   (published as docs/task-program.schema.json by scripts/export_program_schema.py).
@@ -40,10 +42,22 @@ from langrobot.planning.program.constraints import (
     constraint_to_dict,
     describe_constraint,
 )
+from langrobot.planning.program.goals import (
+    ColorCountGoal,
+    ContentsGoal,
+    Goal,
+    GoalCondition,
+    KeepGoal,
+    OnlyColorsGoal,
+    Others,
+    SortedGoal,
+    StackGoal,
+)
 from langrobot.planning.program.schema import program_schema
 from langrobot.planning.program.selections import CubeSet, MoveSet
 from langrobot.planning.program.steps import (
     STEP_OPS,
+    GoalStep,
     GroupStep,
     MoveStep,
     PlaceHeldStep,
@@ -71,6 +85,16 @@ from langrobot.planning.program.vocabulary import (
 )
 
 __all__ = [
+    "ColorCountGoal",
+    "ContentsGoal",
+    "Goal",
+    "GoalCondition",
+    "GoalStep",
+    "KeepGoal",
+    "OnlyColorsGoal",
+    "Others",
+    "SortedGoal",
+    "StackGoal",
     "CONSTRAINT_KINDS",
     "PROGRAM_VERSION",
     "STEP_OPS",

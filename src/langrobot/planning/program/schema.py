@@ -1,7 +1,7 @@
 """The JSON Schema of a task program, generated from the dataclasses.
 
 Nothing here restates the language: each dataclass of :mod:`.selections`, :mod:`.steps`,
-:mod:`.constraints` and :mod:`.task` becomes one object in ``$defs``, each enum of
+:mod:`.constraints`, :mod:`.goals` and :mod:`.task` becomes one object in ``$defs``, each enum of
 :mod:`.vocabulary` one string enumeration, each field one property, typed from its
 annotation, described by its docstring, named and bounded by its :func:`json_field`
 metadata. A field without a default is required; ``op`` and ``kind`` (``Literal``
@@ -21,13 +21,19 @@ from functools import cache
 from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 
 from langrobot.planning.program.constraints import Constraint, CountGoal
+from langrobot.planning.program.goals import GoalCondition
 from langrobot.planning.program.steps import SimpleStep, Step
 from langrobot.planning.program.task import TaskProgram
 from langrobot.planning.program.vocabulary import PROGRAM_VERSION
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 
-_UNIONS: dict[Any, str] = {Step: "step", SimpleStep: "simple_step", Constraint: "constraint"}
+_UNIONS: dict[Any, str] = {
+    Step: "step",
+    SimpleStep: "simple_step",
+    Constraint: "constraint",
+    GoalCondition: "goal_condition",
+}
 """Union aliases that get a named definition (``oneOf`` their members)."""
 
 

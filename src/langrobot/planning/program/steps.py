@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from langrobot.errors import choices
+from langrobot.planning.program.goals import Goal, GoalCondition, Others
 from langrobot.planning.program.selections import CubeSet
 from langrobot.planning.program.vocabulary import (
     Count,
@@ -152,10 +153,40 @@ class GroupStep:
     op: Literal["group"] = "group"
 
 
-Step = PlaceHeldStep | SimpleStep | GroupStep
+@dataclass(frozen=True)
+class GoalStep:
+    """Reach an end state: every condition holds afterwards (docs/goals.md). The goal solver
+    orders the moves, shortest first; places the conditions do not name are left alone
+    unless ``others`` is ``free``."""
+
+    conditions: tuple[GoalCondition, ...] = json_field(min_items=1)
+    """What must hold at the end (keep conditions: throughout)."""
+    others: Others = Others.KEEP
+    """What may happen to places the conditions do not name."""
+    id: str | None = None
+    """Name for constraints (``MoveSet.step``)."""
+    bind: str | None = None
+    """Label bound to the cubes this step moves, in move order."""
+    op: Literal["goal"] = "goal"
+
+    @property
+    def goal(self) -> Goal:
+        return Goal(self.conditions, self.others)
+
+
+Step = PlaceHeldStep | SimpleStep | GroupStep | GoalStep
 """One step of a task program (JSON: an object with ``op``)."""
 
-STEP_OPS: tuple[str, ...] = ("sort", "move", "stack", "unstack", "return", "group", "place_held")
+STEP_OPS: tuple[str, ...] = (
+    "sort",
+    "move",
+    "stack",
+    "unstack",
+    "return",
+    "group",
+    "place_held",
+    "goal",
+)
 
 
 def step_to_dict(step: Step) -> dict[str, Any]:
@@ -198,6 +229,8 @@ def step_to_dict(step: Step) -> dict[str, Any]:
         out["steps"] = [step_to_dict(s) for s in step.steps]
         if step.ordered:
             out["ordered"] = True
+    elif isinstance(step, GoalStep):
+        out.update(step.goal.to_dict())
     if step.id is not None:
         out["id"] = step.id
     if step.bind is not None:
@@ -231,6 +264,10 @@ def step_from_dict(data: Any, what: str = "step") -> Step:
                 raise ProgramError(f"{what}.steps[{i}]: place_held is a program's first step")
             parsed.append(one)
         return GroupStep(tuple(parsed), bool(data.get("ordered", False)), ident, bind)
+    if op == "goal":
+        object_keys(data, _COMMON | {"conditions", "others"}, what)
+        goal = Goal.from_dict({k: v for k, v in data.items() if k not in _COMMON}, what)
+        return GoalStep(goal.conditions, goal.others, ident, bind)
     if op == "place_held":
         object_keys(data, _COMMON | {"to"}, what)
         if "to" not in data:
@@ -332,6 +369,10 @@ def describe_step(step: Step) -> str:
     elif isinstance(step, ReturnStep):
         which = CubeSet(colors=step.colors, ref=step.ref).describe()
         text = f"return every {which} to {step.to.value}"
+    elif isinstance(step, GoalStep):
+        text = "reach: " + step.goal.describe()
+        if step.others == Others.KEEP:
+            text += " (nothing else is moved unless the goal needs it)"
     else:
         how = "in this order" if step.ordered else "in any order"
         text = f"{how}: " + "; ".join(describe_step(s) for s in step.steps)
