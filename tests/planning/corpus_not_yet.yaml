@@ -5,7 +5,6 @@
 C050: 'refused: could not understand the instruction from ''in the center .'' on (no rule of the offline grammar accounts for these words)'
 C070: 'refused: a 3-cube stack cannot have the 2 colours green, blue'
 C083: 'refused: could not understand the instruction from ''build a tower on the green'' on (no rule of the offline grammar accounts for these words; it got as far as '''
-C085: 'refused: step 1 (stack on green plane): the order [''red'', ''blue''] needs 1 blue cube(s) from surface, but only 0 are there (exposed blue cubes: top of blue plan'
 C121: 'refused: keeping ''one red cube'' where it is, and not the other red cubes, is not supported: name the cubes to keep by colour, zone or plate'
 C125: 'refused: could not understand the instruction from ''keep one in the center .'' on (no rule of the offline grammar accounts for these words)'
 C129: 'refused: could not understand the instruction from ''in the right zone .'' on (no rule of the offline grammar accounts for these words; a close wording it unders'

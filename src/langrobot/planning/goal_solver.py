@@ -42,7 +42,7 @@ from langrobot.world.locations import Color, Plate
 from langrobot.world.scene import MAX_CUBES_PER_ZONE, MAX_STACK_HEIGHT
 from langrobot.world.state import WorldState
 
-DEFAULT_MAX_NODES = 6_000
+DEFAULT_MAX_NODES = 2_000
 """States the exact search may expand before the fallback takes over (about 60 ms at most
 on the benchmark machine; see docs/goals.md)."""
 _MAX_FALLBACK_MOVES = 60

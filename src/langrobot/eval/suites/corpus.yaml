@@ -655,9 +655,9 @@
 # ---- what the skills cannot do (covered cubes, exact positions, cubes they cannot single out)
 - {id: X044, class: refuse skills, text: "Put the red cube from the storage area on the red plate.", scene: *tower, expect: {refused: true, reason_contains: [cover, under, top]}}
 - {id: X045, class: refuse skills, text: "Move the green cube from the bottom of the red plate to the green plate.", scene: *plates, expect: {refused: true, reason_contains: [cover, under, top, bottom]}}
-- {id: X046, class: refuse skills, text: "Sort only the blue cubes.", scene: *plates,
-   note: "The storage area's blue cube is under a green one, which the sort may not move.",
-   expect: {refused: true, reason_contains: [cover, under, green]}}
+- {id: X046, class: exceptions, text: "Sort only the blue cubes.", scene: *plates,
+   note: "The storage area's blue cube is under a green one: the green is set aside to a zone first (planned as a goal, docs/goals.md).",
+   expect: {final: {blue plane: [blue, blue], storage area: [], red plane: [green, red]}, moves: 2}}
 - {id: X047, class: refuse skills, text: "Move the green cube in the center onto the blue cube in the right zone.",
    note: "PlaceCube(blue cube) takes the center's blue cube first: the right zone's one cannot be aimed at.",
    expect: {refused: true, reason_contains: [blue cube, single, cannot, select, right]}}

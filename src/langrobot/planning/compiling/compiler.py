@@ -498,6 +498,36 @@ def compile_program(
 ) -> CompileResult:
     """Compile a task program on ``state`` (not changed) into a validated plan, or refuse.
 
+    A one-step ``sort`` or ``stack`` program that the procedural search refuses (a plate
+    already occupied, a cube under another, a cube lying on a plate) is planned once more
+    as the goal it states, by the goal solver; its plan is returned when that succeeds.
+    """
+    result = _compile_procedural(program, state, registry, max_nodes=max_nodes, history=history)
+    if result.ok:
+        return result
+    from langrobot.planning.goal_compile import compile_goals, goals_of  # built on this module
+
+    goals = goals_of(program)
+    if goals is None:
+        return result
+    rescued = compile_goals(goals, state, registry)
+    if not rescued.ok:
+        return result
+    rescued.notes.insert(0, f"planned as a goal; the step-by-step compiler said: {result.reason}")
+    log.info("program planned as a goal after a refusal: %s", result.reason)
+    return rescued
+
+
+def _compile_procedural(
+    program: TaskProgram,
+    state: WorldState,
+    registry: Registry | None = None,
+    *,
+    max_nodes: int = DEFAULT_MAX_NODES,
+    history: Sequence[Any] | MoveHistory | None = None,
+) -> CompileResult:
+    """The step-by-step compiler (everything but the goal rescue of :func:`compile_program`).
+
     ``history`` is the cell's move history (``InstructionPlanner.plan``): it binds the
     labels ``last_move`` and ``last_instruction`` and gives the cubes it moved their
     ``origin``. A cube on the suction cup (``state.held``) is put down first (module
