@@ -174,6 +174,61 @@ class Oracle:
         out[j] = (*out[j], lb) if self.places[j] in PLATES else tuple(sorted((*out[j], lb)))
         return tuple(out)
 
+    def unique_goal(self) -> tuple[tuple[str, ...], ...] | None:
+        """The one final state a plain "sort every cube" goal allows (else None)."""
+        if self.held is not None or self.goal != [{"kind": "sorted"}]:
+            return None
+        every = [lb for entry in self.start for lb in entry]
+        out = []
+        for p in self.places:
+            here = sorted(lb for lb in every if p == f"{colour(lb)} plane")
+            out.append(tuple(here))
+        return tuple(out)
+
+    def back_moves(self, s: tuple[tuple[str, ...], ...]):
+        """Moves that lead to ``s``: a forward move from place i to j, run backwards."""
+        for j, dst in enumerate(self.places):
+            if not s[j] or not self.receives[dst]:
+                continue
+            tops = [s[j][-1]] if dst in PLATES else sorted(set(s[j]))
+            for lb in tops:
+                if lb in self.kept_cubes:
+                    continue
+                for i, src in enumerate(self.places):
+                    if i == j or src in self.kept_places or len(s[i]) >= self.capacity[src]:
+                        continue
+                    yield self.put(self.take(s, j, lb), i, lb)
+
+    def meet_in_the_middle(self, goal_state, max_states: int) -> int | None:
+        """Bidirectional breadth-first search between the start and the one goal state."""
+        sides = [
+            ({self.start: 0}, {self.start}, self.moves),
+            ({goal_state: 0}, {goal_state}, self.back_moves),
+        ]
+        best = None
+        while sides[0][1] and sides[1][1]:
+            if len(sides[0][0]) + len(sides[1][0]) > max_states:
+                return None
+            k = 0 if len(sides[0][1]) <= len(sides[1][1]) else 1
+            dist, frontier, step = sides[k]
+            other = sides[1 - k][0]
+            nxt = set()
+            for s in frontier:
+                if s in other:
+                    total = dist[s] + other[s]
+                    best = total if best is None else min(best, total)
+                for t in step(s):
+                    if t not in dist:
+                        dist[t] = dist[s] + 1
+                        nxt.add(t)
+                        if t in other:
+                            total = dist[t] + other[t]
+                            best = total if best is None else min(best, total)
+            if best is not None:
+                return best
+            sides[k] = (dist, nxt, step)
+        return None
+
     def optimum(self, max_states: int) -> tuple[int | None, int]:
         """(the optimum, or None when the search stopped; the depth proven too short + 1)."""
         if self.held is not None:
@@ -241,6 +296,9 @@ def main(argv: list[str] | None = None) -> int:
         if not oracle.met(oracle.abstract(result.predicted)):
             wrong += 1
         best, lower = oracle.optimum(args.max_states)
+        goal_state = oracle.unique_goal()
+        if best is None and goal_state is not None:
+            best = oracle.meet_in_the_middle(goal_state, 4 * args.max_states)
         n = len(result.transfers)
         ref = best if best is not None else lower
         moves += n
