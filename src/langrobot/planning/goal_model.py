@@ -211,6 +211,21 @@ class _Tracker:
         return True
 
 
+@dataclass(frozen=True)
+class _Summary:
+    """One place's share of the bound."""
+
+    leaving: int
+    leave_colors: dict[str, int]
+    need_colors: dict[str, int]
+    any_need: int
+    twice: int
+    target: int | None
+    """The one plate the lowest leaving cube can end on (not this one), if any."""
+    dirty: bool
+    """A plate with cubes that must leave."""
+
+
 def _cycles(edges: dict[int, int]) -> int:
     """How many cycles a graph with at most one edge out of each node has.
 
@@ -260,6 +275,7 @@ class GoalModel:
     _cache: dict[tuple[int, Entry], tuple[list[str], list[str], list[tuple[str, object]]]] = field(
         default_factory=dict, repr=False
     )
+    _summaries: dict[tuple[int, Entry], _Summary | None] = field(default_factory=dict, repr=False)
     forced: dict[str, int] = field(default_factory=dict)
     """Label -> the one plate it can end on (a sorted rule, or every cube of its colour is
     needed on that plate)."""
@@ -291,6 +307,63 @@ class GoalModel:
             needs = spec.needs(keep, self.colors) if spec is not None else []
             info = self._cache[key] = (keep, leave, needs)
         return info
+
+    def _summary(self, i: int, entry: Entry) -> _Summary | None:
+        """The bound's counts for one place's contents (None when it still needs a cube by
+        id: then the bound looks at every place together)."""
+        key = (i, entry)
+        if key in self._summaries:
+            return self._summaries[key]
+        _, leave, needs = self._place_info(i, entry)
+        out: _Summary | None = None
+        if all(kind != "id" for kind, _ in needs):
+            leave_colors: Counter[str] = Counter(self.colors[lb] for lb in leave)
+            need_colors: Counter[str] = Counter(what for kind, what in needs if kind == "col")  # type: ignore[misc]
+            plate = self.places[i].kind == PlaceKind.PLATE and bool(leave)
+            twice = sum(1 for lb in leave if self.forced.get(lb) == i) if plate else 0
+            target = self.forced.get(leave[0]) if plate else None
+            out = _Summary(
+                len(leave),
+                dict(leave_colors),
+                dict(need_colors),
+                sum(1 for kind, _ in needs if kind == "any"),
+                twice,
+                target if target != i else None,
+                plate,
+            )
+        self._summaries[key] = out
+        return out
+
+    def _fast_bound(self, state: State, held: str | None) -> int | None:
+        """:meth:`bound` from the remembered per-place counts, when no cube is needed by id."""
+        moving = 1 if held is not None else 0
+        moving_color: dict[str, int] = {}
+        if held is not None:
+            moving_color[self.colors[held]] = 1
+        per_color: dict[str, int] = {}
+        any_need = twice = 0
+        edges: dict[int, int] = {}
+        dirty: set[int] = set()
+        for i, entry in enumerate(state):
+            summary = self._summary(i, entry)
+            if summary is None:
+                return None
+            moving += summary.leaving
+            for c, n in summary.leave_colors.items():
+                moving_color[c] = moving_color.get(c, 0) + n
+            for c, n in summary.need_colors.items():
+                per_color[c] = per_color.get(c, 0) + n
+            any_need += summary.any_need
+            twice += summary.twice
+            if summary.dirty:
+                dirty.add(i)
+                if summary.target is not None:
+                    edges[i] = summary.target
+        if edges:
+            twice += _cycles({i: j for i, j in edges.items() if j in dirty})
+        extra = sum(max(0, n - moving_color.get(c, 0)) for c, n in per_color.items())
+        spare = sum(max(0, n - per_color.get(c, 0)) for c, n in moving_color.items())
+        return moving + extra + max(0, any_need - spare) + twice
 
     def _fine(self, state: State, i: int, needed_ids: set[str]) -> tuple[list[str], list[str]]:
         """(labels that may stay, labels that must leave) at place ``i``."""
@@ -339,6 +412,9 @@ class GoalModel:
         still needs is filled by a cube that moves; a needed cube that must first leave the
         very plate it is needed on moves twice.
         """
+        fast = self._fast_bound(state, held)
+        if fast is not None:
+            return fast
         wanted_ids: dict[str, int] = {}
         needs_all: list[tuple[int, tuple[str, object]]] = []
         first = [self._place_info(i, entry) for i, entry in enumerate(state)]

@@ -196,11 +196,11 @@ class _Search:
             h = m.bound(m.start)
             heap.append((h, 0, h, next(tie), 0, m.start, None))
         while heap:
-            f, pen, _, _, g, state, last = heapq.heappop(heap)
+            f, pen, h, _, g, state, last = heapq.heappop(heap)
             if g > best.get(state, _INF):
                 continue
             self.lower = max(self.lower, f)
-            if m.is_goal(state):
+            if h == 0 and m.is_goal(state):  # the bound is 0 at every goal state
                 return _path(parent, state)
             if self.nodes >= self.max_nodes:
                 return None
