@@ -51,6 +51,7 @@ from langrobot.planning.compiling.steps import (
 from langrobot.planning.program import (
     AlternateConstraint,
     CountGoal,
+    GoalStep,
     GroupStep,
     HistoryLabel,
     MoveStep,
@@ -497,12 +498,44 @@ def compile_program(
 ) -> CompileResult:
     """Compile a task program on ``state`` (not changed) into a validated plan, or refuse.
 
+    A one-step ``sort`` or ``stack`` program that the procedural search refuses (a plate
+    already occupied, a cube under another, a cube lying on a plate) is planned once more
+    as the goal it states, by the goal solver; its plan is returned when that succeeds.
+    """
+    result = _compile_procedural(program, state, registry, max_nodes=max_nodes, history=history)
+    if result.ok:
+        return result
+    from langrobot.planning.goal_compile import compile_goals, goals_of  # built on this module
+
+    goals = goals_of(program)
+    if goals is None:
+        return result
+    rescued = compile_goals(goals, state, registry)
+    if not rescued.ok:
+        return result
+    rescued.notes.insert(0, f"planned as a goal; the step-by-step compiler said: {result.reason}")
+    log.info("program planned as a goal after a refusal: %s", result.reason)
+    return rescued
+
+
+def _compile_procedural(
+    program: TaskProgram,
+    state: WorldState,
+    registry: Registry | None = None,
+    *,
+    max_nodes: int = DEFAULT_MAX_NODES,
+    history: Sequence[Any] | MoveHistory | None = None,
+) -> CompileResult:
+    """The step-by-step compiler (everything but the goal rescue of :func:`compile_program`).
+
     ``history`` is the cell's move history (``InstructionPlanner.plan``): it binds the
     labels ``last_move`` and ``last_instruction`` and gives the cubes it moved their
     ``origin``. A cube on the suction cup (``state.held``) is put down first (module
     docstring).
     """
     started = time.perf_counter()
+    if any(isinstance(step, GoalStep) for step in program.steps):
+        return _compile_goals(program, state, registry, started)
     try:
         past = history if isinstance(history, MoveHistory) else read_history(history)
         used = _history_refs(program)
@@ -574,6 +607,31 @@ def compile_program(
         started,
         nodes,
     )
+
+
+def _compile_goals(
+    program: TaskProgram, state: WorldState, registry: Registry | None, started: float
+) -> CompileResult:
+    """A program of goal steps: the goal solver plans each from where the one before ends."""
+    from langrobot.planning.goal_compile import compile_goals  # it builds on this module
+
+    others = [i for i, s in enumerate(program.steps, 1) if not isinstance(s, GoalStep)]
+    if others or program.constraints or program.goals:
+        what = (
+            f"step {others[0]} ({program.steps[others[0] - 1].op})"
+            if others
+            else ("ordering constraints" if program.constraints else "count goals")
+        )
+        return _refuse(
+            state,
+            f"a program with goal steps has only goal steps; {what} cannot be combined with "
+            "them yet (state the whole end state as goal conditions)",
+            started,
+            0,
+        )
+    goals = [s.goal for s in program.steps if isinstance(s, GoalStep)]
+    names = [f"step {i} (goal)" for i in range(1, len(goals) + 1)]
+    return compile_goals(goals, state, registry, names=names)
 
 
 def _compile(
