@@ -23,7 +23,7 @@ from typing import Any
 
 import yaml
 
-from langrobot.planning.goal_compile import compile_goal
+from langrobot.planning.compiling.goal_compile import compile_goal
 from langrobot.planning.program.goals import Goal
 from langrobot.world.effects import pick, targeted_search
 from langrobot.world.scene import scene_from_dict

@@ -8,8 +8,8 @@ from typing import Any
 import jsonschema
 import pytest
 
-from langrobot.planning.compiler import compile_json
-from langrobot.planning.goal_compile import goal_met
+from langrobot.planning.compiling.compiler import compile_json
+from langrobot.planning.compiling.goal_compile import goal_met
 from langrobot.planning.program import GoalStep, TaskProgram, describe_step, program_schema
 from langrobot.plans.validator import validate_plan
 from langrobot.world.scene import scene_from_dict

@@ -6,7 +6,7 @@ from typing import Any
 
 import pytest
 
-from langrobot.planning.compiler import _compile_procedural, compile_program
+from langrobot.planning.compiling.compiler import _compile_procedural, compile_program
 from langrobot.planning.program import TaskProgram
 from langrobot.planning.rules import RulesPlanner
 from langrobot.plans.validator import validate_plan

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from langrobot.planning.goal_compile import compile_goal, goal_met
-from langrobot.planning.goal_solver import SolveStatus, solve
+from langrobot.planning.compiling.goal_compile import compile_goal, goal_met
+from langrobot.planning.compiling.goal_solver import SolveStatus, solve
 from langrobot.planning.program.goals import (
     ColorCountGoal,
     ContentsGoal,

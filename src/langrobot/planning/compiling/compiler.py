@@ -505,7 +505,10 @@ def compile_program(
     result = _compile_procedural(program, state, registry, max_nodes=max_nodes, history=history)
     if result.ok:
         return result
-    from langrobot.planning.goal_compile import compile_goals, goals_of  # built on this module
+    from langrobot.planning.compiling.goal_compile import (  # built on this module
+        compile_goals,
+        goals_of,
+    )
 
     goals = goals_of(program)
     if goals is None:
@@ -613,7 +616,7 @@ def _compile_goals(
     program: TaskProgram, state: WorldState, registry: Registry | None, started: float
 ) -> CompileResult:
     """A program of goal steps: the goal solver plans each from where the one before ends."""
-    from langrobot.planning.goal_compile import compile_goals  # it builds on this module
+    from langrobot.planning.compiling.goal_compile import compile_goals  # it builds on this module
 
     others = [i for i, s in enumerate(program.steps, 1) if not isinstance(s, GoalStep)]
     if others or program.constraints or program.goals:

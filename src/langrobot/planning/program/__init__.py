@@ -17,7 +17,7 @@ The package, one concept per module, each with its own JSON form:
 - :mod:`.steps`: the steps;
 - :mod:`.constraints`: ordering constraints and final-state goals;
 - :mod:`.goals`: goal conditions (end states) for the ``goal`` step, planned by the goal
-  solver (:mod:`langrobot.planning.goal_solver`);
+  solver (:mod:`langrobot.planning.compiling.goal_solver`);
 - :mod:`.task`: :class:`TaskProgram` and the checks over a whole program;
 - :mod:`.schema`: :func:`program_schema`, the JSON Schema generated from the dataclasses
   (published as docs/task-program.schema.json by scripts/export_program_schema.py).

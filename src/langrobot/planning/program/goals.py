@@ -1,7 +1,7 @@
 """Goal statements: what must be true at the end, not how to get there.
 
 A :class:`Goal` is a list of conditions on the final state (and keep constraints on
-the whole plan). The goal solver (:mod:`langrobot.planning.goal_solver`) orders the
+the whole plan). The goal solver (:mod:`langrobot.planning.compiling.goal_solver`) orders the
 moves; the conditions only say what the cell must look like afterwards.
 
 A cube is named in a condition by its colour (``"green"``: any green cube does) or by

@@ -1,6 +1,6 @@
 """The goal solver: the shortest sequence of cube moves that reaches a :class:`Goal`.
 
-Exact search first: A* over the abstract states of :mod:`langrobot.planning.goal_model`
+Exact search first: A* over the abstract states of :mod:`langrobot.planning.compiling.goal_model`
 with an admissible bound (cubes that must leave their place, positions still to fill, and
 cubes that must move twice because they are needed on the very plate they have to leave).
 A* with an admissible bound returns a shortest plan; a plan found so is ``optimal``.
@@ -26,7 +26,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from enum import StrEnum
 
-from langrobot.planning.goal_model import GoalModel, Move, PlaceKind, State, build_model
+from langrobot.planning.compiling.goal_model import GoalModel, Move, PlaceKind, State, build_model
 from langrobot.planning.program.goals import (
     ColorCountGoal,
     ContentsGoal,

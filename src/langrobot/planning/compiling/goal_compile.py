@@ -1,6 +1,6 @@
 """A goal -> a checked skill plan: solve it, write the moves as skills, validate the plan.
 
-The solver (:mod:`langrobot.planning.goal_solver`) gives moves between the model's places
+The solver (:mod:`langrobot.planning.compiling.goal_solver`) gives moves between the model's places
 by label. This module replays them on a copy of the world state with the world model's
 own effects, choosing for each move the cube and the ``TargetedSearch`` zone that the
 selection rule really picks, and for each set-aside move a free surface zone (one with
@@ -16,10 +16,10 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-from langrobot.planning.compile_steps import Transfer
-from langrobot.planning.compiler import CompileResult, build_plan
-from langrobot.planning.goal_model import GoalModel, PlaceKind, build_model
-from langrobot.planning.goal_solver import DEFAULT_MAX_NODES, SolveStatus, solve
+from langrobot.planning.compiling.compiler import CompileResult, build_plan
+from langrobot.planning.compiling.goal_model import GoalModel, PlaceKind, build_model
+from langrobot.planning.compiling.goal_solver import DEFAULT_MAX_NODES, SolveStatus, solve
+from langrobot.planning.compiling.steps import Transfer
 from langrobot.planning.program import SortStep, StackStep, TaskProgram
 from langrobot.planning.program.goals import Goal, KeepGoal, SortedGoal, StackGoal
 from langrobot.plans.refusal import refusal_plan
