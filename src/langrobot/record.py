@@ -1,7 +1,7 @@
 """The run record: one typed definition, its JSON form and its JSON Schema.
 
 Every execution, from the command line, a service or a benchmark, produces one
-record (DESIGN.md "The run record"). :class:`RunRecord` and the dataclasses it
+record (docs/architecture.md "The run record"). :class:`RunRecord` and the dataclasses it
 holds are the only place its fields are written down:
 
 - the executor, the bus and the benchmark build records with :meth:`RunRecord.new`

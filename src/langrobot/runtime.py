@@ -176,7 +176,7 @@ class PlanExecutor(Protocol):
         planning: PlanResult | None = None,
         hooks: ExecutionHooks | None = None,
     ) -> JSON:
-        """Validate and run ``plan``; return the run record (DESIGN.md "The run record").
+        """Validate and run ``plan``; return the run record (docs/architecture.md "The run record").
 
         A refusal or an invalid plan returns a record with status ``rejected`` and
         moves nothing.

@@ -1,7 +1,7 @@
 """Filling in the run record while running, and the tree views used while running.
 
-The record's fields are defined once, in :class:`langrobot.record.RunRecord` (DESIGN.md
-"The run record" plus ``execution.recoveries``, ``execution.ticks``,
+The record's fields are defined once, in :class:`langrobot.record.RunRecord` (the fields of
+docs/architecture.md "The run record" plus ``execution.recoveries``, ``execution.ticks``,
 ``execution.failed_step``, ``execution.holding``, ``loose_cubes`` (ground truth: cubes
 neither in a plate's stack nor flat in a zone, with where and why), ``validation``,
 ``history`` and ``events``); the executor fills in a :class:`~langrobot.record.RunRecord`

@@ -1,6 +1,6 @@
 """Task suites: load and validate the YAML files that ``langrobot bench`` runs.
 
-A suite is a YAML list of tasks (DESIGN.md "Benchmarks")::
+A suite is a YAML list of tasks (docs/architecture.md "Suites and benchmark files")::
 
     - id: T32
       class: C1

@@ -1,4 +1,4 @@
-"""Scene files: which cubes start where, and the seed (DESIGN.md "Scene files").
+"""Scene files: which cubes start where, and the seed (docs/architecture.md "Scene files").
 
 A scene is YAML or JSON::
 
