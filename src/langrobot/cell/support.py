@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -59,109 +61,219 @@ def support_truth(
     """The :class:`CellTruth` of cubes at ``poses`` (id -> (position, quaternion)).
 
     ``held`` is the cube on the suction cup (excluded from every pile). The
-    order of ``poses`` is the order of :attr:`CellTruth.cubes`.
+    order of ``poses`` is the order of :attr:`CellTruth.cubes`. The steps, each
+    a function of its own: what every cube rests on (:func:`rests`), the
+    chains of cubes on cubes (:class:`Chains`, :func:`piles`), the piles that
+    make each location's stack (:func:`stacks`), and the records
+    (:func:`cell_truth`).
     """
-    size = layout.cube_size
-    plate_z = layout.table_top_z + layout.plate_thickness
     pos = {cid: np.asarray(p, dtype=float) for cid, (p, _q) in poses.items()}
     tilt = {cid: tilt_deg(q) for cid, (_p, q) in poses.items()}
     ids = [cid for cid in poses if cid != held]
+    rest = rests(ids, pos, tilt, layout)
+    chains = Chains(rest.base, rest.below)
+    chain_piles, unplaced = piles(ids, rest, chains)
+    by_location, beside = stacks(chain_piles, rest.base, pos, list(poses), layout)
+    loose_reason = {**rest.loose, **unplaced, **beside}
+    return cell_truth(poses, pos, tilt, colors, held, layout, by_location, chains, loose_reason)
 
-    base: dict[str, str] = {}  # cube -> location name it rests on directly
-    below: dict[str, str] = {}  # cube -> cube it rests on
-    loose_reason: dict[str, str] = {}
+
+@dataclass(frozen=True)
+class Rests:
+    """What every cube (but the held one) rests on directly, or why it rests on nothing."""
+
+    base: dict[str, str]
+    """Cube -> the location (plate or zone name) it stands on."""
+    below: dict[str, str]
+    """Cube -> the cube it stands on."""
+    loose: dict[str, str]
+    """Cube -> why it rests flat on neither."""
+
+
+def rests(
+    ids: list[str],
+    pos: Mapping[str, np.ndarray],
+    tilt: Mapping[str, float],
+    layout: CellLayout,
+) -> Rests:
+    """:func:`rest_of` for each of ``ids``, gathered."""
+    found = Rests(base={}, below={}, loose={})
     for cid in ids:
-        x, y, z = pos[cid]
-        bottom = z - size / 2
-        cell = layout.location_at(x, y)
-        if z < layout.table_top_z:
-            loose_reason[cid] = "on the floor"
-            continue
-        if tilt[cid] > TILT_LIMIT_DEG:
-            loose_reason[cid] = f"tilted {tilt[cid]:.0f} deg"
-            continue
-        plate = cell if isinstance(cell, Plate) else None
-        on_plate = plate is not None and _in_footprint(x, y, plate, layout)
-        if on_plate and abs(bottom - plate_z) <= HEIGHT_TOLERANCE:
-            base[cid] = plate.value
-            continue
-        if abs(bottom - layout.table_top_z) <= HEIGHT_TOLERANCE:
-            if cell is None:
-                loose_reason[cid] = "on the table off the grid"
-            elif plate is not None:
-                loose_reason[cid] = f"on the table beside the {plate.value}"
-            else:
-                base[cid] = cell.value
-            continue
-        support = _cube_below(cid, ids, pos, tilt, size)
-        if support is not None:
-            below[cid] = support
-            continue
-        where = cell.value if cell is not None else "the grid"
-        loose_reason[cid] = (
-            f"not resting flat on a plate, the table or a cube over {where} (leaning or bridged)"
-        )
+        kind, value = rest_of(cid, ids, pos, tilt, layout)
+        if kind == "location":
+            found.base[cid] = value
+        elif kind == "cube":
+            found.below[cid] = value
+        else:
+            found.loose[cid] = value
+    return found
 
-    # chains: a cube on a cube belongs where the bottom of its chain rests
-    root: dict[str, str | None] = {}
 
-    def chain_root(cid: str, seen: frozenset[str] = frozenset()) -> str | None:
-        if cid in root:
-            return root[cid]
-        if cid in base:
+def rest_of(
+    cid: str,
+    ids: list[str],
+    pos: Mapping[str, np.ndarray],
+    tilt: Mapping[str, float],
+    layout: CellLayout,
+) -> tuple[Literal["location", "cube", "loose"], str]:
+    """What cube ``cid`` rests on: ``("location", name)``, ``("cube", id)`` or ``("loose", why)``."""
+    size = layout.cube_size
+    x, y, z = pos[cid]
+    bottom = z - size / 2
+    cell = layout.location_at(x, y)
+    if z < layout.table_top_z:
+        return "loose", "on the floor"
+    if tilt[cid] > TILT_LIMIT_DEG:
+        return "loose", f"tilted {tilt[cid]:.0f} deg"
+    plate = cell if isinstance(cell, Plate) else None
+    plate_z = layout.table_top_z + layout.plate_thickness
+    on_plate = plate is not None and _in_footprint(x, y, plate, layout)
+    if on_plate and abs(bottom - plate_z) <= HEIGHT_TOLERANCE:
+        return "location", plate.value
+    if abs(bottom - layout.table_top_z) <= HEIGHT_TOLERANCE:
+        if cell is None:
+            return "loose", "on the table off the grid"
+        if plate is not None:
+            return "loose", f"on the table beside the {plate.value}"
+        return "location", cell.value
+    support = _cube_below(cid, ids, pos, tilt, size)
+    if support is not None:
+        return "cube", support
+    where = cell.value if cell is not None else "the grid"
+    return "loose", (
+        f"not resting flat on a plate, the table or a cube over {where} (leaning or bridged)"
+    )
+
+
+class Chains:
+    """Chains of cubes on cubes: where a chain's bottom rests, and each cube's level in it."""
+
+    def __init__(self, base: Mapping[str, str], below: Mapping[str, str]) -> None:
+        self.base = base
+        self.below = below
+        self._root: dict[str, str | None] = {}
+        self._level: dict[str, int] = {}
+
+    def root(self, cid: str, seen: frozenset[str] = frozenset()) -> str | None:
+        """The bottom cube of ``cid``'s chain, when that rests on a location (None: it does not)."""
+        if cid in self._root:
+            return self._root[cid]
+        if cid in self.base:
             r: str | None = cid
-        elif cid in below and below[cid] not in seen:
-            r = chain_root(below[cid], seen | {cid})
+        elif cid in self.below and self.below[cid] not in seen:
+            r = self.root(self.below[cid], seen | {cid})
         else:
             r = None
-        root[cid] = r
+        self._root[cid] = r
         return r
 
-    level: dict[str, int] = {}
+    def level(self, cid: str) -> int:
+        """How many cubes are below ``cid`` in its chain (0: it stands on a location)."""
+        if cid not in self._level:
+            self._level[cid] = 0 if cid in self.base else self.level(self.below[cid]) + 1
+        return self._level[cid]
 
-    def level_of(cid: str) -> int:
-        if cid not in level:
-            level[cid] = 0 if cid in base else level_of(below[cid]) + 1
-        return level[cid]
 
-    piles: dict[str, list[str]] = {}  # bottom cube -> chain bottom -> top
+def piles(
+    ids: list[str], rest: Rests, chains: Chains
+) -> tuple[dict[str, list[str]], dict[str, str]]:
+    """Each chain's bottom cube -> its pile bottom -> top, and the cubes on no pile (with why).
+
+    A cube whose chain ends on a loose cube is on no pile; so is a cube beside
+    the pile where two cubes rest on one (:func:`one_pile`).
+    """
+    chain_of: dict[str, list[str]] = {}
+    loose: dict[str, str] = {}
     for cid in ids:
-        if cid in loose_reason:
+        if cid in rest.loose:
             continue
-        r = chain_root(cid)
+        r = chains.root(cid)
         if r is None:
-            loose_reason[cid] = f"rests on {_loose_root(cid, below)}, which is not placed"
+            loose[cid] = f"rests on {_loose_root(cid, rest.below)}, which is not placed"
             continue
-        piles.setdefault(r, []).append(cid)
-    for r, chain in piles.items():
-        chain.sort(key=level_of)
-        # a cube with two cubes resting on it: keep the first, the other is loose
-        kept = [chain[0]]
-        for cid in chain[1:]:
-            if below.get(cid) == kept[-1] and level_of(cid) == len(kept):
-                kept.append(cid)
-            else:
-                loose_reason[cid] = f"beside the stack on {below.get(cid, r)}"
-        piles[r] = kept
+        chain_of.setdefault(r, []).append(cid)
+    kept: dict[str, list[str]] = {}
+    for r, chain in chain_of.items():
+        kept[r], beside = one_pile(r, chain, chains)
+        loose.update(beside)
+    return kept, loose
 
-    stacks: dict[str, list[str]] = {loc.value: [] for loc in ALL_LOCATIONS}
-    by_loc: dict[str, list[str]] = {}
-    for r in piles:
-        by_loc.setdefault(base[r], []).append(r)
-    for loc_name, roots in by_loc.items():
+
+def one_pile(r: str, chain: list[str], chains: Chains) -> tuple[list[str], dict[str, str]]:
+    """The pile of the chain on bottom cube ``r``: one cube per level, and the ones beside it.
+
+    Where two cubes rest on one, the first is kept and the other is loose.
+    """
+    ordered = sorted(chain, key=chains.level)
+    kept = [ordered[0]]
+    loose: dict[str, str] = {}
+    for cid in ordered[1:]:
+        if chains.below.get(cid) == kept[-1] and chains.level(cid) == len(kept):
+            kept.append(cid)
+        else:
+            loose[cid] = f"beside the stack on {chains.below.get(cid, r)}"
+    return kept, loose
+
+
+def stacks(
+    chain_piles: Mapping[str, list[str]],
+    base: Mapping[str, str],
+    pos: Mapping[str, np.ndarray],
+    order: list[str],
+    layout: CellLayout,
+) -> tuple[dict[str, list[str]], dict[str, str]]:
+    """Every location's cubes bottom -> top, and the cubes beside a plate's stack (with why).
+
+    A zone holds all its piles, in ``order`` of their bottom cubes; a plate
+    holds one (:func:`plate_stack`).
+    """
+    by_location: dict[str, list[str]] = {loc.value: [] for loc in ALL_LOCATIONS}
+    roots_at: dict[str, list[str]] = {}
+    for r in chain_piles:
+        roots_at.setdefault(base[r], []).append(r)
+    loose: dict[str, str] = {}
+    for loc_name, roots in roots_at.items():
         loc = next(loc for loc in ALL_LOCATIONS if loc.value == loc_name)
         if isinstance(loc, Plate):
-            cx, cy = layout.center_of(loc)
-            roots.sort(key=lambda r: (-len(piles[r]), math.hypot(pos[r][0] - cx, pos[r][1] - cy)))
-            stacks[loc_name] = list(piles[roots[0]])
-            for r in roots[1:]:
-                for cid in piles[r]:
-                    loose_reason[cid] = f"on the {loc_name} beside its stack"
+            by_location[loc_name], beside = plate_stack(loc, roots, chain_piles, pos, layout)
+            loose.update(beside)
         else:
-            for r in sorted(roots, key=lambda r: list(poses).index(r)):
-                stacks[loc_name].extend(piles[r])
+            for r in sorted(roots, key=order.index):
+                by_location[loc_name].extend(chain_piles[r])
+    return by_location, loose
 
-    in_stack = {cid: loc for loc, cids in stacks.items() for cid in cids}
+
+def plate_stack(
+    plate: Plate,
+    roots: list[str],
+    chain_piles: Mapping[str, list[str]],
+    pos: Mapping[str, np.ndarray],
+    layout: CellLayout,
+) -> tuple[list[str], dict[str, str]]:
+    """A plate's stack: its tallest pile (ties: nearest the plate's centre); the rest are loose."""
+    cx, cy = layout.center_of(plate)
+    ranked = sorted(
+        roots, key=lambda r: (-len(chain_piles[r]), math.hypot(pos[r][0] - cx, pos[r][1] - cy))
+    )
+    loose = {
+        cid: f"on the {plate.value} beside its stack" for r in ranked[1:] for cid in chain_piles[r]
+    }
+    return list(chain_piles[ranked[0]]), loose
+
+
+def cell_truth(
+    poses: Mapping[str, Pose],
+    pos: Mapping[str, np.ndarray],
+    tilt: Mapping[str, float],
+    colors: Mapping[str, str],
+    held: str | None,
+    layout: CellLayout,
+    by_location: Mapping[str, list[str]],
+    chains: Chains,
+    loose_reason: Mapping[str, str],
+) -> CellTruth:
+    """The records: every cube (in ``poses`` order), the stacks, the held cube, the loose cubes."""
+    in_stack = {cid: loc for loc, cids in by_location.items() for cid in cids}
     cubes = []
     loose = []
     for cid in poses:
@@ -174,8 +286,8 @@ def support_truth(
                 position=p,  # type: ignore[arg-type]
                 tilt_deg=round(tilt[cid], 2),
                 location=loc,
-                level=level_of(cid) if loc is not None else 0,
-                on=below.get(cid) if loc is not None else None,
+                level=chains.level(cid) if loc is not None else 0,
+                on=chains.below.get(cid) if loc is not None else None,
             )
         )
         if cid != held and loc is None:
@@ -191,7 +303,7 @@ def support_truth(
             )
     return CellTruth(
         cubes=tuple(cubes),
-        stacks={k: tuple(v) for k, v in stacks.items()},
+        stacks={k: tuple(v) for k, v in by_location.items()},
         held=held,
         loose=tuple(loose),
     )

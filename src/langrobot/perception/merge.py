@@ -37,6 +37,7 @@ camera does not see the suction cup.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from langrobot.errors import PerceptionError
@@ -50,7 +51,7 @@ MATCH_RADIUS = 0.05
 
 
 @dataclass
-class _Draft:
+class DraftPile:
     """A pile being rebuilt: the seen top, the remembered cubes kept under it, its top's id."""
 
     seen: SeenCube
@@ -103,7 +104,7 @@ def _lower_face_of_matched(
     index: int,
     matches: dict[int, Pile],
     seen: list[SeenCube],
-    cubes: dict[str, Cube],
+    cubes: Mapping[str, Cube],
 ) -> bool:
     """Whether an unmatched top on a plate is the uncovered part of a lower cube of the plate's
     matched pile (a cube put down off-centre leaves part of the one below in view)."""
@@ -121,70 +122,125 @@ def _lower_face_of_matched(
 def merge(
     observation: Observation, memory: WorldState | None, layout: CellLayout
 ) -> tuple[WorldState, list[str]]:
-    """The merged world state and the list of disagreements with the memory."""
+    """The merged world state and the list of disagreements with the memory.
+
+    The rules above, as steps: the tops are matched to remembered piles
+    (:func:`_match`, rule 1), a pile is drafted under each top
+    (:func:`draft_piles`, rules 1 to 3 and 6), remembered piles not seen are
+    dropped or kept (:func:`unseen_piles`, rule 4), the tops that need an id
+    get one (:func:`name_tops`, rule 5), and the piles are assembled
+    (:func:`assemble_piles`). The notes keep that order.
+    """
     mem = memory if memory is not None else WorldState(cubes={}, piles=[], layout=layout)
     cubes: dict[str, Cube] = dict(mem.cubes)
-    notes: list[str] = []
     remembered = [p for p in mem.piles if p.cubes]
     matches = _match(observation.cubes, remembered, layout)
-    matched_piles = {id(p) for p in matches.values()}
-    gone: list[str] = []
+    drafts, gone, notes = draft_piles(observation.cubes, matches, cubes)
+    kept, unseen, unseen_notes = unseen_piles(observation, remembered, matches, layout)
+    gone += unseen
+    notes += unseen_notes
+    notes += name_tops(drafts, kept, gone, cubes, mem, report=memory is not None)
+    state = mem.copy()
+    state.cubes = cubes
+    state.piles = assemble_piles(drafts, kept, observation)
+    state.layout = layout
+    state.selected = None
+    return state, notes
 
-    drafts: list[_Draft] = []
-    for i, top in enumerate(observation.cubes):
-        where = top.location.value
+
+def draft_piles(
+    seen: list[SeenCube], matches: dict[int, Pile], cubes: Mapping[str, Cube]
+) -> tuple[list[DraftPile], list[str], list[str]]:
+    """A draft pile under each seen top (rules 1 to 3 and 6), the remembered cubes gone, the notes.
+
+    Raises :class:`PerceptionError` for a pile taller than the memory can explain.
+    """
+    drafts: list[DraftPile] = []
+    gone: list[str] = []
+    notes: list[str] = []
+    for i, top in enumerate(seen):
         pile = matches.get(i)
-        if pile is None and _lower_face_of_matched(top, i, matches, observation.cubes, cubes):
-            notes.append(
-                f"{where}: the {top.color.value} top of a stack of {top.height} at "
-                f"{_fmt_xy(top.position[:2])} is the partly covered cube under the stack's top"
-            )
-            continue
         if pile is None:
-            if top.height > 1:
-                raise PerceptionError(
-                    f"{where}: saw a {top.color.value} cube on top of a stack of {top.height} "
-                    f"at {_fmt_xy(top.position[:2])}, but the memory has no pile there, so the "
-                    f"{top.height - 1} cube(s) under it are unknown; start from a memory seeded "
-                    "with the scene file's stacks"
-                )
-            drafts.append(_Draft(top, [], None))
-            continue
-        known = list(pile.cubes)
-        n = top.height
-        if n > len(known) + 1:
-            raise PerceptionError(
-                f"{where}: saw a stack of {n} but the memory knows only {len(known)} cube(s) "
-                f"there ({', '.join(known)}); the {n - 1 - len(known)} cube(s) between are unknown"
-            )
-        below = known[: n - 1]
-        candidate = known[n - 1] if n <= len(known) else None
-        if candidate is not None and cubes[candidate].color == top.color:
-            drafts.append(_Draft(top, below, candidate))
-            lost = known[n:]
-        else:
-            drafts.append(_Draft(top, below, None))
-            lost = known[n - 1 :]
-            if candidate is not None:
+            if _lower_face_of_matched(top, i, matches, seen, cubes):
                 notes.append(
-                    f"{where}: remembered top {candidate} ({cubes[candidate].color.value}) "
-                    f"but saw a {top.color.value} cube on top of a stack of {n}"
+                    f"{top.location.value}: the {top.color.value} top of a stack of {top.height} "
+                    f"at {_fmt_xy(top.position[:2])} is the partly covered cube under the "
+                    "stack's top"
                 )
             else:
-                notes.append(
-                    f"{where}: remembered a stack of {len(known)} but saw a "
-                    f"{top.color.value} cube on top of a stack of {n}"
-                )
-        if len(known) > n:
-            notes.append(
-                f"{where}: remembered a stack of {len(known)} ({', '.join(known)}), saw a "
-                f"stack of {n}: {', '.join(known[n:])} not seen"
-            )
+                drafts.append(_new_pile(top))
+            continue
+        draft, lost, top_notes = _matched_pile(top, pile, cubes)
+        drafts.append(draft)
         gone.extend(lost)
+        notes.extend(top_notes)
+    return drafts, gone, notes
 
+
+def _new_pile(top: SeenCube) -> DraftPile:
+    """The draft of a top no remembered pile matches: a single cube (rule 6 refuses more)."""
+    if top.height > 1:
+        raise PerceptionError(
+            f"{top.location.value}: saw a {top.color.value} cube on top of a stack of "
+            f"{top.height} at {_fmt_xy(top.position[:2])}, but the memory has no pile there, "
+            f"so the {top.height - 1} cube(s) under it are unknown; start from a memory "
+            "seeded with the scene file's stacks"
+        )
+    return DraftPile(top, [], None)
+
+
+def _matched_pile(
+    top: SeenCube, pile: Pile, cubes: Mapping[str, Cube]
+) -> tuple[DraftPile, list[str], list[str]]:
+    """The draft of a top matched to ``pile`` (rules 2 and 3), the cubes it lost, the notes."""
+    where = top.location.value
+    known = list(pile.cubes)
+    n = top.height
+    if n > len(known) + 1:
+        raise PerceptionError(
+            f"{where}: saw a stack of {n} but the memory knows only {len(known)} cube(s) "
+            f"there ({', '.join(known)}); the {n - 1 - len(known)} cube(s) between are unknown"
+        )
+    below = known[: n - 1]
+    candidate = known[n - 1] if n <= len(known) else None
+    notes: list[str] = []
+    if candidate is not None and cubes[candidate].color == top.color:
+        draft = DraftPile(top, below, candidate)
+        lost = known[n:]
+    else:
+        draft = DraftPile(top, below, None)
+        lost = known[n - 1 :]
+        if candidate is not None:
+            notes.append(
+                f"{where}: remembered top {candidate} ({cubes[candidate].color.value}) "
+                f"but saw a {top.color.value} cube on top of a stack of {n}"
+            )
+        else:
+            notes.append(
+                f"{where}: remembered a stack of {len(known)} but saw a "
+                f"{top.color.value} cube on top of a stack of {n}"
+            )
+    if len(known) > n:
+        notes.append(
+            f"{where}: remembered a stack of {len(known)} ({', '.join(known)}), saw a "
+            f"stack of {n}: {', '.join(known[n:])} not seen"
+        )
+    return draft, lost, notes
+
+
+def unseen_piles(
+    observation: Observation,
+    remembered: list[Pile],
+    matches: dict[int, Pile],
+    layout: CellLayout,
+) -> tuple[list[Pile], list[str], list[str]]:
+    """Rule 4: the remembered piles no top matched that are kept (hidden), the cubes gone, the notes."""
+    matched = {id(p) for p in matches.values()}
     kept: list[Pile] = []
+    gone: list[str] = []
+    notes: list[str] = []
     for pile in remembered:
-        if id(pile) in matched_piles:
+        if id(pile) in matched:
             continue
         top_z = layout.support_z(pile.location) + len(pile.cubes) * layout.cube_size
         if observation.hidden((pile.xy[0], pile.xy[1], top_z), layout.cube_size / 2):
@@ -199,8 +255,22 @@ def merge(
                 f"{_fmt_xy(pile.xy)}, not seen"
             )
             gone.extend(pile.cubes)
+    return kept, gone, notes
 
-    # rule 5: ids for the tops that need one
+
+def name_tops(
+    drafts: list[DraftPile],
+    kept: list[Pile],
+    gone: list[str],
+    cubes: dict[str, Cube],
+    mem: WorldState,
+    *,
+    report: bool,
+) -> list[str]:
+    """Rule 5: give each draft without a top id one (a new cube goes into ``cubes``); the notes.
+
+    ``report`` False (no memory to disagree with) names the cubes without notes.
+    """
     placed = {c for d in drafts for c in [*d.below, d.top] if c is not None}
     placed.update(c for p in kept for c in p.cubes)
     pool = sorted(
@@ -214,6 +284,7 @@ def merge(
     next_number = {col: 0 for col in Color}
     for cid, cube in cubes.items():
         next_number[cube.color] = max(next_number[cube.color], _id_number(cid))
+    notes: list[str] = []
     for d in drafts:
         if d.top is not None:
             continue
@@ -223,18 +294,24 @@ def merge(
         if reuse is not None:
             pool.remove(reuse)
             d.top = reuse
-            if memory is not None:
-                notes.append(f"{where}: the {col.value} cube seen on top is taken to be {reuse}")
+            note = f"{where}: the {col.value} cube seen on top is taken to be {reuse}"
         else:
             next_number[col] += 1
             d.top = f"{col.value}-{next_number[col]}"
             cubes[d.top] = Cube(d.top, col)
-            if memory is not None:
-                notes.append(
-                    f"{where}: saw a {col.value} cube at {_fmt_xy(d.seen.position[:2])} "
-                    f"the memory did not have; named {d.top}"
-                )
+            note = (
+                f"{where}: saw a {col.value} cube at {_fmt_xy(d.seen.position[:2])} "
+                f"the memory did not have; named {d.top}"
+            )
+        if report:
+            notes.append(note)
+    return notes
 
+
+def assemble_piles(
+    drafts: list[DraftPile], kept: list[Pile], observation: Observation
+) -> list[Pile]:
+    """The merged piles: the drafted ones, the hidden ones kept, and an empty pile per bare plate."""
     piles: list[Pile] = []
     for d in drafts:
         assert d.top is not None
@@ -245,10 +322,4 @@ def merge(
     for seen_plate in observation.plates:
         if not any(p.location == seen_plate.plate for p in piles):
             piles.append(Pile(seen_plate.plate, seen_plate.position[:2], []))
-
-    state = mem.copy()
-    state.cubes = cubes
-    state.piles = piles
-    state.layout = layout
-    state.selected = None
-    return state, notes
+    return piles
