@@ -1,6 +1,7 @@
 """Closed-form IK vs mink's differential IK on the cell's arm: time, iterations, convergence.
 
-Run: ``python benchmarks/cell_ik_compare.py``
+Run: ``python benchmarks/cell_ik_compare.py`` (needs the ``bench`` extra:
+``pip install 'langrobot[bench]'``, which installs mink and its QP solver daqp).
 
 Targets: the tool pointing down at 18 points over the grid (3 x 3 x {pick, travel
 height}). mink solves from the home pose with a ``FrameTask`` on the tool site
@@ -18,9 +19,19 @@ from langrobot.cell.kinematics import forward, home_q, solve_ik
 from langrobot.cell.sim import MujocoCell
 from langrobot.world.scene import SceneSpec
 
+BENCH_HINT = "pip install 'langrobot[bench]'"
+"""How to install what this benchmark compares against."""
+
 
 def main() -> None:
-    import mink
+    try:
+        import daqp  # noqa: F401  (mink's QP solver, chosen by name below)
+        import mink
+    except ImportError as exc:
+        raise SystemExit(
+            f"cell_ik_compare needs the bench extra (mink and its QP solver daqp; {exc.name} "
+            f"is not installed): {BENCH_HINT}"
+        ) from None
 
     cell = MujocoCell(SceneSpec(seed=0, cubes={}))
     model = cell.model

@@ -70,3 +70,14 @@ def test_mujoco_outside_the_cell_breaks_its_contract(scratch):
     assert out.returncode != 0
     assert "Only cell imports MuJoCo BROKEN" in out.stdout
     assert "langrobot.skills.scratch_mujoco -> mujoco" in out.stdout
+
+
+def test_the_benchmark_extra_anywhere_in_the_package_breaks_its_contract(scratch):
+    (scratch / "src" / "langrobot" / "cell" / "scratch_mink.py").write_text(
+        '"""Deliberately wrong: the cell needing a benchmark-only package."""\n\n'
+        "import mink  # noqa: F401\n"
+    )
+    out = lint_imports(scratch)
+    assert out.returncode != 0
+    assert "The package needs no benchmark extra (mink, daqp) BROKEN" in out.stdout
+    assert "langrobot.cell.scratch_mink -> mink" in out.stdout
