@@ -1,7 +1,7 @@
 """Fixtures shared by the test folders: one real MuJoCo cell per module, reset per test.
 
 Folders with their own ``cell`` or ``make_executor`` fixture (cell, perception,
-bus) override these.
+bus) override these. The Redis fixtures come from the plugin tests/redis_fixtures.py.
 """
 
 from __future__ import annotations
@@ -12,6 +12,9 @@ from langrobot.bt.executor import SimExecutor
 from langrobot.cell.sim import MujocoCell
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
 from record_schema import assert_valid_record
+
+pytest_plugins = ["redis_fixtures"]
+"""The Redis fixtures every folder shares (tests/redis_fixtures.py)."""
 
 
 @pytest.fixture(scope="module")
