@@ -5,7 +5,11 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from langrobot.planning.compiling.compiler import CompileResult, compile_program
+from langrobot.planning.compiling.compiler import (
+    CompileResult,
+    _compile_procedural,
+    compile_program,
+)
 from langrobot.planning.program import TaskProgram
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import apply_step, pick
@@ -122,13 +126,17 @@ def test_not_enough_cubes_of_a_colour_is_refused_with_the_counts():
     assert "needs 3 green cube" in result.reason and "2 match" in result.reason
 
 
-def test_a_stack_needing_a_colour_that_is_not_exposed_is_refused():
+def test_a_stack_needing_a_colour_that_is_not_exposed_is_refused_step_by_step():
     state = state_of({"center": ["red", "blue"], "storage area": ["green", "red"]})
-    result = compile_json(
-        {"steps": [{"op": "stack", "at": "red plane", "order": ["red", "green"]}]}, state
-    )
+    program = {"steps": [{"op": "stack", "at": "red plane", "order": ["red", "green"]}]}
+    result = _compile_procedural(TaskProgram.from_dict(program), state)
     assert not result.ok
     assert "1 green cube(s) from surface" in result.reason and "only 0" in result.reason
+    # compile_program then plans it as its goal (docs/goals.md): the covering red goes aside
+    planned = compile_json(program, state)
+    assert planned.ok, planned.reason
+    assert planned.predicted.final()["red plane"] == ["red", "green"]
+    assert len(planned.transfers) == 2  # red off the storage stack, then green
     # from the storage stack too: red comes off first, which exposes the green cube
     from_storage = {
         "op": "stack",
@@ -146,18 +154,18 @@ def test_a_stack_needing_a_colour_that_is_not_exposed_is_refused():
     replay_checks_targets(result, state)
 
 
-def test_stacking_in_an_order_the_plates_make_impossible_is_refused():
+def test_stacking_in_an_order_the_plates_make_impossible_is_refused_step_by_step():
     # the only blue cube is under the red one on the storage plate
     state = state_of({"storage area": ["blue", "red"], "center": ["green"]})
-    result = compile_json(
-        {
-            "steps": [
-                {"op": "stack", "at": "red plane", "order": ["blue", "red"], "from": ["plates"]}
-            ]
-        },
-        state,
-    )
+    program = {
+        "steps": [{"op": "stack", "at": "red plane", "order": ["blue", "red"], "from": ["plates"]}]
+    }
+    result = _compile_procedural(TaskProgram.from_dict(program), state)
     assert not result.ok and "blue" in result.reason
+    # as a goal: the red goes aside, blue goes on, then the red (docs/goals.md)
+    planned = compile_json(program, state)
+    assert planned.ok and planned.predicted.final()["red plane"] == ["blue", "red"]
+    assert len(planned.transfers) == 3
     reverse_ok = compile_json(
         {
             "steps": [
@@ -171,10 +179,14 @@ def test_stacking_in_an_order_the_plates_make_impossible_is_refused():
 
 def test_building_on_a_plate_that_holds_cubes_needs_on_top():
     state = state_of({"red plane": ["green"], "center": ["red", "blue"]})
-    refused = compile_json({"steps": [{"op": "stack", "at": "red plane", "order": ["red"]}]}, state)
+    program = {"steps": [{"op": "stack", "at": "red plane", "order": ["red"]}]}
+    refused = _compile_procedural(TaskProgram.from_dict(program), state)
     assert (
         not refused.ok and "already holds 1 cube" in refused.reason and "on_top" in refused.reason
     )
+    # compile_program plans the stated stack as a goal: the plate ends holding exactly it
+    exact = compile_json(program, state)
+    assert exact.ok and exact.predicted.final()["red plane"] == ["red"]
     allowed = compile_json(
         {"steps": [{"op": "stack", "at": "red plane", "order": ["red"], "on_top": True}]}, state
     )
@@ -475,12 +487,17 @@ def test_a_sorted_cube_above_one_to_sort_comes_off_and_goes_back():
     assert result.predicted.final()["red plane"] == ["red", "red"]
 
 
-def test_a_sort_refuses_when_a_cube_outside_it_covers_one_inside():
+def test_a_sort_refuses_step_by_step_when_a_cube_outside_it_covers_one_inside():
     state = state_of({"red plane": ["blue", "green"]})
-    result = compile_json({"steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}]}, state)
+    program = {"steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}]}
+    result = _compile_procedural(TaskProgram.from_dict(program), state)
     assert not result.ok
     assert "blue-1 (blue) at red plane is covered by green-1" in result.reason
     assert "not part of this sort" in result.reason
+    # as a goal: the green goes aside to a zone, then blue to its plate
+    planned = compile_json(program, state)
+    assert planned.ok and planned.predicted.final()["blue plane"] == ["blue"]
+    assert len(planned.transfers) == 2
 
 
 def test_a_sort_picks_same_coloured_cubes_off_later_plates_before_topping_their_plate():

@@ -29,13 +29,15 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from itertools import permutations
 from typing import Any
 
 from langrobot.errors import PlanningError
 from langrobot.planning.compiling.begin import begin
 from langrobot.planning.compiling.constraints import ConstraintChecker, describe
+from langrobot.planning.compiling.goal_compile import compile_goals, goals_of
+from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.steps import (
     Context,
     Run,
@@ -85,42 +87,6 @@ __all__ = [
 
 DEFAULT_MAX_NODES = 5_000
 """How many partial plans the search may try in all before it gives up (a refusal)."""
-
-
-@dataclass
-class CompileResult:
-    """A compiled plan with what the world model predicts it does, or a refusal."""
-
-    ok: bool
-    """True when :attr:`plan` is a validated ``{"children": [...]}`` plan."""
-    plan: dict[str, Any]
-    """The thesis's plan JSON, or a refusal (:func:`langrobot.plans.refusal.refusal_plan`)."""
-    predicted: WorldState
-    """The state after the plan (the input state when refused)."""
-    transfers: list[Transfer] = field(default_factory=list)
-    """The intended transfers, in plan order, with cube ids."""
-    reason: str | None = None
-    """Why the program was refused (None when ok)."""
-    seconds: float = 0.0
-    """Compile time."""
-    nodes: int = 0
-    """How many partial plans the search tried."""
-
-    def raise_if_refused(self) -> None:
-        """Raise :class:`PlanningError` with the reason when the program was refused."""
-        if not self.ok:
-            raise PlanningError(self.reason or "refused")
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "ok": self.ok,
-            "plan": self.plan,
-            "reason": self.reason,
-            "transfers": [t.to_dict() for t in self.transfers],
-            "predicted_final": self.predicted.final(),
-            "seconds": round(self.seconds, 6),
-            "nodes": self.nodes,
-        }
 
 
 # --- the search ------------------------------------------------------------------------
@@ -370,24 +336,6 @@ def _items(program: TaskProgram) -> tuple[_Item, ...]:
     return tuple(out)
 
 
-def build_plan(transfers: list[Transfer]) -> dict[str, Any]:
-    """The thesis's plan JSON for a list of transfers (one ScanSearchArea first).
-
-    A transfer without a search ``zone`` is the held cube's: only its PlaceCube.
-    """
-    children: list[dict[str, Any]] = [{"behaviour": "ScanSearchArea"}]
-    for t in transfers:
-        if t.zone is None:
-            children.append({"behaviour": "PlaceCube", "target_loc": t.target_loc})
-            continue
-        children.append(
-            {"behaviour": "TargetedSearch", "target_color": t.color.value, "zone": t.zone.value}
-        )
-        children.append({"behaviour": "PickUpCube"})
-        children.append({"behaviour": "PlaceCube", "target_loc": t.target_loc})
-    return {"children": children}
-
-
 def _history_refs(program: TaskProgram) -> set[str]:
     """The history labels (``last_move``, ``last_instruction``) the program refers to."""
     refs: list[str | None] = []
@@ -505,17 +453,12 @@ def compile_program(
     result = _compile_procedural(program, state, registry, max_nodes=max_nodes, history=history)
     if result.ok:
         return result
-    from langrobot.planning.compiling.goal_compile import (  # built on this module
-        compile_goals,
-        goals_of,
-    )
-
     goals = goals_of(program)
-    if goals is None:
-        return result
+    if goals is None or state.held is not None:
+        return result  # a cube on the tool: the step-by-step compiler's answer stands
     rescued = compile_goals(goals, state, registry)
-    if not rescued.ok:
-        return result
+    if not rescued.ok or not rescued.transfers:
+        return result  # nothing to do is no answer to "sort the yellow cubes"
     rescued.notes.insert(0, f"planned as a goal; the step-by-step compiler said: {result.reason}")
     log.info("program planned as a goal after a refusal: %s", result.reason)
     return rescued
@@ -616,8 +559,6 @@ def _compile_goals(
     program: TaskProgram, state: WorldState, registry: Registry | None, started: float
 ) -> CompileResult:
     """A program of goal steps: the goal solver plans each from where the one before ends."""
-    from langrobot.planning.compiling.goal_compile import compile_goals  # it builds on this module
-
     others = [i for i, s in enumerate(program.steps, 1) if not isinstance(s, GoalStep)]
     if others or program.constraints or program.goals:
         what = (

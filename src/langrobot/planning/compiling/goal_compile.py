@@ -16,9 +16,9 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-from langrobot.planning.compiling.compiler import CompileResult, build_plan
 from langrobot.planning.compiling.goal_model import GoalModel, PlaceKind, build_model
 from langrobot.planning.compiling.goal_solver import DEFAULT_MAX_NODES, SolveStatus, solve
+from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.steps import Transfer
 from langrobot.planning.program import SortStep, StackStep, TaskProgram
 from langrobot.planning.program.goals import Goal, KeepGoal, SortedGoal, StackGoal
