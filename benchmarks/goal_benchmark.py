@@ -14,9 +14,11 @@ completed. Prints refused, wrong, the moves-to-optimum ratio and planning time.
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import statistics
 import sys
+import time
 from collections import Counter
 from pathlib import Path
 from typing import Any
@@ -263,12 +265,16 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default=str(HERE / "goal_tasks.yaml"))
     parser.add_argument("--repeat", type=int, default=3, help="plans per task (the best is kept)")
-    parser.add_argument("--max-states", type=int, default=200_000, help="oracle search limit")
+    parser.add_argument("--max-states", type=int, default=600_000, help="oracle search limit")
+    parser.add_argument(
+        "--no-oracle", action="store_true", help="time the solver only (no optimum, no ratio)"
+    )
     args = parser.parse_args(argv)
     tasks = yaml.safe_load(Path(args.tasks).read_text())["tasks"]
     refused = wrong = unrefused = 0
     moves = optimum = 0
     times: list[float] = []
+    cpu_times: list[float] = []
     statuses: Counter[str] = Counter()
     rows = []
     for task in tasks:
@@ -278,8 +284,11 @@ def main(argv: list[str] | None = None) -> int:
                 c["cubes"] = [SHORT.get(x, x) for x in c["cubes"]]
         goal = Goal.from_dict({"conditions": task["goal"]})
         reachable = task.get("reachable", True)
-        runs = [compile_goal(goal, state) for _ in range(args.repeat)]
-        result = min(runs, key=lambda r: r.seconds)
+        runs = []
+        for _ in range(args.repeat):
+            cpu = time.process_time()
+            runs.append((compile_goal(goal, state), time.process_time() - cpu))
+        result, cpu_s = min(runs, key=lambda r: r[0].seconds)
         oracle = Oracle(task["goal"], state)
         if not reachable:
             unrefused += int(result.ok)
@@ -288,6 +297,7 @@ def main(argv: list[str] | None = None) -> int:
             )
             continue
         times.append(result.seconds)
+        cpu_times.append(min(c for _, c in runs))
         if not result.ok:
             refused += 1
             rows.append((task["id"], "REFUSED", "", "", result.reason))
@@ -295,9 +305,9 @@ def main(argv: list[str] | None = None) -> int:
         statuses[result.status.value] += 1
         if not oracle.met(oracle.abstract(result.predicted)):
             wrong += 1
-        best, lower = oracle.optimum(args.max_states)
+        best, lower = (None, 0) if args.no_oracle else oracle.optimum(args.max_states)
         goal_state = oracle.unique_goal()
-        if best is None and goal_state is not None:
+        if best is None and goal_state is not None and not args.no_oracle:
             best = oracle.meet_in_the_middle(goal_state, 4 * args.max_states)
         n = len(result.transfers)
         ref = best if best is not None else lower
@@ -323,11 +333,16 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"moves {moves} against optimum {optimum} (a lower bound where the oracle stopped): "
         f"ratio {moves / optimum:.3f}"
+        if optimum
+        else "no optimum (--no-oracle)"
     )
     print(f"status: {dict(statuses)}")
     print(
         f"planning time: p50 {statistics.median(times) * 1000:.1f} ms, "
-        f"p95 {percentile(times, 0.95) * 1000:.1f} ms, max {max(times) * 1000:.1f} ms"
+        f"p95 {percentile(times, 0.95) * 1000:.1f} ms, max {max(times) * 1000:.1f} ms "
+        f"(CPU time of the process: p50 {statistics.median(cpu_times) * 1000:.1f} ms, "
+        f"p95 {percentile(cpu_times, 0.95) * 1000:.1f} ms, max {max(cpu_times) * 1000:.1f} ms; load average now "
+        f"{os.getloadavg()[0]:.1f})"
     )
     return 0 if refused == 0 and wrong == 0 and unrefused == 0 else 1
 
