@@ -186,3 +186,19 @@ def test_goal_json_round_trip_and_errors() -> None:
         Goal.from_dict({"conditions": [{"kind": "tower"}]})
     with pytest.raises(ProgramError, match="not a colour or a cube id"):
         Goal.from_dict({"conditions": [{"kind": "stack", "at": "red plane", "cubes": ["pink"]}]})
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_a_named_cube_beside_a_same_coloured_one_is_reached_by_moving_the_other_aside(
+    seed: int,
+) -> None:
+    from langrobot.world.effects import select_target
+
+    state = state_of({"center": ["red", "red"]}, seed=seed)
+    nearest = select_target(state, "red", "center")
+    wanted = "red-2" if nearest == "red-1" else "red-1"
+    result = planned(Goal((StackGoal(Plate.RED, (wanted,)),)), state)
+    assert result.predicted.stack(Plate.RED) == [wanted]
+    assert [t.cube for t in result.transfers] == [nearest, wanted]
+    assert result.status == SolveStatus.BOUNDED  # one move more than the solver's plan
+    assert result.notes and "singles out" in result.notes[0]

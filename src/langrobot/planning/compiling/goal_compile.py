@@ -27,7 +27,7 @@ from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SearchZone, SkillFailure, pick, place, select_target
 from langrobot.world.effects import targeted_search as search
-from langrobot.world.locations import Plate, Zone
+from langrobot.world.locations import Location, Plate, Zone
 from langrobot.world.state import WorldState
 
 
@@ -92,21 +92,54 @@ def goals_of(program: TaskProgram) -> list[Goal] | None:
     return None
 
 
-def _pick_spot(model: GoalModel, world: WorldState, index: int, label: str) -> tuple[str, Zone]:
-    """The cube with this label at the place, and the zone whose search selects it."""
+def _pick_spot(
+    model: GoalModel, world: WorldState, index: int, label: str
+) -> tuple[str, Zone, str | None]:
+    """(cube, zone, None): the cube with this label at the place and the zone whose search
+    selects it; or (cube, zone, blocker) when the search there takes ``blocker`` first."""
     color = model.colors[label]
+    blocked: tuple[str, Zone, str] | None = None
     for zone in model.places[index].zones:
-        for cube, pile in world.exposed():
-            if pile.location != zone or model.label_of[cube] != label:
-                continue
-            chosen = select_target(world, color, SearchZone(zone.value))
-            if model.label_of[chosen] == label:
-                return chosen, zone
-            raise _WriteError(
-                f"a {label} cube in the {zone.value} zone cannot be singled out: the search "
-                f"selects {chosen} there first"
-            )
-    raise _WriteError(f"no {label} cube is exposed at {model.places[index].name}")
+        here = [c for c, p in world.exposed() if p.location == zone]
+        mine = [c for c in here if model.label_of[c] == label]
+        if not mine:
+            continue
+        chosen = select_target(world, color, SearchZone(zone.value))
+        if model.label_of[chosen] == label:
+            return chosen, zone, None
+        blocked = blocked or (mine[0], zone, chosen)
+    if blocked is None:
+        raise _WriteError(f"no {label} cube is exposed at {model.places[index].name}")
+    return blocked
+
+
+def _transfer(world: WorldState, cube: str, source: Location, dest: Location) -> Transfer:
+    zone = SearchZone(source.value)
+    return Transfer(cube, world.color_of(cube), source, zone, dest.value, dest, step="1")
+
+
+def _clear_the_way(model: GoalModel, world: WorldState, blocker: str, zone: Zone) -> Transfer:
+    """Move ``blocker`` (a same-coloured cube the search would take first) to another free
+    zone, so that the next search in ``zone`` selects the intended cube. Only a cube the
+    goal does not name, lying in a free zone, is moved so."""
+    place_index = model.index_of(zone)
+    if model.places[place_index].kind != PlaceKind.BUFFER or model.label_of[blocker] != (
+        world.color_of(blocker).value
+    ):
+        raise _WriteError(
+            f"a cube in the {zone.value} zone cannot be singled out: the search selects "
+            f"{blocker} there first"
+        )
+    search(world, world.color_of(blocker), SearchZone(zone.value))
+    pick(world)
+    others = [z for z in model.places[place_index].zones if z != zone]
+    for dest in sorted(others, key=lambda z: len(world.stack(z))):
+        try:
+            place(world, dest.value)
+        except SkillFailure:
+            continue
+        return _transfer(world, blocker, zone, dest)
+    raise _WriteError(f"no free zone is left to move {blocker} out of the way")
 
 
 def _set_aside(model: GoalModel, world: WorldState, index: int, color: str) -> Zone:
@@ -143,7 +176,9 @@ def write_moves(
                 cube = world.stack(where.location)[-1]
                 source, zone = where.location, SearchZone(where.location.value)
             else:
-                cube, z = _pick_spot(model, world, src, label)
+                cube, z, blocker = _pick_spot(model, world, src, label)
+                if blocker is not None:
+                    out.append(_clear_the_way(model, world, blocker, z))
                 source, zone = z, SearchZone(z.value)
             search(world, world.color_of(cube), zone)
             pick(world)
@@ -223,6 +258,12 @@ def compile_goals(
         except (_WriteError, SkillFailure) as exc:
             reason = f"{where}the plan cannot be written as skills: {exc}"
             return _refused(state, reason, started, nodes)
+        if len(more) > len(solved.moves):  # cubes moved out of a search's way
+            status = SolveStatus.BOUNDED
+            notes.append(
+                f"{where}{len(more) - len(solved.moves)} move(s) added so that a search "
+                "singles out the intended cube"
+            )
         stages.append((goal, len(transfers), len(transfers) + len(more)))
         transfers += more
         bound += solved.bound
