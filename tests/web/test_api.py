@@ -137,6 +137,13 @@ def test_preview_shows_program_plan_verdict_and_prediction_and_moves_nothing(api
     assert bus.current(conn) is None
 
 
+def test_preview_says_how_misspelt_words_were_read(api):
+    p = preview(api, instruction="Pick up gren cube and plcae it on red plane").json()
+    assert not p["refused"]
+    assert p["readings"] == ["read 'gren' as 'green'", "read 'plcae' as 'place'"]
+    assert preview(api, instruction=GOOD).json()["readings"] == []
+
+
 def test_refusal_preview_cannot_be_executed(api):
     p = preview(api, instruction="make me a sandwich").json()
     assert p["refused"] and not p["executable"]

@@ -46,6 +46,7 @@ from langrobot.bus import messages as m
 from langrobot.bus.connection import Connection
 from langrobot.bus.frames import camera_frame, camera_info, watch_camera
 from langrobot.errors import PlanningError
+from langrobot.planning.words.typos import Correction
 from langrobot.plans.limits import (
     DEFAULT_LIMITS,
     MAX_INSTRUCTION_CHARS,
@@ -299,6 +300,11 @@ class Dashboard:
             "instruction": instruction,
             "planner": result.planner,
             "planning": result.planning,
+            # misspelt words the planner read ("read 'gren' as 'green'")
+            "readings": [
+                Correction(c["word"], c["read_as"]).describe()
+                for c in (result.planning or {}).get("corrections") or []
+            ],
             "program": result.program,
             "plan": result.plan,
             "steps": _plan_steps(result.plan),

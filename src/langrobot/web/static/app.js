@@ -42,6 +42,9 @@ function showPreview(p) {
   $("preview").hidden = false;
   $("preview-instruction").textContent = p.instruction || "(hand-written plan)";
   $("preview-planner").textContent = p.planner ? `planner: ${p.planner.name}` : "";
+  const readings = p.readings || [];
+  $("preview-readings").hidden = readings.length === 0;
+  $("preview-readings").textContent = readings.join("; ");
   $("program").textContent = p.program ? JSON.stringify(p.program, null, 2) : "(none)";
   const steps = $("plan-steps");
   steps.replaceChildren();
