@@ -2,7 +2,7 @@
 
 The distance is the Damerau-Levenshtein distance (edits and transpositions, from rapidfuzz):
 "cubse" -> "cubes", "sotr" -> "sort", "gren" -> "green". The bound grows with the word: none
-for words of one or two letters, one edit up to seven, two from eight.
+for a word of one letter, one edit up to seven letters, two from eight.
 
 The candidates of a word are grouped by meaning: the forms of one word are one meaning (the
 nearest wins, then the one made of the same letters: "cubse" is "cubes", "sortt" is "sort"),
@@ -48,7 +48,7 @@ class Correction:
 
 def max_edits(word: str) -> int:
     """How many edits a word of this length may be away from the word it is read as."""
-    if len(word) <= 2:
+    if len(word) <= 1:
         return 0
     return 1 if len(word) <= 7 else 2
 
@@ -206,3 +206,23 @@ def _loose_candidates(word: str) -> list[str]:
         word, vocabulary(), scorer=DamerauLevenshtein.distance, score_cutoff=bound, limit=None
     )
     return [w for w, _, _ in sorted(found, key=lambda f: (f[1], f[0])) if w != word]
+
+
+LETTERS = "abcdefghijklmnopqrstuvwxyz"
+
+
+def single_edits(word: str) -> list[str]:
+    """Every word one edit from ``word`` (a letter dropped, added or replaced, or two
+    neighbours swapped) that is not itself a vocabulary word (a real-word error cannot be
+    seen), sorted: the typos that ``tests/planning/test_typo_readings.py`` and
+    ``benchmarks/typo_benchmark.py`` type."""
+    out: set[str] = set()
+    for i in range(len(word)):
+        out.add(word[:i] + word[i + 1 :])
+        out.update(word[:i] + c + word[i + 1 :] for c in LETTERS)
+        if i + 1 < len(word):
+            out.add(word[:i] + word[i + 1] + word[i] + word[i + 2 :])
+    for i in range(len(word) + 1):
+        out.update(word[:i] + c + word[i:] for c in LETTERS)
+    known = set(vocabulary())
+    return sorted(w for w in out if w != word and w not in known)
