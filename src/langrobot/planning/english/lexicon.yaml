@@ -3,6 +3,11 @@
 # refuse (or, when it is a small misspelling of exactly one word here, is read as that word). Add a
 # synonym here rather than loosening the grammar.
 
+# Contractions, written out word by word before lookup ("I'd like ..." is "i would like ...").
+contractions:
+  "i'd": i would
+  "i'm": i am
+
 # British spellings, applied word by word before lookup.
 spellings:
   colour: color
@@ -194,7 +199,7 @@ not_verbs: [
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops, whatever, if, me, mind, i, like, gripper, above, sitting, standing, beside,
+  whole, entire, upside, tops, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
   a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
@@ -288,6 +293,10 @@ expressions:
     - is it possible to
     - i would like you to
     - i would like to
+    - i want you to
+    - i need you to
+    - i want to
+    - i need to
   # courtesy that asks for nothing: skipped like the fillers
   courtesy:
     - for me

@@ -103,6 +103,9 @@ _DATA = _load(LEXICON_FILE)
 BRITISH_SPELLINGS: dict[str, str] = dict(_DATA["spellings"])
 """British -> American spellings, applied word by word before lookup."""
 
+CONTRACTIONS: dict[str, str] = dict(_DATA["contractions"])
+"""Contractions written out ("i'd" -> "i would"), applied word by word before lookup."""
+
 SYNONYMS: dict[str, str] = dict(_DATA["synonyms"])
 """Words the grammar reads as another of the same meaning ("tower" as "stack", "blocks" as
 "cubes"), so that a rule written for one covers both."""
@@ -180,7 +183,10 @@ def normalize(text: str) -> str:
     low = re.sub(r"[-_/]", " ", low)
     # "the red plate's stack" is "the red plate stack" (a place's possessive names its stack)
     low = re.sub(r"\b(plate|plane|area)'s\b", r"\1", low)
-    words = [BRITISH_SPELLINGS.get(w, w) for w in re.findall(r"[a-z]+(?:'[a-z]+)?|[^a-z\s]+", low)]
+    words = [
+        BRITISH_SPELLINGS.get(w, CONTRACTIONS.get(w, w))
+        for w in re.findall(r"[a-z]+(?:'[a-z]+)?|[^a-z\s]+", low)
+    ]
     return " ".join(words)
 
 
