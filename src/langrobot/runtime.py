@@ -98,6 +98,12 @@ class ExecutionHooks:
     should_stop: Callable[[], bool] = field(default=lambda: False)
     """Polled once per tick; True halts the tree at that tick (status ``failed``, reason ``stopped``)."""
 
+    @property
+    def watches_ticks(self) -> bool:
+        """Whether :attr:`on_tick` was given: without it, an executor need not gather every
+        node's status and the blackboard after each tick."""
+        return self.on_tick is not _noop
+
 
 class PlanExecutor(Protocol):
     """Owns one robot cell; executes plans one at a time and returns the run record."""

@@ -46,3 +46,11 @@ def test_a_plan_at_the_step_limit_is_valid_and_one_step_more_is_rejected(make_ex
     assert f"at most {MAX_PLAN_STEPS} are allowed" in record["message"]
     assert "10,000 steps" in record["message"]
     assert record["moves"] == []
+
+
+def test_only_hooks_with_on_tick_watch_the_ticks():
+    """An execution without ``on_tick`` (a bench job run directly) gathers no per-tick
+    snapshots; with it, every tick is reported (the tests above)."""
+    assert not ExecutionHooks().watches_ticks
+    assert not ExecutionHooks(on_event=lambda e: None).watches_ticks
+    assert ExecutionHooks(on_tick=lambda t: None).watches_ticks

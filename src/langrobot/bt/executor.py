@@ -11,7 +11,7 @@ the scene map, and the move history. One execution:
    blackboard namespace seeded from the memory.
 3. tick the root until SUCCESS or FAILURE, each tick advancing the running arm
    operation by ``tick_seconds`` of simulated time; after every tick
-   ``hooks.on_tick`` gets every node's status and the blackboard;
+   ``hooks.on_tick``, when given, gets every node's status and the blackboard;
    ``hooks.should_stop`` is polled before every tick.
 4. write the run record: ``moves``, ``final`` and ``loose_cubes`` from the cell's
    ground truth (the ``GroundTruth`` contract), never from the plan or perception.
@@ -340,9 +340,9 @@ class SimExecutor:
                     stopped = True
                     break
                 try:
-                    hooks.on_tick(
-                        {"tick": tick, "nodes": node_statuses(root), "blackboard": bb.snapshot()}
-                    )
+                    if hooks.watches_ticks:  # the snapshots cost more than a tick's logic
+                        tick_info = {"tick": tick, "nodes": node_statuses(root)}
+                        hooks.on_tick({**tick_info, "blackboard": bb.snapshot()})
                 except Exception:
                     log.exception("on_tick hook failed")
                 if root.status in (Status.SUCCESS, Status.FAILURE):
