@@ -6,7 +6,8 @@ overall, the median and the 95th percentile of the time per instruction (parse +
 compile + validate, as ``PlanResult.planning["seconds"]`` measures it), and the
 slowest tasks. Prints a Markdown table that docs/offline-planner.md quotes.
 
-It also times the grammar alone: reading and checking the grammar files once, and
+It also times the grammar alone: reading and checking the grammar files once, with
+their parse from the grammar cache (warm) and without it (parsed), and
 parsing each task's tokens with every reading (``readings_of_tokens``; the best of the
 repeats; tasks the screen refuses before any grammar runs are left out).
 
@@ -20,12 +21,16 @@ import contextlib
 import platform
 import statistics
 import sys
+import tempfile
 import time
 from collections import defaultdict
+from pathlib import Path
 
 from langrobot.errors import PlanningError
 from langrobot.eval.suite import load_suite
-from langrobot.planning.english.grammar import english_grammar
+from langrobot.planning.english.grammar import ENGLISH, FILES, PHRASES, _actions, english_grammar
+from langrobot.planning.peg.engine import load_grammar
+from langrobot.planning.peg.syntax_cache import SyntaxCache
 from langrobot.planning.rules import RulesPlanner
 from langrobot.planning.understand import read_tokens, readings_of_tokens
 
@@ -48,10 +53,16 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     suite = load_suite(args.suite)
-    english_grammar.cache_clear()
-    t0 = time.perf_counter()
+    load_s = {}
+    for label, cache in (("parsed", None), ("from the cache", "env")):
+        with tempfile.TemporaryDirectory() as folder:
+            cache = SyntaxCache(Path(folder), b"benchmark") if cache else None
+            if cache is not None:  # warm it first
+                load_grammar(ENGLISH, FILES, _actions(), PHRASES, cache=cache)
+            t0 = time.perf_counter()
+            load_grammar(ENGLISH, FILES, _actions(), PHRASES, cache=cache)
+            load_s[label] = time.perf_counter() - t0
     english_grammar()
-    load_s = time.perf_counter() - t0
     parse: list[float] = []
     for task in suite.tasks:
         try:
@@ -98,7 +109,11 @@ def main(argv: list[str] | None = None) -> int:
     slowest = sorted(per_task.items(), key=lambda kv: -kv[1])[:5]
     print("\nSlowest: " + ", ".join(f"{tid} {s * 1000:.1f} ms" for tid, s in slowest))
     print(f"Refused: {', '.join(refused) if refused else 'none'}")
-    print(f"\nGrammar files read and checked in {load_s * 1000:.0f} ms (once per process).")
+    print(
+        f"\nGrammar files read and checked in {load_s['parsed'] * 1000:.0f} ms, "
+        f"{load_s['from the cache'] * 1000:.0f} ms with their parse from the cache "
+        "(once per process)."
+    )
     if parse:
         print(
             f"Parsing alone ({len(parse)} tasks): median {statistics.median(parse) * 1000:.2f} ms, "
