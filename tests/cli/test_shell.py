@@ -4,6 +4,7 @@ readline editing and history, Ctrl-C stopping a run, its own embedded Redis."""
 from __future__ import annotations
 
 import os
+import re
 import sys
 import uuid
 
@@ -105,7 +106,7 @@ def test_plan_execute_reset_and_ctrl_c_stops_a_run(shell):
     child.expect_exact(PROMPT)
     child.sendline("/reset seed 3")
     child.expect_exact("reset to seed 3")
-    child.expect(r"center\s+red, red, green, blue")
+    child.expect(r"center\s+red-1\s+at x")
     child.expect_exact(PROMPT)
     child.send("/hist\t\r")  # Tab completes the command
     child.expect_exact("no moves yet")
@@ -160,3 +161,61 @@ def test_against_a_separate_executor_service(tmp_path):
         server = EmbeddedServer(str(tmp_path / "redis"))
         if server.is_running():
             server.shutdown()
+
+
+def _scene_block(child) -> str:
+    """What /scene printed, up to the next prompt."""
+    child.sendline("/scene")
+    child.expect_exact("seed ")
+    child.expect_exact(PROMPT)
+    return child.before
+
+
+def test_help_execute_again_and_scene_of_two_seeds(shell):
+    child, _ = shell
+    child.sendline("/help")
+    for usage, text in (
+        ("/run INSTRUCTION", "plan, check and execute"),
+        ("/plan INSTRUCTION", "plan and check without moving anything"),
+        ("/execute", "run the last plan again"),
+        ("/scene", "every location and the cubes on it"),
+        ("/reset [seed N | FILE]", "start the cell over"),
+        ("/quit", "leave the shell"),
+    ):
+        child.expect(re.escape(usage) + r" +" + re.escape(text))
+    child.expect_exact(PROMPT)
+    assert "help <topic>" not in child.before  # not Python cmd's default
+
+    child.sendline("help plan")  # as the help suggests, without the slash: never planned
+    child.expect_exact("/plan INSTRUCTION: plan and check without moving anything")
+    child.expect_exact(PROMPT)
+    assert "plan:" not in child.before and "refused" not in child.before
+
+    child.sendline(FIRST)
+    child.expect_exact("moved green-1 (green): center -> red plane")
+    child.expect_exact(PROMPT)
+    child.sendline("/reset")
+    child.expect_exact("reset to seed 0")
+    child.expect_exact(PROMPT)
+    child.sendline("/execute")  # the last plan again, on the fresh cell
+    child.expect_exact("succeeded: placed 1 cube")
+    child.expect_exact("moved green-1 (green): center -> red plane")
+    child.expect_exact(PROMPT)
+
+    child.sendline("/reset seed 0")
+    child.expect_exact(PROMPT)
+    seed0 = _scene_block(child)
+    child.sendline("/reset seed 7")
+    child.expect_exact(PROMPT)
+    seed7 = _scene_block(child)
+    for block in (seed0, seed7):
+        assert re.search(r"center\s+red-1\s+at x \d\.\d{3}, y [+-]\d\.\d{3}", block), block
+        assert re.search(r"right\s+green-2\s+at x", block), block
+    assert seed0 != seed7  # the same cubes per location, in other places
+
+    child.sendintr()  # Ctrl-C at the prompt clears the line; the shell stays
+    child.expect_exact("^C")
+    child.expect_exact(PROMPT)
+    child.sendline("/history")
+    child.expect_exact("no moves yet")
+    child.expect_exact(PROMPT)

@@ -44,6 +44,10 @@ from langrobot.world.scene import SceneSpec, check_seed, load_scene
 
 PROMPT = "langrobot> "
 HISTORY_LINES = 1000
+COMMAND_ORDER = ("run", "plan", "execute", "scene", "history", "reset", "stop", "help", "quit")
+"""The order /help lists the commands in (any other command follows, by name)."""
+HELP_WORDS = frozenset({"help", "?"})
+"""A line starting with one of these asks for help, never the planner."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -82,6 +86,43 @@ def reset_seed(word: str) -> int:
             f"a seed must be a non-negative integer, got {word[:40]!r} (e.g. /reset seed 3)"
         )
     return check_seed(int(word))
+
+
+def command_lines(session: cmd.Cmd) -> list[tuple[str, str]]:
+    """``(usage, one-line description)`` of every ``/`` command, from its docstring
+    (``"/name ARGS: what it does."``); an alias (the same function) is listed once."""
+    seen: set[Any] = set()
+    lines = []
+    names = [name for name in dir(session) if name.startswith("do_")]
+    order = {name: i for i, name in enumerate(COMMAND_ORDER)}
+    for attr in sorted(names, key=lambda name: (order.get(name[3:], len(order)), name)):
+        func = getattr(type(session), attr)
+        if func in seen:
+            continue
+        seen.add(func)
+        doc = " ".join((func.__doc__ or "").split())
+        usage, _, text = doc.partition(": ")
+        first = text.split("; ")[0].split(" (")[0].rstrip(".")
+        lines.append((usage or "/" + attr[3:], first))
+    return lines
+
+
+def scene_lines(state: Any) -> list[str]:
+    """Each location with its cubes (id and table position in metres), one cube a line."""
+    lines = []
+    for loc, _colors in state.final().items():
+        piles = [p for p in state.piles if p.location.value == loc and p.cubes]
+        if not piles:
+            lines.append(f"  {loc:13s} -")
+            continue
+        label = loc
+        for pile in piles:
+            x, y = pile.xy
+            for level, cube in enumerate(pile.cubes):
+                on = f", level {level}" if level else ""
+                lines.append(f"  {label:13s} {cube:8s} at x {x:.3f}, y {y:+.3f}{on}")
+                label = ""
+    return lines
 
 
 class Session(cmd.Cmd):
@@ -124,6 +165,10 @@ class Session(cmd.Cmd):
             return True
         if line.startswith("/"):
             return super().onecmd(line[1:])
+        word, _, rest = line.partition(" ")
+        if word.lower() in HELP_WORDS:  # "help", "help plan": never an instruction
+            self.do_help(rest.strip().lstrip("/"))
+            return False
         self.do_run(line)
         return False
 
@@ -141,6 +186,21 @@ class Session(cmd.Cmd):
         return False
 
     # --- commands -----------------------------------------------------------------------
+
+    def do_help(self, arg: str) -> None:
+        """/help [COMMAND]: the commands, one line each, or one command in full."""
+        name = arg.strip().lstrip("/").lower()
+        if name:
+            func = getattr(self, f"do_{name}", None)
+            if func is None:
+                print(f"no command /{name}; /help lists the commands")
+                return
+            print(" ".join((func.__doc__ or "").split()))
+            return
+        print("  INSTRUCTION              plan, check and execute an instruction in plain language")
+        for usage, text in command_lines(self):
+            print(f"  {usage:24s} {text}")
+        print("  Ctrl-C stops a running plan; Ctrl-D or /quit leaves.")
 
     def do_run(self, arg: str) -> None:
         """/run INSTRUCTION: plan, check and execute (the same as typing the instruction)."""
@@ -163,19 +223,22 @@ class Session(cmd.Cmd):
             print("/execute runs this plan")
 
     def do_execute(self, arg: str) -> None:
-        """/execute: run the last plan made with /plan."""
+        """/execute: run the last plan again (made with /plan or by an instruction); the
+        executor checks it on the cell as it is now."""
         if self.last is None:
-            print("no plan yet: /plan INSTRUCTION first")
+            print("no plan yet: /plan INSTRUCTION or an instruction first")
             return
         instruction, result = self.last
         if self._executable(result):
             self._execute(instruction, result)
 
     def do_scene(self, arg: str) -> None:
-        """/scene: where every cube is now (the executor's scene map)."""
+        """/scene: every location and the cubes on it, with their positions (the executor's
+        scene map)."""
         state = self._state()
-        for loc, colors in state.final().items():
-            print(f"  {loc:13s} {', '.join(colors) if colors else '-'}")
+        print(f"  seed {state.seed}")
+        for line in scene_lines(state):
+            print(line)
         if state.held:
             print(f"  on the suction cup: {state.held}")
 
@@ -208,7 +271,6 @@ class Session(cmd.Cmd):
             return
         self.executor.reset(scene)
         self.scene = scene
-        self.last = None
         self.conn.client.set(self.conn.keys.scene, m.dumps(self.executor.scene_map()))
         if self.bus is not None:  # a reset cell begins a new history
             self.bus.executor.new_cell_session()
@@ -305,7 +367,6 @@ class Session(cmd.Cmd):
             print(f"  failure: {ex['failure_reason']} in {ex.get('failed_behaviour')}")
         for mv in record.get("moves") or []:
             print(f"  moved {mv['cube']} ({mv['color']}): {mv['from']} -> {mv['to']}")
-        self.last = None
 
     def progress_hooks(self) -> ExecutionHooks:
         """Hooks that print each step of the shell's own cell as it runs."""
