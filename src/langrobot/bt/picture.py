@@ -1,33 +1,29 @@
-"""Pictures of a plan's Behaviour Tree: py_trees' own dot rendering, to .dot, .svg or .png.
+"""Pictures of a plan's Behaviour Tree, to .svg, .png or .dot.
 
 The tree drawn is the one the executor would build: a root
 ``Sequence("plan", memory=True)`` with one node per step, named as the executor
 names them (``3 PlaceCube(target_loc=red plane)``), so a picture and a run's
 tree view read the same. The nodes are plain py_trees behaviours: drawing needs
-no cell. ``.dot`` is text and always works; ``.svg`` and ``.png`` need
-Graphviz's ``dot`` program (py_trees draws through pydot, which calls it).
+no cell. ``.svg`` and ``.png`` are drawn top-down by :mod:`langrobot.bt.drawing`
+(the steps in rows that wrap at 1,400 px, the dashboard's layout), with no
+Graphviz; ``.dot`` is py_trees' own Graphviz text, for those who want to lay it
+out themselves.
 """
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 from typing import Any, Literal
 
 import py_trees
 
+from langrobot.bt import drawing
 from langrobot.bt.builder import ROOT_NAME
 from langrobot.errors import PlanError
 from langrobot.skills.skill import node_name
 
 PictureFormat = Literal["dot", "svg", "png"]
 FORMATS: tuple[PictureFormat, ...] = ("dot", "svg", "png")
-
-GRAPHVIZ_HINT = (
-    "Graphviz is not installed, so only the .dot file was written. Install it "
-    "(Debian/Ubuntu: sudo apt-get install graphviz; macOS: brew install graphviz; "
-    "conda: conda install graphviz) or convert the file with: dot -T{fmt} {dot} -o {out}"
-)
 
 
 def plan_tree(plan: dict[str, Any]) -> py_trees.composites.Sequence:
@@ -49,26 +45,31 @@ def picture_format(path: str | Path) -> PictureFormat:
     return suffix  # type: ignore[return-value]
 
 
-def graphviz_available() -> bool:
-    """Whether Graphviz's ``dot`` program is on the PATH."""
-    return shutil.which("dot") is not None
+def tree_layout(plan: dict[str, Any], *, max_width: int = drawing.MAX_WIDTH) -> drawing.Layout:
+    """The top-down layout of ``plan``'s tree (every box idle)."""
+    root = plan_tree(plan)
+    steps = [child.name for child in root.children]
+    return drawing.layout(root_label(root.name, len(steps)), steps, max_width=max_width)
+
+
+def root_label(name: str, steps: int) -> str:
+    """The root's box: its name and what it is (a sequence that remembers its place)."""
+    return f"{name}: sequence of {steps} step{'s' if steps != 1 else ''}"
 
 
 def write_tree(plan: dict[str, Any], path: str | Path) -> tuple[Path, str | None]:
-    """Draw ``plan``'s tree into ``path``; returns ``(written file, hint or None)``.
+    """Draw ``plan``'s tree into ``path``; returns ``(written file, None)``.
 
-    Without Graphviz an .svg or .png request writes ``<path>.dot`` instead, and the
-    hint says how to install Graphviz or convert the file.
+    (The second value once carried a hint for a missing Graphviz; nothing needs it now.)
     """
     out = Path(path)
     fmt = picture_format(out)
-    graph = py_trees.display.dot_tree(plan_tree(plan))
     if fmt == "dot":
-        out.write_text(graph.to_string())
+        out.write_text(py_trees.display.dot_tree(plan_tree(plan)).to_string())
         return out, None
-    if not graphviz_available():
-        dot = out.with_suffix(".dot")
-        dot.write_text(graph.to_string())
-        return dot, GRAPHVIZ_HINT.format(fmt=fmt, dot=dot, out=out)
-    graph.write(str(out), format=fmt)
+    lay = tree_layout(plan)
+    if fmt == "svg":
+        out.write_text(drawing.to_svg(lay, title="plan"))
+    else:
+        drawing.to_png(lay, out)
     return out, None

@@ -32,7 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--tree",
         metavar="FILE",
-        help="draw the plan's Behaviour Tree to FILE.svg, FILE.png (need Graphviz) or FILE.dot",
+        help="draw the plan's Behaviour Tree to FILE.svg or FILE.png (top-down), or FILE.dot (Graphviz text)",
     )
     add_planner_arguments(p)
     p.add_argument(
