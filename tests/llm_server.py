@@ -9,7 +9,9 @@ this protocol); the client under test is the real ``openai`` SDK over real HTTP.
         server.requests  # every request: path, headers, JSON body, arrival time
 
 A script item is a :class:`Reply` or a function ``(request) -> Reply`` (to answer
-from what was sent). After the script, ``then`` answers every further request
+from what was sent). A request with ``"stream": true`` gets a 200 chat completion as
+server-sent events, a few characters per event like a real server's tokens
+(``token_delay_s`` between them, ``stall_after`` events and then silence). After the script, ``then`` answers every further request
 (default: HTTP 500 "no scripted reply left", so that a test sees an unexpected call).
 """
 
@@ -62,6 +64,15 @@ class Reply:
     """Wait this long before answering (a server that never answers: a long delay)."""
     chunked: bool = False
     """Send the body with ``Transfer-Encoding: chunked`` (no ``Content-Length``)."""
+    token_delay_s: float = 0.0
+    """Streamed: the wait before each event (a slow model writing)."""
+    stall_after: int | None = None
+    """Streamed: send this many events, then nothing more (a server gone silent)."""
+    chars_per_token: int = 4
+    """Streamed: characters of content per event."""
+    keepalive_s: float | None = None
+    """Streamed, after ``stall_after``: a ``: ping`` comment this often (as sse-starlette,
+    under llama-cpp-python's server, sends every 15 s) instead of plain silence."""
 
 
 def answer(
@@ -116,6 +127,13 @@ def error(
 Script = Reply | Callable[[Request], Reply]
 
 
+def _is_completion(reply: Reply) -> bool:
+    body = reply.body
+    return (
+        isinstance(body, dict) and isinstance(body.get("choices"), list) and bool(body["choices"])
+    )
+
+
 class _QuietServer(ThreadingHTTPServer):
     daemon_threads = True
 
@@ -160,7 +178,63 @@ class ChatServer:
                     reply = error(404, f"no route {self.path}")
                 if reply.delay_s and server._stopping.wait(reply.delay_s):
                     return
-                self._send(reply)
+                if (body or {}).get("stream") and reply.status == 200 and _is_completion(reply):
+                    self._stream(reply)
+                else:
+                    self._send(reply)
+
+            def _stream(self, reply: Reply) -> None:
+                """The completion as server-sent events, chunked, then ``data: [DONE]``."""
+                assert isinstance(reply.body, dict)
+                choice = reply.body["choices"][0]
+                text = choice["message"].get("content") or ""
+                step = reply.chars_per_token
+                events: list[JSON] = [{"role": "assistant"}]
+                events += [{"content": text[i : i + step]} for i in range(0, len(text), step)]
+                if choice["message"].get("refusal"):
+                    events.append({"refusal": choice["message"]["refusal"]})
+                try:
+                    self.send_response(200)
+                    self.send_header("Content-Type", "text/event-stream")
+                    self.send_header("Transfer-Encoding", "chunked")
+                    self.end_headers()
+                    for n, delta in enumerate(events):
+                        if reply.stall_after is not None and n >= reply.stall_after:
+                            while reply.keepalive_s and not server._stopping.wait(
+                                reply.keepalive_s
+                            ):
+                                self._write_chunk(b": ping\r\n\r\n")
+                            server._stopping.wait(3600)
+                            return
+                        if reply.token_delay_s and server._stopping.wait(reply.token_delay_s):
+                            return
+                        last = n == len(events) - 1
+                        chunk: JSON = {
+                            "id": "chatcmpl-test",
+                            "object": "chat.completion.chunk",
+                            "model": reply.body.get("model"),
+                            "choices": [
+                                {
+                                    "index": 0,
+                                    "delta": delta,
+                                    "finish_reason": choice["finish_reason"] if last else None,
+                                }
+                            ],
+                        }
+                        if last and reply.body.get("usage"):
+                            chunk["usage"] = reply.body["usage"]
+                        self._event(json.dumps(chunk))
+                    self._event("[DONE]")
+                    self.wfile.write(b"0\r\n\r\n")
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # the client hung up (a deadline, a time-out): expected
+
+            def _event(self, data: str) -> None:
+                self._write_chunk(f"data: {data}\n\n".encode())
+
+            def _write_chunk(self, part: bytes) -> None:
+                self.wfile.write(f"{len(part):x}\r\n".encode() + part + b"\r\n")
+                self.wfile.flush()
 
             def _send(self, reply: Reply) -> None:
                 data = (

@@ -44,7 +44,9 @@ def test_the_cache_file_is_plain_documented_json_without_the_key(server, tmp_pat
     data = json.loads(text)
     assert data["format"] == FORMAT
     assert data["key"] == path.stem == request_key(data["request"])
-    assert data["request"] == server.chat_requests[0].body
+    sent = dict(server.chat_requests[0].body)
+    assert sent.pop("stream") is True  # how it was sent, not part of the key
+    assert data["request"] == sent
     assert data["response"]["status"] == 200
     assert json.loads(data["response"]["content"]) == GREEN_TO_RED
     assert data["response"]["usage"]["prompt_tokens"] == 321

@@ -257,8 +257,10 @@ def test_server_error_forever_is_retried_then_reported(server):
     cfg = config_for(server, retries=2)
     started = time.monotonic()
     result = LLMPlanner(cfg).plan("sort the cubes")
-    assert time.monotonic() - started < cfg.timeout_s * 3  # three quick failures, tiny backoffs
-    assert len(server.chat_requests) == 3
+    assert time.monotonic() - started < cfg.timeout_s * 3  # quick failures, tiny backoffs
+    # the first 500 in each output mode steps it down; only in text mode is it an outage
+    formats = [(r.response_format or {}).get("type") for r in server.chat_requests]
+    assert formats == ["json_schema", "json_object", None, None, None]
     assert result.refused and result.refusal_kind is RefusalKind.UNAVAILABLE
     warning = result.plan["warning"]
     assert "HTTP 500" in warning and "gave up after 3 tries" in warning
@@ -266,16 +268,16 @@ def test_server_error_forever_is_retried_then_reported(server):
     assert result.planning["error"] == warning
 
 
-def test_a_server_that_never_answers_times_out(server):
+def test_a_local_server_that_never_answers_times_out_once_and_says_so(server):
     server.then = Reply(200, answer_json(GREEN_TO_RED).body, delay_s=60)
     cfg = config_for(server, timeout_s=0.3, retries=1)
-    started = time.monotonic()
     result = LLMPlanner(cfg).plan("sort the cubes")
-    elapsed = time.monotonic() - started
-    assert elapsed < 2 * 0.3 + 1.0  # two tries of 0.3 s, a 10 ms backoff and slack
     assert result.refused and result.refusal_kind is RefusalKind.UNAVAILABLE
-    assert "did not answer within 0.3 s" in result.plan["warning"]
-    assert len(server.chat_requests) == 2
+    warning = result.plan["warning"]
+    assert "did not answer within 0.3 s" in warning
+    assert "not retried" in warning and "LANGROBOT_LLM_TIMEOUT" in warning
+    assert "faster model" in warning
+    assert len(server.chat_requests) == 1  # a retry would queue behind the abandoned request
 
 
 @pytest.mark.parametrize("chunked", [False, True], ids=["content-length", "chunked"])
@@ -376,7 +378,8 @@ def test_parameters_a_model_rejects_are_left_out_from_then_on(server):
     assert not planner.plan("green from the right onto the red plane").refused
     bodies = [r.body for r in server.chat_requests]
     assert len(bodies) == 4  # two rejected, then one request per instruction
-    assert bodies[-1]["max_completion_tokens"] == 4096 and "temperature" not in bodies[-1]
+    assert bodies[-1]["max_completion_tokens"] == bodies[0]["max_tokens"]
+    assert "temperature" not in bodies[-1]
     assert bodies[-1]["response_format"]["type"] == "json_schema"  # not stepped down
 
 

@@ -53,7 +53,7 @@ def show_prompt(args: argparse.Namespace, planner: object, state: WorldState) ->
         Output("plan").error("--show-prompt needs --planner llm or auto (the rules send no prompt)")
         return ExitCode.USAGE
     prompt = llm.prompt(args.instruction, state.to_dict())
-    body = llm.request_body(prompt)
+    body = llm.request_body(prompt, state.to_dict())
     if args.json:
         Output("plan", json_mode=True).result(
             {"request": body, "prompt_chars": prompt.chars, "host": llm.config.host}
@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
         # the first lines come before anything slow (the grammar, the SDK)
         print(f"planner: {choice.describe()}", flush=True)
         print(f"instruction: {args.instruction}", flush=True)
-    planner = choice.build(scene)
+    planner = choice.build(scene, progress=True)
     state = WorldState.from_scene(scene)
     if args.show_prompt:
         return show_prompt(args, planner, state)

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import logging
+import sys
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from types import ModuleType
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TextIO
 
 from langrobot.pipeline import PLANNER_ENV, PlannerKind, make_planner, planner_kind
 from langrobot.runtime import InstructionPlanner
@@ -47,6 +49,39 @@ def add_planner_arguments(p: argparse.ArgumentParser, *, llm_options: bool = Tru
         default=None,
         help="what the model writes: a task program (default) or the skill plan",
     )
+    p.add_argument(
+        "--llm-deadline",
+        metavar="SECONDS",
+        type=float,
+        default=None,
+        help="planning one instruction with the model ends within this many seconds "
+        "(every attempt and retry); default $LANGROBOT_LLM_DEADLINE, deadline_s or 300",
+    )
+
+
+class ProgressLine:
+    """Prints "model writing: 180 tokens, 9 s" (or "model reading the prompt: 30 s"
+    before the first token) to ``stream`` while an answer streams in: when an answer's
+    first token comes, then at most every ``every_s`` seconds."""
+
+    def __init__(self, stream: TextIO | None = None, every_s: float = 5.0) -> None:
+        self.stream = stream if stream is not None else sys.stderr
+        self.every_s = every_s
+        self._last = -float("inf")
+        self._tokens = 0
+
+    def __call__(self, tokens: int, seconds: float) -> None:
+        now = time.monotonic()
+        first = tokens > 0 and self._tokens == 0 or tokens < self._tokens
+        self._tokens = tokens
+        if not first and now - self._last < self.every_s:
+            return
+        self._last = now
+        if tokens:
+            text = f"model writing: {tokens} token{'s' if tokens != 1 else ''}, {seconds:.0f} s"
+        else:
+            text = f"model reading the prompt: {seconds:.0f} s"
+        print(text, file=self.stream, flush=True)
 
 
 RULES_DESCRIPTION = "rules (offline; no LLM configured)"
@@ -71,11 +106,18 @@ class PlannerChoice:
             return f"auto (offline planner first; {self.llm_config.describe()} for the rest)"
         return f"llm {self.llm_config.describe()}"
 
-    def build(self, scene: SceneSpec | None) -> InstructionPlanner:
+    def build(self, scene: SceneSpec | None, *, progress: bool = False) -> InstructionPlanner:
+        """The planner; with ``progress`` its model's answers print a :class:`ProgressLine`."""
         rules = self.module.default_planner(scene) if self.module is not None else None
         if self.kind is PlannerKind.RULES:
             return rules if rules is not None else make_planner(self.kind, scene)
-        return make_planner(self.kind, scene, llm_config=self.llm_config, rules=rules)
+        planner = make_planner(self.kind, scene, llm_config=self.llm_config, rules=rules)
+        from langrobot.planning.llm import AutoPlanner, LLMPlanner
+
+        llm = planner.llm if isinstance(planner, AutoPlanner) else planner
+        if progress and isinstance(llm, LLMPlanner):
+            llm.progress = ProgressLine()
+        return planner
 
 
 def planner_choice(
@@ -94,6 +136,7 @@ def planner_choice(
         getattr(args, "llm_config", None),
         cache_dir=getattr(args, "llm_cache", None),
         mode=getattr(args, "llm_mode", None),
+        deadline_s=getattr(args, "llm_deadline", None),
     )
     config.require_model()  # no model: the error comes before anything is printed
     return PlannerChoice(kind, llm_config=config, module=module)

@@ -81,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
     # the first lines come before anything slow (the grammar, the cell, the SDK)
     out.say(f"planner: {choice.describe()}")
     out.say(f"instruction: {args.instruction}")
-    planner = choice.build(scene)
+    planner = choice.build(scene, progress=True)
     try:
         conn = from_args(args, role="run")
     except BusError as exc:

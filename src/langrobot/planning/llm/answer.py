@@ -14,13 +14,18 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 import re
 from typing import Any
 
 from langrobot.planning.llm.config import LLMMode
-from langrobot.planning.program import program_schema
+from langrobot.planning.program import CubeSet, MoveStep, program_schema, step_to_dict
+from langrobot.planning.program.vocabulary import RefOrder, Source, Target
 from langrobot.plans.refusal import REFUSAL_PREFIX
 from langrobot.plans.registry import Registry
+from langrobot.plans.validator import MAX_PLAN_STEPS
+from langrobot.world.locations import Color
+from langrobot.world.state import WorldState
 
 JSON = dict[str, Any]
 
@@ -160,6 +165,79 @@ def drop_nulls(value: Any) -> Any:
     return value
 
 
+# --- how large an answer may be ---------------------------------------------------------------
+
+SKILLS_PER_CUBE = 3
+"""A cube moved by a plan costs at least a search, a pick and a place."""
+MAX_PROGRAM_STEPS = MAX_PLAN_STEPS // SKILLS_PER_CUBE
+"""The most steps (group sub-steps counted) an LLM's task program may have: a plan of at
+most ``MAX_PLAN_STEPS`` skills moves at most this many cubes. Checked before compiling
+(the compiler's search goes one level deeper per step)."""
+CHARS_PER_TOKEN = 3.0
+"""Characters of answer JSON per token, on the safe side (BPE tokenizers of current
+models give 3.5 to 4 on such JSON)."""
+TOKEN_MARGIN = 1.5
+"""The budget over the estimate, for spacing, key order and a model's own wording."""
+TOKEN_FLOOR = 256
+"""Tokens added on top: a refusal, a sentence before the JSON, a reasoning preamble."""
+
+
+def program_size_problem(data: JSON) -> str | None:
+    """Why an answer's task program is too large to compile, or None (a linear count)."""
+    steps = data.get("steps")
+    if not isinstance(steps, list):
+        return None
+    count = len(steps) + sum(
+        len(s["steps"]) for s in steps if isinstance(s, dict) and isinstance(s.get("steps"), list)
+    )
+    if count <= MAX_PROGRAM_STEPS:
+        return None
+    return (
+        f"the task program has {count:,} steps (group sub-steps counted); at most "
+        f"{MAX_PROGRAM_STEPS} are allowed (a plan of at most {MAX_PLAN_STEPS} skills moves at "
+        f"most {MAX_PROGRAM_STEPS} cubes); one step can move many cubes, such as "
+        '{"op": "sort"} or {"op": "move", "count": "all", ...}'
+    )
+
+
+def _longest(values: Any) -> str:
+    return max((str(v) for v in values), key=len)
+
+
+def longest_step_chars(mode: LLMMode, registry: Registry) -> int:
+    """Characters of the longest one-cube step an answer in ``mode`` can hold: a move
+    step with every field at its longest value, or the registry's longest skill call."""
+    if mode is LLMMode.PROGRAM:
+        step = MoveStep(
+            to=Target(_longest(Target)),
+            cubes=CubeSet(colors=(Color(_longest(Color)),), sources=(Source(_longest(Source)),)),
+            order=RefOrder(_longest(RefOrder)),
+            id=f"s{MAX_PROGRAM_STEPS}",
+            bind=f"b{MAX_PROGRAM_STEPS}",
+        )
+        return len(json.dumps(step_to_dict(step)))
+    longest = 0
+    for skill in registry.skills.values():
+        call: JSON = {"behaviour": skill.name}
+        for name, param in skill.params.items():
+            value = _longest(param.allowed_values) if param.allowed_values else "x" * 16
+            call[name] = [value] if param.is_list else value
+        longest = max(longest, len(json.dumps(call)))
+    return longest
+
+
+def answer_token_budget(mode: LLMMode, state: WorldState, registry: Registry) -> int:
+    """``max_tokens`` for an answer on ``state``: the largest answer that moves every
+    cube of the scene once, each in the longest one-cube step
+    (:func:`longest_step_chars`), at :data:`CHARS_PER_TOKEN`, times
+    :data:`TOKEN_MARGIN`, plus :data:`TOKEN_FLOOR`. (A program needs one step per
+    cube at most for that; a skill plan a scan and three skills per cube.)"""
+    cubes = max(len(state.cubes), 1)
+    steps = cubes + 1 if mode is LLMMode.PROGRAM else 1 + SKILLS_PER_CUBE * cubes
+    chars = 40 + steps * (longest_step_chars(mode, registry) + 2)
+    return TOKEN_FLOOR + math.ceil(chars / CHARS_PER_TOKEN * TOKEN_MARGIN)
+
+
 # --- JSON from text --------------------------------------------------------------------------
 
 _THINK = re.compile(r"<think>.*?</think>", re.DOTALL | re.IGNORECASE)
@@ -181,6 +259,8 @@ def extract_json(text: str) -> JSON:
     for candidate in candidates:
         try:
             value = json.loads(candidate)
+        except RecursionError:
+            raise AnswerError("the answer's JSON nests too deeply") from None
         except json.JSONDecodeError as exc:
             first_error = first_error or f"{exc.msg} at line {exc.lineno} column {exc.colno}"
             continue
@@ -191,6 +271,8 @@ def extract_json(text: str) -> JSON:
     for match in re.finditer(r"\{", body):
         try:
             value, _ = decoder.raw_decode(body, match.start())
+        except RecursionError:
+            raise AnswerError("the answer's JSON nests too deeply") from None
         except json.JSONDecodeError:
             continue
         if isinstance(value, dict):

@@ -11,6 +11,7 @@ variables override the file (:data:`ENV_VARS`). The key is never shown: not in
 from __future__ import annotations
 
 import dataclasses
+import ipaddress
 import logging
 import os
 import tomllib
@@ -70,7 +71,15 @@ class LLMConfig:
     """Sent as ``seed`` when set (OpenAI, vLLM, llama.cpp and Ollama take it): the same
     request then gives the same answer where the server can promise that."""
     timeout_s: float = 120.0
-    """Time limit of one HTTP request."""
+    """The longest silence of the server: waiting for the first token (while the model
+    reads the prompt) or between two tokens of a streamed answer. A time-out against a
+    local server (loopback or private address) is not retried."""
+    deadline_s: float = 300.0
+    """The whole planning of one instruction (every attempt, retry and wait) ends within
+    this; checked at every streamed token."""
+    stream: bool = True
+    """Ask for the answer as a server-sent event stream (progress, a silence time-out);
+    a server that answers with one JSON body instead is read as before."""
     attempts: int = 3
     """Answers asked for per instruction: the first and the repairs after a rejected one."""
     retries: int = 3
@@ -80,8 +89,10 @@ class LLMConfig:
     max_backoff_s: float = 20.0
     max_retry_after_s: float = 120.0
     """The longest ``Retry-After`` honoured; a server asking for more is reported, not waited for."""
-    max_tokens: int = 4096
-    """Completion tokens asked for at most (sent as ``max_tokens``)."""
+    max_tokens: int | None = None
+    """Completion tokens asked for at most (sent as ``max_tokens``). Unset: sized to the
+    answer (:func:`langrobot.planning.llm.answer.answer_token_budget`); set: a ceiling
+    on that size."""
     max_response_bytes: int = 1_000_000
     """An HTTP response larger than this is cut off and rejected."""
     max_recorded_chars: int = 4000
@@ -95,11 +106,11 @@ class LLMConfig:
     """A response cache folder (``--llm-cache DIR``), see :mod:`langrobot.planning.llm.cache`."""
 
     def __post_init__(self) -> None:
-        for name in ("timeout_s", "backoff_s", "max_backoff_s", "max_retry_after_s"):
+        for name in ("timeout_s", "deadline_s", "backoff_s", "max_backoff_s", "max_retry_after_s"):
             if getattr(self, name) < 0:
                 raise LLMError(f"llm {name} must be >= 0, got {getattr(self, name)}")
         for name in ("attempts", "max_tokens", "max_response_bytes", "max_recorded_chars"):
-            if getattr(self, name) < 1:
+            if getattr(self, name) is not None and getattr(self, name) < 1:
                 raise LLMError(f"llm {name} must be >= 1, got {getattr(self, name)}")
         if self.retries < 0 or self.history_limit < 0:
             raise LLMError("llm retries and history_limit must be >= 0")
@@ -109,6 +120,19 @@ class LLMConfig:
                 f"llm base_url must be an http(s) URL such as http://localhost:11434/v1, "
                 f"got {redact_url(self.base_url)!r}"
             )
+
+    @property
+    def local(self) -> bool:
+        """The server runs on this machine or this network (loopback, private address,
+        ``localhost``, ``*.local``): one that serves one request at a time is likely."""
+        name = urlsplit(self.base_url).hostname or ""
+        if name == "localhost" or name.endswith((".localhost", ".local")):
+            return True
+        try:
+            address = ipaddress.ip_address(name)
+        except ValueError:
+            return False
+        return address.is_loopback or address.is_private or address.is_link_local
 
     @property
     def host(self) -> str:
@@ -140,6 +164,9 @@ ENV_VARS: dict[str, str] = {
     "LANGROBOT_LLM_TEMPERATURE": "temperature",
     "LANGROBOT_LLM_SEED": "seed",
     "LANGROBOT_LLM_TIMEOUT": "timeout_s",
+    "LANGROBOT_LLM_DEADLINE": "deadline_s",
+    "LANGROBOT_LLM_STREAM": "stream",
+    "LANGROBOT_LLM_MAX_TOKENS": "max_tokens",
     "LANGROBOT_LLM_ATTEMPTS": "attempts",
     "LANGROBOT_LLM_MODE": "mode",
     "LANGROBOT_LLM_OUTPUT": "output",
@@ -167,15 +194,22 @@ def _coerce(name: str, value: Any, where: str) -> Any:
             return LLMMode(str(value))
         if name == "output":
             return OutputMode(str(value))
+        if kind == "bool":
+            if isinstance(value, bool):
+                return value
+            return {"1": True, "true": True, "yes": True, "0": False, "false": False, "no": False}[
+                str(value).strip().lower()
+            ]
         if "float" in kind:
             return float(value)
         if kind.startswith("int"):
             return None if value in ("", None) else int(value)
         return None if value in ("", None) else str(value)
-    except ValueError:
+    except (ValueError, KeyError):
         allowed = {
             "mode": choices(m.value for m in LLMMode),
             "output": choices(m.value for m in OutputMode),
+            "stream": "true or false",
         }.get(name, "a number" if ("float" in kind or kind.startswith("int")) else "text")
         shown = "***" if name == "api_key" else repr(value)
         raise LLMError(f"{where}: {name} = {shown} is not allowed; allowed: {allowed}") from None

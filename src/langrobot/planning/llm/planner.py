@@ -24,12 +24,14 @@ from langrobot.planning.compiling.compiler import compile_json
 from langrobot.planning.llm.answer import (
     AnswerError,
     answer_schema,
+    answer_token_budget,
     drop_nulls,
     extract_json,
+    program_size_problem,
     strict_schema,
 )
 from langrobot.planning.llm.cache import ResponseCache
-from langrobot.planning.llm.client import AnswerTooLargeError, ChatClient, Completion
+from langrobot.planning.llm.client import AnswerTooLargeError, ChatClient, Completion, Progress
 from langrobot.planning.llm.config import LLMConfig, LLMMode
 from langrobot.planning.llm.prompt import Prompt, build_prompt, repair_messages
 from langrobot.planning.rules import refusal_plan, state_from_scene_map
@@ -89,8 +91,11 @@ class LLMPlanner:
         scene: SceneSpec | None = None,
         registry: Registry | None = None,
         client: ChatClient | None = None,
+        progress: Progress | None = None,
     ) -> None:
         self.config = config
+        self.progress = progress
+        """Told the tokens written so far while an answer streams in (the CLI's progress line)."""
         self.scene = scene or DEFAULT_SCENE
         """The scene planned on when :meth:`plan` gets no scene map."""
         self.registry = registry or load_registry()
@@ -116,9 +121,11 @@ class LLMPlanner:
             history_limit=self.config.history_limit,
         )
 
-    def request_body(self, prompt: Prompt) -> JSON:
+    def request_body(self, prompt: Prompt, scene_map: JSON | None = None) -> JSON:
         """The exact request body the first attempt would send now."""
-        return self.client.request_body(prompt.messages, self.schema)
+        return self.client.request_body(
+            prompt.messages, self.schema, self.max_tokens(self._state(scene_map))
+        )
 
     def plan(
         self,
@@ -128,6 +135,7 @@ class LLMPlanner:
     ) -> PlanResult:
         """Plan ``instruction`` on ``scene_map`` with the cell's move ``history``."""
         started = time.perf_counter()
+        deadline = time.monotonic() + self.config.deadline_s
         attempts: list[Attempt] = []
         prompt_chars = 0
         try:
@@ -149,7 +157,7 @@ class LLMPlanner:
                 history_limit=self.config.history_limit,
             )
             prompt_chars = prompt.chars
-            return self._loop(prompt, state, started, attempts)
+            return self._loop(prompt, state, started, attempts, deadline)
         except LLMError as exc:
             reason = self.client.redact(str(exc))
             log.warning("LLM planning failed: %s", reason)
@@ -176,14 +184,32 @@ class LLMPlanner:
             return WorldState.from_scene(self.scene)
         return state_from_scene_map(scene_map)
 
+    def max_tokens(self, state: WorldState) -> int:
+        """The completion budget on ``state``: sized to the answer
+        (:func:`~langrobot.planning.llm.answer.answer_token_budget`), at most the config's."""
+        budget = answer_token_budget(self.config.mode, state, self.registry)
+        return min(budget, self.config.max_tokens or budget)
+
     def _loop(
-        self, prompt: Prompt, state: WorldState, started: float, attempts: list[Attempt]
+        self,
+        prompt: Prompt,
+        state: WorldState,
+        started: float,
+        attempts: list[Attempt],
+        deadline: float,
     ) -> PlanResult:
         messages = list(prompt.messages)
         limit = self.config.max_recorded_chars
+        max_tokens = self.max_tokens(state)
         for n in range(1, self.config.attempts + 1):
             try:
-                completion = self.client.complete(messages, self.schema)
+                completion = self.client.complete(
+                    messages,
+                    self.schema,
+                    max_tokens=max_tokens,
+                    deadline=deadline,
+                    progress=self.progress,
+                )
             except AnswerTooLargeError as exc:
                 attempts.append(
                     Attempt(answer="", errors=[str(exc)], output=self.client.output.value)
@@ -196,7 +222,7 @@ class LLMPlanner:
                 continue
             attempt = _attempt(completion)
             attempts.append(attempt)
-            verdict = self._check(completion, state)
+            verdict = self._check(completion, state, max_tokens)
             attempt.errors = verdict.errors
             if verdict.warning is not None:
                 log.info("the model refused: %s", verdict.warning)
@@ -225,13 +251,13 @@ class LLMPlanner:
         )
         return self._result(refusal_plan(reason), started, attempts, prompt.chars)
 
-    def _check(self, completion: Completion, state: WorldState) -> _Verdict:
+    def _check(self, completion: Completion, state: WorldState, max_tokens: int) -> _Verdict:
         if completion.refusal:
             return _Verdict(warning=completion.refusal)
         problems: list[str] = []
         if completion.finish_reason == "length":
             problems.append(
-                f"the answer was cut off at the token limit ({self.config.max_tokens} tokens); "
+                f"the answer was cut off at the token limit ({max_tokens} tokens); "
                 "write a shorter answer"
             )
         try:
@@ -254,6 +280,9 @@ class LLMPlanner:
                     '{"steps": [...]} as described'
                 ]
             )
+        too_large = program_size_problem(data)
+        if too_large is not None:
+            return _Verdict(errors=[too_large])
         compiled = compile_json(data, state, self.registry)
         if not compiled.ok:
             return _Verdict(
