@@ -29,6 +29,8 @@ OUTCOMES = DATA / "smollm2-135m-outcomes.json"
 """What the real run gave per task (``{"config": ..., "tasks": [outcome, ...]}``)."""
 RECORDED_MODEL = "smollm2"
 """The model name the recording was made with (part of every request, so of the cache key)."""
+RECORDED_SEED = 0
+"""The seed it was made with (``LANGROBOT_LLM_SEED=0``; part of every request too)."""
 
 
 def thesis_tasks(ids: Iterable[str] | None = None) -> list[SuiteTask]:
