@@ -70,6 +70,8 @@ class Reply:
     """Streamed: send this many events, then nothing more (a server gone silent)."""
     chars_per_token: int = 4
     """Streamed: characters of content per event."""
+    end_after: int | None = None
+    """Streamed: send this many events, then end the body (no finish reason, no [DONE])."""
     keepalive_s: float | None = None
     """Streamed, after ``stall_after``: a ``: ping`` comment this often (as sse-starlette,
     under llama-cpp-python's server, sends every 15 s) instead of plain silence."""
@@ -199,6 +201,9 @@ class ChatServer:
                     self.send_header("Transfer-Encoding", "chunked")
                     self.end_headers()
                     for n, delta in enumerate(events):
+                        if reply.end_after is not None and n >= reply.end_after:
+                            self.wfile.write(b"0\r\n\r\n")
+                            return
                         if reply.stall_after is not None and n >= reply.stall_after:
                             while reply.keepalive_s and not server._stopping.wait(
                                 reply.keepalive_s

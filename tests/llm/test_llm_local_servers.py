@@ -157,6 +157,16 @@ def test_a_server_that_stops_writing_times_out_on_silence_once(server):
     assert "not retried" in warning and "faster model" in warning
 
 
+def test_a_stream_that_ends_early_is_retried_not_taken_as_the_answer(server):
+    """Seen from llama-cpp-python: a 200 stream that ends with no finish reason."""
+    server.script = [Reply(**{**answer_json(GREEN_TO_RED).__dict__, "end_after": 3})]
+    server.then = answer_json(GREEN_TO_RED)
+    cfg = config_for(server, cache_dir=None)
+    result = LLMPlanner(cfg).plan("green from the right onto the red plane")
+    assert not result.refused
+    assert len(server.chat_requests) == 2 and result.planning["attempts"] == 1
+
+
 def test_keep_alive_comments_do_not_hide_a_silent_model(server):
     """sse-starlette (under llama-cpp-python's server) sends ': ping' comments every 15 s:
     a stream of only those is silence."""

@@ -412,6 +412,17 @@ class ChatClient:
                         if progress is not None:
                             progress(tokens, now - started)
                         self._check_deadline(deadline, reader.tokens)
+                    if not reader.complete and reader.error is None:
+                        hint = (
+                            "; if this repeats, the prompt and max_tokens may not fit the "
+                            "model's context (llama-cpp-python fails so): give it a larger one"
+                            if not reader.tokens
+                            else ""
+                        )
+                        raise _BrokenOff(
+                            f"the stream ended after {reader.tokens} tokens without a finish "
+                            f"reason or [DONE]{hint}"
+                        )
                     if reader.error is not None and not reader.parts:
                         raise LLMRequestError(
                             f"the LLM server at {self.config.host} sent an error in its "

@@ -40,6 +40,13 @@ class StreamReader:
         self.tokens = 0
         """Chunks that carried text: one token each on llama.cpp, Ollama, vLLM and OpenAI."""
         self.error: str | None = None
+        self.done = False
+        """``data: [DONE]`` came."""
+
+    @property
+    def complete(self) -> bool:
+        """The stream ended as a stream does: ``[DONE]``, or a finish reason."""
+        return self.done or self.finish_reason is not None
 
     def feed(self, line: str) -> bool:
         """Read one line; True when it added text to the answer."""
@@ -52,7 +59,10 @@ class StreamReader:
         if not line.startswith("data:"):
             return False
         data = line[5:].strip()
-        if not data or data == "[DONE]":
+        if data == "[DONE]":
+            self.done = True
+            return False
+        if not data:
             return False
         try:
             chunk = json.loads(data)
