@@ -1,13 +1,15 @@
 """A real model's answers: the recording of llama-cpp-python's server with
 SmolLM2-135M-Instruct on the thesis's tasks (``tests/data/llm``, made by
 ``benchmarks/llm_server_benchmark.py --record``, docs/llm.md "A real local server")
-replayed with no server, and the same tasks against a live server when
+replayed through a loopback server, and the same tasks against a live server when
 ``LANGROBOT_TEST_LLM_URL`` names one."""
 
 from __future__ import annotations
 
+import json
 import os
-import shutil
+from collections.abc import Callable
+from typing import Any
 
 import pytest
 from live_tasks import (
@@ -20,39 +22,76 @@ from live_tasks import (
 )
 
 from langrobot.planning.llm import LLMConfig
+from llm_server import Reply, answer, error
+
+JSON = dict[str, Any]
 
 LIVE_URL = os.environ.get("LANGROBOT_TEST_LLM_URL")
 
 
-def test_the_real_answers_replay_offline_to_the_same_outcomes(tmp_path):
+def recorded_replies() -> dict[tuple[str, int], JSON]:
+    """The recording's responses by (instruction, attempt), read from its cache files: the
+    instruction is the request's user message, the attempt its count of repair turns."""
+    replies: dict[tuple[str, int], JSON] = {}
+    for path in sorted(RECORDING.glob("*.json")):
+        entry = json.loads(path.read_text())
+        messages = entry["request"]["messages"]
+        fmt = (entry["request"].get("response_format") or {}).get("type", "text")
+        attempt = (len(messages) - 2) // 2 + 1
+        replies[(messages[1]["content"], attempt, fmt)] = entry["response"]
+    return replies
+
+
+def replay(replies: dict) -> Callable:
+    """A loopback server's reply: the real server's response to the same instruction,
+    attempt and output mode (the prompt itself may have changed since the recording)."""
+
+    def reply(req):
+        fmt = (req.response_format or {}).get("type", "text")
+        attempt = (len(req.messages) - 2) // 2 + 1
+        got = replies.get((req.messages[1]["content"], attempt, fmt))
+        if got is None:
+            return error(500, f"nothing recorded for attempt {attempt} in {fmt}")
+        if got["status"] != 200:
+            return Reply(got["status"], {"error": {"message": got["error"], "code": None}})
+        usage = got.get("usage") or {}
+        return answer(
+            got["content"],
+            finish_reason=got["finish_reason"] or "stop",
+            prompt_tokens=usage.get("prompt_tokens", 0),
+            completion_tokens=usage.get("completion_tokens", 0),
+            usage=bool(usage),
+        )
+
+    return reply
+
+
+def test_the_real_answers_replay_to_the_same_outcomes(server):
+    """The real model's answers (its JSON quirks, its cut-off answers) through today's
+    client and checks, served by a loopback server in the order they came."""
     recorded = load_outcomes()
     settings = recorded["config"]
-    cache = tmp_path / "cache"
-    shutil.copytree(RECORDING, cache)
-    before = sorted(p.name for p in cache.iterdir())
+    server.then = replay(recorded_replies())
     config = LLMConfig(
         model=RECORDED_MODEL,
         seed=RECORDED_SEED,
-        base_url="http://127.0.0.1:9/v1",  # nothing listens there
+        base_url=server.base_url,
         retries=0,
         timeout_s=settings["timeout_s"],
         deadline_s=settings["deadline_s"],
         attempts=settings["attempts"],
-        cache_dir=str(cache),
     )
     live = recorded["tasks"]
     assert live, "the recording holds no task"
     replayed = plan_tasks(config, thesis_tasks(r["task"] for r in live))
     for was, now in zip(live, replayed, strict=True):
         assert now["task"] == was["task"]
-        if was["outcome"] == "unavailable":  # the live run's deadline or a lost connection
-            assert now["outcome"] == "unavailable"
-            continue
         assert now["outcome"] == was["outcome"], now["task"]
         assert now["answers"] == was["answers"], now["task"]  # the model's own text
         assert now["plan"] == was["plan"], now["task"]
         assert now["output"] == "json_object"  # json_schema was refused with HTTP 500
-    assert sorted(p.name for p in cache.iterdir()) == before  # every answer came from it
+    formats = [(r.response_format or {}).get("type") for r in server.chat_requests]
+    assert formats[0] == "json_schema" and set(formats[1:]) == {"json_object"}
 
 
 @pytest.mark.skipif(not LIVE_URL, reason="set LANGROBOT_TEST_LLM_URL to a live server's /v1 URL")
