@@ -246,3 +246,27 @@ def test_local_servers_are_told_apart_from_remote_ones():
     remote = ["https://api.openai.com/v1", "http://8.8.8.8/v1"]
     assert all(LLMConfig(model="m", base_url=u).local for u in local)
     assert not any(LLMConfig(model="m", base_url=u).local for u in remote)
+
+
+def test_deadline_stream_and_budget_come_from_the_environment(tmp_path):
+    from langrobot.errors import LLMError
+    from langrobot.planning.llm import load_config
+
+    env = {
+        "LANGROBOT_LLM_CONFIG": str(tmp_path / "none.toml"),
+        "LANGROBOT_LLM_DEADLINE": "42",
+        "LANGROBOT_LLM_STREAM": "false",
+        "LANGROBOT_LLM_MAX_TOKENS": "900",
+    }
+    config = load_config(env=env)
+    assert (config.deadline_s, config.stream, config.max_tokens) == (42.0, False, 900)
+    assert load_config(env=env, deadline_s=7).deadline_s == 7.0  # --llm-deadline wins
+    assert load_config(env={"LANGROBOT_LLM_CONFIG": env["LANGROBOT_LLM_CONFIG"]}).deadline_s == 300
+    with pytest.raises(LLMError, match="stream = 'maybe' is not allowed; allowed: true or false"):
+        load_config(env={**env, "LANGROBOT_LLM_STREAM": "maybe"})
+
+
+def test_without_streaming_the_answer_is_read_whole(server):
+    server.then = answer_json(GREEN_TO_RED)
+    result = LLMPlanner(config_for(server, stream=False)).plan("green from right onto red")
+    assert not result.refused and "stream" not in server.chat_requests[0].body
