@@ -2,8 +2,6 @@
 # runs them as strict xfails). Remove a line when the task passes (scripts/corpus_not_yet.py
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
-GC01: 'refused: could not understand the instruction from ''i went the red cubes on'' on (no rule of the offline grammar accounts for these words; it got as far as ''wen'
-GC02: 'refused: the word "i''d" is not in the planner''s vocabulary'
 GC04: 'refused: the cell has no ''arm'': it only has red, green and blue cubes, four plates and five surface zones'
 GC05: 'refused: ''cool'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
 GC06: 'refused: the word ''primary'' is not in the planner''s vocabulary'
