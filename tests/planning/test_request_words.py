@@ -33,6 +33,7 @@ def test_a_request_is_read_as_the_task_it_asks_for(wish, plain):
     got, want = _plan(wish), _plan(plain)
     assert not got.refused, got.plan["warning"]  # before: 'want' read as 'went', "i'd" unknown
     assert got.plan == want.plan
+    assert "corrections" not in got.planning
 
 
 def test_what_a_request_cannot_account_for_is_refused_not_dropped():

@@ -141,20 +141,19 @@ def test_readings_with_one_meaning_are_not_asked_about():
 @pytest.mark.parametrize(
     ("typed", "wrong"),
     [
-        ("I want the red cubes on the red plate.", "went"),
         ("Put the warm cubes on the storage area.", "the cell has no 'arm'"),
         ("Sort the colored cubes.", "did you mean 'coloured'"),
         ("Don't touch the coloured plates and sort the cubes.", "did you mean 'coloured'"),
     ],
 )
 def test_a_reading_that_does_not_fit_is_not_made(typed, wrong):
-    """Before: 'want' was read as 'went' and refused as 'i went the ...'; 'warm' as 'arm'
-    (the cell has no arm); 'colored' got "did you mean 'coloured'" (its own spelling)."""
+    """Before: 'warm' was read as 'arm' (the cell has no arm); 'colored' got "did you mean
+    'coloured'" (its own spelling). ('want', once read as 'went', is now a request word:
+    test_request_words.py.)"""
     result = RulesPlanner().plan(typed, None)
     assert result.refused
     assert "corrections" not in result.planning
-    assert "read 'want' as" not in result.plan["warning"]
-    assert wrong not in result.plan["warning"].split("did you mean")[0] or wrong == "went"
+    assert wrong not in result.plan["warning"].split("did you mean")[0]
     assert "did you mean 'coloured'" not in result.plan["warning"]
     assert "the cell has no 'arm'" not in result.plan["warning"]
 
