@@ -30,29 +30,21 @@ import logging
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from itertools import permutations
 from typing import Any
 
 from langrobot.errors import PlanningError
-from langrobot.planning.compiling.begin import begin
-from langrobot.planning.compiling.constraints import ConstraintChecker, describe
+from langrobot.planning.compiling.constraints import ConstraintChecker
 from langrobot.planning.compiling.goal_compile import compile_goals, goals_of
 from langrobot.planning.compiling.result import CompileResult, build_plan
+from langrobot.planning.compiling.search import Budget, Node, Search, program_items
 from langrobot.planning.compiling.steps import (
     Context,
-    Run,
     StepRefusal,
     Transfer,
-    Unit,
-    advance,
-    done,
-    future,
-    options,
     target_loc_for,
 )
 from langrobot.planning.program import (
     AlternateConstraint,
-    CountGoal,
     GoalStep,
     GroupStep,
     HistoryLabel,
@@ -70,7 +62,7 @@ from langrobot.planning.program.history import MoveHistory, read_history
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
-from langrobot.world.effects import SkillFailure, pick, place, targeted_search
+from langrobot.world.effects import SkillFailure, place
 from langrobot.world.locations import Plate, Zone, plate_for
 from langrobot.world.state import WorldState
 
@@ -87,253 +79,6 @@ __all__ = [
 
 DEFAULT_MAX_NODES = 5_000
 """How many partial plans the search may try in all before it gives up (a refusal)."""
-
-
-# --- the search ------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class _GroupUnit:
-    group: GroupStep
-    units: tuple[Unit, ...]
-
-
-@dataclass(frozen=True)
-class _EndGroup:
-    group: GroupStep
-    start: int
-    """Index of the group's first transfer."""
-
-
-_Item = Unit | _GroupUnit | _EndGroup
-
-
-@dataclass
-class _Node:
-    world: WorldState
-    transfers: tuple[Transfer, ...]
-    ctx: Context
-    items: tuple[_Item, ...]
-    run: Run | None = None
-
-
-class _Budget(Exception):
-    pass
-
-
-def _bind(ctx: Context, label: str | None, cubes: list[str]) -> Context:
-    if label is None:
-        return ctx
-    seen: list[str] = []
-    for c in cubes:
-        if c not in seen:
-            seen.append(c)
-    return replace(ctx, labels={**ctx.labels, label: tuple(seen)})
-
-
-def _goal_failure(goals: tuple[CountGoal, ...], world: WorldState) -> str | None:
-    for g in goals:
-        cubes = [c for c in world.stack(g.at) if not g.colors or world.color_of(c) in g.colors]
-        if len(cubes) != g.count:
-            return f"goal '{g.describe()}' is not met: the plan leaves {len(cubes)} there"
-    return None
-
-
-class _Search:
-    def __init__(
-        self,
-        program: TaskProgram,
-        checker: ConstraintChecker,
-        max_nodes: int,
-        alternate: bool = False,
-    ) -> None:
-        self.program = program
-        self.checker = checker
-        self.max_nodes = max_nodes
-        self.alternate = alternate
-        self.nodes = 0
-        self.best: tuple[int, str] | None = None
-        self.cut_by: dict[int, str] = {}
-        """Constraint number -> description, for every constraint that cut a branch."""
-        self.sorts_done = 0
-        """How many sort steps finished so far (in any branch)."""
-        self.constrained = bool(checker.constraints)
-        self.failed: set[Any] | None = None if self.constrained else set()
-        """States known to fail (only without constraints: then the history does not matter)."""
-
-    def fail(self, depth: int, message: str, constraint: int | None = None) -> None:
-        if constraint is not None:
-            self.cut_by.setdefault(constraint, describe(self.program.constraints[constraint - 1]))
-        if self.best is None or depth > self.best[0]:
-            self.best = (depth, message)
-
-    def reason(self) -> str:
-        """The refusal text after a failed search."""
-        if self.best is None:
-            return "the program produces no plan"
-        message = self.best[1]
-        if message.startswith("constraint ") and self.cut_by:
-            cuts = "; ".join(f"constraint {i} ({d})" for i, d in sorted(self.cut_by.items()))
-            return (
-                "no order of the transfers satisfies the constraints together "
-                f"(they cut every order: {cuts}); the furthest attempt: {message}"
-            )
-        return message
-
-    def _key(self, node: _Node) -> Any:
-        w = node.world
-        piles = tuple(
-            sorted(
-                (p.location.value, round(p.xy[0], 4), round(p.xy[1], 4), tuple(p.cubes))
-                for p in w.piles
-                if p.cubes
-            )
-        )
-        labels = tuple(sorted(node.ctx.labels.items()))
-        origins = tuple(sorted((k, v.value) for k, v in node.ctx.last_source.items()))
-        return (
-            piles,
-            w.random_placements,
-            labels,
-            origins,
-            node.ctx.moved,
-            node.ctx.set_aside,
-            node.items,
-            node.run,
-        )
-
-    def dfs(self, node: _Node) -> _Node | None:
-        self.nodes += 1
-        if self.nodes > self.max_nodes:
-            raise _Budget
-        key = None
-        if self.failed is not None:
-            key = self._key(node)
-            if key in self.failed:
-                return None
-        found = self._expand(node)
-        if found is None and key is not None:
-            self.failed.add(key)
-        return found
-
-    def _expand(self, node: _Node) -> _Node | None:
-        depth = len(node.transfers)
-        if node.run is None:
-            if not node.items:
-                broken = self.checker.final(node.transfers, node.ctx.labels)
-                if broken:
-                    self.fail(depth, broken.message, broken.index)
-                    return None
-                missed = _goal_failure(self.program.goals, node.world)
-                if missed:
-                    self.fail(depth, missed)
-                    return None
-                return node
-            item, rest = node.items[0], node.items[1:]
-            if isinstance(item, _GroupUnit):
-                orders = (
-                    [item.units]
-                    if item.group.ordered
-                    else [tuple(p) for p in permutations(item.units)]
-                )
-                for order in orders:
-                    found = self.dfs(
-                        replace(node, items=(*order, _EndGroup(item.group, depth), *rest))
-                    )
-                    if found is not None:
-                        return found
-                return None
-            if isinstance(item, _EndGroup):
-                cubes = [t.cube for t in node.transfers[item.start :]]
-                return self.dfs(
-                    replace(node, ctx=_bind(node.ctx, item.group.bind, cubes), items=rest)
-                )
-            try:
-                run = begin(item, node.world, node.ctx)
-            except StepRefusal as exc:
-                self.fail(depth, str(exc))
-                return None
-            node = replace(node, items=rest, run=run)
-        run = node.run
-        assert run is not None
-        if done(run, node.world):
-            if isinstance(run.unit.step, SortStep):
-                self.sorts_done += 1
-            ctx = _bind(node.ctx, run.unit.step.bind, list(run.moved))
-            return self.dfs(replace(node, ctx=ctx, run=None))
-        try:
-            opts = options(run, node.world, node.ctx)
-        except StepRefusal as exc:
-            self.fail(depth, str(exc))
-            return None
-        # without constraints, once a sort is finished its order does not matter: every plate
-        # ends with the same colours. So when a later step fails, other orders of the sort are
-        # not tried; only a failure inside the sort itself makes it try its next option.
-        settle = isinstance(run.unit.step, SortStep) and not self.constrained
-        if self.alternate and node.transfers:
-            last = node.transfers[-1].destination.value
-            opts = sorted(opts, key=lambda o: o.target_loc == last)  # stable: others first
-        for opt in opts:
-            world = node.world.copy()
-            try:
-                chosen = targeted_search(world, node.world.color_of(opt.cube), opt.zone)
-                assert chosen == opt.cube, (chosen, opt)
-                source = world.location_of(opt.cube)
-                assert source is not None
-                pick(world)
-                dest = place(world, opt.target_loc)
-            except SkillFailure as exc:
-                self.fail(depth, f"{run.unit.where}: {exc}")
-                continue
-            transfer = Transfer(
-                cube=opt.cube,
-                color=world.color_of(opt.cube),
-                source=source,
-                zone=opt.zone,
-                target_loc=opt.target_loc,
-                destination=dest.location,
-                step=run.unit.name,
-                step_ids=run.unit.step_ids,
-            )
-            transfers = (*node.transfers, transfer)
-            again = opt.cube in run.moved  # this step moved it before: set aside, put back
-            ctx = Context(
-                labels=node.ctx.labels,
-                last_source={**node.ctx.last_source, opt.cube: source},
-                moved=node.ctx.moved | {opt.cube},
-                set_aside=(node.ctx.set_aside | {opt.cube})
-                if again
-                else node.ctx.set_aside - {opt.cube},
-            )
-            run2 = advance(run, opt.cube)
-            why = self.checker.partial(transfers, ctx.labels, future(run2, world))
-            if why:
-                self.fail(depth + 1, why.message, why.index)
-                continue
-            sorts_before = self.sorts_done
-            found = self.dfs(_Node(world, transfers, ctx, node.items, run2))
-            if found is not None:
-                return found
-            if settle and self.sorts_done > sorts_before:
-                return None
-        return None
-
-
-def _items(program: TaskProgram) -> tuple[_Item, ...]:
-    out: list[_Item] = []
-    for i, step in enumerate(program.steps, start=1):
-        if isinstance(step, PlaceHeldStep):
-            continue  # the start of the search (see _held_starts)
-        if isinstance(step, GroupStep):
-            gid = (step.id,) if step.id else ()
-            units = tuple(
-                Unit(sub, f"{i}.{j}", (*gid, *((sub.id,) if sub.id else ())))
-                for j, sub in enumerate(step.steps, start=1)
-            )
-            out.append(_GroupUnit(step, units))
-        else:
-            out.append(Unit(step, str(i), (step.id,) if step.id else ()))
-    return tuple(out)
 
 
 def _history_refs(program: TaskProgram) -> set[str]:
@@ -356,7 +101,7 @@ def _history_refs(program: TaskProgram) -> set[str]:
     return {r for r in refs if r in names}
 
 
-def _budget_reason(max_nodes: int, search: _Search) -> str:
+def _budget_reason(max_nodes: int, search: Search) -> str:
     why = " (the constraints may contradict each other)" if search.constrained else ""
     best = f"; the furthest attempt failed with: {search.best[1]}" if search.best else ""
     return f"no plan found within {max_nodes} search steps{why}{best}"
@@ -590,33 +335,33 @@ def _compile(
     alternates = [c for c in program.constraints if isinstance(c, AlternateConstraint)]
     soft = any(not c.strict for c in alternates)
     held = begin_at.held
-    start = _Node(
+    start = Node(
         world=begin_at.world,
         transfers=(held,) if held is not None and begin_at.counts else (),
         ctx=begin_at.ctx,
-        items=_items(program),
+        items=program_items(program),
     )
     nodes = 0
     if program.constraints:
         # first without the constraints: a program the world cannot do at all is refused
         # with the world's reason, without searching every order the constraints allow
-        relaxed = _Search(program, ConstraintChecker(()), max_nodes)
+        relaxed = Search(program, ConstraintChecker(()), max_nodes)
         try:
             feasible = relaxed.dfs(start)
-        except _Budget:
+        except Budget:
             return _refuse(state, _budget_reason(max_nodes, relaxed), started, relaxed.nodes)
         nodes += relaxed.nodes
         if feasible is None:
             return _refuse(state, relaxed.reason(), started, nodes)
-    found: _Node | None = None
-    search: _Search | None = None
+    found: Node | None = None
+    search: Search | None = None
     # a non-strict alternation is relaxed step by step: fewest repeats first
     for repeats in range(0, 13 if soft else 1):
         checker = ConstraintChecker(program.constraints, alternate_repeats=repeats)
-        search = _Search(program, checker, max_nodes - nodes, alternate=bool(alternates))
+        search = Search(program, checker, max_nodes - nodes, alternate=bool(alternates))
         try:
             found = search.dfs(start)
-        except _Budget:
+        except Budget:
             return _refuse(state, _budget_reason(max_nodes, search), started, nodes + search.nodes)
         nodes += search.nodes
         if found is not None or not soft:

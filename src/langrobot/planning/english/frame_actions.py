@@ -7,7 +7,6 @@ rule that called it), or None to reject the match.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,8 +19,6 @@ from langrobot.planning.english.frames import (
     DescribeClause,
     HeldClause,
     MoveClause,
-    NoteClause,
-    NoteKind,
     OrderWord,
     Place,
     PlaceKind,
@@ -29,11 +26,11 @@ from langrobot.planning.english.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.english.phrases import _MARKS, GrammarError, PhraseParser
+from langrobot.planning.english.phrases import _MARKS, PhraseParser
 from langrobot.planning.peg.engine import Match, by_name
-from langrobot.world.locations import Color, Plate
+from langrobot.world.locations import Plate
 
-__all__ = ["ACTIONS", "PHRASES", "Trailing"]
+__all__ = ["ACTIONS", "Trailing"]
 
 
 # --- places ------------------------------------------------------------------------------
@@ -319,318 +316,6 @@ def sort_everything(m: Match) -> SortClause:
     return SortClause(Cubes("all cubes"))
 
 
-# --- sort frame --------------------------------------------------------------------------
-
-Mod = tuple[str, Any, int]
-"""What a sort says after its object: (kind, value, where its words start)."""
-
-
-def sort_cubes(m: Match, cubes: Cubes | None) -> SortClause:
-    """Sort these cubes (all cubes when the sort names none)."""
-    return SortClause(cubes or Cubes("all cubes"))
-
-
-def sort_as_stacks(
-    m: Match, full: list[str], count: int | None, where: Place | None
-) -> SortClause | None:
-    """ "build the three color stacks (on their matching plates)": a sort of every cube.
-    Any other count, or another place than the matching plates, is not a sort."""
-    if not (full or count):
-        return None
-    if where is not None and where.kind != PlaceKind.MATCHING:
-        return None
-    return SortClause(Cubes("all cubes"))
-
-
-def three(m: Match, count: int) -> int | None:
-    """ "(build the) three (color stacks)": one stack per colour; another count is not a sort."""
-    return count if count == 3 else None
-
-
-def cubes_at(m: Match, where: Place) -> Cubes | None:
-    """ "the storage area", "the center zone" as what to sort: the cubes at that place."""
-    if where.kind not in (PlaceKind.PLATE, PlaceKind.ZONE):
-        return None
-    return Cubes(f"the cubes at {where.describe()}", source=where)
-
-
-def sort_part(m: Match, cubes: Cubes, where: Place) -> tuple[SortClause, int]:
-    """ "(, and) the blue cubes onto the blue plane": another sort, the verb shared (and
-    where its words start)."""
-    return SortClause(cubes, dest=where), m.start
-
-
-def sort_mod(m: Match, kind: str, value: Any = None) -> Mod | None:
-    """One thing a sort says after its object; "in the order" needs two colours or more."""
-    if kind == "plate_order" and len(value) < 2:
-        return None
-    return (kind, value, m.start)
-
-
-def rounds(m: Match, count: int, colors: tuple[Color, ...]) -> Mod | None:
-    """ "in three rounds: first red, second green, third blue": the plates filled in this
-    order, one colour per round named."""
-    return ("plate_order", colors, m.start) if len(colors) == count else None
-
-
-def _apply_mods(clause: SortClause, mods: list[Mod]) -> int | None:
-    """Applies the modifiers in the order written, up to one that contradicts the cubes
-    named before it (a second source, a second exception, an exception of every colour
-    named): where its words start, or None when every modifier fits."""
-    for kind, value, start in mods:
-        cubes = clause.cubes
-        if kind == "dest":
-            clause.dest = value
-        elif kind == "source":
-            if cubes.source is not None:
-                return start
-            clause.cubes = cubes.with_(source=value)
-        elif kind == "exception":
-            excluded, elsewhere = value
-            if cubes.exclude or cubes.source:
-                return start
-            colors = tuple(c for c in cubes.colors if c not in excluded)
-            if cubes.colors and not colors:
-                return start  # "sort the red cubes except the red ones": nothing is left
-            clause.cubes = cubes.with_(exclude=excluded, colors=colors, source=elsewhere)
-        elif kind == "last":
-            clause.last = True
-        elif kind == "plate_order":
-            clause.plate_order = value
-        elif kind == "plan":
-            clause.plan.extend(value)
-    return None
-
-
-def late_selection(m: Match, cubes: Cubes, mods: list[Mod]) -> tuple[Cubes, list[Mod], int]:
-    """ "(sort by colour) all the cubes in the left zone": the object after the modifiers."""
-    return cubes, mods, m.start
-
-
-def sort_colon(m: Match, kind: str, value: Any) -> tuple[str, Any, int]:
-    """What follows a sort's colon: the plates in order (``plates``) or its plan (``plan``)."""
-    return kind, value, m.start
-
-
-def _give_back(m: Match, clause: SortClause, start: int) -> SortClause:
-    """The sort ends before the words from ``start`` on: they are given back to the parser
-    (for the next clause, or a refusal that quotes them)."""
-    m.parser.i = start
-    return clause
-
-
-def sort(
-    m: Match,
-    clause: SortClause,
-    mods: list[Mod],
-    late: tuple[Cubes, list[Mod], int] | None,
-    gaps: list[tuple[SortClause, int]],
-    colon: tuple[str, Any, int] | None,
-) -> SortClause | list[Clause] | None:
-    """The sort with its modifiers; an object written after them only where the verb named
-    none ("sort by colour all the cubes ..."); more sorts sharing the verb only after a sort
-    that says where its cubes go; then (not after such sorts) ": first the red plate, ..."
-    (the plates in order, where no order was given before) or ": <clauses>" (its plan).
-    Where the words do not fit, the sort ends before them."""
-    stop = _apply_mods(clause, mods)
-    if stop is not None:
-        return _give_back(m, clause, stop)
-    if late is not None:
-        cubes, more_mods, start = late
-        if clause.cubes.text != "all cubes" or clause.cubes.colors:
-            return _give_back(m, clause, start)
-        clause.cubes = cubes
-        stop = _apply_mods(clause, more_mods)
-        if stop is not None:
-            return _give_back(m, clause, stop)
-    if gaps:
-        if clause.dest is None:
-            return _give_back(m, clause, gaps[0][1])
-        if colon is not None:
-            m.parser.i = colon[2]
-        return [clause, *(gap for gap, _ in gaps)]
-    if colon is not None:
-        kind, value, _ = colon
-        if kind == "plates":
-            if clause.plate_order:
-                return None  # an order given twice
-            clause.plate_order = value
-        else:
-            clause.plan = value
-    return clause
-
-
-def process(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
-    """ "process right-zone cubes (first)": a sort of these cubes (up to a modifier that
-    contradicts them)."""
-    clause = SortClause(cubes)
-    stop = _apply_mods(clause, mods)
-    return clause if stop is None else _give_back(m, clause, stop)
-
-
-def start_with(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
-    """ "(move the blue cubes to storage,) starting with the one in the centre": the part
-    that comes first. After another clause it orders that clause's cubes and moves nothing
-    of its own (``SortClause.starting``); as the first clause it is a sort of these cubes."""
-    clause = process(m, cubes, mods)
-    if clause is not None and m.start > 0 and m.parser.t[m.start - 1].text == ",":
-        clause.starting = True
-        clause.first = True
-    return clause
-
-
-def first_one(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
-    """ "(sort the cubes:) the first one should be a green cube": one cube sorted before the
-    others, as "starting with a green cube"; only right after the colon of a sort."""
-    if cubes.count != 1 or cubes.ref is not None or m.parser.t[m.start - 1].text != ":":
-        return None
-    return process(m, cubes, mods)
-
-
-def elaboration(m: Match, first: list[Clause], more: list[list[Clause]]) -> list[Clause]:
-    """The clauses of a colon's elaboration, in the order written."""
-    return [c for got in (first, *more) for c in got]
-
-
-# --- plates named in order ---------------------------------------------------------------
-
-_INITIAL = ("initialize", "start", "begin")
-
-Part = tuple[tuple[Color, ...], str | None, bool | None, str | None]
-
-
-def plate_part(m: Match, colors: tuple[Color, ...], rank: str | None, more: bool | None) -> Part:
-    """One part of "the blue plane first, then the green plane": colours, rank word, whether
-    another part follows."""
-    return colors, rank, more, None
-
-
-def with_rest(m: Match, part: Part, rest: str | None) -> Part:
-    """A part to sort, "with the remaining cubes" or not."""
-    return part[0], part[1], part[2], rest
-
-
-def _rank_fits(word: str, position: int, more: bool) -> bool:
-    """Whether a rank word written on the part at ``position`` (0-based) agrees with it."""
-    if word == "first":
-        return position == 0
-    if word == "second":
-        return position == 1
-    if word == "third":
-        return position == 2
-    if word == "last":
-        return position > 0 and not more
-    return position > 0  # "next"
-
-
-def plate_sort(
-    m: Match, verb: str, first: Part, more: list[Part], unfinished: bool | None
-) -> list[Clause] | None:
-    """Each part a sort of its colours (or, after "initialize", one cube of them onto its
-    plate), in the order written. A rank word that contradicts that order is refused; a
-    list that goes on with words no part fits is not this clause."""
-    parts = [first, *more]
-    for position, (colors, rank, follows, _) in enumerate(parts):
-        if rank is not None and not _rank_fits(rank, position, bool(follows)):
-            raise GrammarError(
-                f"'{' and '.join(c.value for c in colors)} {rank}' contradicts the "
-                "order the parts are written in"
-            )
-    if unfinished:
-        return None
-    out: list[Clause] = []
-    for colors, _, _, rest in parts:
-        text = " and ".join(c.value for c in colors)
-        if verb in _INITIAL:
-            cubes = Cubes(f"one {text} cube", count=1, colors=colors)
-            out.append(MoveClause(verb, [Transfer(cubes, dest=Place(PlaceKind.MATCHING))]))
-        else:
-            cubes = Cubes(f"{text} cubes", colors=colors)
-            out.append(SortClause(cubes.with_(remaining=True) if rest is not None else cubes))
-    return out
-
-
-# --- parts of a sort ---------------------------------------------------------------------
-
-_BREAKS = frozenset(
-    (",", ";", "then", "and", "but", ":", "first", "firstly", "next", "finally", "lastly")
-    + ("second", "secondly", "third", "thirdly")
-)
-_ORDERING = _BREAKS - {",", ";", "and", "but"}
-
-
-def after_break(p: PhraseParser) -> bool | None:
-    """(A phrase) The word before is a separator or an order word: a part of a sort may
-    follow (", the blue ones first", "then green")."""
-    return True if p.i > 0 and p.t[p.i - 1].text in _BREAKS else None
-
-
-def part_named(m: Match, cubes: Cubes) -> tuple[Cubes, bool] | None:
-    """A part named by a cube selection ("the blue ones"); a part names some of the cubes
-    (by colour or place), not cubes named before; "the rest" after an order word ("then
-    the rest") is the cubes not named yet."""
-    if cubes.ref is not None:
-        return None
-    rest = cubes.remaining and not cubes.colors and m.parser.t[m.start - 1].text in _ORDERING
-    if not (cubes.colors or cubes.exclude or cubes.source or rest):
-        return None
-    return cubes, False
-
-
-def part_from(m: Match, cubes: Cubes, where: Place) -> tuple[Cubes, bool] | None:
-    """A part named by a selection and where it lies ("the ones from the center")."""
-    if cubes.source is not None or where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
-        return None
-    return part_named(m, cubes.with_(source=where))
-
-
-def part_colors(m: Match, colors: tuple[Color, ...]) -> tuple[Cubes, bool]:
-    """A part named by colours only ("green", "red and blue cubes")."""
-    return Cubes(" and ".join(c.value for c in colors), colors=colors), False
-
-
-def part_place(m: Match, where: Place) -> tuple[Cubes, bool] | None:
-    """A part named by a plate or zone ("the right-hand zone")."""
-    if where.kind not in (PlaceKind.ZONE, PlaceKind.PLATE):
-        return None
-    return Cubes(where.describe(), source=where), True
-
-
-def part_mark(m: Match, mark: str) -> tuple[str, str | None, str | None]:
-    """ "included" / "too" / "as well" (``included``) or "last" (``last``)."""
-    return mark, None, None
-
-
-def part_order(
-    m: Match, first: str | None, next_: str | None
-) -> tuple[str, str | None, str | None]:
-    """ "first", "next", "second" ... or nothing, before the end of the part."""
-    return "order", first, next_
-
-
-def elliptic(
-    m: Match, part: tuple[Cubes, bool], tail: tuple[str, str | None, str | None]
-) -> Clause | None:
-    """A part of the sort before it: "included" restates it; "last", "first", "next" order
-    it; an unmarked part only continues a sequence ("blue first, then green"), and a bare
-    place needs its marker ("the right zone first")."""
-    cubes, place_only = part
-    if not (cubes.colors or cubes.exclude or cubes.source or cubes.remaining):
-        return None  # a part names some of the cubes (or "the rest", see part_named)
-    mark, first_word, next_word = tail
-    if mark == "included":
-        return NoteClause(NoteKind.RESTATE)
-    part_cubes = cubes.with_(count=None, anaphoric=False, exact=False)
-    if mark == "last":
-        return SortClause(part_cubes, last=True, elliptic=True)
-    before = m.parser.t[m.start - 1].text
-    first = first_word is not None or before in ("first", "firstly")
-    marked = next_word is not None or first
-    if not marked and (place_only or before not in _ORDERING):
-        return None
-    return SortClause(part_cubes, first=first, elliptic=True)
-
-
 ACTIONS = by_name(
     plate_of,
     plate_or_zone,
@@ -662,33 +347,5 @@ ACTIONS = by_name(
     held_here,
     describe,
     sort_everything,
-    sort_cubes,
-    sort_as_stacks,
-    cubes_at,
-    sort_part,
-    sort_mod,
-    rounds,
-    late_selection,
-    sort_colon,
-    sort,
-    process,
-    elaboration,
-    plate_part,
-    with_rest,
-    three,
-    plate_sort,
-    part_named,
-    part_from,
-    first_one,
-    part_colors,
-    part_place,
-    part_mark,
-    part_order,
-    elliptic,
-    start_with,
 )
 """The actions by the name the grammar uses."""
-
-
-PHRASES: dict[str, Callable[..., Any]] = {"after_break": after_break}
-"""Tests of the words around the parser's position, called as ``$name``."""

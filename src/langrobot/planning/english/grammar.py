@@ -16,13 +16,17 @@ from typing import Any
 from langrobot.planning.english.build_actions import ACTIONS as BUILD_ACTIONS
 from langrobot.planning.english.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.english.clause_actions import PHRASES as CLAUSE_PHRASES
+from langrobot.planning.english.cube_actions import ACTIONS as CUBE_ACTIONS
 from langrobot.planning.english.frame_actions import ACTIONS as FRAME_ACTIONS
-from langrobot.planning.english.frame_actions import PHRASES as FRAME_PHRASES
 from langrobot.planning.english.frames import Cubes, Place, PlaceKind, Transfer
 from langrobot.planning.english.note_actions import ACTIONS as NOTE_ACTIONS
 from langrobot.planning.english.phrase_actions import ACTIONS as PHRASE_ACTIONS
 from langrobot.planning.english.phrase_actions import PHRASES as PHRASE_TESTS
 from langrobot.planning.english.phrases import PhraseParser
+from langrobot.planning.english.place_actions import ACTIONS as PLACE_ACTIONS
+from langrobot.planning.english.position_actions import ACTIONS as POSITION_ACTIONS
+from langrobot.planning.english.sort_actions import ACTIONS as SORT_ACTIONS
+from langrobot.planning.english.sort_actions import PHRASES as SORT_PHRASES
 from langrobot.planning.peg.engine import GrammarFile, GrammarFileError, load_grammar
 
 __all__ = ["ENGLISH", "FILES", "PHRASES", "english_grammar"]
@@ -43,8 +47,12 @@ ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
     NOTE_ACTIONS,
     CLAUSE_ACTIONS,
     FRAME_ACTIONS,
+    SORT_ACTIONS,
+    PLACE_ACTIONS,
+    CUBE_ACTIONS,
     PHRASE_ACTIONS,
     BUILD_ACTIONS,
+    POSITION_ACTIONS,
 )
 """The action tables of the files."""
 
@@ -67,7 +75,7 @@ PHRASES: dict[str, Callable[..., Any]] = {
     "exception": PhraseParser.exception,
     "transfer": PhraseParser.transfer,
     **CLAUSE_PHRASES,
-    **FRAME_PHRASES,
+    **SORT_PHRASES,
     **PHRASE_TESTS,
 }
 """The phrase rules written in Python that the grammar files call as ``$name``."""
