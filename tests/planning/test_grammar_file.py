@@ -80,6 +80,25 @@ def test_any_word_and_lookaheads_that_do_not_count_as_reached():
     assert run(g, "goal", "then red blue green cube") == (("then", "red"), 2)
 
 
+def test_an_alternative_gives_the_value_of_its_marked_item():
+    g = grammar(
+        """
+        goal = ^COLOR "cube" ["and"]
+        count = "of" ^[NUMBER] "cubes"
+        nested = "the" c=[^COLOR "one"] "cube" -> pair(c, done)
+        """
+    )
+    (color, end) = run(g, "goal", "blue cube")
+    assert (color.value, end) == ("blue", 2)
+    assert run(g, "goal", "blue") == (None, 0)
+    assert run(g, "count", "of three cubes") == (3, 3)
+    # a None value rejects the match, as an action's None does: nothing is consumed
+    assert run(g, "count", "of cubes") == (None, 0)
+    ((inner, _), end) = run(g, "nested", "the red one cube")
+    assert (inner.value, end) == ("red", 4)
+    assert run(g, "nested", "the cube") == ((None, "done"), 2)
+
+
 def test_an_action_that_returns_none_rejects_the_match():
     g = grammar(
         """
@@ -112,14 +131,15 @@ def test_phrase_rules_written_in_python_are_called_by_name():
         ("goal = other -> text", "no rule 'other'"),
         ('goal = "cube"\ngoal = "cubes"', "rule 'goal' is already defined (test.grammar:1)"),
         ('goal = ( "cube" -> text', "test.grammar"),
+        ("goal = ^COLOR ^NUMBER", "gives one ^item, not 2"),
+        ('goal = ^COLOR "cube" -> text', "gives its ^item or has an action ('text'), not both"),
+        ("goal = n=NUMBER ^COLOR", "captures n but gives its ^item"),
     ],
 )
 def test_a_broken_file_is_refused_at_load_saying_where_and_why(text, message):
     # an error of the installation, never mistaken for a refusal of an instruction
     assert not issubclass(GrammarFileError, PlanningError)
-    with pytest.raises(
-        GrammarFileError, match=message.replace("(", r"\(").replace(")", r"\)").replace("$", r"\$")
-    ):
+    with pytest.raises(GrammarFileError, match=re.escape(message)):
         grammar(text)
 
 

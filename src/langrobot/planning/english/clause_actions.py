@@ -26,7 +26,7 @@ from langrobot.planning.english.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.english.note_actions import listed, value
+from langrobot.planning.english.note_actions import listed
 from langrobot.planning.english.phrases import (
     PICK_VERBS,
     PUT_VERBS,
@@ -384,7 +384,6 @@ def finish_move(clause: MoveClause) -> MoveClause:
 
 
 ACTIONS = by_name(
-    value,
     listed,
     instruction,
     no_separator,

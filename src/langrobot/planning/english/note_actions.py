@@ -31,11 +31,6 @@ from langrobot.world.locations import COLOR_PLATES, Color
 __all__ = ["ACTIONS"]
 
 
-def value(m: Match, captured: Any) -> Any:
-    """The captured value itself."""
-    return captured
-
-
 def listed(m: Match, first: Any, more: list[Any]) -> list[Any]:
     """A list written as its first item and the items after separators."""
     return [first, *more]
@@ -217,7 +212,6 @@ def consecutive(
 
 
 ACTIONS = by_name(
-    value,
     listed,
     note,
     limited,

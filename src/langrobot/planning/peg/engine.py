@@ -28,6 +28,8 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``!x`` / ``&x``           x must not / must follow (nothing is consumed, and a look
                           that fails is not where the parse got stuck)
 ``name=x``                the value of x, given to the alternative's action
+``^x``                    the value of x is the alternative's value (no action then;
+                          a None value rejects the match, as an action's None does)
 ``{ a @"..." | b @"..." }``  readings: English allows each alternative that matches
 ========================  ===========================================================
 
@@ -142,6 +144,11 @@ class _Bind:
 
 
 @dataclass(frozen=True)
+class _Give:
+    inner: Any
+
+
+@dataclass(frozen=True)
 class _Alt:
     items: tuple[Any, ...]
     action: str | None
@@ -174,7 +181,7 @@ def _captures(item: Any) -> list[str]:
     """The capture names bound anywhere inside ``item`` (not inside referenced rules)."""
     if isinstance(item, _Bind):
         return [item.name, *_captures(item.inner)]
-    if isinstance(item, _Unary):
+    if isinstance(item, _Unary | _Give):
         return _captures(item.inner)
     if isinstance(item, _Readings):
         return _captures(item.choice)
@@ -261,6 +268,8 @@ class GrammarFile:
         return first_match
 
     def _alt(self, alt: _Alt, where: str, top: bool) -> Node:
+        if any(isinstance(it, _Give) for it in alt.items):
+            return self._give(alt, where)
         items = [self._item(it, where) for it in alt.items]
         names = [n for it in alt.items for n in _captures(it)]
         if alt.action is None:
@@ -321,6 +330,45 @@ class GrammarFile:
             return value
 
         return act
+
+    def _give(self, alt: _Alt, where: str) -> Node:
+        """An alternative with a ``^item``: the value of that item (None rejects the match,
+        as an action's None does)."""
+        given = [k for k, it in enumerate(alt.items) if isinstance(it, _Give)]
+        if len(given) > 1:
+            raise GrammarFileError(f"{where}: an alternative gives one ^item, not {len(given)}")
+        if alt.action is not None:
+            raise GrammarFileError(
+                f"{where}: an alternative gives its ^item or has an action ({alt.action!r}), "
+                "not both"
+            )
+        names = [n for it in alt.items for n in _captures(it)]
+        if names:
+            raise GrammarFileError(
+                f"{where}: captures {', '.join(names)} but gives its ^item: the captured "
+                "value(s) would be dropped"
+            )
+        items = [self._item(it.inner if isinstance(it, _Give) else it, where) for it in alt.items]
+        k = given[0]
+
+        def give(p: Cursor, caps: dict[str, Any]) -> Any:
+            start = p.i
+            scope: dict[str, Any] = {}
+            value: Any = None
+            for j, item in enumerate(items):
+                got = item(p, scope)
+                if got is FAIL:
+                    p.i = start
+                    return FAIL
+                if j == k:
+                    value = got
+            if value is None:
+                p.note()
+                p.i = start
+                return FAIL
+            return value
+
+        return give
 
     def _item(self, item: Any, where: str) -> Node:  # noqa: C901 - one case per item kind
         if isinstance(item, _Words):

@@ -16,6 +16,7 @@ from langrobot.planning.peg.engine import (
     _Bind,
     _Choice,
     _Class,
+    _Give,
     _Phrase,
     _Readings,
     _Ref,
@@ -31,6 +32,7 @@ alt: item+ action? label?
 action: "->" NAME ("(" NAME ("," NAME)* ")")?
 label: "@" WORDS
 ?item: NAME "=" prefix -> bind
+     | "^" prefix -> give
      | prefix
 ?prefix: "!" postfix -> not_
        | "&" postfix -> and_
@@ -92,6 +94,9 @@ class _Tree(Transformer):
 
     def bind(self, name: Token, inner: Any) -> _Bind:
         return _Bind(str(name), inner)
+
+    def give(self, inner: Any) -> _Give:
+        return _Give(inner)
 
     def not_(self, inner: Any) -> _Unary:
         return _Unary("not", inner)
