@@ -99,6 +99,20 @@ def test_an_alternative_gives_the_value_of_its_marked_item():
     assert run(g, "nested", "the cube") == ((None, "done"), 2)
 
 
+def test_a_rule_with_parameters_serves_each_argument_it_is_called_with():
+    g = grammar(
+        """
+        goal = first=item(dst) more=(","  ^item(src))* -> pair(first, more)
+        item(role) = "to|from" p=$place(role) -> pair(p, role)
+        """,
+        {"place": PhraseParser.place},
+    )
+    ((first, more), end) = run(g, "goal", "to the red plane , from the left zone")
+    assert first[0].describe() == "red plane" and first[1] == "dst"
+    assert [(p.describe(), role) for p, role in more] == [("left zone", "src")]
+    assert end == 9
+
+
 def test_an_action_that_returns_none_rejects_the_match():
     g = grammar(
         """
@@ -134,6 +148,9 @@ def test_phrase_rules_written_in_python_are_called_by_name():
         ("goal = ^COLOR ^NUMBER", "gives one ^item, not 2"),
         ('goal = ^COLOR "cube" -> text', "gives its ^item or has an action ('text'), not both"),
         ("goal = n=NUMBER ^COLOR", "captures n but gives its ^item"),
+        ('goal = item(a, b)\nitem(x) = "cube"', "rule 'item' takes (x), not (a, b)"),
+        ('goal = item\nitem(x) = "cube"', "rule 'item' takes (x), not ()"),
+        ("goal = item(a)\nitem(x) = x=COLOR -> text(x)", "x is both a parameter and a capture"),
     ],
 )
 def test_a_broken_file_is_refused_at_load_saying_where_and_why(text, message):
@@ -156,7 +173,7 @@ def test_every_rule_of_the_shipped_files_is_used():
     for name in FILES:
         for line in (ENGLISH / name).read_text().splitlines():
             line = line.split("#", 1)[0]
-            head = re.match(r"^[a-z_][a-z0-9_]*\s*=", line)
+            head = re.match(r"^[a-z_][a-z0-9_]*(\([a-z_, ]*\))?\s*=", line)
             bodies.append(line[head.end() :] if head else line)
     text = "\n".join(bodies)
     python = "\n".join(p.read_text() for p in ENGLISH.parent.rglob("*.py"))

@@ -22,6 +22,7 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``ANY``                   any one token (its value: the text)
 ``EXPR(left_alone)``      one of the lexicon's fixed expressions with that meaning
 ``name``                  another rule of the file
+``name(a, b)``            a rule with parameters, called with these words for them
 ``$name``, ``$name(arg)`` a phrase rule written in Python (places, cube selections)
 ``[x]``                   optional; ``x*`` any number of times; ``x+`` at least once
 ``( a | b )``             a group of alternatives, first match wins
@@ -32,6 +33,12 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
                           a None value rejects the match, as an action's None does)
 ``{ a @"..." | b @"..." }``  readings: English allows each alternative that matches
 ========================  ===========================================================
+
+A rule may take parameters, written after its name: ``move_next(verb) = j=move_join
+t=$transfer(verb) -> next_item(j, t)``. A call ``move_next(put)`` matches the rule with
+each parameter replaced by the word given for it, wherever a word may stand: the argument
+of a ``$phrase(arg)``, of another call and of an action. One rule then serves every case
+that differs only in such a word (a verb class, a role).
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
@@ -60,7 +67,7 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -123,6 +130,7 @@ class _Class:
 @dataclass(frozen=True)
 class _Ref:
     name: str
+    args: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -166,7 +174,7 @@ class _Readings:
     choice: _Choice
 
 
-def _parse(name: str, text: str) -> list[tuple[str, _Choice, int]]:
+def _parse(name: str, text: str) -> list[tuple[str, tuple[str, ...], _Choice, int]]:
     """One file's rules: (name, alternatives, line) each. The notation's parser (lark)
     is loaded only when a file has to be parsed: not when its trees come from the cache."""
     from langrobot.planning.peg.notation import parse
@@ -175,6 +183,26 @@ def _parse(name: str, text: str) -> list[tuple[str, _Choice, int]]:
 
 
 # --- compiling ---------------------------------------------------------------------------
+
+
+def _substitute(item: Any, env: dict[str, str]) -> Any:
+    """``item`` with each parameter of a rule (a key of ``env``) replaced by its argument,
+    wherever a word may stand: the argument of a ``$phrase(arg)``, of a rule ``name(arg)``
+    and of an action."""
+    if isinstance(item, _Ref):
+        return replace(item, args=tuple(env.get(a, a) for a in item.args))
+    if isinstance(item, _Phrase):
+        return replace(item, arg=env.get(item.arg, item.arg) if item.arg else None)
+    if isinstance(item, _Unary | _Bind | _Give):
+        return replace(item, inner=_substitute(item.inner, env))
+    if isinstance(item, _Alt):
+        items = tuple(_substitute(it, env) for it in item.items)
+        return replace(item, items=items, args=tuple(env.get(a, a) for a in item.args))
+    if isinstance(item, _Choice):
+        return _Choice(tuple(_substitute(a, env) for a in item.alts))
+    if isinstance(item, _Readings):
+        return _Readings(_substitute(item.choice, env))
+    return item
 
 
 def _captures(item: Any) -> list[str]:
@@ -216,28 +244,54 @@ class GrammarFile:
         self.name = " + ".join(name for name, _ in sources)
         self._actions = actions
         self._phrases = phrases
-        self._source: dict[str, tuple[_Choice, str]] = {}
+        self._source: dict[str, tuple[tuple[str, ...], _Choice, str]] = {}
         trees = cache.get(sources) if cache is not None else None
         if trees is None:
             trees = [(name, _parse(name, text)) for name, text in sources]
             if cache is not None:
                 cache.put(sources, trees)
         for name, rules in trees:
-            for rule, choice, line in rules:
+            for rule, params, choice, line in rules:
                 if rule in self._source:
                     raise GrammarFileError(
-                        f"{name}:{line}: rule {rule!r} is already defined ({self._source[rule][1]})"
+                        f"{name}:{line}: rule {rule!r} is already defined ({self._source[rule][2]})"
                     )
-                self._source[rule] = (choice, f"{name}:{line}")
+                self._source[rule] = (params, choice, f"{name}:{line}")
         self._rules: dict[str, Node] = {}
+        self._compiling: set[str] = set()
         self._groups: list[str] = []
-        for rule, (choice, where) in self._source.items():
-            self._rules[rule] = self._choice(choice, f"{where} ({rule})", top=True)
+        for rule, (params, choice, where) in self._source.items():
+            if not params:  # a rule with parameters is compiled for each use (_specialise)
+                self._rules[rule] = self._choice(choice, f"{where} ({rule})", top=True)
 
     @property
     def rules(self) -> tuple[str, ...]:
         """The rule names, in the order of the file."""
         return tuple(self._source)
+
+    def _specialise(self, name: str, args: tuple[str, ...], where: str) -> str:
+        """The key of rule ``name`` compiled with ``args`` for its parameters (compiled
+        once, when first referenced)."""
+        params, choice, at = self._source[name]
+        if len(args) != len(params):
+            raise GrammarFileError(
+                f"{where}: rule {name!r} takes ({', '.join(params)}), not ({', '.join(args)})"
+            )
+        if not params:
+            return name
+        key = f"{name}({', '.join(args)})"
+        if key not in self._rules and key not in self._compiling:
+            captured = {n for alt in choice.alts for it in alt.items for n in _captures(it)}
+            clash = sorted(captured & set(params))
+            if clash:
+                raise GrammarFileError(
+                    f"{at} ({name}): {', '.join(clash)} is both a parameter and a capture"
+                )
+            self._compiling.add(key)
+            body = _substitute(choice, dict(zip(params, args, strict=True)))
+            self._rules[key] = self._choice(body, f"{at} ({key})", top=True)
+            self._compiling.discard(key)
+        return key
 
     def run(self, rule: str, parser: Cursor) -> Any:
         """Match ``rule`` at the parser's position: its value, or None (position kept)."""
@@ -382,13 +436,13 @@ class GrammarFile:
         if isinstance(item, _Class):
             return self._class(item, where)
         if isinstance(item, _Ref):
-            name = item.name
-            if name not in self._source:
-                raise GrammarFileError(f"{where}: no rule {name!r} in {self.name}")
+            if item.name not in self._source:
+                raise GrammarFileError(f"{where}: no rule {item.name!r} in {self.name}")
+            key = self._specialise(item.name, item.args, where)
             rules = self._rules
 
             def ref(p: Cursor, caps: dict[str, Any]) -> Any:
-                return rules[name](p, {})
+                return rules[key](p, {})
 
             return ref
         if isinstance(item, _Phrase):

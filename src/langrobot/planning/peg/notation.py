@@ -26,10 +26,12 @@ from langrobot.planning.peg.engine import (
 
 _META = r"""
 start: rule*
-rule: RULENAME "=" choice
+rule: RULENAME params? "=" choice
+params: "(" NAME ("," NAME)* ")"
 choice: "|"? alt ("|" alt)*
 alt: item+ action? label?
-action: "->" NAME ("(" NAME ("," NAME)* ")")?
+action: "->" CALLNAME "(" NAME ("," NAME)* ")"
+      | "->" NAME
 label: "@" WORDS
 ?item: NAME "=" prefix -> bind
      | "^" prefix -> give
@@ -46,9 +48,12 @@ label: "@" WORDS
      | "{" choice "}" -> readings
      | CLASS "(" LEMMAS ")" -> lemma_class
      | CLASS -> word_class
-     | "$" NAME ("(" NAME ")")? -> phrase
+     | "$" CALLNAME "(" NAME ")" -> phrase
+     | "$" NAME -> phrase
+     | CALLNAME "(" NAME ("," NAME)* ")" -> call
      | NAME -> ref
-RULENAME.2: /^[a-z_][a-z0-9_]*(?=[ \t]*=)/m
+RULENAME.2: /^[a-z_][a-z0-9_]*(?=[ \t]*=|\()/m
+CALLNAME.1: /[a-z_][a-z0-9_]*(?=\()/
 WORDS: /"[^"\n]+"/
 CLASS: /[A-Z][A-Z_]+/
 LEMMAS: /[a-z_]+(\|[a-z_]+)*(?=\))/
@@ -62,11 +67,18 @@ COMMENT: /#[^\n]*/
 
 @v_args(inline=True)
 class _Tree(Transformer):
-    def start(self, *rules: tuple[str, _Choice, int]) -> list[tuple[str, _Choice, int]]:
+    def start(self, *rules: Any) -> list[tuple[str, tuple[str, ...], _Choice, int]]:
         return list(rules)
 
-    def rule(self, name: Token, choice: _Choice) -> tuple[str, _Choice, int]:
-        return str(name), choice, name.line or 0
+    def rule(self, name: Token, *rest: Any) -> tuple[str, tuple[str, ...], _Choice, int]:
+        params: tuple[str, ...] = rest[0] if len(rest) == 2 else ()
+        return str(name), params, rest[-1], name.line or 0
+
+    def params(self, *names: Token) -> tuple[str, ...]:
+        return tuple(str(n) for n in names)
+
+    def call(self, name: Token, *args: Token) -> _Ref:
+        return _Ref(str(name), tuple(str(a) for a in args))
 
     def choice(self, *alts: _Alt) -> _Choice:
         return _Choice(tuple(alts))
@@ -134,7 +146,7 @@ def _meta() -> Lark:
     return Lark(_META, parser="lalr", maybe_placeholders=False)
 
 
-def parse(name: str, text: str) -> list[tuple[str, _Choice, int]]:
+def parse(name: str, text: str) -> list[tuple[str, tuple[str, ...], _Choice, int]]:
     """One file's rules: (name, alternatives, line) each; a syntax error is a
     :class:`GrammarFileError` saying where."""
     try:
