@@ -192,10 +192,40 @@ verbs:
   come: [comes, came, coming]
   undo: [undoes, undid, undone, undoing]
 
+# Verb classes: verbs by what they do to the reading of a clause. The grammar names a
+# class as VERB(@name), the Python reads it as lexicon.VERB_CLASSES[name]; every verb of a
+# class is a lemma of `verbs` above.
+verb_classes:
+  # pick without placing unless a destination follows
+  picking: [pick, lift, grab, take]
+  # may put down the cubes the clause before picked
+  putting: [place, put, drop, set, stack, move, bring, stage, return, transfer, gather, collect]
+  # take the top cube of a stack ("unstack the red stack")
+  unstacking: [unstack, remove, unload]
+  # a place right after the cubes is where they go when nothing else says so
+  placing: [put, place, set, drop]
+  # the verbs of a plain move clause
+  moving: [move, bring, transfer, take, stage, return, lift, grab, stack, restore, gather, collect]
+
 # Forms listed above that are not verbs here ('left' is the zone).
 not_verbs: [
   left
 ]
+
+# Words that mark an item of a written sequence, by the rank they give it ("first, move
+# ...; then ...; finally ..."): first .. fourth, next (any later item), last.
+list_marks:
+  first: first
+  firstly: first
+  second: second
+  secondly: second
+  third: third
+  thirdly: third
+  fourth: fourth
+  then: next
+  next: next
+  finally: last
+  lastly: last
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [

@@ -25,45 +25,27 @@ from langrobot.planning.english.frames import (
     Transfer,
 )
 from langrobot.planning.peg.cursor import Cursor, Rules
-from langrobot.planning.words.lexicon import EXPRESSIONS, Kind, Token, as_synonym
+from langrobot.planning.words.lexicon import (
+    EXPRESSIONS,
+    LIST_MARKS,
+    VERB_CLASSES,
+    Kind,
+    Token,
+    as_synonym,
+)
 from langrobot.world.locations import Color
 
-PICK_VERBS = frozenset({"pick", "lift", "grab", "take"})
-"""Verbs that pick without placing unless a destination follows."""
-PUT_VERBS = frozenset(
-    {
-        "place",
-        "put",
-        "drop",
-        "set",
-        "stack",
-        "move",
-        "bring",
-        "stage",
-        "return",
-        "transfer",
-        "gather",
-        "collect",
-    }
-)
-"""Verbs that may put down cubes picked by the previous clause."""
-UNSTACK_VERBS = frozenset({"unstack", "remove", "unload"})
-"""Verbs that take the top cube of a stack."""
+PICK_VERBS = VERB_CLASSES["picking"]
+"""Verbs that pick without placing unless a destination follows (lexicon.yaml)."""
+PUT_VERBS = VERB_CLASSES["putting"]
+"""Verbs that may put down cubes picked by the previous clause (lexicon.yaml)."""
+UNSTACK_VERBS = VERB_CLASSES["unstacking"]
+"""Verbs that take the top cube of a stack (lexicon.yaml)."""
+PLACING_VERBS = VERB_CLASSES["placing"]
+"""Verbs after which a place right after the cubes is where they go (lexicon.yaml)."""
 
-_MARKS = {
-    "first": "first",
-    "firstly": "first",
-    "second": "second",
-    "secondly": "second",
-    "third": "third",
-    "thirdly": "third",
-    "fourth": "fourth",
-    "then": "next",
-    "next": "next",
-    "finally": "last",
-    "lastly": "last",
-}
-"""Words that mark an item of a written sequence, by the rank they give it."""
+_MARKS = LIST_MARKS
+"""Words that mark an item of a written sequence, by the rank they give it (lexicon.yaml)."""
 _RANKS = {"first": 0, "second": 1, "third": 2, "fourth": 3}
 
 
@@ -217,7 +199,7 @@ class PhraseParser(Cursor):
         if (
             item.dest is None
             and item.source is None
-            and verb in ("put", "place", "set", "drop")
+            and verb in PLACING_VERBS
             and located is not None
             and located[0] == start
             and located[2] == end

@@ -14,6 +14,7 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ========================  ===========================================================
 ``"word"``, ``"a|b"``     one token whose text is one of these words
 ``VERB(stop|end)``        a verb with one of these lemmas (any inflection)
+``VERB(@placing)``        a verb of that class of the lexicon (``verb_classes``)
 ``VERB``                  any verb of the lexicon (its value: the lemma)
 ``NOUN(cube)``            a noun with this lemma (cube, cubes, block, blocks ...)
 ``COLOR`` ``NUMBER``      a token of that word class (its value: a colour, an int ...)
@@ -74,7 +75,7 @@ from typing import Any, Literal
 from langrobot.errors import LangrobotError
 from langrobot.planning.peg.cursor import Cursor, Fork
 from langrobot.planning.peg.syntax_cache import SyntaxCache
-from langrobot.planning.words.lexicon import Kind
+from langrobot.planning.words.lexicon import VERB_CLASSES, Kind
 from langrobot.planning.words.lexicon import Token as LexToken
 
 __all__ = ["GrammarFile", "GrammarFileError", "Match", "by_name", "load_grammar"]
@@ -485,6 +486,14 @@ class GrammarFile:
 
     def _class(self, item: _Class, where: str) -> Node:
         kind, lemmas = item.kind, item.lemmas
+        if kind == "VERB" and len(lemmas) == 1 and lemmas[0].startswith("@"):
+            named = VERB_CLASSES.get(lemmas[0][1:])
+            if named is None:
+                raise GrammarFileError(
+                    f"{where}: unknown verb class {lemmas[0]}; the lexicon's classes are "
+                    + ", ".join(f"@{n}" for n in sorted(VERB_CLASSES))
+                )
+            lemmas = tuple(sorted(named))
         if kind == "VERB" and lemmas:
 
             def verb(p: Cursor, caps: dict[str, Any]) -> Any:

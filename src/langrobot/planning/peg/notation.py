@@ -56,7 +56,7 @@ RULENAME.2: /^[a-z_][a-z0-9_]*(?=[ \t]*=|\()/m
 CALLNAME.1: /[a-z_][a-z0-9_]*(?=\()/
 WORDS: /"[^"\n]+"/
 CLASS: /[A-Z][A-Z_]+/
-LEMMAS: /[a-z_]+(\|[a-z_]+)*(?=\))/
+LEMMAS: /@[a-z_]+(?=\))|[a-z_]+(\|[a-z_]+)*(?=\))/
 NAME: /[a-z_][a-z0-9_]*/
 COMMENT: /#[^\n]*/
 %import common.WS

@@ -139,6 +139,23 @@ for _lemma, _forms in _DATA["verbs"].items():
 for _word in _DATA["not_verbs"]:
     del VERBS[_word]
 
+VERB_CLASSES: dict[str, frozenset[str]] = {
+    str(name): frozenset(str(v) for v in verbs) for name, verbs in _DATA["verb_classes"].items()
+}
+"""Verbs by what they do to the reading of a clause (``picking``, ``putting``,
+``unstacking``, ``placing``, ``moving``): the grammar's ``VERB(@name)``."""
+for _name, _verbs in VERB_CLASSES.items():
+    _unknown = sorted(v for v in _verbs if VERBS.get(v) != v)
+    if _unknown:
+        raise LangrobotError(
+            f"{LEXICON_FILE}: verb class {_name!r} lists {', '.join(_unknown)}, "
+            "which are not verb lemmas of 'verbs'"
+        )
+
+LIST_MARKS: dict[str, str] = {str(k): str(v) for k, v in _DATA["list_marks"].items()}
+"""Words that mark an item of a written sequence -> the rank they give it (first, second,
+third, fourth; next for any later item, last)."""
+
 WORDS: frozenset[str] = frozenset(str(w) for w in _DATA["words"])
 """Function words and adverbs the grammar gives a meaning to (or uses as markers)."""
 
