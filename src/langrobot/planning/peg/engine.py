@@ -72,9 +72,21 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 
-from langrobot.errors import LangrobotError
 from langrobot.planning.peg.cursor import Cursor, Fork
 from langrobot.planning.peg.syntax_cache import SyntaxCache
+from langrobot.planning.peg.tree import (
+    GrammarFileError,
+    _Alt,
+    _Bind,
+    _Choice,
+    _Class,
+    _Give,
+    _Phrase,
+    _Readings,
+    _Ref,
+    _Unary,
+    _Words,
+)
 from langrobot.planning.words.lexicon import VERB_CLASSES, Kind
 from langrobot.planning.words.lexicon import Token as LexToken
 
@@ -87,11 +99,6 @@ FAIL: Any = object()
 Node = Callable[[Cursor, dict[str, Any]], Any]
 """A compiled item: matches at the parser's position, binds captures, returns a value or
 FAIL (and then leaves the position where it was)."""
-
-
-class GrammarFileError(LangrobotError):
-    """A grammar file that cannot be loaded: the message says where and why. It is an
-    error of the installation, not of the instruction, so it is not a refusal."""
 
 
 @dataclass(frozen=True)
@@ -115,64 +122,6 @@ class Match:
 
 
 # --- the file's syntax tree --------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class _Words:
-    words: tuple[str, ...]
-
-
-@dataclass(frozen=True)
-class _Class:
-    kind: str
-    lemmas: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class _Ref:
-    name: str
-    args: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class _Phrase:
-    name: str
-    arg: str | None
-
-
-@dataclass(frozen=True)
-class _Unary:
-    op: str  # optional, star, plus, not, and
-    inner: Any
-
-
-@dataclass(frozen=True)
-class _Bind:
-    name: str
-    inner: Any
-
-
-@dataclass(frozen=True)
-class _Give:
-    inner: Any
-
-
-@dataclass(frozen=True)
-class _Alt:
-    items: tuple[Any, ...]
-    action: str | None
-    args: tuple[str, ...]
-    label: str | None
-
-
-@dataclass(frozen=True)
-class _Choice:
-    alts: tuple[_Alt, ...]
-
-
-@dataclass(frozen=True)
-class _Readings:
-    choice: _Choice
 
 
 def _parse(name: str, text: str) -> list[tuple[str, tuple[str, ...], _Choice, int]]:
@@ -641,6 +590,6 @@ def load_grammar(
     sources = [(name, (directory / name).read_text(encoding="utf-8")) for name in filenames]
     if cache == "env":
         here = Path(__file__).parent  # the code that makes the trees is part of their key
-        code = (here / "engine.py").read_bytes() + (here / "notation.py").read_bytes()
+        code = b"".join((here / f).read_bytes() for f in ("engine.py", "notation.py", "tree.py"))
         cache = SyntaxCache.from_env(code)
     return GrammarFile(sources, actions, phrases, cache=cache)

@@ -10,7 +10,7 @@ from typing import Any
 
 from lark import Lark, Token, Transformer, v_args
 
-from langrobot.planning.peg.engine import (
+from langrobot.planning.peg.tree import (
     GrammarFileError,
     _Alt,
     _Bind,
