@@ -269,11 +269,8 @@ def test_transfer_items() -> None:
     assert item.source == Place(PlaceKind.ZONE, zone=Zone.CENTER)  # the parenthesis's
     assert item.dest == Place(PlaceKind.PLATE, plate=Plate.BLUE)
     item = parser("the storage stack to the red plane").transfer("unstack")
-    assert (
-        item is not None
-        and item.cubes.top
-        and item.source == Place(PlaceKind.PLATE, plate=Plate.STORAGE)
-    )
+    assert item is not None and item.source == Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+    assert not item.cubes.top and item.cubes.count is None  # unstack P: every cube of P
     assert parser("the storage stack to the red plane").transfer("move") is None
     assert parser("the right zone to the red plane").transfer("unstack") is None
     item = parser("a red cube in the bottom zone").transfer("put")
