@@ -61,3 +61,44 @@ def test_auto_loads_the_llm_sdk_only_when_the_model_is_asked(tmp_path):
         env=env,
     )
     assert got == {"code": 0, "loaded": []}
+
+
+FIRST_LINE_PROBE = """
+import json, sys
+from langrobot.cli.main import main
+
+class FirstWrite:
+    def __init__(self, out):
+        self.out, self.seen = out, None
+    def write(self, text):
+        if self.seen is None and text.strip():
+            self.seen = [n for n in json.loads(sys.argv[1]) if n in sys.modules]
+        return self.out.write(text)
+    def __getattr__(self, name):  # encoding, isatty ... of the real stream
+        return getattr(self.out, name)
+
+probe = FirstWrite(sys.stdout)
+sys.stdout = probe
+code = main(sys.argv[2:])
+sys.stdout = probe.out
+print("PROBE " + json.dumps({"code": code, "loaded": probe.seen}))
+"""
+SLOW = ["langrobot.planning.rules", "lark", "mujoco", "py_trees", "langrobot.bus.executor_service"]
+"""What building the planner and the cell loads: none of it before the first line."""
+
+
+@pytest.mark.parametrize("command", ["plan", "run"])
+def test_the_first_line_comes_before_the_planner_and_the_cell_are_loaded(tmp_path, command):
+    e = dict(os.environ)
+    e.pop("LANGROBOT_REDIS_URL", None)
+    e.pop("LANGROBOT_PLANNER", None)
+    e["LANGROBOT_REDIS_DIR"] = str(tmp_path / "redis")
+    e["PYTHONPATH"] = os.pathsep.join(p for p in (str(SRC), e.get("PYTHONPATH", "")) if p)
+    e.setdefault("MUJOCO_GL", "egl")
+    instruction = "Pick up green cube and place it on red plane"
+    cmd = [sys.executable, "-c", FIRST_LINE_PROBE, json.dumps(SLOW), command, instruction]
+    done = subprocess.run(cmd, env=e, capture_output=True, text=True, timeout=300)
+    assert "Traceback" not in done.stderr, done.stderr
+    assert done.stdout.startswith("planner: rules (offline; no LLM configured)\n")
+    line = next(x for x in done.stdout.splitlines() if x.startswith("PROBE "))
+    assert json.loads(line.removeprefix("PROBE ")) == {"code": 0, "loaded": []}
