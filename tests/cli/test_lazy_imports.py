@@ -83,8 +83,16 @@ code = main(sys.argv[2:])
 sys.stdout = probe.out
 print("PROBE " + json.dumps({"code": code, "loaded": probe.seen}))
 """
-SLOW = ["langrobot.planning.rules", "lark", "mujoco", "py_trees", "langrobot.bus.executor_service"]
-"""What building the planner and the cell loads: none of it before the first line."""
+SLOW = [
+    "langrobot.planning.rules",
+    "lark",
+    "mujoco",
+    "py_trees",
+    "redis",
+    "langrobot.bus.executor_service",
+]
+"""What building the planner, the cell and the Redis connection loads: none of it before
+the first line."""
 
 
 @pytest.mark.parametrize("command", ["plan", "run"])

@@ -48,15 +48,13 @@ from redis.backoff import ExponentialBackoff, NoBackoff
 from redis.retry import Retry
 
 from langrobot.bus.keys import Keys
+from langrobot.bus.options import DEFAULT_PREFIX, ENV_DIR, ENV_PREFIX, ENV_URL
+from langrobot.bus.options import add_arguments as add_arguments  # re-exported
 from langrobot.errors import BusError
 
 log = logging.getLogger(__name__)
 
-ENV_URL = "LANGROBOT_REDIS_URL"
-ENV_PREFIX = "LANGROBOT_REDIS_PREFIX"
-ENV_DIR = "LANGROBOT_REDIS_DIR"
 ENV_KEEP = "LANGROBOT_REDIS_KEEP"
-DEFAULT_PREFIX = "langrobot:"
 
 CONNECTION_ERRORS: tuple[type[BaseException], ...] = (
     redis.ConnectionError,
@@ -529,28 +527,6 @@ def connect(
     """
     cfg = config or BusConfig.from_env(url, prefix, redis_dir)
     return Connection(cfg, role=role).open()
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """The bus options every Redis-using subcommand shares."""
-    g = parser.add_argument_group("Redis")
-    g.add_argument(
-        "--redis-url",
-        metavar="URL",
-        help=f"Redis to use (redis://, rediss://, unix://); default ${ENV_URL}, "
-        "else langrobot's embedded server",
-    )
-    g.add_argument(
-        "--prefix",
-        metavar="PREFIX",
-        help=f"key prefix, one per cell (default ${ENV_PREFIX} or {DEFAULT_PREFIX!r})",
-    )
-    g.add_argument(
-        "--redis-dir",
-        metavar="DIR",
-        help=f"data directory of the embedded server (default ${ENV_DIR} or "
-        "~/.local/share/langrobot/redis)",
-    )
 
 
 def from_args(args: argparse.Namespace, *, role: str = "client") -> Connection:

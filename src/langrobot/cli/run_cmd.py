@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import argparse
 
-from langrobot.bus.connection import add_arguments, from_args
+from langrobot.bus.options import add_arguments
 from langrobot.cli.common import (
     ExitCode,
     Output,
@@ -82,6 +82,8 @@ def run(args: argparse.Namespace) -> int:
     out.say(f"planner: {choice.describe()}")
     out.say(f"instruction: {args.instruction}")
     planner = choice.build(scene, progress=True)
+    from langrobot.bus.connection import from_args
+
     try:
         conn = from_args(args, role="run")
     except BusError as exc:
