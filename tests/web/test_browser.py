@@ -8,6 +8,7 @@ README shows.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import signal
 import socket
@@ -23,6 +24,25 @@ import pytest
 from langrobot.bus.connection import EmbeddedServer
 
 CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+TREE_LOG = """() => {
+  window.__trees = [];
+  const draw = window.langrobotTree.drawTree;
+  window.langrobotTree.drawTree = (box, nodes, hover) => {
+    window.__trees.push(nodes.map((n) => n.status));
+    return draw(box, nodes, hover);
+  };
+}"""
+"""Logs the statuses of every tree the page draws (the page's own drawing, unchanged)."""
+RANK = {"idle": 0, "RUNNING": 1, "SUCCESS": 2, "FAILURE": 2, "STOPPED": 2}
 GOOD = "Pick up green cube and place it on red plane"
 LONG = "Sort all cubes by color"
 HOSTILE = '<script>window.__pwned = 1</script><img src=x onerror="window.__pwned = 2">'
@@ -101,7 +121,7 @@ def dashboard(tmp_path_factory):
 def browser():
     sync_api = pytest.importorskip("playwright.sync_api")
     with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
         b.close()
 
@@ -145,17 +165,34 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard,
     page.click("#execute-btn")
 
     expect(page.locator("#tree-status")).to_have_text("SUCCESS", timeout=90_000)
-    expect(page.locator("#tree li .status")).to_have_text(["SUCCESS"] * 5)
+    nodes = page.locator("#tree svg g.node")
+    expect(nodes).to_have_count(5)  # the root and four steps, drawn as boxes
+    for i in range(5):
+        expect(nodes.nth(i)).to_have_attribute("data-status", "SUCCESS")
+    expect(page.locator("#tree svg polyline.edge")).to_have_count(4)
+    expect(nodes.nth(4)).to_contain_text("4 PlaceCube(red plane)")
+    hover = nodes.nth(4).locator("title")  # each node's time and last message on hover
+    expect(hover).to_contain_text("4 PlaceCube(target_loc=red plane): success")
+    expect(hover).to_contain_text(re.compile(r"started \d\d:\d\d:\d\d"))
+    expect(hover).to_contain_text("last: step 4 PlaceCube(red plane) succeeded in")
     expect(page.locator("#job-status")).to_contain_text("succeeded", timeout=10_000)
     expect(page.locator("#records tbody tr").first).to_contain_text(GOOD)
-    expect(page.locator("#moves li").last).to_contain_text("-> red plane")
+    expect(page.locator("#moves li").first).to_contain_text("-> red plane")
     link = page.locator("#records tbody tr").first.locator("a.recording")
     expect(link).to_have_count(1)  # the run's recording, linked
     gif = httpx.get(f"{dashboard}{link.get_attribute('href')}")
     assert gif.status_code == 200 and gif.content[:6] == b"GIF89a"
-    expect(page.locator("#events")).to_contain_text("plan_ended status=succeeded")
+    events = page.locator("#events li")
+    expect(events.last).to_have_text(re.compile(r"^\d\d:\d\d:\d\d  the run succeeded$"))
+    expect(page.locator("#events")).to_contain_text(
+        re.compile(r"\d\d:\d\d:\d\d  step 4 PlaceCube\(red plane\) succeeded in \d+\.\d s")
+    )
+    expect(page.locator("#plan-steps li").first).to_have_text("1 ScanSearchArea()")
+    assert page.locator("#plan-steps").evaluate("e => e.tagName") == "UL"  # numbered once
     expect(other.locator("#tree-status")).to_have_text("SUCCESS")
     expect(other.locator("#records tbody tr").first).to_contain_text(GOOD)
+    # the second browser never ran the job, and does not say it is still running
+    expect(other.locator("#job-status")).not_to_contain_text("running job", timeout=10_000)
     other.context.close()
     seq = int(page.locator("#camera-perspective").get_attribute("data-seq") or 0)
     assert seq > 2  # frames came while the run was watched
@@ -191,16 +228,45 @@ def test_a_hand_written_plan_is_checked_before_it_can_run(page, dashboard):
     expect(page.locator("#execute-btn")).to_be_enabled()
 
 
-def test_stop_during_a_long_run(page, dashboard):
+def test_stop_during_a_long_run(page, dashboard, tmp_path):
+    """The tree of a second run: idle at Execute (never the last run's green tree),
+    statuses changing in order, and the stop shown on the step it halted."""
     expect = _expect()
+    expect(page.locator("#tree-status")).to_have_text("SUCCESS", timeout=10_000)  # the last run's
     _preview(page, LONG)
     expect(page.locator("#preview-verdict")).to_have_text("ok")
+    page.evaluate(TREE_LOG)
     page.click("#execute-btn")
-    expect(page.locator("#tree-status")).to_have_text("RUNNING", timeout=60_000)
+    expect(page.locator("#tree svg g.node.RUNNING").first).to_be_visible(timeout=60_000)
+    expect(page.locator("#tree svg g.node.SUCCESS").nth(4)).to_have_count(1, timeout=60_000)
     page.click("#stop-btn")
     expect(page.locator("#message")).to_contain_text("stop requested")
     expect(page.locator("#job-status")).to_contain_text("failed", timeout=30_000)
-    expect(page.locator("#tree-status")).not_to_have_text("SUCCESS")
+    expect(page.locator("#tree-status")).to_have_text("STOPPED", timeout=10_000)
+    stopped = page.locator("#tree svg g.node.STOPPED")
+    expect(stopped).to_have_count(2)  # the root and the step it halted
+    expect(page.locator("#tree svg g.node.RUNNING")).to_have_count(0)
+    trees = page.evaluate("() => window.__trees")
+    while trees and len(trees[0]) == 5:  # the last run's, drawn until Execute answered
+        trees.pop(0)
+    assert trees and all(len(t) == 20 for t in trees)  # from then on: only this run's
+    assert set(trees[0]) == {"idle"}  # at Execute: the new plan, nothing run yet
+    for before, after in zip(trees, trees[1:], strict=False):  # no step ever goes back
+        assert all(RANK[a] >= RANK[b] for b, a in zip(before, after, strict=True)), (before, after)
+    for tree in trees:  # in order: a step ends only after every step before it
+        ranks = [RANK[s] for s in tree[1:]]
+        assert ranks == sorted(ranks, reverse=True), tree
+    assert "SUCCESS" not in trees[-1][:1]
+    shot = tmp_path / "stopped.png"
+    top = page.locator("#views").bounding_box()
+    tree = page.locator("#tree").bounding_box()
+    clip = {"x": top["x"], "y": top["y"], "width": top["width"]}
+    page.screenshot(
+        path=str(shot), clip={**clip, "height": tree["y"] + tree["height"] - top["y"] + 8}
+    )
+    keep = os.environ.get("LANGROBOT_DOCS_SCREENSHOT")
+    if keep:
+        shutil.copy(shot, Path(keep).with_name("dashboard-stopped.png"))
     job = page.locator("#records tbody tr").first.get_attribute("data-job")
     record = httpx.get(f"{dashboard}/api/records/{job}").json()
     assert record["status"] == "failed"
@@ -238,5 +304,7 @@ def test_markup_in_an_instruction_is_shown_as_text(page, dashboard):
         conn.close()
     row = page.locator(f'#records tbody tr[data-job="{job}"]')
     expect(row).to_contain_text(HOSTILE, timeout=10_000)
+    expect(row.locator(".reason")).to_be_visible()  # the reason in the row, not a tooltip
+    expect(row.locator(".reason")).to_contain_text("unclear")
     assert page.locator("#records script, #records img, #events script").count() == 0
     assert page.evaluate("() => window.__pwned") is None

@@ -58,6 +58,7 @@ from langrobot.plans.limits import (
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult
 from langrobot.web.guard import TOKEN_COOKIE, guard_problem
+from langrobot.web.present import EventText
 from langrobot.world.scene import DEFAULT_SCENE
 from langrobot.world.scene_map import state_from_scene_map
 from langrobot.world.state import WorldState
@@ -197,17 +198,6 @@ def _plan_steps(plan: JSON) -> list[str]:
     return out
 
 
-def _event_text(event: JSON) -> str:
-    """One line for the event log (plain text; the page shows it with textContent)."""
-    kind = event.get("type")
-    parts = []
-    for key in ("step", "behaviour", "status", "reason", "cube", "from", "to", "kind", "message"):
-        if key in event and event[key] not in (None, ""):
-            parts.append(f"{key}={event[key]}")
-    text = f"{kind} " + " ".join(parts) if parts else str(kind)
-    return text[:300]
-
-
 def _record_summary(job_id: str, record: JSON) -> JSON:
     ex = record.get("execution") or {}
     rec = record.get("recording") or None
@@ -236,6 +226,8 @@ class Dashboard:
         """Planners not planning now, by name; a preview borrows one (or makes one)."""
         self._idle_lock = threading.Lock()
         """Held only to take or give back a planner, never while one plans."""
+        self.event_text = EventText()
+        """Events as lines a person reads (remembers step starts for durations)."""
 
     # --- reading the cell -------------------------------------------------------------
 
@@ -384,7 +376,8 @@ class Dashboard:
                     "entry": entry,
                     "job": f.get("id"),
                     "type": f.get("type"),
-                    "text": _event_text(data),
+                    "text": self.event_text(f.get("id") or "", data),
+                    "step": data.get("step"),
                 }
             )
         current = client.current(self.conn)

@@ -3,7 +3,11 @@
 "use strict";
 
 const $ = (id) => document.getElementById(id);
-const state = { preview: null, lastEvent: null, recordsPosition: null, job: null, cameraSeq: {} };
+const state = {
+  preview: null, lastEvent: null, recordsPosition: null, job: null, cameraSeq: {},
+  treeJob: null, treeSteps: null, treeStarted: false, runningShown: null,
+  stepInfo: {}, endings: {},
+};
 
 function el(tag, text, cls) {
   const node = document.createElement(tag);
@@ -99,8 +103,12 @@ async function execute() {
   if (!state.preview) return;
   $("execute-btn").disabled = true;
   try {
+    const steps = state.preview.steps;
     const r = await api("/api/execute", { preview: state.preview.preview });
     state.job = r.job;
+    state.treeJob = r.job;  // from now on the tree is this run's, idle until it starts
+    state.treeSteps = steps;
+    state.treeStarted = false;
     $("job-status").textContent = `job ${r.job}: queued`;
     say("");
   } catch (e) {
@@ -119,32 +127,89 @@ async function stop() {
 
 // --- live state ---------------------------------------------------------------------
 
-function showTree(tree) {
-  const list = $("tree");
-  list.replaceChildren();
-  if (!tree || !tree.nodes) {
-    setBadge($("tree-status"), "");
-    return;
+function nodeStatus(status) { return status === "INVALID" || !status ? "idle" : status; }
+
+// A finished run's tree still showing RUNNING (a stop halts it between ticks): the
+// record says where it ended, and that node shows the stop or the failure.
+function settled(jobId, nodes) {
+  if (!nodes.some((n) => n.status === "RUNNING")) return nodes;
+  const record = state.endings[jobId];
+  if (record === undefined) {
+    state.endings[jobId] = null;
+    api(`/api/records/${encodeURIComponent(jobId)}`)
+      .then((r) => { state.endings[jobId] = r; })
+      .catch(() => { delete state.endings[jobId]; });
+    return nodes;
   }
-  tree.nodes.forEach((node, i) => {
-    const item = el("li", null, i === 0 ? "root" : "step");
-    item.appendChild(el("span", node.status, "status " + node.status));
-    item.appendChild(el("span", node.name, "name"));
-    list.appendChild(item);
+  if (!record) return nodes;
+  const ex = record.execution || {};
+  const ending = ex.failure_reason === "stopped" ? "STOPPED" : "FAILURE";
+  return nodes.map((n, i) => {
+    if (n.status !== "RUNNING") return n;
+    if (i === 0) return { ...n, status: record.status === "succeeded" ? "SUCCESS" : ending };
+    return { ...n, status: ending };
   });
-  setBadge($("tree-status"), tree.nodes[0].status);
-  $("tree").dataset.job = tree.id || "";
+}
+
+function hoverText(job, nodes, i) {
+  const node = nodes[i];
+  if (i === 0) return `${node.name}: ${node.status.toLowerCase()}\njob ${job}`;
+  const info = (state.stepInfo[job] || {})[i];
+  let text = `${node.name}: ${node.status.toLowerCase()}`;
+  if (info && info.started) text += `\nstarted ${info.started}`;
+  if (info && info.last) text += `\nlast: ${info.last}`;
+  return text;
+}
+
+function idleStep(name) { return name.endsWith("()") ? name.slice(0, -2) : name; }
+
+function showTree(live) {
+  const tree = live.tree && live.tree.nodes ? live.tree : null;
+  if (state.treeJob && (live.current === state.treeJob || (tree && tree.id === state.treeJob))) {
+    state.treeStarted = true;
+  }
+  const waiting = state.treeJob && !state.treeStarted ? state.treeJob : null;
+  const job = live.current || waiting || (tree && tree.id) || null;
+  let nodes = null;
+  let badge = "";
+  if (tree && tree.id === job) {
+    nodes = tree.nodes.map((n) => ({ name: n.name, status: nodeStatus(n.status) }));
+    if (live.current !== tree.id) nodes = settled(tree.id, nodes);
+    badge = nodes[0].status;
+  } else if (job && job === state.treeJob && state.treeSteps) {
+    nodes = [{ name: "plan", status: "idle" }, ...state.treeSteps.map((s) => ({ name: idleStep(s), status: "idle" }))];
+    badge = live.current === job ? "starting" : "queued";
+  } else if (job) {
+    badge = "starting";
+  }
+  const box = $("tree");
+  if (nodes) window.langrobotTree.drawTree(box, nodes, (i) => hoverText(job, nodes, i));
+  else box.replaceChildren();
+  box.dataset.job = job || "";
+  setBadge($("tree-status"), badge);
+}
+
+function clock(entry) {
+  const ms = Number(String(entry).split("-")[0]);
+  return Number.isFinite(ms) ? new Date(ms).toTimeString().slice(0, 8) : "";
 }
 
 function showEvents(events) {
   const list = $("events");
   for (const e of events) {
-    const item = el("li", e.text);
+    const at = clock(e.entry);
+    const item = el("li", `${at}  ${e.text}`);
     item.title = `job ${e.job}`;
     list.appendChild(item);
+    if (e.step !== null && e.step !== undefined) {
+      const steps = state.stepInfo[e.job] || (state.stepInfo[e.job] = {});
+      const info = steps[e.step] || (steps[e.step] = {});
+      if (e.type === "step_started") info.started = at;
+      info.last = e.text;
+    }
   }
   while (list.children.length > 300) list.removeChild(list.firstChild);
-  if (events.length) list.scrollTop = list.scrollHeight;
+  if (events.length) list.scrollTop = list.scrollHeight;  // the newest event in view
 }
 
 function refreshCamera(view, info) {
@@ -168,6 +233,10 @@ async function refreshRecords() {
     row.appendChild(status);
     const text = el("td", r.instruction || "(plan)");
     text.title = r.message || "";
+    if (r.message) {  // a refusal's or failure's reason, in the row itself
+      const ok = r.status === "succeeded";
+      text.appendChild(el("div", r.message, ok ? "reason muted" : "reason bad"));
+    }
     row.appendChild(text);
     row.appendChild(el("td", r.moves));
     row.appendChild(el("td", r.sim_seconds === null || r.sim_seconds === undefined ? "" : Number(r.sim_seconds).toFixed(1)));
@@ -188,7 +257,9 @@ async function refreshRecords() {
   }
   const list = $("moves");
   list.replaceChildren();
-  for (const mv of moves) list.appendChild(el("li", `${mv.cube} (${mv.color}) ${mv.from} -> ${mv.to}`));
+  for (const mv of moves.slice().reverse()) {  // newest first
+    list.appendChild(el("li", `${mv.cube} (${mv.color}) ${mv.from} -> ${mv.to}`));
+  }
 }
 
 async function poll() {
@@ -197,12 +268,20 @@ async function poll() {
     const after = state.lastEvent ? `&after=${encodeURIComponent(state.lastEvent)}` : "";
     const live = await api(`/api/live?watch=${watch}${after}`);
     state.lastEvent = live.last_event || state.lastEvent;
-    showTree(live.tree);
-    showEvents(live.events);
+    showEvents(live.events);  // first: the tree's tooltips tell each step's last event
+    showTree(live);
     for (const view of ["overhead", "perspective"]) refreshCamera(view, live.cameras[view]);
     const ex = live.executor;
     setBadge($("executor-info"), ex ? `executor ${ex.name}` : "no executor");
-    if (live.current) $("job-status").textContent = `running job ${live.current}`;
+    if (live.current) {
+      $("job-status").textContent = `running job ${live.current}`;
+      state.runningShown = live.current;
+    } else if (state.runningShown) {  // the run ended (another browser's, too)
+      const ended = state.runningShown;
+      state.runningShown = null;
+      const r = await api(`/api/jobs/${encodeURIComponent(ended)}`).catch(() => null);
+      $("job-status").textContent = `job ${ended}: ${r ? r.status : "ended"}`;
+    }
     if (live.records_position !== state.recordsPosition) {
       state.recordsPosition = live.records_position;
       await refreshRecords();
