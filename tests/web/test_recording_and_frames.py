@@ -7,6 +7,7 @@ import io
 import math
 
 import imageio.v3 as iio
+import numpy as np
 import pytest
 from PIL import Image
 from web_support import delete_prefix, open_conn
@@ -14,7 +15,13 @@ from web_support import delete_prefix, open_conn
 from langrobot.bus.frames import FrameFeed, WatchedExecutor, camera_frame, watch_camera
 from langrobot.cell.views import CellViews
 from langrobot.record import RunRecord
-from langrobot.web.recording import Recorder, RecordingError, RecordingExecutor
+from langrobot.web.recording import (
+    Recorder,
+    RecordingError,
+    RecordingExecutor,
+    overlay,
+    running_step,
+)
 
 SHORT_PLAN = {
     "children": [
@@ -130,3 +137,47 @@ def _has_pyav() -> bool:
 
 def _ffmpeg_frames(path) -> list:
     return list(iio.imiter(path, plugin="FFMPEG"))
+
+
+def test_frames_carry_the_simulated_time_and_the_running_step(make_executor, views, tmp_path):
+    ex = make_executor()
+    out = tmp_path / "run.mp4"
+    recorder_steps = []
+    executor = RecordingExecutor(ex, views, path=out, fps=10)
+    record = executor.execute(SHORT_PLAN)
+    assert record["status"] == "succeeded"
+    frames = iio.imread(out, index=None, plugin="pyav") if _has_pyav() else _ffmpeg_frames(out)
+    raw = views.render("perspective").astype(int)
+    last = frames[-1].astype(int)
+    h = last.shape[0]
+    band = slice(h - 14, h)  # the overlay's dark band with white text
+    assert last[band].mean() < raw[band].mean() - 30
+    assert last[band].max() > 200  # the text
+    assert abs(last[: h // 2] - raw[: h // 2]).mean() < 3  # the picture itself untouched
+    mid = frames[len(frames) // 2].astype(int)
+    iio.imwrite(tmp_path / "mid.png", frames[len(frames) // 2])
+    # mid-run the caption names the running step too: far more text than "t = 8.4 s"
+    assert (mid[band] > 200).sum() > 2 * (last[band] > 200).sum()
+    recorder_steps.append(
+        running_step(
+            {
+                "nodes": [
+                    {"name": "plan", "status": "RUNNING"},
+                    {
+                        "name": "1 TargetedSearch(target_color=blue, zone=right)",
+                        "status": "SUCCESS",
+                    },
+                    {"name": "3 PlaceCube(target_loc=blue plane)", "status": "RUNNING"},
+                ]
+            }
+        )
+    )
+    assert recorder_steps == ["3 PlaceCube(blue plane)"]
+    assert running_step({"nodes": [{"name": "plan", "status": "SUCCESS"}]}) is None
+
+
+def test_overlay_writes_on_a_copy():
+    image = np.full((480, 640, 3), 200, np.uint8)
+    drawn = overlay(image, "t =  12.3 s   step 4 PlaceCube(red plane)")
+    assert (image == 200).all()  # the source image is not changed
+    assert drawn.shape == image.shape and drawn[-20:].min() < 100 and drawn[:400].min() == 200

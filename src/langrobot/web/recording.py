@@ -10,16 +10,22 @@ MP4 is written with imageio and the ffmpeg binary that ``imageio-ffmpeg`` ships
 (H.264, yuv420p: plays in every browser); GIF with Pillow (frames are quantised
 to a palette as they come, so a long run stays small in memory). Nothing is
 rendered unless a recording was asked for.
+
+Every frame carries an overlay along its bottom edge: the simulated time and the
+step the tree is running (``t = 12.3 s   step 4 PlaceCube(red plane)``), so a
+shared clip says what the arm is doing.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+import re
 import time
 from pathlib import Path
 from typing import Literal
 
+import cv2
 import numpy as np
 
 from langrobot.bus.frames import FrameSource, chain_hooks
@@ -107,6 +113,37 @@ class _Mp4Writer:
         self._writer.close()
 
 
+def running_step(tick: JSON | None) -> str | None:
+    """The step a tick's tree is running, labelled with its values (``4 PlaceCube(red plane)``)."""
+    nodes = (tick or {}).get("nodes") or []
+    for node in nodes[1:]:  # the root is always running while a step is
+        if isinstance(node, dict) and node.get("status") == "RUNNING":
+            return re.sub(r"\b[a-z_]+=", "", str(node.get("name", "")))
+    return None
+
+
+def overlay(rgb: np.ndarray, text: str) -> np.ndarray:
+    """``rgb`` with ``text`` in white on a dark band along its bottom edge (a copy)."""
+    out = np.ascontiguousarray(rgb).copy()
+    h, w = out.shape[:2]
+    scale = max(0.35, h / 600)
+    thick = 1 if h < 400 else 2
+    (_, th), base = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, thick)
+    band = th + base + max(6, h // 60)
+    out[h - band :] = (out[h - band :].astype(np.uint16) * 2 // 7).astype(np.uint8)
+    cv2.putText(
+        out,
+        text,
+        (max(4, w // 80), h - base - max(3, h // 120)),
+        cv2.FONT_HERSHEY_SIMPLEX,
+        scale,
+        (255, 255, 255),
+        thick,
+        cv2.LINE_AA,
+    )
+    return out
+
+
 class Recorder:
     """Records ``view`` of ``source`` into ``path`` while a plan executes.
 
@@ -140,6 +177,8 @@ class Recorder:
         """Wall time spent rendering and encoding (for the docs' cost figure)."""
         self._writer: _GifWriter | _Mp4Writer | None = None
         self._t0 = 0.0
+        self.step: str | None = None
+        """The running step, as the overlay names it (from the last tick)."""
 
     def start(self) -> None:
         """Open the file and take the first frame (simulated time ``t0``)."""
@@ -154,7 +193,9 @@ class Recorder:
     def _write(self, copies: int) -> None:
         assert self._writer is not None
         t = time.perf_counter()
-        rgb = self.source.render(self.view)
+        sim = self.source.time() - self._t0
+        caption = f"t = {sim:5.1f} s" + (f"   step {self.step}" if self.step else "")
+        rgb = overlay(self.source.render(self.view), caption)
         for _ in range(copies):
             self._writer.append(rgb)
         self.frames += copies
@@ -165,9 +206,11 @@ class Recorder:
         elapsed = self.source.time() - self._t0
         return math.floor(elapsed * self.fps + 1e-6) + 1 - self.frames
 
-    def on_tick(self, _tick: JSON | None = None) -> None:
+    def on_tick(self, tick: JSON | None = None) -> None:
         if self._writer is None:
             return
+        if tick is not None:
+            self.step = running_step(tick)
         n = self.due()
         if n > 0:
             self._write(n)
