@@ -117,12 +117,17 @@ def default_executor(
     )
 
 
-def cell_views(executor: SimExecutor, *, width: int = 320, height: int = 240) -> CellViews:
+def cell_views(
+    executor: SimExecutor, *, width: int = 320, height: int = 240, recording: bool = False
+) -> CellViews:
     """Pictures of the executor's MuJoCo cell for people (dashboard frames, recordings):
-    a ``langrobot.bus.frames.FrameSource``. Create it in the thread that runs the cell."""
+    a ``langrobot.bus.frames.FrameSource``. Create it in the thread that runs the cell.
+    ``recording``: the perspective view from the recordings' camera (the whole arm and
+    the table in the picture)."""
     from langrobot.cell.sim import MujocoCell
-    from langrobot.cell.views import CellViews
+    from langrobot.cell.views import RECORDING_CAMERA, CellViews, PerspectiveCamera
 
     if not isinstance(executor.cell, MujocoCell):
         raise TypeError(f"no views of a {type(executor.cell).__name__}: only of the MuJoCo cell")
-    return CellViews(executor.cell, width=width, height=height)
+    camera = RECORDING_CAMERA if recording else PerspectiveCamera()
+    return CellViews(executor.cell, width=width, height=height, camera=camera)

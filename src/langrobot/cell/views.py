@@ -45,6 +45,12 @@ class PerspectiveCamera:
     """Height of the look-at point (m), above the centre of the work grid."""
 
 
+RECORDING_CAMERA = PerspectiveCamera(azimuth=210.0, elevation=-25.0, distance=3.9, lookat_z=0.75)
+"""The recordings' view: further back and higher, so the whole arm and the table are in it."""
+RECORDING_SIZE = (640, 480)
+"""A recording's default (width, height); the model's offscreen buffer allows up to 640."""
+
+
 class CellViews:
     """Renders :class:`View` images of one :class:`MujocoCell`.
 

@@ -9,6 +9,7 @@ With ``--json`` stdout holds only the run record; progress goes to stderr.
 from __future__ import annotations
 
 import argparse
+import re
 
 from langrobot.bus.options import add_arguments
 from langrobot.cli.common import (
@@ -56,9 +57,29 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="N",
         help="recording frames per simulated second (default 10)",
     )
+    p.add_argument(
+        "--size",
+        type=recording_size,
+        default=(640, 480),
+        metavar="WxH",
+        help="the recording's picture size in pixels (default 640x480; at most 640 wide and high)",
+    )
     add_planner_arguments(p)
     add_arguments(p)
     p.set_defaults(handler=run)
+
+
+def recording_size(text: str) -> tuple[int, int]:
+    """``WxH`` (e.g. ``640x480``): each 16 to 640 pixels and even (H.264 needs even sizes)."""
+    match = re.fullmatch(r"\s*(\d{1,4})\s*[xX]\s*(\d{1,4})\s*", text)
+    if not match:
+        raise argparse.ArgumentTypeError(f"a size is WIDTHxHEIGHT like 640x480, got {text[:40]!r}")
+    w, h = int(match[1]), int(match[2])
+    if not (16 <= w <= 640 and 16 <= h <= 640) or w % 2 or h % 2:
+        raise argparse.ArgumentTypeError(
+            f"width and height must be even numbers from 16 to 640, got {w}x{h}"
+        )
+    return w, h
 
 
 def run(args: argparse.Namespace) -> int:
@@ -104,10 +125,13 @@ def run(args: argparse.Namespace) -> int:
     # rendered otherwise); --record renders the recording's frames
     views = cell_views(executor)
     runner = WatchedExecutor(executor, FrameFeed(conn, views))
+    record_views = None
     if args.record:
         from langrobot.web.recording import RecordingExecutor
 
-        runner = RecordingExecutor(runner, views, path=args.record, fps=args.record_fps)
+        width, height = args.size
+        record_views = cell_views(executor, width=width, height=height, recording=True)
+        runner = RecordingExecutor(runner, record_views, path=args.record, fps=args.record_fps)
     out.say(f"redis: {conn.display_url} (prefix {conn.prefix!r})")
     hooks = ExecutionHooks(on_event=out.event)
     try:
@@ -123,6 +147,8 @@ def run(args: argparse.Namespace) -> int:
         return ExitCode.UNAVAILABLE
     finally:
         views.close()
+        if record_views is not None:
+            record_views.close()
         executor.cell.close()
     out.record(record, executor.last_tree_text or None)
     if record.get("recording") and not args.json:
