@@ -7,6 +7,7 @@ README shows.
 
 from __future__ import annotations
 
+import io
 import os
 import re
 import shutil
@@ -20,6 +21,7 @@ from pathlib import Path
 
 import httpx
 import pytest
+from PIL import Image
 
 from langrobot.bus.connection import EmbeddedServer
 
@@ -182,6 +184,8 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard,
     expect(link).to_have_count(1)  # the run's recording, linked
     gif = httpx.get(f"{dashboard}{link.get_attribute('href')}")
     assert gif.status_code == 200 and gif.content[:6] == b"GIF89a"
+    with Image.open(io.BytesIO(gif.content)) as im:
+        assert im.size == (640, 480)  # the recordings' size and camera, not the page's view
     events = page.locator("#events li")
     expect(events.last).to_have_text(re.compile(r"^\d\d:\d\d:\d\d  the run succeeded$"))
     expect(page.locator("#events")).to_contain_text(

@@ -109,7 +109,17 @@ def run(args: argparse.Namespace) -> int:
 
             def make() -> CellParts:
                 executor = default_executor(scene)
-                return CellParts(executor, cell_views(executor), executor.cell.close)
+                views = cell_views(executor)
+                if args.record_dir is None:
+                    return CellParts(executor, views, executor.cell.close)
+                # the recordings' own size and camera (the whole arm and the table)
+                rec = cell_views(executor, width=640, height=480, recording=True)
+
+                def close() -> None:
+                    rec.close()
+                    executor.cell.close()
+
+                return CellParts(executor, views, close, record_views=rec)
 
             inproc = InProcessExecutor(
                 conn,

@@ -110,9 +110,11 @@ class CellParts:
 
     executor: PlanExecutor
     views: FrameSource | None = None
-    """Renders the cell for camera frames and recordings (None: no pictures)."""
+    """Renders the cell for camera frames (and recordings without ``record_views``)."""
     close: Callable[[], None] | None = None
     """Releases the cell (its OpenGL contexts belong to the executor's thread)."""
+    record_views: FrameSource | None = None
+    """Renders the recordings (their size and camera), if not ``views``."""
 
 
 class InProcessExecutor:
@@ -166,7 +168,10 @@ class InProcessExecutor:
                 executor = WatchedExecutor(executor, feed)
                 if self.record_dir is not None:
                     executor = RecordingExecutor(
-                        executor, views, directory=self.record_dir, format=self.record_format
+                        executor,
+                        parts.record_views or views,
+                        directory=self.record_dir,
+                        format=self.record_format,
                     )
             service = ExecutorService(
                 self.conn,
