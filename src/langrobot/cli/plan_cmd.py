@@ -18,9 +18,11 @@ from langrobot.cli.common import (
     scene_from_args,
 )
 from langrobot.cli.planner_args import add_planner_arguments, planner_choice
+from langrobot.errors import PlanError
 from langrobot.pipeline import PlannerKind
 from langrobot.plans.limits import check_instruction
 from langrobot.runtime import RefusalKind
+from langrobot.world.scene import SceneSpec
 from langrobot.world.state import WorldState
 
 
@@ -33,6 +35,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--tree",
         metavar="FILE",
         help="draw the plan's Behaviour Tree to FILE.svg or FILE.png (top-down), or FILE.dot (Graphviz text)",
+    )
+    p.add_argument(
+        "--picture",
+        metavar="FILE.png",
+        help="render the predicted final state (the cell with every cube where the plan puts it)",
     )
     add_planner_arguments(p)
     p.add_argument(
@@ -82,6 +89,8 @@ def run(args: argparse.Namespace) -> int:
         from langrobot.bt.picture import picture_format
 
         picture_format(args.tree)  # a bad file name is a usage error before planning
+    if args.picture and not args.picture.lower().endswith(".png"):
+        raise PlanError(f"cannot write the picture to {args.picture!r}: use a .png file")
     scene = scene_from_args(args)
     choice = planner_choice(args)
     if not args.json and not args.show_prompt:
@@ -97,6 +106,8 @@ def run(args: argparse.Namespace) -> int:
     code = ExitCode.REJECTED if result.refused or not validation.get("ok", False) else ExitCode.OK
     if args.tree:
         _draw(args.tree, result.plan)
+    if args.picture:
+        _picture(args.picture, scene, state, result.plan, validation)
     if result.refused and result.refusal_kind is RefusalKind.UNAVAILABLE:
         code = ExitCode.UNAVAILABLE
     if args.json:
@@ -147,6 +158,22 @@ def run(args: argparse.Namespace) -> int:
         print(f"predicted moves: {len(validation.get('predicted_moves', []))}")
     print(f"planning time: {result.planning.get('seconds', 0.0) * 1000:.1f} ms")
     return code
+
+
+def _picture(path: str, scene: SceneSpec, state: WorldState, plan: dict, validation: dict) -> None:
+    """Write the picture of the predicted final state (only for a checked plan)."""
+    if not validation.get("ok"):
+        print("picture: none drawn (the plan is not valid)", file=sys.stderr)
+        return
+    from PIL import Image
+
+    from langrobot.cell.prediction import predicted_picture
+    from langrobot.plans.validator import validate_plan
+
+    predicted = validate_plan(plan, state).predicted
+    assert predicted is not None  # a valid plan has a dry run
+    Image.fromarray(predicted_picture(scene, predicted)).save(path, format="PNG")
+    print(f"picture: {path} (the predicted final state)", file=sys.stderr)
 
 
 def _draw(path: str, plan: dict) -> None:
