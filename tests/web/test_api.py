@@ -26,6 +26,7 @@ from langrobot.bus.connection import BusConfig, Connection
 from langrobot.pipeline import cell_views, default_executor, default_planner
 from langrobot.web.app import MAX_INSTRUCTION_CHARS, TOKEN_COOKIE, Settings, create_app
 from langrobot.web.server import CellParts, InProcessExecutor, InProcessPlanner
+from langrobot.world.scene import DEFAULT_SCENE
 
 GOOD = "Pick up green cube and place it on red plane"
 TOKEN = "s3cret-token-for-tests"
@@ -62,12 +63,13 @@ def cell_bus(request, web_redis_dir, tmp_path_factory):
     conn.close()
 
 
-def make_client(conn, record_dir=None, token=None, loopback=True) -> TestClient:
+def make_client(conn, record_dir=None, token=None, loopback=True, scene=None) -> TestClient:
     settings = Settings(
         planners={"rules": lambda: default_planner(None)},
         token=token,
         loopback=loopback,
         recording_dirs=(record_dir,) if record_dir else (),
+        scene=scene,
     )
     return TestClient(create_app(conn, settings), base_url="http://127.0.0.1:8765")
 
@@ -672,3 +674,19 @@ def test_the_moves_listed_are_the_current_cells_only(web_redis_dir, fresh_prefix
     finally:
         delete_prefix(conn)
         conn.close()
+
+
+def test_the_preview_has_a_picture_of_the_predicted_result(api, cell_bus):
+    conn = cell_bus[0] if isinstance(cell_bus, tuple) else cell_bus
+    p = preview(api, instruction="Pick up green cube and place it on red plane").json()
+    r = api.get(f"/api/preview/{p['preview']}/picture")  # this client was given no scene
+    assert r.status_code == 404 and "does not know the cell's scene" in r.json()["error"]
+    with_scene = make_client(conn, scene=DEFAULT_SCENE)
+    r = with_scene.get(f"/api/preview/{p['preview']}/picture")
+    assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+    with Image.open(io.BytesIO(r.content)) as im:
+        assert im.size == (480, 360)
+    refused = preview(api, instruction="make me a sandwich").json()
+    r = with_scene.get(f"/api/preview/{refused['preview']}/picture")
+    assert r.status_code == 404 and "validator" in r.json()["error"]
+    assert with_scene.get("/api/preview/1234567890123-abcdefabcd/picture").status_code == 404

@@ -163,6 +163,16 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard,
     expect(page.locator("#plan-steps li")).to_have_count(4)
     expect(page.locator("#plan-steps li").last).to_have_text("4 PlaceCube(target_loc=red plane)")
     expect(page.locator("#predicted")).to_contain_text("red plane")
+    # "after" beside "now": the cell rendered with the cube where the plan puts it
+    expect(page.locator("#predicted-figure")).to_be_visible()
+    page.wait_for_function(
+        "() => document.getElementById('predicted-picture').naturalWidth === 480", timeout=30_000
+    )
+    page.wait_for_timeout(300)
+    page.screenshot(path=str(tmp_path / "preview.png"))
+    keep = os.environ.get("LANGROBOT_DOCS_SCREENSHOT")
+    if keep:
+        shutil.copy(tmp_path / "preview.png", Path(keep).with_name("dashboard-preview.png"))
     expect(page.locator("#tree-status")).to_have_text("")  # nothing has run yet
     page.click("#execute-btn")
 
@@ -283,6 +293,7 @@ def test_markup_in_an_instruction_is_shown_as_text(page, dashboard):
     _preview(page, HOSTILE)
     expect(page.locator("#preview-instruction")).to_have_text(HOSTILE)
     expect(page.locator("#preview-verdict")).to_have_text("refused")
+    expect(page.locator("#predicted-figure")).to_be_hidden()  # nothing is predicted
     assert page.locator("#preview script, #preview img").count() == 0
     # a record holding the same text (queued through Redis, as any client could)
     plan = httpx.post(

@@ -146,6 +146,7 @@ def run(args: argparse.Namespace) -> int:
             loopback=is_loopback(args.host),
             recording_dirs=(record_dir,) if record_dir is not None else (),
             in_process_executor=inproc is not None,
+            scene=scene,
         )
         app = create_app(conn, settings)
         host = f"[{args.host}]" if ":" in args.host else args.host

@@ -58,8 +58,9 @@ from langrobot.plans.limits import (
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult
 from langrobot.web.guard import TOKEN_COOKIE, guard_problem
+from langrobot.web.picture import NoPicture, predicted_png
 from langrobot.web.present import EventText
-from langrobot.world.scene import DEFAULT_SCENE
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
 from langrobot.world.scene_map import state_from_scene_map
 from langrobot.world.state import WorldState
 
@@ -112,6 +113,8 @@ class Settings:
     """Recordings are served only from inside these directories."""
     in_process_executor: bool = False
     """Whether this process runs the cell's executor (shown by ``/api/info``)."""
+    scene: SceneSpec | None = None
+    """The cell's scene, for the preview's picture of the predicted result (None: none)."""
 
 
 BODY_LIMITS = JsonLimits(
@@ -561,6 +564,18 @@ def create_app(conn: Connection, settings: Settings) -> FastAPI:
         if not found:
             raise ApiError(404, f"no job {job_id}")
         return found
+
+    @app.get("/api/preview/{preview_id}/picture")
+    def preview_picture(preview_id: str) -> Response:
+        stored = m.loads(conn.client.get(conn.keys.preview(_check_id(preview_id, "preview"))))
+        if not stored:
+            raise ApiError(404, f"preview {preview_id} is unknown or expired; preview again")
+        result = m.result_from_json(stored["result"])
+        try:
+            png = predicted_png(settings.scene, client.scene_map(conn), result.plan)
+        except NoPicture as exc:
+            raise ApiError(404, str(exc)) from None
+        return Response(png, media_type="image/png", headers={"Cache-Control": "no-store"})
 
     @app.get("/api/camera/{view}")
     def camera(view: str) -> Response:

@@ -73,6 +73,14 @@ function showPreview(p) {
     row.appendChild(el("td", cubes.length ? cubes.join(", ") : "-"));
     body.appendChild(row);
   }
+  const picture = $("predicted-picture");
+  if (v.ok && !p.refused) {  // "after", beside the camera's "now"
+    picture.src = `/api/preview/${encodeURIComponent(p.preview)}/picture`;
+    $("predicted-figure").hidden = false;
+  } else {
+    picture.removeAttribute("src");
+    $("predicted-figure").hidden = true;
+  }
   $("execute-btn").disabled = !p.executable;
   if (p.running) say("a run is in progress: this preview is of the cell as it is now");
 }
