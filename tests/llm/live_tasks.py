@@ -14,13 +14,10 @@ import json
 import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any
 
 from langrobot.eval.suite import SuiteTask, load_suite
 from langrobot.planning.llm import LLMConfig, LLMPlanner
-from langrobot.runtime import PlanResult
-
-JSON = dict[str, Any]
+from langrobot.runtime import JSON, PlanResult
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "llm"
 RECORDING = DATA / "smollm2-135m"

@@ -9,7 +9,6 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Callable
-from typing import Any
 
 import pytest
 from live_tasks import (
@@ -22,9 +21,8 @@ from live_tasks import (
 )
 
 from langrobot.planning.llm import LLMConfig
+from langrobot.runtime import JSON
 from llm_server import Reply, answer, error
-
-JSON = dict[str, Any]
 
 LIVE_URL = os.environ.get("LANGROBOT_TEST_LLM_URL")
 

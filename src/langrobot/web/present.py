@@ -12,7 +12,8 @@ from __future__ import annotations
 from collections import OrderedDict
 from typing import Any
 
-JSON = dict[str, Any]
+from langrobot.runtime import JSON
+
 REMEMBERED_STEPS = 2000
 """Step starts kept for durations (a few long runs' worth)."""
 MAX_CHARS = 300

@@ -24,10 +24,9 @@ from langrobot.planning.program.vocabulary import RefOrder, Source, Target
 from langrobot.plans.refusal import REFUSAL_PREFIX
 from langrobot.plans.registry import Registry
 from langrobot.plans.validator import MAX_PLAN_STEPS
+from langrobot.runtime import JSON
 from langrobot.world.locations import Color
 from langrobot.world.state import WorldState
-
-JSON = dict[str, Any]
 
 WARNING_SCHEMA: JSON = {
     "type": "string",

@@ -31,11 +31,11 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+
+from langrobot.runtime import JSON
 
 log = logging.getLogger(__name__)
 
-JSON = dict[str, Any]
 FORMAT = "langrobot-llm-cache/1"
 
 

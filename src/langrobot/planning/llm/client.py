@@ -29,6 +29,7 @@ from langrobot.errors import LLMError
 from langrobot.planning.llm.cache import ResponseCache
 from langrobot.planning.llm.config import OUTPUT_LADDER, LLMConfig, OutputMode
 from langrobot.planning.llm.stream import AnswerTooLargeError, StreamReader
+from langrobot.runtime import JSON
 
 __all__ = [
     "AnswerTooLargeError",
@@ -45,7 +46,6 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-JSON = dict[str, Any]
 
 _CONTEXT_WORDS = ("context length", "context window", "maximum context", "context_length_exceeded")
 """Words of a 400 that says the prompt plus ``max_tokens`` is more than the model takes."""

@@ -12,16 +12,14 @@ from __future__ import annotations
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 from langrobot.planning.llm.answer import answer_schema, describe_schema
 from langrobot.planning.llm.config import LLMMode
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry
+from langrobot.runtime import JSON
 from langrobot.world.locations import ALL_LOCATIONS, Plate
 from langrobot.world.state import WorldState
-
-JSON = dict[str, Any]
 
 REFUSAL = json.dumps(refusal_plan("<reason>"))
 

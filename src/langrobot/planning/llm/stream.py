@@ -9,11 +9,9 @@ size limit as it goes.
 from __future__ import annotations
 
 import json
-from typing import Any
 
 from langrobot.errors import LLMError
-
-JSON = dict[str, Any]
+from langrobot.runtime import JSON
 
 
 class AnswerTooLargeError(LLMError):
