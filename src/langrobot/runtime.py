@@ -46,6 +46,88 @@ class RefusalKind(StrEnum):
     the same instruction may succeed later."""
 
 
+class QuestionKind(StrEnum):
+    """What a planner asks instead of refusing (``PlanResult.question``; docs/asking.md)."""
+
+    WHICH_READING = "which_reading"
+    """The words have several readings with different plans (an ambiguous reference,
+    attachment or scope): which one is meant?"""
+    MISSING = "missing"
+    """A slot has no value (where a stack goes): which of the values the cell allows?"""
+    DID_YOU_MEAN = "did_you_mean"
+    """The instruction was not understood: is it one of these that are?"""
+
+
+@dataclass(frozen=True)
+class Choice:
+    """One answer to a :class:`Question`: its plan was compiled and validated before it
+    was offered."""
+
+    label: str
+    """The choice in words ("green-1, in the center zone")."""
+    effect: tuple[str, ...]
+    """Its predicted moves in words ("move green-1 from the center zone to the red plane")."""
+    instruction: str | None = None
+    """The wording that selects it (planned as any instruction), when there is one."""
+    program: JSON | None = None
+    """The task program that selects it, when no wording does (a reading of the words)."""
+
+    def to_dict(self) -> JSON:
+        return {
+            "label": self.label,
+            "effect": list(self.effect),
+            "instruction": self.instruction,
+            "program": self.program,
+        }
+
+    @classmethod
+    def from_dict(cls, data: JSON) -> Choice:
+        return cls(
+            label=str(data["label"]),
+            effect=tuple(str(e) for e in data.get("effect") or ()),
+            instruction=data.get("instruction"),
+            program=data.get("program"),
+        )
+
+
+@dataclass(frozen=True)
+class Question:
+    """What a planner asks instead of refusing outright: the refusal stands (nothing
+    moves) until one of ``choices`` is picked and re-planned through the validator."""
+
+    kind: QuestionKind
+    text: str
+    """The question ("which green cube: 'the green cube' matches 2 cubes?")."""
+    choices: tuple[Choice, ...]
+
+    def to_dict(self) -> JSON:
+        return {
+            "kind": self.kind.value,
+            "text": self.text,
+            "choices": [c.to_dict() for c in self.choices],
+        }
+
+    @classmethod
+    def from_dict(cls, data: JSON) -> Question:
+        return cls(
+            kind=QuestionKind(data["kind"]),
+            text=str(data["text"]),
+            choices=tuple(Choice.from_dict(c) for c in data.get("choices") or ()),
+        )
+
+    def describe(self) -> list[str]:
+        """The question and its numbered choices, as lines of text."""
+        lines = [f"question: {self.text}"]
+        for n, c in enumerate(self.choices, start=1):
+            how = f"say {c.instruction!r}" if c.instruction else "the reading's program"
+            lines.append(f"  {n}. {c.label} ({how}; --choose {n})")
+            shown = c.effect if len(c.effect) <= 4 else c.effect[:3]
+            lines.extend(f"       {e}" for e in shown)
+            if len(shown) < len(c.effect):
+                lines.append(f"       ... and {len(c.effect) - len(shown)} more moves")
+        return lines
+
+
 @dataclass
 class PlanResult:
     """What a planner returns for one instruction."""
@@ -68,6 +150,19 @@ class PlanResult:
     @property
     def refused(self) -> bool:
         return "warning" in self.plan
+
+    @property
+    def question(self) -> Question | None:
+        """What the planner asks instead of refusing outright (a refusal may carry one,
+        as ``planning["question"]``, so the run record and the bus keep it unchanged)."""
+        data = self.planning.get("question")
+        return Question.from_dict(data) if isinstance(data, dict) else None
+
+    def ask(self, question: Question | None) -> PlanResult:
+        """This refusal, carrying ``question`` (None or no choices: unchanged)."""
+        if question is not None and question.choices and self.refused:
+            self.planning["question"] = question.to_dict()
+        return self
 
     @classmethod
     def of(

@@ -15,14 +15,17 @@ import time
 from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
+from langrobot.planning.asking import ask_open, reading_choice
+from langrobot.planning.building.terms import OpenError
 from langrobot.planning.compiling.compiler import CompileResult, compile_program
 from langrobot.planning.english.grammar import english_grammar
+from langrobot.planning.program import TaskProgram
 from langrobot.planning.program.history import read_history
 from langrobot.planning.understand import Understood, understand
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
-from langrobot.runtime import JSON, PlanResult, RefusalKind
+from langrobot.runtime import JSON, PlanResult, Question, QuestionKind, RefusalKind
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
 from langrobot.world.scene_map import state_from_scene_map
 from langrobot.world.state import WorldState
@@ -56,7 +59,7 @@ class RulesPlanner:
         """
         started = time.perf_counter()
         try:
-            return self._plan(instruction, scene_map, history, started)
+            return self._plan(instruction, scene_map, history, started, asking=True)
         except Exception as exc:  # a bug below us must not crash a service loop
             log.exception("offline planner failed on %r", instruction)
             reason = f"internal error in the offline planner ({type(exc).__name__}: {exc})"
@@ -68,6 +71,8 @@ class RulesPlanner:
         scene_map: JSON | None,
         history: list[JSON] | None,
         started: float,
+        *,
+        asking: bool,
     ) -> PlanResult:
         program_json: dict[str, Any] | None = None
         if not isinstance(instruction, str):
@@ -106,20 +111,32 @@ class RulesPlanner:
                 if isinstance(exc, NotUnderstoodError)
                 else RefusalKind.IMPOSSIBLE
             )
-            return self._result(refusal_plan(str(exc)), started, kind=kind, corrections=corrections)
+            refused = self._result(
+                refusal_plan(str(exc)), started, kind=kind, corrections=corrections
+            )
+            if asking and isinstance(exc, OpenError):
+
+                def plan_wording(wording: str) -> PlanResult:
+                    return self._plan(
+                        wording, scene_map, history, time.perf_counter(), asking=False
+                    )
+
+                refused.ask(ask_open(instruction, exc, state, plan_wording))
+            return refused
         program = understood.program
         program_json = program.to_dict()
         compiled = compile_program(program, state, self.registry, history=past)
         ambiguity = self._ambiguity(understood, compiled, state)
         if ambiguity is not None:
-            log.info("refused %r: %s", instruction, ambiguity)
+            reason, question = ambiguity
+            log.info("refused %r: %s", instruction, reason)
             return self._result(
-                refusal_plan(ambiguity),
+                refusal_plan(reason),
                 started,
                 program_json,
                 kind=RefusalKind.IMPOSSIBLE,
                 corrections=corrections,
-            )
+            ).ask(question)
         if not compiled.ok:
             log.info("refused %r: %s", instruction, compiled.reason)
             return self._result(
@@ -155,17 +172,20 @@ class RulesPlanner:
 
     def _ambiguity(
         self, understood: Understood, compiled: CompileResult, state: WorldState
-    ) -> str | None:
+    ) -> tuple[str, Question | None] | None:
         """Why the instruction is refused as ambiguous: its readings lead to different plans
-        (or one can be planned and another cannot); None when they all agree."""
-        if not understood.alternatives:
+        (or one can be planned and another cannot); None when they all agree. With the
+        reason comes the question whose choices are the readings that validate."""
+        if not understood.alternatives or understood.program is None:
             return None
         outcomes = [(understood.reading, compiled)]
+        programs = [understood.program]
         for alt in understood.alternatives:
             if alt.program is not None:  # a reading the builder refuses is no reading
                 outcomes.append(
                     (alt.description, compile_program(alt.program, state, self.registry))
                 )
+                programs.append(alt.program)
         plans = {json.dumps(c.plan, sort_keys=True) for _, c in outcomes if c.ok}
         if len(outcomes) == 1 or (len(plans) <= 1 and all(c.ok for _, c in outcomes)):
             return None
@@ -180,11 +200,58 @@ class RulesPlanner:
             else:
                 what = f"cannot be done ({c.reason})"
             said.append(f"({k}) {description}: {what}")
-        return (
+        reason = (
             "the instruction can be read in more than one way, with different results: "
             + "; ".join(said)
             + "; say which (for example, give each item its own 'from ...')"
         )
+        choices = []
+        for (description, c), program in zip(outcomes, programs, strict=True):
+            if c.ok:
+                verdict = validate_plan(c.plan, state, self.registry).to_dict()
+                choice = reading_choice(description, program.to_dict(), verdict)
+                if choice is not None:
+                    choices.append(choice)
+        text = "which reading is meant? they lead to different moves"
+        return reason, Question(QuestionKind.WHICH_READING, text, tuple(choices))
+
+    def plan_program(
+        self,
+        program: JSON,
+        scene_map: JSON | None = None,
+        history: list[JSON] | None = None,
+    ) -> PlanResult:
+        """Plan a task program (a reading chosen from a question) on ``scene_map``: it is
+        compiled and validated like the program of an instruction. Never raises."""
+        started = time.perf_counter()
+        try:
+            state = (
+                state_from_scene_map(scene_map)
+                if scene_map is not None
+                else WorldState.from_scene(self.scene)
+            )
+            task = TaskProgram.from_dict(program)
+            past = read_history(history)
+        except (LangrobotError, KeyError, TypeError, ValueError) as exc:
+            return self._result(
+                refusal_plan(f"the chosen program cannot be planned: {exc}"),
+                started,
+                kind=RefusalKind.IMPOSSIBLE,
+            )
+        compiled = compile_program(task, state, self.registry, history=past)
+        if not compiled.ok or not compiled.transfers:
+            reason = compiled.reason or "nothing to do"
+            return self._result(refusal_plan(reason), started, program, kind=RefusalKind.IMPOSSIBLE)
+        validation = validate_plan(compiled.plan, state, self.registry)
+        if not validation.ok:
+            return self._result(
+                refusal_plan(f"the compiled plan does not validate: {validation.message}"),
+                started,
+                program,
+                validation.to_dict(),
+                kind=RefusalKind.IMPOSSIBLE,
+            )
+        return self._result(compiled.plan, started, program, validation.to_dict())
 
     @staticmethod
     def _result(

@@ -394,7 +394,9 @@ def _noted(exc: PlanningError, corrections: list[Correction]) -> PlanningError:
     if not corrections:
         return exc
     note = "; ".join(c.describe() for c in corrections)
-    return type(exc)(f"{exc} ({note})")
+    noted = type(exc)(f"{exc} ({note})")
+    noted.__dict__.update(exc.__dict__)  # what an OpenError says is open stays with it
+    return noted
 
 
 def program_of(

@@ -15,6 +15,8 @@ from dataclasses import replace
 from langrobot.errors import PlanningError
 from langrobot.planning.building.terms import (
     Binding,
+    OpenError,
+    OpenSlot,
     place_of,
     refuse,
     to_own_plate,
@@ -283,7 +285,12 @@ class MoveRules:
             self.last_dest is not None and self.last_dest.kind == PlaceKind.MATCHING
         ):
             return Place(PlaceKind.MATCHING)
-        raise refuse(f"the instruction does not say where {it.cubes.text!r} should go")
+        raise OpenError(
+            f"the instruction does not say where {it.cubes.text!r} should go",
+            OpenSlot.DESTINATION,
+            it.cubes.text,
+            it.cubes.colors,
+        )
 
     def transfer_step(
         self, c: MoveClause, it: Transfer
@@ -325,9 +332,12 @@ class MoveRules:
                 return self.ref_step(c, it, ref, to)
             have = self.color_total(colors)
             if have > 1 and not cubes.exact:
-                raise refuse(
+                raise OpenError(
                     f"{cubes.text!r} is ambiguous: the scene has {have} such cubes; "
-                    "say which one (by zone or stack) or say 'one'"
+                    "say which one (by zone or stack) or say 'one'",
+                    OpenSlot.WHICH_CUBE,
+                    cubes.text,
+                    colors,
                 )
         if colors and self.color_total(colors) == 0:
             raise refuse(

@@ -8,6 +8,7 @@ grammar's place phrases onto the program's sources and targets.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 from langrobot.errors import NotUnderstoodError, PlanningError
 from langrobot.planning.english.frames import (
@@ -33,6 +34,35 @@ def refuse(reason: str) -> PlanningError:
     """The error a refusal is raised with (the planner turns it into a ``warning`` plan):
     the words were understood, the task is refused for what it asks."""
     return PlanningError(reason)
+
+
+class OpenSlot(StrEnum):
+    """What the words leave open, when the builder knows (:class:`OpenError`)."""
+
+    WHICH_CUBE = "which_cube"
+    """ "the green cube" with several green cubes: which one is taken."""
+    DESTINATION = "destination"
+    """No destination is said or implied: where the cubes go."""
+
+
+class OpenError(PlanningError):
+    """A refusal for something the words leave open: the planner may ask about it
+    (langrobot.planning.asking) instead of refusing outright."""
+
+    def __init__(
+        self,
+        reason: str,
+        slot: OpenSlot | None = None,
+        phrase: str = "",
+        colors: tuple[Color, ...] = (),
+    ) -> None:
+        super().__init__(reason)
+        self.slot = slot
+        """What is open."""
+        self.phrase = phrase
+        """The cube phrase it is open for, as the builder has it ("the green cube")."""
+        self.colors = colors
+        """The colours the phrase names."""
 
 
 def not_understood(reason: str) -> NotUnderstoodError:

@@ -1,0 +1,132 @@
+"""Asking instead of refusing: the choices of a question, each planned and validated.
+
+Where the offline planner knows what the words leave open (an :class:`OpenError` from the
+builder: which of several cubes, where the cubes go) it offers the values the scene and
+the cell allow, each written into the instruction as a wording and planned like any
+instruction. A wording that does not plan and validate is not offered; choices with the
+same predicted moves are offered once. No choice, no question: the refusal stands alone.
+The readings of an ambiguous sentence (:func:`reading_choice`) are offered as programs.
+See docs/asking.md.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterable
+
+from langrobot.planning.building.terms import OpenError, OpenSlot
+from langrobot.runtime import JSON, Choice, PlanResult, Question, QuestionKind
+from langrobot.world.locations import Plate, Zone
+from langrobot.world.state import WorldState
+
+Planner = Callable[[str], PlanResult]
+"""Plans one wording on the same scene and history (without asking in turn)."""
+
+MAX_CHOICES = 9
+"""At most this many choices are offered (the scene's zones and plates fit)."""
+
+
+def place_words(location: str) -> str:
+    """A location as the grammar reads it: "center" -> "the center zone", "red plane"
+    -> "the red plane"."""
+    if location in {z.value for z in Zone}:
+        return f"the {location} zone"
+    return f"the {location}"
+
+
+def _at(location: str) -> str:
+    """ "in the center zone", "on the red plane"."""
+    zone = location in {z.value for z in Zone}
+    return f"{'in' if zone else 'on'} {place_words(location)}"
+
+
+def effect_of(validation: JSON | None) -> tuple[str, ...]:
+    """The validator's predicted moves in words ("move green-1 from the center zone to
+    the red plane")."""
+    moves = (validation or {}).get("predicted_moves") or []
+    return tuple(
+        f"move {m['cube']} from {place_words(str(m['from']))} to {place_words(str(m['to']))}"
+        for m in moves
+    )
+
+
+def _phrase_end(instruction: str, phrase: str) -> int | None:
+    """Where the cube phrase ends in the instruction as typed; its last word (the noun)
+    may be any word ("the green block" for the builder's "the green cube")."""
+    words = phrase.split()
+    if not words:
+        return None
+    pattern = r"\b" + r"\s+".join([*map(re.escape, words[:-1]), r"\w+"]) + r"\b"
+    m = re.search(pattern, instruction, flags=re.IGNORECASE)
+    return m.end() if m else None
+
+
+def _locations(state: WorldState, error: OpenError) -> list[str]:
+    """Where the cubes the phrase names are, in the scene's order, each once."""
+    found: list[str] = []
+    for cube_id, cube in state.cubes.items():
+        if error.colors and cube.color not in error.colors:
+            continue
+        loc = state.location_of(cube_id)
+        if loc is not None and loc.value not in found:
+            found.append(loc.value)
+    return found
+
+
+def _candidates(
+    instruction: str, error: OpenError, state: WorldState
+) -> tuple[QuestionKind, str, list[tuple[str, str]]] | None:
+    """The question's kind and text, and (label, wording) per value to offer."""
+    if error.slot is OpenSlot.WHICH_CUBE:
+        end = _phrase_end(instruction, error.phrase)
+        if end is None:
+            return None
+        said = []
+        for loc in _locations(state, error):
+            where = place_words(loc)
+            wording = f"{instruction[:end]} from {where}{instruction[end:]}"
+            said.append((f"the one {_at(loc)}", wording))
+        text = f"which cube does {error.phrase!r} mean? the scene has several"
+        return QuestionKind.WHICH_READING, text, said
+    if error.slot is OpenSlot.DESTINATION:
+        stem = instruction.rstrip().rstrip(".!")
+        places = [p.value for p in Plate] + [z.value for z in Zone]
+        said = [(f"to {place_words(p)}", f"{stem} to {place_words(p)}") for p in places]
+        return QuestionKind.MISSING, f"where should {error.phrase!r} go?", said
+    return None
+
+
+def ask_open(
+    instruction: str, error: OpenError, state: WorldState, plan: Planner
+) -> Question | None:
+    """The question for what ``error`` leaves open, or None (nothing to offer)."""
+    got = _candidates(instruction, error, state)
+    if got is None:
+        return None
+    kind, text, candidates = got
+    choices = _planned((label, wording, plan(wording)) for label, wording in candidates)
+    return Question(kind, text, tuple(choices)) if choices else None
+
+
+def _planned(results: Iterable[tuple[str, str, PlanResult]]) -> list[Choice]:
+    choices: list[Choice] = []
+    seen: set[tuple[str, ...]] = set()
+    for label, wording, result in results:
+        validation = result.validation or {}
+        if result.refused or not validation.get("ok"):
+            continue  # a value that does not plan and validate is not offered
+        effect = effect_of(validation)
+        if not effect or effect in seen:
+            continue  # a choice that moves nothing, or moves what another one moves
+        seen.add(effect)
+        choices.append(Choice(label=label, effect=effect, instruction=wording))
+        if len(choices) == MAX_CHOICES:
+            break
+    return choices
+
+
+def reading_choice(description: str, program: JSON, validation: JSON) -> Choice | None:
+    """A reading of the words as a choice, when its plan validated (None otherwise)."""
+    if not validation.get("ok"):
+        return None
+    return Choice(label=description, effect=effect_of(validation), program=program)
