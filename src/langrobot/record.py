@@ -107,6 +107,48 @@ class CorrectionRecord:
 
 
 @dataclass
+class ChoiceRecord:
+    """One choice of a planner's question; its plan validated before it was offered."""
+
+    __pydantic_config__ = _CONFIG
+
+    label: str
+    """The choice in words."""
+    effect: list[str] = field(default_factory=list)
+    """Its predicted moves in words ("move green-1 from the center zone to the red plane")."""
+    instruction: str | None = None
+    """The wording that selects it, when one does."""
+    program: dict[str, Any] | None = None
+    """The task program that selects it, when no wording does (a reading of the words)."""
+
+
+@dataclass
+class QuestionRecord:
+    """What the planner asked instead of refusing outright (docs/asking.md)."""
+
+    __pydantic_config__ = _CONFIG
+
+    kind: Literal["which_reading", "missing", "did_you_mean"]
+    """Which reading is meant, what is missing, or did you mean."""
+    text: str
+    """The question in words."""
+    choices: list[ChoiceRecord] = field(default_factory=list)
+    """The choices, numbered from 1 in this order."""
+
+
+@dataclass
+class AskedRecord:
+    """A question the planner asked and the choice that answered it."""
+
+    __pydantic_config__ = _CONFIG
+
+    question: QuestionRecord
+    """The question as it was asked."""
+    answer: int
+    """The number of the choice taken (from 1); its plan is the one that ran."""
+
+
+@dataclass
 class PlanningRecord:
     """What planning cost."""
 
@@ -136,6 +178,11 @@ class PlanningRecord:
     """With ``--planner auto``: the offline planner's refusal that sent the instruction on."""
     corrections: list[CorrectionRecord] = field(default_factory=list)
     """Misspelt words the offline planner read as vocabulary words (empty when none)."""
+    question: QuestionRecord | None = None
+    """On a refusal: what the planner asks instead (nothing moved; answer it with one of
+    the choices)."""
+    asked: AskedRecord | None = None
+    """When the plan is an answer to a question: the question and the choice taken."""
 
 
 @dataclass(slots=True)

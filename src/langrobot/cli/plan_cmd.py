@@ -9,6 +9,13 @@ import argparse
 import json
 import sys
 
+from langrobot.cli.answering import (
+    AnsweringPlanner,
+    add_answer_arguments,
+    answered_lines,
+    question_lines,
+    terminal_prompt,
+)
 from langrobot.cli.common import (
     ExitCode,
     Output,
@@ -42,6 +49,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="render the predicted final state (the cell with every cube where the plan puts it)",
     )
     add_planner_arguments(p)
+    add_answer_arguments(p)
     p.add_argument(
         "--show-prompt",
         action="store_true",
@@ -101,7 +109,10 @@ def run(args: argparse.Namespace) -> int:
     state = WorldState.from_scene(scene)
     if args.show_prompt:
         return show_prompt(args, planner, state)
-    result = planner.plan(args.instruction, state.to_dict())
+    answering = AnsweringPlanner(
+        planner, scene, choose=args.choose, prompt=terminal_prompt if args.ask else None
+    )
+    result = answering.plan(args.instruction, state.to_dict())
     validation = result.validation or {}
     code = ExitCode.REJECTED if result.refused or not validation.get("ok", False) else ExitCode.OK
     if args.tree:
@@ -131,12 +142,14 @@ def run(args: argparse.Namespace) -> int:
             else f"planned by: {name} {result.planner.get('model') or ''} "
             f"at {result.planner.get('host')}"
         )
-    for line in corrections_lines(result.planning):
+    for line in corrections_lines(result.planning) + answered_lines(result.planning):
         print(line)
     if name == "llm":
         print_llm_planning(result.planning)
     if result.refused:
         print(f"refused: {result.plan['warning']}")
+        for line in question_lines(result.planning):
+            print(line)
         return code
     if result.program is not None:
         print("task program:")

@@ -12,6 +12,13 @@ import argparse
 import re
 
 from langrobot.bus.options import add_arguments
+from langrobot.cli.answering import (
+    AnsweringPlanner,
+    add_answer_arguments,
+    answered_lines,
+    question_lines,
+    terminal_prompt,
+)
 from langrobot.cli.common import (
     ExitCode,
     Output,
@@ -65,6 +72,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="the recording's picture size in pixels (default 640x480; at most 640 wide and high)",
     )
     add_planner_arguments(p)
+    add_answer_arguments(p)
     add_arguments(p)
     p.set_defaults(handler=run)
 
@@ -102,7 +110,12 @@ def run(args: argparse.Namespace) -> int:
     # the first lines come before anything slow (the grammar, the cell, the SDK)
     out.say(f"planner: {choice.describe()}")
     out.say(f"instruction: {args.instruction}")
-    planner = choice.build(scene, progress=True)
+    planner = AnsweringPlanner(
+        choice.build(scene, progress=True),
+        scene,
+        choose=args.choose,
+        prompt=terminal_prompt if args.ask else None,
+    )
     from langrobot.bus.connection import from_args
 
     try:
@@ -150,7 +163,11 @@ def run(args: argparse.Namespace) -> int:
         if record_views is not None:
             record_views.close()
         executor.cell.close()
+    for line in answered_lines(record.get("planning")):
+        out.say(line)
     out.record(record, executor.last_tree_text or None)
+    for line in question_lines(record.get("planning")):
+        out.say(line)
     if record.get("recording") and not args.json:
         rec = record["recording"]
         out.say(f"recording: {rec['file']} ({rec['frames']} frames at {rec['fps']:g} fps)")
