@@ -112,12 +112,15 @@ def answer(
     return result
 
 
-def question_lines(planning: JSON | None) -> list[str]:
-    """The question a refusal carries, as numbered lines (none when it carries none)."""
+def question_lines(
+    planning: JSON | None, how: str = "(answer with --choose N or --ask)"
+) -> list[str]:
+    """The question a refusal carries, as numbered lines and ``how`` to answer it (none
+    when it carries none)."""
     data = (planning or {}).get("question")
     if not isinstance(data, dict):
         return []
-    return [*Question.from_dict(data).describe(), "(answer with --choose N or --ask)"]
+    return [*Question.from_dict(data).describe(), how]
 
 
 def answered_lines(planning: JSON | None) -> list[str]:

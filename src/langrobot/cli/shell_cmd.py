@@ -39,7 +39,7 @@ from langrobot.cli.common import (
 from langrobot.cli.planner_args import add_planner_arguments, describe_planner, planner_from_args
 from langrobot.errors import BusError, LangrobotError, SceneError
 from langrobot.plans.limits import InputLimitError, check_instruction
-from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanResult
+from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanResult, Question
 from langrobot.world.scene import SceneSpec, check_seed, load_scene
 
 PROMPT = "langrobot> "
@@ -152,6 +152,8 @@ class Session(cmd.Cmd):
         self.bus = None
         self.timeout = timeout
         self.last: tuple[str, PlanResult] | None = None
+        self.pending: tuple[str, Question] | None = None
+        """The last instruction's question, answered by typing a choice's number."""
         self._stop_requested = threading.Event()
 
     # --- dispatch -----------------------------------------------------------------------
@@ -168,6 +170,9 @@ class Session(cmd.Cmd):
         word, _, rest = line.partition(" ")
         if word.lower() in HELP_WORDS:  # "help", "help plan": never an instruction
             self.do_help(rest.strip().lstrip("/"))
+            return False
+        if self.pending is not None and line.isdigit():
+            self._answer(int(line))
             return False
         self.do_run(line)
         return False
@@ -309,13 +314,45 @@ class Session(cmd.Cmd):
             self.planner, instruction, client.scene_map(self.conn), client.history(self.conn)
         )
         self.last = (instruction, result)
+        question = result.question
+        self.pending = (instruction, question) if question is not None else None
         return instruction, result
+
+    def _answer(self, n: int) -> None:
+        """Choice ``n`` of the pending question: re-planned and validated, then run."""
+        from langrobot.cli.answering import answer, answered_lines
+
+        assert self.pending is not None
+        instruction, question = self.pending
+        self.pending = None
+        result = answer(
+            self.planner,
+            self.scene,
+            question,
+            n,
+            client.scene_map(self.conn),
+            client.history(self.conn),
+        )
+        if 1 <= n <= len(question.choices):
+            instruction = question.choices[n - 1].instruction or instruction
+        else:
+            self.pending = (instruction, question)
+        self.last = (instruction, result)
+        for line in answered_lines(result.planning):
+            print(line)
+        self._show_brief(result)
+        if self._executable(result):
+            self._execute(instruction, result)
 
     @staticmethod
     def _executable(result: PlanResult) -> bool:
         if result.refused:
+            from langrobot.cli.answering import question_lines
+
             print(f"refused: {result.plan['warning']}")
             print("nothing moved")
+            for line in question_lines(result.planning, "(type a number to choose)"):
+                print(line)
             return False
         if not (result.validation or {}).get("ok"):
             errors = (result.validation or {}).get("errors") or []
