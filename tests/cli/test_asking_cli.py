@@ -52,7 +52,7 @@ def test_plan_refuses_with_the_numbered_choices(env):
     assert "refused: instruction unclear or invalid: 'the green cube' is ambiguous" in out
     assert "question: which cube does 'the green cube' mean?" in out
     assert (
-        "  1. the one in the center zone (say 'pick up the green cube from the center zone "
+        "  1. green-1, in the center zone (say 'pick up the green cube from the center zone "
         "and place it on the red plane'; --choose 1)"
     ) in out
     assert "move green-2 from the right zone to the red plane" in out
@@ -71,7 +71,7 @@ def test_plan_json_keeps_the_refusal_and_adds_the_question(env):
 def test_plan_choose_replans_the_choice(env):
     got = _langrobot(env, "plan", "--choose", "2", README)
     assert got.returncode == 0, got.stdout
-    assert "answer: 2. the one in the right zone" in got.stdout
+    assert "answer: 2. green-2, in the right zone" in got.stdout
     assert "TargetedSearch(target_color='green', zone='right')" in got.stdout
     assert "validation: ok" in got.stdout
 
@@ -112,12 +112,12 @@ def test_plan_ask_on_a_terminal(env):
         timeout=120,
         dimensions=(50, 200),
     )
-    child.expect_exact("2. the one in the right zone")
+    child.expect_exact("2. green-2, in the right zone")
     child.expect_exact("answer 1-2 (Enter: none): ")
     child.sendline("7")
     child.expect_exact("not a choice: '7'")
     child.sendline("1")
-    child.expect_exact("answer: 1. the one in the center zone")
+    child.expect_exact("answer: 1. green-1, in the center zone")
     child.expect_exact("validation: ok")
     child.expect(pexpect.EOF)
     child.close()

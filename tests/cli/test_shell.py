@@ -225,11 +225,11 @@ def test_a_question_is_answered_by_its_number_and_the_choice_runs(shell):
     child, _ = shell
     child.sendline("pick up the green cube and place it on the red plane")
     child.expect_exact("nothing moved")
-    child.expect_exact("  2. the one in the right zone")
+    child.expect_exact("  2. green-2, in the right zone")
     child.expect_exact("(type a number to choose)")
     child.expect_exact(PROMPT)
     child.sendline("2")
-    child.expect_exact("answer: 2. the one in the right zone")
+    child.expect_exact("answer: 2. green-2, in the right zone")
     child.expect_exact("succeeded: placed 1 cube")
     child.expect_exact("moved green-2 (green): right -> red plane")
     child.expect_exact(PROMPT)

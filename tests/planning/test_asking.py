@@ -25,8 +25,8 @@ def test_the_ambiguous_cube_is_asked_with_each_cube_by_where_it_is():
     q = result.question
     assert q is not None and q.kind is QuestionKind.WHICH_READING
     assert [c.label for c in q.choices] == [
-        "the one in the center zone",
-        "the one in the right zone",
+        "green-1, in the center zone",
+        "green-2, in the right zone",
     ]
     assert q.choices[0].effect == ("move green-1 from the center zone to the red plane",)
     assert q.choices[1].effect == ("move green-2 from the right zone to the red plane",)
@@ -84,7 +84,7 @@ def test_a_choice_that_moves_nothing_is_not_offered():
     )
     q = planner.plan(README).question
     assert q is not None
-    assert [c.label for c in q.choices] == ["the one in the center zone"]
+    assert [c.label for c in q.choices] == ["green-2, in the center zone"]
 
 
 def test_a_choice_that_does_not_plan_is_not_offered():

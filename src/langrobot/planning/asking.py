@@ -85,7 +85,7 @@ def _candidates(
         for loc in _locations(state, error):
             where = place_words(loc)
             wording = f"{instruction[:end]} from {where}{instruction[end:]}"
-            said.append((f"the one {_at(loc)}", wording))
+            said.append((f"{{cube}}, {_at(loc)}", wording))
         text = f"which cube does {error.phrase!r} mean? the scene has several"
         return QuestionKind.WHICH_READING, text, said
     if error.slot is OpenSlot.DESTINATION:
@@ -119,6 +119,8 @@ def _planned(results: Iterable[tuple[str, str, PlanResult]]) -> list[Choice]:
         if not effect or effect in seen:
             continue  # a choice that moves nothing, or moves what another one moves
         seen.add(effect)
+        first = validation["predicted_moves"][0]["cube"]  # the cube a "which cube" choice takes
+        label = label.replace("{cube}", str(first))
         choices.append(Choice(label=label, effect=effect, instruction=wording))
         if len(choices) == MAX_CHOICES:
             break
