@@ -115,12 +115,15 @@ class Question:
             choices=tuple(Choice.from_dict(c) for c in data.get("choices") or ()),
         )
 
-    def describe(self) -> list[str]:
-        """The question and its numbered choices, as lines of text."""
+    def describe(self, *, option: str | None = "--choose") -> list[str]:
+        """The question and its numbered choices, as lines of text; ``option`` (when
+        given) is the command-line option that takes a choice by its number."""
         lines = [f"question: {self.text}"]
         for n, c in enumerate(self.choices, start=1):
             how = f"say {c.instruction!r}" if c.instruction else "the reading's program"
-            lines.append(f"  {n}. {c.label} ({how}; --choose {n})")
+            if option:
+                how += f"; {option} {n}"
+            lines.append(f"  {n}. {c.label} ({how})")
             shown = c.effect if len(c.effect) <= 4 else c.effect[:3]
             lines.extend(f"       {e}" for e in shown)
             if len(shown) < len(c.effect):

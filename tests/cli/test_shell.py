@@ -225,7 +225,10 @@ def test_a_question_is_answered_by_its_number_and_the_choice_runs(shell):
     child, _ = shell
     child.sendline("pick up the green cube and place it on the red plane")
     child.expect_exact("nothing moved")
-    child.expect_exact("  2. green-2, in the right zone")
+    child.expect_exact(
+        "  2. green-2, in the right zone (say 'pick up the green cube from the right zone "
+        "and place it on the red plane')"  # the shell takes a number, not --choose
+    )
     child.expect_exact("(type a number to choose)")
     child.expect_exact(PROMPT)
     child.sendline("2")

@@ -39,7 +39,7 @@ def terminal_prompt(question: Question) -> int | None:
     """Show the question on stderr and read a number from a terminal (None otherwise)."""
     if not sys.stdin.isatty():
         return None
-    for line in question.describe():
+    for line in question.describe(option=None):
         print(line, file=sys.stderr)
     while True:
         print(f"answer 1-{len(question.choices)} (Enter: none): ", end="", file=sys.stderr)
@@ -113,14 +113,17 @@ def answer(
 
 
 def question_lines(
-    planning: JSON | None, how: str = "(answer with --choose N or --ask)"
+    planning: JSON | None,
+    how: str = "(answer with --choose N or --ask)",
+    *,
+    option: str | None = "--choose",
 ) -> list[str]:
     """The question a refusal carries, as numbered lines and ``how`` to answer it (none
-    when it carries none)."""
+    when it carries none); ``option`` as in :meth:`Question.describe`."""
     data = (planning or {}).get("question")
     if not isinstance(data, dict):
         return []
-    return [*Question.from_dict(data).describe(), how]
+    return [*Question.from_dict(data).describe(option=option), how]
 
 
 def answered_lines(planning: JSON | None) -> list[str]:

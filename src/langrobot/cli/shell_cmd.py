@@ -351,7 +351,7 @@ class Session(cmd.Cmd):
 
             print(f"refused: {result.plan['warning']}")
             print("nothing moved")
-            for line in question_lines(result.planning, "(type a number to choose)"):
+            for line in question_lines(result.planning, "(type a number to choose)", option=None):
                 print(line)
             return False
         if not (result.validation or {}).get("ok"):
