@@ -163,6 +163,12 @@ class ExecutionHooks:
     """Called after every tree tick with ``{"tick": n, "nodes": [...], "blackboard": {...}}``."""
     should_stop: Callable[[], bool] = field(default=lambda: False)
     """Polled once per tick; True halts the tree at that tick (status ``failed``, reason ``stopped``)."""
+    wants_snapshot: Callable[[], bool] = field(default=lambda: True)
+    """Asked after a tick, before :attr:`on_tick`: whether this tick's ``nodes`` and
+    ``blackboard`` will be used. When False the executor passes only ``{"tick": n}``,
+    except on a tick that changed a node's status or ended the run, and before it
+    returns after a stop: those always come with their snapshot, so the last one a
+    hook keeps is never stale."""
 
     @property
     def watches_ticks(self) -> bool:

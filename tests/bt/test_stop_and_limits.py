@@ -54,3 +54,57 @@ def test_only_hooks_with_on_tick_watch_the_ticks():
     assert not ExecutionHooks().watches_ticks
     assert not ExecutionHooks(on_event=lambda e: None).watches_ticks
     assert ExecutionHooks(on_tick=lambda t: None).watches_ticks
+
+
+MOVE = {
+    "children": [
+        {"behaviour": "ScanSearchArea"},
+        {"behaviour": "TargetedSearch", "target_color": "green"},
+        {"behaviour": "PickUpCube"},
+        {"behaviour": "PlaceCube", "target_loc": "red plane"},
+    ]
+}
+
+
+def _statuses(tick):
+    return [n["status"] for n in tick["nodes"]]
+
+
+def test_snapshots_only_when_wanted_and_never_stale(make_executor):
+    """Hooks that want no snapshot get ``{"tick": n}`` only, except on the ticks that
+    change a node's status and the last one: those carry what a full watch sees then."""
+    full: list[dict] = []
+    record = make_executor().execute(MOVE, hooks=ExecutionHooks(on_tick=full.append))
+    assert record["status"] == "succeeded"
+    assert all("blackboard" in t for t in full)
+
+    light: list[dict] = []
+    hooks = ExecutionHooks(on_tick=light.append, wants_snapshot=lambda: False)
+    again = make_executor().execute(MOVE, hooks=hooks)
+    assert again["execution"]["ticks"] == record["execution"]["ticks"] == len(light) == len(full)
+    assert [t["tick"] for t in light] == [t["tick"] for t in full]
+    sent = [t for t in light if "nodes" in t]
+    assert 0 < len(sent) < len(light) // 2
+    changed = [
+        t["tick"] for i, t in enumerate(full) if i == 0 or _statuses(t) != _statuses(full[i - 1])
+    ]
+    assert [t["tick"] for t in sent] == changed
+    assert light[-1]["tick"] == full[-1]["tick"] and "nodes" in light[-1]
+    assert light[-1]["nodes"] == full[-1]["nodes"]
+    assert light[-1]["blackboard"].keys() == full[-1]["blackboard"].keys()
+
+
+def test_a_stop_after_ticks_without_snapshot_sends_the_last_one(make_executor):
+    ticks: list[dict] = []
+
+    def should_stop() -> bool:
+        return len(ticks) >= 12  # inside the pick, several ticks after the last change
+
+    hooks = ExecutionHooks(
+        on_tick=ticks.append, should_stop=should_stop, wants_snapshot=lambda: False
+    )
+    record = make_executor().execute(MOVE, hooks=hooks)
+    assert record["execution"]["failure_reason"] == "stopped"
+    assert "nodes" not in ticks[-2]
+    assert ticks[-1]["tick"] == ticks[-2]["tick"] == record["execution"]["ticks"]
+    assert "blackboard" in ticks[-1]

@@ -352,24 +352,25 @@ class SimExecutor:
     ) -> Ticked:
         """Tick ``root`` until it ends, a stop is asked or the simulated time runs out."""
         ticked = Ticked()
+        snapshots = _TickSnapshots(root, bb, hooks)
         while True:
             if hooks.should_stop():
                 ticked.stopped = True
+                snapshots.before_stop(ticked.ticks)
                 return ticked
             ticked.stopped_before = _tick_until_stop(root, hooks)
             ticked.ticks += 1
             if ticked.stopped_before is not None:
                 ticked.stopped = True
+                snapshots.before_stop(ticked.ticks)
                 return ticked
-            try:
-                if hooks.watches_ticks:  # the snapshots cost more than a tick's logic
-                    tick_info = {"tick": ticked.ticks, "nodes": node_statuses(root)}
-                    hooks.on_tick({**tick_info, "blackboard": bb.snapshot()})
-            except Exception:
-                log.exception("on_tick hook failed")
-            if root.status in (Status.SUCCESS, Status.FAILURE):
-                return ticked
-            if self.cell.time() - run.sim0 > self.max_sim_seconds:
+            ended = (
+                root.status in (Status.SUCCESS, Status.FAILURE)
+                or self.cell.time() - run.sim0 > self.max_sim_seconds
+            )
+            if hooks.watches_ticks:
+                snapshots.after_tick(ticked.ticks, forced=ended)
+            if ended:
                 return ticked
 
     def _conclude(
@@ -533,6 +534,48 @@ class SimExecutor:
             _write_json(self.scene_map_path, self.scene_map())
         if self.history_path is not None:
             _write_json(self.history_path, self.history)
+
+
+class _TickSnapshots:
+    """Calls ``hooks.on_tick`` after each tick, with the nodes' statuses and the blackboard
+    only when the hooks want them (``hooks.wants_snapshot``; they cost more than a tick's
+    logic) or the tick must not be missed: it changed a node's status, ended the run, or
+    is the last before a stop."""
+
+    def __init__(
+        self, root: py_trees.behaviour.Behaviour, bb: RunBlackboard, hooks: ExecutionHooks
+    ):
+        self.root = root
+        self.bb = bb
+        self.hooks = hooks
+        self.statuses: tuple[Status, ...] = ()
+        self.stale = False
+        """Whether the last ``on_tick`` went without a snapshot."""
+
+    def after_tick(self, tick: int, *, forced: bool) -> None:
+        statuses = tuple(n.status for n in self.root.iterate())
+        changed = statuses != self.statuses
+        self.statuses = statuses
+        try:
+            if forced or changed or self.hooks.wants_snapshot():
+                self._send(tick)
+            else:
+                self.stale = True
+                self.hooks.on_tick({"tick": tick})
+        except Exception:
+            log.exception("on_tick hook failed")
+
+    def before_stop(self, tick: int) -> None:
+        if self.stale and self.hooks.watches_ticks:
+            try:
+                self._send(tick)
+            except Exception:
+                log.exception("on_tick hook failed")
+
+    def _send(self, tick: int) -> None:
+        self.stale = False
+        info = {"tick": tick, "nodes": node_statuses(self.root)}
+        self.hooks.on_tick({**info, "blackboard": self.bb.snapshot()})
 
 
 def _tick_until_stop(root: py_trees.behaviour.Behaviour, hooks: ExecutionHooks) -> int | None:

@@ -428,8 +428,19 @@ class _BusHooks:
 
     def hooks(self) -> ExecutionHooks:
         return ExecutionHooks(
-            on_event=self.on_event, on_tick=self.on_tick, should_stop=self.should_stop
+            on_event=self.on_event,
+            on_tick=self.on_tick,
+            should_stop=self.should_stop,
+            wants_snapshot=self.wants_snapshot,
         )
+
+    def wants_snapshot(self) -> bool:
+        """Whether the next tick's snapshot will be sent: only a tick that comes when a
+        flush is due is published (or one the extra hooks want)."""
+        extra = self.service.extra_hooks
+        if extra and extra.wants_snapshot():
+            return True
+        return time.monotonic() - self.last_flush >= self.flush_s
 
     def on_event(self, event: JSON) -> None:
         extra = self.service.extra_hooks
@@ -442,7 +453,8 @@ class _BusHooks:
         extra = self.service.extra_hooks
         if extra:
             extra.on_tick(tick)
-        self.tick = tick
+        if "nodes" in tick:  # a tick without its snapshot leaves the last one in place
+            self.tick = tick
         self._maybe_flush()
 
     def should_stop(self) -> bool:
@@ -466,7 +478,8 @@ class _BusHooks:
             self.flush()
 
     def flush(self) -> None:
-        """Send the buffered events and the latest tick's blackboard and tree."""
+        """Send the buffered events and the latest tick's blackboard and tree; the same
+        pipeline looks at ``P stop:<id>`` (so :meth:`should_stop` need not ask apart)."""
         self.last_flush = time.monotonic()
         if not self.events and self.tick is None:
             return
@@ -496,6 +509,10 @@ class _BusHooks:
                         {"id": self.job_id, "tick": tick.get("tick"), "nodes": tick.get("nodes")}
                     ),
                 )
-            pipe.execute()
+            pipe.exists(k.stop(self.job_id))
+            polled = time.monotonic()
+            replies = pipe.execute()
+            self.last_poll = polled
+            self.stop = self.stop or bool(replies[-1])
         except CONNECTION_ERRORS:
             self.service.dropped_events += len(events)

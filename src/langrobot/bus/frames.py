@@ -71,7 +71,12 @@ def chain_hooks(*hooks: ExecutionHooks | None) -> ExecutionHooks:
     def should_stop() -> bool:
         return any(h.should_stop() for h in present)
 
-    return ExecutionHooks(on_event=on_event, on_tick=on_tick, should_stop=should_stop)
+    def wants_snapshot() -> bool:
+        return any(h.wants_snapshot() for h in present)
+
+    return ExecutionHooks(
+        on_event=on_event, on_tick=on_tick, should_stop=should_stop, wants_snapshot=wants_snapshot
+    )
 
 
 def encode_jpeg(rgb: np.ndarray, quality: int = 80) -> bytes:
@@ -165,8 +170,8 @@ class FrameFeed:
         except Exception:  # a picture must never break a run
             log.exception("camera frame rendering failed")
 
-    def hooks(self) -> ExecutionHooks:
-        return ExecutionHooks(on_tick=self.on_tick)
+    def hooks(self) -> ExecutionHooks:  # a frame needs the tick's number only
+        return ExecutionHooks(on_tick=self.on_tick, wants_snapshot=lambda: False)
 
 
 class WatchedExecutor:

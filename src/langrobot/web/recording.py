@@ -215,8 +215,8 @@ class Recorder:
         if n > 0:
             self._write(n)
 
-    def hooks(self) -> ExecutionHooks:
-        return ExecutionHooks(on_tick=self.on_tick)
+    def hooks(self) -> ExecutionHooks:  # frames follow the simulated clock, not the tick
+        return ExecutionHooks(on_tick=self.on_tick, wants_snapshot=lambda: False)
 
     def close(self) -> JSON:
         """Finish the file; returns ``{"file", "format", "view", "fps", "frames"}``."""
