@@ -57,6 +57,7 @@ from langrobot.cell.camera import OverheadRenderer
 from langrobot.cell.operations import CellOperation
 from langrobot.cell.sim import MujocoCell
 from langrobot.cell.views import CellViews
+from langrobot.record import RunRecord
 from langrobot.skills.place_cube import PlaceCube
 from langrobot.skills.skill import Phase
 
@@ -159,8 +160,8 @@ def install(split: Split, root: tuple[Any, str]) -> None:
     split.patch(RunBlackboard, "snapshot", "tick snapshots")
     split.patch(redis.client.Redis, "execute_command", "Redis publishing")
     split.patch(redis.client.Pipeline, "execute", "Redis publishing")
-    split.patch(bt_executor, "conform", "record writing")
-    split.patch(bt_executor, "new_record", "record writing")
+    split.patch(RunRecord, "new", "record writing")
+    split.patch(RunRecord, "to_json", "record writing")
     split.patch(SimExecutor, "_persist", "record writing")
     split.patch(root[0], root[1], "other", root=True)
     split.patch_check()
