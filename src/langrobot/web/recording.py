@@ -209,13 +209,15 @@ class Recorder:
     def on_tick(self, tick: JSON | None = None) -> None:
         if self._writer is None:
             return
-        if tick is not None:
+        if tick is not None and "nodes" in tick:  # a tick without them changed no status
             self.step = running_step(tick)
         n = self.due()
         if n > 0:
             self._write(n)
 
-    def hooks(self) -> ExecutionHooks:  # frames follow the simulated clock, not the tick
+    def hooks(self) -> ExecutionHooks:
+        # frames follow the simulated clock; the running step changes only on a tick that
+        # comes with its snapshot, so the writer asks for no other
         return ExecutionHooks(on_tick=self.on_tick, wants_snapshot=lambda: False)
 
     def close(self) -> JSON:
