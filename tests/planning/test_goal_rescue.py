@@ -73,3 +73,51 @@ def test_an_unreachable_stack_keeps_the_compilers_reason() -> None:
     old = _compile_procedural(program, state)
     new = compile_program(program, state)
     assert not new.ok and new.reason == old.reason
+
+
+COMPOSITES: dict[str, tuple[dict[str, Any], str, dict[str, list[str]], int, int | None]] = {
+    # name: scene, instruction, expected final, goal moves, procedural moves (None: refused)
+    "keeping the order, where a green cube cannot be singled out": (
+        {"seed": 1, "cubes": {"storage area": ["red", "green", "green"], "left": ["green"] * 2}},
+        "Move the whole storage stack to the green plate, keeping its order.",
+        {"green plane": ["red", "green", "green"], "storage area": []},
+        5,
+        None,
+    ),
+    "keeping the order of a stack that reads the same both ways": (
+        {"seed": 1, "cubes": {"storage area": ["green", "red", "green"]}},
+        "Move the whole storage stack to the green plate, keeping its order.",
+        {"green plane": ["green", "red", "green"], "storage area": []},
+        3,  # either green may be the bottom one: the cubes go straight across
+        5,
+    ),
+    "reverse a stack whose ends have one colour": (
+        {"seed": 1, "cubes": {"red plane": ["red", "green", "blue", "red"]}},
+        "Reverse the order of the red plate's stack.",
+        {"red plane": ["red", "blue", "green", "red"]},
+        6,
+        8,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(COMPOSITES))
+def test_whole_stack_composites_are_planned_as_their_goal(name: str) -> None:
+    scene, text, expected, moves, old_moves = COMPOSITES[name]
+    parsed = RulesPlanner().plan(text, scene)
+    assert parsed.program is not None, parsed.plan
+    program = TaskProgram.from_dict(parsed.program)
+    state = WorldState.from_scene(scene_from_dict(scene))
+    old = _compile_procedural(program, state)
+    if old_moves is None:
+        assert not old.ok
+    else:
+        assert old.ok and len(old.transfers) == old_moves
+    result = compile_program(program, state)
+    assert result.ok, result.reason
+    assert len(result.transfers) == moves
+    verdict = validate_plan(result.plan, state)
+    assert verdict.ok and verdict.predicted is not None
+    for loc, colours in expected.items():
+        assert verdict.predicted.final()[loc] == colours
+    assert "children" in parsed.plan and len(parsed.plan["children"]) == 1 + 3 * moves

@@ -34,9 +34,10 @@ from typing import Any
 
 from langrobot.errors import PlanningError
 from langrobot.planning.compiling.constraints import ConstraintChecker
-from langrobot.planning.compiling.goal_compile import compile_goals, goals_of
+from langrobot.planning.compiling.goal_compile import compile_goals
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.search import Budget, Node, Search, program_items
+from langrobot.planning.compiling.stated_goals import composite_goal, goals_of
 from langrobot.planning.compiling.steps import (
     Context,
     StepRefusal,
@@ -194,16 +195,29 @@ def compile_program(
     A one-step ``sort`` or ``stack`` program that the procedural search refuses (a plate
     already occupied, a cube under another, a cube lying on a plate) is planned once more
     as the goal it states, by the goal solver; its plan is returned when that succeeds.
+    A whole-stack composite (reverse a stack, move it keeping its order) is always planned
+    as its goal too, and the goal's plan is taken when the procedural one is refused or
+    longer (:mod:`langrobot.planning.compiling.stated_goals`).
     """
     result = _compile_procedural(program, state, registry, max_nodes=max_nodes, history=history)
-    if result.ok:
+    composite = composite_goal(program, state)
+    if result.ok and composite is None:
         return result
-    goals = goals_of(program)
+    goals = composite or goals_of(program)
     if goals is None or state.held is not None:
         return result  # a cube on the tool: the step-by-step compiler's answer stands
     rescued = compile_goals(goals, state, registry)
     if not rescued.ok or not rescued.transfers:
         return result  # nothing to do is no answer to "sort the yellow cubes"
+    if result.ok:
+        if len(rescued.transfers) >= len(result.transfers):
+            return result
+        rescued.notes.insert(
+            0,
+            f"planned as a goal: {len(rescued.transfers)} moves where the step-by-step "
+            f"compiler took {len(result.transfers)}",
+        )
+        return rescued
     rescued.notes.insert(0, f"planned as a goal; the step-by-step compiler said: {result.reason}")
     log.info("program planned as a goal after a refusal: %s", result.reason)
     return rescued

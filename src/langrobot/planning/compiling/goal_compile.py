@@ -20,8 +20,7 @@ from langrobot.planning.compiling.goal_model import GoalModel, PlaceKind, build_
 from langrobot.planning.compiling.goal_solver import DEFAULT_MAX_NODES, SolveStatus, solve
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.steps import Transfer
-from langrobot.planning.program import SortStep, StackStep, TaskProgram
-from langrobot.planning.program.goals import Goal, KeepGoal, SortedGoal, StackGoal
+from langrobot.planning.program.goals import Goal, KeepGoal
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
@@ -69,26 +68,6 @@ def goal_met(goal: Goal, start: WorldState, end: WorldState) -> str | None:
         for loc in c.places:
             if start.stack(loc) != end.stack(loc):
                 return f"{loc.value} was to be kept, but it changed"
-    return None
-
-
-def goals_of(program: TaskProgram) -> list[Goal] | None:
-    """The end state a one-step procedural program states, when it is plainly a goal.
-
-    ``sort`` (by colour) is "every selected cube on its own plate"; ``stack`` (not on top of
-    what is there) is "the plate holds exactly this stack". Anything else (references,
-    sources, constraints, several steps): None.
-    """
-    if program.constraints or program.goals or len(program.steps) != 1:
-        return None
-    step = program.steps[0]
-    if isinstance(step, SortStep):
-        cubes = step.cubes
-        if cubes.sources or cubes.ref is not None or cubes.unmoved:
-            return None
-        return [Goal((SortedGoal(colors=cubes.colors),))]
-    if isinstance(step, StackStep) and not step.on_top and step.bind is None:
-        return [Goal((StackGoal(step.at, tuple(c.value for c in step.order)),))]
     return None
 
 
