@@ -410,3 +410,32 @@ def test_a_seed_is_sent_when_configured_and_dropped_where_unsupported(server):
     assert first["seed"] == 7 and "seed" not in second
     assert second["response_format"]["type"] == "json_schema"
     assert LLMPlanner(config_for(server)).request_body(planner.prompt("x")).get("seed") is None
+
+
+def test_the_prompt_offers_the_goal_form_and_a_goal_answer_is_planned(server):
+    """LLM+P's division of labour: the model states the end state, the solver orders it."""
+    answer = {
+        "steps": [
+            {
+                "op": "goal",
+                "conditions": [
+                    {"kind": "stack", "at": "blue plane", "cubes": ["red", "green"]},
+                    {"kind": "keep", "places": ["right"]},
+                ],
+            }
+        ]
+    }
+    server.script = [answer_json(answer)]
+    result = LLMPlanner(config_for(server), scene=STORAGE_SCENE).plan(
+        "the blue plane should hold red with green on top; leave the right zone alone"
+    )
+    (req,) = server.chat_requests
+    system = req.messages[0]["content"]
+    assert 'goal_step: {"op": "goal", "conditions": [goal_condition, ...]' in system
+    assert 'as a "goal" step' in system  # the rule
+    assert '{"op": "goal", "conditions": [{"kind": "stack"' in system  # an example
+    assert not result.refused, result.plan
+    assert result.program["steps"][0]["op"] == "goal"
+    predicted = result.validation["predicted_final"]
+    assert predicted["blue plane"] == ["red", "green"]
+    assert validate_plan(result.plan, WorldState.from_scene(STORAGE_SCENE)).ok

@@ -52,6 +52,11 @@ middle") are "constraints"; an order inside a stack is "stack".order, bottom -> 
 - A step may "bind" a label to the cubes it moves; a later step refers to them with "ref".
 - "sort" with no cubes sorts every cube onto the plate of its colour; cubes already there \
 stay.
+- When the instruction says what must be true at the end rather than what to move ("make the \
+red plane hold only red cubes", "clear the storage area", "swap the two stacks"), state that \
+end state as a "goal" step: its conditions; the solver finds the shortest moves and leaves \
+the places the conditions do not name alone. Name a cube by colour ("green") unless one \
+particular cube is meant ("green-2"). Several goal steps are reached one after the other.
 
 The language (a field with ? is optional; names refer to definitions below):
 {language}
@@ -113,6 +118,34 @@ PROGRAM_EXAMPLES: tuple[tuple[str, JSON], ...] = (
                     "bind": "s",
                 },
                 {"op": "return", "ref": "s", "to": "matching"},
+            ]
+        },
+    ),
+    (
+        "Stack green, then blue on the storage area, and leave the center zone as it is",
+        {
+            "steps": [
+                {
+                    "op": "goal",
+                    "conditions": [
+                        {"kind": "stack", "at": "storage area", "cubes": ["green", "blue"]},
+                        {"kind": "keep", "places": ["center"]},
+                    ],
+                }
+            ]
+        },
+    ),
+    (
+        "Clear the center zone, then make the red plane hold only red cubes",
+        {
+            "steps": [
+                {"op": "goal", "conditions": [{"kind": "contents", "at": "center", "cubes": []}]},
+                {
+                    "op": "goal",
+                    "conditions": [
+                        {"kind": "only", "at": "red plane", "colors": ["red"], "at_least_one": True}
+                    ],
+                },
             ]
         },
     ),
