@@ -136,6 +136,9 @@ class PlanningRecord:
     """With ``--planner auto``: the offline planner's refusal that sent the instruction on."""
     corrections: list[CorrectionRecord] = field(default_factory=list)
     """Misspelt words the offline planner read as vocabulary words (empty when none)."""
+    notes: list[str] = field(default_factory=list)
+    """How the plan was found, when the goal solver planned it ("planned as a goal ...",
+    "the order costs 1 move(s) over the optimum (5 against 4)"; docs/goals.md)."""
 
 
 @dataclass(slots=True)

@@ -121,3 +121,87 @@ def test_whole_stack_composites_are_planned_as_their_goal(name: str) -> None:
     for loc, colours in expected.items():
         assert verdict.predicted.final()[loc] == colours
     assert "children" in parsed.plan and len(parsed.plan["children"]) == 1 + 3 * moves
+
+
+@pytest.mark.parametrize(
+    "program",
+    [
+        {  # a refused sort with a stated order: "the green plate's blue cube first"
+            "steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}],
+            "constraints": [
+                {
+                    "kind": "starts_with",
+                    "moves": [{"colors": ["blue"], "from": ["green plane"]}],
+                }
+            ],
+        },
+        {  # a refused sort with "one colour after the other" (an order constraint)
+            "steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}],
+            "constraints": [
+                {"kind": "order", "groups": [{"from": ["green plane"]}, {"from": ["center"]}]}
+            ],
+        },
+    ],
+)
+def test_a_stated_order_is_never_dropped_by_planning_the_goal(program: dict[str, Any]) -> None:
+    """The solver cannot keep ordering constraints yet: it refuses rather than drop them."""
+    scene = CASES["sort blue, one under a red cube"][0]
+    state = WorldState.from_scene(scene_from_dict(scene))
+    parsed = TaskProgram.from_dict(program)
+    old = _compile_procedural(parsed, state)
+    assert not old.ok
+    bare = TaskProgram.from_dict({"steps": program["steps"]})
+    assert compile_program(bare, state).ok  # without the order the goal would be planned
+    new = compile_program(parsed, state)
+    assert not new.ok and new.reason == old.reason
+
+
+def _ordered_sort(colors: list[str], plates: list[str]) -> TaskProgram:
+    return TaskProgram.from_dict(
+        {
+            "steps": [{"op": "sort", "cubes": {"colors": colors}}],
+            "constraints": [{"kind": "order", "groups": [{"to": [p]} for p in plates]}],
+        }
+    )
+
+
+ORDER_SCENE = {"seed": 1, "cubes": {"green plane": ["blue", "red"], "center": ["green"]}}
+ORDER_SCENE["cubes"]["right"] = ["blue"]
+
+
+@pytest.mark.parametrize(
+    ("plates", "moves", "note"),
+    [
+        (
+            ["green plane", "blue plane"],
+            5,
+            "the order costs 1 move(s) over the optimum (5 against 4)",
+        ),
+        (["blue plane", "green plane"], 4, "the order costs no move over the optimum"),
+    ],
+)
+def test_a_refused_sort_with_a_plate_order_is_planned_keeping_the_order(
+    plates: list[str], moves: int, note: str
+) -> None:
+    state = WorldState.from_scene(scene_from_dict(ORDER_SCENE))
+    program = _ordered_sort(["blue", "green"], plates)
+    assert not _compile_procedural(program, state).ok
+    result = compile_program(program, state)
+    assert result.ok, result.reason
+    assert len(result.transfers) == moves
+    assert note in result.notes
+    # every transfer onto the first plate comes before any onto the second
+    dests = [t.destination.value for t in result.transfers if t.destination.value in plates]
+    assert dests == sorted(dests, key=plates.index)
+    # nothing is parked on a sorted plate: the red cube waits in a zone
+    final = validate_plan(result.plan, state).predicted.final()
+    assert final["blue plane"] == ["blue", "blue"] and final["green plane"] == ["green"]
+
+
+def test_the_rescue_note_reaches_the_planning_record() -> None:
+    scene = CASES["stack on an occupied plate"][0]
+    result = RulesPlanner().plan(
+        "Build a stack on the blue plane: red at the bottom, then green, then blue", scene
+    )
+    notes = result.planning["notes"]
+    assert notes and notes[0].startswith("planned as a goal; the step-by-step compiler said:")

@@ -195,9 +195,14 @@ def format_event(event: JSON) -> str:
 
 
 def corrections_lines(planning: JSON | None) -> list[str]:
-    """ "read 'cubse' as 'cubes'", one line per misspelt word the planner corrected."""
+    """ "read 'cubse' as 'cubes'", one line per misspelt word the planner corrected, then
+    one "note: ..." line per note on how the plan was found (planned as a goal, what a
+    stated order costs)."""
     fixes = (planning or {}).get("corrections") or []
-    return [f"read {c['word']!r} as {c['read_as']!r}" for c in fixes]
+    notes = (planning or {}).get("notes") or []
+    return [f"read {c['word']!r} as {c['read_as']!r}" for c in fixes] + [
+        f"note: {n}" for n in notes
+    ]
 
 
 def format_record(record: JSON, tree_text: str | None = None) -> str:

@@ -150,7 +150,12 @@ class RulesPlanner:
                 corrections=corrections,
             )
         return self._result(
-            compiled.plan, started, program_json, validation.to_dict(), corrections=corrections
+            compiled.plan,
+            started,
+            program_json,
+            validation.to_dict(),
+            corrections=corrections,
+            notes=compiled.notes,
         )
 
     def _ambiguity(
@@ -195,6 +200,7 @@ class RulesPlanner:
         *,
         kind: RefusalKind | None = None,
         corrections: list[JSON] | None = None,
+        notes: list[str] | None = None,
     ) -> PlanResult:
         return PlanResult.of(
             plan,
@@ -204,5 +210,10 @@ class RulesPlanner:
             validation=validation,
             refusal_kind=kind,
             # misspelt words read as vocabulary words (run record: planning)
-            extra={"corrections": corrections} if corrections else None,
+            # how the plan was found, when it was planned as a goal (docs/goals.md)
+            extra={
+                **({"corrections": corrections} if corrections else {}),
+                **({"notes": list(notes)} if notes else {}),
+            }
+            or None,
         )

@@ -37,7 +37,11 @@ from langrobot.planning.compiling.constraints import ConstraintChecker
 from langrobot.planning.compiling.goal_compile import compile_goals
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.search import Budget, Node, Search, program_items
-from langrobot.planning.compiling.stated_goals import composite_goal, goals_of
+from langrobot.planning.compiling.stated_goals import (
+    composite_goal,
+    goals_of,
+    ordered_sort_goals,
+)
 from langrobot.planning.compiling.steps import (
     Context,
     StepRefusal,
@@ -59,6 +63,7 @@ from langrobot.planning.program import (
     Target,
     TaskProgram,
 )
+from langrobot.planning.program.goals import Goal
 from langrobot.planning.program.history import MoveHistory, read_history
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
@@ -203,6 +208,10 @@ def compile_program(
     composite = composite_goal(program, state)
     if result.ok and composite is None:
         return result
+    if not result.ok and state.held is None:
+        ordered = ordered_sort_goals(program, state)
+        if ordered is not None:
+            return _ordered_rescue(program, ordered, state, registry, result)
     goals = composite or goals_of(program)
     if goals is None or state.held is not None:
         return result  # a cube on the tool: the step-by-step compiler's answer stands
@@ -221,6 +230,37 @@ def compile_program(
     rescued.notes.insert(0, f"planned as a goal; the step-by-step compiler said: {result.reason}")
     log.info("program planned as a goal after a refusal: %s", result.reason)
     return rescued
+
+
+def _ordered_rescue(
+    program: TaskProgram,
+    stages: list[Goal],
+    state: WorldState,
+    registry: Registry | None,
+    refused: CompileResult,
+) -> CompileResult:
+    """A refused sort with a plate order, planned as goal stages that keep the order; the
+    plan is checked against the order and refused when it breaks it (the order is never
+    dropped). The notes say what the order costs against the unordered optimum."""
+    planned = compile_goals(stages, state, registry)
+    if not planned.ok or not planned.transfers:
+        return refused
+    broken = ConstraintChecker(program.constraints).final(planned.transfers, {})
+    if broken is not None:
+        log.info("the goal plan breaks the stated order: %s", broken.message)
+        return refused
+    free = compile_goals(stages[-1:], state, registry)
+    if free.ok and len(free.transfers) < len(planned.transfers):
+        extra = len(planned.transfers) - len(free.transfers)
+        planned.notes.insert(
+            0,
+            f"the order costs {extra} move(s) over the optimum "
+            f"({len(planned.transfers)} against {len(free.transfers)})",
+        )
+    else:
+        planned.notes.insert(0, "the order costs no move over the optimum")
+    planned.notes.insert(0, f"planned as a goal; the step-by-step compiler said: {refused.reason}")
+    return planned
 
 
 def _compile_procedural(

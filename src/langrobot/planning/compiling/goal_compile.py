@@ -13,7 +13,7 @@ refusal.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from langrobot.planning.compiling.goal_model import GoalModel, PlaceKind, build_model
@@ -38,7 +38,6 @@ class GoalResult(CompileResult):
     """``optimal``, ``bounded`` or ``refused``."""
     bound: int = 0
     """A proven lower bound on the number of moves."""
-    notes: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         out = super().to_dict()

@@ -30,6 +30,9 @@ class CompileResult:
     """Compile time."""
     nodes: int = 0
     """How many partial plans the search tried."""
+    notes: list[str] = field(default_factory=list)
+    """What the record should say about how the plan was found ("planned as a goal ...",
+    "the order costs 1 move(s) over the optimum ...")."""
 
     def raise_if_refused(self) -> None:
         """Raise :class:`PlanningError` with the reason when the program was refused."""
@@ -45,6 +48,7 @@ class CompileResult:
             "predicted_final": self.predicted.final(),
             "seconds": round(self.seconds, 6),
             "nodes": self.nodes,
+            **({"notes": list(self.notes)} if self.notes else {}),
         }
 
 

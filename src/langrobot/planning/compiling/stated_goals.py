@@ -9,10 +9,25 @@ state off the program: by colours, so that either of two cubes of one colour wil
 
 from __future__ import annotations
 
-from langrobot.planning.program import ReturnStep, SortStep, StackStep, TaskProgram, UnstackStep
-from langrobot.planning.program.goals import ContentsGoal, Goal, SortedGoal, StackGoal
-from langrobot.planning.program.vocabulary import RefOrder, Target
-from langrobot.world.locations import Plate
+from langrobot.planning.program import (
+    OrderConstraint,
+    ReturnStep,
+    SortStep,
+    StackStep,
+    TaskProgram,
+    UnstackStep,
+)
+from langrobot.planning.program.goals import (
+    ContentsGoal,
+    Goal,
+    GoalCondition,
+    OnlyColorsGoal,
+    SortedGoal,
+    StackGoal,
+)
+from langrobot.planning.program.selections import MoveSet
+from langrobot.planning.program.vocabulary import Pick, RefOrder, Target
+from langrobot.world.locations import Color, Plate, plate_for
 from langrobot.world.state import WorldState
 
 
@@ -34,6 +49,56 @@ def goals_of(program: TaskProgram) -> list[Goal] | None:
     if isinstance(step, StackStep) and not step.on_top and step.bind is None:
         return [Goal((StackGoal(step.at, tuple(c.value for c in step.order)),))]
     return None
+
+
+def _plate_group(group: MoveSet) -> tuple[Plate, ...] | None:
+    """The plates of an order group that says only "transfers to these plates"."""
+    plain = not (group.colors or group.sources or group.step or group.ref)
+    if not plain or group.pick != Pick.ALL or not group.to:
+        return None
+    if not all(isinstance(loc, Plate) for loc in group.to):
+        return None
+    return tuple(loc for loc in group.to if isinstance(loc, Plate))
+
+
+def ordered_sort_goals(program: TaskProgram, state: WorldState) -> list[Goal] | None:
+    """A one-step sort with "plate A first, then plate B" (one ``order`` constraint whose
+    groups name only destination plates) as goal stages, one per group.
+
+    Stage k: every sorted cube of the colours of the first k groups' plates is on its plate,
+    and those plates hold no other cube but the unsorted colours they hold now (so no later
+    stage needs to touch them, and nothing is parked there); the
+    last stage is the whole sort. The order is then checked on the plan
+    (:func:`langrobot.planning.compiling.compiler.compile_program`), and a plan that breaks it
+    is refused, never returned. Anything else: None.
+    """
+    if program.goals or len(program.steps) != 1 or len(program.constraints) != 1:
+        return None
+    step, order = program.steps[0], program.constraints[0]
+    if not isinstance(step, SortStep) or not isinstance(order, OrderConstraint):
+        return None
+    cubes = step.cubes
+    if cubes.sources or cubes.ref is not None or cubes.unmoved:
+        return None
+    groups = [_plate_group(g) for g in order.groups]
+    if any(g is None for g in groups):
+        return None
+    sorted_colors = cubes.colors or tuple(Color)
+    stages: list[Goal] = []
+    done: list[Color] = []
+    conditions: list[GoalCondition] = []
+    for plates in groups:
+        for color in sorted_colors:
+            if plate_for(color) in (plates or ()) and color not in done:
+                done.append(color)
+                plate = plate_for(color)
+                there = {state.color_of(c) for c in state.stack(plate)}
+                kept = tuple(c for c in Color if c in there and c not in sorted_colors)
+                conditions.append(OnlyColorsGoal(plate, (color, *kept)))
+        if done:
+            stages.append(Goal((SortedGoal(colors=tuple(done)), *conditions)))
+    stages.append(Goal((SortedGoal(colors=cubes.colors), *conditions)))
+    return stages
 
 
 def _plain_unstack(step: object, to: Target | None = None) -> Plate | None:
