@@ -116,6 +116,9 @@ class PlanningRecord:
     """Planner attempts (LLM calls, or 1 for the rules planner; 0 for a hand-written plan)."""
     seconds: float = 0.0
     """Wall-clock seconds spent planning."""
+    cpu_seconds: float | None = None
+    """CPU seconds of the planning thread (the offline planner; null for others). On a
+    busy machine, wall time minus this is time other processes took."""
     prompt_tokens: int = 0
     """LLM prompt tokens (0 without an LLM)."""
     completion_tokens: int = 0

@@ -205,3 +205,15 @@ def test_the_rescue_note_reaches_the_planning_record() -> None:
     )
     notes = result.planning["notes"]
     assert notes and notes[0].startswith("planned as a goal; the step-by-step compiler said:")
+
+
+def test_the_cli_prints_the_plans_notes() -> None:
+    from langrobot.cli.common import format_record
+
+    record = {
+        "status": "succeeded",
+        "planning": {"notes": ["the order costs 1 move(s) over the optimum (5 against 4)"]},
+    }
+    assert "note: the order costs 1 move(s) over the optimum (5 against 4)" in (
+        format_record(record)
+    )

@@ -9,6 +9,7 @@ import pytest
 from langrobot.planning.rules import RulesPlanner
 from langrobot.planning.words.lexicon import FILLERS, NOUNS, VERBS, WORDS
 from langrobot.plans.validator import validate_plan
+from langrobot.record import RunRecord
 from langrobot.runtime import InstructionPlanner, PlanResult
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
@@ -50,6 +51,10 @@ def test_it_is_an_instruction_planner_and_fills_every_field():
     assert result.planning["attempts"] == 1
     assert result.planning["prompt_tokens"] == result.planning["completion_tokens"] == 0
     assert 0 <= result.planning["seconds"] < 1
+    # the planning thread's own CPU time is recorded beside the wall time (docs/bench.md)
+    assert 0 <= result.planning["cpu_seconds"] <= result.planning["seconds"] + 0.01
+    record = RunRecord.new(instruction="x", scene=None, plan=result.plan, planning=result.planning)
+    assert record.to_json()["planning"]["cpu_seconds"] == result.planning["cpu_seconds"]
     assert result.program is not None and result.program["steps"][0]["op"] == "move"
     assert result.validation is not None and result.validation["ok"]
     assert result.plan["children"][0] == {"behaviour": "ScanSearchArea"}

@@ -54,13 +54,17 @@ class RulesPlanner:
         Never raises: a bad instruction, a broken scene map and (defensively) a bug in a
         lower layer all come back as a refusal plan.
         """
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         try:
-            return self._plan(instruction, scene_map, history, started)
+            result = self._plan(instruction, scene_map, history, started)
         except Exception as exc:  # a bug below us must not crash a service loop
             log.exception("offline planner failed on %r", instruction)
             reason = f"internal error in the offline planner ({type(exc).__name__}: {exc})"
-            return self._result(refusal_plan(reason), started, kind=None)
+            result = self._result(refusal_plan(reason), started, kind=None)
+        # the planning thread's own CPU time: wall time minus what other processes took
+        # from it on a busy machine (docs/bench.md, "Planning time inside bench")
+        result.planning["cpu_seconds"] = round(time.thread_time() - cpu, 6)
+        return result
 
     def _plan(
         self,
