@@ -217,3 +217,21 @@ def test_the_cli_prints_the_plans_notes() -> None:
     assert "note: the order costs 1 move(s) over the optimum (5 against 4)" in (
         format_record(record)
     )
+
+
+def test_a_program_that_only_looks_like_a_composite_is_not_one() -> None:
+    from langrobot.planning.compiling.stated_goals import composite_goal
+
+    state = WorldState.from_scene(
+        scene_from_dict({"seed": 1, "cubes": {"storage area": ["green", "red", "blue"]}})
+    )
+    unstack = {"op": "unstack", "from": ["storage area"], "count": 2, "bind": "c1"}
+    back = {"op": "return", "ref": "c1", "to": "green plane", "order": "reverse"}
+    for middle in ({"op": "sort"}, {"op": "move", "to": "green plane"}):
+        program = TaskProgram.from_dict({"steps": [unstack, middle, back]})
+        assert composite_goal(program, state) is None
+    moved = TaskProgram.from_dict(
+        {"steps": [unstack, {"op": "unstack", "from": ["storage area"], "to": "green plane"}, back]}
+    )
+    (goal,) = composite_goal(moved, state) or []
+    assert goal.describe().startswith("green plane holds exactly green, red, blue")

@@ -139,11 +139,14 @@ def composite_goal(program: TaskProgram, state: WorldState) -> list[Goal] | None
         if steps[0].count != height or height < 2:
             return None
         return [Goal((StackGoal(first, _colors(state, first)[::-1]),))]
-    if len(steps) == 3 and last.order == RefOrder.REVERSE and steps[1].count == 1:
+    if len(steps) == 3 and last.order == RefOrder.REVERSE:
         plates = {p.value for p in Plate}
         if last.to.value not in plates or last.to == Target(first.value):
             return None
-        if _plain_unstack(steps[1], last.to) != first or steps[0].count != height - 1:
+        middle = steps[1]
+        if _plain_unstack(middle, last.to) != first or not isinstance(middle, UnstackStep):
+            return None
+        if middle.count != 1 or steps[0].count != height - 1:
             return None
         to = Plate(last.to.value)
         cubes = _colors(state, to) + _colors(state, first)
