@@ -158,6 +158,9 @@ class PlanningRecord:
     """Planner attempts (LLM calls, or 1 for the rules planner; 0 for a hand-written plan)."""
     seconds: float = 0.0
     """Wall-clock seconds spent planning."""
+    cpu_seconds: float | None = None
+    """CPU seconds of the planning thread (the offline planner; null for others). On a
+    busy machine, wall time minus this is time other processes took."""
     prompt_tokens: int = 0
     """LLM prompt tokens (0 without an LLM)."""
     completion_tokens: int = 0
@@ -183,6 +186,9 @@ class PlanningRecord:
     the choices)."""
     asked: AskedRecord | None = None
     """When the plan is an answer to a question: the question and the choice taken."""
+    notes: list[str] = field(default_factory=list)
+    """How the plan was found, when the goal solver planned it ("planned as a goal ...",
+    "the order costs 1 move(s) over the optimum (5 against 4)"; docs/goals.md)."""
 
 
 @dataclass(slots=True)

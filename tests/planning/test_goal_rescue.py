@@ -73,3 +73,165 @@ def test_an_unreachable_stack_keeps_the_compilers_reason() -> None:
     old = _compile_procedural(program, state)
     new = compile_program(program, state)
     assert not new.ok and new.reason == old.reason
+
+
+COMPOSITES: dict[str, tuple[dict[str, Any], str, dict[str, list[str]], int, int | None]] = {
+    # name: scene, instruction, expected final, goal moves, procedural moves (None: refused)
+    "keeping the order, where a green cube cannot be singled out": (
+        {"seed": 1, "cubes": {"storage area": ["red", "green", "green"], "left": ["green"] * 2}},
+        "Move the whole storage stack to the green plate, keeping its order.",
+        {"green plane": ["red", "green", "green"], "storage area": []},
+        5,
+        None,
+    ),
+    "keeping the order of a stack that reads the same both ways": (
+        {"seed": 1, "cubes": {"storage area": ["green", "red", "green"]}},
+        "Move the whole storage stack to the green plate, keeping its order.",
+        {"green plane": ["green", "red", "green"], "storage area": []},
+        3,  # either green may be the bottom one: the cubes go straight across
+        5,
+    ),
+    "reverse a stack whose ends have one colour": (
+        {"seed": 1, "cubes": {"red plane": ["red", "green", "blue", "red"]}},
+        "Reverse the order of the red plate's stack.",
+        {"red plane": ["red", "blue", "green", "red"]},
+        6,
+        8,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(COMPOSITES))
+def test_whole_stack_composites_are_planned_as_their_goal(name: str) -> None:
+    scene, text, expected, moves, old_moves = COMPOSITES[name]
+    parsed = RulesPlanner().plan(text, scene)
+    assert parsed.program is not None, parsed.plan
+    program = TaskProgram.from_dict(parsed.program)
+    state = WorldState.from_scene(scene_from_dict(scene))
+    old = _compile_procedural(program, state)
+    if old_moves is None:
+        assert not old.ok
+    else:
+        assert old.ok and len(old.transfers) == old_moves
+    result = compile_program(program, state)
+    assert result.ok, result.reason
+    assert len(result.transfers) == moves
+    verdict = validate_plan(result.plan, state)
+    assert verdict.ok and verdict.predicted is not None
+    for loc, colours in expected.items():
+        assert verdict.predicted.final()[loc] == colours
+    assert "children" in parsed.plan and len(parsed.plan["children"]) == 1 + 3 * moves
+
+
+@pytest.mark.parametrize(
+    "program",
+    [
+        {  # a refused sort with a stated order: "the green plate's blue cube first"
+            "steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}],
+            "constraints": [
+                {
+                    "kind": "starts_with",
+                    "moves": [{"colors": ["blue"], "from": ["green plane"]}],
+                }
+            ],
+        },
+        {  # a refused sort with "one colour after the other" (an order constraint)
+            "steps": [{"op": "sort", "cubes": {"colors": ["blue"]}}],
+            "constraints": [
+                {"kind": "order", "groups": [{"from": ["green plane"]}, {"from": ["center"]}]}
+            ],
+        },
+    ],
+)
+def test_a_stated_order_is_never_dropped_by_planning_the_goal(program: dict[str, Any]) -> None:
+    """The solver cannot keep ordering constraints yet: it refuses rather than drop them."""
+    scene = CASES["sort blue, one under a red cube"][0]
+    state = WorldState.from_scene(scene_from_dict(scene))
+    parsed = TaskProgram.from_dict(program)
+    old = _compile_procedural(parsed, state)
+    assert not old.ok
+    bare = TaskProgram.from_dict({"steps": program["steps"]})
+    assert compile_program(bare, state).ok  # without the order the goal would be planned
+    new = compile_program(parsed, state)
+    assert not new.ok and new.reason == old.reason
+
+
+def _ordered_sort(colors: list[str], plates: list[str]) -> TaskProgram:
+    return TaskProgram.from_dict(
+        {
+            "steps": [{"op": "sort", "cubes": {"colors": colors}}],
+            "constraints": [{"kind": "order", "groups": [{"to": [p]} for p in plates]}],
+        }
+    )
+
+
+ORDER_SCENE = {"seed": 1, "cubes": {"green plane": ["blue", "red"], "center": ["green"]}}
+ORDER_SCENE["cubes"]["right"] = ["blue"]
+
+
+@pytest.mark.parametrize(
+    ("plates", "moves", "note"),
+    [
+        (
+            ["green plane", "blue plane"],
+            5,
+            "the order costs 1 move(s) over the optimum (5 against 4)",
+        ),
+        (["blue plane", "green plane"], 4, "the order costs no move over the optimum"),
+    ],
+)
+def test_a_refused_sort_with_a_plate_order_is_planned_keeping_the_order(
+    plates: list[str], moves: int, note: str
+) -> None:
+    state = WorldState.from_scene(scene_from_dict(ORDER_SCENE))
+    program = _ordered_sort(["blue", "green"], plates)
+    assert not _compile_procedural(program, state).ok
+    result = compile_program(program, state)
+    assert result.ok, result.reason
+    assert len(result.transfers) == moves
+    assert note in result.notes
+    # every transfer onto the first plate comes before any onto the second
+    dests = [t.destination.value for t in result.transfers if t.destination.value in plates]
+    assert dests == sorted(dests, key=plates.index)
+    # nothing is parked on a sorted plate: the red cube waits in a zone
+    final = validate_plan(result.plan, state).predicted.final()
+    assert final["blue plane"] == ["blue", "blue"] and final["green plane"] == ["green"]
+
+
+def test_the_rescue_note_reaches_the_planning_record() -> None:
+    scene = CASES["stack on an occupied plate"][0]
+    result = RulesPlanner().plan(
+        "Build a stack on the blue plane: red at the bottom, then green, then blue", scene
+    )
+    notes = result.planning["notes"]
+    assert notes and notes[0].startswith("planned as a goal; the step-by-step compiler said:")
+
+
+def test_the_cli_prints_the_plans_notes() -> None:
+    from langrobot.cli.common import format_record
+
+    record = {
+        "status": "succeeded",
+        "planning": {"notes": ["the order costs 1 move(s) over the optimum (5 against 4)"]},
+    }
+    assert "note: the order costs 1 move(s) over the optimum (5 against 4)" in (
+        format_record(record)
+    )
+
+
+def test_a_program_that_only_looks_like_a_composite_is_not_one() -> None:
+    from langrobot.planning.compiling.stated_goals import composite_goal
+
+    state = WorldState.from_scene(
+        scene_from_dict({"seed": 1, "cubes": {"storage area": ["green", "red", "blue"]}})
+    )
+    unstack = {"op": "unstack", "from": ["storage area"], "count": 2, "bind": "c1"}
+    back = {"op": "return", "ref": "c1", "to": "green plane", "order": "reverse"}
+    for middle in ({"op": "sort"}, {"op": "move", "to": "green plane"}):
+        program = TaskProgram.from_dict({"steps": [unstack, middle, back]})
+        assert composite_goal(program, state) is None
+    moved = TaskProgram.from_dict(
+        {"steps": [unstack, {"op": "unstack", "from": ["storage area"], "to": "green plane"}, back]}
+    )
+    (goal,) = composite_goal(moved, state) or []
+    assert goal.describe().startswith("green plane holds exactly green, red, blue")

@@ -57,13 +57,17 @@ class RulesPlanner:
         Never raises: a bad instruction, a broken scene map and (defensively) a bug in a
         lower layer all come back as a refusal plan.
         """
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.thread_time()
         try:
-            return self._plan(instruction, scene_map, history, started, asking=True)
+            result = self._plan(instruction, scene_map, history, started, asking=True)
         except Exception as exc:  # a bug below us must not crash a service loop
             log.exception("offline planner failed on %r", instruction)
             reason = f"internal error in the offline planner ({type(exc).__name__}: {exc})"
-            return self._result(refusal_plan(reason), started, kind=None)
+            result = self._result(refusal_plan(reason), started, kind=None)
+        # the planning thread's own CPU time: wall time minus what other processes took
+        # from it on a busy machine (docs/bench.md, "Planning time inside bench")
+        result.planning["cpu_seconds"] = round(time.thread_time() - cpu, 6)
+        return result
 
     def _plan(
         self,
@@ -167,7 +171,12 @@ class RulesPlanner:
                 corrections=corrections,
             )
         return self._result(
-            compiled.plan, started, program_json, validation.to_dict(), corrections=corrections
+            compiled.plan,
+            started,
+            program_json,
+            validation.to_dict(),
+            corrections=corrections,
+            notes=compiled.notes,
         )
 
     def _ambiguity(
@@ -262,6 +271,7 @@ class RulesPlanner:
         *,
         kind: RefusalKind | None = None,
         corrections: list[JSON] | None = None,
+        notes: list[str] | None = None,
     ) -> PlanResult:
         return PlanResult.of(
             plan,
@@ -271,5 +281,10 @@ class RulesPlanner:
             validation=validation,
             refusal_kind=kind,
             # misspelt words read as vocabulary words (run record: planning)
-            extra={"corrections": corrections} if corrections else None,
+            # how the plan was found, when it was planned as a goal (docs/goals.md)
+            extra={
+                **({"corrections": corrections} if corrections else {}),
+                **({"notes": list(notes)} if notes else {}),
+            }
+            or None,
         )
