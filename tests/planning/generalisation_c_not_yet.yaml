@@ -2,9 +2,7 @@
 # runs them as strict xfails). Remove a line when the task passes (scripts/corpus_not_yet.py
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
-GC04: 'refused: the cell has no ''arm'': it only has red, green and blue cubes, four plates and five surface zones'
 GC05: 'refused: ''cool'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
-GC06: 'refused: the word ''primary'' is not in the planner''s vocabulary'
 GC07: 'refused: could not understand the instruction from ''put the secondly color cubes on'' on (no rule of the offline grammar accounts for these words; it got as far'
 GC08: 'refused: could not understand the instruction from ''blue ones first , please :'' on (no rule of the offline grammar accounts for these words; it got as far as '''
 GC09: 'refused: could not understand the instruction from ''with the greens last .'' on (no rule of the offline grammar accounts for these words)'
@@ -22,7 +20,6 @@ GC28: 'refused: could not understand the instruction from ''to the blue cube in 
 GC29: 'refused: the instruction does not say where ''all the red cubes in the bottom zone'' should go'
 GC30: 'refused: could not understand the instruction from ''green on the bottom .'' on (no rule of the offline grammar accounts for these words)'
 GC31: 'refused: the word "i''d" is not in the planner''s vocabulary'
-GC33: 'refused: the cell has no ''arm'': it only has red, green and blue cubes, four plates and five surface zones'
 GC34: 'refused: could not understand the instruction from ''everything except the blues goes to'' on (no rule of the offline grammar accounts for these words; it got as'
 GC37: 'refused: the word ''unpack'' is not in the planner''s vocabulary; did you mean ''unstack''?'
 GC39: 'refused: could not understand the instruction from ''move the storage stack to the'' on (no rule of the offline grammar accounts for these words; it got as far a'

@@ -141,15 +141,14 @@ def test_readings_with_one_meaning_are_not_asked_about():
 @pytest.mark.parametrize(
     ("typed", "wrong"),
     [
-        ("Put the warm cubes on the storage area.", "the cell has no 'arm'"),
         ("Sort the colored cubes.", "did you mean 'coloured'"),
         ("Don't touch the coloured plates and sort the cubes.", "did you mean 'coloured'"),
     ],
 )
 def test_a_reading_that_does_not_fit_is_not_made(typed, wrong):
-    """Before: 'warm' was read as 'arm' (the cell has no arm); 'colored' got "did you mean
-    'coloured'" (its own spelling). ('want', once read as 'went', is now a request word:
-    test_request_words.py.)"""
+    """Before: 'colored' got "did you mean 'coloured'" (its own spelling). ('want', once read
+    as 'went', is now a request word: test_request_words.py; 'warm', once read as 'arm', is
+    a colour category: test_colour_categories.py.)"""
     result = RulesPlanner().plan(typed, None)
     assert result.refused
     assert "corrections" not in result.planning

@@ -43,7 +43,13 @@ from langrobot.planning.program import (
     TaskProgram,
 )
 from langrobot.planning.program.history import MoveHistory
-from langrobot.planning.words.lexicon import Kind, Token, override_attempt, tokenize
+from langrobot.planning.words.lexicon import (
+    COLOR_CATEGORIES,
+    Kind,
+    Token,
+    override_attempt,
+    tokenize,
+)
 from langrobot.planning.words.suggest import close_wording
 from langrobot.planning.words.typos import Correction, correct_tokens, suggestion
 from langrobot.planning.words.typos import readings as typo_readings
@@ -65,10 +71,7 @@ def screen(tokens: list[Token]) -> None:
         if tok.kind == Kind.FOREIGN_COLOR:
             if tok.text == "yellow" and nxt in ("plate", "plane", "stack", "area", "planes"):
                 continue
-            raise refuse(
-                f"there is no {tok.text} cube in the cell: cube colours are "
-                f"{choices(c.value for c in Color)}"
-            )
+            raise refuse(foreign_colour(tok.text))
         if tok.kind == Kind.UNSUPPORTED_VERB:
             raise refuse(f"{tok.text!r} is not something this cell can do; {SKILL_SUMMARY}")
         if tok.kind == Kind.UNKNOWN:
@@ -77,6 +80,20 @@ def screen(tokens: list[Token]) -> None:
                 f"the word {tok.text!r} is not in the planner's vocabulary"
                 + (f"; {hint}" if hint else "")
             )
+
+
+def foreign_colour(word: str) -> str:
+    """Why a colour of no cube here is refused, with the cell's colours and categories
+    ("yellow is a primary colour, but ...")."""
+    within = [k.name for k in COLOR_CATEGORIES.values() if word in k.absent]
+    text = f"there is no {word} cube in the cell"
+    if within:
+        text += f" ({word} is a {' and '.join(within)} colour, but no cube here has it)"
+    categories = ", ".join(k.describe() for k in COLOR_CATEGORIES.values())
+    return (
+        f"{text}: cube colours are {choices(c.value for c in Color)}; "
+        f"colour categories: {categories}"
+    )
 
 
 # --- stage 3: sorting refinements ------------------------------------------------------

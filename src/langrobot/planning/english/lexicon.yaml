@@ -230,7 +230,7 @@ list_marks:
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
   whole, entire, upside, tops, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
-  a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
+  colored, a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
   directly, "don't", dont, earlier, instruction, command, latest, previous, previously, time, down, each, else, every, everything, exactly, except, excluding, exist,
@@ -256,9 +256,20 @@ foreign_colors: [
   black, brown, cyan, gold, gray, magenta, orange, pink, purple, silver, violet, white, yellow
 ]
 
+# Colour categories: one word for several cube colours ("the warm cubes", "cool-coloured
+# blocks", "all primary colored cubes"). The grammar reads a category wherever it reads a
+# list of colours. `colors`: the cell's cube colours in the category, in the order a list
+# names them; `absent`: the category's other colours, of which the cell has no cube (a
+# refusal says so).
+color_categories:
+  warm: {colors: [red], absent: [orange, yellow]}
+  cool: {colors: [green, blue], absent: [purple]}
+  primary: {colors: [red, blue], absent: [yellow]}
+  secondary: {colors: [green], absent: [orange, purple]}
+
 # Actions (and manners) the cell has no skill for; naming one is a refusal.
 unsupported_actions: [
-  accelerate, align, aligns, bounce, break, breaks, carefully, clean, close, cool, count, crush,
+  accelerate, align, aligns, bounce, break, breaks, carefully, clean, close, count, crush,
   cut, dance, drill, fast, faster, flip, flips, fly, gently, glue, grasp, grip, heat, hide, hides,
   hit, hurry, jump, kick, launch, melt, mix, mixing, open, paint, painting, paints, push, pushes,
   pushing, quickly, roll, rolls, rotate, rotates, rotating, scan, screw, shake, shakes, shuffle,

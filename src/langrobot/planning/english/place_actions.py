@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from langrobot.planning.english.frames import Place, PlaceKind
 from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.words.lexicon import ColorCategory
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone, plate_for
 
 __all__ = ["ACTIONS"]
@@ -128,8 +129,20 @@ def zone_list(m: Match, first: Zone, more: list[Zone]) -> Place | None:
     return Place(PlaceKind.ZONE, zones=(first, *more))
 
 
-def color_list(m: Match, first: Color, more: list[Color]) -> tuple[Color, ...]:
-    """ "red, green and blue": the colours in the order written."""
+def colors_of(m: Match, word: Color | ColorCategory) -> tuple[Color, ...]:
+    """ "red" (or "red-colored"): that colour; "cool": the category's colours."""
+    return word.colors if isinstance(word, ColorCategory) else (word,)
+
+
+def color_list(
+    m: Match, first: tuple[Color, ...], more: list[tuple[Color, ...]]
+) -> tuple[Color, ...]:
+    """ "red, green and blue", "warm and green": the colours in the order written."""
+    return tuple(c for part in (first, *more) for c in part)
+
+
+def color_order(m: Match, first: Color, more: list[Color]) -> tuple[Color, ...]:
+    """ "red, then green, then blue": the colours in the order written."""
     return (first, *more)
 
 
@@ -156,6 +169,8 @@ ACTIONS = by_name(
     zone_named,
     zone_list,
     color_list,
+    color_order,
+    colors_of,
     place_ref_cube,
 )
 """The place actions by the name the grammar uses."""

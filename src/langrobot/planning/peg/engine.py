@@ -19,6 +19,7 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``NOUN(cube)``            a noun with this lemma (cube, cubes, block, blocks ...)
 ``COLOR`` ``NUMBER``      a token of that word class (its value: a colour, an int ...)
 ``ORDINAL`` ``ZONE``
+``CATEGORY``              a colour category (its value: a ``ColorCategory``)
 ``WORD``                  a function word or adverb of the lexicon (its value: the lemma)
 ``ANY``                   any one token (its value: the text)
 ``EXPR(left_alone)``      one of the lexicon's fixed expressions with that meaning
@@ -170,6 +171,7 @@ def _captures(item: Any) -> list[str]:
 
 _CLASSES = {
     "COLOR": Kind.COLOR,
+    "CATEGORY": Kind.COLOR_CATEGORY,
     "NUMBER": Kind.NUMBER,
     "ORDINAL": Kind.ORDINAL,
     "ZONE": Kind.ZONE,

@@ -31,6 +31,9 @@ class Kind(StrEnum):
 
     COLOR = "color"
     """A cube colour of the cell: red, green, blue (``value`` is a :class:`Color`)."""
+    COLOR_CATEGORY = "color_category"
+    """A word for several cube colours: warm, cool, primary, secondary (``value`` is a
+    :class:`ColorCategory`)."""
     FOREIGN_COLOR = "foreign_color"
     """A colour word the cell has no cubes of (yellow, purple, ...)."""
     NUMBER = "number"
@@ -55,6 +58,25 @@ class Kind(StrEnum):
     """An object the cell does not have (sphere, ball, ...)."""
     UNKNOWN = "unknown"
     """A word that is in no list."""
+
+
+@dataclass(frozen=True)
+class ColorCategory:
+    """A colour category of ``lexicon.yaml`` ("cool": green and blue)."""
+
+    name: str
+    """The word: warm, cool, primary, secondary."""
+    colors: tuple[Color, ...]
+    """The cell's cube colours in the category, in the order a colour list names them."""
+    absent: tuple[str, ...]
+    """The category's colours of which the cell has no cube ("yellow" for primary)."""
+
+    def describe(self) -> str:
+        """ "primary (red, blue; no yellow cube here)": for refusals and records."""
+        text = f"{self.name} ({', '.join(c.value for c in self.colors)}"
+        if self.absent:
+            text += f"; no {' or '.join(self.absent)} cube here"
+        return text + ")"
 
 
 @dataclass(frozen=True)
@@ -121,6 +143,16 @@ COLORS: dict[str, Color] = {c.value: c for c in Color}
 
 FOREIGN_COLORS: frozenset[str] = frozenset(_DATA["foreign_colors"])
 """Colour words of no cube in the cell (``yellow`` before plate/plane names the storage area)."""
+
+COLOR_CATEGORIES: dict[str, ColorCategory] = {
+    str(name): ColorCategory(
+        str(name),
+        tuple(Color(c) for c in entry["colors"]),
+        tuple(str(c) for c in entry.get("absent", ())),
+    )
+    for name, entry in _DATA["color_categories"].items()
+}
+"""Colour categories by word ("warm" -> red), read wherever a colour list is."""
 
 ZONES: dict[str, Zone] = {str(k): Zone(v) for k, v in _DATA["zones"].items()}
 """Zone words. ``top`` and ``bottom`` are plain words: they also mean a stack's ends."""
@@ -227,6 +259,8 @@ def classify(word: str) -> tuple[Kind, object]:
         return Kind.COLOR, COLORS[word]
     if word.endswith("s") and word[:-1] in COLORS:
         return Kind.COLOR, COLORS[word[:-1]]
+    if word in COLOR_CATEGORIES:
+        return Kind.COLOR_CATEGORY, COLOR_CATEGORIES[word]
     if word in ZONES:
         return Kind.ZONE, ZONES[word]
     if word in NUMBERS and word != "one":

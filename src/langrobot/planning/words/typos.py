@@ -59,6 +59,7 @@ def vocabulary() -> tuple[str, ...]:
     words: set[str] = set()
     words.update(lexicon.COLORS)
     words.update(c + "s" for c in lexicon.COLORS)
+    words.update(lexicon.COLOR_CATEGORIES)
     words.update(lexicon.NUMBERS, lexicon.ORDINALS, lexicon.ZONES, lexicon.NOUNS, lexicon.VERBS)
     words.update(lexicon.WORDS, lexicon.FILLERS, lexicon.FOREIGN_COLORS)
     words.update(lexicon.UNSUPPORTED_VERBS, lexicon.UNKNOWN_OBJECTS)
@@ -73,7 +74,7 @@ def guarded() -> frozenset[str]:
     alone."""
     words: set[str] = set(lexicon.COLORS) | {c + "s" for c in lexicon.COLORS}
     words |= set(lexicon.NUMBERS) | set(lexicon.ORDINALS) | set(lexicon.ZONES)
-    words |= set(lexicon.FOREIGN_COLORS)
+    words |= set(lexicon.FOREIGN_COLORS) | set(lexicon.COLOR_CATEGORIES)
     words |= {"top", "bottom", "storage", "random", "centre", "center", "yellow"}
     return frozenset(words)
 
