@@ -9,7 +9,6 @@ GC09: 'refused: could not understand the instruction from ''with the greens last
 GC10: 'refused: could not understand the instruction from ''with the red ones at the'' on (no rule of the offline grammar accounts for these words)'
 GC11: 'refused: could not understand the instruction from ''build a stack on the blue'' on (no rule of the offline grammar accounts for these words; it got as far as ''t'
 GC13: 'refused: cannot tell what ''the one on the right'' should do'
-GC16: 'refused: the word ''different'' is not in the planner''s vocabulary'
 GC20: 'refused: could not understand the instruction from ''with matching colors , one color'' on (no rule of the offline grammar accounts for these words)'
 GC21: 'refused: could not understand the instruction from ''i went every cube on the'' on (no rule of the offline grammar accounts for these words; it got as far as ''we'
 GC22: 'refused: the word ''sits'' is not in the planner''s vocabulary; did you mean ''its'' or ''sets''?'

@@ -10,6 +10,7 @@ steps are bound under one label (:meth:`~MoveRules._bind_move`).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 from langrobot.errors import PlanningError
@@ -34,11 +35,13 @@ from langrobot.planning.english.frames import (
 from langrobot.planning.program import (
     CountGoal,
     CubeSet,
+    GoalStep,
     GroupStep,
     MoveStep,
     RefOrder,
     ReturnStep,
     SimpleStep,
+    SortedGoal,
     Source,
     Step,
     Target,
@@ -79,6 +82,9 @@ class MoveRules:
         items = self.expand(c)
         self._check_items(items)
         chained = self._chain_items(items)
+        if any(it.dest is not None and it.dest.kind == PlaceKind.MISMATCHED for it in items):
+            self._add(mismatched_goal(items, self.color_total), None)
+            return
         self.last_cubes = items[-1].cubes
         steps, count, colors = self._item_steps(c, items)
         self._check_announced(announced, count)
@@ -456,3 +462,38 @@ def _under_item_before(it: Transfer, before: Transfer) -> Transfer:
     if before_src is not None and before_src.kind == PlaceKind.PLATE:
         return replace(it, source=before_src)
     return it
+
+
+def mismatched_goal(
+    items: list[Transfer], color_total: Callable[[tuple[Color, ...]], int]
+) -> GoalStep:
+    """ "put the cubes on plates of a different colour": the end state, every selected cube
+    on a plate of another colour (a goal step: the solver chooses the plates). Only whole
+    colours, or every cube, can be selected so ("the red cube" when the scene has one:
+    ``color_total`` counts the scene's cubes of some colours)."""
+    colors: list[Color] = []
+    for it in items:
+        cubes = it.cubes
+        if it.dest is None or it.dest.kind != PlaceKind.MISMATCHED:
+            raise refuse(
+                f"{cubes.text!r} goes to the {it.dest.describe() if it.dest else 'same place'}"
+                " in a clause that puts cubes on plates of another colour; say that part in "
+                "a sentence of its own"
+            )
+        if (
+            cubes.ref is not None
+            or (cubes.count is not None and cubes.count != color_total(cubes.colors))
+            or cubes.remaining
+            or cubes.top
+            or cubes.exclude
+            or it.source is not None
+            or cubes.source is not None
+        ):
+            raise refuse(
+                f"{cubes.text!r} on a plate of another colour: only every cube, or every "
+                "cube of some colours, can be put so (say 'the red cubes', 'every cube')"
+            )
+        if not cubes.colors:
+            return GoalStep((SortedGoal(mismatched=True),))
+        colors.extend(col for col in cubes.colors if col not in colors)
+    return GoalStep((SortedGoal(colors=tuple(colors), mismatched=True),))

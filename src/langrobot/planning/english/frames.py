@@ -31,6 +31,9 @@ class PlaceKind(StrEnum):
     """A random free surface spot (destination)."""
     MATCHING = "matching"
     """Each cube's own colour plate (destination: "matching planes", "their planes")."""
+    MISMATCHED = "mismatched"
+    """A plate of another colour than the cube's own (destination: "a plate of a different
+    colour", "the wrong plates", "a plate that is not its own colour"): a goal."""
     ON_CUBE = "on_cube"
     """On top of an exposed cube of ``color`` (destination)."""
     ORIGIN = "origin"
@@ -81,6 +84,8 @@ class Place:
             return f"the {self.color.value} cube"
         if self.plates:
             return " and ".join(p.value for p in self.plates)
+        if self.kind == PlaceKind.MISMATCHED:
+            return "a plate of another colour"
         return self.kind.value
 
 

@@ -230,7 +230,7 @@ list_marks:
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
   whole, entire, upside, tops, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
-  colored, a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
+  colored, different, mismatched, mismatching, a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
   directly, "don't", dont, earlier, instruction, command, latest, previous, previously, time, down, each, else, every, everything, exactly, except, excluding, exist,

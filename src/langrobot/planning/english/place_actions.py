@@ -49,6 +49,12 @@ def place_matching(m: Match) -> Place:
     return Place(PlaceKind.MATCHING)
 
 
+def place_mismatched(m: Match) -> Place:
+    """ "a plate of a different colour", "the wrong plates": a plate of another colour than
+    each cube's own."""
+    return Place(PlaceKind.MISMATCHED)
+
+
 def place_random(m: Match) -> Place:
     """ "a random free position", "a free spot": a random free surface spot."""
     return Place(PlaceKind.RANDOM)
@@ -155,6 +161,7 @@ ACTIONS = by_name(
     place_ref,
     place_origin,
     place_matching,
+    place_mismatched,
     place_random,
     place_surface,
     place_storage,
