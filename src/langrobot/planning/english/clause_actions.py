@@ -11,6 +11,7 @@ stopped reading. :data:`PHRASES` are the few tests that the file calls as ``$nam
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 from langrobot.planning.english.frames import (
@@ -163,11 +164,41 @@ def clause(
             core[0].order = core[0].order or OrderWord.IN_THAT_ORDER
         elif not isinstance(core[0], BuildClause) or len(core[0].stacks) != 1:
             return None
+    for lead in leads:
+        if isinstance(lead, OrderLead) and not _attach_order(lead.order, core):
+            return None
     if "immediately" in leads:
         for c in core:
             if isinstance(c, MoveClause):
                 c.immediately = True
     return out + core
+
+
+@dataclass(frozen=True)
+class OrderLead:
+    """Order words written before the clause they order ("in any order, ...")."""
+
+    order: tuple[Any, ...]
+    """The ``order_words`` rule's value."""
+
+
+def order_lead(m: Match, order: tuple[Any, ...]) -> OrderLead:
+    """ "in any order,", "in reverse order,": an order modifier before its clause."""
+    return OrderLead(order)
+
+
+def _attach_order(order: tuple[Any, ...], core: list[Clause]) -> bool:
+    """A fronted order modifier applied to the one clause it can order: a move clause
+    (as its trail would), or a sort when the order is left open ("in any order, sort ...",
+    which says nothing a sort does not). False when it attaches to none: then the clause
+    does not fit and the instruction is refused, not read without it."""
+    if len(core) != 1:
+        return False
+    target = core[0]
+    if isinstance(target, MoveClause):
+        apply_order(target, order)
+        return True
+    return isinstance(target, SortClause) and order[0] == "any"
 
 
 def clause_list(m: Match, got: Clause | list[Clause]) -> list[Clause]:
@@ -389,6 +420,7 @@ ACTIONS = by_name(
     no_separator,
     no_rule_fits,
     clause_leads,
+    order_lead,
     clause,
     clause_list,
     fronted,
