@@ -5,7 +5,6 @@
 GC05: 'refused: ''cool'' is not something this cell can do; the cell can only pick cubes up and place them on plates, on other cubes or on free surface spots (sort, mov'
 GC07: 'refused: could not understand the instruction from ''put the secondly color cubes on'' on (no rule of the offline grammar accounts for these words; it got as far'
 GC08: 'refused: could not understand the instruction from ''blue ones first , please :'' on (no rule of the offline grammar accounts for these words; it got as far as '''
-GC09: 'refused: could not understand the instruction from ''with the greens last .'' on (no rule of the offline grammar accounts for these words)'
 GC10: 'refused: could not understand the instruction from ''with the red ones at the'' on (no rule of the offline grammar accounts for these words)'
 GC11: 'refused: could not understand the instruction from ''build a stack on the blue'' on (no rule of the offline grammar accounts for these words; it got as far as ''t'
 GC13: 'refused: cannot tell what ''the one on the right'' should do'

@@ -53,3 +53,27 @@ def test_an_order_before_its_clause_is_the_order_after_it(fronted, trailing):
 )
 def test_an_order_that_attaches_to_nothing_is_refused(text):
     assert _plan(text).refused
+
+
+@pytest.mark.parametrize(
+    ("with_", "comma"),
+    [
+        ("Sort the cubes with the blue ones first.", "Sort the cubes, the blue ones first."),
+        ("Sort the cubes, with the blue ones first.", "Sort the cubes, the blue ones first."),
+        ("Sort the cubes with the red ones last.", "Sort the cubes, the red ones last."),
+        (
+            "Sort the cubes with the cubes in the right zone first.",
+            "Sort the cubes, the cubes in the right zone first.",
+        ),
+    ],
+)
+def test_with_x_first_is_the_part_x_first(with_, comma):
+    got, want = _plan(with_), _plan(comma)
+    assert not want.refused, want.plan["warning"]
+    assert not got.refused, got.plan["warning"]  # before: refused at "with"
+    assert got.plan == want.plan
+
+
+def test_with_x_first_that_qualifies_nothing_is_refused():
+    # fronted, the part has no clause before it to order
+    assert _plan("With the blue ones first, sort the cubes.").refused
