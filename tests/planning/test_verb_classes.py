@@ -18,7 +18,14 @@ def grammar(text: str) -> GrammarFile:
 
 
 def test_every_verb_of_a_class_is_a_verb_lemma_of_the_lexicon():
-    assert set(VERB_CLASSES) == {"picking", "putting", "unstacking", "placing", "moving"}
+    assert set(VERB_CLASSES) == {
+        "picking",
+        "putting",
+        "unstacking",
+        "placing",
+        "moving",
+        "initializing",
+    }
     for name, verbs in VERB_CLASSES.items():
         assert verbs, name
         assert all(VERBS.get(v) == v for v in verbs), name
@@ -29,6 +36,16 @@ def test_the_python_reads_the_classes_of_the_lexicon():
     assert VERB_CLASSES["putting"] == PUT_VERBS
     assert VERB_CLASSES["unstacking"] == UNSTACK_VERBS
     assert LIST_MARKS["firstly"] == "first" and LIST_MARKS["finally"] == "last"
+
+
+def test_the_small_word_lists_come_from_the_lexicon():
+    from langrobot.planning.english import sort_actions
+    from langrobot.planning.words.lexicon import JUST_MOVED, ORDERING_WORDS, PART_SEPARATORS
+
+    assert sort_actions._BREAKS == PART_SEPARATORS | ORDERING_WORDS
+    assert "then" in ORDERING_WORDS and "," in PART_SEPARATORS and "," not in ORDERING_WORDS
+    assert sorted(JUST_MOVED) == ["moved", "placed", "put", "stacked"]
+    assert VERB_CLASSES["initializing"] == {"initialize", "start", "begin"}
 
 
 @pytest.mark.parametrize(

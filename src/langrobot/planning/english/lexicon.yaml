@@ -206,6 +206,8 @@ verb_classes:
   placing: [put, place, set, drop]
   # the verbs of a plain move clause
   moving: [move, bring, transfer, take, stage, return, lift, grab, stack, restore, gather, collect]
+  # "initialize red stack, then ...": one cube of each part onto its plate, not a sort
+  initializing: [initialize, start, begin]
 
 # Forms listed above that are not verbs here ('left' is the zone).
 not_verbs: [
@@ -226,6 +228,16 @@ list_marks:
   next: next
   finally: last
   lastly: last
+
+# The words after which a part of a sort may follow (", the blue ones first", "then
+# green"): separators, and order words (after which "the rest" is the cubes not named yet).
+part_breaks:
+  separators: [",", ";", and, but]
+  ordering: [then, ":", first, firstly, next, finally, lastly, second, secondly, third, thirdly]
+
+# The verb forms after which the filler "just" is kept ("the cubes (that) you just moved":
+# there it says which cubes, the latest instruction's).
+just_moved: [moved, placed, put, stacked]
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [

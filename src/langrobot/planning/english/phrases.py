@@ -27,6 +27,7 @@ from langrobot.planning.english.frames import (
 from langrobot.planning.peg.cursor import Cursor, Rules
 from langrobot.planning.words.lexicon import (
     EXPRESSIONS,
+    JUST_MOVED,
     LIST_MARKS,
     VERB_CLASSES,
     Kind,
@@ -91,7 +92,7 @@ def _just_moved(tokens: list[Token], k: int, kept: list[Token]) -> bool:
     return (
         (before.noun in ("cube", "one") or before.text in ("that", "which"))
         and after is not None
-        and after.text in ("moved", "placed", "put", "stacked")
+        and after.text in JUST_MOVED
     )
 
 

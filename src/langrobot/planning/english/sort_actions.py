@@ -25,6 +25,7 @@ from langrobot.planning.english.frames import (
 )
 from langrobot.planning.english.phrases import GrammarError, PhraseParser
 from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.words.lexicon import ORDERING_WORDS, PART_SEPARATORS, VERB_CLASSES
 from langrobot.world.locations import Color
 
 __all__ = ["ACTIONS", "PHRASES"]
@@ -205,8 +206,6 @@ def elaboration(m: Match, first: list[Clause], more: list[list[Clause]]) -> list
 
 # --- plates named in order ---------------------------------------------------------------
 
-_INITIAL = ("initialize", "start", "begin")
-
 Part = tuple[tuple[Color, ...], str | None, bool | None, str | None]
 
 
@@ -252,7 +251,7 @@ def plate_sort(
     out: list[Clause] = []
     for colors, _, _, rest in parts:
         text = " and ".join(c.value for c in colors)
-        if verb in _INITIAL:
+        if verb in VERB_CLASSES["initializing"]:
             cubes = Cubes(f"one {text} cube", count=1, colors=colors)
             out.append(MoveClause(verb, [Transfer(cubes, dest=Place(PlaceKind.MATCHING))]))
         else:
@@ -263,11 +262,8 @@ def plate_sort(
 
 # --- parts of a sort ---------------------------------------------------------------------
 
-_BREAKS = frozenset(
-    (",", ";", "then", "and", "but", ":", "first", "firstly", "next", "finally", "lastly")
-    + ("second", "secondly", "third", "thirdly")
-)
-_ORDERING = _BREAKS - {",", ";", "and", "but"}
+_ORDERING = ORDERING_WORDS
+_BREAKS = PART_SEPARATORS | ORDERING_WORDS
 
 
 def after_break(p: PhraseParser) -> bool | None:

@@ -188,6 +188,15 @@ LIST_MARKS: dict[str, str] = {str(k): str(v) for k, v in _DATA["list_marks"].ite
 """Words that mark an item of a written sequence -> the rank they give it (first, second,
 third, fourth; next for any later item, last)."""
 
+PART_SEPARATORS: frozenset[str] = frozenset(str(w) for w in _DATA["part_breaks"]["separators"])
+"""Separators after which a part of a sort may follow (", the blue ones first")."""
+
+ORDERING_WORDS: frozenset[str] = frozenset(str(w) for w in _DATA["part_breaks"]["ordering"])
+"""Order words after which a part of a sort may follow ("then green", "then the rest")."""
+
+JUST_MOVED: frozenset[str] = frozenset(str(w) for w in _DATA["just_moved"])
+"""Verb forms after which the filler "just" is kept ("the cubes you just moved")."""
+
 WORDS: frozenset[str] = frozenset(str(w) for w in _DATA["words"])
 """Function words and adverbs the grammar gives a meaning to (or uses as markers)."""
 
