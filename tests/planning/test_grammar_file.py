@@ -29,7 +29,12 @@ def _reject(m: Match, word: str | None) -> None:
     return None
 
 
-ACTIONS = {"pair": _pair, "text": _text, "reject": _reject}
+def _short(m: Match, colors: list[object], tail: object) -> object:
+    # accepts at most two colours: a longer list is not this match
+    return None if len(colors) > 2 else (tuple(colors), tail)
+
+
+ACTIONS = {"pair": _pair, "text": _text, "reject": _reject, "short": _short}
 
 
 def grammar(text: str, phrases: dict | None = None) -> GrammarFile:
@@ -124,6 +129,23 @@ def test_an_action_that_returns_none_rejects_the_match():
     assert run(g, "goal", "stop") == ("stop", 1)
 
 
+def test_a_yielding_repetition_gives_words_back_while_the_rest_rejects():
+    # c=COLOR*~ takes all three colours; the action rejects three, so the repetition gives
+    # the last back, and the rest of the alternative ([t=COLOR]) reads it again
+    g = grammar("goal = c=COLOR*~ t=[COLOR] -> short(c, t)")
+    assert run(g, "goal", "red green blue") == (((("red", "green"), "blue")), 3)
+    assert run(g, "goal", "red green") == ((("red", "green"), None), 2)
+    # without the construct, the greedy repetition cannot give back: no match at all
+    greedy = grammar("goal = c=COLOR* t=[COLOR] -> short(c, t)")
+    assert run(greedy, "goal", "red green blue") == (None, 0)
+    # the cursor is where the accepted match ends: the words given back stay to be read
+    g = grammar("goal = c=COLOR*~ -> short(c, none)")
+    assert run(g, "goal", "red green blue") == ((("red", "green"), "none"), 2)
+    # at least once: x+~ gives back no further than one repetition
+    g = grammar("goal = c=COLOR+~ -> short(c, none)")
+    assert run(g, "goal", "blue") == ((("blue",), "none"), 1)
+
+
 def test_phrase_rules_written_in_python_are_called_by_name():
     g = grammar('goal = "to" p=$place(dst) -> pair(p, dst)', {"place": PhraseParser.place})
     (place, role), end = run(g, "goal", "to the red plane")
@@ -137,7 +159,7 @@ def test_phrase_rules_written_in_python_are_called_by_name():
         ('goal = c=COLOR "cube"', "captures c but has no action"),
         (
             'goal = "cube" -> nowhere',
-            "unknown action 'nowhere'; the actions are pair, reject, text",
+            "unknown action 'nowhere'; the actions are pair, reject, short, text",
         ),
         ('goal = "cube" -> pair(a)', "cannot take (a)"),
         ("goal = $nothing -> text", "unknown phrase $nothing"),
@@ -151,6 +173,8 @@ def test_phrase_rules_written_in_python_are_called_by_name():
         ('goal = item(a, b)\nitem(x) = "cube"', "rule 'item' takes (x), not (a, b)"),
         ('goal = item\nitem(x) = "cube"', "rule 'item' takes (x), not ()"),
         ("goal = item(a)\nitem(x) = x=COLOR -> text(x)", "x is both a parameter and a capture"),
+        ("goal = !COLOR*~ ANY", "a yielding repetition (x*~, x+~) stands in an alternative"),
+        ("goal = c=COLOR*~ -> nowhere(c)", "unknown action 'nowhere'"),
     ],
 )
 def test_a_broken_file_is_refused_at_load_saying_where_and_why(text, message):

@@ -2,15 +2,16 @@
 
 Each function is named in the grammar after ``->``; it gets the :class:`Match` and the
 alternative's arguments in the order written, and returns a frame (or a value for the
-rule that called it), or None to reject the match. Two actions give words back to the
-parser (set its position back): :func:`move_items` for a last item that is not one, and
-:func:`take_trail` for the trail parts that do not fit the clause, where the Python rules
-stopped reading. :data:`PHRASES` are the few tests that the file calls as ``$name``
+rule that called it), or None to reject the match; none moves the parser. Where words
+are given back (a last item that is not one, trail parts that do not fit the clause), the
+action rejects and the grammar's yielding repetition (``x*~``) tries again with one
+repetition fewer. :data:`PHRASES` are the few tests that the file calls as ``$name``
 (what a word class cannot say: a verb's form, the word before it).
 """
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 from typing import Any
 
@@ -271,11 +272,11 @@ def place_first(m: Match, lead: Transfer, item: Transfer) -> Transfer:
     return item
 
 
-def next_item(m: Match, join: list[str], item: Transfer) -> tuple[bool, bool, Transfer, int]:
-    """Another item: whether "and" or "then" joined it to the one before, and where its
-    join starts (its words are given back if it is not an item after all)."""
+def next_item(m: Match, join: list[str], item: Transfer) -> tuple[bool, bool, Transfer]:
+    """Another item: whether "and" or "then" joined it to the one before, and whether
+    "then" did."""
     then = "then" in join
-    return "and" in join or then, then, item, m.start
+    return "and" in join or then, then, item
 
 
 def each_dest(m: Match, shared: Transfer) -> Place | None:
@@ -287,60 +288,63 @@ def move_items(
     m: Match,
     verb: str,
     first: Transfer,
-    more: list[tuple[bool, bool, Transfer, int]],
+    more: list[tuple[bool, bool, Transfer]],
     each: Place | None,
-) -> MoveClause:
+) -> MoveClause | None:
     """The move clause of these items. A source or destination written once at the end
     goes to the items before it without one. After items that all say where they go, a
     last item without a destination (", blue first", ", the one from the right first")
-    is not an item: its words are given back to the parser for the trail or the next
-    clause; but joined by "and" or "then" ("... and then the one from the right") it goes
-    where the item before it goes."""
+    is not an item: the match is rejected, and the grammar's yielding repetition
+    (``move_next(verb)*~``) gives its words back for the trail or the next clause; but
+    joined by "and" or "then" ("... and then the one from the right") it goes where the
+    item before it goes."""
     clause = MoveClause(verb, [])
-    items, starts, conjoined = [first], [m.parser.i], [False]
-    for joined, then, item, start in more:
+    items, conjoined = [first], [False]
+    for joined, then, item in more:
         if then:
             clause.order = OrderWord.IN_THAT_ORDER
         items.append(item)
-        starts.append(start)
         conjoined.append(joined)
     if each is not None:
         for it in items:
             if it.dest is None:
                 it.dest = each
     PhraseParser.distribute(items)
-    while len(items) > 1 and items[-1].dest is None and all(it.dest for it in items[:-1]):
+    if len(items) > 1 and items[-1].dest is None and all(it.dest for it in items[:-1]):
         last = items[-1]
         bare = last.cubes.ref is not None and last.cubes.ref.kind == RefKind.COLOR
-        if last.rank is None and conjoined[-1] and not bare:
-            last.dest = items[-2].dest
-            break
-        items.pop()
-        conjoined.pop()
-        m.parser.i = starts.pop()
+        if not (last.rank is None and conjoined[-1] and not bare):
+            return None
+        last.dest = items[-2].dest
     clause.items = items
     return clause
 
 
-def trail_part(m: Match, kind: str, got: Any) -> tuple[str, Any, int]:
-    """A part of a move clause's trail, its value, and where it starts."""
-    return kind, got, m.start
+TrailPart = tuple[str, Any]
+"""A part of a move clause's trail: its kind and its value."""
 
 
-def trail_word(m: Match, kind: str) -> tuple[str, Any, int]:
-    """A part of a move clause's trail that is a word or two, and where it starts."""
-    return kind, None, m.start
+def trail_part(m: Match, kind: str, got: Any) -> TrailPart:
+    """A part of a move clause's trail, and its value."""
+    return kind, got
 
 
-def take_trail(p: PhraseParser, clause: MoveClause, parts: list[tuple[str, Any, int]]) -> None:
-    """Apply the parts of a move clause's trail in turn; before the first that does not
-    fit the clause, the clause ends: the parser goes back to where that part starts."""
+def trail_word(m: Match, kind: str) -> TrailPart:
+    """A part of a move clause's trail that is a word or two."""
+    return kind, None
+
+
+def take_trail(clause: MoveClause, parts: list[TrailPart]) -> MoveClause | None:
+    """A copy of the clause with the parts of its trail applied in turn; None if one does
+    not fit it (the grammar's ``move_trail_part*~`` then gives that part's words back and
+    asks again with one part fewer). The clause itself is left as it was."""
+    clause = copy.deepcopy(clause)
     previous = None
-    for kind, got, start in parts:
+    for kind, got in parts:
         if not _take_trail_part(clause, kind, got, previous):
-            p.i = start
-            return
+            return None
         previous = kind
+    return clause
 
 
 def _take_trail_part(clause: MoveClause, kind: str, got: Any, previous: str | None) -> bool:
@@ -387,17 +391,15 @@ def placed_item(m: Match, item: Transfer) -> Transfer | None:
     return item if item.dest is not None else None
 
 
-def wish(m: Match, item: Transfer, trail: list[tuple[str, Any, int]]) -> MoveClause:
-    """A request to put the cubes where the wish has them."""
-    clause = MoveClause("put", [item])
-    take_trail(m.parser, clause, trail)
-    return clause
+def wish(m: Match, item: Transfer, trail: list[TrailPart]) -> MoveClause | None:
+    """A request to put the cubes where the wish has them (with the parts of its trail)."""
+    return take_trail(MoveClause("put", [item]), trail)
 
 
-def move_clause(m: Match, clause: MoveClause, trail: list[tuple[str, Any, int]]) -> MoveClause:
-    """The move clause with the parts of its trail that fit it."""
-    take_trail(m.parser, clause, trail)
-    return finish_move(clause)
+def move_clause(m: Match, clause: MoveClause, trail: list[TrailPart]) -> MoveClause | None:
+    """The move clause with the parts of its trail (None if one does not fit it)."""
+    got = take_trail(clause, trail)
+    return None if got is None else finish_move(got)
 
 
 def finish_move(clause: MoveClause) -> MoveClause:

@@ -7,10 +7,9 @@ rule that called it), or None to reject the match.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, replace
 
-from langrobot.planning.english.clause_actions import take_trail
+from langrobot.planning.english.clause_actions import TrailPart, take_trail
 from langrobot.planning.english.frames import (
     Clause,
     Composite,
@@ -68,7 +67,7 @@ def unstack_order(m: Match, first: Plate, more: list[Plate]) -> MoveClause:
 
 @dataclass
 class Trailing:
-    """A move clause whose trail the move frame reads next (``move_trail`` of
+    """A move clause whose trail the move frame reads next (``move_trail_part*~`` of
     clauses.grammar), then :meth:`finish`."""
 
     clause: MoveClause
@@ -84,10 +83,11 @@ class Trailing:
         return self.clause
 
 
-def trailed(m: Match, got: Trailing, trail: list[tuple[str, Any, int]]) -> MoveClause:
-    """The clause with the parts of the move frame's trail that fit it, then finished."""
-    take_trail(m.parser, got.clause, trail)
-    return got.finish()
+def trailed(m: Match, got: Trailing, trail: list[TrailPart]) -> MoveClause | None:
+    """The clause with the parts of the move frame's trail, then finished (None if a
+    part does not fit it)."""
+    clause = take_trail(got.clause, trail)
+    return None if clause is None else replace(got, clause=clause).finish()
 
 
 def stage_items(m: Match, first: Transfer, more: list[Transfer]) -> MoveClause:

@@ -27,6 +27,9 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``name(a, b)``            a rule with parameters, called with these words for them
 ``$name``, ``$name(arg)`` a phrase rule written in Python (places, cube selections)
 ``[x]``                   optional; ``x*`` any number of times; ``x+`` at least once
+``x*~`` ``x+~``           a yielding repetition: as many times as it can, then, while
+                          the rest of the alternative (its later items, its action)
+                          rejects, one time fewer: the words of the last given back
 ``( a | b )``             a group of alternatives, first match wins
 ``!x`` / ``&x``           x must not / must follow (nothing is consumed, and a look
                           that fails is not where the parse got stuck)
@@ -41,6 +44,15 @@ t=$transfer(verb) -> next_item(j, t)``. A call ``move_next(put)`` matches the ru
 each parameter replaced by the word given for it, wherever a word may stand: the argument
 of a ``$phrase(arg)``, of another call and of an action. One rule then serves every case
 that differs only in such a word (a verb class, a role).
+
+A yielding repetition is how the grammar says that a reading may go back: a move's
+items ``more=move_next(put)*~`` take every item they can, and where the action finds
+that the last is not an item after all (", blue first" after items that all say where
+they go), it rejects, and the repetition gives those words back for what follows. An
+action never moves the cursor: it builds a value or rejects; an action that is tried
+again after a yielding repetition gives back gets the same values as the first time
+(fewer of the repeated ones), so it must not change them when it rejects. A yielding
+repetition stands in an alternative (captured or not), not inside another repetition.
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
@@ -276,6 +288,8 @@ class GrammarFile:
     def _alt(self, alt: _Alt, where: str, top: bool) -> Node:
         if any(isinstance(it, _Give) for it in alt.items):
             return self._give(alt, where)
+        if any(_yielding(it) is not None for it in alt.items):
+            return self._yielding_alt(alt, where, top)
         items = [self._item(it, where) for it in alt.items]
         names = [n for it in alt.items for n in _captures(it)]
         if alt.action is None:
@@ -336,6 +350,94 @@ class GrammarFile:
             return value
 
         return act
+
+    def _yielding_alt(self, alt: _Alt, where: str, top: bool) -> Node:
+        """An alternative with a yielding repetition (``x*~``): the rest of the alternative
+        is tried after each number of repetitions, the most first."""
+        names = [n for it in alt.items for n in _captures(it)]
+        if alt.action is None:
+            if top and names:
+                raise GrammarFileError(
+                    f"{where}: captures {', '.join(names)} but has no action to take them"
+                )
+            action = None
+        else:
+            action = self._actions.get(alt.action)
+            if action is None:
+                raise GrammarFileError(f"{where}: unknown action {alt.action!r}")
+            missing = [n for n in names if n not in alt.args]
+            if missing:
+                raise GrammarFileError(
+                    f"{where}: the action {alt.action!r} does not take the capture(s) "
+                    f"{', '.join(missing)}: every captured value must be used"
+                )
+            try:
+                inspect.signature(action).bind(None, *alt.args)
+            except TypeError as exc:
+                raise GrammarFileError(
+                    f"{where}: the action {alt.action!r} cannot take ({', '.join(alt.args)}): {exc}"
+                ) from exc
+        captured = frozenset(names)
+        args = tuple((a in captured, a) for a in alt.args)
+        steps: list[tuple[Node, tuple[Node, int, str | None] | None]] = []
+        for it in alt.items:
+            got = _yielding(it)
+            if got is None:
+                steps.append((self._item(it, where), None))
+            else:
+                inner, at_least, name = got
+                steps.append((_never, (self._item(inner, where), at_least, name)))
+        single = len(steps) == 1
+
+        def finish(p: Cursor, scope: dict[str, Any], start: int, value: Any) -> Any:
+            if action is None:
+                return value if single else True
+            got = action(Match(p, start), *(scope[a] if cap else a for cap, a in args))
+            if got is None:
+                p.note()
+                return FAIL
+            return got
+
+        def run(p: Cursor, scope: dict[str, Any], start: int, k: int, value: Any) -> Any:
+            while k < len(steps):
+                node, rep = steps[k]
+                if rep is None:
+                    value = node(p, scope)
+                    if value is FAIL:
+                        return FAIL
+                    k += 1
+                    continue
+                inner, at_least, name = rep
+                marks, values = [p.i], []
+                while True:
+                    before = p.i
+                    got = inner(p, scope)
+                    if got is FAIL or p.i == before:
+                        break
+                    values.append(got)
+                    marks.append(p.i)
+                for n in range(len(values), at_least - 1, -1):
+                    p.i = marks[n]
+                    if name is not None:
+                        scope[name] = values[:n]
+                    out = run(p, scope, start, k + 1, values[:n])
+                    if out is not FAIL:
+                        return out
+                return FAIL
+            return finish(p, scope, start, value)
+
+        def yielding(p: Cursor, caps: dict[str, Any]) -> Any:
+            start = p.i
+            scope: dict[str, Any] = dict.fromkeys(names) if action is not None else dict(caps)
+            value = run(p, scope, start, 0, True)
+            if value is FAIL:
+                p.i = start
+                return FAIL
+            if action is None and names:
+                caps.update(scope)
+            return value
+
+        return yielding
 
     def _give(self, alt: _Alt, where: str) -> Node:
         """An alternative with a ``^item``: the value of that item (None rejects the match,
@@ -545,6 +647,11 @@ class GrammarFile:
                 return None if value is FAIL else value
 
             return optional
+        if op in ("ystar", "yplus"):
+            raise GrammarFileError(
+                f"{where}: a yielding repetition (x*~, x+~) stands in an alternative's "
+                "sequence, not inside another item"
+            )
         if op in ("star", "plus"):
             at_least = 1 if op == "plus" else 0
 
@@ -570,6 +677,21 @@ class GrammarFile:
             return True if matched == want else FAIL
 
         return lookahead
+
+
+def _never(p: Cursor, caps: dict[str, Any]) -> Any:  # pragma: no cover - never called
+    return FAIL
+
+
+def _yielding(item: Any) -> tuple[Any, int, str | None] | None:
+    """(the repeated item, the least number of times, the capture name) of a yielding
+    repetition ``x*~`` / ``name=x+~``; None for any other item."""
+    name = None
+    if isinstance(item, _Bind):
+        name, item = item.name, item.inner
+    if isinstance(item, _Unary) and item.op in ("ystar", "yplus"):
+        return item.inner, 1 if item.op == "yplus" else 0, name
+    return None
 
 
 def by_name(*functions: Callable[..., Any]) -> dict[str, Callable[..., Any]]:

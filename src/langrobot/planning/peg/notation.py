@@ -39,7 +39,9 @@ label: "@" WORDS
 ?prefix: "!" postfix -> not_
        | "&" postfix -> and_
        | postfix
-?postfix: atom "*" -> star
+?postfix: atom "*~" -> ystar
+        | atom "+~" -> yplus
+        | atom "*" -> star
         | atom "+" -> plus
         | atom
 ?atom: WORDS -> words
@@ -121,6 +123,12 @@ class _Tree(Transformer):
 
     def plus(self, inner: Any) -> _Unary:
         return _Unary("plus", inner)
+
+    def ystar(self, inner: Any) -> _Unary:
+        return _Unary("ystar", inner)
+
+    def yplus(self, inner: Any) -> _Unary:
+        return _Unary("yplus", inner)
 
     def optional(self, inner: _Choice) -> _Unary:
         return _Unary("optional", inner)

@@ -55,7 +55,7 @@ class _Phrase:
 
 @dataclass(frozen=True)
 class _Unary:
-    op: str  # optional, star, plus, not, and
+    op: str  # optional, star, plus, ystar, yplus (yielding repetitions), not, and
     inner: Any
 
 
