@@ -21,6 +21,11 @@ def _pair(m: Match, first: object, second: object) -> tuple[object, object]:
     return (first, second)
 
 
+def _place(p: PhraseParser, role: str) -> object:
+    # a phrase written in Python: here, one that runs a rule of the English grammar
+    return p.rule(f"place_{role}")
+
+
 def _text(m: Match) -> str:
     return m.text
 
@@ -110,12 +115,28 @@ def test_a_rule_with_parameters_serves_each_argument_it_is_called_with():
         goal = first=item(dst) more=(","  ^item(src))* -> pair(first, more)
         item(role) = "to|from" p=$place(role) -> pair(p, role)
         """,
-        {"place": PhraseParser.place},
+        {"place": _place},
     )
     ((first, more), end) = run(g, "goal", "to the red plane , from the left zone")
     assert first[0].describe() == "red plane" and first[1] == "dst"
     assert [(p.describe(), role) for p, role in more] == [("left zone", "src")]
     assert end == 9
+
+
+def test_a_guard_keeps_an_alternative_only_for_the_argument_it_names():
+    # one rule tracks what it has seen in its parameter: a second colour is refused
+    g = grammar(
+        """
+        goal = ^colors(no)
+        colors(seen) =
+            | <seen=no> c=COLOR r=[colors(yes)]     -> pair(c, r)
+            | <seen!=no> COLOR "cube"               -> text
+        """
+    )
+    assert run(g, "goal", "red blue cube") == (("red", "blue cube"), 3)
+    assert run(g, "goal", "red") == (("red", None), 1)
+    # the <seen!=no> alternative does not stand where seen is no
+    assert run(g, "goal", "red cube") == (("red", None), 1)
 
 
 def test_an_action_that_returns_none_rejects_the_match():
@@ -147,7 +168,7 @@ def test_a_yielding_repetition_gives_words_back_while_the_rest_rejects():
 
 
 def test_phrase_rules_written_in_python_are_called_by_name():
-    g = grammar('goal = "to" p=$place(dst) -> pair(p, dst)', {"place": PhraseParser.place})
+    g = grammar('goal = "to" p=$place(dst) -> pair(p, dst)', {"place": _place})
     (place, role), end = run(g, "goal", "to the red plane")
     assert (place.describe(), role, end) == ("red plane", "dst", 4)
 

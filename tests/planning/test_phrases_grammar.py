@@ -52,7 +52,7 @@ def run(rule: str, p: PhraseParser):
 )
 def test_places(role: str, words: str, place: Place, left: int) -> None:
     p = parser(words)
-    assert p.place(role) == place
+    assert p.rule(f"place_{role}") == place
     assert len(p.t) - p.i == left
 
 
@@ -70,20 +70,20 @@ def test_places(role: str, words: str, place: Place, left: int) -> None:
 )
 def test_not_places(role: str, words: str) -> None:
     p = parser(words)
-    assert p.place(role) is None
+    assert p.rule(f"place_{role}") is None
     assert p.i == 0
 
 
 def test_colour_lists() -> None:
     p = parser("red , green and blue cubes")
-    assert p.color_list() == (Color.RED, Color.GREEN, Color.BLUE)
+    assert (p.rule("color_list") or ()) == (Color.RED, Color.GREEN, Color.BLUE)
     assert p.t[p.i].text == "cubes"
     p = parser("red then green")
-    assert p.color_list() == (Color.RED,)
-    assert p.color_list(allow_then=True) == ()  # the position stays after "red"
+    assert (p.rule("color_list") or ()) == (Color.RED,)
+    assert (p.rule("color_list_then") or ()) == ()  # the position stays after "red"
     p = parser("red then green")
-    assert p.color_list(allow_then=True) == (Color.RED, Color.GREEN)
-    assert parser("the red").color_list() == ()
+    assert (p.rule("color_list_then") or ()) == (Color.RED, Color.GREEN)
+    assert (parser("the red").rule("color_list") or ()) == ()
 
 
 @pytest.mark.parametrize(
@@ -112,12 +112,12 @@ def test_both_before_a_noun_selects() -> None:
 
 
 def test_exceptions_and_postmodifiers() -> None:
-    assert parser("except the blue ones").exception() == ((Color.BLUE,), None)
-    assert parser("except the ones in the right zone").exception() == (
+    assert parser("except the blue ones").rule("exception") == ((Color.BLUE,), None)
+    assert parser("except the ones in the right zone").rule("exception") == (
         (),
         Place(PlaceKind.ELSEWHERE, zone=Zone.RIGHT),
     )
-    assert parser("except the ones on the surface").exception() is None
+    assert parser("except the ones on the surface").rule("exception") is None
     assert run("postmodifier", parser("that was under it")) == Place(PlaceKind.UNDER)
     assert run("postmodifier", parser("on the red plane")) is None  # a destination
     assert run("postmodifier", parser("on the red plane to")) == Place(
@@ -236,7 +236,7 @@ def test_parentheses() -> None:
 )
 def test_selections(words: str, fields: dict, left: int) -> None:
     p = parser(words)
-    got = p.selection()
+    got = p.rule("selection")
     assert got is not None
     for name, want in fields.items():
         value = getattr(got, name)
@@ -259,7 +259,7 @@ def test_selections(words: str, fields: dict, left: int) -> None:
     ],
 )
 def test_not_selections(words: str) -> None:
-    assert parser(words).selection() is None
+    assert parser(words).rule("selection") is None
 
 
 def test_transfer_items() -> None:

@@ -67,12 +67,8 @@ def _places(p: PhraseParser, sourced: str | None = None) -> Transfer:
 
 
 PHRASES: dict[str, Callable[..., Any]] = {
-    "place": PhraseParser.place,
-    "selection": PhraseParser.selection,
-    "color_list": PhraseParser.color_list,
     "marked_colors": PhraseParser.marked_colors,
     "places": _places,
-    "exception": PhraseParser.exception,
     "transfer": PhraseParser.transfer,
     **CLAUSE_PHRASES,
     **SORT_PHRASES,

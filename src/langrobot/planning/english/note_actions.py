@@ -176,12 +176,12 @@ def each_plate(m: Match) -> Place:
 def placement(
     m: Match,
     rank: tuple[PickWord, int | None] | None,
-    colors: tuple[Color, ...],
+    colors: tuple[Color, ...] | None,
     dest: Place | None,
 ) -> MoveSel:
     """ "all green placements", "the second red placement", "the final placement on ..."."""
     pick, n = rank or (PickWord.ALL, None)
-    return MoveSel(colors=colors, dest=dest, pick=pick, n=n)
+    return MoveSel(colors=colors or (), dest=dest, pick=pick, n=n)
 
 
 def placement_on(m: Match, where: Place) -> MoveSel | None:

@@ -17,7 +17,6 @@ from typing import Any
 
 from langrobot.errors import PlanningError
 from langrobot.planning.english.frames import (
-    Cubes,
     MoveClause,
     OrderWord,
     Place,
@@ -158,29 +157,7 @@ class PhraseParser(Cursor):
 
     # --- places -------------------------------------------------------------------------
 
-    def place(self, role: str) -> Place | None:
-        """A location phrase; ``role`` is 'src' or 'dst'."""
-        if role == "src":
-            return self.rule("place_src")
-        return self.rule("place_dst")
-
-    def color_list(self, allow_then: bool = False) -> tuple[Color, ...]:
-        """COLOR ((, | and | , and | or) COLOR)*; with ``allow_then`` "then" and "followed
-        by" separate too. No colour: ()."""
-        if allow_then:
-            return self.rule("color_list_then") or ()
-        return self.rule("color_list") or ()
-
     # --- cube phrases -----------------------------------------------------------------
-
-    def selection(self) -> Cubes | None:
-        """Quantity, adjectives, head noun and post-modifiers: "both center red cubes",
-        "the other blue cube", "two of the red cubes", "the one in the left zone", "the reds"."""
-        return self.rule("selection")
-
-    def exception(self) -> tuple[tuple[Color, ...], Place | None] | None:
-        """ "except the blue cubes", "other than red", "except the ones in the right zone"."""
-        return self.rule("exception")
 
     def transfer(self, verb: str) -> Transfer | None:
         """One item of a move: what it moves (``transfer_item``, or ``transfer_unstacked``

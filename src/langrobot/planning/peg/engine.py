@@ -36,6 +36,8 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``name=x``                the value of x, given to the alternative's action
 ``^x``                    the value of x is the alternative's value (no action then;
                           a None value rejects the match, as an action's None does)
+``<p=word>`` ``<p!=word>``  the alternative stands only where the rule's parameter ``p``
+                          is (is not) called with ``word``
 ``{ a @"..." | b @"..." }``  readings: English allows each alternative that matches
 ========================  ===========================================================
 
@@ -43,7 +45,11 @@ A rule may take parameters, written after its name: ``move_next(verb) = j=move_j
 t=$transfer(verb) -> next_item(j, t)``. A call ``move_next(put)`` matches the rule with
 each parameter replaced by the word given for it, wherever a word may stand: the argument
 of a ``$phrase(arg)``, of another call and of an action. One rule then serves every case
-that differs only in such a word (a verb class, a role).
+that differs only in such a word (a verb class, a role). A guard ``<p=word>`` (or
+``<p!=word>``) keeps an alternative only where the rule is called with (without) that
+word for ``p``: a rule that tracks what the words before it were can say so with its
+parameters (``adjs(colour, number)`` in ``phrases.grammar``: whether a colour list was
+seen, whether a number may come), and each call names the state it goes on in.
 
 A yielding repetition is how the grammar says that a reading may go back: a move's
 items ``more=move_next(put)*~`` take every item they can, and where the action finds
@@ -94,6 +100,7 @@ from langrobot.planning.peg.tree import (
     _Choice,
     _Class,
     _Give,
+    _Guard,
     _Phrase,
     _Readings,
     _Ref,
@@ -163,6 +170,8 @@ def _substitute(item: Any, env: dict[str, str]) -> Any:
         return replace(item, items=items, args=tuple(env.get(a, a) for a in item.args))
     if isinstance(item, _Choice):
         return _Choice(tuple(_substitute(a, env) for a in item.alts))
+    if isinstance(item, _Guard):
+        return replace(item, left=env.get(item.left, item.left))
     if isinstance(item, _Readings):
         return _Readings(_substitute(item.choice, env))
     return item
@@ -272,7 +281,7 @@ class GrammarFile:
     # --- node builders ---------------------------------------------------------------
 
     def _choice(self, choice: _Choice, where: str, top: bool = False) -> Node:
-        alts = [self._alt(alt, where, top) for alt in choice.alts]
+        alts = [self._alt(alt, where, top) for alt in choice.alts if _guards_hold(alt)]
         if len(alts) == 1:
             return alts[0]
 
@@ -487,6 +496,8 @@ class GrammarFile:
                 return FAIL if tok is None else tok.text
 
             return word
+        if isinstance(item, _Guard):  # decided when compiled (_guards_hold): matches nothing
+            return _nothing
         if isinstance(item, _Class):
             return self._class(item, where)
         if isinstance(item, _Ref):
@@ -677,6 +688,16 @@ class GrammarFile:
             return True if matched == want else FAIL
 
         return lookahead
+
+
+def _guards_hold(alt: _Alt) -> bool:
+    """Whether every guard ``<p=word>`` of the alternative holds (its rule's parameters
+    already replaced by their arguments); the guards are then left out of the sequence."""
+    return all((it.left == it.right) == it.equal for it in alt.items if isinstance(it, _Guard))
+
+
+def _nothing(p: Cursor, caps: dict[str, Any]) -> Any:
+    return True
 
 
 def _never(p: Cursor, caps: dict[str, Any]) -> Any:  # pragma: no cover - never called

@@ -17,6 +17,7 @@ from langrobot.planning.peg.tree import (
     _Choice,
     _Class,
     _Give,
+    _Guard,
     _Phrase,
     _Readings,
     _Ref,
@@ -45,6 +46,8 @@ label: "@" WORDS
         | atom "+" -> plus
         | atom
 ?atom: WORDS -> words
+     | "<" NAME "=" NAME ">" -> guard_eq
+     | "<" NAME "!=" NAME ">" -> guard_ne
      | "[" choice "]" -> optional
      | "(" choice ")"
      | "{" choice "}" -> readings
@@ -129,6 +132,12 @@ class _Tree(Transformer):
 
     def yplus(self, inner: Any) -> _Unary:
         return _Unary("yplus", inner)
+
+    def guard_eq(self, left: Token, right: Token) -> _Guard:
+        return _Guard(str(left), str(right), True)
+
+    def guard_ne(self, left: Token, right: Token) -> _Guard:
+        return _Guard(str(left), str(right), False)
 
     def optional(self, inner: _Choice) -> _Unary:
         return _Unary("optional", inner)

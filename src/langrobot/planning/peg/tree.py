@@ -17,6 +17,7 @@ __all__ = [
     "_Choice",
     "_Class",
     "_Give",
+    "_Guard",
     "_Phrase",
     "_Readings",
     "_Ref",
@@ -68,6 +69,16 @@ class _Bind:
 @dataclass(frozen=True)
 class _Give:
     inner: Any
+
+
+@dataclass(frozen=True)
+class _Guard:
+    """``<param=word>`` / ``<param!=word>``: after a rule's parameters are replaced by
+    their arguments, the alternative is kept only if the two words are (not) the same."""
+
+    left: str
+    right: str
+    equal: bool
 
 
 @dataclass(frozen=True)
