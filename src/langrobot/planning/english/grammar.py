@@ -67,7 +67,6 @@ def _places(p: PhraseParser, sourced: str | None = None) -> Transfer:
 
 
 PHRASES: dict[str, Callable[..., Any]] = {
-    "marked_colors": PhraseParser.marked_colors,
     "places": _places,
     "transfer": PhraseParser.transfer,
     **CLAUSE_PHRASES,

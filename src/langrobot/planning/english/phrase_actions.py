@@ -147,7 +147,27 @@ def order_colors(m: Match, colors: tuple[Color, ...]) -> tuple[str, tuple[Color,
     return ("colors", colors)
 
 
+def marked_color(m: Match, mark: str, color: Color) -> tuple[str | None, Color]:
+    """One part of a sequence of colours with markers: its marker's rank (None without
+    one) and its colour."""
+    return mark or None, color
+
+
+def marked_colors(
+    m: Match, first: tuple[str | None, Color], more: list[tuple[str | None, Color]]
+) -> tuple[Color, ...] | None:
+    """The colours of a sequence with markers: two or more, the first marked "first",
+    and every marker agreeing with the position it is written at."""
+    parts = [first, *more]
+    marks = [mark for mark, _ in parts]
+    if len(parts) < 2 or marks[0] != "first" or not PhraseParser.marks_fit(marks):
+        return None
+    return tuple(color for _, color in parts)
+
+
 ACTIONS = by_name(
+    marked_color,
+    marked_colors,
     appositive_restates,
     transfer_of,
     transfer_top_of,

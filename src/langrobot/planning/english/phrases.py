@@ -33,7 +33,6 @@ from langrobot.planning.words.lexicon import (
     Token,
     as_synonym,
 )
-from langrobot.world.locations import Color
 
 PICK_VERBS = VERB_CLASSES["picking"]
 """Verbs that pick without placing unless a destination follows (lexicon.yaml)."""
@@ -225,34 +224,6 @@ class PhraseParser(Cursor):
             split = tuple((s.cubes.count, s.source) for s in value)
             item.cubes = item.cubes.with_(split=split)  # type: ignore[call-arg]
         return item
-
-    def marked_colors(self, noun: str = "cube") -> tuple[Color, ...] | None:
-        """A sequence of colours with markers, the first marked: "first the blue ones, then
-        the green ones, then the red ones", "first a red cube, second a blue cube, third a
-        green cube"; with ``noun="plane"``: "first the red plate, second the green plate"."""
-        colors: list[Color] = []
-        marks: list[str | None] = []
-        while True:
-            marks.append(self.list_mark())
-            self.opt("the", "a", "an")
-            color = self.color()
-            if color is None:
-                return None
-            if noun == "plane":
-                if self.noun("plane") is None:
-                    return None
-            else:
-                self.noun("cube", "one")
-            colors.append(color)
-            save = self.i
-            if not self.take(",", "and", ";"):
-                break
-            if self.kind() != Kind.COLOR and not self.at(*_MARKS, "and", "the", "a", "an"):
-                self.i = save
-                break
-        if len(colors) < 2 or marks[0] != "first" or not self.marks_fit(marks):
-            return None
-        return tuple(colors)
 
     @staticmethod
     def distribute(items: list[Transfer]) -> None:
