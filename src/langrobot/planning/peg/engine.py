@@ -87,16 +87,28 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
 from langrobot.planning.peg.cursor import Cursor, Fork
+from langrobot.planning.peg.nodes import (
+    FAIL,
+    Node,
+    Step,
+    _guards_hold,
+    _never,
+    _nothing,
+    _yielding,
+    class_node,
+    run_steps,
+)
 from langrobot.planning.peg.syntax_cache import SyntaxCache
 from langrobot.planning.peg.tree import (
     GrammarFileError,
     _Alt,
     _Bind,
+    _captures,
     _Choice,
     _Class,
     _Give,
@@ -104,21 +116,13 @@ from langrobot.planning.peg.tree import (
     _Phrase,
     _Readings,
     _Ref,
+    _substitute,
     _Unary,
     _Words,
 )
-from langrobot.planning.words.lexicon import VERB_CLASSES, Kind
 from langrobot.planning.words.lexicon import Token as LexToken
 
 __all__ = ["GrammarFile", "GrammarFileError", "Match", "by_name", "load_grammar"]
-
-
-FAIL: Any = object()
-"""What a node returns when it does not match (None is a legitimate value)."""
-
-Node = Callable[[Cursor, dict[str, Any]], Any]
-"""A compiled item: matches at the parser's position, binds captures, returns a value or
-FAIL (and then leaves the position where it was)."""
 
 
 @dataclass(frozen=True)
@@ -153,52 +157,6 @@ def _parse(name: str, text: str) -> list[tuple[str, tuple[str, ...], _Choice, in
 
 
 # --- compiling ---------------------------------------------------------------------------
-
-
-def _substitute(item: Any, env: dict[str, str]) -> Any:
-    """``item`` with each parameter of a rule (a key of ``env``) replaced by its argument,
-    wherever a word may stand: the argument of a ``$phrase(arg)``, of a rule ``name(arg)``
-    and of an action."""
-    if isinstance(item, _Ref):
-        return replace(item, args=tuple(env.get(a, a) for a in item.args))
-    if isinstance(item, _Phrase):
-        return replace(item, arg=env.get(item.arg, item.arg) if item.arg else None)
-    if isinstance(item, _Unary | _Bind | _Give):
-        return replace(item, inner=_substitute(item.inner, env))
-    if isinstance(item, _Alt):
-        items = tuple(_substitute(it, env) for it in item.items)
-        return replace(item, items=items, args=tuple(env.get(a, a) for a in item.args))
-    if isinstance(item, _Choice):
-        return _Choice(tuple(_substitute(a, env) for a in item.alts))
-    if isinstance(item, _Guard):
-        return replace(item, left=env.get(item.left, item.left))
-    if isinstance(item, _Readings):
-        return _Readings(_substitute(item.choice, env))
-    return item
-
-
-def _captures(item: Any) -> list[str]:
-    """The capture names bound anywhere inside ``item`` (not inside referenced rules)."""
-    if isinstance(item, _Bind):
-        return [item.name, *_captures(item.inner)]
-    if isinstance(item, _Unary | _Give):
-        return _captures(item.inner)
-    if isinstance(item, _Readings):
-        return _captures(item.choice)
-    if isinstance(item, _Choice):  # an inner alternative with an action takes its own
-        return [n for a in item.alts if a.action is None for it in a.items for n in _captures(it)]
-    return []
-
-
-_CLASSES = {
-    "COLOR": Kind.COLOR,
-    "CATEGORY": Kind.COLOR_CATEGORY,
-    "NUMBER": Kind.NUMBER,
-    "ORDINAL": Kind.ORDINAL,
-    "ZONE": Kind.ZONE,
-    "WORD": Kind.WORD,
-    "VERB": Kind.VERB,
-}
 
 
 class GrammarFile:
@@ -388,7 +346,7 @@ class GrammarFile:
                 ) from exc
         captured = frozenset(names)
         args = tuple((a in captured, a) for a in alt.args)
-        steps: list[tuple[Node, tuple[Node, int, str | None] | None]] = []
+        steps: list[Step] = []
         for it in alt.items:
             got = _yielding(it)
             if got is None:
@@ -407,38 +365,10 @@ class GrammarFile:
                 return FAIL
             return got
 
-        def run(p: Cursor, scope: dict[str, Any], start: int, k: int, value: Any) -> Any:
-            while k < len(steps):
-                node, rep = steps[k]
-                if rep is None:
-                    value = node(p, scope)
-                    if value is FAIL:
-                        return FAIL
-                    k += 1
-                    continue
-                inner, at_least, name = rep
-                marks, values = [p.i], []
-                while True:
-                    before = p.i
-                    got = inner(p, scope)
-                    if got is FAIL or p.i == before:
-                        break
-                    values.append(got)
-                    marks.append(p.i)
-                for n in range(len(values), at_least - 1, -1):
-                    p.i = marks[n]
-                    if name is not None:
-                        scope[name] = values[:n]
-                    out = run(p, scope, start, k + 1, values[:n])
-                    if out is not FAIL:
-                        return out
-                return FAIL
-            return finish(p, scope, start, value)
-
         def yielding(p: Cursor, caps: dict[str, Any]) -> Any:
             start = p.i
             scope: dict[str, Any] = dict.fromkeys(names) if action is not None else dict(caps)
-            value = run(p, scope, start, 0, True)
+            value = run_steps(steps, finish, p, scope, start)
             if value is FAIL:
                 p.i = start
                 return FAIL
@@ -499,7 +429,7 @@ class GrammarFile:
         if isinstance(item, _Guard):  # decided when compiled (_guards_hold): matches nothing
             return _nothing
         if isinstance(item, _Class):
-            return self._class(item, where)
+            return class_node(item, where)
         if isinstance(item, _Ref):
             if item.name not in self._source:
                 raise GrammarFileError(f"{where}: no rule {item.name!r} in {self.name}")
@@ -547,67 +477,6 @@ class GrammarFile:
         if isinstance(item, _Readings):
             return self._readings(item.choice, where)
         raise GrammarFileError(f"{where}: cannot read {item!r}")  # pragma: no cover
-
-    def _class(self, item: _Class, where: str) -> Node:
-        kind, lemmas = item.kind, item.lemmas
-        if kind == "VERB" and len(lemmas) == 1 and lemmas[0].startswith("@"):
-            named = VERB_CLASSES.get(lemmas[0][1:])
-            if named is None:
-                raise GrammarFileError(
-                    f"{where}: unknown verb class {lemmas[0]}; the lexicon's classes are "
-                    + ", ".join(f"@{n}" for n in sorted(VERB_CLASSES))
-                )
-            lemmas = tuple(sorted(named))
-        if kind == "VERB" and lemmas:
-
-            def verb(p: Cursor, caps: dict[str, Any]) -> Any:
-                got = p.verb(*lemmas)
-                return FAIL if got is None else got
-
-            return verb
-        if kind == "NOUN" and lemmas:
-
-            def noun(p: Cursor, caps: dict[str, Any]) -> Any:
-                tok = p.noun(*lemmas)
-                return FAIL if tok is None else tok.text
-
-            return noun
-        if kind == "EXPR" and len(lemmas) == 1:
-            meaning = lemmas[0]
-
-            def expression(p: Cursor, caps: dict[str, Any]) -> Any:
-                return True if p.expression(meaning) else FAIL
-
-            return expression
-        if kind == "ANY" and not lemmas:
-
-            def any_token(p: Cursor, caps: dict[str, Any]) -> Any:
-                tok = p.peek()
-                if tok is None:
-                    p.note()
-                    return FAIL
-                p.i += 1
-                return tok.text
-
-            return any_token
-        if kind in _CLASSES and not lemmas:
-            want = _CLASSES[kind]
-
-            def of_class(p: Cursor, caps: dict[str, Any]) -> Any:
-                tok = p.peek()
-                if tok is None or tok.kind != want:
-                    p.note()
-                    return FAIL
-                p.i += 1
-                return int(tok.value) if want in (Kind.NUMBER, Kind.ORDINAL) else tok.value  # type: ignore[call-overload]
-
-            return of_class
-        raise GrammarFileError(
-            f"{where}: unknown word class {kind}"
-            + (f"({'|'.join(lemmas)})" if lemmas else "")
-            + "; the classes are VERB(...), NOUN(...), EXPR(...), ANY, "
-            + ", ".join(sorted(_CLASSES))
-        )
 
     def _readings(self, choice: _Choice, where: str) -> Node:
         labels = []
@@ -690,31 +559,6 @@ class GrammarFile:
         return lookahead
 
 
-def _guards_hold(alt: _Alt) -> bool:
-    """Whether every guard ``<p=word>`` of the alternative holds (its rule's parameters
-    already replaced by their arguments); the guards are then left out of the sequence."""
-    return all((it.left == it.right) == it.equal for it in alt.items if isinstance(it, _Guard))
-
-
-def _nothing(p: Cursor, caps: dict[str, Any]) -> Any:
-    return True
-
-
-def _never(p: Cursor, caps: dict[str, Any]) -> Any:  # pragma: no cover - never called
-    return FAIL
-
-
-def _yielding(item: Any) -> tuple[Any, int, str | None] | None:
-    """(the repeated item, the least number of times, the capture name) of a yielding
-    repetition ``x*~`` / ``name=x+~``; None for any other item."""
-    name = None
-    if isinstance(item, _Bind):
-        name, item = item.name, item.inner
-    if isinstance(item, _Unary) and item.op in ("ystar", "yplus"):
-        return item.inner, 1 if item.op == "yplus" else 0, name
-    return None
-
-
 def by_name(*functions: Callable[..., Any]) -> dict[str, Callable[..., Any]]:
     """An action (or phrase) table: each function under its own name, as the grammar
     files call it."""
@@ -735,6 +579,8 @@ def load_grammar(
     sources = [(name, (directory / name).read_text(encoding="utf-8")) for name in filenames]
     if cache == "env":
         here = Path(__file__).parent  # the code that makes the trees is part of their key
-        code = b"".join((here / f).read_bytes() for f in ("engine.py", "notation.py", "tree.py"))
+        code = b"".join(
+            (here / f).read_bytes() for f in ("engine.py", "nodes.py", "notation.py", "tree.py")
+        )
         cache = SyntaxCache.from_env(code)
     return GrammarFile(sources, actions, phrases, cache=cache)

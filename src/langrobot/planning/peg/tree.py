@@ -5,7 +5,7 @@ file that cannot be loaded raises. Below both, so neither imports the other's mo
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from langrobot.errors import LangrobotError
@@ -23,6 +23,8 @@ __all__ = [
     "_Ref",
     "_Unary",
     "_Words",
+    "_captures",
+    "_substitute",
 ]
 
 
@@ -97,3 +99,41 @@ class _Choice:
 @dataclass(frozen=True)
 class _Readings:
     choice: _Choice
+
+
+# --- what the engine asks of a tree ---------------------------------------------------
+
+
+def _substitute(item: Any, env: dict[str, str]) -> Any:
+    """``item`` with each parameter of a rule (a key of ``env``) replaced by its argument,
+    wherever a word may stand: the argument of a ``$phrase(arg)``, of a rule ``name(arg)``
+    and of an action."""
+    if isinstance(item, _Ref):
+        return replace(item, args=tuple(env.get(a, a) for a in item.args))
+    if isinstance(item, _Phrase):
+        return replace(item, arg=env.get(item.arg, item.arg) if item.arg else None)
+    if isinstance(item, _Unary | _Bind | _Give):
+        return replace(item, inner=_substitute(item.inner, env))
+    if isinstance(item, _Alt):
+        items = tuple(_substitute(it, env) for it in item.items)
+        return replace(item, items=items, args=tuple(env.get(a, a) for a in item.args))
+    if isinstance(item, _Choice):
+        return _Choice(tuple(_substitute(a, env) for a in item.alts))
+    if isinstance(item, _Guard):
+        return replace(item, left=env.get(item.left, item.left))
+    if isinstance(item, _Readings):
+        return _Readings(_substitute(item.choice, env))
+    return item
+
+
+def _captures(item: Any) -> list[str]:
+    """The capture names bound anywhere inside ``item`` (not inside referenced rules)."""
+    if isinstance(item, _Bind):
+        return [item.name, *_captures(item.inner)]
+    if isinstance(item, _Unary | _Give):
+        return _captures(item.inner)
+    if isinstance(item, _Readings):
+        return _captures(item.choice)
+    if isinstance(item, _Choice):  # an inner alternative with an action takes its own
+        return [n for a in item.alts if a.action is None for it in a.items for n in _captures(it)]
+    return []
