@@ -213,6 +213,8 @@ def test_help_execute_again_and_scene_of_two_seeds(shell):
         assert re.search(r"right\s+green-2\s+at x", block), block
     assert seed0 != seed7  # the same cubes per location, in other places
 
+    child.send("abc")  # a half-typed line, echoed once the prompt reads the terminal
+    child.expect_exact("abc")
     child.sendintr()  # Ctrl-C at the prompt clears the line; the shell stays
     child.expect_exact("^C")
     child.expect_exact(PROMPT)

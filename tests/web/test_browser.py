@@ -264,7 +264,9 @@ def test_stop_during_a_long_run(page, dashboard, tmp_path):
     while trees and len(trees[0]) == 5:  # the last run's, drawn until Execute answered
         trees.pop(0)
     assert trees and all(len(t) == 20 for t in trees)  # from then on: only this run's
-    assert set(trees[0]) == {"idle"}  # at Execute: the new plan, nothing run yet
+    # at Execute: the new plan, its last step not yet run (on a fast machine the first
+    # drawing may already show the first steps running)
+    assert trees[0][-1] == "idle"
     for before, after in zip(trees, trees[1:], strict=False):  # no step ever goes back
         assert all(RANK[a] >= RANK[b] for b, a in zip(before, after, strict=True)), (before, after)
     for tree in trees:  # in order: a step ends only after every step before it
