@@ -81,6 +81,19 @@ def test_refused(text):
         ("sort the red cubes in the left zone from the storage area", "'from the storage area'"),
         ("sort the red cubes by colour the green cubes", "'the green cubes'"),
         ("sort the green cubes, and the blue cubes onto the blue plane", "'the blue cubes onto"),
+        ("process the cubes in the left zone from the right zone", "'from the right zone'"),
+        # after gaps, the colon is left to the clause that follows
+        (
+            "sort the green cubes onto the green plane, and the blue cubes onto the blue "
+            "plane: first the green plane, then the blue plane",
+            "': first the green plane",
+        ),
+        # an order given twice (a modifier and the colon) is no sort at all
+        (
+            "sort all cubes by color in the order blue, red, green: first the red plane, "
+            "then the green plane",
+            "'sort all cubes by color in'",
+        ),
     ],
 )
 def test_a_sort_ends_before_words_that_contradict_it(text, quoted):

@@ -10,6 +10,7 @@ rule that called it), or None to reject the match.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 from langrobot.planning.english.frames import (
@@ -66,10 +67,9 @@ def cubes_at(m: Match, where: Place) -> Cubes | None:
     return Cubes(f"the cubes at {where.describe()}", source=where)
 
 
-def sort_part(m: Match, cubes: Cubes, where: Place) -> tuple[SortClause, int]:
-    """ "(, and) the blue cubes onto the blue plane": another sort, the verb shared (and
-    where its words start)."""
-    return SortClause(cubes, dest=where), m.start
+def sort_part(m: Match, cubes: Cubes, where: Place) -> SortClause:
+    """ "(, and) the blue cubes onto the blue plane": another sort, the verb shared."""
+    return SortClause(cubes, dest=where)
 
 
 def sort_mod(m: Match, kind: str, value: Any = None) -> Mod | None:
@@ -114,55 +114,37 @@ def _apply_mods(clause: SortClause, mods: list[Mod]) -> int | None:
     return None
 
 
-def late_selection(m: Match, cubes: Cubes, mods: list[Mod]) -> tuple[Cubes, list[Mod], int]:
-    """ "(sort by colour) all the cubes in the left zone": the object after the modifiers."""
-    return cubes, mods, m.start
-
-
-def sort_colon(m: Match, kind: str, value: Any) -> tuple[str, Any, int]:
+def sort_colon(m: Match, kind: str, value: Any) -> tuple[str, Any]:
     """What follows a sort's colon: the plates in order (``plates``) or its plan (``plan``)."""
-    return kind, value, m.start
+    return kind, value
 
 
-def _give_back(m: Match, clause: SortClause, start: int) -> SortClause:
-    """The sort ends before the words from ``start`` on: they are given back to the parser
-    (for the next clause, or a refusal that quotes them)."""
-    m.parser.i = start
-    return clause
+def sort_mods(m: Match, head: SortClause, mods: list[Mod]) -> SortClause | None:
+    """A copy of the sort with its modifiers; None where one contradicts the cubes named
+    before it (the yielding repetition then gives it back: the sort ends before it).
+    ``head`` is left as it is, for those tries."""
+    clause = replace(head, plan=list(head.plan))
+    return clause if _apply_mods(clause, mods) is None else None
 
 
-def sort(
-    m: Match,
-    clause: SortClause,
-    mods: list[Mod],
-    late: tuple[Cubes, list[Mod], int] | None,
-    gaps: list[tuple[SortClause, int]],
-    colon: tuple[str, Any, int] | None,
-) -> SortClause | list[Clause] | None:
-    """The sort with its modifiers; an object written after them only where the verb named
-    none ("sort by colour all the cubes ..."); more sorts sharing the verb only after a sort
-    that says where its cubes go; then (not after such sorts) ": first the red plate, ..."
-    (the plates in order, where no order was given before) or ": <clauses>" (its plan).
-    Where the words do not fit, the sort ends before them."""
-    stop = _apply_mods(clause, mods)
-    if stop is not None:
-        return _give_back(m, clause, stop)
-    if late is not None:
-        cubes, more_mods, start = late
-        if clause.cubes.text != "all cubes" or clause.cubes.colors:
-            return _give_back(m, clause, start)
-        clause.cubes = cubes
-        stop = _apply_mods(clause, more_mods)
-        if stop is not None:
-            return _give_back(m, clause, stop)
-    if gaps:
-        if clause.dest is None:
-            return _give_back(m, clause, gaps[0][1])
-        if colon is not None:
-            m.parser.i = colon[2]
-        return [clause, *(gap for gap, _ in gaps)]
+def sort_late(
+    m: Match, head: SortClause, mods: list[Mod], cubes: Cubes, late: list[Mod]
+) -> SortClause | None:
+    """ "sort by colour all the cubes in the left zone": the object written after the
+    modifiers (only where the verb named none) with its own modifiers."""
+    clause = sort_mods(m, head, mods)
+    if clause is None or clause.cubes.text != "all cubes" or clause.cubes.colors:
+        return None
+    clause.cubes = cubes
+    return clause if _apply_mods(clause, late) is None else None
+
+
+def sort(m: Match, body: SortClause, colon: tuple[str, Any] | None) -> SortClause | None:
+    """The sort, then ": first the red plate, ..." (the plates in order, where no order was
+    given before) or ": <clauses>" (its plan)."""
+    clause = replace(body, plan=list(body.plan))
     if colon is not None:
-        kind, value, _ = colon
+        kind, value = colon
         if kind == "plates":
             if clause.plate_order:
                 return None  # an order given twice
@@ -172,12 +154,19 @@ def sort(
     return clause
 
 
+def sort_parts(m: Match, body: SortClause, gaps: list[SortClause]) -> list[Clause] | None:
+    """The sort, then more sorts sharing its verb (", and the blue cubes onto the blue
+    plane"), only after a sort that says where its cubes go."""
+    if body.dest is None:
+        return None
+    return [replace(body, plan=list(body.plan)), *(replace(gap) for gap in gaps)]
+
+
 def process(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
     """ "process right-zone cubes (first)": a sort of these cubes (up to a modifier that
     contradicts them)."""
     clause = SortClause(cubes)
-    stop = _apply_mods(clause, mods)
-    return clause if stop is None else _give_back(m, clause, stop)
+    return clause if _apply_mods(clause, mods) is None else None
 
 
 def start_with(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
@@ -345,7 +334,9 @@ ACTIONS = by_name(
     sort_part,
     sort_mod,
     rounds,
-    late_selection,
+    sort_mods,
+    sort_late,
+    sort_parts,
     sort_colon,
     sort,
     process,
