@@ -12,6 +12,7 @@ from langrobot.errors import PlanningError
 from langrobot.planning.english.grammar import ENGLISH, FILES, english_grammar
 from langrobot.planning.english.phrases import PhraseParser
 from langrobot.planning.peg.engine import GrammarFile, GrammarFileError, Match
+from langrobot.planning.peg.nodes import ActionMovedCursor
 from langrobot.planning.rules import RulesPlanner
 from langrobot.planning.understand import parse_clauses_of
 from langrobot.planning.words.lexicon import tokenize
@@ -39,7 +40,13 @@ def _short(m: Match, colors: list[object], tail: object) -> object:
     return None if len(colors) > 2 else (tuple(colors), tail)
 
 
-ACTIONS = {"pair": _pair, "text": _text, "reject": _reject, "short": _short}
+def _go_back(m: Match) -> str:
+    # an action that sets the cursor back by hand, as sort actions once did
+    m.parser.i = m.start
+    return "back"
+
+
+ACTIONS = {"pair": _pair, "text": _text, "reject": _reject, "short": _short, "back": _go_back}
 
 
 def grammar(text: str, phrases: dict | None = None) -> GrammarFile:
@@ -167,6 +174,13 @@ def test_a_yielding_repetition_gives_words_back_while_the_rest_rejects():
     assert run(g, "goal", "blue") == ((("blue",), "none"), 1)
 
 
+@pytest.mark.parametrize("text", ['goal = "stop" "here" -> back', 'goal = COLOR*~ "here" -> back'])
+def test_an_action_that_moves_the_cursor_is_an_error_naming_it(text):
+    # every action of the shipped files runs through the same check (the suites run them)
+    with pytest.raises(ActionMovedCursor, match=r"test.grammar.*'_go_back' moved the parser"):
+        run(grammar(text), "goal", "stop here" if "stop" in text else "red here")
+
+
 def test_phrase_rules_written_in_python_are_called_by_name():
     g = grammar('goal = "to" p=$place(dst) -> pair(p, dst)', {"place": _place})
     (place, role), end = run(g, "goal", "to the red plane")
@@ -180,7 +194,7 @@ def test_phrase_rules_written_in_python_are_called_by_name():
         ('goal = c=COLOR "cube"', "captures c but has no action"),
         (
             'goal = "cube" -> nowhere',
-            "unknown action 'nowhere'; the actions are pair, reject, short, text",
+            "unknown action 'nowhere'; the actions are back, pair, reject, short, text",
         ),
         ('goal = "cube" -> pair(a)', "cannot take (a)"),
         ("goal = $nothing -> text", "unknown phrase $nothing"),

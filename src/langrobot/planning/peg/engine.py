@@ -100,6 +100,7 @@ from langrobot.planning.peg.nodes import (
     _never,
     _nothing,
     _yielding,
+    call_action,
     class_node,
     run_steps,
 )
@@ -309,7 +310,9 @@ class GrammarFile:
                 if item(p, scope) is FAIL:
                     p.i = start
                     return FAIL
-            value = action(Match(p, start), *(scope[a] if cap else a for cap, a in args))
+            value = call_action(
+                action, where, p, [Match(p, start), *(scope[a] if c else a for c, a in args)]
+            )
             if value is None:
                 p.note()
                 p.i = start
@@ -359,7 +362,9 @@ class GrammarFile:
         def finish(p: Cursor, scope: dict[str, Any], start: int, value: Any) -> Any:
             if action is None:
                 return value if single else True
-            got = action(Match(p, start), *(scope[a] if cap else a for cap, a in args))
+            got = call_action(
+                action, where, p, [Match(p, start), *(scope[a] if c else a for c, a in args)]
+            )
             if got is None:
                 p.note()
                 return FAIL

@@ -72,6 +72,25 @@ def _run(
     return finish(p, scope, start, value)
 
 
+class ActionMovedCursor(RuntimeError):
+    """An action changed the parser's position: actions build a value or reject, and a
+    reading that goes back says so in the grammar (``x*~``)."""
+
+
+def call_action(action: Callable[..., Any], where: str, p: Cursor, args: list[Any]) -> Any:
+    """Call an alternative's action (its :class:`Match` first in ``args``); it must leave
+    the parser's position where the match ended."""
+    at = p.i
+    value = action(*args)
+    if p.i != at:
+        raise ActionMovedCursor(
+            f"{where}: the action {action.__name__!r} moved the parser from token {at} to "
+            f"{p.i}; an action builds a value or rejects (None), and a reading that must go "
+            "back says so in the grammar (a yielding repetition x*~)"
+        )
+    return value
+
+
 def _guards_hold(alt: _Alt) -> bool:
     """Whether every guard ``<p=word>`` of the alternative holds (its rule's parameters
     already replaced by their arguments); the guards are then left out of the sequence."""
