@@ -55,10 +55,13 @@ A yielding repetition is how the grammar says that a reading may go back: a move
 items ``more=move_next(put)*~`` take every item they can, and where the action finds
 that the last is not an item after all (", blue first" after items that all say where
 they go), it rejects, and the repetition gives those words back for what follows. An
-action never moves the cursor: it builds a value or rejects; an action that is tried
-again after a yielding repetition gives back gets the same values as the first time
-(fewer of the repeated ones), so it must not change them when it rejects. A yielding
-repetition stands in an alternative (captured or not), not inside another repetition.
+action never moves the cursor (the engine raises ``ActionMovedCursor``, naming the
+action, for one that does): it builds a value or rejects; an action that is tried again
+after a yielding repetition gives back gets the same values as the first time (fewer of
+the repeated ones), so it must not change them, whether it rejects or accepts: it works
+on a copy. A yielding repetition stands in an alternative (captured or not), not inside
+another repetition; to go back over an optional part, write the alternative with it and
+the one without it (``sort_body`` in ``frames.grammar``).
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
