@@ -55,10 +55,13 @@ A yielding repetition is how the grammar says that a reading may go back: a move
 items ``more=move_next(put)*~`` take every item they can, and where the action finds
 that the last is not an item after all (", blue first" after items that all say where
 they go), it rejects, and the repetition gives those words back for what follows. An
-action never moves the cursor: it builds a value or rejects; an action that is tried
-again after a yielding repetition gives back gets the same values as the first time
-(fewer of the repeated ones), so it must not change them when it rejects. A yielding
-repetition stands in an alternative (captured or not), not inside another repetition.
+action never moves the cursor (the engine raises ``ActionMovedCursor``, naming the
+action, for one that does): it builds a value or rejects; an action that is tried again
+after a yielding repetition gives back gets the same values as the first time (fewer of
+the repeated ones), so it must not change them, whether it rejects or accepts: it works
+on a copy. A yielding repetition stands in an alternative (captured or not), not inside
+another repetition; to go back over an optional part, write the alternative with it and
+the one without it (``sort_body`` in ``frames.grammar``).
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
@@ -100,6 +103,7 @@ from langrobot.planning.peg.nodes import (
     _never,
     _nothing,
     _yielding,
+    call_action,
     class_node,
     run_steps,
 )
@@ -309,7 +313,9 @@ class GrammarFile:
                 if item(p, scope) is FAIL:
                     p.i = start
                     return FAIL
-            value = action(Match(p, start), *(scope[a] if cap else a for cap, a in args))
+            value = call_action(
+                action, where, p, [Match(p, start), *(scope[a] if c else a for c, a in args)]
+            )
             if value is None:
                 p.note()
                 p.i = start
@@ -359,7 +365,9 @@ class GrammarFile:
         def finish(p: Cursor, scope: dict[str, Any], start: int, value: Any) -> Any:
             if action is None:
                 return value if single else True
-            got = action(Match(p, start), *(scope[a] if cap else a for cap, a in args))
+            got = call_action(
+                action, where, p, [Match(p, start), *(scope[a] if c else a for c, a in args)]
+            )
             if got is None:
                 p.note()
                 return FAIL
