@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from langrobot.planning.building.protect import Protection
+from langrobot.planning.building.state import BuilderState
 from langrobot.planning.building.terms import (
     Binding,
     refuse,
@@ -30,7 +31,6 @@ from langrobot.planning.english.frames import (
 )
 from langrobot.planning.program import (
     AlternateConstraint,
-    Constraint,
     ContiguousConstraint,
     CountGoal,
     CubeSet,
@@ -45,7 +45,6 @@ from langrobot.planning.program import (
     Step,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
-from langrobot.world.state import WorldState
 
 _WIDE: dict[Source, tuple[Source, ...]] = {
     Source.SURFACE: (Source.LEFT, Source.RIGHT, Source.TOP, Source.BOTTOM, Source.CENTER),
@@ -61,20 +60,9 @@ def _covered(sources: tuple[Source, ...]) -> set[Source]:
     return {one for s in sources for one in _WIDE.get(s, (s,))}
 
 
-class ConstraintRules:
-    """Notes, orders and patterns (mixed into the program builder, which defines these
+class ConstraintRules(BuilderState):
+    """Notes, orders and patterns (mixed into the program builder, which defines the attributes of BuilderState
     attributes and the helpers ``sources``, ``at_source`` and ``resolve``)."""
-
-    state: WorldState
-    steps: list[Step]
-    constraints: list[Constraint]
-    goals: list[CountGoal]
-    bindings: list[Binding]
-    stopped: str | None
-    sort_ids: int
-    last_sort: int | None
-    protections: list[Protection]
-    forbidden: str | None
 
     def describe(self, c: DescribeClause) -> None:
         """ "The red plane holds the wrong cubes": a later "them" means those cubes."""

@@ -11,12 +11,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from langrobot.planning.building.state import BuilderState
 from langrobot.planning.building.terms import (
-    Binding,
     refuse,
 )
 from langrobot.planning.english.frames import (
-    Cubes,
     MoveClause,
     OrderWord,
     Place,
@@ -24,31 +23,12 @@ from langrobot.planning.english.frames import (
     RefKind,
     Transfer,
 )
-from langrobot.planning.program import (
-    CountGoal,
-    Step,
-)
-from langrobot.planning.program.history import MoveHistory
 from langrobot.world.locations import COLOR_PLATES, Color, plate_for
-from langrobot.world.state import WorldState
 
 
-class ExpansionRules:
+class ExpansionRules(BuilderState):
     """The expansion of a move clause's items (mixed into the program builder, which
     defines these attributes, ``default_dest`` and ``resolve``)."""
-
-    state: WorldState
-    sorting: bool
-    steps: list[Step]
-    goals: list[CountGoal]
-    bindings: list[Binding]
-    pending: MoveClause | None
-    last_dest: Place | None
-    last_sort: int | None
-    last_cubes: Cubes | None
-    last_sorting: bool
-    marked_last: tuple[int, str] | None
-    history: MoveHistory | None
 
     def expand(self, c: MoveClause) -> list[Transfer]:
         """Split items by parenthesis, "one of each color", "from each stack", colour orders."""

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import replace
 
 from langrobot.errors import PlanningError
+from langrobot.planning.building.state import BuilderState
 from langrobot.planning.building.terms import (
     Binding,
     OpenError,
@@ -43,32 +44,16 @@ from langrobot.planning.program import (
     SimpleStep,
     SortedGoal,
     Source,
-    Step,
     Target,
     UnstackStep,
 )
-from langrobot.planning.program.history import MoveHistory
 from langrobot.world.locations import COLOR_PLATES, Color, Plate
-from langrobot.world.state import WorldState
 
 
-class MoveRules:
-    """Move clauses (mixed into the program builder, which defines these attributes and
+class MoveRules(BuilderState):
+    """Move clauses (mixed into the program builder, which defines the attributes of BuilderState and
     ``_add``, ``_label``, ``color_total``, ``at_source``, ``expand`` and the reference
     rules)."""
-
-    state: WorldState
-    sorting: bool
-    steps: list[Step]
-    goals: list[CountGoal]
-    bindings: list[Binding]
-    pending: MoveClause | None
-    last_dest: Place | None
-    last_sort: int | None
-    last_cubes: Cubes | None
-    last_sorting: bool
-    marked_last: tuple[int, str] | None
-    history: MoveHistory | None
 
     def move(self, c: MoveClause) -> None:
         """A move clause -> one step (a group for several items), bound for references."""

@@ -8,6 +8,7 @@ green cube" to land on), resolved to bindings, program targets and sources.
 
 from __future__ import annotations
 
+from langrobot.planning.building.state import BuilderState
 from langrobot.planning.building.terms import (
     Binding,
     refuse,
@@ -16,41 +17,23 @@ from langrobot.planning.building.terms import (
 )
 from langrobot.planning.english.frames import (
     Cubes,
-    MoveClause,
     Place,
     PlaceKind,
     RefKind,
 )
 from langrobot.planning.program import (
-    CountGoal,
     GroupStep,
     HistoryLabel,
     SimpleStep,
     Source,
-    Step,
     Target,
 )
-from langrobot.planning.program.history import MoveHistory
 from langrobot.world.locations import Color, plate_for
-from langrobot.world.state import WorldState
 
 
-class ReferenceRules:
+class ReferenceRules(BuilderState):
     """References and the places they name (mixed into the program builder, which defines
     these attributes and ``_add``, ``_label`` and ``color_total``)."""
-
-    state: WorldState
-    sorting: bool
-    steps: list[Step]
-    goals: list[CountGoal]
-    bindings: list[Binding]
-    pending: MoveClause | None
-    last_dest: Place | None
-    last_sort: int | None
-    last_cubes: Cubes | None
-    last_sorting: bool
-    marked_last: tuple[int, str] | None
-    history: MoveHistory | None
 
     def resolve(self, cubes: Cubes) -> Binding:
         ref = cubes.ref
