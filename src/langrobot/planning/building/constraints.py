@@ -61,8 +61,8 @@ def _covered(sources: tuple[Source, ...]) -> set[Source]:
 
 
 class ConstraintRules(BuilderState):
-    """Notes, orders and patterns (mixed into the program builder, which defines the attributes of BuilderState
-    attributes and the helpers ``sources``, ``at_source`` and ``resolve``)."""
+    """Notes, orders and patterns (mixed into the program builder, which defines the
+    state and the helpers ``sources``, ``at_source`` and ``resolve``)."""
 
     def describe(self, c: DescribeClause) -> None:
         """ "The red plane holds the wrong cubes": a later "them" means those cubes."""

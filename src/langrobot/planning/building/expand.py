@@ -28,7 +28,7 @@ from langrobot.world.locations import COLOR_PLATES, Color, plate_for
 
 class ExpansionRules(BuilderState):
     """The expansion of a move clause's items (mixed into the program builder, which
-    defines these attributes, ``default_dest`` and ``resolve``)."""
+    defines the state, ``default_dest`` and ``resolve``)."""
 
     def expand(self, c: MoveClause) -> list[Transfer]:
         """Split items by parenthesis, "one of each color", "from each stack", colour orders."""

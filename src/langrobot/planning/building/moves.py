@@ -51,7 +51,7 @@ from langrobot.world.locations import COLOR_PLATES, Color, Plate
 
 
 class MoveRules(BuilderState):
-    """Move clauses (mixed into the program builder, which defines the attributes of BuilderState and
+    """Move clauses (mixed into the program builder, which defines the state and
     ``_add``, ``_label``, ``color_total``, ``at_source``, ``expand`` and the reference
     rules)."""
 

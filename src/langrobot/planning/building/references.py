@@ -33,7 +33,7 @@ from langrobot.world.locations import Color, plate_for
 
 class ReferenceRules(BuilderState):
     """References and the places they name (mixed into the program builder, which defines
-    these attributes and ``_add``, ``_label`` and ``color_total``)."""
+    the state and ``_add``, ``_label`` and ``color_total``)."""
 
     def resolve(self, cubes: Cubes) -> Binding:
         ref = cubes.ref
