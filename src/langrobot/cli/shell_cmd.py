@@ -497,6 +497,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"redis: {conn.display_url} (prefix {conn.prefix!r}); {where}")
         print(f"planner: {describe_planner(planner)}")
         signal.signal(signal.SIGTERM, _exit)  # end like /quit: history saved, the cell closed
+        # Ctrl-C clears the line even when the shell was started with SIGINT ignored (as a
+        # non-interactive shell starts background jobs): Python keeps an inherited SIG_IGN
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         session.loop()
     except KeyboardInterrupt:
         print()
