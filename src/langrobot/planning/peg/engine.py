@@ -285,24 +285,7 @@ class GrammarFile:
                 return value if single else True
 
             return sequence
-        action = self._actions.get(alt.action)
-        if action is None:
-            raise GrammarFileError(
-                f"{where}: unknown action {alt.action!r}; the actions are "
-                + ", ".join(sorted(self._actions))
-            )
-        missing = [n for n in names if n not in alt.args]
-        if missing:
-            raise GrammarFileError(
-                f"{where}: the action {alt.action!r} does not take the capture(s) "
-                f"{', '.join(missing)}: every captured value must be used"
-            )
-        try:
-            inspect.signature(action).bind(None, *alt.args)
-        except TypeError as exc:
-            raise GrammarFileError(
-                f"{where}: the action {alt.action!r} cannot take ({', '.join(alt.args)}): {exc}"
-            ) from exc
+        action = self._checked_action(alt, names, where)
         captured = frozenset(names)
         args = tuple((a in captured, a) for a in alt.args)
 
@@ -324,6 +307,29 @@ class GrammarFile:
 
         return act
 
+    def _checked_action(self, alt: _Alt, names: list[str], where: str) -> Callable[..., Any]:
+        """The alternative's action, checked at load time: it exists, it takes every
+        captured value, and its signature binds the alternative's arguments."""
+        action = self._actions.get(alt.action)
+        if action is None:
+            raise GrammarFileError(
+                f"{where}: unknown action {alt.action!r}; the actions are "
+                + ", ".join(sorted(self._actions))
+            )
+        missing = [n for n in names if n not in alt.args]
+        if missing:
+            raise GrammarFileError(
+                f"{where}: the action {alt.action!r} does not take the capture(s) "
+                f"{', '.join(missing)}: every captured value must be used"
+            )
+        try:
+            inspect.signature(action).bind(None, *alt.args)
+        except TypeError as exc:
+            raise GrammarFileError(
+                f"{where}: the action {alt.action!r} cannot take ({', '.join(alt.args)}): {exc}"
+            ) from exc
+        return action
+
     def _yielding_alt(self, alt: _Alt, where: str, top: bool) -> Node:
         """An alternative with a yielding repetition (``x*~``): the rest of the alternative
         is tried after each number of repetitions, the most first."""
@@ -335,21 +341,7 @@ class GrammarFile:
                 )
             action = None
         else:
-            action = self._actions.get(alt.action)
-            if action is None:
-                raise GrammarFileError(f"{where}: unknown action {alt.action!r}")
-            missing = [n for n in names if n not in alt.args]
-            if missing:
-                raise GrammarFileError(
-                    f"{where}: the action {alt.action!r} does not take the capture(s) "
-                    f"{', '.join(missing)}: every captured value must be used"
-                )
-            try:
-                inspect.signature(action).bind(None, *alt.args)
-            except TypeError as exc:
-                raise GrammarFileError(
-                    f"{where}: the action {alt.action!r} cannot take ({', '.join(alt.args)}): {exc}"
-                ) from exc
+            action = self._checked_action(alt, names, where)
         captured = frozenset(names)
         args = tuple((a in captured, a) for a in alt.args)
         steps: list[Step] = []
