@@ -65,7 +65,6 @@ from langrobot.planning.program import (
 )
 from langrobot.planning.program.goals import Goal
 from langrobot.planning.program.history import MoveHistory, read_history
-from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SkillFailure, place
@@ -111,17 +110,6 @@ def _budget_reason(max_nodes: int, search: Search) -> str:
     why = " (the constraints may contradict each other)" if search.constrained else ""
     best = f"; the furthest attempt failed with: {search.best[1]}" if search.best else ""
     return f"no plan found within {max_nodes} search steps{why}{best}"
-
-
-def _refuse(state: WorldState, reason: str, started: float, nodes: int) -> CompileResult:
-    return CompileResult(
-        ok=False,
-        plan=refusal_plan(reason),
-        predicted=state.copy(),
-        reason=reason,
-        seconds=time.perf_counter() - started,
-        nodes=nodes,
-    )
 
 
 @dataclass(frozen=True)
@@ -302,7 +290,7 @@ def _compile_procedural(
                         "layout; say where the cubes go"
                     )
     except PlanningError as exc:
-        return _refuse(state, str(exc), started, 0)
+        return CompileResult.refused(state, str(exc), started, 0)
     base = Context(
         labels={k: v for k, v in past.labels.items() if k in used},
         last_source=dict(past.origins),
@@ -311,7 +299,7 @@ def _compile_procedural(
     )
     if state.held is None:
         if isinstance(program.steps[0], PlaceHeldStep):
-            return _refuse(
+            return CompileResult.refused(
                 state,
                 "step 1 (place_held): the tool holds no cube; "
                 "name the cube to move instead (a move step)",
@@ -322,7 +310,7 @@ def _compile_procedural(
         world.selected = None
         return _compile(program, state, registry, max_nodes, started, _Start(world, base))
     if state.pile_of(state.held) is not None:
-        return _refuse(
+        return CompileResult.refused(
             state,
             f"the world state is inconsistent: {state.held} is on the tool and also in a pile",
             started,
@@ -346,7 +334,7 @@ def _compile_procedural(
         best.seconds = time.perf_counter() - started
         return best
     first = reasons[0] if reasons else "no place to put it"
-    return _refuse(
+    return CompileResult.refused(
         state,
         f"the tool holds {state.held}, and it cannot be put down first: {first}",
         started,
@@ -365,7 +353,7 @@ def _compile_goals(
             if others
             else ("ordering constraints" if program.constraints else "count goals")
         )
-        return _refuse(
+        return CompileResult.refused(
             state,
             f"a program with goal steps has only goal steps; {what} cannot be combined with "
             "them yet (state the whole end state as goal conditions)",
@@ -403,10 +391,12 @@ def _compile(
         try:
             feasible = relaxed.dfs(start)
         except Budget:
-            return _refuse(state, _budget_reason(max_nodes, relaxed), started, relaxed.nodes)
+            return CompileResult.refused(
+                state, _budget_reason(max_nodes, relaxed), started, relaxed.nodes
+            )
         nodes += relaxed.nodes
         if feasible is None:
-            return _refuse(state, relaxed.reason(), started, nodes)
+            return CompileResult.refused(state, relaxed.reason(), started, nodes)
     found: Node | None = None
     search: Search | None = None
     # a non-strict alternation is relaxed step by step: fewest repeats first
@@ -416,7 +406,9 @@ def _compile(
         try:
             found = search.dfs(start)
         except Budget:
-            return _refuse(state, _budget_reason(max_nodes, search), started, nodes + search.nodes)
+            return CompileResult.refused(
+                state, _budget_reason(max_nodes, search), started, nodes + search.nodes
+            )
         nodes += search.nodes
         if found is not None or not soft:
             break
@@ -424,7 +416,7 @@ def _compile(
             break  # the failure is not the alternation's: relaxing it will not help
     if found is None:
         assert search is not None
-        return _refuse(state, search.reason(), started, nodes)
+        return CompileResult.refused(state, search.reason(), started, nodes)
     transfers = list(found.transfers)
     if held is not None and not begin_at.counts:
         transfers.insert(0, held)
@@ -432,7 +424,7 @@ def _compile(
     verdict = validate_plan(plan, state, registry or load_registry())
     if not verdict.ok or verdict.predicted is None:
         log.error("compiled plan failed validation: %s", verdict.message)
-        return _refuse(
+        return CompileResult.refused(
             state,
             f"internal error: the compiled plan failed validation: {verdict.message}",
             started,
@@ -440,7 +432,9 @@ def _compile(
         )
     if verdict.predicted.final() != found.world.final():  # pragma: no cover - defensive
         log.error("compiler and validator disagree on the final state")
-        return _refuse(state, "internal error: compiler and validator disagree", started, nodes)
+        return CompileResult.refused(
+            state, "internal error: compiler and validator disagree", started, nodes
+        )
     return CompileResult(
         ok=True,
         plan=plan,
@@ -470,5 +464,5 @@ def compile_json(
             TaskProgram.from_dict(data) if isinstance(data, dict) else TaskProgram.from_json(data)
         )
     except ProgramError as exc:
-        return _refuse(state, f"invalid task program: {exc}", started, 0)
+        return CompileResult.refused(state, f"invalid task program: {exc}", started, 0)
     return compile_program(program, state, registry, max_nodes=max_nodes, history=history)

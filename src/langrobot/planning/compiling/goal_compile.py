@@ -21,7 +21,6 @@ from langrobot.planning.compiling.goal_solver import DEFAULT_MAX_NODES, SolveSta
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.steps import Transfer
 from langrobot.planning.program.goals import Goal, KeepGoal
-from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SearchZone, SkillFailure, pick, place, select_target
@@ -172,17 +171,6 @@ def write_moves(
     return out, world
 
 
-def _refused(state: WorldState, reason: str, started: float, nodes: int = 0) -> GoalResult:
-    return GoalResult(
-        ok=False,
-        plan=refusal_plan(reason),
-        predicted=state.copy(),
-        reason=reason,
-        seconds=time.perf_counter() - started,
-        nodes=nodes,
-    )
-
-
 def compile_goal(
     goal: Goal,
     state: WorldState,
@@ -230,12 +218,12 @@ def compile_goals(
         solved = solve(goal, world, max_nodes=max_nodes)
         nodes += solved.nodes
         if not solved.ok or solved.model is None:
-            return _refused(state, where + (solved.reason or "refused"), started, nodes)
+            return GoalResult.refused(state, where + (solved.reason or "refused"), started, nodes)
         try:
             more, world = write_moves(solved.model, solved.moves, world)
         except (_WriteError, SkillFailure) as exc:
             reason = f"{where}the plan cannot be written as skills: {exc}"
-            return _refused(state, reason, started, nodes)
+            return GoalResult.refused(state, reason, started, nodes)
         if len(more) > len(solved.moves):  # cubes moved out of a search's way
             status = SolveStatus.BOUNDED
             notes.append(
@@ -252,14 +240,18 @@ def compile_goals(
     verdict = validate_plan(plan, state, registry or load_registry())
     if not verdict.ok or verdict.predicted is None:
         reason = f"internal error: the goal plan failed validation: {verdict.message}"
-        return _refused(state, reason, started, nodes)
+        return GoalResult.refused(state, reason, started, nodes)
     # each stage's goal holds where that stage ends, replayed from the start
     for goal, begin, end in stages:
         miss = goal_met(goal, _replay(state, transfers[:begin]), _replay(state, transfers[:end]))
         if miss is not None:
-            return _refused(state, f"internal error: the plan misses the goal: {miss}", started)
+            return GoalResult.refused(
+                state, f"internal error: the plan misses the goal: {miss}", started
+            )
     if verdict.predicted.final() != world.final():
-        return _refused(state, "internal error: the validator and the solver disagree", started)
+        return GoalResult.refused(
+            state, "internal error: the validator and the solver disagree", started
+        )
     return GoalResult(
         ok=True,
         plan=plan,

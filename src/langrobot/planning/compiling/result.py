@@ -4,11 +4,13 @@ solver's skill writer)."""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Self
 
 from langrobot.errors import PlanningError
 from langrobot.planning.compiling.steps import Transfer
+from langrobot.plans.refusal import refusal_plan
 from langrobot.world.state import WorldState
 
 
@@ -33,6 +35,19 @@ class CompileResult:
     notes: list[str] = field(default_factory=list)
     """What the record should say about how the plan was found ("planned as a goal ...",
     "the order costs 1 move(s) over the optimum ...")."""
+
+    @classmethod
+    def refused(cls, state: WorldState, reason: str, started: float, nodes: int = 0) -> Self:
+        """A refusal: the refusal plan with ``reason``, the input state as the prediction,
+        the time since ``started`` (a ``perf_counter`` reading) and the nodes tried."""
+        return cls(
+            ok=False,
+            plan=refusal_plan(reason),
+            predicted=state.copy(),
+            reason=reason,
+            seconds=time.perf_counter() - started,
+            nodes=nodes,
+        )
 
     def raise_if_refused(self) -> None:
         """Raise :class:`PlanningError` with the reason when the program was refused."""
