@@ -88,15 +88,7 @@ class ConstraintRules(BuilderState):
         a sort step."""
         if not self.steps:
             raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
-        prev = self.steps[-1]
-        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
-        named: set[Color] = set()
-        for s in subs:
-            cubes = getattr(s, "cubes", None)
-            if cubes is None or not cubes.colors:
-                named = set(Color)
-                break
-            named.update(cubes.colors)
+        named = self._colors_of_last_step()
         part = set(c.cubes.colors) or set(Color)
         marked = c.first or c.last
         after_sort = self.last_sort == len(self.steps) - 1
@@ -116,19 +108,22 @@ class ConstraintRules(BuilderState):
         self.constraints.append(OrderConstraint(groups))
         return False
 
+    def _colors_of_last_step(self) -> set[Color]:
+        """The colours the last step moves (every colour when one of its parts names none)."""
+        prev = self.steps[-1]
+        named: set[Color] = set()
+        for s in prev.steps if isinstance(prev, GroupStep) else (prev,):
+            cubes = getattr(s, "cubes", None)
+            if cubes is None or not cubes.colors:
+                return set(Color)
+            named.update(cubes.colors)
+        return named
+
     def starting_with(self, c: SortClause) -> None:
         """ ", starting with the one in the centre" after a step: the cubes it names come
         first among that step's transfers (one cube: the step's first transfer). It must
         name cubes of that step; it never becomes a step of its own."""
-        prev = self.steps[-1]
-        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
-        named: set[Color] = set()
-        for s in subs:
-            cubes = getattr(s, "cubes", None)
-            if cubes is None or not cubes.colors:
-                named = set(Color)
-                break
-            named.update(cubes.colors)
+        named = self._colors_of_last_step()
         part = set(c.cubes.colors) or (named if c.cubes.anaphoric else set(Color))
         if not part <= named or c.cubes.ref is not None or c.cubes.exclude or c.dest:
             raise refuse(f"'starting with {c.cubes.text}' must name cubes the step before it moves")
