@@ -10,6 +10,11 @@ append-only file, the time to start the embedded server on the folder (measured
 here, before each run, with ``Connection.open()``) and the wall time of a run.
 
     python benchmarks/redis_runs_benchmark.py [--runs 1000] [--every 50] [--dir DIR] [--json OUT]
+    python benchmarks/redis_runs_benchmark.py --plot OUT.png --from-json OUT
+
+``--plot`` draws the folder's and the append-only file's size, and each run's wall time,
+against the number of runs (from the rows of ``--json``, or of ``--from-json`` without
+running anything).
 """
 
 from __future__ import annotations
@@ -42,7 +47,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--dir", help="the data folder (default: a new temporary one)")
     p.add_argument("--instruction", default="Pick up green cube and place it on red plane")
     p.add_argument("--json", metavar="FILE", help="also write every run's figures as JSON")
+    p.add_argument("--plot", metavar="PNG", help="draw sizes and run times against runs")
+    p.add_argument("--from-json", metavar="FILE", help="plot the rows of an earlier --json")
     args = p.parse_args(argv)
+    if args.from_json:
+        if not args.plot:
+            p.error("--from-json needs --plot")
+        plot(json.loads(Path(args.from_json).read_text()), Path(args.plot))
+        return 0
     folder = Path(args.dir or tempfile.mkdtemp(prefix="lr-runs-")).absolute()
     env = dict(os.environ)
     env.pop("LANGROBOT_REDIS_URL", None)
@@ -111,7 +123,39 @@ def main(argv: list[str] | None = None) -> int:
             window = []
         if args.json:
             Path(args.json).write_text(json.dumps(rows, indent=1))
+    if args.plot:
+        plot(rows, Path(args.plot))
     return 1 if failures or left_running else 0
+
+
+def plot(rows: list[dict], out: Path) -> None:
+    """Folder and AOF size (MB, left) and run wall time (s, right) against runs."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    runs = [r["run"] for r in rows]
+    fig, size_ax = plt.subplots(figsize=(8, 4), dpi=100)
+    size_ax.plot(runs, [r["folder_bytes"] / 1e6 for r in rows], label="data folder")
+    size_ax.plot(runs, [r["aof_bytes"] / 1e6 for r in rows], label="append-only file")
+    size_ax.set_xlabel("runs on one data folder")
+    size_ax.set_ylabel("size (MB)")
+    size_ax.set_ylim(bottom=0)
+    time_ax = size_ax.twinx()
+    time_ax.plot(runs, [r["run_s"] for r in rows], ",", color="grey", label="run wall time")
+    time_ax.set_ylabel("run wall time (s)")
+    time_ax.set_ylim(bottom=0)
+    failed = [r["run"] for r in rows if r["failed"]]
+    for run in failed:
+        size_ax.axvline(run, color="red", linewidth=0.8)
+    lines = size_ax.get_legend_handles_labels()
+    more = time_ax.get_legend_handles_labels()
+    size_ax.legend(lines[0] + more[0], lines[1] + more[1], loc="upper left")
+    size_ax.set_title(f"{len(rows)} `langrobot run` commands, {len(failed)} failed")
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
