@@ -145,7 +145,10 @@ class AskedRecord:
     question: QuestionRecord
     """The question as it was asked."""
     answer: int
-    """The number of the choice taken (from 1); its plan is the one that ran."""
+    """The number of the choice taken (from 1); its plan is the one that ran. 0: none
+    of them, the person typed an instruction instead (``typed``)."""
+    typed: str | None = None
+    """The instruction typed as the answer, when no choice was taken."""
 
 
 @dataclass

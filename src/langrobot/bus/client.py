@@ -13,6 +13,7 @@ from langrobot.bus import messages as m
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.history import session_moves
 from langrobot.bus.keys import EXECUTOR_GROUP, PLANNER_GROUP
+from langrobot.bus.questions import pending_record, waiting
 from langrobot.bus.service import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
 from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError
@@ -51,14 +52,21 @@ def _enqueue(conn: Connection, stream: str, job_id: str, job: dict, entry: dict)
 
 
 def submit(
-    conn: Connection, instruction: str, *, client: str | None = None, planner: str | None = None
+    conn: Connection,
+    instruction: str,
+    *,
+    client: str | None = None,
+    planner: str | None = None,
+    ask: bool = False,
 ) -> str:
     """Queue an instruction for the planner; returns its job id (also the plan's and
     the run record's id). Retries across a short Redis outage (should an entry be
     written twice, the same id is still planned and executed once).
 
     ``planner`` (``rules``, ``llm``, ``auto``) travels with the job: the planner service
-    plans it with that planner instead of its own default."""
+    plans it with that planner instead of its own default. With ``ask`` a planner's
+    question holds the job (status ``needs_answer``) until someone answers it
+    (:func:`langrobot.bus.questions.answer`); without, the refusal is recorded."""
     job_id = m.new_id()
     job = {
         "status": m.JobStatus.QUEUED.value,
@@ -71,6 +79,8 @@ def submit(
     if planner:
         job["planner"] = planner
         entry["planner"] = planner
+    if ask:
+        entry["ask"] = "1"
     _retrying(conn, lambda: _enqueue(conn, conn.keys.instructions, job_id, job, entry))
     return job_id
 
@@ -111,6 +121,16 @@ def wait_record(conn: Connection, job_id: str, timeout: float | None = None) -> 
 
     Raises :class:`BusTimeout` after ``timeout`` seconds (None: wait forever).
     """
+    return _wait(conn, job_id, timeout, questions=False)
+
+
+def wait_outcome(conn: Connection, job_id: str, timeout: float | None = None) -> JSON:
+    """:func:`wait_record`, or the job's question when it waits for an answer: then a
+    document with ``status`` ``needs_answer`` (:func:`questions.pending_record`)."""
+    return _wait(conn, job_id, timeout, questions=True)
+
+
+def _wait(conn: Connection, job_id: str, timeout: float | None, *, questions: bool) -> JSON:
     deadline = None if timeout is None else time.monotonic() + timeout
     delay = 0.05
     while True:
@@ -119,6 +139,10 @@ def wait_record(conn: Connection, job_id: str, timeout: float | None = None) -> 
             if record is not None:
                 conn.client.delete(conn.keys.reply(job_id))
                 return record
+            held = waiting(conn, job_id) if questions else None
+            if held is not None:
+                conn.client.delete(conn.keys.reply(job_id))
+                return pending_record(held)
             remaining = 5.0 if deadline is None else deadline - time.monotonic()
             if remaining <= 0:
                 raise BusTimeout(

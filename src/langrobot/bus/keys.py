@@ -82,6 +82,19 @@ class Keys:
     def stop(self, job_id: str) -> str:
         return self._k(f"stop:{job_id}")
 
+    def question(self, job_id: str) -> str:
+        """String (JSON): the question a job waits on (``langrobot.bus.questions``)."""
+        return self._k(f"question:{job_id}")
+
+    @property
+    def asking(self) -> str:
+        """Sorted set: the jobs that wait for an answer, scored by when they asked."""
+        return self._k("asking")
+
+    def answer(self, job_id: str) -> str:
+        """String (JSON), set once (``SET NX``): the answer that won."""
+        return self._k(f"answer:{job_id}")
+
     # the cell's live state
     @property
     def scene(self) -> str:

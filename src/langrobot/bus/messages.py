@@ -21,6 +21,9 @@ class JobStatus(StrEnum):
 
     QUEUED = "queued"
     """Submitted, not planned yet (or a plan not executed yet)."""
+    NEEDS_ANSWER = "needs_answer"
+    """The planner asked a question (``P question:<id>``); nothing is planned until
+    someone answers it (``langrobot answer``, the dashboard)."""
     PLANNED = "planned"
     """The planner published its plan (or refusal)."""
     RUNNING = "running"
@@ -59,6 +62,10 @@ def source_label(source: str) -> str:
 PLANNED = "planned"
 """``kind`` of an instructions-stream entry that is already planned (a dashboard's or
 shell's previewed ``PlanResult``): the planner forwards it unchanged, in queue order."""
+
+ANSWER = "answer"
+"""``kind`` of an instructions-stream entry that answers a job's question (field
+``answer``: ``{answer, client, token, at}``): the planner plans the choice, in queue order."""
 
 INTERRUPTED = "interrupted"
 DEAD_LETTER = "dead_letter"

@@ -8,13 +8,15 @@ import time
 from collections.abc import Callable
 
 from langrobot.bus import messages as m
+from langrobot.bus import questions
 from langrobot.bus.connection import Connection
 from langrobot.bus.history import planner_history
 from langrobot.bus.keys import PLANNER_GROUP
 from langrobot.bus.service import JOB_TTL_S, MAX_DELIVERIES, Service, ensure_groups, executor_idle
 from langrobot.errors import LangrobotError, PlanningError
+from langrobot.planning.choosing import plan_choice, plan_typed
 from langrobot.plans.limits import InputLimitError, check_instruction, displayable
-from langrobot.runtime import JSON, InstructionPlanner, PlanResult
+from langrobot.runtime import JSON, InstructionPlanner, PlanResult, Question
 
 log = logging.getLogger(__name__)
 
@@ -88,7 +90,8 @@ class PlannerService(Service):
         for the executor (the entry stays pending and is read again first)."""
         k, c = self.conn.keys, self.conn.client
         job_id = fields.get("id") or m.new_id()
-        if c.exists(k.plan(job_id)):  # planned before a crash, not yet acknowledged
+        held_before = fields.get("kind") is None and c.exists(k.question(job_id))
+        if held_before or c.exists(k.plan(job_id)):  # planned before a crash, not acknowledged
             pipe = c.pipeline(transaction=True)
             self._done(pipe, k.instructions, PLANNER_GROUP, entry_id)
             pipe.execute()
@@ -114,6 +117,9 @@ class PlannerService(Service):
             return False
         attempts = self._attempt(k.instructions, entry_id)
         instruction = fields.get("instruction", "")
+        asked = questions.held(self.conn, job_id) if fields.get("kind") == m.ANSWER else None
+        if asked is not None:
+            instruction = str(asked.get("instruction") or "")
         dead: str | None = None
         if attempts > MAX_DELIVERIES:
             dead = (
@@ -121,6 +127,8 @@ class PlannerService(Service):
                 f"it was moved to the dead-letter stream {k.dead!r} and is not planned again"
             )
             result = self._refusal(dead, 0.0)
+        elif fields.get("kind") == m.ANSWER:
+            result = self._answered(asked, fields.get("answer"))
         else:
             try:
                 instruction = check_instruction(instruction)
@@ -128,11 +136,15 @@ class PlannerService(Service):
                 result = self._refusal(str(exc), 0.0)
                 instruction = displayable(instruction)  # echoed in the record, readable
             else:
-                scene = m.loads(c.get(k.scene))
-                history = planner_history(self.conn)
-                result = self._plan(instruction, scene, history, fields.get("planner") or None)
+                result = self._plan(
+                    fields.get("planner") or None,
+                    lambda planner, scene, history: planner.plan(instruction, scene, history),
+                )
         if len(instruction) > 4000:  # an over-long instruction is not copied everywhere
             instruction = instruction[:4000] + "..."
+        if fields.get("ask") and dead is None and result.refused and result.question is not None:
+            self._hold(entry_id, job_id, instruction, result, fields.get("planner") or None)
+            return True
         payload = {"instruction": instruction, **m.result_to_json(result)}
         self._publish(
             entry_id,
@@ -143,6 +155,48 @@ class PlannerService(Service):
             dead=(dead, fields) if dead else None,
         )
         return True
+
+    def _hold(
+        self,
+        entry_id: str,
+        job_id: str,
+        instruction: str,
+        result: PlanResult,
+        planner: str | None,
+    ) -> None:
+        """Hold the job on its question (nothing goes to the executor) and acknowledge
+        the instruction: one transaction."""
+        k, c = self.conn.keys, self.conn.client
+        pipe = c.pipeline(transaction=True)
+        questions.hold(pipe, k, job_id, instruction, result, planner)
+        self._done(pipe, k.instructions, PLANNER_GROUP, entry_id)
+        pipe.execute()
+        log.info("%s: job %s asks a question", self.name, job_id)
+
+    def _answered(self, asked: JSON | None, given_text: str | None) -> PlanResult:
+        """The plan of an answer: the chosen choice (or typed instruction) re-planned."""
+        try:
+            given = m.loads(given_text)
+            reply = given["answer"]
+            question = Question.from_dict(asked["question"]) if asked else None
+        except (ValueError, KeyError, TypeError):
+            return self._refusal("the answer cannot be read", 0.0)
+        if question is None:
+            return self._refusal("the question this answer is for is gone (expired)", 0.0)
+        requested = asked.get("planner") if asked else None
+        if isinstance(reply, int) and not isinstance(reply, bool):
+            return self._plan(
+                requested,
+                lambda planner, scene, history: plan_choice(
+                    planner, None, question, reply, scene, history
+                ),
+            )
+        return self._plan(
+            requested,
+            lambda planner, scene, history: plan_typed(
+                planner, question, str(reply), scene, history
+            ),
+        )
 
     def _publish(
         self,
@@ -174,11 +228,14 @@ class PlannerService(Service):
 
     def _plan(
         self,
-        instruction: str,
-        scene: JSON | None,
-        history: list[JSON],
-        requested: str | None = None,
+        requested: str | None,
+        call: Callable[[InstructionPlanner, JSON | None, list[JSON]], PlanResult],
     ) -> PlanResult:
+        """``call(planner, scene map, history)`` with the service's planner (or the one the
+        job asks for), on the scene and history as they are now; never raises."""
+        c, k = self.conn.client, self.conn.keys
+        scene = m.loads(c.get(k.scene))
+        history = planner_history(self.conn)
         t0 = time.perf_counter()
         planner = self.planner
         try:
@@ -189,7 +246,7 @@ class PlannerService(Service):
                         f"{self.name!r} serves only its own; start it with --planner {requested}"
                     )
                 planner = self.select(requested)
-            result = planner.plan(instruction, scene, history)
+            result = call(planner, scene, history)
             if not isinstance(result, PlanResult):
                 raise TypeError(f"planner returned {type(result).__name__}, not PlanResult")
             return result

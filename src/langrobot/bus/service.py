@@ -70,7 +70,8 @@ def executor_idle(conn: Connection) -> bool:
 
 def trim_records(conn: Connection, keep: int = RECORDS_KEEP) -> int:
     """Keep the newest ``keep`` run records: older entries of the records stream are
-    removed with their jobs' ``P record:``, ``P job:`` and ``P plan:`` keys. Returns how
+    removed with their jobs' ``P record:``, ``P job:``, ``P plan:``, ``P question:`` and
+    ``P answer:`` keys. Returns how
     many jobs were removed."""
     k, c = conn.keys, conn.client
     excess = int(c.xlen(k.records)) - keep
@@ -81,7 +82,8 @@ def trim_records(conn: Connection, keep: int = RECORDS_KEEP) -> int:
     for entry_id, fields in old:
         job = fields.get("id")
         if job:
-            pipe.delete(k.record(job), k.job(job), k.plan(job))
+            pipe.delete(k.record(job), k.job(job), k.plan(job), k.question(job), k.answer(job))
+            pipe.zrem(k.asking, job)
         pipe.xdel(k.records, entry_id)
     pipe.execute()
     return len(old)

@@ -13,6 +13,7 @@ import argparse
 import sys
 from collections.abc import Callable
 
+from langrobot.planning.choosing import plan_choice
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult, Question
 from langrobot.world.scene import SceneSpec
 
@@ -94,22 +95,9 @@ def answer(
     scene_map: JSON | None,
     history: list[JSON] | None = None,
 ) -> PlanResult:
-    """Choice ``n`` (1-based) of ``question``, re-planned through the validator."""
-    if not 1 <= n <= len(question.choices):
-        return PlanResult.refusal(
-            f"choice {n} is not one of the question's {len(question.choices)} choices "
-            f"(1-{len(question.choices)})",
-            planner="rules",
-        ).ask(question)
-    choice = question.choices[n - 1]
-    if choice.instruction is not None:
-        result = planner.plan(choice.instruction, scene_map, history)
-    else:
-        from langrobot.planning.rules import RulesPlanner
-
-        result = RulesPlanner(scene).plan_program(choice.program or {}, scene_map, history)
-    result.planning["asked"] = {"question": question.to_dict(), "answer": n}
-    return result
+    """Choice ``n`` (1-based) of ``question``, re-planned through the validator
+    (:func:`langrobot.planning.choosing.plan_choice`)."""
+    return plan_choice(planner, scene, question, n, scene_map, history)
 
 
 def question_lines(
@@ -133,4 +121,6 @@ def answered_lines(planning: JSON | None) -> list[str]:
         return []
     q = Question.from_dict(asked["question"])
     n = int(asked["answer"])
+    if not 1 <= n <= len(q.choices):  # a typed instruction instead of a choice
+        return [f"asked: {q.text}", f"answer (typed): {asked.get('typed')}"]
     return [f"asked: {q.text}", f"answer: {n}. {q.choices[n - 1].label}"]

@@ -46,6 +46,10 @@ class ExitCode(IntEnum):
         ),
     )
     BUSY = 6, "the cell is busy: another executor owns it (stop it, or use another --prefix)"
+    NEEDS_ANSWER = (
+        7,
+        "the planner asked a question; nothing moved: answer it (`langrobot answer JOB N`)",
+    )
 
 
 def exit_codes_help() -> str:

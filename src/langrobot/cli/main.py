@@ -30,6 +30,7 @@ SUBCOMMANDS: list[str] = [
     "langrobot.cli.planner_cmd",
     "langrobot.cli.executor_cmd",
     "langrobot.cli.submit_cmd",
+    "langrobot.cli.answer_cmd",
     "langrobot.cli.stop_cmd",
     "langrobot.cli.execute_cmd",
     "langrobot.cli.serve_cmd",

@@ -1,4 +1,9 @@
-"""``langrobot submit "INSTRUCTION"``: queue an instruction in Redis, wait, print the run record."""
+"""``langrobot submit "INSTRUCTION"``: queue an instruction in Redis, wait, print the run record.
+
+When the planner asks a question (docs/asking.md), the job waits for an answer: on a
+terminal ``submit`` asks for the choice, otherwise it prints the question and exits 7
+(``needs_answer``); ``langrobot answer JOB N`` (or the dashboard) answers it later.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +12,8 @@ import os
 import sys
 from pathlib import Path
 
-from langrobot.bus.connection import add_arguments, from_args
+from langrobot.bus.connection import Connection, add_arguments, from_args
+from langrobot.cli.answering import answered_lines, question_lines, terminal_prompt
 from langrobot.cli.common import ExitCode, Output, add_parser, exit_code, format_event
 from langrobot.cli.planner_args import add_planner_arguments
 from langrobot.errors import BusError, LangrobotError
@@ -19,6 +25,10 @@ from langrobot.plans.limits import (
     check_instruction,
     decode_utf8,
 )
+from langrobot.runtime import JSON, Question
+
+NEEDS_ANSWER = "needs_answer"
+"""The status ``submit`` prints for a job held on the planner's question."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -99,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
         job_id = (
             client.submit_plan(conn, raw)
             if raw is not None
-            else client.submit(conn, args.instruction, planner=planner)
+            else client.submit(conn, args.instruction, planner=planner, ask=True)
         )
         if args.no_wait:
             out.result({"id": job_id}) if args.json else print(job_id)
@@ -119,11 +129,51 @@ def run(args: argparse.Namespace) -> int:
         if args.follow:
             for event in client.follow(conn, job_id, after=position, timeout=args.timeout):
                 print(format_event(event), file=sys.stderr, flush=True)
-        record = client.wait_record(conn, job_id, args.timeout)
+        record = client.wait_outcome(conn, job_id, args.timeout)
+        if record.get("status") == NEEDS_ANSWER:
+            record = ask_on_terminal(conn, record, args.timeout)
     except BusError as exc:
         out.error(str(exc))
         return ExitCode.UNAVAILABLE
     finally:
         conn.close()
-    out.record(record)
-    return exit_code(record)
+    return show_outcome(out, record)
+
+
+def ask_on_terminal(conn: Connection, pending: JSON, timeout: float) -> JSON:
+    """A job that waits for an answer: ask on the terminal (stdin a terminal), answer
+    it and wait for its record; else (or no answer given) ``pending`` as it is."""
+    from langrobot.bus import client, questions
+
+    n = terminal_prompt(Question.from_dict(pending["question"]))
+    if n is None:
+        return pending
+    try:
+        questions.answer(conn, pending["id"], n, client="submit")
+    except questions.AnswerRefused as exc:  # answered meanwhile, by someone else
+        print(f"langrobot submit: {exc}", file=sys.stderr, flush=True)
+        if questions.answered(conn, pending["id"]) is None:
+            return pending
+    return client.wait_record(conn, pending["id"], timeout)
+
+
+def show_outcome(out: Output, record: JSON) -> int:
+    """Print a run record, or a job's question with how to answer it; the exit code."""
+    if record.get("status") != NEEDS_ANSWER:
+        for line in answered_lines(record.get("planning")):
+            out.say(line)
+        out.record(record)
+        return exit_code(record)
+    if out.json_mode:
+        out.result(record)
+    else:
+        warning = (record.get("plan") or {}).get("warning") or ""
+        print(f"status: {NEEDS_ANSWER}: {warning}".rstrip(), flush=True)
+        how = (
+            f"(answer with `langrobot answer {record['id']} N`, or type an instruction "
+            f'instead: `langrobot answer {record["id"]} "..."`)'
+        )
+        for line in question_lines({"question": record["question"]}, how, option=None):
+            print(line, flush=True)
+        print(f"job {record['id']}; nothing moved", flush=True)
+    return ExitCode.NEEDS_ANSWER
