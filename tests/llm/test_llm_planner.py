@@ -345,11 +345,16 @@ def test_prompt_examples_are_valid_programs():
     from langrobot.planning.llm.prompt import PROGRAM_EXAMPLES
 
     state = WorldState.from_scene(DEFAULT_SCENE)
+    programs = []
     for _text, example in PROGRAM_EXAMPLES:
-        if "warning" in example:
-            continue
-        result = compile_program(TaskProgram.from_dict(example), state)
-        assert result.ok, (example, result.reason)
+        if "question" in example:  # a question: each choice is a program
+            programs += [choice["program"] for choice in example["choices"]]
+        elif "warning" not in example:
+            programs.append(example)
+    assert len(programs) > len(PROGRAM_EXAMPLES) - 1
+    for program in programs:
+        result = compile_program(TaskProgram.from_dict(program), state)
+        assert result.ok, (program, result.reason)
 
 
 def test_config_problems_are_clear():

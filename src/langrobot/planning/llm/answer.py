@@ -34,8 +34,48 @@ WARNING_SCHEMA: JSON = {
 }
 
 
+MAX_QUESTION_CHOICES = 9
+"""At most this many choices in a question of the model (as the offline planner's)."""
+
+
+def question_schema(program: JSON) -> JSON:
+    """A question of the model instead of a program: what it asks, and 2 to
+    :data:`MAX_QUESTION_CHOICES` choices, each a label and the task ``program`` (a
+    ``$ref`` to the program's definition) that choice means."""
+    choice = {
+        "type": "object",
+        "description": "one reading of the instruction: a label for the person, and its program",
+        "properties": {
+            "label": {"type": "string", "description": "the choice in a few words"},
+            "program": program,
+        },
+        "required": ["label", "program"],
+        "additionalProperties": False,
+    }
+    return {
+        "type": "object",
+        "description": (
+            "a question instead of a program, when the instruction can be read in several "
+            "ways with different results, or leaves out what must be known; every choice's "
+            "program is compiled and validated like an answer"
+        ),
+        "properties": {
+            "question": {"type": "string", "description": "the question for the person"},
+            "choices": {
+                "type": "array",
+                "items": choice,
+                "minItems": 2,
+                "maxItems": MAX_QUESTION_CHOICES,
+            },
+        },
+        "required": ["question", "choices"],
+        "additionalProperties": False,
+    }
+
+
 def answer_schema(mode: LLMMode, registry: Registry) -> JSON:
-    """The JSON Schema of an answer: a program (or plan) object, or ``{"warning": str}``."""
+    """The JSON Schema of an answer: a program (or plan) object, or ``{"warning": str}``;
+    in ``program`` mode also a question whose choices are programs (:func:`question_schema`)."""
     if mode is LLMMode.PROGRAM:
         body = program_schema()
     else:
@@ -49,7 +89,12 @@ def answer_schema(mode: LLMMode, registry: Registry) -> JSON:
     }
     defs = body.pop("$defs", None) if "$defs" in body else None
     body = {k: v for k, v in body.items() if k not in ("$schema",)}
-    schema: JSON = {"anyOf": [body, refusal]}
+    options: list[JSON] = [body, refusal]
+    if mode is LLMMode.PROGRAM:  # the program is named once: an answer, or each choice
+        defs = {"program": {k: v for k, v in body.items() if k != "title"}, **(defs or {})}
+        program = {"$ref": "#/$defs/program"}
+        options = [program, refusal, question_schema(program)]
+    schema: JSON = {"anyOf": options}
     if defs:
         schema["$defs"] = defs
     return schema
@@ -78,9 +123,13 @@ def strict_schema(schema: JSON) -> JSON:
     schema = copy.deepcopy(schema)
     defs = schema.pop("$defs", {})
     root = schema
-    if "anyOf" in root and all(isinstance(o, dict) and "properties" in o for o in root["anyOf"]):
+    options = [
+        defs.get(o["$ref"].rsplit("/", 1)[-1], o) if isinstance(o, dict) and "$ref" in o else o
+        for o in root.get("anyOf") or ()
+    ]
+    if options and all(isinstance(o, dict) and "properties" in o for o in options):
         props: JSON = {}
-        for option in root["anyOf"]:
+        for option in options:
             props.update(option["properties"])
         root = {
             "type": "object",

@@ -20,8 +20,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from langrobot.errors import LangrobotError, LLMError
+from langrobot.planning.asking import effect_of
 from langrobot.planning.compiling.compiler import compile_json
 from langrobot.planning.llm.answer import (
+    MAX_QUESTION_CHOICES,
     AnswerError,
     answer_schema,
     answer_token_budget,
@@ -37,7 +39,7 @@ from langrobot.planning.llm.prompt import Prompt, build_prompt, repair_messages
 from langrobot.planning.rules import refusal_plan, state_from_scene_map
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
-from langrobot.runtime import JSON, PlanResult, RefusalKind
+from langrobot.runtime import JSON, Choice, PlanResult, Question, QuestionKind, RefusalKind
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
 from langrobot.world.state import WorldState
 
@@ -79,6 +81,7 @@ class _Verdict:
     validation: JSON | None = None
     warning: str | None = None
     errors: list[str] = field(default_factory=list)
+    question: Question | None = None
 
 
 class LLMPlanner:
@@ -233,6 +236,15 @@ class LLMPlanner:
                     prompt.chars,
                     program=verdict.program,
                 )
+            if verdict.question is not None:
+                log.info("the model asks: %s", verdict.question.text)
+                return self._result(
+                    refusal_plan(f"the instruction leaves a question: {verdict.question.text}"),
+                    started,
+                    attempts,
+                    prompt.chars,
+                    kind=RefusalKind.IMPOSSIBLE,
+                ).ask(verdict.question)
             if verdict.plan is not None:
                 return self._result(
                     verdict.plan,
@@ -269,8 +281,48 @@ class LLMPlanner:
             return _Verdict(warning=warning.strip())
         data.pop("warning", None)
         if self.config.mode is LLMMode.PROGRAM:
+            if "question" in data or "choices" in data:
+                return self._check_question(data, state)
             return self._check_program(data, state)
         return self._check_plan(data, state)
+
+    def _check_question(self, data: JSON, state: WorldState) -> _Verdict:
+        """A question of the model, checked as strictly as a program: each choice's
+        program must compile, move something and validate, and no two choices may
+        predict the same moves; else the answer is rejected and sent back."""
+        text = data.get("question")
+        choices = data.get("choices")
+        if not isinstance(text, str) or not text.strip():
+            return _Verdict(errors=['a question needs its text in "question"'])
+        if not isinstance(choices, list) or not 2 <= len(choices) <= MAX_QUESTION_CHOICES:
+            return _Verdict(
+                errors=[f'a question needs 2 to {MAX_QUESTION_CHOICES} "choices", each a program']
+            )
+        offered: list[Choice] = []
+        errors: list[str] = []
+        seen: dict[tuple[str, ...], int] = {}
+        for n, choice in enumerate(choices, start=1):
+            label = choice.get("label") if isinstance(choice, dict) else None
+            program = choice.get("program") if isinstance(choice, dict) else None
+            if not isinstance(label, str) or not label.strip() or not isinstance(program, dict):
+                errors.append(f'choice {n}: give a "label" and its "program"')
+                continue
+            verdict = self._check_program(program, state)
+            if verdict.plan is None:
+                errors += [f"choice {n} ({label}): {e}" for e in verdict.errors]
+                continue
+            effect = effect_of(verdict.validation)
+            if effect in seen:
+                errors.append(
+                    f"choices {seen[effect]} and {n} predict the same moves; "
+                    "offer readings with different results"
+                )
+                continue
+            seen[effect] = n
+            offered.append(Choice(label=label.strip(), effect=effect, program=program))
+        if errors:
+            return _Verdict(errors=errors)
+        return _Verdict(question=Question(QuestionKind.WHICH_READING, text.strip(), tuple(offered)))
 
     def _check_program(self, data: JSON, state: WorldState) -> _Verdict:
         if "children" in data and "steps" not in data:

@@ -13,7 +13,7 @@ import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from langrobot.planning.llm.answer import answer_schema, describe_schema
+from langrobot.planning.llm.answer import MAX_QUESTION_CHOICES, answer_schema, describe_schema
 from langrobot.planning.llm.config import LLMMode
 from langrobot.plans.refusal import refusal_plan
 from langrobot.plans.registry import Registry
@@ -57,6 +57,11 @@ red plane hold only red cubes", "clear the storage area", "swap the two stacks")
 end state as a "goal" step: its conditions; the solver finds the shortest moves and leaves \
 the places the conditions do not name alone. Name a cube by colour ("green") unless one \
 particular cube is meant ("green-2"). Several goal steps are reached one after the other.
+- When the instruction can be read in more than one way with different results (which of \
+two green cubes, where a stack goes), you may ask instead of refusing: {{"question": "...", \
+"choices": [{{"label": "...", "program": {{...}}}}, ...]}}, 2 to {max_choices} choices, each a \
+full task program of one reading. langrobot compiles and validates every choice and rejects \
+the whole answer if one fails; nothing moves until the person picks one.
 
 The language (a field with ? is optional; names refer to definitions below):
 {language}
@@ -150,6 +155,38 @@ PROGRAM_EXAMPLES: tuple[tuple[str, JSON], ...] = (
         },
     ),
     (
+        "Put the green cube on the blue plane",
+        {
+            "question": "which green cube: the scene has two",
+            "choices": [
+                {
+                    "label": "the green cube in the center zone",
+                    "program": {
+                        "steps": [
+                            {
+                                "op": "move",
+                                "cubes": {"colors": ["green"], "from": ["center"]},
+                                "to": "blue plane",
+                            }
+                        ]
+                    },
+                },
+                {
+                    "label": "the green cube in the right zone",
+                    "program": {
+                        "steps": [
+                            {
+                                "op": "move",
+                                "cubes": {"colors": ["green"], "from": ["right"]},
+                                "to": "blue plane",
+                            }
+                        ]
+                    },
+                },
+            ],
+        },
+    ),
+    (
         "Paint the cubes yellow",
         refusal_plan("the cell cannot paint"),
     ),
@@ -179,6 +216,7 @@ def system_rules(mode: LLMMode, registry: Registry) -> str:
             for text, answer in PROGRAM_EXAMPLES
         )
         body = _PROGRAM_RULES.format(
+            max_choices=MAX_QUESTION_CHOICES,
             language=describe_schema(answer_schema(mode, registry)),
             registry=describe_registry(registry),
             examples=examples,
