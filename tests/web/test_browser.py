@@ -17,6 +17,8 @@ import subprocess
 import sys
 import time
 import uuid
+from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import httpx
@@ -60,9 +62,24 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+@dataclass(frozen=True)
+class Served:
+    """A running ``langrobot serve``: its base URL and the environment that reaches its
+    Redis and prefix (for other ``langrobot`` commands on the same cell)."""
+
+    url: str
+    env: dict[str, str]
+
+
 @pytest.fixture(scope="module")
-def dashboard(tmp_path_factory):
-    """``langrobot serve`` in a subprocess: yields its base URL."""
+def dashboard(served: Served) -> str:
+    """The base URL of the module's ``langrobot serve``."""
+    return served.url
+
+
+@pytest.fixture(scope="module")
+def served(tmp_path_factory) -> Iterator[Served]:
+    """``langrobot serve`` in a subprocess (its own embedded Redis and prefix)."""
     tmp = tmp_path_factory.mktemp("serve")
     redis_dir = tmp / "redis"
     port = _free_port()
@@ -105,7 +122,7 @@ def dashboard(tmp_path_factory):
             if proc.poll() is not None or time.monotonic() > deadline:
                 raise AssertionError((tmp / "serve.log").read_text())
             time.sleep(0.2)
-        yield url
+        yield Served(url, env)
     finally:
         proc.send_signal(signal.SIGINT)
         try:

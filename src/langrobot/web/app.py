@@ -57,6 +57,7 @@ from langrobot.plans.limits import (
 )
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult
+from langrobot.web import asking
 from langrobot.web.guard import TOKEN_COOKIE, guard_problem
 from langrobot.web.picture import NoPicture, predicted_png
 from langrobot.web.present import EventText
@@ -269,6 +270,7 @@ class Dashboard:
 
     def preview(self, body: JSON) -> JSON:
         position = self.records_position()
+        name: str | None = None
         if "plan" in body:
             result, instruction = self._manual(body)
         else:
@@ -280,16 +282,39 @@ class Dashboard:
                 result = plan_safely(
                     planner, instruction, self.scene_map(), client.history(self.conn)
                 )
+        return self.show(result, instruction, position, planner=name)
+
+    def store(
+        self, result: PlanResult, instruction: str | None, position: str, **extra: Any
+    ) -> str:
+        """Store ``result`` as a preview planned at records ``position``; its id."""
         preview_id = m.new_id()
-        validation = result.validation or {}
-        executable = not result.refused and bool(validation.get("ok"))
         stored = {
             "instruction": instruction,
             "result": m.result_to_json(result),
             "records_position": position,
             "created": time.time(),
+            **extra,
         }
         self.conn.client.set(self.conn.keys.preview(preview_id), m.dumps(stored), ex=PREVIEW_TTL_S)
+        return preview_id
+
+    def show(
+        self,
+        result: PlanResult,
+        instruction: str | None,
+        position: str,
+        *,
+        planner: str | None = None,
+        answers_job: str | None = None,
+        question_job: str | None = None,
+    ) -> JSON:
+        """Store ``result`` as a preview and describe it for the page (with its question's
+        choices, each planned: ``web/asking.py``)."""
+        extra = {"planner": planner, "answers_job": answers_job, "question_job": question_job}
+        preview_id = self.store(result, instruction, position, **extra)
+        validation = result.validation or {}
+        executable = not result.refused and bool(validation.get("ok"))
         return {
             "preview": preview_id,
             "instruction": instruction,
@@ -307,6 +332,10 @@ class Dashboard:
             "validation": validation,
             "executable": executable,
             "running": client.current(self.conn),
+            "question": asking.question_payload(
+                self, result, instruction, position, planner, question_job
+            ),
+            "answers_job": answers_job,
         }
 
     def _manual(self, body: JSON) -> tuple[PlanResult, str | None]:
@@ -350,6 +379,9 @@ class Dashboard:
         if not self.conn.client.set(claim, "pending", nx=True, ex=PREVIEW_TTL_S):
             done = self.conn.client.get(claim)
             raise ApiError(409, f"preview {preview_id} was already executed (job {done})")
+        if stored.get("answers_job"):  # the answer to a held job goes to that job
+            self.conn.client.set(claim, stored["answers_job"], ex=PREVIEW_TTL_S)
+            return asking.execute_answer(self, stored)
         instruction = stored.get("instruction") or "(hand-written plan)"
         job_id = client.submit_planned(self.conn, instruction, result, client="dashboard")
         self.conn.client.set(claim, job_id, ex=PREVIEW_TTL_S)
@@ -491,6 +523,7 @@ def create_app(conn: Connection, settings: Settings) -> FastAPI:
         return Response(status_code=204)
 
     app.mount("/static", StaticFiles(directory=str(static)), name="static")
+    asking.add_routes(app, dash)
 
     @app.get("/api/info")
     def info() -> JSON:

@@ -83,6 +83,7 @@ function showPreview(p) {
   }
   $("execute-btn").disabled = !p.executable;
   if (p.running) say("a run is in progress: this preview is of the cell as it is now");
+  if (window.langrobotAsking) window.langrobotAsking.showQuestion(p, showPreview);
 }
 
 async function preview(event) {
