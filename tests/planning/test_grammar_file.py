@@ -22,9 +22,19 @@ def _pair(m: Match, first: object, second: object) -> tuple[object, object]:
     return (first, second)
 
 
+def _next_is(p: PhraseParser, word: str) -> str | None:
+    # a test written in Python: it looks at the next word and consumes nothing
+    tok = p.peek()
+    return word if tok is not None and tok.text == word else None
+
+
 def _place(p: PhraseParser, role: str) -> object:
-    # a phrase written in Python: here, one that runs a rule of the English grammar
+    # a phrase that runs a rule of the English grammar, and so moves the cursor
     return p.rule(f"place_{role}")
+
+
+def _here(m: Match) -> int:
+    return m.start
 
 
 def _text(m: Match) -> str:
@@ -46,7 +56,14 @@ def _go_back(m: Match) -> str:
     return "back"
 
 
-ACTIONS = {"pair": _pair, "text": _text, "reject": _reject, "short": _short, "back": _go_back}
+ACTIONS = {
+    "pair": _pair,
+    "text": _text,
+    "reject": _reject,
+    "short": _short,
+    "back": _go_back,
+    "here": _here,
+}
 
 
 def grammar(text: str, phrases: dict | None = None) -> GrammarFile:
@@ -119,15 +136,15 @@ def test_an_alternative_gives_the_value_of_its_marked_item():
 def test_a_rule_with_parameters_serves_each_argument_it_is_called_with():
     g = grammar(
         """
-        goal = first=item(dst) more=(","  ^item(src))* -> pair(first, more)
-        item(role) = "to|from" p=$place(role) -> pair(p, role)
+        goal = first=item(to) more=(","  ^item(from))* -> pair(first, more)
+        item(word) = w=$next_is(word) ANY c=COLOR -> pair(w, c)
         """,
-        {"place": _place},
+        {"next_is": _next_is},
     )
-    ((first, more), end) = run(g, "goal", "to the red plane , from the left zone")
-    assert first[0].describe() == "red plane" and first[1] == "dst"
-    assert [(p.describe(), role) for p, role in more] == [("left zone", "src")]
-    assert end == 9
+    ((first, more), end) = run(g, "goal", "to red , from blue")
+    assert first[0] == "to" and first[1].value == "red"
+    assert [(w, c.value) for w, c in more] == [("from", "blue")]
+    assert end == 5
 
 
 def test_a_guard_keeps_an_alternative_only_for_the_argument_it_names():
@@ -181,10 +198,82 @@ def test_an_action_that_moves_the_cursor_is_an_error_naming_it(text):
         run(grammar(text), "goal", "stop here" if "stop" in text else "red here")
 
 
-def test_phrase_rules_written_in_python_are_called_by_name():
+def test_tests_written_in_python_are_called_by_name_and_consume_nothing():
+    g = grammar('goal = "to" p=$next_is(the) ANY -> pair(p, dst)', {"next_is": _next_is})
+    assert run(g, "goal", "to the red plane") == (("the", "dst"), 2)
+    assert run(g, "goal", "to a red plane") == (None, 0)  # its None rejects
+
+
+def test_a_phrase_written_in_python_that_moves_the_cursor_is_an_error_naming_it():
+    # only the grammar reads words: a Python phrase that runs a rule and keeps its words
+    # would be a rule the file does not show
     g = grammar('goal = "to" p=$place(dst) -> pair(p, dst)', {"place": _place})
-    (place, role), end = run(g, "goal", "to the red plane")
-    assert (place.describe(), role, end) == ("red plane", "dst", 4)
+    with pytest.raises(ActionMovedCursor, match=r"test.grammar.*phrase \$_place moved the parser"):
+        run(g, "goal", "to the red plane")
+
+
+def test_a_second_reading_reads_words_again_from_a_mark_and_keeps_the_cursor():
+    # e marks where the colour starts; @e reads from there again, here as a colour and a
+    # cube, and the cursor stays after "cube"
+    g = grammar(
+        """
+        goal = e=at c=COLOR "cube" r=@e (k=COLOR n="cube" -> pair(k, n)) -> pair(c, r)
+        at = &ANY -> here
+        """
+    )
+    (color, (again, noun)), end = run(g, "goal", "red cube")
+    assert (color.value, again.value, noun, end) == ("red", "red", "cube", 2)
+    # what x reads may go on past the current position: nothing more is consumed
+    g = grammar(
+        """
+        goal = e=at COLOR r=@e (COLOR ^"cube") -> pair(e, r)
+        at = &ANY -> here
+        """
+    )
+    assert run(g, "goal", "red cube") == ((0, "cube"), 1)
+    # where the second reading fails, the alternative fails; and like a look ahead, the
+    # words it reads are not where the parse got stuck
+    parser = PhraseParser(tokenize("red blue green"))
+    assert g.run("goal", parser) is None and parser.i == 0
+    assert parser.stuck == 0
+
+
+def test_a_second_reading_gives_its_value_to_the_action_to_choose_between_readings():
+    # the first reading takes the colour; the second reads the same words as a number of
+    # cubes ("two"), and the action keeps whichever it prefers, with no cursor moved (the
+    # mark e is used by the second reading: the action need not take it)
+    g = grammar(
+        """
+        goal = e=at w=ANY "cubes" r=[@e (^NUMBER "cubes")] -> pair(w, r)
+        at = &ANY -> here
+        """
+    )
+    assert run(g, "goal", "two cubes") == (("two", 2), 2)
+    assert run(g, "goal", "red cubes") == (("red", None), 2)
+
+
+def test_a_second_reading_needs_a_mark_an_earlier_item_captured():
+    with pytest.raises(GrammarFileError, match="@e reads again from a mark, but no item"):
+        grammar("goal = r=@e COLOR e=ANY -> pair(r, e)")
+    g = grammar("goal = e=COLOR r=@e COLOR -> pair(e, r)")  # a colour is no position
+    with pytest.raises(GrammarFileError, match="e holds <Color.RED"):
+        run(g, "goal", "red")
+
+
+def test_a_guard_on_a_verb_class_of_the_lexicon():
+    g = grammar(
+        """
+        goal = ^item(put) | ^item(move)
+        item(verb) =
+            | <verb=@placing> COLOR "cube" w=["in" ANY]              -> pair(verb, w)
+            | <verb!=@placing> COLOR "cube"                          -> text
+        move_item = ^item(move)
+        """
+    )
+    assert run(g, "goal", "red cube in storage")[0] == ("put", True)
+    assert run(g, "move_item", "red cube in storage") == ("red cube", 2)
+    with pytest.raises(GrammarFileError, match="unknown verb class @carrying in a guard"):
+        grammar('goal = ^item(put)\nitem(verb) = <verb=@carrying> "cube"')
 
 
 @pytest.mark.parametrize(
@@ -194,7 +283,7 @@ def test_phrase_rules_written_in_python_are_called_by_name():
         ('goal = c=COLOR "cube"', "captures c but has no action"),
         (
             'goal = "cube" -> nowhere',
-            "unknown action 'nowhere'; the actions are back, pair, reject, short, text",
+            "unknown action 'nowhere'; the actions are back, here, pair, reject, short, text",
         ),
         ('goal = "cube" -> pair(a)', "cannot take (a)"),
         ("goal = $nothing -> text", "unknown phrase $nothing"),

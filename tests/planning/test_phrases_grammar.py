@@ -1,5 +1,5 @@
-"""The phrase rules of ``english/phrases.grammar`` (places, colour lists), run through
-PhraseParser's methods as the Python rules call them."""
+"""The phrase rules of ``english/phrases.grammar`` (places, colour lists, cube phrases,
+transfer items and their prepositional phrases), run by name."""
 
 from __future__ import annotations
 
@@ -148,10 +148,8 @@ def test_order_words_set_the_order(words: str, order: str, colors: tuple) -> Non
     assert run("order_words", parser("in the order from left")) is None
 
 
-def _item(count: int | None = None):
-    from langrobot.planning.english.frames import Cubes, Transfer
-
-    return Transfer(Cubes("x", count=count))
+_CUBES = {None: "the cubes", 1: "the cube", 2: "two cubes"}
+"""A cube phrase of so many cubes, for the prepositional phrases after it."""
 
 
 @pytest.mark.parametrize(
@@ -160,6 +158,7 @@ def _item(count: int | None = None):
         ("from the right zone to the red plane", None, "right zone", "red plane", 0),
         ("back", 1, None, "origin", 0),
         ("back where it came from", 1, None, "origin", 0),
+        ("to the red plane back where it came from", 1, None, "red plane", 4),  # restated
         ("on top", 1, None, "last", 0),
         ("down", 1, None, None, 0),
         ("from the right zone from the left zone", 1, "right zone", None, 4),  # a second source
@@ -167,50 +166,61 @@ def _item(count: int | None = None):
         ("to the moon", 1, None, None, 3),  # no place after "to": nothing is added
         ("on top of each other on the blue plate", 2, None, "blue plane", 0),
         ("on top of each other on the blue plate", 1, None, "each", 5),
+        ("on top of each other on the table", 2, None, None, 8),  # several cubes: a plate
         ("out of", 1, None, None, 2),
     ],
 )
 def test_prepositions(words: str, count, source, dest, left) -> None:
-    p = parser(words)
-    item = _item(count)
-    p.prepositions(item)
+    # the phrases stop before the first that contradicts the item (the yielding
+    # repetition of transfer_places gives it back), with no action moving the cursor
+    p = parser(f"{_CUBES[count]} {words}")
+    item = run("transfer(move)", p)
+    assert item is not None
     assert (item.source.describe() if item.source else None) == source
     assert (item.dest.describe() if item.dest else None) == dest
     assert len(p.t) - p.i == left
 
 
 def test_a_rank_and_the_colour_landed_on() -> None:
-    p = parser("to the red plane , on top of the green one second")
-    item = _item(1)
-    p.prepositions(item)
+    p = parser("the cube to the red plane , on top of the green one second")
+    item = run("transfer(move)", p)
     assert (item.dest, item.over, item.rank) == (
         Place(PlaceKind.PLATE, plate=Plate.RED),
         Color.GREEN,
         2,
     )
     p = parser("first red cube")
-    item = _item(1)
-    p.prepositions(item)
+    item = run("places(open)", p)
     assert p.i == 0 and item.rank is None
+
+
+def test_places_before_the_object_must_say_where() -> None:
+    assert run("places(first)", parser("on the red plane the green cube")).dest == Place(
+        PlaceKind.PLATE, plate=Plate.RED
+    )
+    p = parser("first the green cube")
+    assert run("places(first)", p) is None and p.i == 0
+    sourced = run("places(sourced)", parser("to the red plane"))
+    assert sourced.source == Place(PlaceKind.ORIGIN)  # a source is not read again
+    p = parser("from the left zone")
+    assert run("places(sourced)", p).source == Place(PlaceKind.ORIGIN) and p.i == 0
 
 
 def test_parentheses() -> None:
     from langrobot.planning.english.phrases import GrammarError
 
-    p = parser("( one from center and one from right )")
-    item = p.parenthetical(_item(2), "move")
+    item = run("transfer(move)", parser("two cubes ( one from center and one from right )"))
     assert item is not None and item.cubes.split == (
         (1, Place(PlaceKind.ZONE, zone=Zone.CENTER)),
         (1, Place(PlaceKind.ZONE, zone=Zone.RIGHT)),
     )
-    assert parser("( both from center )").parenthetical(_item(2), "move").source == Place(
-        PlaceKind.ZONE, zone=Zone.CENTER
-    )
-    p = parser("( both red )")
-    assert p.parenthetical(_item(2), "move") is not None and p.i == 0
-    assert parser("( one from center from right )").parenthetical(_item(1), "move") is None
+    item = run("transfer(move)", parser("two cubes ( both from center )"))
+    assert item.source == Place(PlaceKind.ZONE, zone=Zone.CENTER)
+    p = parser("two cubes ( both red )")
+    assert run("transfer(move)", p) is not None and p.i == 2
+    assert run("transfer(move)", parser("the cube ( one from center from right )")) is None
     with pytest.raises(GrammarError, match="splits"):
-        parser("( one from center )").parenthetical(_item(2), "move")
+        run("transfer(move)", parser("two cubes ( one from center )"))
 
 
 @pytest.mark.parametrize(
@@ -262,19 +272,37 @@ def test_not_selections(words: str) -> None:
     assert parser(words).rule("selection") is None
 
 
+def transfer(words: str, verb: str):
+    return run(f"transfer({verb})", parser(words))
+
+
 def test_transfer_items() -> None:
     p = parser("the red cube from the right zone to the blue plane ( both from center )")
-    item = p.transfer("move")
+    item = run("transfer(move)", p)
     assert item is not None and item.cubes.colors == (Color.RED,)
     assert item.source == Place(PlaceKind.ZONE, zone=Zone.CENTER)  # the parenthesis's
     assert item.dest == Place(PlaceKind.PLATE, plate=Plate.BLUE)
-    item = parser("the storage stack to the red plane").transfer("unstack")
+    item = transfer("the storage stack to the red plane", "unstack")
     assert item is not None and item.source == Place(PlaceKind.PLATE, plate=Plate.STORAGE)
     assert not item.cubes.top and item.cubes.count is None  # unstack P: every cube of P
-    assert parser("the storage stack to the red plane").transfer("move") is None
-    assert parser("the right zone to the red plane").transfer("unstack") is None
-    item = parser("a red cube in the bottom zone").transfer("put")
-    assert item is not None and item.dest == Place(PlaceKind.ZONE, zone=Zone.BOTTOM)
+    assert transfer("the storage stack to the red plane", "move") is None
+    assert transfer("the right zone to the red plane", "unstack") is None
+
+
+def test_after_put_where_the_cube_lies_is_where_it_goes_when_nothing_else_says() -> None:
+    # the cube phrase reads its place again as prepositions (a second reading, @e in
+    # sel_state); after put/place/set the transfer takes that reading where it gives a
+    # destination and nothing follows
+    bottom = Place(PlaceKind.ZONE, zone=Zone.BOTTOM)
+    item = transfer("a red cube in the bottom zone", "put")
+    assert (item.dest, item.cubes.source, item.cubes.text) == (bottom, None, "a red cube")
+    item = transfer("a red cube in the bottom zone", "move")  # not after move
+    assert (item.dest, item.cubes.source) == (None, bottom)
+    item = transfer("a red cube in the bottom zone to the blue plane", "put")
+    assert (item.dest, item.cubes.source) == (Place(PlaceKind.PLATE, plate=Plate.BLUE), bottom)
+    p = parser("a red cube in the bottom zone first")  # the rank follows: where it lies
+    item = run("transfer(put)", p)
+    assert (item.dest, item.cubes.source, item.rank, p.end()) == (None, bottom, 1, True)
 
 
 def test_a_place_written_once_applies_to_the_items_before_it() -> None:

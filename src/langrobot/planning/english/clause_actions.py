@@ -250,16 +250,6 @@ def onto_one_plate(clause: MoveClause) -> bool:
     return len(dests) == 1 and dest is not None and dest.kind == PlaceKind.PLATE
 
 
-def places_first(p: PhraseParser) -> Transfer | None:
-    """The places written before a move's object ("put on the red plane the green cube"):
-    a source or a destination, or nothing."""
-    lead = Transfer(Cubes(""))
-    p.prepositions(lead)
-    if lead.dest is None and lead.source is None:
-        return None
-    return lead
-
-
 def constant(m: Match, word: str) -> str:
     """A word the rule stands for ("pick up and place" -> move, "after that" -> then)."""
     return word
@@ -442,5 +432,5 @@ ACTIONS = by_name(
 )
 """The actions by the name the grammar uses."""
 
-PHRASES = by_name(verb_form_fits, gerund, places_first)
+PHRASES = by_name(verb_form_fits, gerund)
 """Tests of a token's form and the places before a move's object, called as ``$name``."""

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from langrobot.planning.english.frames import Cubes, Place, PlaceKind, Ref, RefKind
+from langrobot.planning.english.frames import Cubes, Located, Place, PlaceKind, Ref, RefKind
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.planning.words.lexicon import NOUNS
 from langrobot.world.locations import Color, Plate, Zone
@@ -195,9 +195,13 @@ def state_remaining(m: Match, where: Place | None) -> tuple[str, Any]:
     return ("remaining", where)
 
 
-def state_lying(m: Match, start: int, where: Place) -> tuple[str, Any]:
-    """ "in the left zone", "of the storage stack": where the cubes lie."""
-    return ("lying", (start, where))
+def state_lying(
+    m: Match, start: int, where: Place, reading: tuple[tuple[Any, ...], int] | None
+) -> tuple[str, Any]:
+    """ "in the left zone", "of the storage stack": where the cubes lie (from token
+    ``start``), and those words read again as prepositional phrases ("in ...", "on ...",
+    "at ..." only; None for the others)."""
+    return ("lying", (start, where, reading))
 
 
 def sel_lead(m: Match, det: str | None, quant: tuple[str, int | None] | None) -> dict:
@@ -376,6 +380,7 @@ def sel_excepted(
 def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None:
     """The cube phrase from its parts: quantity, adjectives, head and post-modifiers."""
     source, remaining, unsorted = st["source"], st["remaining"], False
+    located = None
     if state is not None:
         what, value = state
         if what == "unsorted":
@@ -388,13 +393,14 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
             if value is not None:
                 source = value
         else:
-            post, where = value
+            post, where, reading = value
             if source is not None and source != where:
                 return None  # "the bottom cube of the storage stack": two places
-            if source is None and m.parser.t[post].text in ("in", "on", "at"):
-                # where the cubes lie, which PhraseParser.transfer may read as where they
-                # go ("put a red cube in the bottom zone")
-                m.parser.located = (m.start, post, m.parser.i)
+            if source is None and reading is not None:
+                # where the cubes lie, which a transfer may read as where they go ("put a
+                # red cube in the bottom zone": transfer_actions.placed_transfer)
+                before = " ".join(tok.text for tok in m.parser.t[m.start : post])
+                located = Located(before, reading[0], reading[1], m.parser.i)
             source = where
     exact = st["exact"] and not (st["anaphoric"] or st["top"])
     return Cubes(
@@ -410,6 +416,7 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
         definite=st["definite"],
         anaphoric=st["anaphoric"],
         unsorted=unsorted,
+        located=located,
     )
 
 

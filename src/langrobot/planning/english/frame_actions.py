@@ -25,8 +25,9 @@ from langrobot.planning.english.frames import (
     SortClause,
     Transfer,
 )
-from langrobot.planning.english.phrases import _MARKS, PhraseParser
+from langrobot.planning.english.phrases import PhraseParser
 from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.words.lexicon import LIST_MARKS
 from langrobot.world.locations import Plate
 
 __all__ = ["ACTIONS", "Trailing"]
@@ -133,7 +134,7 @@ def clear_putting(m: Match, verb: str, where: Place, places: Transfer) -> MoveCl
 
 def list_mark(m: Match, word: str | None) -> str:
     """The rank a marker gives its item ("" when there is none)."""
-    return _MARKS[word] if word is not None else ""
+    return LIST_MARKS[word] if word is not None else ""
 
 
 def everything_else(m: Match, places: Transfer) -> Transfer:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
+from typing import Any
 
 from langrobot.world.locations import Color, Plate, Zone
 
@@ -118,6 +119,23 @@ class Ref:
 
 
 @dataclass(frozen=True)
+class Located:
+    """A cube phrase that ends with where its cubes lie ("a red cube in the bottom zone"),
+    and those words read again as a transfer's prepositional phrases: after put, place and
+    set, where nothing else says where the cubes go, they are where they go."""
+
+    text: str
+    """The words of the phrase before the place ("a red cube")."""
+    pieces: tuple[tuple[str, int, Any], ...]
+    """The prepositional phrases read from where the place starts (those after the phrase
+    too), as the pieces of ``transfer_actions``."""
+    reading_end: int
+    """The token where that reading ends."""
+    phrase_end: int
+    """The token where the cube phrase ends."""
+
+
+@dataclass(frozen=True)
 class Cubes:
     """A phrase naming cubes: how many, which colours, from where, or a reference."""
 
@@ -151,6 +169,9 @@ class Cubes:
     split: tuple[tuple[int, Place | None], ...] = ()
     """A parenthesis splitting the phrase by source: "two green cubes (one from center and one
     from right)" -> ((1, center), (1, right))."""
+    located: Located | None = field(default=None, compare=False, repr=False)
+    """The phrase's place read again as where its cubes go (how a parse read the words,
+    not what they mean: it takes no part in comparing phrases)."""
 
     def with_(self, **changes: object) -> Cubes:
         """A copy with some fields changed."""

@@ -1,5 +1,5 @@
 """The offline planner's grammar as one whole: the grammar files of ``planning/english``
-with their action tables and the phrase rules still written in Python.
+with their action tables and the tests written in Python that they call (``$name``).
 
 A topic adds its file to :data:`FILES` and its actions to :data:`ACTION_TABLES`; an
 action name may be used by one table only, and a rule name by one file only (both are
@@ -18,15 +18,14 @@ from langrobot.planning.english.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.english.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.english.cube_actions import ACTIONS as CUBE_ACTIONS
 from langrobot.planning.english.frame_actions import ACTIONS as FRAME_ACTIONS
-from langrobot.planning.english.frames import Cubes, Place, PlaceKind, Transfer
 from langrobot.planning.english.note_actions import ACTIONS as NOTE_ACTIONS
 from langrobot.planning.english.phrase_actions import ACTIONS as PHRASE_ACTIONS
 from langrobot.planning.english.phrase_actions import PHRASES as PHRASE_TESTS
-from langrobot.planning.english.phrases import PhraseParser
 from langrobot.planning.english.place_actions import ACTIONS as PLACE_ACTIONS
 from langrobot.planning.english.position_actions import ACTIONS as POSITION_ACTIONS
 from langrobot.planning.english.sort_actions import ACTIONS as SORT_ACTIONS
 from langrobot.planning.english.sort_actions import PHRASES as SORT_PHRASES
+from langrobot.planning.english.transfer_actions import ACTIONS as TRANSFER_ACTIONS
 from langrobot.planning.peg.engine import GrammarFile, GrammarFileError, load_grammar
 
 __all__ = ["ENGLISH", "FILES", "PHRASES", "english_grammar"]
@@ -51,29 +50,19 @@ ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
     PLACE_ACTIONS,
     CUBE_ACTIONS,
     PHRASE_ACTIONS,
+    TRANSFER_ACTIONS,
     BUILD_ACTIONS,
     POSITION_ACTIONS,
 )
 """The action tables of the files."""
 
 
-def _places(p: PhraseParser, sourced: str | None = None) -> Transfer:
-    """Whatever prepositional phrases follow ("from the right zone to the red plane");
-    ``$places(sourced)``: after an item that already says where its cubes are (a source
-    is not read again)."""
-    item = Transfer(Cubes(""), source=Place(PlaceKind.ORIGIN) if sourced else None)
-    p.prepositions(item)
-    return item
-
-
 PHRASES: dict[str, Callable[..., Any]] = {
-    "places": _places,
-    "transfer": PhraseParser.transfer,
     **CLAUSE_PHRASES,
     **SORT_PHRASES,
     **PHRASE_TESTS,
 }
-"""The phrase rules written in Python that the grammar files call as ``$name``."""
+"""The tests written in Python that the grammar files call as ``$name`` (they consume nothing)."""
 
 
 def _actions() -> dict[str, Callable[..., Any]]:

@@ -1,6 +1,6 @@
-"""The actions of ``planning/english/phrases.grammar`` for transfer items: captured values
--> :class:`~langrobot.planning.english.frames.Transfer` items, the additions of their
-prepositional phrases, parentheses and order words; and the word-class tests the file
+"""The actions of ``planning/english/phrases.grammar`` for order words and marked colour
+sequences (those of transfer items are in
+:mod:`~langrobot.planning.english.transfer_actions`); and the word-class tests the file
 calls as ``$name``.
 
 Each function is named in the grammar after ``->``; it gets the :class:`Match` and the
@@ -13,12 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from langrobot.planning.english.frames import Cubes, Place, PlaceKind, Transfer
-from langrobot.planning.english.phrases import (
-    Addition,
-    PhraseParser,
-    apply_prepositions,
-)
+from langrobot.planning.english.phrases import PhraseParser
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.planning.words.lexicon import Kind
 from langrobot.world.locations import Color
@@ -26,93 +21,9 @@ from langrobot.world.locations import Color
 __all__ = ["ACTIONS", "PHRASES"]
 
 
-def transfer_of(m: Match, cubes: Cubes) -> Transfer:
-    """A transfer item of these cubes (where from and where to follow)."""
-    return Transfer(cubes)
-
-
-def transfer_top_of(m: Match, where: Place) -> Transfer | None:
-    """ "(unstack) the storage stack": the top cube of a plate's stack or of the stacks."""
-    if where.kind not in (PlaceKind.PLATE, PlaceKind.STACKS):
-        return None
-    return Transfer(Cubes(f"all cubes of {where.describe()}"), source=where)
-
-
-def listed_prepositions(m: Match, items: list[Addition]) -> list[Addition]:
-    """The additions of the prepositional phrases, in the order written."""
-    return items
-
-
-def prep_source(m: Match, where: Place) -> Addition:
-    """ "from the right zone", "off the storage stack", "out of storage": the source."""
-    return ("source", m.start, where)
-
-
-def prep_each_other(m: Match, each_at: int, where: Place | None) -> Addition:
-    """ "on top of each other on the blue plate": the plate (for several cubes)."""
-    return ("each_other", m.start, (each_at, where))
-
-
-def prep_on_top(m: Match) -> Addition:
-    """ "on top": on the stack the latest clause built or placed onto."""
-    return ("dest", m.start, (Place(PlaceKind.LAST), None))
-
-
-def prep_dest(m: Match, dest: tuple[Place, Color | None] | None) -> Addition:
-    """ "to the red plane", "onto the blue cube": the destination (None: no place follows
-    the preposition, which ends the phrases)."""
-    return ("dest", m.start, dest)
-
-
-def dest_appositive(
-    m: Match, where: Place, over: Color | bool | None
-) -> tuple[Place, Color | None]:
-    """A destination and the colour of the cube it lands on (", on top of the green one")."""
-    return where, over if isinstance(over, Color) else None
-
-
-def prep_back(m: Match, where_at: int | None) -> Addition:
-    """ "back (where it was)": back where the cubes came from (``where_at``: where the
-    words "where it was" start)."""
-    return ("back", m.start, where_at)
-
-
-def back_where(m: Match, where_at: int, where: Place) -> int:
-    """ "(back) where it came from": it restates "back"; the value is where it starts."""
-    return where_at
-
-
 def here(m: Match) -> int:
     """The position of the next word."""
     return m.start
-
-
-def prep_rank(m: Match, word: str) -> Addition:
-    """ "first", "second", "last": the item's rank in the clause's order."""
-    return ("rank", m.start, {"first": 1, "second": 2, "third": 3, "last": 99}.get(word, 1))
-
-
-def paren_source(m: Match, where: Place) -> tuple[str, Place]:
-    """ "(both from center)": where all the cubes come from."""
-    return ("source", where)
-
-
-def paren_unchanged(m: Match) -> tuple[str, None]:
-    """ "(both ..." without "from": the phrase is left as it is."""
-    return ("unchanged", None)
-
-
-def paren_part(m: Match, count: int, additions: list[Addition]) -> Transfer | None:
-    """ "one from center": so many cubes and where they come from."""
-    sub = Transfer(Cubes(f"{count}", count=count))
-    if apply_prepositions(sub, additions) is not None:
-        return None
-    return sub
-
-
-def paren_split(m: Match, first: Transfer, more: list[Transfer]) -> tuple[str, list[Transfer]]:
-    """ "(one from center and one from right)": the phrase split by source."""
-    return ("split", [first, *more])
 
 
 def appositive_restates(m: Match) -> bool:
@@ -169,29 +80,14 @@ ACTIONS = by_name(
     marked_color,
     marked_colors,
     appositive_restates,
-    transfer_of,
-    transfer_top_of,
-    listed_prepositions,
-    prep_source,
-    prep_each_other,
-    prep_on_top,
-    prep_dest,
-    dest_appositive,
-    prep_back,
-    back_where,
     here,
-    prep_rank,
-    paren_source,
-    paren_unchanged,
-    paren_part,
-    paren_split,
     order_that,
     order_any,
     order_written,
     order_reverse,
     order_colors,
 )
-"""The transfer-item actions by the name the grammar uses."""
+"""The order-word and colour-sequence actions by the name the grammar uses."""
 
 
 def noun_word(p: PhraseParser) -> bool | None:

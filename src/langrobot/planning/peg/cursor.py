@@ -4,8 +4,8 @@ rule is built of (``peek``, ``take``, ``seq``, ``verb``, ``noun`` ...).
 A :class:`Cursor` knows tokens and word classes (:mod:`langrobot.planning.words.lexicon`),
 nothing of English phrases. The grammar it runs (:class:`Rules`, a
 :class:`~langrobot.planning.peg.engine.GrammarFile`) is handed to it: the engine sets
-:attr:`Cursor.grammar` when it starts a rule, so a phrase rule written in Python reaches the
-other rules through :meth:`Cursor.rule`, never through an import.
+:attr:`Cursor.grammar` when it starts a rule, so Python (a test, a caller of the parser)
+runs a rule by name through :meth:`Cursor.rule`, never through an import of the grammar.
 """
 
 from __future__ import annotations

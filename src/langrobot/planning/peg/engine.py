@@ -25,7 +25,8 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``EXPR(left_alone)``      one of the lexicon's fixed expressions with that meaning
 ``name``                  another rule of the file
 ``name(a, b)``            a rule with parameters, called with these words for them
-``$name``, ``$name(arg)`` a phrase rule written in Python (places, cube selections)
+``$name``, ``$name(arg)`` a test written in Python (the next word's class ...): it
+                          consumes nothing, and its None rejects
 ``[x]``                   optional; ``x*`` any number of times; ``x+`` at least once
 ``x*~`` ``x+~``           a yielding repetition: as many times as it can, then, while
                           the rest of the alternative (its later items, its action)
@@ -34,10 +35,14 @@ wins (a parsing expression grammar). An alternative is a sequence of items:
 ``!x`` / ``&x``           x must not / must follow (nothing is consumed, and a look
                           that fails is not where the parse got stuck)
 ``name=x``                the value of x, given to the alternative's action
+``@m x``                  a second reading: x read again from the mark ``m`` (a capture
+                          of an earlier item whose value is a position); the cursor stays
+                          where it was, and the value is x's
 ``^x``                    the value of x is the alternative's value (no action then;
                           a None value rejects the match, as an action's None does)
 ``<p=word>`` ``<p!=word>``  the alternative stands only where the rule's parameter ``p``
-                          is (is not) called with ``word``
+                          is (is not) called with ``word``; ``<p=@placing>``: with a
+                          verb of that class of the lexicon
 ``{ a @"..." | b @"..." }``  readings: English allows each alternative that matches
 ========================  ===========================================================
 
@@ -61,7 +66,19 @@ after a yielding repetition gives back gets the same values as the first time (f
 the repeated ones), so it must not change them, whether it rejects or accepts: it works
 on a copy. A yielding repetition stands in an alternative (captured or not), not inside
 another repetition; to go back over an optional part, write the alternative with it and
-the one without it (``sort_body`` in ``frames.grammar``).
+the one without it (``sort_body`` in ``frames.grammar``). The prepositions of a transfer
+item are read so (``transfer_places`` in ``phrases.grammar``): they stop before the first
+that contradicts the item (a second destination), because the action rejects the item
+with it, and the repetition gives it back.
+
+A second reading ``@m x`` is how the grammar reads words again another way: x is read
+from the mark ``m`` (a position an earlier item of the alternative captured: an action's
+``m.start``, see ``here`` in ``phrases.grammar``), wherever it then ends, and the cursor
+comes back to where it was; like a look ahead, nothing is consumed and what x fails on is
+not where the parse got stuck. Its value is x's, for the action to weigh against the
+first reading: a cube phrase that ends with where its cubes lie ("a red cube in the bottom
+zone") reads those words again as prepositions (``sel_state``), so that after put/place/set
+they can be where the cube goes when nothing else says so (``placed_item``).
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
@@ -75,15 +92,17 @@ Python function of the file's action table) builds the frame. It is called with 
 :class:`Match`, then its arguments in the order written: an argument that names a
 capture of the alternative is the captured value (None when an optional part was
 absent), any other is a constant word. Every capture must be an argument of the
-action: a capture left out is an error when the file is loaded, so a rule cannot
-consume words and drop their meaning. An action that returns None rejects the match
+action (or the mark of a second reading): a capture left out is an error when the file
+is loaded, so a rule cannot consume words and drop their meaning. An action that returns None rejects the match
 (the parser goes on with the next alternative). An alternative without an action has
 the value of its only item, or True.
 
-The interpreter works on a :class:`~langrobot.planning.peg.cursor.Cursor`'s tokens and
-primitives, and hands itself to the cursor as its grammar (:attr:`Cursor.grammar`) when a rule
-starts, so a rule of a file and a rule written in Python can call each other with no import
-between them. Files are read and checked once (names, actions, captures) when loaded.
+Only the grammar moves the cursor: an action that moves it, or a ``$phrase`` written in
+Python that does, raises ``ActionMovedCursor``. The interpreter works on a
+:class:`~langrobot.planning.peg.cursor.Cursor`'s tokens and primitives, and hands itself to
+the cursor as its grammar (:attr:`Cursor.grammar`) when a rule starts, so Python can run a
+rule by name (:meth:`Cursor.rule`) with no import of the grammar. Files are read and
+checked once (names, actions, captures, marks) when loaded.
 """
 
 from __future__ import annotations
@@ -105,6 +124,8 @@ from langrobot.planning.peg.nodes import (
     _yielding,
     call_action,
     class_node,
+    phrase_node,
+    reread_node,
     run_steps,
 )
 from langrobot.planning.peg.syntax_cache import SyntaxCache
@@ -113,6 +134,7 @@ from langrobot.planning.peg.tree import (
     _Alt,
     _Bind,
     _captures,
+    _check_marks,
     _Choice,
     _Class,
     _Give,
@@ -120,6 +142,8 @@ from langrobot.planning.peg.tree import (
     _Phrase,
     _Readings,
     _Ref,
+    _Reread,
+    _rereads,
     _substitute,
     _Unary,
     _Words,
@@ -243,7 +267,7 @@ class GrammarFile:
     # --- node builders ---------------------------------------------------------------
 
     def _choice(self, choice: _Choice, where: str, top: bool = False) -> Node:
-        alts = [self._alt(alt, where, top) for alt in choice.alts if _guards_hold(alt)]
+        alts = [self._alt(alt, where, top) for alt in choice.alts if _guards_hold(alt, where)]
         if len(alts) == 1:
             return alts[0]
 
@@ -257,6 +281,8 @@ class GrammarFile:
         return first_match
 
     def _alt(self, alt: _Alt, where: str, top: bool) -> Node:
+        if top:
+            _check_marks(alt, where)
         if any(isinstance(it, _Give) for it in alt.items):
             return self._give(alt, where)
         if any(_yielding(it) is not None for it in alt.items):
@@ -316,7 +342,8 @@ class GrammarFile:
                 f"{where}: unknown action {alt.action!r}; the actions are "
                 + ", ".join(sorted(self._actions))
             )
-        missing = [n for n in names if n not in alt.args]
+        marks = {r.mark for it in alt.items for r in _rereads(it)}  # used by @m x
+        missing = [n for n in names if n not in alt.args and n not in marks]
         if missing:
             raise GrammarFileError(
                 f"{where}: the action {alt.action!r} does not take the capture(s) "
@@ -447,18 +474,9 @@ class GrammarFile:
                     f"{where}: unknown phrase ${item.name}; the phrases are "
                     + ", ".join(f"${n}" for n in sorted(self._phrases))
                 )
-            args = () if item.arg is None else (item.arg,)
-
-            def phrase(p: Cursor, caps: dict[str, Any]) -> Any:
-                start = p.i
-                value = method(p, *args)
-                if value is None:
-                    p.note()
-                    p.i = start
-                    return FAIL
-                return value
-
-            return phrase
+            return phrase_node(method, () if item.arg is None else (item.arg,), where)
+        if isinstance(item, _Reread):
+            return reread_node(item.mark, self._item(item.inner, where), where)
         if isinstance(item, _Bind):
             inner = self._item(item.inner, where)
             key = item.name

@@ -1,6 +1,8 @@
 """The engine's compiled nodes that need no grammar: what a node returns when it fails,
-the run of an alternative's items with a yielding repetition (``x*~``) among them, guards,
-and the word-class items (see :mod:`langrobot.planning.peg.engine` for the notation)."""
+the run of an alternative's items with a yielding repetition (``x*~``) among them, a
+second reading from a mark (``@m x``), guards, the calls of actions and of phrases written
+in Python (neither may move the cursor), and the word-class items (see
+:mod:`langrobot.planning.peg.engine` for the notation)."""
 
 from __future__ import annotations
 
@@ -73,8 +75,9 @@ def _run(
 
 
 class ActionMovedCursor(RuntimeError):
-    """An action changed the parser's position: actions build a value or reject, and a
-    reading that goes back says so in the grammar (``x*~``)."""
+    """An action or a phrase written in Python changed the parser's position: actions
+    build a value or reject, phrases test the words (they consume none), and a reading
+    that goes back says so in the grammar (``x*~``, ``@m x``)."""
 
 
 def call_action(action: Callable[..., Any], where: str, p: Cursor, args: list[Any]) -> Any:
@@ -86,15 +89,73 @@ def call_action(action: Callable[..., Any], where: str, p: Cursor, args: list[An
         raise ActionMovedCursor(
             f"{where}: the action {action.__name__!r} moved the parser from token {at} to "
             f"{p.i}; an action builds a value or rejects (None), and a reading that must go "
-            "back says so in the grammar (a yielding repetition x*~)"
+            "back says so in the grammar (a yielding repetition x*~, a second reading @m x)"
         )
     return value
 
 
-def _guards_hold(alt: _Alt) -> bool:
-    """Whether every guard ``<p=word>`` of the alternative holds (its rule's parameters
-    already replaced by their arguments); the guards are then left out of the sequence."""
-    return all((it.left == it.right) == it.equal for it in alt.items if isinstance(it, _Guard))
+def phrase_node(method: Callable[..., Any], args: tuple[str, ...], where: str) -> Node:
+    """The node of a ``$phrase``: a test of the words written in Python, called with the
+    cursor (and the phrase's argument); None rejects, and it must not move the cursor."""
+    name = f"${getattr(method, '__name__', method)}"
+
+    def phrase(p: Cursor, caps: dict[str, Any]) -> Any:
+        at = p.i
+        value = method(p, *args)
+        if p.i != at:
+            raise ActionMovedCursor(
+                f"{where}: the phrase {name} moved the parser from token {at} to {p.i}; a "
+                "phrase written in Python tests the words and consumes none (the grammar "
+                "reads them)"
+            )
+        if value is None:
+            p.note()
+            return FAIL
+        return value
+
+    return phrase
+
+
+def reread_node(mark: str, inner: Node, where: str) -> Node:
+    """The node of ``@m x``: x read from the position the capture ``m`` holds (an int, a
+    mark an earlier item of the alternative took); the cursor then stays where it was, and
+    like a look ahead, the words x reads are not where the parse got stuck. The value is
+    x's (FAIL where x fails or ``m`` holds None)."""
+
+    def reread(p: Cursor, caps: dict[str, Any]) -> Any:
+        at = caps.get(mark)
+        if at is None:
+            return FAIL
+        if not isinstance(at, int) or isinstance(at, bool):
+            raise GrammarFileError(
+                f"{where}: @{mark} reads again from a mark, but {mark} holds {at!r}, not a position"
+            )
+        here, stuck = p.i, p.stuck
+        p.i = at
+        value = inner(p, caps)
+        p.i, p.stuck = here, stuck
+        return value
+
+    return reread
+
+
+def _guard_holds(guard: _Guard, where: str) -> bool:
+    if not guard.right.startswith("@"):
+        return (guard.left == guard.right) == guard.equal
+    verbs = VERB_CLASSES.get(guard.right[1:])
+    if verbs is None:
+        raise GrammarFileError(
+            f"{where}: unknown verb class {guard.right} in a guard; the lexicon's classes are "
+            + ", ".join(f"@{n}" for n in sorted(VERB_CLASSES))
+        )
+    return (guard.left in verbs) == guard.equal
+
+
+def _guards_hold(alt: _Alt, where: str) -> bool:
+    """Whether every guard ``<p=word>`` (``<p=@class>``) of the alternative holds (its
+    rule's parameters already replaced by their arguments); the guards are then left out
+    of the sequence."""
+    return all(_guard_holds(it, where) for it in alt.items if isinstance(it, _Guard))
 
 
 def _nothing(p: Cursor, caps: dict[str, Any]) -> Any:

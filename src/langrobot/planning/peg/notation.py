@@ -21,6 +21,7 @@ from langrobot.planning.peg.tree import (
     _Phrase,
     _Readings,
     _Ref,
+    _Reread,
     _Unary,
     _Words,
 )
@@ -39,6 +40,7 @@ label: "@" WORDS
      | prefix
 ?prefix: "!" postfix -> not_
        | "&" postfix -> and_
+       | "@" NAME postfix -> reread
        | postfix
 ?postfix: atom "*~" -> ystar
         | atom "+~" -> yplus
@@ -48,6 +50,8 @@ label: "@" WORDS
 ?atom: WORDS -> words
      | "<" NAME "=" NAME ">" -> guard_eq
      | "<" NAME "!=" NAME ">" -> guard_ne
+     | "<" NAME "=" "@" NAME ">" -> guard_in
+     | "<" NAME "!=" "@" NAME ">" -> guard_not_in
      | "[" choice "]" -> optional
      | "(" choice ")"
      | "{" choice "}" -> readings
@@ -121,6 +125,9 @@ class _Tree(Transformer):
     def and_(self, inner: Any) -> _Unary:
         return _Unary("and", inner)
 
+    def reread(self, mark: Token, inner: Any) -> _Reread:
+        return _Reread(str(mark), inner)
+
     def star(self, inner: Any) -> _Unary:
         return _Unary("star", inner)
 
@@ -138,6 +145,12 @@ class _Tree(Transformer):
 
     def guard_ne(self, left: Token, right: Token) -> _Guard:
         return _Guard(str(left), str(right), False)
+
+    def guard_in(self, left: Token, right: Token) -> _Guard:
+        return _Guard(str(left), f"@{right}", True)
+
+    def guard_not_in(self, left: Token, right: Token) -> _Guard:
+        return _Guard(str(left), f"@{right}", False)
 
     def optional(self, inner: _Choice) -> _Unary:
         return _Unary("optional", inner)

@@ -21,9 +21,12 @@ __all__ = [
     "_Phrase",
     "_Readings",
     "_Ref",
+    "_Reread",
     "_Unary",
     "_Words",
     "_captures",
+    "_check_marks",
+    "_rereads",
     "_substitute",
 ]
 
@@ -76,11 +79,22 @@ class _Give:
 @dataclass(frozen=True)
 class _Guard:
     """``<param=word>`` / ``<param!=word>``: after a rule's parameters are replaced by
-    their arguments, the alternative is kept only if the two words are (not) the same."""
+    their arguments, the alternative is kept only if the two words are (not) the same;
+    ``<param=@class>`` / ``<param!=@class>`` (``right`` is "@class"): only if the word is
+    (is not) a verb of that class of the lexicon."""
 
     left: str
     right: str
     equal: bool
+
+
+@dataclass(frozen=True)
+class _Reread:
+    """``@m x``: x read again from the position the capture ``m`` holds (a mark); the
+    cursor stays where it was."""
+
+    mark: str
+    inner: Any
 
 
 @dataclass(frozen=True)
@@ -112,7 +126,7 @@ def _substitute(item: Any, env: dict[str, str]) -> Any:
         return replace(item, args=tuple(env.get(a, a) for a in item.args))
     if isinstance(item, _Phrase):
         return replace(item, arg=env.get(item.arg, item.arg) if item.arg else None)
-    if isinstance(item, _Unary | _Bind | _Give):
+    if isinstance(item, _Unary | _Bind | _Give | _Reread):
         return replace(item, inner=_substitute(item.inner, env))
     if isinstance(item, _Alt):
         items = tuple(_substitute(it, env) for it in item.items)
@@ -130,10 +144,36 @@ def _captures(item: Any) -> list[str]:
     """The capture names bound anywhere inside ``item`` (not inside referenced rules)."""
     if isinstance(item, _Bind):
         return [item.name, *_captures(item.inner)]
-    if isinstance(item, _Unary | _Give):
+    if isinstance(item, _Unary | _Give | _Reread):
         return _captures(item.inner)
     if isinstance(item, _Readings):
         return _captures(item.choice)
     if isinstance(item, _Choice):  # an inner alternative with an action takes its own
         return [n for a in item.alts if a.action is None for it in a.items for n in _captures(it)]
     return []
+
+
+def _rereads(item: Any) -> list[_Reread]:
+    """The second readings ``@m x`` anywhere inside ``item`` (not inside referenced rules)."""
+    if isinstance(item, _Reread):
+        return [item, *_rereads(item.inner)]
+    if isinstance(item, _Unary | _Bind | _Give):
+        return _rereads(item.inner)
+    if isinstance(item, _Readings):
+        return _rereads(item.choice)
+    if isinstance(item, _Choice):
+        return [r for a in item.alts for it in a.items for r in _rereads(it)]
+    return []
+
+
+def _check_marks(alt: _Alt, where: str) -> None:
+    """Every ``@m x`` of the alternative reads from a mark an earlier item captures."""
+    before: list[str] = []
+    for it in alt.items:
+        for reread in _rereads(it):
+            if reread.mark not in before:
+                raise GrammarFileError(
+                    f"{where}: @{reread.mark} reads again from a mark, but no item before it "
+                    f"captures {reread.mark}"
+                )
+        before.extend(_captures(it))
