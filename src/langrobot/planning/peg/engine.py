@@ -66,19 +66,16 @@ after a yielding repetition gives back gets the same values as the first time (f
 the repeated ones), so it must not change them, whether it rejects or accepts: it works
 on a copy. A yielding repetition stands in an alternative (captured or not), not inside
 another repetition; to go back over an optional part, write the alternative with it and
-the one without it (``sort_body`` in ``frames.grammar``). The prepositions of a transfer
-item are read so (``transfer_places`` in ``phrases.grammar``): they stop before the first
-that contradicts the item (a second destination), because the action rejects the item
-with it, and the repetition gives it back.
+the one without it (``sort_body`` in ``frames.grammar``). A transfer item's prepositions
+stop so before the first that contradicts it (``transfer_places`` in ``phrases.grammar``).
 
-A second reading ``@m x`` is how the grammar reads words again another way: x is read
-from the mark ``m`` (a position an earlier item of the alternative captured: an action's
-``m.start``, see ``here`` in ``phrases.grammar``), wherever it then ends, and the cursor
-comes back to where it was; like a look ahead, nothing is consumed and what x fails on is
+A second reading ``@m x`` reads words again another way: x is read from the mark ``m`` (a
+position an earlier item captured, e.g. ``here`` in ``phrases.grammar``) wherever it ends,
+and the cursor comes back; as in a look ahead, nothing is consumed and what x fails on is
 not where the parse got stuck. Its value is x's, for the action to weigh against the
 first reading: a cube phrase that ends with where its cubes lie ("a red cube in the bottom
-zone") reads those words again as prepositions (``sel_state``), so that after put/place/set
-they can be where the cube goes when nothing else says so (``placed_item``).
+zone") reads those words again as prepositions (``sel_state``), which after put/place/set
+are where the cube goes when nothing else says so (``placed_transfer``).
 
 A readings group ``{ ... }`` is where the grammar accepts the ambiguity of English:
 every alternative that matches is a reading, described by its ``@"..."`` label. The
@@ -93,9 +90,9 @@ Python function of the file's action table) builds the frame. It is called with 
 capture of the alternative is the captured value (None when an optional part was
 absent), any other is a constant word. Every capture must be an argument of the
 action (or the mark of a second reading): a capture left out is an error when the file
-is loaded, so a rule cannot consume words and drop their meaning. An action that returns None rejects the match
-(the parser goes on with the next alternative). An alternative without an action has
-the value of its only item, or True.
+is loaded, so a rule cannot consume words and drop their meaning. An action that returns
+None rejects the match (the parser goes on with the next alternative). An alternative
+without an action has the value of its only item, or True.
 
 Only the grammar moves the cursor: an action that moves it, or a ``$phrase`` written in
 Python that does, raises ``ActionMovedCursor``. The interpreter works on a
