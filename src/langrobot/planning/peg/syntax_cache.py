@@ -4,8 +4,9 @@ Reading a grammar file means parsing it with the notation's own (lark) grammar, 
 takes most of the time a planner needs to get ready. The trees that parse gives depend
 only on the files' text and on the code that reads them, so they are stored under a key
 made of both: a SHA-256 of every file's name and text, the source of
-:mod:`langrobot.planning.peg.engine`, :mod:`~langrobot.planning.peg.notation` and
-:mod:`~langrobot.planning.peg.tree` (the engine, the notation and the tree's classes), this
+:mod:`langrobot.planning.peg.engine`, :mod:`~langrobot.planning.peg.nodes`,
+:mod:`~langrobot.planning.peg.notation` and :mod:`~langrobot.planning.peg.tree` (the
+engine, its nodes, the notation and the tree's classes: what a tree means), this
 module's format number and the Python version. A file that changes, or new code, gives
 a new key; the folder keeps the newest few entries. Everything that is
 checked when a grammar is loaded (rule names, actions, captures) is still checked on
