@@ -433,4 +433,4 @@ ACTIONS = by_name(
 """The actions by the name the grammar uses."""
 
 PHRASES = by_name(verb_form_fits, gerund)
-"""Tests of a token's form and the places before a move's object, called as ``$name``."""
+"""Tests of a token's form, called as ``$name`` (they consume nothing)."""
