@@ -181,9 +181,9 @@ def test_building_on_a_plate_that_holds_cubes_needs_on_top():
     state = state_of({"red plane": ["green"], "center": ["red", "blue"]})
     program = {"steps": [{"op": "stack", "at": "red plane", "order": ["red"]}]}
     refused = _compile_procedural(TaskProgram.from_dict(program), state)
-    assert (
-        not refused.ok and "already holds 1 cube" in refused.reason and "on_top" in refused.reason
-    )
+    assert not refused.ok and "already holds 1 cube" in refused.reason
+    assert "clear the red plane first" in refused.reason  # in words, no field names
+    assert "on_top" not in refused.reason
     # compile_program plans the stated stack as a goal: the plate ends holding exactly it
     exact = compile_json(program, state)
     assert exact.ok and exact.predicted.final()["red plane"] == ["red"]

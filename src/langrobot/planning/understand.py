@@ -229,6 +229,9 @@ def readings_of_tokens(tokens: list[Token]) -> list[tuple[str, list[Clause]]]:
             ) from None
         near = " ".join(tok.text for tok in tokens[at.index : at.index + 6])
         stop = exc.furthest
+        plate = moved_plate(tokens[at.index : stop.index] if stop is not None else [], stop)
+        if plate is not None:
+            raise refuse(plate) from None
         hint = ""
         if stop is not None and stop.kind != Kind.PUNCT and stop.index > at.index:
             hint = f"; it got as far as {stop.text!r}"
@@ -245,6 +248,37 @@ def readings_of_tokens(tokens: list[Token]) -> list[tuple[str, list[Clause]]]:
             f"could not understand the instruction from {near!r} on "
             f"(no rule of the offline grammar accounts for these words{hint})"
         ) from None
+
+
+MOVING_VERBS = frozenset(
+    {"move", "place", "put", "stack", "pick", "take", "bring", "transfer", "carry", "send"}
+)
+"""Verbs whose object is the thing moved ("put the red plate ..." moves a plate)."""
+
+
+def moved_plate(before: list[Token], stop: Token | None) -> str | None:
+    """Why "put the red plate on the blue plate" cannot be done, when the grammar stopped
+    at a plate named as what a moving verb moves (``before``: the words from the
+    clause's start to ``stop``); None otherwise."""
+    if stop is None or stop.kind != Kind.NOUN or stop.value != "plane":
+        return None
+    verbs = [k for k, t in enumerate(before) if t.kind == Kind.VERB and t.value in MOVING_VERBS]
+    if not verbs:
+        return None
+    between = before[verbs[-1] + 1 :]
+    if not all(
+        t.kind in (Kind.COLOR, Kind.FILLER) or t.text in ("the", "a", "up") for t in between
+    ):
+        return None
+    colour = next((t.text for t in between if t.kind == Kind.COLOR), None)
+    plate = f"the {colour} plate" if colour else "a plate"
+    source = colour or "red"
+    other = next(c.value for c in Color if c.value != source)
+    return (
+        f"plates are fixed to the table; only cubes can be moved, so {plate} cannot be "
+        f"picked up or moved. To move the cubes on it, name the cubes: "
+        f"'move the cubes from the {source} plate to the {other} plate'"
+    )
 
 
 def parse_clauses_of(text: str) -> list[Clause]:

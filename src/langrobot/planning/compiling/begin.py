@@ -134,7 +134,7 @@ def begin_stack(unit: Unit, step: StackStep, world: WorldState) -> Run:
         raise StepRefusal(
             f"{where}: the {step.at.value} already holds {len(pile.cubes)} cube(s) "
             f"({', '.join(world.color_of(c).value for c in pile.cubes)}, bottom -> top); "
-            "build on an empty plate, clear it first, or set on_top: true"
+            f"build on an empty plate, or clear the {step.at.value} first"
         )
     _check_capacity(world, {step.at: len(step.order)}, where)
     for color in sorted(set(step.order)):
