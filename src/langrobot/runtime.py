@@ -250,6 +250,65 @@ def _noop(_: JSON) -> None:
     return None
 
 
+@dataclass(frozen=True)
+class Pace:
+    """How fast a run is ticked against the wall clock (docs/execution.md "Pacing").
+
+    Pacing only waits: the ticks, the simulated times and the record (apart from its
+    wall-clock timings) are the same at every speed."""
+
+    speed: float | None = None
+    """Simulated seconds per wall second (1.0: real time); None: as fast as possible."""
+    paused: bool = False
+    """No tick runs until resumed (a stop is still obeyed)."""
+
+    def to_dict(self) -> JSON:
+        return {"speed": self.speed, "paused": self.paused}
+
+    @classmethod
+    def from_dict(cls, data: Any) -> Pace:
+        """A pace from its JSON form; anything unreadable is as fast as possible."""
+        if not isinstance(data, dict):
+            return cls()
+        speed = data.get("speed")
+        ok = isinstance(speed, int | float) and not isinstance(speed, bool) and 0 < speed < 1e6
+        return cls(speed=float(speed) if ok else None, paused=data.get("paused") is True)
+
+    def describe(self) -> str:
+        """``real time``, ``x10``, ``as fast as possible`` (and ``, paused``)."""
+        if self.speed is None:
+            text = "as fast as possible"
+        elif self.speed == 1.0:
+            text = "real time"
+        else:
+            text = f"x{self.speed:g}"
+        return text + (", paused" if self.paused else "")
+
+
+def parse_speed(text: str) -> Pace:
+    """``--speed``: ``1`` (or ``real``, ``realtime``), ``2``, ``x10``, ``max`` (or ``0``):
+    a :class:`Pace` (``ValueError`` saying what is allowed)."""
+    word = text.strip().lower().removeprefix("x")
+    if word in ("max", "fast", "0", "inf"):
+        return Pace()
+    if word in ("real", "realtime", "real-time"):
+        return Pace(speed=1.0)
+    try:
+        speed = float(word)
+    except ValueError:
+        speed = -1.0
+    if not 0.01 <= speed <= 1000:
+        raise ValueError(
+            f"a speed is a factor of real time from 0.01 to 1000 (1 = real time, x10) or "
+            f"'max', got {text[:40]!r}"
+        )
+    return Pace(speed=speed)
+
+
+def _no_pace() -> Pace | None:
+    return None
+
+
 @dataclass
 class ExecutionHooks:
     """How a caller watches and controls one execution. All callbacks are optional."""
@@ -267,12 +326,20 @@ class ExecutionHooks:
     except on a tick that changed a node's status or ended the run, and before it
     returns after a stop: those always come with their snapshot, so the last one a
     hook keeps is never stale."""
+    pace: Callable[[], Pace | None] = _no_pace
+    """Asked after every tick: how fast to go on (None: as fast as possible, unpaced).
+    The executor waits against the simulated clock (:class:`langrobot.bt.pacing.Pacer`)."""
 
     @property
     def watches_ticks(self) -> bool:
         """Whether :attr:`on_tick` was given: without it, an executor need not gather every
         node's status and the blackboard after each tick."""
         return self.on_tick is not _noop
+
+    @property
+    def paces(self) -> bool:
+        """Whether :attr:`pace` was given: without it, the run is not paced at all."""
+        return self.pace is not _no_pace
 
 
 class PlanExecutor(Protocol):

@@ -180,11 +180,20 @@ def test_help_execute_again_and_scene_of_two_seeds(shell):
         ("/execute", "run the last plan again"),
         ("/scene", "every location and the cubes on it"),
         ("/reset [seed N | FILE]", "start the cell over"),
+        ("/speed [X]", "how fast the cell's runs go"),
         ("/quit", "leave the shell"),
     ):
         child.expect(re.escape(usage) + r" +" + re.escape(text))
     child.expect_exact(PROMPT)
     assert "help <topic>" not in child.before  # not Python cmd's default
+
+    child.sendline("/speed 10")  # the cell's pace (docs/execution.md "Pacing")
+    child.expect_exact("speed: x10")
+    child.sendline("/speed soon")
+    child.expect_exact("cannot set the speed: a speed is a factor of real time")
+    child.sendline("/speed max")
+    child.expect_exact("speed: as fast as possible")
+    child.expect_exact(PROMPT)
 
     child.sendline("help plan")  # as the help suggests, without the slash: never planned
     child.expect_exact("/plan INSTRUCTION: plan and check without moving anything")

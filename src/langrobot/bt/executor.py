@@ -35,6 +35,7 @@ from py_trees.common import Status
 
 from langrobot.bt.blackboard import RunBlackboard
 from langrobot.bt.builder import build_tree, shutdown_tree, skills_of
+from langrobot.bt.pacing import Pacer
 from langrobot.bt.record import (
     RunStatus,
     final_difference,
@@ -353,6 +354,7 @@ class SimExecutor:
         """Tick ``root`` until it ends, a stop is asked or the simulated time runs out."""
         ticked = Ticked()
         snapshots = _TickSnapshots(root, bb, hooks)
+        pacer = Pacer(hooks.pace) if hooks.paces else None
         while True:
             if hooks.should_stop():
                 ticked.stopped = True
@@ -372,6 +374,8 @@ class SimExecutor:
                 snapshots.after_tick(ticked.ticks, forced=ended)
             if ended:
                 return ticked
+            if pacer is not None:  # waits only: the same ticks at every speed
+                pacer.after_tick(self.cell.time(), hooks.should_stop)
 
     def _conclude(
         self,

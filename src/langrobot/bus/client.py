@@ -17,7 +17,7 @@ from langrobot.bus.questions import pending_record, waiting
 from langrobot.bus.service import STOP_TTL_S, ensure_groups
 from langrobot.errors import BusError
 from langrobot.plans.limits import DEFAULT_LIMITS, InputLimitError
-from langrobot.runtime import HISTORY_LIMIT, JSON, PlanResult
+from langrobot.runtime import HISTORY_LIMIT, JSON, Pace, PlanResult
 
 T = TypeVar("T")
 
@@ -186,6 +186,21 @@ def scene_map(conn: Connection) -> JSON | None:
 def blackboard(conn: Connection) -> dict[str, Any]:
     """The running tree's blackboard as of its last tick."""
     return {k: m.loads(v) for k, v in conn.client.hgetall(conn.keys.blackboard).items()}
+
+
+def pace(conn: Connection) -> Pace:
+    """The cell's pace (as fast as possible when none is set)."""
+    try:
+        return Pace.from_dict(m.loads(conn.client.get(conn.keys.pace)))
+    except ValueError:
+        return Pace()
+
+
+def set_pace(conn: Connection, new: Pace) -> Pace:
+    """Set the cell's pace: the executor follows it from its next tick (a pause holds the
+    run after its current tick; a stop still ends it)."""
+    conn.client.set(conn.keys.pace, m.dumps(new.to_dict()))
+    return new
 
 
 def tree(conn: Connection) -> JSON | None:

@@ -27,7 +27,7 @@ from langrobot.bus.service import (
     trim_records,
 )
 from langrobot.errors import BusError
-from langrobot.runtime import JSON, ExecutionHooks, PlanExecutor, PlanResult
+from langrobot.runtime import JSON, ExecutionHooks, Pace, PlanExecutor, PlanResult
 
 log = logging.getLogger(__name__)
 
@@ -61,8 +61,11 @@ class ExecutorService(Service):
         halt_on_shutdown: bool = True,
         hooks: ExecutionHooks | None = None,
         records_keep: int = RECORDS_KEEP,
+        pace: Pace | None = None,
     ) -> None:
         super().__init__(conn, name, block_ms)
+        self.pace = pace or Pace()
+        """The pace this executor starts the cell at (``P pace``; a dashboard changes it)."""
         self.executor = executor
         self.records_keep = records_keep
         self.json_channel = json_channel
@@ -101,6 +104,7 @@ class ExecutorService(Service):
         ensure_groups(self.conn)
         self.new_cell_session()
         self._publish_scene()
+        self.conn.client.set(self.conn.keys.pace, m.dumps(self.pace.to_dict()))
         self._claim_all(self.conn.keys.plans, EXECUTOR_GROUP)
         self._recover = True
         self._started = True
@@ -425,6 +429,8 @@ class _BusHooks:
         self.last_poll = 0.0
         self.stop = False
         self.bb: dict[str, str] | None = None
+        self.pace_now = Pace()
+        """The cell's pace as last read (``P pace``, with the stop poll)."""
 
     def hooks(self) -> ExecutionHooks:
         return ExecutionHooks(
@@ -432,7 +438,17 @@ class _BusHooks:
             on_tick=self.on_tick,
             should_stop=self.should_stop,
             wants_snapshot=self.wants_snapshot,
+            pace=self.pace,
         )
+
+    def pace(self) -> Pace:
+        return self.pace_now
+
+    def _read_pace(self, text: str | None) -> None:
+        try:
+            self.pace_now = Pace.from_dict(m.loads(text))
+        except ValueError:
+            self.pace_now = Pace()
 
     def wants_snapshot(self) -> bool:
         """Whether the next tick's snapshot will be sent: only a tick that comes when a
@@ -467,10 +483,18 @@ class _BusHooks:
         if self.stop:
             return True
         now = time.monotonic()
-        if now - self.last_poll >= service.stop_poll_s:
+        if (self.events or self.tick is not None) and now - self.last_flush >= self.flush_s:
+            self.flush()  # a paused or paced run still shows its latest events and tree
+        elif now - self.last_poll >= service.stop_poll_s:
             self.last_poll = now
+            k = service.conn.keys
             with contextlib.suppress(CONNECTION_ERRORS):
-                self.stop = bool(service.conn.client.exists(service.conn.keys.stop(self.job_id)))
+                pipe = service.conn.client.pipeline(transaction=False)
+                pipe.exists(k.stop(self.job_id))
+                pipe.get(k.pace)
+                stop, pace = pipe.execute()
+                self.stop = bool(stop)
+                self._read_pace(pace)
         return self.stop
 
     def _maybe_flush(self) -> None:
@@ -510,9 +534,11 @@ class _BusHooks:
                     ),
                 )
             pipe.exists(k.stop(self.job_id))
+            pipe.get(k.pace)
             polled = time.monotonic()
             replies = pipe.execute()
             self.last_poll = polled
-            self.stop = self.stop or bool(replies[-1])
+            self.stop = self.stop or bool(replies[-2])
+            self._read_pace(replies[-1])
         except CONNECTION_ERRORS:
             self.service.dropped_events += len(events)

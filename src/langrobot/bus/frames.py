@@ -32,8 +32,10 @@ log = logging.getLogger(__name__)
 
 WATCH_TTL_S = 5.0
 """How long one :func:`watch_camera` call keeps the frames coming."""
-DEFAULT_MAX_HZ = 4.0
-"""Default bound on frames per wall second (all views together count as one frame)."""
+DEFAULT_MAX_HZ = 12.0
+"""Default bound on frames per wall second (all views together count as one frame): above
+10, so a run paced at real time (a tick every 0.1 s of wall) publishes after every tick,
+and at x2 or x10 still about 10 frames a second."""
 
 
 class FrameSource(Protocol):
@@ -74,8 +76,14 @@ def chain_hooks(*hooks: ExecutionHooks | None) -> ExecutionHooks:
     def wants_snapshot() -> bool:
         return any(h.wants_snapshot() for h in present)
 
+    pacing = [h for h in present if h.paces]
+    extra = {"pace": pacing[0].pace} if pacing else {}  # the first that paces sets the pace
     return ExecutionHooks(
-        on_event=on_event, on_tick=on_tick, should_stop=should_stop, wants_snapshot=wants_snapshot
+        on_event=on_event,
+        on_tick=on_tick,
+        should_stop=should_stop,
+        wants_snapshot=wants_snapshot,
+        **extra,
     )
 
 

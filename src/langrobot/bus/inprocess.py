@@ -26,7 +26,7 @@ from langrobot.bus import client
 from langrobot.bus.connection import CONNECTION_ERRORS, Connection
 from langrobot.bus.executor_service import ExecutorService
 from langrobot.bus.planner_service import PlannerService
-from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanExecutor
+from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, Pace, PlanExecutor
 
 
 class InProcessBus:
@@ -46,6 +46,7 @@ class InProcessBus:
         plan_ahead: bool = False,
         block_ms: int = 200,
         executor_thread: bool = False,
+        pace: Pace | None = None,
     ) -> None:
         self.conn = conn
         self.stop_event = threading.Event()
@@ -59,6 +60,7 @@ class InProcessBus:
             json_channel=conn.keys.json_channel if json_commands else None,
             lock_wait_s=0,
             hooks=hooks,
+            pace=pace,
         )
         self.executor_thread = executor_thread
         self.executor.start()  # take the cell's lock now: fail fast if another executor runs
@@ -139,17 +141,19 @@ def run_instruction(
     *,
     timeout: float | None = None,
     hooks: ExecutionHooks | None = None,
+    pace: Pace | None = None,
 ) -> JSON:
     """Submit ``instruction`` through the instructions stream, plan it in a thread,
     execute it in this thread, and return its run record.
 
     Instructions already queued under the prefix run first (the queue is durable).
-    ``hooks`` are called in addition to the bus's own (e.g. to print progress).
+    ``hooks`` are called in addition to the bus's own (e.g. to print progress); ``pace``
+    is the pace the run starts at (default: as fast as possible).
     Called from the main thread, the first Ctrl-C halts the tree at its next tick
     (record ``failed``, reason ``stopped``); a second one raises KeyboardInterrupt.
     Raises :class:`~langrobot.errors.BusError` when another executor owns the cell.
     """
-    bus = InProcessBus(conn, planner, executor, hooks=hooks)
+    bus = InProcessBus(conn, planner, executor, hooks=hooks, pace=pace)
     with bus, _sigint_stops(bus.stop_event):
         return bus.run(instruction, timeout)
 

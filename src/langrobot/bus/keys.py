@@ -112,6 +112,11 @@ class Keys:
     def current(self) -> str:
         return self._k("current")
 
+    @property
+    def pace(self) -> str:
+        """String: the cell's pace ``{"speed", "paused"}`` (``langrobot.runtime.Pace``)."""
+        return self._k("pace")
+
     # camera frames for dashboards (see docs/redis.md "Camera frames")
     def camera(self, view: str) -> str:
         return self._k(f"camera:{view}")

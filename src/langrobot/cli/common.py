@@ -18,7 +18,7 @@ import sys
 from enum import IntEnum
 from typing import Any, TextIO
 
-from langrobot.runtime import JSON
+from langrobot.runtime import JSON, Pace, parse_speed
 from langrobot.world.scene import SceneSpec
 
 
@@ -110,6 +110,29 @@ def add_scene_arguments(p: argparse.ArgumentParser) -> None:
         "--scene", metavar="FILE", help="scene file (YAML or JSON); default: the thesis's scene"
     )
     p.add_argument("--seed", type=int, help="override the scene's seed")
+
+
+def speed_argument(text: str) -> Pace:
+    """``--speed``'s value as a :class:`~langrobot.runtime.Pace` (a usage error otherwise)."""
+    try:
+        return parse_speed(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def add_speed_argument(p: argparse.ArgumentParser) -> None:
+    """``--speed X``: the pace the cell's runs start at (a dashboard can change it); None
+    when not given (an executor then starts as fast as possible)."""
+    p.add_argument(
+        "--speed",
+        type=speed_argument,
+        default=None,
+        metavar="X",
+        help=(
+            "how fast runs go against the wall clock: 1 (real time), 2, 10, or max "
+            "(as fast as possible, the default); the results are the same at every speed"
+        ),
+    )
 
 
 def scene_from_args(args: argparse.Namespace) -> SceneSpec:

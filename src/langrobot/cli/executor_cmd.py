@@ -12,7 +12,13 @@ from langrobot.bus.process import (
     scene_of,
     serve_until_signal,
 )
-from langrobot.cli.common import ExitCode, Output, add_parser, add_scene_arguments
+from langrobot.cli.common import (
+    ExitCode,
+    Output,
+    add_parser,
+    add_scene_arguments,
+    add_speed_argument,
+)
 from langrobot.errors import BusError
 
 
@@ -21,6 +27,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         sub, "executor", help="serve: execute the plans queued in Redis on one cell, in order"
     )
     add_scene_arguments(p)
+    add_speed_argument(p)
     add_pipeline_arguments(p)
     p.add_argument("--name", default="executor", help="consumer name (default: executor)")
     p.add_argument("--viewer", action="store_true", help="open the MuJoCo viewer")
@@ -36,9 +43,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--frame-hz",
         type=float,
-        default=4.0,
+        default=12.0,
         metavar="HZ",
-        help="camera frames per second for dashboards, while one watches (0: none; default 4)",
+        help="camera frames per second for dashboards, while one watches (0: none; default 12)",
     )
     add_arguments(p)
     p.set_defaults(handler=run)
@@ -65,6 +72,7 @@ def run(args: argparse.Namespace) -> int:
             json_channel=None
             if args.no_json_commands
             else (args.json_channel or conn.keys.json_channel),
+            pace=args.speed,
         )
         service.start()
         channel = service.json_channel or "(none)"

@@ -24,6 +24,7 @@ from langrobot.cli.common import (
     Output,
     add_parser,
     add_scene_arguments,
+    add_speed_argument,
     exit_code,
     scene_from_args,
 )
@@ -71,6 +72,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="WxH",
         help="the recording's picture size in pixels (default 640x480; at most 640 wide and high)",
     )
+    add_speed_argument(p)
     add_planner_arguments(p)
     add_answer_arguments(p)
     add_arguments(p)
@@ -150,7 +152,13 @@ def run(args: argparse.Namespace) -> int:
     try:
         with conn:
             record = run_instruction(
-                conn, planner, runner, args.instruction, timeout=args.timeout, hooks=hooks
+                conn,
+                planner,
+                runner,
+                args.instruction,
+                timeout=args.timeout,
+                hooks=hooks,
+                pace=args.speed,
             )
     except CellBusyError as exc:
         out.error(str(exc))

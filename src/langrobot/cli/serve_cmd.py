@@ -16,7 +16,13 @@ from pathlib import Path
 
 from langrobot.bus import client
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.cli.common import ExitCode, add_parser, add_scene_arguments, scene_from_args
+from langrobot.cli.common import (
+    ExitCode,
+    add_parser,
+    add_scene_arguments,
+    add_speed_argument,
+    scene_from_args,
+)
 from langrobot.errors import BusError
 
 ENV_TOKEN = "LANGROBOT_DASHBOARD_TOKEN"
@@ -32,6 +38,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"require this token (default ${ENV_TOKEN}; a fresh one on a non-loopback address)",
     )
     add_scene_arguments(p)
+    add_speed_argument(p)
     p.add_argument(
         "--no-executor",
         action="store_true",
@@ -48,9 +55,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--frame-hz",
         type=float,
-        default=4.0,
+        default=12.0,
         metavar="HZ",
-        help="camera frames per second while someone watches (default 4)",
+        help="camera frames per second while someone watches (default 12)",
     )
     add_arguments(p)
     p.set_defaults(handler=run)
@@ -127,10 +134,13 @@ def run(args: argparse.Namespace) -> int:
                 frame_hz=args.frame_hz,
                 record_dir=record_dir,
                 record_format=args.record_format,
+                pace=args.speed,
             )
             inproc.start()
             print("executor: in this process (no `langrobot executor` was running)", flush=True)
         elif running is not None:
+            if args.speed is not None:  # that executor's cell goes at this pace from now on
+                client.set_pace(conn, args.speed)
             print(
                 f"executor: {running.get('name')} (pid {running.get('pid')} on {running.get('host')})",
                 flush=True,

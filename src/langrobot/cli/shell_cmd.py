@@ -33,18 +33,37 @@ from langrobot.cli.common import (
     ExitCode,
     add_parser,
     add_scene_arguments,
+    add_speed_argument,
     format_progress,
     scene_from_args,
 )
 from langrobot.cli.planner_args import add_planner_arguments, describe_planner, planner_from_args
 from langrobot.errors import BusError, LangrobotError, SceneError
 from langrobot.plans.limits import InputLimitError, check_instruction
-from langrobot.runtime import JSON, ExecutionHooks, InstructionPlanner, PlanResult, Question
+from langrobot.runtime import (
+    JSON,
+    ExecutionHooks,
+    InstructionPlanner,
+    PlanResult,
+    Question,
+    parse_speed,
+)
 from langrobot.world.scene import SceneSpec, check_seed, load_scene
 
 PROMPT = "langrobot> "
 HISTORY_LINES = 1000
-COMMAND_ORDER = ("run", "plan", "execute", "scene", "history", "reset", "stop", "help", "quit")
+COMMAND_ORDER = (
+    "run",
+    "plan",
+    "execute",
+    "scene",
+    "history",
+    "reset",
+    "speed",
+    "stop",
+    "help",
+    "quit",
+)
 """The order /help lists the commands in (any other command follows, by name)."""
 HELP_WORDS = frozenset({"help", "?"})
 """A line starting with one of these asks for help, never the planner."""
@@ -55,6 +74,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         sub, "shell", help="an interactive session: one cell, one instruction after another"
     )
     add_scene_arguments(p)
+    add_speed_argument(p)
     add_planner_arguments(p)
     p.add_argument(
         "--history-file",
@@ -287,6 +307,17 @@ class Session(cmd.Cmd):
         job = client.request_stop(self.conn)
         print(f"stop requested for job {job}" if job else "nothing is running")
 
+    def do_speed(self, arg: str) -> None:
+        """/speed [X]: how fast the cell's runs go, X being 1 for real time, 2, 10 or max;
+        without X, the pace now."""
+        if arg.strip():
+            try:
+                client.set_pace(self.conn, parse_speed(arg))
+            except ValueError as exc:
+                print(f"cannot set the speed: {exc}")
+                return
+        print(f"speed: {client.pace(self.conn).describe()}")
+
     def do_quit(self, arg: str) -> bool:
         """/quit: leave the shell (so does Ctrl-D)."""
         return True
@@ -485,7 +516,12 @@ def run(args: argparse.Namespace) -> int:
             executor = default_executor(scene)
             session = Session(conn, planner, scene=scene, executor=executor, timeout=args.timeout)
             session.bus = InProcessBus(
-                conn, planner, executor, hooks=session.progress_hooks(), block_ms=100
+                conn,
+                planner,
+                executor,
+                hooks=session.progress_hooks(),
+                block_ms=100,
+                pace=args.speed,
             )
             where = "this shell's own cell"
         else:
@@ -493,6 +529,8 @@ def run(args: argparse.Namespace) -> int:
                 own_planner = InProcessPlanner(conn, lambda: planner, name="shell-planner")
                 own_planner.start()
             session = Session(conn, planner, scene=scene, executor=None, timeout=args.timeout)
+            if args.speed is not None:  # the other executor's cell goes at this pace from now on
+                client.set_pace(conn, args.speed)
             where = f"the cell of executor {running.get('name')} (pid {running.get('pid')})"
         print(f"redis: {conn.display_url} (prefix {conn.prefix!r}); {where}")
         print(f"planner: {describe_planner(planner)}")

@@ -27,7 +27,7 @@ from langrobot.bus.executor_service import ExecutorService
 from langrobot.bus.frames import DEFAULT_MAX_HZ, FrameFeed, FrameSource, WatchedExecutor
 from langrobot.bus.planner_service import PlannerService
 from langrobot.errors import BusError
-from langrobot.runtime import InstructionPlanner, PlanExecutor
+from langrobot.runtime import InstructionPlanner, Pace, PlanExecutor
 from langrobot.web.recording import RecordingExecutor, RecordingFormat
 
 log = logging.getLogger(__name__)
@@ -127,6 +127,7 @@ class InProcessExecutor:
         frame_hz: bound on camera frames per second while someone watches.
         record_dir: record every run there (one file per run), or None.
         record_format: ``mp4`` or ``gif``.
+        pace: the pace the cell starts at (default: as fast as possible).
     """
 
     def __init__(
@@ -138,6 +139,7 @@ class InProcessExecutor:
         record_dir: Path | None = None,
         record_format: RecordingFormat = "mp4",
         name: str = "dashboard-executor",
+        pace: Pace | None = None,
     ) -> None:
         self.conn = conn
         self.make_executor = make_executor
@@ -145,6 +147,7 @@ class InProcessExecutor:
         self.record_dir = record_dir
         self.record_format = record_format
         self.name = name
+        self.pace = pace
         self.stop_event = threading.Event()
         self._ready = threading.Event()
         self._error: BaseException | None = None
@@ -180,6 +183,7 @@ class InProcessExecutor:
                 json_channel=self.conn.keys.json_channel,
                 lock_wait_s=0,
                 block_ms=200,
+                pace=self.pace,
             )
             service.start()
             if feed is not None:
