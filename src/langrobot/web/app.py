@@ -61,6 +61,7 @@ from langrobot.web import asking
 from langrobot.web.guard import TOKEN_COOKIE, guard_problem
 from langrobot.web.picture import NoPicture, predicted_png
 from langrobot.web.present import EventText
+from langrobot.web.views_api import add_view_routes
 from langrobot.world.scene import DEFAULT_SCENE, SceneSpec
 from langrobot.world.scene_map import state_from_scene_map
 from langrobot.world.state import WorldState
@@ -629,6 +630,7 @@ def create_app(conn: Connection, settings: Settings) -> FastAPI:
             },
         )
 
+    add_view_routes(app, dash)  # pace, blackboard, frames, replay (web/views_api.py)
     return app
 
 

@@ -173,6 +173,7 @@ function hoverText(job, nodes, i) {
 function idleStep(name) { return name.endsWith("()") ? name.slice(0, -2) : name; }
 
 function showTree(live) {
+  if (window.langrobotReplay && window.langrobotReplay.active()) return;  // watch.js draws
   const tree = live.tree && live.tree.nodes ? live.tree : null;
   if (state.treeJob && (live.current === state.treeJob || (tree && tree.id === state.treeJob))) {
     state.treeStarted = true;
@@ -279,7 +280,9 @@ async function poll() {
     state.lastEvent = live.last_event || state.lastEvent;
     showEvents(live.events);  // first: the tree's tooltips tell each step's last event
     showTree(live);
-    for (const view of ["overhead", "perspective"]) refreshCamera(view, live.cameras[view]);
+    if (!window.langrobotCamera) {  // watch.js fetches the frames itself, faster
+      for (const view of ["overhead", "perspective"]) refreshCamera(view, live.cameras[view]);
+    }
     const ex = live.executor;
     setBadge($("executor-info"), ex ? `executor ${ex.name}` : "no executor");
     if (live.current) {
