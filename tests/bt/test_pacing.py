@@ -190,3 +190,14 @@ def test_a_paced_run_has_the_same_record_as_an_unpaced_one(monkeypatch):
     assert a["status"] == b["status"] == "succeeded"
     assert _comparable(a) == _comparable(b)
     assert wall.now - 100.0 > 1.0  # it did wait (the fake wall moves only when slept on)
+
+
+@pytest.mark.parametrize("command", ["run", "shell", "serve", "executor"])
+def test_a_bad_speed_is_a_usage_error(command, capsys):
+    from langrobot.cli.main import main
+
+    args = [command, "--speed", "soon"] + (["x"] if command == "run" else [])
+    with pytest.raises(SystemExit) as exc:
+        main(args)
+    assert exc.value.code == 2
+    assert "--speed" in capsys.readouterr().err
