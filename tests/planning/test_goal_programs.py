@@ -120,7 +120,25 @@ def test_a_goal_step_round_trips_and_says_what_it_leaves_alone() -> None:
 @pytest.mark.parametrize(
     ("program", "words"),
     [
-        ({"steps": [goal_step({"kind": "sorted"}), {"op": "sort"}]}, "cannot be combined"),
+        (
+            {
+                "steps": [goal_step({"kind": "sorted"}), {"op": "sort"}],
+                "constraints": [
+                    {"kind": "order", "groups": [{"colors": ["red"]}, {"colors": ["blue"]}]}
+                ],
+            },
+            "cannot be combined",
+        ),
+        (
+            {
+                "steps": [
+                    {"op": "move", "cubes": {"colors": ["green"]}, "to": "left", "bind": "g"},
+                    goal_step({"kind": "sorted", "colors": ["red"]}),
+                    {"op": "return", "ref": "g", "to": "green plane"},
+                ]
+            },
+            "across a goal step",
+        ),
         (
             {"steps": [goal_step({"kind": "stack", "at": "red plane", "cubes": ["red"] * 7})]},
             "at most 6",
@@ -148,3 +166,24 @@ def test_a_goal_plan_runs_on_the_cell_as_predicted(make_executor) -> None:
     assert record["status"] == "succeeded", record["message"]
     assert record["final"]["blue plane"] == ["red", "green"]
     assert record["final"] == result.predicted.final()
+
+
+def test_goal_steps_and_procedural_steps_are_planned_part_by_part() -> None:
+    # a sort, then a goal planned from the sorted scene, then a move from the goal's end
+    program = {
+        "steps": [
+            {"op": "sort"},
+            goal_step({"kind": "contents", "at": "blue plane", "cubes": []}),
+            {"op": "move", "cubes": {"colors": ["red"], "from": ["red plane"]}, "to": "center"},
+        ]
+    }
+    state = state_of(SCENE)
+    result = compile_json(program, state)
+    assert result.ok, result.reason
+    verdict = validate_plan(result.plan, state)
+    assert verdict.ok and verdict.predicted is not None
+    final = verdict.predicted.final()
+    assert final["blue plane"] == [] and final["red plane"] == ["red"]
+    assert final["green plane"] == ["green"]
+    steps = [t.step for t in result.transfers]
+    assert steps == sorted(steps) and steps[-1] == "3"  # the parts in the program's order

@@ -35,6 +35,7 @@ from typing import Any
 from langrobot.errors import PlanningError
 from langrobot.planning.compiling.constraints import ConstraintChecker
 from langrobot.planning.compiling.goal_compile import compile_goals
+from langrobot.planning.compiling.mixed import compile_mixed
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.search import Budget, Node, Search, program_items
 from langrobot.planning.compiling.stated_goals import (
@@ -200,7 +201,7 @@ def compile_program(
         ordered = ordered_sort_goals(program, state)
         if ordered is not None:
             return _ordered_rescue(program, ordered, state, registry, result)
-    goals = composite or goals_of(program)
+    goals = composite or goals_of(program, state)
     if goals is None or state.held is not None:
         return result  # a cube on the tool: the step-by-step compiler's answer stands
     rescued = compile_goals(goals, state, registry)
@@ -268,7 +269,9 @@ def _compile_procedural(
     """
     started = time.perf_counter()
     if any(isinstance(step, GoalStep) for step in program.steps):
-        return _compile_goals(program, state, registry, started)
+        if all(isinstance(step, GoalStep) for step in program.steps):
+            return _compile_goals(program, state, registry, started)
+        return compile_mixed(program, state, registry, compile_program, history=history)
     try:
         past = history if isinstance(history, MoveHistory) else read_history(history)
         used = _history_refs(program)
@@ -346,17 +349,12 @@ def _compile_goals(
     program: TaskProgram, state: WorldState, registry: Registry | None, started: float
 ) -> CompileResult:
     """A program of goal steps: the goal solver plans each from where the one before ends."""
-    others = [i for i, s in enumerate(program.steps, 1) if not isinstance(s, GoalStep)]
-    if others or program.constraints or program.goals:
-        what = (
-            f"step {others[0]} ({program.steps[others[0] - 1].op})"
-            if others
-            else ("ordering constraints" if program.constraints else "count goals")
-        )
+    if program.constraints or program.goals:
+        what = "ordering constraints" if program.constraints else "count goals"
         return CompileResult.refused(
             state,
-            f"a program with goal steps has only goal steps; {what} cannot be combined with "
-            "them yet (state the whole end state as goal conditions)",
+            f"{what} cannot be combined with goal steps yet (state the whole end state as "
+            "goal conditions)",
             started,
             0,
         )

@@ -10,6 +10,7 @@ state off the program: by colours, so that either of two cubes of one colour wil
 from __future__ import annotations
 
 from langrobot.planning.program import (
+    MoveStep,
     OrderConstraint,
     ReturnStep,
     SortStep,
@@ -31,16 +32,19 @@ from langrobot.world.locations import Color, Plate, plate_for
 from langrobot.world.state import WorldState
 
 
-def goals_of(program: TaskProgram) -> list[Goal] | None:
+def goals_of(program: TaskProgram, state: WorldState) -> list[Goal] | None:
     """The end state a one-step procedural program states, when it is plainly a goal.
 
     ``sort`` (by colour) is "every selected cube on its own plate"; ``stack`` (not on top of
-    what is there) is "the plate holds exactly this stack". Anything else (references,
-    sources, constraints, several steps): None.
+    what is there) is "the plate holds exactly this stack"; a ``move`` of all the cubes of
+    some colours to a plate is "the plate holds every cube of those colours" (``count``
+    per colour). Anything else (references, sources, constraints, several steps): None.
     """
     if program.constraints or program.goals or len(program.steps) != 1:
         return None
     step = program.steps[0]
+    if isinstance(step, MoveStep):
+        return _moved_all(step, state)
     if isinstance(step, SortStep):
         cubes = step.cubes
         if cubes.sources or cubes.ref is not None or cubes.unmoved:
@@ -49,6 +53,22 @@ def goals_of(program: TaskProgram) -> list[Goal] | None:
     if isinstance(step, StackStep) and not step.on_top and step.bind is None:
         return [Goal((StackGoal(step.at, tuple(c.value for c in step.order)),))]
     return None
+
+
+def _moved_all(step: MoveStep, state: WorldState) -> list[Goal] | None:
+    """ "Put all the red cubes on the red plate": every cube of those colours ends there."""
+    cubes = step.cubes
+    plates = {p.value: p for p in Plate}
+    if step.count != "all" or not cubes.colors or step.to.value not in plates:
+        return None
+    if cubes.sources or cubes.ref is not None or cubes.unmoved or step.bind is not None:
+        return None
+    to = plates[step.to.value]
+    kept = [
+        state.color_of(c).value for c in state.stack(to) if state.color_of(c) not in cubes.colors
+    ]
+    moved = [c.color.value for c in state.cubes.values() if c.color in cubes.colors]
+    return [Goal((ContentsGoal(to, tuple(kept + moved)),))]
 
 
 def _plate_group(group: MoveSet) -> tuple[Plate, ...] | None:
