@@ -14,6 +14,7 @@ from dataclasses import dataclass, field, replace
 
 from langrobot.planning.building.constraints import ConstraintRules
 from langrobot.planning.building.expand import ExpansionRules
+from langrobot.planning.building.goals import GoalRules
 from langrobot.planning.building.moves import MoveRules
 from langrobot.planning.building.protect import Protection
 from langrobot.planning.building.references import ReferenceRules
@@ -28,6 +29,7 @@ from langrobot.planning.english.frames import (
     CompositeClause,
     Cubes,
     DescribeClause,
+    GoalClause,
     HeldClause,
     MoveClause,
     NoteClause,
@@ -62,7 +64,7 @@ from langrobot.world.state import WorldState
 
 
 @dataclass
-class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules):
+class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules, GoalRules):
     """Builds one task program from one instruction's clauses (feed :meth:`clause`, then
     call :meth:`finish`)."""
 
@@ -145,12 +147,18 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules)
 
     def clause(self, c: Clause) -> None:
         if self.pending is not None and not (isinstance(c, MoveClause) and c.put_only):
+            if self.cleared(self.pending):  # "clear the red plate" and nothing puts its cubes
+                self.pending = None
+                self.clause(c)
+                return
             raise refuse(
                 f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
                 "but not where to put it"
             )
         if isinstance(c, HeldClause):
             self.place_held(c)
+        elif isinstance(c, GoalClause):
+            self.goal(c)
         elif isinstance(c, CompositeClause):
             self.composite(c)
         elif isinstance(c, SortClause):
@@ -418,6 +426,8 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules)
                 f"'{self.marked_last[1]}' contradicts the steps written after it; "
                 "write the last step last"
             )
+        if self.pending is not None and self.cleared(self.pending):
+            self.pending = None
         if self.pending is not None:
             raise refuse(
                 f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "

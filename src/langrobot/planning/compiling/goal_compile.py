@@ -17,10 +17,15 @@ from dataclasses import dataclass
 from typing import Any
 
 from langrobot.planning.compiling.goal_model import GoalModel, PlaceKind, build_model
-from langrobot.planning.compiling.goal_solver import DEFAULT_MAX_NODES, SolveStatus, solve
+from langrobot.planning.compiling.goal_solver import (
+    DEFAULT_MAX_NODES,
+    SolveResult,
+    SolveStatus,
+    solve,
+)
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.steps import Transfer
-from langrobot.planning.program.goals import Goal, KeepGoal
+from langrobot.planning.program.goals import Goal, GoalOrder, KeepGoal
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SearchZone, SkillFailure, pick, place, select_target
@@ -171,6 +176,71 @@ def write_moves(
     return out, world
 
 
+_ORDER_KEPT = {
+    GoalOrder.ANY: "in any order: the solver chose the order",
+    GoalOrder.ONE_AT_A_TIME: (
+        "one at a time: each cube is searched, picked and placed on its own, as the single "
+        "arm always moves; the order costs no move"
+    ),
+}
+"""The note for an order that every plan keeps."""
+
+
+def _top_first(
+    goal: Goal, world: WorldState, max_nodes: int
+) -> tuple[list[Transfer], WorldState, SolveResult, str] | str:
+    """ "Top cube first": the first move takes the top cube of the plate the goal's first
+    condition names, and the rest is a shortest plan from there; of every place that top
+    cube may go to first, the one with the fewest moves in all. (transfers, the end state,
+    the solver's answer for the rest, the note of what the order costs), or why not."""
+    plate = getattr(goal.conditions[0], "at", None)
+    if not isinstance(plate, Plate) or not world.stack(plate):
+        what = plate.value if plate is not None else "the goal"
+        return f"'top cube first': {what} has no stack whose top could go first"
+    if world.held is not None:
+        return f"'top cube first': the tool holds {world.held}, which must be put down first"
+    free = solve(goal, world, max_nodes=max_nodes)
+    model = build_model(goal, world)
+    top = world.stack(plate)[-1]
+    color = world.color_of(top)
+    best: tuple[list[Transfer], WorldState, SolveResult] | None = None
+    for j, spot in enumerate(model.places):
+        if spot.location == plate or not spot.receives:
+            continue
+        after = world.copy()
+        after.selected = None
+        search(after, color, SearchZone(plate.value))
+        pick(after)
+        try:
+            if spot.kind == PlaceKind.BUFFER:
+                dest: Location = _set_aside(model, after, j, color.value)
+            else:
+                assert spot.location is not None
+                dest = spot.location
+                place(after, dest.value)
+            rest = solve(goal, after, max_nodes=max_nodes)
+            if not rest.ok or rest.model is None:
+                continue
+            more, end = write_moves(rest.model, rest.moves, after)
+        except (_WriteError, SkillFailure):
+            continue
+        moved = Transfer(top, color, plate, SearchZone(plate.value), dest.value, dest, step="1")
+        if best is None or len(more) + 1 < len(best[0]):
+            best = ([moved, *more], end, rest)
+    if best is None:
+        return f"'top cube first': no plan that starts with the top of the {plate.value} meets the goal"
+    transfers, end, rest = best
+    optimum = len(free.moves) if free.ok else None
+    if optimum is not None and optimum < len(transfers):
+        said = (
+            f"top cube first: the order costs {len(transfers) - optimum} move(s) over the "
+            f"optimum ({len(transfers)} against {optimum})"
+        )
+    else:
+        said = "top cube first: the order costs no move over the optimum"
+    return transfers, end, rest, said
+
+
 def compile_goal(
     goal: Goal,
     state: WorldState,
@@ -215,16 +285,26 @@ def compile_goals(
     stages: list[tuple[Goal, int, int]] = []
     for k, goal in enumerate(goals):
         where = f"{names[k]}: " if names else ""
-        solved = solve(goal, world, max_nodes=max_nodes)
-        nodes += solved.nodes
-        if not solved.ok or solved.model is None:
-            return GoalResult.refused(state, where + (solved.reason or "refused"), started, nodes)
-        try:
-            more, world = write_moves(solved.model, solved.moves, world)
-        except (_WriteError, SkillFailure) as exc:
-            reason = f"{where}the plan cannot be written as skills: {exc}"
-            return GoalResult.refused(state, reason, started, nodes)
-        if len(more) > len(solved.moves):  # cubes moved out of a search's way
+        if goal.order == GoalOrder.TOP_FIRST:
+            first = _top_first(goal, world, max_nodes)
+            if isinstance(first, str):
+                return GoalResult.refused(state, where + first, started, nodes)
+            more, world, solved, said = first
+            notes.append(where + said)
+        else:
+            solved = solve(goal, world, max_nodes=max_nodes)
+            nodes += solved.nodes
+            if not solved.ok or solved.model is None:
+                reason = where + (solved.reason or "refused")
+                return GoalResult.refused(state, reason, started, nodes)
+            try:
+                more, world = write_moves(solved.model, solved.moves, world)
+            except (_WriteError, SkillFailure) as exc:
+                reason = f"{where}the plan cannot be written as skills: {exc}"
+                return GoalResult.refused(state, reason, started, nodes)
+            if goal.order is not None:
+                notes.append(where + _ORDER_KEPT[goal.order])
+        if len(more) > len(solved.moves) + (goal.order == GoalOrder.TOP_FIRST):
             status = SolveStatus.BOUNDED
             notes.append(
                 f"{where}{len(more) - len(solved.moves)} move(s) added so that a search "
@@ -232,7 +312,7 @@ def compile_goals(
             )
         stages.append((goal, len(transfers), len(transfers) + len(more)))
         transfers += more
-        bound += solved.bound
+        bound += solved.bound + (goal.order == GoalOrder.TOP_FIRST)
         notes += [where + n for n in solved.notes]
         if solved.status == SolveStatus.BOUNDED:
             status = SolveStatus.BOUNDED

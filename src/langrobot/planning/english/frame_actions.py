@@ -214,15 +214,14 @@ def clear_by(m: Match, where: Place, inner: Clause | list[Clause]) -> Clause | N
 def clear_all(
     m: Match, verb: str, where: Place, listed: bool | None, places: Transfer
 ) -> Trailing | None:
-    """Every cube of the place, to where the words after it say (a zone's cubes need
-    somewhere to go; a plate's are picked up when nothing says where). Not after
-    "unstack", nor where the place's cubes are listed (": ...", ", putting its cubes
-    ..."): a list that does not fit refuses the clause."""
+    """Every cube of the place, to where the words after it say (when nothing says where,
+    they are picked up, and a clause after it may say where they go; when none does, the
+    place is cleared as a goal: ``GoalRules.cleared``). Not after "unstack", nor where the
+    place's cubes are listed (": ...", ", putting its cubes ..."): a list that does not
+    fit refuses the clause."""
     if verb == "unstack" or (listed and _lists_items(verb, where)):
         return None
     item = _sourced(Cubes(f"all cubes of {where.describe()}"), where, places)
-    if where.kind == PlaceKind.ZONE and item.dest is None:
-        return None
     clears = where if where.kind == PlaceKind.ZONE else None
     return Trailing(MoveClause("clear", [item], pick_only=item.dest is None, clears=clears))
 

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Any
 
+from langrobot.planning.program.goals import GoalOrder
 from langrobot.world.locations import Color, Plate, Zone
 
 
@@ -439,8 +440,39 @@ class CompositeClause:
     """For ``SWAP_CUBES``: the two cubes, each with the place it is at."""
 
 
+class GoalKind(StrEnum):
+    """Clauses that state an end state for the goal solver to order."""
+
+    CLEAR = "clear"
+    """"clear the red plate one at a time" (a clear with an order; a plain "clear the red
+    plate" is a clear frame, which the builder makes a goal when nothing puts its cubes)."""
+    SWAP = "swap"
+    """"swap the stacks on the red plate and the storage area": each place ends with what
+    the other held (by colour; a plate's stack in its order)."""
+    ONLY = "only"
+    """"make the red plane hold only red cubes": every cube there of these colours."""
+    RESTORE = "restore"
+    """"restore the starting layout", "put everything back where it was": the layout before
+    the oldest move of the cell's history (the start of the cell session)."""
+
+
+@dataclass
+class GoalClause:
+    """An end state the clause states; the goal solver finds the moves."""
+
+    kind: GoalKind
+    """Which end state."""
+    places: tuple[Plate | Zone, ...] = ()
+    """The places it is about (two for a swap, one for ``ONLY``, none for ``RESTORE``)."""
+    colors: tuple[Color, ...] = ()
+    """For ``ONLY``: the colours allowed there."""
+    order: GoalOrder | None = None
+    """An order the user states for it ("one at a time", "top cube first")."""
+
+
 Clause = (
-    CompositeClause
+    GoalClause
+    | CompositeClause
     | HeldClause
     | MoveClause
     | SortClause

@@ -18,6 +18,7 @@ from langrobot.planning.english.clause_actions import ACTIONS as CLAUSE_ACTIONS
 from langrobot.planning.english.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.english.cube_actions import ACTIONS as CUBE_ACTIONS
 from langrobot.planning.english.frame_actions import ACTIONS as FRAME_ACTIONS
+from langrobot.planning.english.goal_actions import ACTIONS as GOAL_ACTIONS
 from langrobot.planning.english.note_actions import ACTIONS as NOTE_ACTIONS
 from langrobot.planning.english.phrase_actions import ACTIONS as PHRASE_ACTIONS
 from langrobot.planning.english.phrase_actions import PHRASES as PHRASE_TESTS
@@ -39,6 +40,7 @@ FILES: tuple[str, ...] = (
     "frames.grammar",
     "phrases.grammar",
     "build.grammar",
+    "goals.grammar",
 )
 """The grammar files, in the order they are read."""
 
@@ -53,6 +55,7 @@ ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
     TRANSFER_ACTIONS,
     BUILD_ACTIONS,
     POSITION_ACTIONS,
+    GOAL_ACTIONS,
 )
 """The action tables of the files."""
 

@@ -98,6 +98,12 @@ nouns:
   placements: placement
   one: one
   ones: one
+  # the whole scene, as a goal states it ("restore the starting layout")
+  layout: layout
+  layouts: layout
+  arrangement: layout
+  setup: layout
+  configuration: layout
   plan: plan
   action: action
   actions: action
@@ -254,7 +260,7 @@ words: [
   rest, reverse, reversed, row, same, second, secondly, side, so, staged, still, sure, temporary,
   than, that, the, their, them, then, there, these, they, third, thirdly, this, those, to, too,
   top, unavoidable, unchanged, under, underneath, unless, unstacked, until, untouched, up, what,
-  when, whenever, where, which, while, with, without, wrong, yet
+  when, whenever, where, which, while, with, without, wrong, yet, original, initial, way, contents
 ]
 
 # The only words the parser may skip: they carry nothing the cell acts on.

@@ -40,6 +40,20 @@ class Others(StrEnum):
     """Any plate may be used on the way (the end state of unnamed places is free)."""
 
 
+class GoalOrder(StrEnum):
+    """An order the user states for a goal step ("one at a time", "top cube first"); the
+    solver keeps it, and the plan's notes say what it costs."""
+
+    ANY = "any"
+    """"in any order": the solver chooses freely (as when no order is said)."""
+    ONE_AT_A_TIME = "one_at_a_time"
+    """"one at a time", "one by one": one cube per pick and place. Every plan of this
+    single-arm cell moves so; the plan is checked for it."""
+    TOP_FIRST = "top_first"
+    """"top cube first": the step's first move takes the top cube of the plate its first
+    condition names."""
+
+
 def is_cube_id(item: str) -> bool:
     """True for a cube id (``red-1``), False for a colour name."""
     return bool(_CUBE_ID.match(item))
@@ -168,25 +182,39 @@ class Goal:
     """The conditions, all of which must hold."""
     others: Others = Others.KEEP
     """What may happen to the places the conditions do not name."""
+    order: GoalOrder | None = None
+    """An order the user states (omitted: none was said; the solver chooses)."""
 
     def describe(self) -> str:
-        return "; ".join(c.describe() for c in self.conditions)
+        said = {
+            None: "",
+            GoalOrder.ANY: " (in any order)",
+            GoalOrder.ONE_AT_A_TIME: " (one at a time)",
+            GoalOrder.TOP_FIRST: " (top cube first)",
+        }
+        return "; ".join(c.describe() for c in self.conditions) + said[self.order]
 
     def to_dict(self) -> dict[str, Any]:
-        return {
+        out: dict[str, Any] = {
             "conditions": [condition_to_dict(c) for c in self.conditions],
             "others": self.others.value,
         }
+        if self.order is not None:
+            out["order"] = self.order.value
+        return out
 
     @classmethod
     def from_dict(cls, data: Any, what: str = "goal") -> Goal:
-        data = object_keys(data, {"conditions", "others"}, what)
+        data = object_keys(data, {"conditions", "others", "order"}, what)
         raw = data.get("conditions")
         if not isinstance(raw, list) or not raw:
             raise ProgramError(f"{what}.conditions must be a non-empty list of conditions")
         conds = tuple(condition_from_dict(c, f"{what}.conditions[{i}]") for i, c in enumerate(raw))
         others = parse_enum(Others, data.get("others", "keep"), f"{what}.others")
-        return cls(conds, others)
+        order = data.get("order")
+        if order is not None:
+            order = parse_enum(GoalOrder, order, f"{what}.order")
+        return cls(conds, others, order)
 
 
 # --- JSON -------------------------------------------------------------------------------

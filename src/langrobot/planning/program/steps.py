@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from langrobot.errors import choices
-from langrobot.planning.program.goals import Goal, GoalCondition, Others
+from langrobot.planning.program.goals import Goal, GoalCondition, GoalOrder, Others
 from langrobot.planning.program.selections import CubeSet
 from langrobot.planning.program.vocabulary import (
     Count,
@@ -163,6 +163,8 @@ class GoalStep:
     """What must hold at the end (keep conditions: throughout)."""
     others: Others = Others.KEEP
     """What may happen to places the conditions do not name."""
+    order: GoalOrder | None = None
+    """An order the user states: ``any``, ``one_at_a_time``, ``top_first`` (omitted: none)."""
     id: str | None = None
     """Name for constraints (``MoveSet.step``)."""
     bind: str | None = None
@@ -171,7 +173,7 @@ class GoalStep:
 
     @property
     def goal(self) -> Goal:
-        return Goal(self.conditions, self.others)
+        return Goal(self.conditions, self.others, self.order)
 
 
 Step = PlaceHeldStep | SimpleStep | GroupStep | GoalStep
@@ -265,9 +267,9 @@ def step_from_dict(data: Any, what: str = "step") -> Step:
             parsed.append(one)
         return GroupStep(tuple(parsed), bool(data.get("ordered", False)), ident, bind)
     if op == "goal":
-        object_keys(data, _COMMON | {"conditions", "others"}, what)
+        object_keys(data, _COMMON | {"conditions", "others", "order"}, what)
         goal = Goal.from_dict({k: v for k, v in data.items() if k not in _COMMON}, what)
-        return GoalStep(goal.conditions, goal.others, ident, bind)
+        return GoalStep(goal.conditions, goal.others, goal.order, ident, bind)
     if op == "place_held":
         object_keys(data, _COMMON | {"to"}, what)
         if "to" not in data:

@@ -1,0 +1,154 @@
+"""Program building for clauses that state an end state: clear, swap, hold only, restore.
+
+A mixin of :class:`~langrobot.planning.building.builder.ProgramBuilder`. Each clause
+becomes one ``goal`` step (docs/goals.md), and the goal solver orders its moves:
+
+- "clear the red plate" (with nothing said of where its cubes go): the plate ends empty;
+  its cubes go to free surface zones, and no other place changes;
+- "swap the stacks on P and Q": P ends with Q's stack and Q with P's (by colour, a plate's
+  stack in its order, a zone's cubes in any order);
+- "make P hold only red cubes": every cube left on P is red;
+- "restore the starting layout", "put everything back where it was": every place holds
+  what it held before the oldest move of the cell's history (the start of the cell
+  session), by colour.
+
+Cubes are named by colour: two cubes of one colour are interchangeable, so the solver may
+use either.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from langrobot.planning.building.state import BuilderState
+from langrobot.planning.building.terms import refuse
+from langrobot.planning.english.frames import GoalClause, GoalKind, MoveClause, PlaceKind
+from langrobot.planning.program import GoalStep
+from langrobot.planning.program.goals import (
+    ContentsGoal,
+    GoalCondition,
+    GoalOrder,
+    OnlyColorsGoal,
+    StackGoal,
+)
+from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone
+from langrobot.world.state import WorldState
+
+
+class GoalRules(BuilderState):
+    """Goal clauses (mixed into the program builder, which defines the state and ``_add``)."""
+
+    def goal(self, c: GoalClause) -> None:
+        """A goal clause -> one goal step."""
+        if c.order == GoalOrder.TOP_FIRST and (c.kind == GoalKind.RESTORE or not c.places):
+            raise refuse("'top cube first': of which stack? Name the plate whose top goes first")
+        if c.order == GoalOrder.TOP_FIRST and not isinstance(c.places[0], Plate):
+            raise refuse(
+                f"'top cube first': the {c.places[0].value} zone has cubes side by side, "
+                "not a stack with a top"
+            )
+        if c.kind == GoalKind.ONLY:
+            conditions: list[GoalCondition] = [OnlyColorsGoal(p, c.colors) for p in c.places]
+        elif c.kind == GoalKind.SWAP:
+            conditions = self._swapped(*c.places)
+        elif c.kind == GoalKind.CLEAR:
+            conditions = [ContentsGoal(p, ()) for p in c.places]
+        else:
+            conditions = self._restored()
+        self._add(GoalStep(tuple(conditions), order=c.order), None)
+        self.last_dest = None
+
+    def cleared(self, c: MoveClause) -> bool:
+        """A clear clause that nothing after it puts down ("clear the red plate", then a
+        clause that is no put): the place ends empty, as a goal step. False when the
+        clause is no such clear."""
+        if c.verb not in ("clear", "empty", "unload") or len(c.items) != 1:
+            return False
+        where = c.items[0].source
+        if where is None or c.items[0].dest is not None:
+            return False
+        places: tuple[Plate | Zone, ...] = ()
+        if where.kind == PlaceKind.PLATE and where.plate is not None:
+            places = (where.plate,)
+        elif where.kind == PlaceKind.STACKS:
+            places = where.plates
+        elif where.kind == PlaceKind.ZONE:
+            places = where.zones or ((where.zone,) if where.zone is not None else ())
+        if not places:
+            return False
+        self._add(GoalStep(tuple(ContentsGoal(p, ()) for p in places)), None)
+        self.last_dest = None
+        return True
+
+    def _swapped(self, first: Plate | Zone, second: Plate | Zone) -> list[GoalCondition]:
+        """Each place ends with what the other holds now (written before anything else moves)."""
+        if self.steps:
+            raise refuse(
+                "a swap of whole places is planned from the scene as it is; say it before "
+                "the other moves, or in an instruction of its own"
+            )
+        a, b = self._colors_at(first), self._colors_at(second)
+        if _same(first, a, b) and _same(second, b, a):
+            raise refuse(
+                f"the {first.value} and the {second.value} hold the same cubes: swapping "
+                "them changes nothing"
+            )
+        return [_holds(first, b), _holds(second, a)]
+
+    def _colors_at(self, loc: Plate | Zone) -> tuple[str, ...]:
+        return tuple(self.state.color_of(c).value for c in self.state.stack(loc))
+
+    def _restored(self) -> list[GoalCondition]:
+        """Every place as it was before the history's first move."""
+        moves = self.history.moves if self.history is not None else ()
+        start = starting_layout(self.state, moves)
+        if not moves and not self.steps:
+            raise refuse(
+                "no earlier instruction on this cell moved a cube: the cubes are still where "
+                "they were at the start"
+            )
+        return [_holds(loc, colors) for loc, colors in start.items()]  # type: ignore[arg-type]
+
+
+def _same(loc: Plate | Zone, now: Sequence[str], then: Sequence[str]) -> bool:
+    """Whether a place holding ``now`` already holds ``then`` (a plate: in this order)."""
+    return list(now) == list(then) if isinstance(loc, Plate) else sorted(now) == sorted(then)
+
+
+def _holds(loc: Plate | Zone, colors: Sequence[str]) -> GoalCondition:
+    """The place holds exactly these colours: a plate's stack in this order (bottom first),
+    a zone's cubes in any order; none: it is empty."""
+    if isinstance(loc, Plate) and colors:
+        return StackGoal(loc, tuple(colors))
+    return ContentsGoal(loc, tuple(colors))
+
+
+def starting_layout(state: WorldState, moves: Sequence[object]) -> dict[Location, list[str]]:
+    """The colours at every place before the first of ``moves`` (history moves, oldest
+    first), found by undoing them from ``state`` one by one, the latest first.
+
+    A move that cannot be undone (its cube is not where the move put it, or on top there;
+    an entry that left a cube in no known place) means that the history does not describe
+    this scene: a refusal.
+    """
+    layout: dict[Location, list[str]] = {loc: list(state.stack(loc)) for loc in ALL_LOCATIONS}
+    if state.held is not None and state.held_from is not None:
+        layout[state.held_from].append(state.held)  # it was picked from there
+    for move in reversed(list(moves)):
+        cube, src, dst = move.cube, move.source, move.destination  # type: ignore[attr-defined]
+        if src is None or dst is None:
+            raise refuse(
+                f"the move history says {cube} was once in no known place, so the layout at "
+                "the start cannot be worked out from it"
+            )
+        here = layout.get(dst, [])
+        on_top = bool(here) and here[-1] == cube
+        if not (on_top if isinstance(dst, Plate) else cube in here):
+            raise refuse(
+                f"the move history says {cube} was moved to the {dst.value}, but it is not "
+                "there now; the history no longer describes this scene (the cell was reset, "
+                "or something else moved it), so the starting layout is not known"
+            )
+        here.remove(cube)
+        layout[src].append(cube)
+    return {loc: [state.color_of(c).value for c in cubes] for loc, cubes in layout.items()}

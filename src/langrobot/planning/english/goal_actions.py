@@ -1,0 +1,65 @@
+"""The actions of ``planning/english/goals.grammar``: captured values -> goal clauses.
+
+Each function is named in the grammar after ``->``; it gets the :class:`Match` and the
+alternative's arguments in the order written, and returns a frame (or a value for the
+rule that called it), or None to reject the match.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from langrobot.planning.english.frames import GoalClause, GoalKind, Place, PlaceKind
+from langrobot.planning.peg.engine import Match, by_name
+from langrobot.planning.program.goals import GoalOrder
+from langrobot.world.locations import Color, Plate, Zone
+
+__all__ = ["ACTIONS"]
+
+
+def goal_place(m: Match, where: Place) -> tuple[Plate | Zone, ...] | None:
+    """The plates or zones a place phrase names (one, or several: "the left and right
+    zones"); None for any other place ("the surface", "matching plates")."""
+    if where.kind == PlaceKind.PLATE and where.plate is not None:
+        return (where.plate,)
+    if where.kind == PlaceKind.ZONE:
+        zones = where.zones or ((where.zone,) if where.zone is not None else ())
+        return zones or None
+    if where.kind == PlaceKind.STACKS and where.plates:
+        return where.plates
+    return None
+
+
+def swap_goal(
+    m: Match, first: tuple[Plate | Zone, ...], second: tuple[Plate | Zone, ...] | str
+) -> GoalClause | None:
+    """Two places swap what they hold: written as two places, or as one phrase naming two
+    ("the red and blue stacks"; ``second`` is then the word ``none``)."""
+    places = (*first, *(second if isinstance(second, tuple) else ()))
+    if len(places) != 2 or places[0] == places[1]:
+        return None
+    return GoalClause(GoalKind.SWAP, places)
+
+
+def only_goal(m: Match, where: tuple[Plate | Zone, ...], colors: tuple[Color, ...]) -> GoalClause:
+    """Each place named holds cubes of these colours only."""
+    return GoalClause(GoalKind.ONLY, where, tuple(dict.fromkeys(colors)))
+
+
+def with_order(m: Match, clause: GoalClause, order: str | None) -> GoalClause:
+    """The goal clause with the order the user states for it (None: none)."""
+    return replace(clause, order=GoalOrder(order) if order else None)
+
+
+def clear_goal(m: Match, where: tuple[Plate | Zone, ...], order: str) -> GoalClause:
+    """The places end empty, with the order the user states."""
+    return GoalClause(GoalKind.CLEAR, where, order=GoalOrder(order))
+
+
+def restore_goal(m: Match) -> GoalClause:
+    """The layout of the start of the cell's history comes back."""
+    return GoalClause(GoalKind.RESTORE)
+
+
+ACTIONS = by_name(goal_place, swap_goal, only_goal, restore_goal, with_order, clear_goal)
+"""The actions by the name the grammar uses."""
