@@ -133,6 +133,59 @@ tasks:
   - id: five-stack-tops
     scene: {red plane: [r, g], green plane: [g, b], blue plane: [b, r]}
     goal: [{kind: stack, at: storage area, cubes: [g, b, r]}]
+  # --- the offline parser's goal clauses: clear, swap, hold only, restore ----------------
+  # (each goal as the parser writes it for the sentence; docs/goals.md, "Goals in English")
+  - id: say-clear-buried
+    scene: {red plane: [b, r], storage area: [g, r, b], center: [g], left: [r]}
+    goal: [{kind: contents, at: red plane, cubes: []}]
+  - id: say-clear-two-plates
+    scene: {red plane: [g], green plane: [r, b], blue plane: [b], right: [r, g]}
+    goal: [{kind: contents, at: red plane, cubes: []}, {kind: contents, at: green plane, cubes: []}]
+  - id: say-clear-zone
+    scene: {red plane: [g], green plane: [r, b], blue plane: [b], right: [r, g]}
+    goal: [{kind: contents, at: right, cubes: []}]
+  - id: say-swap-three-two
+    scene: {red plane: [b, r], storage area: [g, r, b], center: [g], left: [r]}
+    goal: [{kind: stack, at: red plane, cubes: [g, r, b]}, {kind: stack, at: storage area, cubes: [b, r]}]
+  - id: say-swap-with-empty
+    scene: {storage area: [r, b, g, r], green plane: [b, g], top: [b]}
+    goal: [{kind: stack, at: red plane, cubes: [r, b, g, r]}, {kind: contents, at: storage area, cubes: []}]
+  - id: say-swap-one-and-two
+    scene: {red plane: [g], green plane: [r, b], blue plane: [b], right: [r, g]}
+    goal: [{kind: stack, at: green plane, cubes: [g]}, {kind: stack, at: red plane, cubes: [r, b]}]
+  - id: say-swap-zones
+    scene: {left: [r, b], right: [g], red plane: [g]}
+    goal: [{kind: contents, at: left, cubes: [g]}, {kind: contents, at: right, cubes: [r, b]}]
+  - id: say-only-storage-red
+    scene: {red plane: [b, r], storage area: [g, r, b], center: [g], left: [r]}
+    goal: [{kind: only, at: storage area, colors: [red]}]
+  - id: say-only-two-colours
+    scene: {red plane: [g], green plane: [r, b], blue plane: [b], right: [r, g]}
+    goal: [{kind: only, at: green plane, colors: [green, blue]}]
+  - id: say-restore-after-sort
+    scene: {red plane: [r, r, r], green plane: [g, g], blue plane: [b, b]}
+    goal:
+      - {kind: stack, at: red plane, cubes: [b, r]}
+      - {kind: contents, at: green plane, cubes: []}
+      - {kind: contents, at: blue plane, cubes: []}
+      - {kind: stack, at: storage area, cubes: [g, r, b]}
+      - {kind: contents, at: left, cubes: [r]}
+      - {kind: contents, at: right, cubes: []}
+      - {kind: contents, at: top, cubes: []}
+      - {kind: contents, at: bottom, cubes: []}
+      - {kind: contents, at: center, cubes: [g]}
+  - id: say-restore-after-gathering
+    scene: {storage area: [g, r, b, b, r, g]}
+    goal:
+      - {kind: stack, at: red plane, cubes: [g]}
+      - {kind: stack, at: green plane, cubes: [r, b]}
+      - {kind: stack, at: blue plane, cubes: [b]}
+      - {kind: contents, at: storage area, cubes: []}
+      - {kind: contents, at: left, cubes: []}
+      - {kind: contents, at: right, cubes: [r, g]}
+      - {kind: contents, at: top, cubes: []}
+      - {kind: contents, at: bottom, cubes: []}
+      - {kind: contents, at: center, cubes: []}
   # --- unreachable -----------------------------------------------------------------------
   - id: seven-on-a-plate
     reachable: false
