@@ -58,6 +58,10 @@ class QuestionKind(StrEnum):
     """The instruction was not understood: is it one of these that are?"""
 
 
+NONE_OF_THESE = "none of these"
+"""The answer 0 of every question: no choice is taken and the refusal stands."""
+
+
 @dataclass(frozen=True)
 class Choice:
     """One answer to a :class:`Question`: its plan was compiled and validated before it
@@ -120,14 +124,18 @@ class Question:
         given) is the command-line option that takes a choice by its number."""
         lines = [f"question: {self.text}"]
         for n, c in enumerate(self.choices, start=1):
-            how = f"say {c.instruction!r}" if c.instruction else "the reading's program"
-            if option:
-                how += f"; {option} {n}"
-            lines.append(f"  {n}. {c.label} ({how})")
+            if c.instruction == c.label:  # the choice is its wording ("did you mean?")
+                how = [f"{option} {n}"] if option else []
+            else:
+                how = [f"say {c.instruction!r}" if c.instruction else "the reading's program"]
+                how += [f"{option} {n}"] if option else []
+            lines.append(f"  {n}. {c.label}" + (f" ({'; '.join(how)})" if how else ""))
             shown = c.effect if len(c.effect) <= 4 else c.effect[:3]
             lines.extend(f"       {e}" for e in shown)
             if len(shown) < len(c.effect):
                 lines.append(f"       ... and {len(c.effect) - len(shown)} more moves")
+        if self.kind is QuestionKind.DID_YOU_MEAN:
+            lines.append(f"  0. {NONE_OF_THESE} (the refusal stands)")
         return lines
 
 

@@ -113,7 +113,7 @@ def test_plan_ask_on_a_terminal(env):
         dimensions=(50, 200),
     )
     child.expect_exact("2. green-2, in the right zone")
-    child.expect_exact("answer 1-2 (Enter: none): ")
+    child.expect_exact("answer 1-2 (0 or Enter: none): ")
     child.sendline("7")
     child.expect_exact("not a choice: '7'")
     child.sendline("1")
@@ -122,3 +122,27 @@ def test_plan_ask_on_a_terminal(env):
     child.expect(pexpect.EOF)
     child.close()
     assert child.exitstatus == 0
+
+
+NOT_UNDERSTOOD = "yeet the blue cube from the right zone over onto the blue plate"
+
+
+def test_plan_did_you_mean_lists_understood_instructions_and_none_of_these(env):
+    got = _langrobot(env, "plan", NOT_UNDERSTOOD)
+    assert got.returncode == 3, got.stderr
+    out = got.stdout
+    assert "refused: instruction unclear or invalid: the word 'yeet'" in out
+    assert "question: the instruction was not understood; did you mean one of these?" in out
+    assert "  1. " in out and "(--choose 1)" in out
+    assert "move blue-2 from the right zone to the blue plane" in out
+    assert "  0. none of these (the refusal stands)" in out
+
+
+def test_plan_choose_takes_a_suggestion_and_zero_takes_none(env):
+    got = _langrobot(env, "plan", "--choose", "1", NOT_UNDERSTOOD)
+    assert got.returncode == 0, got.stdout
+    assert "answer: 1. " in got.stdout and "validation: ok" in got.stdout
+    none = _langrobot(env, "plan", "--choose", "0", NOT_UNDERSTOOD)
+    assert none.returncode == 3
+    assert "refused: instruction unclear or invalid: the word 'yeet'" in none.stdout
+    assert "answer:" not in none.stdout

@@ -247,3 +247,23 @@ def test_a_question_is_answered_by_its_number_and_the_choice_runs(shell):
     child.expect_exact("succeeded: placed 1 cube")
     child.expect_exact("moved green-2 (green): right -> red plane")
     child.expect_exact(PROMPT)
+
+
+def test_did_you_mean_is_answered_with_none_or_a_number(shell):
+    child, _ = shell
+    said = "yeet the blue cube from the right zone over onto the blue plate"
+    child.sendline(said)
+    child.expect_exact("question: the instruction was not understood; did you mean one of these?")
+    child.expect_exact("  0. none of these (the refusal stands)")
+    child.expect_exact("(type a number to choose)")
+    child.expect_exact(PROMPT)
+    child.sendline("0")
+    child.expect_exact("none of these: the refusal stands; nothing moved")
+    child.expect_exact(PROMPT)
+    child.sendline(said)
+    child.expect_exact("(type a number to choose)")
+    child.expect_exact(PROMPT)
+    child.sendline("1")
+    child.expect_exact("answer: 1. ")
+    child.expect_exact("moved blue-2 (blue): right -> blue plane")
+    child.expect_exact(PROMPT)

@@ -100,7 +100,7 @@ def test_a_choice_that_does_not_plan_is_not_offered():
 
 
 def test_no_choice_no_question():
-    result = RulesPlanner().plan("put the cubes on the moon")
+    result = RulesPlanner().plan("move five red cubes to the red plane")
     assert result.refused and result.question is None
     assert "question" not in result.planning
 

@@ -27,7 +27,8 @@ def add_answer_arguments(p: argparse.ArgumentParser) -> None:
         "--choose",
         type=int,
         metavar="N",
-        help="when the planner asks a question, take its choice N (re-planned and validated)",
+        help="when the planner asks a question, take its choice N (re-planned and validated; "
+        "0: none of these, the refusal stands)",
     )
     g.add_argument(
         "--ask",
@@ -43,13 +44,13 @@ def terminal_prompt(question: Question) -> int | None:
     for line in question.describe(option=None):
         print(line, file=sys.stderr)
     while True:
-        print(f"answer 1-{len(question.choices)} (Enter: none): ", end="", file=sys.stderr)
+        print(f"answer 1-{len(question.choices)} (0 or Enter: none): ", end="", file=sys.stderr)
         sys.stderr.flush()
         try:
             text = input().strip()
         except EOFError:
             return None
-        if not text:
+        if not text or text == "0":  # none of these: the refusal stands
             return None
         if text.isdigit() and 1 <= int(text) <= len(question.choices):
             return int(text)
@@ -82,7 +83,7 @@ class AnsweringPlanner:
         if question is None:
             return result
         n = self.choose if self.choose is not None else (self.prompt and self.prompt(question))
-        if n is None:
+        if not n:  # no answer, or 0: none of these (the refusal stands)
             return result
         return answer(self.planner, self.scene, question, n, scene_map, history)
 

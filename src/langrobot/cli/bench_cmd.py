@@ -113,7 +113,8 @@ def _run(args: argparse.Namespace) -> int:
         f"{s['workers']} workers) in {s['wall_seconds']:.1f} s"
     )
     print(
-        f"correct {t['correct']}, refused {t['refused']}, failed {t['failed']}, "
+        f"correct {t['correct']}, asked {t.get('asked', 0)}, refused {t['refused']}, "
+        f"failed {t['failed']}, "
         f"wrong {t['wrong']}, not judged {t['unjudged']}"
         + (f"; success {100 * t['success_rate']:.1f}%" if t["success_rate"] is not None else "")
     )

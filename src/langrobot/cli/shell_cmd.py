@@ -356,6 +356,9 @@ class Session(cmd.Cmd):
         assert self.pending is not None
         instruction, question = self.pending
         self.pending = None
+        if n == 0:  # none of these
+            print("none of these: the refusal stands; nothing moved")
+            return
         result = answer(
             self.planner,
             self.scene,

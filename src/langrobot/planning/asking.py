@@ -6,6 +6,8 @@ the cell allow, each written into the instruction as a wording and planned like 
 instruction. A wording that does not plan and validate is not offered; choices with the
 same predicted moves are offered once. No choice, no question: the refusal stands alone.
 The readings of an ambiguous sentence (:func:`reading_choice`) are offered as programs.
+An instruction that was not understood gets "did you mean?" (:func:`ask_did_you_mean`):
+the closest understood wordings (``words.closest``), each planned and validated too.
 See docs/asking.md.
 """
 
@@ -15,6 +17,7 @@ import re
 from collections.abc import Callable, Iterable
 
 from langrobot.planning.building.terms import OpenError, OpenSlot
+from langrobot.planning.words.closest import closest
 from langrobot.runtime import JSON, Choice, PlanResult, Question, QuestionKind
 from langrobot.world.locations import Plate, Zone
 from langrobot.world.state import WorldState
@@ -108,7 +111,26 @@ def ask_open(
     return Question(kind, text, tuple(choices)) if choices else None
 
 
-def _planned(results: Iterable[tuple[str, str, PlanResult]]) -> list[Choice]:
+MAX_SUGGESTIONS = 3
+"""At most this many "did you mean?" choices are offered (and "none of these")."""
+MAX_TRIED = 8
+"""At most this many close wordings are planned to find them (each costs a plan)."""
+
+
+def ask_did_you_mean(instruction: str, plan: Planner) -> Question | None:
+    """The understood wordings closest to ``instruction`` (which was not understood) that
+    plan and validate on the scene, as a question; None when none does."""
+    wordings = closest(instruction, MAX_TRIED)
+    choices = _planned(((w, w, plan(w)) for w in wordings), MAX_SUGGESTIONS)
+    if not choices:
+        return None
+    text = "the instruction was not understood; did you mean one of these?"
+    return Question(QuestionKind.DID_YOU_MEAN, text, tuple(choices))
+
+
+def _planned(
+    results: Iterable[tuple[str, str, PlanResult]], limit: int = MAX_CHOICES
+) -> list[Choice]:
     choices: list[Choice] = []
     seen: set[tuple[str, ...]] = set()
     for label, wording, result in results:
@@ -122,7 +144,7 @@ def _planned(results: Iterable[tuple[str, str, PlanResult]]) -> list[Choice]:
         first = validation["predicted_moves"][0]["cube"]  # the cube a "which cube" choice takes
         label = label.replace("{cube}", str(first))
         choices.append(Choice(label=label, effect=effect, instruction=wording))
-        if len(choices) == MAX_CHOICES:
+        if len(choices) == limit:
             break
     return choices
 

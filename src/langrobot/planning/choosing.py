@@ -9,6 +9,7 @@ offline planner's), or a typed instruction like any instruction. Only that plan 
 
 from __future__ import annotations
 
+from langrobot.planning.words.lexicon import normalize
 from langrobot.runtime import JSON, InstructionPlanner, PlanResult, Question
 from langrobot.world.scene import SceneSpec
 
@@ -22,6 +23,21 @@ def choice_problem(question: Question, n: int) -> str | None:
         f"choice {n} is not one of the question's {len(question.choices)} choices "
         f"(1-{len(question.choices)}): {valid}"
     )
+
+
+def choice_number(question: Question, answer: int | str) -> int | None:
+    """The number (from 1) of the choice ``answer`` names: its number, or its label or
+    wording (case, spelling and spacing aside); None when it names none. A suite task's
+    ``answers`` are read so (docs/suites.md)."""
+    if isinstance(answer, int) or str(answer).strip().isdigit():
+        n = int(answer)
+        return n if choice_problem(question, n) is None else None
+    said = normalize(str(answer)).strip(" .!")
+    for n, c in enumerate(question.choices, start=1):
+        names = [c.label] + ([c.instruction] if c.instruction else [])
+        if any(normalize(name).strip(" .!") == said for name in names):
+            return n
+    return None
 
 
 def plan_choice(

@@ -15,7 +15,7 @@ import time
 from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
-from langrobot.planning.asking import ask_open, reading_choice
+from langrobot.planning.asking import ask_did_you_mean, ask_open, reading_choice
 from langrobot.planning.building.terms import OpenError
 from langrobot.planning.compiling.compiler import CompileResult, compile_program
 from langrobot.planning.english.grammar import english_grammar
@@ -118,14 +118,17 @@ class RulesPlanner:
             refused = self._result(
                 refusal_plan(str(exc)), started, kind=kind, corrections=corrections
             )
-            if asking and isinstance(exc, OpenError):
+            if asking:
 
                 def plan_wording(wording: str) -> PlanResult:
                     return self._plan(
                         wording, scene_map, history, time.perf_counter(), asking=False
                     )
 
-                refused.ask(ask_open(instruction, exc, state, plan_wording))
+                if isinstance(exc, OpenError):
+                    refused.ask(ask_open(instruction, exc, state, plan_wording))
+                elif kind is RefusalKind.NOT_UNDERSTOOD:
+                    refused.ask(ask_did_you_mean(instruction, plan_wording))
             return refused
         program = understood.program
         program_json = program.to_dict()

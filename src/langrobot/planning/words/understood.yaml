@@ -1,0 +1,408 @@
+# Instructions the offline planner plans correctly, from the shipped suites thesis, paraphrases, corpus, generalisation_a, generalisation_b
+# (a task that expects a plan, with no history and no held cube, whose predicted record
+# the checker accepts on its own scene). "Did you mean?" suggests from these and from
+# english/wordings.yaml (langrobot.planning.words.closest). No set C sentence is among them.
+# Written by scripts/understood_wordings.py; do not edit by hand.
+understood:
+- 'Sort all cubes by color: place two red cubes on red plane (both from center), two green cubes on green plane (one from center and one from right), and two blue cubes on blue plane (one from center and one from right).'
+- Pick and place only cubes from the right zone first, then complete color sorting for all remaining cubes.
+- Place all red cubes first, then all green cubes, then all blue cubes, each to matching color plane.
+- Sort all cubes by color. Use center zone cubes before right zone cubes whenever both options exist.
+- Move one blue cube to blue plane, one green cube to green plane, one red cube to red plane. Then finish sorting the remaining cubes.
+- Sort all cubes by color. Always use right zone cubes before center zone cubes whenever both options exist.
+- Sort all cubes by color. Complete the blue plane first, then the green plane, and finally the red plane.
+- First move one red cube to red plane, one green cube to green plane, and one blue cube to blue plane. Then finish sorting all remaining cubes by color.
+- Sort all cubes by color. Finish all center zone cubes first, then sort the remaining right zone cubes.
+- Sort all cubes by color. Build the red stack first, then the green stack, and finally the blue stack.
+- First move both right-zone cubes to their matching color planes. After that, sort all remaining center-zone cubes by color.
+- Sort all cubes by color. Place all non-red cubes first, then place both red cubes on red plane.
+- Complete full color sorting, but process center-zone cubes first and only then process right-zone cubes, while still finishing with two cubes on each matching color plane.
+- Sort all cubes by color and prioritize building the blue stack before the green stack and the red stack.
+- First place one cube of each color onto its matching plane, then place the remaining three cubes so that each color plane ends with two cubes.
+- 'Perform complete color sorting with this sequence constraint: finish all green placements before any blue placement, and finish all blue placements before the second red placement.'
+- Sort cubes to matching planes while taking at least one cube from the right zone before finishing the final placement on each color plane.
+- Create complete color stacks and ensure the first two placements are red to red plane and green to green plane before continuing with the remaining cubes.
+- Sort all cubes by color, starting with both center red cubes, then complete the green and blue planes with the remaining cubes.
+- Sort all cubes by color and handle all right-zone cubes consecutively in the middle of the sequence, not at the end.
+- 'Carry out full color sorting and force this high-level order: initialize red stack, then complete green stack, then complete blue stack, while keeping final counts correct.'
+- Sort all cubes by color, but alternate destination planes as much as possible so that two consecutive placements to the same plane are avoided until unavoidable.
+- Sort all cubes by color, then unstack one cube from each color stack and place each picked cube on random free surface positions.
+- First sort all cubes to matching color planes. Then move one top cube from red plane stack to green plane.
+- Sort cubes by color. After sorting, move one green cube from green plane to random surface, then return it back to green plane.
+- Sort cubes by color. After sorting, unstack blue top cube to random surface, then unstack red top cube to random surface.
+- Sort all cubes by color, then clear all three stacks by moving one cube from each stack to random surface.
+- 'Create full color sorting first. Then perform reverse unstacking order: blue stack, green stack, red stack; place each removed cube on random surface.'
+- Create three color stacks on matching planes, then move one cube from each stack to red plane in order green, blue, red.
+- Sort all cubes by color, then move one top red cube from red stack to storage area.
+- First sort all cubes by color. Then move one top blue cube from blue stack to storage area, and after that move the same blue cube from storage area to red plane.
+- Sort all cubes by color. Then move one top cube from blue stack, one from green stack, and one from red stack to storage area in that order.
+- First create full color stacks. Then move one top green cube from green stack to storage area, and return it back to green plane.
+- First sort all cubes by color. Then move one top red cube and one top blue cube to storage area. After that, return blue to blue plane and red to red plane.
+- First complete full color sorting. Then remove one top blue cube to random surface and one top green cube to random surface, in that order.
+- Complete color sorting first. Then unstack one cube from each color stack and place all three removed cubes on random surface positions in order red, green, blue.
+- Sort by color; afterward, move one top green cube from green stack to storage area and immediately return that same cube to green plane.
+- Build complete color stacks, then clear only the blue and red stacks by moving one top cube from each to random surface.
+- Fully sort all cubes. Then remove one top cube from red stack to storage area, one top cube from blue stack to storage area, and return blue first and red second to their matching planes.
+- Perform complete sorting. Then move one top cube from each stack onto red plane in order blue, green, red.
+- Sort all cubes by color, then move one top red cube to random surface, pick it again from random surface, and place it back on red plane.
+- First create full color stacks. Next, unstack one top green cube to storage area and one top blue cube to storage area; finally return both to matching planes in reverse order.
+- After full sorting, move one top cube from green stack to random surface and one top cube from red stack to random surface, then move only the green cube back to green plane.
+- 'Build one mixed stack on red plane in this order from bottom to top: red, green, blue. Use one cube per color only.'
+- 'Build two mixed stacks: first stack on red plane with red then green then blue; second stack on blue plane with red then green then blue.'
+- Build a mixed stack on storage plane in order red, blue, green. Use one cube per color only.
+- Build a temporary storage stack in order green, blue using one cube of each color. Then move blue to blue plane and green to green plane. Leave all other cubes untouched.
+- Build one mixed stack on green plane in order green, red, blue. Use one cube per color only.
+- Build a mixed stack on storage plane in order blue, green, red. Then move only the top red cube from storage area to red plane. Leave the other storage cubes in place.
+- Build one mixed stack on blue plane in order blue, red, green. Use one cube per color only.
+- Build one mixed stack on storage plane in order green, red, blue. Use one cube per color only.
+- 'Build two mixed stacks: one on storage plane in order red, blue, green, and one on green plane in order green, blue.'
+- Build one mixed stack on blue plane in order red, green, blue. Use one cube per color only.
+- Build a temporary mixed stack on storage plane in order blue, green. Use one cube of each color only and leave all other cubes unchanged.
+- Build one mixed stack on red plane in order green, blue, red. Use one cube per color only.
+- Build one mixed stack on red plane in order blue, green, red. Use one cube per color only and stop after stack is built.
+- Build one mixed stack on storage plane in order red, green, blue. Use one cube per color only and stop after final placement.
+- Build one mixed stack on blue plane in order green, red, blue. Use one cube per color only.
+- 'Build two mixed stacks: first on red plane in order red, blue, green; second on storage plane in order green, blue. Use one cube per listed color in each stack and stop.'
+- Construct a temporary mixed stack on storage plane in order blue, red. Use one cube of each color only and leave all other cubes untouched.
+- Build one mixed stack on green plane in order blue, green, red, using one cube per color only, and do not perform any unstacking action afterward.
+- Build one mixed stack on storage plane in order green, blue, red. Use one cube per color only and stop.
+- 'Create two build-only stacks: one on blue plane in order blue, red; one on green plane in order green, blue. Do not move cubes from built stacks.'
+- Build one mixed stack on red plane in order red, green, blue using one cube per color, then end the plan.
+- Build one mixed stack on storage plane in order blue, green, red and one mixed stack on blue plane in order red, blue. Use only surface cubes to build both stacks.
+- Make an intermediate mixed stack on storage plane in order blue, red, green. Then move each cube from that mixed stack in storage area to matching color plane.
+- Move both cubes from right zone to storage area first. Then move those storage cubes to matching color planes. After that, sort the remaining center cubes.
+- Move one red cube and one green cube to storage area first. Then return them to matching planes. After that, finish sorting the remaining cubes by color.
+- Build a mixed stack on storage plane in order red, green, blue. Then unstack it to random surface positions in order blue, green, red.
+- Move both right-zone cubes to storage area. Then move them from storage area to matching planes. Finally, sort all remaining cubes from center zone.
+- Move one blue cube from center zone, one green cube from right zone, and one red cube from center zone to storage area in that order. Then move them from storage area to matching planes in reverse order.
+- Build a temporary two-cube stack on storage plane in order green, blue using one cube of each color. Then move blue to blue plane and green to green plane. Finally, sort the remaining cubes by color.
+- Move one red cube from center zone and one blue cube from right zone to storage area in that order. Then move blue to blue plane and red to red plane. Finally, sort the remaining cubes by color.
+- Move one green cube and one blue cube from center zone to storage area. Then move them from storage area to matching planes. After that, sort the remaining cubes by color.
+- Build a temporary storage stack in order red, green using one cube of each color. Then move green to green plane and red to red plane. Finally, sort the remaining cubes by color.
+- Move both blue cubes to storage area one after another. Then move both blue cubes from storage area to blue plane. After that, sort all red and green cubes by color.
+- Move one red cube and one green cube to storage area first. Then move them to matching planes in reverse order. Finally, sort the remaining cubes by color.
+- Move one red cube and one blue cube to storage area. Then move red to red plane and blue to blue plane. Finally, sort remaining cubes by color.
+- Move one green cube from center zone and one blue cube from right zone to storage area in that order; then move them to matching planes in reverse order; then sort all remaining cubes.
+- First move both right-zone cubes into storage area. Next, move those two cubes from storage to their matching planes. Finally, finish sorting center-zone cubes by color.
+- Move one red cube to storage area, then one green cube to storage area, then one blue cube to storage area. After staging all three, return them from storage to matching planes in order blue, green, red.
+- Move one blue cube to storage area and immediately move it to blue plane; then move one green cube to storage area and immediately move it to green plane; then sort all remaining cubes by color.
+- Stage one red and one green cube in storage area, return green first then red to matching planes, and then perform full sorting for all cubes not yet sorted.
+- Place one green cube into storage area, place one blue cube into storage area, then move both from storage to matching planes and finish by sorting both red cubes to red plane.
+- Move one red cube and one blue cube from center zone to storage area; move blue to blue plane and red to red plane; then complete sorting of all remaining cubes.
+- Move one green cube from right zone and one red cube from center zone to storage area, return them to matching planes, and then sort the remaining cubes by color.
+- Use storage area as temporary buffer for one blue cube and one green cube, then place those cubes on matching planes, and finally perform complete color sorting for any cubes still on the surface.
+- Sort every cube onto the plate of its colour.
+- Put the red cube on the red plane.
+- Take the blue cube from the bottom zone and put it on the blue plane, then put the other blue cube on top of it.
+- Move both green cubes from the top zone to the storage area.
+- Stack cubes on the green plate with blue at the bottom, red in the middle and green on top.
+- Colour-sort the cubes, but do the greens last.
+- Sort the blue cubes onto the blue plane and leave everything else where it is.
+- Put the cube from the bottom zone in storage, then bring it back out onto the blue plane.
+- Sort all of the cubes by colour, starting with the ones in the top zone.
+- Empty the storage area onto the matching colour plates.
+- Sort everything by color, the cubes in storage included.
+- Move the top cube of the storage stack to the green plane.
+- Take the red cube off the storage stack and put it on the red plane, then put the blue cube that was under it on the blue plane.
+- Put the green cube on top of the storage stack.
+- Sort the cubes lying on the table by colour, and do not touch the storage stack.
+- Clear the storage area by putting both of its cubes on random free spots on the table.
+- The red plane holds the wrong cubes. Move them to their own plates, then put both red cubes on the red plane.
+- Sort all the cubes by colour.
+- Lift the blue cube off the red plane and set it down on a random free spot.
+- Put the green cube from the right zone on top of the red plane stack.
+- Put one red cube on the blue cube.
+- Move both red cubes to the storage area one after the other, then put them both on the red plane.
+- Sort the cubes by color, the blue ones first.
+- Put three red cubes on the red plane and nothing else.
+- 'Build a tower on the storage plate from the bottom up: green, blue, red.'
+- Sort only the cubes in the left zone.
+- Sort the cubes by colour, alternating plates so that no plate gets two cubes in a row unless it has to.
+- Move the green cube from the top zone to the green plane, then move the one in the left zone onto it.
+- Place two of the red cubes on the red plane and the third one in storage.
+- 'Make two stacks: red then green on the green plane, and red then blue on the blue plane.'
+- Put the only cube on its matching plate.
+- Move the blue cube into storage and then move the same cube onto the blue plane.
+- Put the blue cube on the red plane, then move it on to the green plane.
+- Tidy up so that every cube ends on the plate of its own colour.
+- Put the red cube from the centre on top of the green plane stack.
+- Put the blue cube from the centre on the blue plane, on top of the green one.
+- Unstack the green plane by putting its top cube in storage and the one beneath it on the red plane.
+- Sort the cubes by colour, the right-hand zone first.
+- Stack green on red on the blue plate, then put blue on top.
+- Put both blue cubes in storage, then take them back out onto the blue plane.
+- Place every non-blue cube on its matching plane; the blue ones stay put.
+- Sort the reds and the greens, then move one red cube from the red plane back to a random spot.
+- Put the green cube from the right zone on the red plane, and the green one from the center on top of it.
+- Sort all cubes by color in the order blue, red, green, and for each color take the center cube before the right-zone one.
+- Move both red cubes into the storage area, and then sort the remaining cubes by colour.
+- Sort the cubes by colour.
+- Could you please sort the cubes by colour?
+- Would you mind putting the green cube from the right zone on the green plate?
+- Can you move one blue cube to the storage area, please?
+- Please, put both red cubes on the red plane.
+- Kindly stack the blue cubes on the blue plate.
+- Could you sort everything, please?
+- Is it possible to put the blue cube from the center on the red plane?
+- I would like the green cubes on the storage area.
+- Please could you move the red cubes to the green plate?
+- Will you sort the cubes by colour for me?
+- Can you put every cube on its own plate?
+- Could you please move one green cube to the blue plane and one red cube to the storage area?
+- Would you sort all the cubes, please?
+- Please put the red cube on the red plate.
+- Can you stack all three green cubes on the storage area?
+- Could you take the red cube off the red plane and put it in storage?
+- Please sort the cubes, thank you.
+- Hey robot, can you sort the cubes by colour?
+- Could you please put the blue cube from the right zone on the blue plane?
+- Can you put the two blue cubes on top of each other on the blue plate?
+- Move 2 green cubes to the red plane.
+- Put 1 red cube on the blue plate.
+- Place three cubes on the storage area.
+- Move two cubes from the center to the green plane.
+- Put one blue cube and 1 green cube in storage.
+- Move 3 green cubes to the blue plane.
+- Put 2 green cubes on the red plate and 1 on the storage area.
+- Stack 2 red cubes on the storage area.
+- Move both blue cubes and 1 red cube to the storage area.
+- Put six cubes on their own plates.
+- Move 2 cubes from the right zone to the red plane.
+- Place one cube of each color on the green plane.
+- Take two of the green cubes and put them on the red plane.
+- Move 1 cube from the right zone to the storage area.
+- Put the 2 red cubes on the red plate.
+- Put 2 blue cubes on the red plane, then 2 green cubes on top of them.
+- Move two blue cubes to the green plate.
+- Put the blue blocks on the blue plate.
+- Build a tower of the red blocks on the storage plate.
+- Sort the blocks onto the plates of their colour.
+- Make a tower on the red plate with a green block at the bottom and a blue block on top.
+- Move the green block from the right zone to the red plate.
+- 'Build a tower of three blocks on the green plate: red, green, blue.'
+- Put all blocks from the centre on the storage plate.
+- Take the top block off the storage plate and put it on the green plate.
+- Take apart the tower on the storage plate and put its blocks on the table.
+- Build a red tower on the red plate.
+- Build a green tower on the green plate.
+- Move every block to the yellow plate.
+- Put the block on the blue plate onto the red plate.
+- Put the reds on the red plate.
+- Move the greens to storage.
+- Sort the blues.
+- Stack the reds on the blue plane and the greens on the green plane.
+- Put the blues in storage and the reds on the green plate.
+- Move the greens to the red plane.
+- Sort the reds and the greens but not the blues.
+- Put the reds on the storage area.
+- Put the blues on the blue plate.
+- 'Sort the cubes: greens first, then reds, then blues.'
+- Put the blues and the greens on the storage area.
+- Move the reds to the right zone.
+- Sort the greens onto the green plane.
+- Put the greens on top of the reds on the red plate.
+- Put the blues on the storage plate and the red on the red plate.
+- Build a stack on the blue plate with the reds at the bottom and the blues on top.
+- Make a two-cube tower on the storage area, red at the bottom and green at the top.
+- Stack red, green and blue on the green plane from the bottom up.
+- From the bottom up, build red, blue, green on the storage area.
+- Put green on top of red on the blue plane.
+- On the red plate, put a blue cube on top of a green cube.
+- Stack the blues on top of the reds on the storage area.
+- 'Build a stack on the blue plane from the bottom up: green, red, blue.'
+- Stack red on green on the red plate.
+- Build a stack on the storage plate with the greens at the bottom and the red on top.
+- Stack blue, green, blue on the green plane, bottom to top.
+- Build a stack on the red plane with the greens at the bottom, then the reds, then the blues on top.
+- Stack one cube of each colour on the blue plate in the order blue, green, red, bottom first.
+- Put the red cubes on the green plane with a blue cube on top.
+- 'Build a stack on the green plane: red at the bottom, then blue.'
+- Build a stack on the storage area with green on the bottom and two reds above it.
+- Put blue on red on the green plate.
+- Stack a blue, a green and a red cube on the red plate from the bottom up.
+- Make a stack on the blue plane with the greens at the top and the reds at the bottom.
+- On the red plate, stack the blues with a green on top.
+- Build a stack of red then green then blue on the storage area.
+- 'Build a stack on the red plane: from the bottom, red, green, blue, using the cubes in the right zone.'
+- Build a stack of blues on the red plate.
+- 'Sort the cubes: first the blues, second the greens, third the reds.'
+- 'Two steps: first, move the green cube from the right zone to the red plane; second, move the blue cube from the right zone to the green plane.'
+- 'Build two stacks: the first on the red plane with red then green, the second on the blue plane with blue then green.'
+- 'Sort the cubes in three rounds: first red, second green, third blue.'
+- 'Move the cubes to storage in this order: first the blue ones, then the green ones, then the red ones.'
+- 'Build a stack on the green plate: first a red cube, second a blue cube, third a green cube.'
+- 'Sort everything: first the red plate, second the green plate, third the blue plate.'
+- 'Sort the cubes: the first one should be a green cube.'
+- 'Sort: first the storage area cubes, then the rest.'
+- 'Clear the center: first the blue cube to the blue plate, then the green cube to the green plate, then the reds to the red plate.'
+- 'Make two towers: first a red-green one on the storage area, then a blue-blue one on the blue plane.'
+- 'Unload the storage tower: first the blue cube to the blue plate, second the green cube to the green plate, third the red cube to the red plate.'
+- Move the red cubes to the storage area one at a time.
+- One by one, put the blue cubes on the blue plate.
+- Sort the cubes in any order.
+- Put the green cubes on the red plate, in any order.
+- Move the green cubes to the storage area one by one.
+- Stack red, green and blue on the storage area in any order.
+- Take the cubes from the right zone one at a time and put them on the green plane.
+- Sort the cubes one at a time, in any order you like.
+- Place the blue cubes on the green plate one after the other.
+- One at a time, move the cubes of the right zone to the red plate.
+- Move one red and one green cube to the blue plane, in any order.
+- Sort the blue cubes first, then the rest in any order.
+- Sort all cubes except the green ones.
+- Sort everything but not the red cubes.
+- Move all cubes to storage except the blue ones.
+- Sort the cubes and leave the right zone alone.
+- Move every cube from the center to the storage area except the red ones.
+- Sort everything except the cube in the top zone.
+- Sort all cubes, but leave the blue ones alone.
+- Sort all cubes except the ones on the storage area.
+- Move everything to the red plane except the cubes in storage.
+- Put every cube on the storage area apart from the red ones.
+- Sort all but the blue cubes.
+- Sort everything, leaving the left zone alone.
+- Sort the cubes but do not touch the reds.
+- Except for the blue cubes, put everything on the storage plate.
+- Leave the green cubes where they are and sort the rest.
+- 'Clear the center: reds to the red plate, everything else to storage.'
+- Empty the right zone, putting the green cube on the green plate and the blue one in storage.
+- 'Clear the centre zone: the blue cube goes to the blue plate and the rest to the red plate.'
+- 'Clear the red plate: the red cube to the storage area and the green one to the green plate.'
+- 'Clear the storage area: blue to the blue plate, green to the green plate, red to the red plate.'
+- 'Clear the left zone: red to the red plate, everything else to the storage area.'
+- Empty the center onto the plates of matching colour.
+- Clear the right zone by moving its cubes to the storage area.
+- 'Empty the storage area: green to the green plate, everything else to the blue plate.'
+- Clear the center, sending the green cube to the red plate and all other cubes to the blue plate.
+- Clear the center zone onto the green plate.
+- 'Clear the right zone: the blue cube onto the blue plate and the others onto the storage stack.'
+- 'Clear the centre: green cube to storage, the rest to their own plates.'
+- Clear the red plane, putting its cubes on the table.
+- Swap the green cube in the center with the blue cube in the right zone.
+- Swap the tops of the red plate and the storage area.
+- Swap the cube in the top zone with the one in the bottom zone.
+- Exchange the red cube in the right zone with the blue cube on top of the storage stack.
+- Reverse the stack on the storage area.
+- Reverse the order of the red plate's stack.
+- Build a stack of red, green, blue on the storage area, then reverse it.
+- Move the whole storage stack to the green plate, keeping its order.
+- Move the storage stack onto the red plate, reversing its order.
+- Move the red plate's stack to the blue plate in the same order.
+- Move the stack on the storage area to the green plane, upside down.
+- Transfer the storage tower to the blue plate as it is.
+- Pick up the blue cube from the right zone, put it on the green plate, then put it back where it was.
+- Take the red cube off the red plate, put it in storage, and then put it back.
+- Move the cube in the top zone to the blue plane and then return it to where it came from.
+- Put the two green cubes in storage and then put them back.
+- Take the top cube off the storage stack, put it on the red plate, and put it back again.
+- Swap the blue cube on the blue plate with the red cube in the center.
+- Reverse the storage stack.
+- Move the blue cube from the right zone to the storage area and then put the green cube that was next to it on top of it.
+- Put the green cube from the center on the red plane, then put the blue cube that was in the center on top of it.
+- Move a red cube to the storage area, then move the other red cube on top of it.
+- Take the red cube from the red plate and put it in the center, then move the cube that was under it to the green plate.
+- Move the top cube of the storage stack to the red plate, then move the cube under it to the green plate.
+- Put the blue cube from the center on the green plane, then move the one from the right zone onto it too.
+- Move the green cube from the right zone to the blue plate, then put it on the red plate.
+- Put one red cube on the storage area and the other one on the red plate.
+- Move the red cube from the left zone to the green plate, and put the blue cube that was beside it on top of it.
+- Stack the blue cubes on the storage area and then move the top one to the blue plane.
+- Move the red cubes to the blue plate, then move the same cubes to the green plate.
+- Put two green cubes on the red plate, then put the third one on the blue plate.
+- Move the green cube from the center to storage, and then move the blue cube from the center onto it.
+- Move the green cube on top of the storage area to the red plane, then move the blue cube it was standing on to the blue plane.
+- Put the blue cube from the right on the red plate, and then the green one from the right on top of it.
+- Put the red cube from the right zone on the storage stack, then put the blue cube from the right zone on top of that red cube.
+- Move one blue cube to the green plate and put the other blue cube in the storage area.
+- Move the green cube from the right zone to the storage area, then move the green cube from the center onto it.
+- Put both blue cubes in storage and then move the one on top to the red plate.
+- 'Build two stacks of two cubes: one on the red plate and one on the blue plate.'
+- Make three stacks of two, one on each colour plate, each with cubes of its own colour.
+- Build 2 stacks of 3 cubes, on the green plate and on the storage area.
+- Build three stacks of two cubes on the red, green and blue plates.
+- Make two towers of three blocks, one on the red plate and one on the blue plate.
+- 'Build three stacks of two: reds on the red plate, greens on the green plate, blues on the blue plate.'
+- Make one stack of three on the green plate from the cubes in the right zone.
+- Build 3 stacks of 2 cubes each, one per plate except the storage area.
+- Build two stacks of two on the storage area and the red plate, each with one red cube and one blue cube.
+- Build two stacks of three on the red and blue plates, each with red at the bottom, green in the middle and blue on top.
+- Build one stack of four on the storage area.
+- Without moving the green cubes, sort the others.
+- Sort the cubes. Do not move the blue ones.
+- Keep the right zone as it is and move the center cubes to the storage area.
+- Do not touch the red cubes; put everything else in storage.
+- Sort everything, but leave the cubes in the left zone where they are.
+- The blue cubes stay where they are; sort the rest.
+- Keep the center untouched and sort all cubes.
+- Sort the cubes, but the red cube must stay where it is.
+- Put the red cube from the centre on the red plane.
+- Move the green cube from the storage area to the green plane.
+- Put the blue cube from the blue plate on the storage area.
+- Take the green cube off the storage area and put it in the left zone.
+- Sort all the cubes.
+- Put every red cube on the red plate.
+- Move the green cube in the right zone to the left zone.
+- Put the blue cube from the bottom zone on the storage area.
+- Move the cubes from the top and bottom zones to the storage area.
+- Put one green cube on the red plate, one on the blue plate and one on the storage area.
+- Move the blue cubes to the left zone.
+- Sort everything.
+- Move the blue cube from the top of the storage stack to the blue plate.
+- Put the green cube from the right zone on the storage stack.
+- Put the green cube from the center on the left side of the table.
+- Move the blue cube in the right zone to the top zone.
+- Put a red cube in the bottom zone.
+- Put the two blue cubes on the red plate.
+- Move both green cubes to the bottom zone.
+- Move the blue cube from the center to the green plate and sort the rest.
+- Sort the cubes in the right zone.
+- Sort the cubes from the right zone first, then the ones from the center.
+- Sort the cubes, the blue ones first.
+- Put the red cube from the center on top of the blue plate's stack.
+- Move the green cube from the right zone to the storage area and then sort the rest.
+- Put the red cubes on the red plate, the green cubes on the green plate and leave the blue cubes where they are.
+- Move the top cube of the red plate to the blue plate.
+- Sort only the blue cubes.
+- Could you put the blue cube from the right zone on the blue plate?
+- Please move both red blocks onto the red plate.
+- Stack the two green cubes on the storage area.
+- Sort everything by colour except the blue ones.
+- Put every cube from the right side into storage.
+- 'Build a tower on the green plate: red at the bottom, then blue, then green.'
+- Take 2 red cubes and put them on the blue plane.
+- Move the green cube in the middle to the red plate.
+- Sort the cubes by colour one at a time, reds first.
+- Move the blue cube from the center to storage, and then put it on the green plate.
+- Put one cube of each colour on the storage area.
+- Make a stack of three on the red plane with the blues at the bottom and a red on top.
+- Sort the cubes.
+- Take the red cube off the top of the red plane and put it on the table.
+- Put the blue cube from the left zone on top of the red plane's stack.
+- Empty the storage area onto the green plate.
+- Swap the top cubes of the red plane and the storage area.
+- Move the green cubes to the blue plane.
+- Gather all the red cubes on the storage plate.
+- Put the cube in the top zone onto the green plane.
+- Sort all the cubes except the ones in the center.
+- Move the cubes from the left and bottom zones to the red plate.
+- Stack red, green and blue on the blue plane, in that order.
+- Please sort the greens and the blues, but leave the reds where they are.
+- Move 1 blue cube onto the red plate and 1 green cube onto the storage area.
+- Put three green cubes on the green plate.
+- 'Build two stacks of two: greens on the red plate and blues on the blue plate.'
+- Put the only red cube in storage, then the blues on top of it.
+- Move a green block to the red plane and put the red block on the green plane.
+- Take every cube off the table and put it on a plate of its own colour.
+- Place the reds on the storage area and then put one blue cube on top of them.
+- Please empty the centre, putting everything on the blue plate.
+- Take the red cube off the green plate and put it on the red plate.
+- Move the blue cube on top of the blue plate to the storage area.
+- Put the cube from the top zone on the green plate, on top of the red one.
+- Clear the blue plate and put its cubes in storage.
+- Swap the red cube in the left zone with the green cube in the top zone.
+- Put each cube on its own plate, one after another.
+- Put the blue cube on the green one.
+- Move everything from the bottom zone to the centre.
+- Put the red cube in storage, then the green cube on it, then the blue cube on the green cube.
+- Take the top two cubes off the storage stack and put them on the green plate.
+- Put the red cube from the center on top of the storage stack.
