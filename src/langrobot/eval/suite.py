@@ -45,7 +45,7 @@ BUILTIN_SUITES = (
     "corpus",
 )
 """Names accepted by :func:`load_suite` instead of a path."""
-TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "held", "expect")
+TASK_KEYS = ("id", "text", "class", "scene", "note", "history", "held", "answers", "expect")
 """The keys a task may have."""
 MAX_SUITE_FILE_BYTES = 4 << 20
 """A suite file larger than this (4 MiB) is refused after reading one byte more; the
@@ -86,6 +86,10 @@ class SuiteTask:
     held: str | None = None
     """A cube the tool holds when the instruction comes (picked from its place in the
     scene, which must expose it); None: the tool is empty."""
+    answers: tuple[int | str, ...] = ()
+    """The answers to the questions the planner is expected to ask, in order: a choice's
+    number (from 1) or its text (its label or wording). Empty: a question is not
+    answered (the bench counts it ``asked`` when a choice would have been correct)."""
 
     def initial_state(self) -> WorldState:
         """The world state the task starts in (the held cube on the tool)."""
@@ -212,6 +216,30 @@ def _history(value: Any, scene: SceneSpec, where: str) -> tuple[dict[str, str], 
     return tuple(out)
 
 
+MAX_ANSWERS = 5
+"""Answers one task may give (one per question it expects)."""
+
+
+def _answers(value: Any, where: str) -> tuple[int | str, ...]:
+    """Validate a task's ``answers``: a short list of choice numbers (from 1) or texts."""
+    form = (
+        f"a list of 1 to {MAX_ANSWERS} answers, each a choice's number (from 1) or its text "
+        "(e.g. answers: [2] or answers: ['sort all cubes by color'])"
+    )
+    if not isinstance(value, list) or not 1 <= len(value) <= MAX_ANSWERS:
+        raise SuiteError(f"{where}: {form}")
+    out: list[int | str] = []
+    for item in value:
+        if isinstance(item, bool) or not isinstance(item, int | str):
+            raise SuiteError(f"{where}: {item!r} is not a choice; {form}")
+        if isinstance(item, int) and item < 1:
+            raise SuiteError(f"{where}: choice numbers start at 1, got {item}; {form}")
+        if isinstance(item, str) and not item.strip():
+            raise SuiteError(f"{where}: an empty answer; {form}")
+        out.append(item if isinstance(item, int) else " ".join(item.split()))
+    return tuple(out)
+
+
 def _counts(counter: Counter[Color]) -> str:
     return ", ".join(f"{n} {c.value}" for c, n in sorted(counter.items())) or "no cubes"
 
@@ -272,8 +300,9 @@ def _task(data: Any, where: str) -> SuiteTask:
                 f"from there); exposed cubes: {choices(ids)}"
             )
         held = str(held)
+    answers = _answers(data["answers"], f"{where} answers") if "answers" in data else ()
     return SuiteTask(
-        str(task_id), " ".join(text.split()), klass, scene, expect, note, history, held
+        str(task_id), " ".join(text.split()), klass, scene, expect, note, history, held, answers
     )
 
 

@@ -4,7 +4,8 @@ The parts, bottom to top (docs/bench.md):
 
 - :mod:`.jobs`: what one run is (a task on one seed at one noise level) and the
   file name its record gets;
-- :mod:`.judge`: the checker's verdict turned into one of four outcomes;
+- :mod:`.judge`: the checker's verdict turned into one of five outcomes;
+- :mod:`.asking`: a task's answers taken, and an unanswered question's choices judged;
 - :mod:`.runner`: one process's cell running jobs directly (plan, execute);
 - :mod:`.queue`: jobs through a Redis stream and consumer group, the worker loop;
 - :mod:`.summary`, :mod:`.report`, :mod:`.plots`: ``summary.json``, ``report.md``

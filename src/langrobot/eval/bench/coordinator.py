@@ -35,6 +35,7 @@ from typing import Any, TextIO
 import langrobot
 from langrobot.bus.connection import Connection
 from langrobot.bus.messages import new_id
+from langrobot.eval.bench.asking import choice_records
 from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind, make_jobs
 from langrobot.eval.bench.judge import Outcome, judge
 from langrobot.eval.bench.plots import write_plots
@@ -248,7 +249,9 @@ def run_bench(
                 job = by_key.get(res.key)
                 if job is None or res.key in results:
                     continue
-                verdict = judge(expect.get(job.task_id), res.record)
+                verdict = judge(
+                    expect.get(job.task_id), res.record, choice_records(job, res.record)
+                )
                 rr = RunResult(job, res.record, verdict, res.worker, res.seconds)
                 results[res.key] = rr
                 _write_json(out / f"{res.key}.json", res.record)

@@ -96,6 +96,8 @@ class BenchJob:
     history: tuple[dict[str, str], ...] = ()
     """The cell's move history before the instruction (the task's ``history``): given to
     the planner, so that "undo that" refers to it."""
+    answers: tuple[int | str, ...] = ()
+    """The task's ``answers``: the choices to take when the planner asks (docs/suites.md)."""
 
     def scene_spec(self) -> SceneSpec:
         return scene_from_dict(self.scene)
@@ -104,6 +106,7 @@ class BenchJob:
         data = asdict(self)
         data["planner"] = self.planner.value
         data["history"] = [dict(m) for m in self.history]
+        data["answers"] = list(self.answers)
         return data
 
     @classmethod
@@ -120,6 +123,9 @@ class BenchJob:
                 noise_mm=float(data["noise_mm"]),
                 planner=PlannerKind(data["planner"]),
                 history=tuple(dict(m) for m in data.get("history") or ()),
+                answers=tuple(
+                    a if isinstance(a, int) else str(a) for a in data.get("answers") or ()
+                ),
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise BenchError(f"malformed bench job {data!r}: {exc}") from None
@@ -168,6 +174,7 @@ def make_jobs(
                         noise_mm=noise,
                         planner=planner,
                         history=task.history,
+                        answers=task.answers,
                     )
                 )
     return jobs

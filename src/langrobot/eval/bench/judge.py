@@ -1,12 +1,16 @@
-"""Judging one run record: the checker's verdict as one of four outcomes.
+"""Judging one run record: the checker's verdict as one of five outcomes.
 
 Success is judged from the record's ground truth by the checker, never from the
 tree's status alone. The outcomes, worst last:
 
 - ``correct``: the checker accepts the record (for a task that asks for a
   refusal: refused, with a reason that names the problem);
+- ``asked``: the planner asked a question that the task did not answer, and one of
+  its choices would have done what the text asks (the checker accepts that choice's
+  predicted record); nothing moved;
 - ``refused``: the planner refused or the validator rejected the plan where the
-  task asked for something to be done; nothing moved;
+  task asked for something to be done (a question none of whose choices is the
+  intended meaning counts here); nothing moved;
 - ``failed``: the plan ran and the tree ended in FAILURE (or was stopped or
   interrupted); the robot said so;
 - ``wrong``: the tree ended in SUCCESS but the ground truth is not what the text
@@ -17,7 +21,7 @@ A task without an expectation is ``unjudged``: run and recorded, not judged.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -31,6 +35,9 @@ class Outcome(StrEnum):
 
     CORRECT = "correct"
     """The checker accepts the record."""
+    ASKED = "asked"
+    """Nothing moved: the planner asked a question (unanswered), and one of its choices
+    is what the text asks for."""
     REFUSED = "refused"
     """Refused or rejected before anything moved, though the task asked for a plan
     (or refused with a reason that does not name the problem)."""
@@ -52,7 +59,7 @@ class Phase(StrEnum):
     """The robot: the tree failed while running."""
 
 
-JUDGED = (Outcome.CORRECT, Outcome.REFUSED, Outcome.FAILED, Outcome.WRONG)
+JUDGED = (Outcome.CORRECT, Outcome.ASKED, Outcome.REFUSED, Outcome.FAILED, Outcome.WRONG)
 """The outcomes that count towards a success rate."""
 
 
@@ -118,8 +125,20 @@ def _refused_reason(record: Mapping[str, Any]) -> str:
     return "rejected by the validator"
 
 
-def judge(expect: Expectation | None, record: Mapping[str, Any]) -> Verdict:
-    """The outcome of ``record`` (a run record) against ``expect`` (None: not judged)."""
+ASKED_REASON = "asked a question"
+"""The reason of an ``asked`` verdict."""
+
+
+def judge(
+    expect: Expectation | None,
+    record: Mapping[str, Any],
+    choice_records: Sequence[Mapping[str, Any]] = (),
+) -> Verdict:
+    """The outcome of ``record`` (a run record) against ``expect`` (None: not judged).
+
+    ``choice_records`` are the predicted records of the choices of the question the
+    record's refusal carries (:mod:`.asking`): when the checker accepts one of them, the
+    refusal is ``asked``, not ``refused``."""
     status = record.get("status")
     if expect is None:
         return Verdict(Outcome.UNJUDGED)
@@ -128,6 +147,8 @@ def judge(expect: Expectation | None, record: Mapping[str, Any]) -> Verdict:
     if status == "rejected":
         if result.ok:
             return Verdict(Outcome.CORRECT)
+        if any(check(expect, choice).ok for choice in choice_records):
+            return Verdict(Outcome.ASKED, list(result.failures), Phase.PLANNING, ASKED_REASON)
         return Verdict(
             Outcome.REFUSED, list(result.failures), Phase.PLANNING, _refused_reason(record)
         )

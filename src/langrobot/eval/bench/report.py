@@ -76,11 +76,12 @@ def _outcomes(s: JSON) -> list[str]:
     t = s["totals"]
     lines = ["", "## Outcomes", ""]
     lines += _table(
-        ["runs", "correct", "refused", "failed", "wrong", "not judged", "success"],
+        ["runs", "correct", "asked", "refused", "failed", "wrong", "not judged", "success"],
         [
             [
                 t["runs"],
                 t["correct"],
+                t.get("asked", 0),  # a summary written before the outcome existed has none
                 t["refused"],
                 t["failed"],
                 t["wrong"],
@@ -91,8 +92,9 @@ def _outcomes(s: JSON) -> list[str]:
     )
     lines += [
         "",
-        "correct: the checker accepts the ground truth; refused: nothing moved though "
-        "the task asked for a plan; failed: the robot ran the plan and reported "
+        "correct: the checker accepts the ground truth; asked: nothing moved, the planner "
+        "asked a question and one of its choices is what the task asks; refused: nothing "
+        "moved though the task asked for a plan; failed: the robot ran the plan and reported "
         "failure; **wrong: the run reported success but did not do what was asked**.",
         "",
         f"**Wrong runs: {t['wrong']}.** Record statuses: "
@@ -172,6 +174,7 @@ def _classes(s: JSON) -> list[str]:
             "class",
             "runs",
             "correct",
+            "asked",
             "refused",
             "failed",
             "wrong",
@@ -186,6 +189,7 @@ def _classes(s: JSON) -> list[str]:
                 name,
                 c["runs"],
                 c["correct"],
+                c.get("asked", 0),
                 c["refused"],
                 c["failed"],
                 c["wrong"],
@@ -283,9 +287,9 @@ def _not_correct(s: JSON) -> list[str]:
     lines = ["", "## Runs not correct", ""]
     if not bad:
         return [*lines, "None."]
-    # the worst first: wrong, then failed, then refused
-    order = {Outcome.WRONG: 0, Outcome.FAILED: 1, Outcome.REFUSED: 2}
-    bad.sort(key=lambda r: (order.get(Outcome(r["outcome"]), 3), r["key"]))
+    # the worst first: wrong, then failed, then refused, then asked
+    order = {Outcome.WRONG: 0, Outcome.FAILED: 1, Outcome.REFUSED: 2, Outcome.ASKED: 3}
+    bad.sort(key=lambda r: (order.get(Outcome(r["outcome"]), 4), r["key"]))
     rows = [
         [
             f"[{r['key']}]({r['record']})",

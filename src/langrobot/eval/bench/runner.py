@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 from langrobot.bt.executor import SimExecutor
 from langrobot.bus.messages import bus_record
 from langrobot.errors import PlanningError
+from langrobot.eval.bench.asking import answer_questions
 from langrobot.eval.bench.jobs import BenchError, BenchJob, PlannerKind
 from langrobot.pipeline import default_executor
 from langrobot.pipeline import make_planner as pipeline_planner
@@ -144,7 +145,10 @@ class CellRunner:
         try:
             if planner is None:
                 planner = self.planner_factory(job.planner, scene)
-            result = planner.plan(job.text, executor.scene_map(), [dict(m) for m in job.history])
+            scene_map, history = executor.scene_map(), [dict(m) for m in job.history]
+            result = planner.plan(job.text, scene_map, history)
+            if job.answers and result.question is not None:
+                result = answer_questions(planner, scene, result, job.answers, scene_map, history)
         except (BenchError, PlanningError) as exc:  # no such planner here, or it refused
             result = _planner_failure(job.planner, str(exc), started)
         except Exception as exc:  # a planner bug is this run's outcome, not the bench's end
