@@ -201,7 +201,7 @@ def test_submit_on_a_terminal_asks_and_runs_the_choice(conn, procs, bus_env):
     child = pexpect.spawn(cmd[0], cmd[1:], env=bus_env, encoding="utf-8", timeout=120)
     try:
         child.expect("question: which cube does 'the green cube' mean")
-        child.expect(r"answer 1-2 \(Enter: none\): ")
+        child.expect(r"answer 1-2 \(0 or Enter: none\): ")
         child.sendline("1")
         child.expect("status: succeeded")
         child.expect(pexpect.EOF)
