@@ -290,6 +290,9 @@ understood:
 - Move the red plate's stack to the blue plate in the same order.
 - Move the stack on the storage area to the green plane, upside down.
 - Transfer the storage tower to the blue plate as it is.
+- Move both red cubes to storage, then restore the starting layout.
+- Sort the cubes, then put everything back the way it was.
+- Put the green cube from the right zone on the red plane, then restore the original layout.
 - Pick up the blue cube from the right zone, put it on the green plate, then put it back where it was.
 - Take the red cube off the red plate, put it in storage, and then put it back.
 - Move the cube in the top zone to the blue plane and then return it to where it came from.
