@@ -339,7 +339,7 @@ class Session(cmd.Cmd):
         except InputLimitError as exc:
             print(f"error: {exc}")
             return None
-        from langrobot.web.app import plan_safely
+        from langrobot.web.previews import plan_safely
 
         result = plan_safely(
             self.planner, instruction, client.scene_map(self.conn), client.history(self.conn)

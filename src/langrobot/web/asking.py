@@ -20,9 +20,10 @@ from langrobot.bus import client, questions
 from langrobot.bus import messages as m
 from langrobot.planning.choosing import choice_problem, plan_choice
 from langrobot.runtime import JSON, PlanResult, Question
+from langrobot.web.inputs import ApiError, check_id, parse_body, read_body, threaded
 
 if TYPE_CHECKING:
-    from langrobot.web.app import Dashboard
+    from langrobot.web.dashboard import Dashboard
 
 WAITING_SHOWN = 20
 """Most held jobs ``/api/questions`` lists (the oldest first)."""
@@ -75,9 +76,7 @@ def question_payload(
 def answer(dash: Dashboard, body: JSON) -> JSON:
     """``POST /api/answer {preview, choice}``: choice N of the question previewed as
     ``preview``, planned again and shown as a preview (Execute runs it)."""
-    from langrobot.web.app import ApiError, _check_id
-
-    preview_id = _check_id(body.get("preview"), "preview")
+    preview_id = check_id(body.get("preview"), "preview")
     stored = m.loads(dash.conn.client.get(dash.conn.keys.preview(preview_id)))
     if not isinstance(stored, dict):
         raise ApiError(404, f"preview {preview_id} is unknown or expired; preview again")
@@ -129,9 +128,7 @@ def waiting(dash: Dashboard) -> list[JSON]:
 def show_waiting(dash: Dashboard, body: JSON) -> JSON:
     """``POST /api/questions/show {job}``: a held job's refusal and question as a
     preview with its choices (answering it then answers the job)."""
-    from langrobot.web.app import ApiError, _check_id
-
-    job = _check_id(body.get("job"))
+    job = check_id(body.get("job"))
     held = questions.waiting(dash.conn, job)
     if held is None:
         raise ApiError(404, f"job {job} waits for no answer")
@@ -148,8 +145,6 @@ def show_waiting(dash: Dashboard, body: JSON) -> JSON:
 def execute_answer(dash: Dashboard, stored: JSON) -> JSON:
     """Execute of a preview that answers a held job: the answer goes to the job over
     Redis (the first answer wins); the planner service plans it again and queues it."""
-    from langrobot.web.app import ApiError
-
     job = stored["answers_job"]
     asked = (stored["result"].get("planning") or {}).get("asked") or {}
     try:
@@ -161,12 +156,11 @@ def execute_answer(dash: Dashboard, stored: JSON) -> JSON:
 
 def add_routes(app: FastAPI, dash: Dashboard) -> None:
     """The question routes of the dashboard."""
-    from langrobot.web.app import _threaded, parse_body, read_body
 
     @app.post("/api/answer")
     async def answer_route(request: Request) -> JSON:
         body = parse_body(await read_body(request))
-        return await _threaded(lambda b: answer(dash, b), body)
+        return await threaded(lambda b: answer(dash, b), body)
 
     @app.get("/api/questions")
     def waiting_route() -> list[JSON]:
@@ -175,4 +169,4 @@ def add_routes(app: FastAPI, dash: Dashboard) -> None:
     @app.post("/api/questions/show")
     async def show_route(request: Request) -> JSON:
         body = parse_body(await read_body(request))
-        return await _threaded(lambda b: show_waiting(dash, b), body)
+        return await threaded(lambda b: show_waiting(dash, b), body)

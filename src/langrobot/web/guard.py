@@ -1,6 +1,8 @@
 """The checks every dashboard request passes before it is handled (docs/dashboard.md
 "Security"): on loopback a Host header naming loopback (no DNS rebinding), the token
-when one is set, JSON and the same origin for POSTs, and a declared body size."""
+when one is set, JSON and the same origin for POSTs, and a declared body size; and the
+headers every answer carries (no sniffing, no referrer, a strict content policy).
+:func:`add_guard` puts both on the application."""
 
 from __future__ import annotations
 
@@ -8,10 +10,18 @@ import hmac
 import ipaddress
 import re
 
-from fastapi import Request
+from fastapi import FastAPI, Request
+
+from langrobot.web.inputs import MAX_BODY_BYTES, AsciiJSONResponse
 
 TOKEN_COOKIE = "langrobot_token"
 """The cookie the page gets from ``/?token=``."""
+
+CONTENT_SECURITY_POLICY = (
+    "default-src 'self'; img-src 'self' blob:; media-src 'self'; "
+    "script-src 'self'; style-src 'self'; frame-ancestors 'none'"
+)
+"""The page's scripts, styles and images come from the dashboard alone."""
 
 _HOST_HEADER = re.compile(r"^(?:\[(?P<v6>[0-9A-Fa-f:.]+)\]|(?P<name>[^:\[\]]+))(?::\d{1,5})?$")
 
@@ -67,6 +77,28 @@ def guard_problem(
     if length and length.isdigit() and int(length) > max_body_bytes:
         return 413, f"request body of {length} bytes is over the limit of {max_body_bytes}"
     return None
+
+
+def add_guard(app: FastAPI, *, token: str | None, loopback: bool) -> None:
+    """Refuse what :func:`guard_problem` refuses (as ``{"error": message}``) and add the
+    security headers to every answer; the page at ``/?token=`` gets the token's cookie."""
+
+    @app.middleware("http")
+    async def guard(request: Request, call_next):
+        problem = guard_problem(
+            request, token=token, loopback=loopback, max_body_bytes=MAX_BODY_BYTES
+        )
+        if problem is not None:
+            status, message = problem
+            return AsciiJSONResponse({"error": message}, status_code=status)
+        response = await call_next(request)
+        response.headers["X-Content-Type-Options"] = "nosniff"
+        response.headers["Referrer-Policy"] = "no-referrer"
+        response.headers["Content-Security-Policy"] = CONTENT_SECURITY_POLICY
+        given = request.query_params.get("token")
+        if token and given and request.url.path == "/":
+            response.set_cookie(TOKEN_COOKIE, given, httponly=True, samesite="strict")
+        return response
 
 
 def _bearer(value: str | None) -> str | None:

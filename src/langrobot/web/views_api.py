@@ -24,10 +24,13 @@ from langrobot.bus import messages as m
 from langrobot.bus.frames import camera_frame, watch_camera
 from langrobot.runtime import JSON, Pace
 from langrobot.web.board import board_summary, running_step
+from langrobot.web.inputs import ApiError, parse_body, read_body
+from langrobot.web.live import VIEWS
+from langrobot.web.records import record as run_record
 from langrobot.web.replay import replay_of, start_scene, state_after
 
 if TYPE_CHECKING:
-    from langrobot.web.app import Dashboard
+    from langrobot.web.dashboard import Dashboard
 
 MAX_SPEED = 1000.0
 PICTURES_KEPT = 64
@@ -112,13 +115,9 @@ def _seq(meta_text: str | None) -> int:
 
 def add_view_routes(app: FastAPI, dash: Dashboard) -> None:
     """Add ``/api/pace``, ``/api/board``, ``/api/frames/<view>`` and the replay routes
-    (called by :func:`langrobot.web.app.create_app`, whose body limits and errors they use)."""
-    from langrobot.web.app import VIEWS, ApiError, parse_body, read_body
-
+    (called by :func:`langrobot.web.app.create_app`)."""
     conn = dash.conn
     pictures = ReplayPictures()
-    views = VIEWS
-    api_error = ApiError
 
     async def read_json(request: Request) -> JSON:
         return parse_body(await read_body(request))
@@ -130,7 +129,7 @@ def add_view_routes(app: FastAPI, dash: Dashboard) -> None:
     @app.post("/api/pace")
     async def post_pace(request: Request) -> JSON:
         body = await read_json(request)
-        pace = new_pace(client.pace(conn), body, lambda text: api_error(422, text))
+        pace = new_pace(client.pace(conn), body, lambda text: ApiError(422, text))
         return pace_json(client.set_pace(conn, pace))
 
     @app.get("/api/board")
@@ -148,8 +147,8 @@ def add_view_routes(app: FastAPI, dash: Dashboard) -> None:
     def frame(view: str, after: int = 0) -> Response:
         """The latest frame of ``view`` if it is newer than ``after`` (its ``seq``), else
         204: a page polling fast downloads each image once and never an older one."""
-        if view not in views:
-            raise api_error(404, f"unknown view {view[:40]!r}; the views are: {', '.join(views)}")
+        if view not in VIEWS:
+            raise ApiError(404, f"unknown view {view[:40]!r}; the views are: {', '.join(VIEWS)}")
         watch_camera(conn)
         if _seq(conn.client.hget(conn.keys.camera_info, view)) <= after:  # nothing newer
             return Response(status_code=204, headers={"Cache-Control": "no-store"})
@@ -169,15 +168,15 @@ def add_view_routes(app: FastAPI, dash: Dashboard) -> None:
 
     @app.get("/api/records/{job_id}/replay")
     def replay(job_id: str) -> JSON:
-        return replay_of(dash.record(job_id))
+        return replay_of(run_record(conn, job_id))
 
     @app.get("/api/records/{job_id}/replay/picture")
     def replay_picture(job_id: str, steps: int = 0) -> Response:
         """The cell as the first ``steps`` steps of the run's plan leave it (PNG)."""
-        record = dash.record(job_id)
+        record = run_record(conn, job_id)
         if not 0 <= steps <= 1000:
-            raise api_error(422, "'steps' must be between 0 and 1000")
+            raise ApiError(422, "'steps' must be between 0 and 1000")
         png = pictures.png(job_id, record, steps)
         if png is None:
-            raise api_error(404, f"no picture of job {job_id} after {steps} steps")
+            raise ApiError(404, f"no picture of job {job_id} after {steps} steps")
         return Response(png, media_type="image/png", headers={"Cache-Control": "no-store"})
