@@ -2,7 +2,9 @@
 ``langrobot serve`` as a user starts it (its own embedded Redis, its in-process executor).
 
 Set ``LANGROBOT_DOCS_SCREENSHOT=docs/dashboard.png`` to keep the screenshot the
-README shows.
+README shows (a finished run: its tree, the blackboard, the speed control, and the
+predicted result beside the camera images), with ``dashboard-preview.png`` and
+``dashboard-stopped.png`` beside it.
 """
 
 from __future__ import annotations
@@ -231,6 +233,13 @@ def test_preview_execute_and_watch_the_tree_and_camera(page, browser, dashboard,
     after = page.locator("#camera-perspective").screenshot()
     assert after != before
 
+    # the README's picture: the finished run's tree beside its blackboard, the speed
+    # control, and the predicted result still shown beside the camera images
+    expect(page.locator("#predicted-figure")).to_be_visible()
+    expect(page.locator("#predicted-picture")).to_have_js_property("naturalWidth", 480)
+    expect(page.locator("#board-source")).to_contain_text("job")
+    expect(page.locator("#board-detection")).to_contain_text("green at (")
+    expect(page.locator("#pace-status")).not_to_be_empty()
     shot = tmp_path / "dashboard.png"
     page.screenshot(path=str(shot))
     keep = os.environ.get("LANGROBOT_DOCS_SCREENSHOT")
