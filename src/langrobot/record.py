@@ -19,6 +19,8 @@ the dataclass here, regenerate the schema, and set it where the record is filled
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Annotated, Any, Literal
@@ -29,12 +31,12 @@ from langrobot.runtime import JSON
 
 SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
 
-_CONFIG = ConfigDict(
-    extra="forbid",
-    use_attribute_docstrings=True,
-    json_schema_serialization_defaults_required=True,
-)
-"""Unknown keys are errors; attribute docstrings become the schema's descriptions."""
+_CONFIG = ConfigDict(extra="forbid", json_schema_serialization_defaults_required=True)
+"""Unknown keys are errors. What every record check and conversion uses."""
+_SCHEMA_CONFIG = ConfigDict(_CONFIG, use_attribute_docstrings=True)
+"""For the JSON Schema only: the attribute docstrings become its descriptions (reading
+them parses this module's source, which would cost every run a large part of its
+record's time; no check depends on them)."""
 
 Status = Literal["succeeded", "failed", "rejected"]
 
@@ -441,10 +443,25 @@ def _adapter() -> TypeAdapter[RunRecord]:
 
 
 def run_record_schema() -> JSON:
-    """The JSON Schema (draft 2020-12) of the run record's JSON form, from the dataclasses."""
-    schema = _adapter().json_schema(mode="serialization", by_alias=True)
+    """The JSON Schema (draft 2020-12) of the run record's JSON form, from the dataclasses
+    and their attribute docstrings."""
+    with _described():
+        schema = TypeAdapter(RunRecord).json_schema(mode="serialization", by_alias=True)
     return {
         "$schema": SCHEMA_DIALECT,
         "title": "langrobot run record",
         **{k: v for k, v in schema.items() if k != "title"},
     }
+
+
+@contextmanager
+def _described() -> Iterator[None]:
+    """The record's dataclasses with :data:`_SCHEMA_CONFIG` while the schema is generated."""
+    classes = [c for c in globals().values() if getattr(c, "__pydantic_config__", None) is _CONFIG]
+    for c in classes:
+        c.__pydantic_config__ = _SCHEMA_CONFIG
+    try:
+        yield
+    finally:
+        for c in classes:
+            c.__pydantic_config__ = _CONFIG
