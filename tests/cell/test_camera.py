@@ -88,3 +88,25 @@ def test_default_cell_builds_from_other_scene() -> None:
         f = c.capture()
         assert f.rgb.shape == (240, 320, 3)
         assert c.ground_truth_final()["storage area"] == ["blue", "red"]
+
+
+def test_the_start_up_check_renderer_serves_the_captures_of_its_thread() -> None:
+    import threading
+
+    c = MujocoCell(DEFAULT_SCENE)
+    try:
+        c.check_rendering()
+        opened = c._renderer
+        assert opened is not None
+        here = c.capture()
+        assert c._renderer is opened  # no second OpenGL context
+        frames = []
+        worker = threading.Thread(target=lambda: frames.append(c.capture()))
+        worker.start()
+        worker.join()
+        # a capture from another thread gets a renderer of its own, the same picture
+        assert c._renderer is not opened
+        assert np.array_equal(frames[0].rgb, here.rgb)
+        assert np.array_equal(frames[0].depth, here.depth)
+    finally:
+        c.close()

@@ -19,6 +19,7 @@ from __future__ import annotations
 import logging
 import math
 import os
+import threading
 import time as _walltime
 from dataclasses import dataclass
 
@@ -135,6 +136,8 @@ class MujocoCell(Cell):
         self.viewer_speed = viewer_speed
         """With the viewer: simulated seconds per wall second (0 = as fast as possible)."""
         self._renderer: OverheadRenderer | None = None
+        self._renderer_thread: int | None = None
+        """The thread whose OpenGL context the renderer has (a context is current in one)."""
         self._model: mujoco.MjModel | None = None
         self._cube_sig: list[tuple[str, str]] | None = None
         self.travel_z = (
@@ -197,8 +200,8 @@ class MujocoCell(Cell):
         m = mujoco.MjModel.from_xml_string(xml)
         self._model = m
         self.data = mujoco.MjData(m)
-        self._arm_qadr = np.array([m.jnt_qposadr[m.joint(f"j{i}").id] for i in range(1, 7)])
-        self._arm_vadr = np.array([m.jnt_dofadr[m.joint(f"j{i}").id] for i in range(1, 7)])
+        self._arm_qadr = _index([m.jnt_qposadr[m.joint(f"j{i}").id] for i in range(1, 7)])
+        self._arm_vadr = _index([m.jnt_dofadr[m.joint(f"j{i}").id] for i in range(1, 7)])
         self._cube_ids = [c.id for c in scene.cube_specs()]
         self._cube_colors = {c.id: c.color.value for c in scene.cube_specs()}
         self._cube_body = {cid: m.body(f"cube:{cid}").id for cid in self._cube_ids}
@@ -464,19 +467,31 @@ class MujocoCell(Cell):
     # ---------------------------------------------------------------- camera
 
     def check_rendering(self) -> None:
-        """Open (and close) an OpenGL context for the camera now, so that a backend that
-        cannot render fails at start-up with a ``CellError`` naming ``MUJOCO_GL``."""
-        w, h = self.render_size
-        OverheadRenderer(self.model, self._cam, w, h).close()
+        """Open the camera's OpenGL context now, so that a backend that cannot render
+        fails at start-up with a ``CellError`` naming ``MUJOCO_GL``. The renderer is kept
+        for the captures of this thread (opening one costs several captures)."""
+        self._camera_renderer()
 
     def capture(self) -> CameraFrame:
         """Render the overhead camera: RGB and metric depth, with the intrinsics."""
         m, d = self.model, self.data
+        renderer = self._camera_renderer()
+        mujoco.mj_forward(m, d)
+        return renderer.render(d, self.time())
+
+    def _camera_renderer(self) -> OverheadRenderer:
+        """The overhead camera's renderer for the calling thread: a renderer opened in
+        another thread (the check at start-up, then the cell driven from a thread of its
+        own) is replaced, since its context is current there."""
+        thread = threading.get_ident()
+        if self._renderer is not None and self._renderer_thread != thread:
+            self._renderer.close()
+            self._renderer = None
         if self._renderer is None:
             w, h = self.render_size
-            self._renderer = OverheadRenderer(m, self._cam, w, h)
-        mujoco.mj_forward(m, d)
-        return self._renderer.render(d, self.time())
+            self._renderer = OverheadRenderer(self.model, self._cam, w, h)
+            self._renderer_thread = thread
+        return self._renderer
 
     # ----------------------------------------------------------- ground truth
 
@@ -581,3 +596,12 @@ __all__ = [
     "LOOSE",
     "location_key",
 ]
+
+
+def _index(addresses: list[int]) -> slice | np.ndarray:
+    """Addresses into MuJoCo's state arrays: a slice when they are consecutive (the arm's
+    are), which numpy reads and writes several times faster than an index array."""
+    first = int(addresses[0])
+    if [int(a) for a in addresses] == list(range(first, first + len(addresses))):
+        return slice(first, first + len(addresses))
+    return np.array(addresses)
