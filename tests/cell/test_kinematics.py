@@ -129,3 +129,24 @@ def test_vertical_moves_respect_joint_limits_everywhere() -> None:
             a = np.abs(np.diff(qs, 2, axis=0)) / dt**2
             assert np.all(v <= np.array(arm.v_max) * 1.01)
             assert np.all(a <= np.array(arm.a_max) * 1.03)
+
+
+def test_a_vertical_move_gives_the_full_ik_of_each_height_to_the_bit() -> None:
+    from langrobot.cell.trajectory import DEFAULT_CARTESIAN as C
+
+    for x, y in _grid_points()[::3]:
+        m = LineMove(x, y, 0.86, 0.44, 0.3, C.v_max, C.a_max, C.j_max)
+        for t in np.linspace(0, m.duration, 17):
+            assert m.at(t).tobytes() == solve_ik(x, y, m.z_at(t), 0.3).tobytes()
+
+
+def test_one_tool_column_serves_every_height() -> None:
+    from langrobot.cell.kinematics import ToolColumn
+
+    x, y = L.center_of(ALL_LOCATIONS[0])
+    column = ToolColumn(x, y, -0.2)
+    for z in (0.86, 0.5, 0.44, 0.7):
+        assert column.joints(z) == ToolColumn(x, y, -0.2).joints(z)
+        assert np.array(column.joints(z)).tobytes() == solve_ik(x, y, z, -0.2).tobytes()
+    with pytest.raises(CellError, match=r"point \(.*, 9\.000\) is out of the arm's reach"):
+        column.joints(9.0)

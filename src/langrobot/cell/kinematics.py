@@ -126,31 +126,50 @@ def solve_ik(
     Elbow-up, wrist not flipped (q4 = 0). Raises :class:`CellError` when the
     point is out of reach or a joint limit would be exceeded.
     """
-    zw = z + arm.wrist_to_tool
-    q1 = math.atan2(y, x)
-    dr = math.hypot(x, y) - arm.a1
-    dz = zw - arm.d1
-    a, b = arm.a2, arm.forearm_length
-    dist2 = dr * dr + dz * dz
-    c = (dist2 - a * a - b * b) / (2 * a * b)
-    if c > 1.0 or c < -1.0:
-        raise CellError(
-            f"point ({x:.3f}, {y:.3f}, {z:.3f}) is out of the arm's reach "
-            f"(wrist centre {math.sqrt(dist2):.3f} m from axis 2, reach {a - b:.3f}..{a + b:.3f} m)"
-        )
-    delta = -math.acos(c)  # elbow up: forearm bends down relative to the upper arm
-    alpha1 = math.atan2(dz, dr) - math.atan2(b * math.sin(delta), a + b * math.cos(delta))
-    alpha2 = alpha1 + delta
-    q2 = math.pi / 2 - alpha1
-    theta = -alpha2 + arm.forearm_angle
-    q3 = theta - q2
-    q4 = 0.0
-    q5 = math.pi / 2 - theta
-    # tool yaw = q1 - q6 for a downward tool with q4 = 0; no wrapping, so q6 stays continuous
-    q6 = q1 - _wrap(yaw)
-    values = [q1, q2, q3, q4, q5, q6]
-    _check_limits(values, arm)  # on the floats: numpy scalars would make this the slow part
-    return np.array(values)
+    return np.array(ToolColumn(x, y, yaw, arm).joints(z))
+
+
+class ToolColumn:
+    """The inverse kinematics of every tool point above (x, y) at one yaw, tool down.
+
+    What depends on (x, y) and the yaw alone is computed once, so a vertical move asks
+    for each height at a fraction of :func:`solve_ik`'s cost; each height's joints are
+    computed by the same operations in the same order, so they are equal to the bit.
+    """
+
+    def __init__(self, x: float, y: float, yaw: float = 0.0, arm: ArmGeometry = DEFAULT_ARM):
+        self.x, self.y, self.arm = x, y, arm
+        self._wrist_to_tool = arm.wrist_to_tool
+        self._a, self._b = arm.a2, arm.forearm_length
+        self._forearm_angle = arm.forearm_angle
+        self._q1 = math.atan2(y, x)
+        self._dr = math.hypot(x, y) - arm.a1
+        # tool yaw = q1 - q6 for a downward tool with q4 = 0; no wrapping, so q6 stays continuous
+        self._q6 = self._q1 - _wrap(yaw)
+
+    def joints(self, z: float) -> list[float]:
+        """The joints (rad) for the tool point at height ``z``; :class:`CellError` when it
+        is out of reach or a joint limit would be exceeded."""
+        arm, a, b, dr = self.arm, self._a, self._b, self._dr
+        zw = z + self._wrist_to_tool
+        dz = zw - arm.d1
+        dist2 = dr * dr + dz * dz
+        c = (dist2 - a * a - b * b) / (2 * a * b)
+        if c > 1.0 or c < -1.0:
+            raise CellError(
+                f"point ({self.x:.3f}, {self.y:.3f}, {z:.3f}) is out of the arm's reach "
+                f"(wrist centre {math.sqrt(dist2):.3f} m from axis 2, reach {a - b:.3f}..{a + b:.3f} m)"
+            )
+        delta = -math.acos(c)  # elbow up: forearm bends down relative to the upper arm
+        alpha1 = math.atan2(dz, dr) - math.atan2(b * math.sin(delta), a + b * math.cos(delta))
+        alpha2 = alpha1 + delta
+        q2 = math.pi / 2 - alpha1
+        theta = -alpha2 + self._forearm_angle
+        q3 = theta - q2
+        q5 = math.pi / 2 - theta
+        values = [self._q1, q2, q3, 0.0, q5, self._q6]
+        _check_limits(values, arm)  # on the floats: numpy scalars would make this the slow part
+        return values
 
 
 def _wrap(a: float) -> float:

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
 
-from langrobot.cell.kinematics import DEFAULT_ARM, ArmGeometry, solve_ik
+from langrobot.cell.kinematics import DEFAULT_ARM, ArmGeometry, ToolColumn
 from langrobot.errors import CellError
 
 
@@ -106,8 +106,9 @@ class LineMove:
     ):
         self.x, self.y, self.z0, self.z1, self.yaw = x, y, z0, z1, yaw
         self.arm = arm
-        solve_ik(x, y, z0, yaw, arm)  # both ends must be reachable
-        solve_ik(x, y, z1, yaw, arm)
+        self._column = ToolColumn(x, y, yaw, arm)
+        self._column.joints(z0)  # both ends must be reachable
+        self._column.joints(z1)
         self._traj: Trajectory | None = None
         self.duration = 0.0
         if abs(z1 - z0) < 1e-9:
@@ -136,7 +137,8 @@ class LineMove:
     def _joint_limit_ratios(self, samples: int = 120) -> tuple[float, float]:
         """Largest joint speed and acceleration along the move, as fractions of the limits."""
         dt = self.duration / samples
-        qs = np.array([self.at(i * dt) for i in range(samples + 1)])
+        joints, z_at = self._column.joints, self.z_at
+        qs = np.array([joints(z_at(i * dt)) for i in range(samples + 1)])
         v = np.abs(np.diff(qs, axis=0)) / dt
         a = np.abs(np.diff(qs, 2, axis=0)) / dt**2
         rv = float((v.max(axis=0) / np.array(self.arm.v_max)).max())
@@ -154,7 +156,7 @@ class LineMove:
 
     def at(self, t: float) -> np.ndarray:
         """Joint positions at time ``t`` (IK of the tool point on the line)."""
-        return solve_ik(self.x, self.y, self.z_at(t), self.yaw, self.arm)
+        return np.array(self._column.joints(self.z_at(t)))
 
 
 def trapezoid_min_time(distance: float, v_max: float, a_max: float) -> float:
