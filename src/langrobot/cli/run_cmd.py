@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import re
+from typing import TYPE_CHECKING
 
 from langrobot.bus.options import add_arguments
 from langrobot.cli.answering import (
@@ -19,6 +20,7 @@ from langrobot.cli.answering import (
     question_lines,
     terminal_prompt,
 )
+from langrobot.cli.background import Background
 from langrobot.cli.common import (
     ExitCode,
     Output,
@@ -37,6 +39,9 @@ from langrobot.errors import BusError
 from langrobot.pipeline import default_executor
 from langrobot.plans.limits import InputLimitError, check_instruction
 from langrobot.runtime import ExecutionHooks
+
+if TYPE_CHECKING:
+    from langrobot.bus.connection import Connection
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -92,6 +97,12 @@ def recording_size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def _open_bus(args: argparse.Namespace) -> Connection:
+    from langrobot.bus.connection import from_args
+
+    return from_args(args, role="run")
+
+
 def run(args: argparse.Namespace) -> int:
     out = Output("run", json_mode=args.json)
     try:
@@ -112,28 +123,31 @@ def run(args: argparse.Namespace) -> int:
     # the first lines come before anything slow (the grammar, the cell, the SDK)
     out.say(f"planner: {choice.describe()}")
     out.say(f"instruction: {args.instruction}")
-    planner = AnsweringPlanner(
-        choice.build(scene, progress=True),
-        scene,
-        choose=args.choose,
-        prompt=terminal_prompt if args.ask else None,
-    )
-    from langrobot.bus.connection import from_args
-
+    # the bus opens (the embedded Redis starts) while the planner and the cell are built
+    opening = Background(lambda: _open_bus(args), name="run-bus")
     try:
-        conn = from_args(args, role="run")
-    except BusError as exc:
-        out.error(str(exc))
-        return ExitCode.UNAVAILABLE
-    from langrobot.bus.executor_service import CellBusyError
-    from langrobot.bus.inprocess import run_instruction
-
-    try:
+        planner = AnsweringPlanner(
+            choice.build(scene, progress=True),
+            scene,
+            choose=args.choose,
+            prompt=terminal_prompt if args.ask else None,
+        )
         executor = default_executor(scene, viewer=args.viewer, noise_mm=args.noise_mm)
     except BaseException:
-        conn.close()
+        opening.discard(lambda conn: conn.close())
         raise
+    try:
+        conn = opening.result()
+    except BusError as exc:
+        executor.cell.close()
+        out.error(str(exc))
+        return ExitCode.UNAVAILABLE
+    except BaseException:
+        executor.cell.close()
+        raise
+    from langrobot.bus.executor_service import CellBusyError
     from langrobot.bus.frames import FrameFeed, WatchedExecutor
+    from langrobot.bus.inprocess import run_instruction
     from langrobot.pipeline import cell_views
 
     # a dashboard on the same Redis gets camera frames while it watches (nothing is
