@@ -56,7 +56,7 @@ class ExecutorService(Service):
         name: str = "executor",
         block_ms: int = 1000,
         json_channel: str | None = JSON_COMMANDS,
-        stop_poll_s: float = 0.02,
+        stop_poll_s: float = 0.05,
         lock_wait_s: float | None = None,
         halt_on_shutdown: bool = True,
         hooks: ExecutionHooks | None = None,
