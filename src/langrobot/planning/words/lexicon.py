@@ -20,9 +20,8 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from langrobot.errors import LangrobotError
+from langrobot.shipped import shipped_yaml
 from langrobot.world.locations import Color, Zone
 
 
@@ -114,7 +113,7 @@ LEXICON_FILE = Path(__file__).parent.parent / "english" / "lexicon.yaml"
 
 def _load(path: Path) -> dict[str, Any]:
     with path.open(encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
+        data = shipped_yaml(fh)
     if not isinstance(data, dict):
         raise LangrobotError(f"{path}: the lexicon must be a mapping of word classes")
     return data

@@ -13,10 +13,10 @@ import re
 from functools import cache
 from pathlib import Path
 
-import yaml
 from rapidfuzz import fuzz
 
 from langrobot.planning.words.lexicon import normalize
+from langrobot.shipped import shipped_yaml
 
 WORDINGS_FILE = Path(__file__).parent.parent / "english" / "wordings.yaml"
 """Instructions the planner accepts, as examples of the wordings it supports."""
@@ -29,7 +29,7 @@ MIN_SCORE = 80.0
 def wordings() -> tuple[str, ...]:
     """The supported wordings, normalised like instructions (lower case, American spelling)."""
     with WORDINGS_FILE.open(encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
+        data = shipped_yaml(fh)
     return tuple(normalize(w) for w in data["wordings"])
 
 
