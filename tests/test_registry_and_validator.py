@@ -133,3 +133,37 @@ def test_stack_order_errors_are_caught_before_anything_moves(state):
 def test_parse_plan_reports_malformed_json():
     with pytest.raises(ValueError, match="not valid JSON"):
         parse_plan('{"children": [')
+
+
+def test_a_parameter_allows_exactly_what_its_json_schema_allows() -> None:
+    from langrobot.plans.registry import load_registry, schema_error
+
+    registry = load_registry()
+    checked = 0
+    for skill in registry.skills.values():
+        for spec in skill.params.values():
+            allowed = list(spec.allowed_values)
+            candidates: list[object] = [
+                *allowed,
+                *(v.upper() for v in allowed),
+                "",
+                "nowhere",
+                None,
+                0,
+                1.5,
+                True,
+                {"a": 1},
+                [],
+                [None],
+                [allowed[0]],
+                allowed,
+                [allowed[0], "nowhere"],
+                [[allowed[0]]],
+                (allowed[0],),
+                [allowed[0], allowed[0]],
+            ]
+            for value in candidates:
+                expected = schema_error(value, spec.json_schema()) is None
+                assert spec.allows(value) is expected, (skill.name, spec.name, value)
+                checked += 1
+    assert checked > 100

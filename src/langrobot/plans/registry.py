@@ -17,6 +17,7 @@ import jsonschema
 import yaml
 
 from langrobot.errors import RegistryError, choices
+from langrobot.shipped import shipped_yaml
 
 
 @lru_cache(maxsize=256)
@@ -51,6 +52,25 @@ class ParamSpec:
     @property
     def nullable(self) -> bool:
         return "null" in self.type.split("|")
+
+    def allows(self, value: Any) -> bool:
+        """Whether ``value`` matches :meth:`json_schema`, decided without a schema
+        validator (a plan's every parameter is checked, several times while it is
+        planned): an allowed string, a non-empty list of them, or null, as the type says.
+        The whole plan's schema is still checked by the validator."""
+        for part in self.type.split("|"):
+            if part.startswith("list["):
+                if isinstance(value, list) and value and all(self._allowed(v) for v in value):
+                    return True
+            elif part == "string":
+                if self._allowed(value):
+                    return True
+            elif part == "null" and value is None:
+                return True
+        return False
+
+    def _allowed(self, value: Any) -> bool:
+        return isinstance(value, str) and value in self.allowed_values
 
     def json_schema(self) -> dict[str, Any]:
         """The JSON Schema of this parameter's value."""
@@ -91,7 +111,7 @@ class SkillSpec:
                 if pspec.required:
                     problems.append(f"missing required parameter {pname!r}")
                 continue
-            if schema_error(step[pname], pspec.json_schema()) is not None:
+            if not pspec.allows(step[pname]):
                 problems.append(
                     f"{pname}={step[pname]!r} is not allowed; allowed values: "
                     f"{', '.join(pspec.allowed_values)} (type {pspec.type})"
@@ -203,4 +223,4 @@ def load_registry(path: str | Path | None = None) -> Registry:
 @cache
 def _default_registry() -> Registry:
     text = resources.files("langrobot.plans").joinpath("registry.yaml").read_text()
-    return _parse(yaml.safe_load(text), "langrobot/plans/registry.yaml", text)
+    return _parse(shipped_yaml(text), "langrobot/plans/registry.yaml", text)
