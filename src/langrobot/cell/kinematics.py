@@ -146,6 +146,12 @@ class ToolColumn:
         self._dr = math.hypot(x, y) - arm.a1
         # tool yaw = q1 - q6 for a downward tool with q4 = 0; no wrapping, so q6 stays continuous
         self._q6 = self._q1 - _wrap(yaw)
+        # the limits as _check_limits compares with them, and whether the joints that do
+        # not change with the height (1, 4, 6) are inside theirs
+        self._lo = [lo - 1e-9 for lo in arm.q_min]
+        self._hi = [hi + 1e-9 for hi in arm.q_max]
+        fixed = ((0, self._q1), (3, 0.0), (5, self._q6))
+        self._fixed_inside = all(self._lo[i] <= v <= self._hi[i] for i, v in fixed)
 
     def joints(self, z: float) -> list[float]:
         """The joints (rad) for the tool point at height ``z``; :class:`CellError` when it
@@ -168,7 +174,10 @@ class ToolColumn:
         q3 = theta - q2
         q5 = math.pi / 2 - theta
         values = [self._q1, q2, q3, 0.0, q5, self._q6]
-        _check_limits(values, arm)  # on the floats: numpy scalars would make this the slow part
+        lo, hi = self._lo, self._hi
+        inside = self._fixed_inside and lo[1] <= q2 <= hi[1] and lo[2] <= q3 <= hi[2]
+        if not (inside and lo[4] <= q5 <= hi[4]):
+            _check_limits(values, arm)  # raises, naming the first joint outside its limits
         return values
 
 
