@@ -5,7 +5,8 @@ Starts each command ``--repeat`` times as a fresh process (``python -m langrobot
 as a user types it, on an embedded Redis of its own) and reports per command the
 median, min and max of the time to the first line on stdout and of the whole wall time.
 One run of each is made first and not counted (it writes the bytecode and the grammar
-cache, as a user's first run does).
+cache, as a user's first run does; ``PYTHONDONTWRITEBYTECODE`` is removed from the
+commands' environment, ``PYTHONPYCACHEPREFIX`` is kept).
 
     python benchmarks/cli_benchmark.py [--repeat 5] [--instruction TEXT] [--commands plan,run]
 """
@@ -50,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     env = dict(os.environ)
     env.pop("LANGROBOT_REDIS_URL", None)
+    # as a user's installation runs: with the bytecode written by the first run (an
+    # environment that forbids it recompiles every module each run, most of a second)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     env.setdefault("MUJOCO_GL", "egl")
     print(f"load average before: {os.getloadavg()[0]:.1f}")
     print("| command | first line (s) | wall (s) | runs |")
