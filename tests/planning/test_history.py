@@ -218,3 +218,31 @@ def test_a_cube_that_came_to_rest_nowhere_cannot_be_referred_to():
 
 
 SCENE_MAP = state().to_dict()
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Return them to the plate they came from.",
+        "Put them back on the zone they were taken from.",
+        "Return them to the spot they were on.",
+    ],
+)
+def test_the_place_they_came_from_is_where_they_came_from(text):
+    # issue 21: "the plate they came from" is the origin, as "where they came from"
+    planner = RulesPlanner(scene_from_dict(SCENE))
+    want = planner.plan("Return them to where they came from.", None, HISTORY)
+    got = planner.plan(text, None, HISTORY)
+    assert not want.refused, want.plan["warning"]
+    assert not got.refused, got.plan["warning"]  # before: refused at "plate they came from"
+    assert got.plan == want.plan
+
+
+def test_the_one_you_moved_before_is_the_cube_of_the_latest_move():
+    planner = RulesPlanner(scene_from_dict(SCENE))
+    want = planner.plan("Move the cube you moved before to the blue plate.", None, HISTORY)
+    got = planner.plan("Move the one you moved before to the blue plate.", None, HISTORY)
+    assert not want.refused, want.plan["warning"]
+    assert not got.refused, got.plan["warning"]  # before: "the one" had no antecedent
+    assert got.plan == want.plan
+    assert moves_of(got) == [("green-2", "red plane", "blue plane")]

@@ -74,6 +74,16 @@ def test_with_x_first_is_the_part_x_first(with_, comma):
     assert got.plan == want.plan
 
 
-def test_with_x_first_that_qualifies_nothing_is_refused():
-    # fronted, the part has no clause before it to order
-    assert _plan("With the blue ones first, sort the cubes.").refused
+def test_with_x_first_before_the_clause_orders_the_clause_after_it():
+    # fronted, the part orders the one clause after it (modifiers.grammar); it was refused
+    # while nothing attached a modifier forwards (test_fronted_modifiers.py)
+    got, want = (
+        _plan("With the blue ones first, sort the cubes."),
+        _plan("Sort the cubes, the blue ones first."),
+    )
+    assert not got.refused, got.plan["warning"]
+    assert got.plan == want.plan
+
+
+def test_with_x_first_with_no_clause_to_order_is_refused():
+    assert _plan("With the blue ones first.").refused

@@ -215,7 +215,12 @@ class RulesPlanner:
         reason = (
             "the instruction can be read in more than one way, with different results: "
             + "; ".join(said)
-            + "; say which (for example, give each item its own 'from ...')"
+            + "; say which"
+            + (
+                " (for example, give each item its own 'from ...')"
+                if any("'from " in d for d, _ in outcomes)
+                else ""
+            )
         )
         choices = []
         for (description, c), program in zip(outcomes, programs, strict=True):

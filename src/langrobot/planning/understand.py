@@ -25,6 +25,7 @@ from dataclasses import dataclass, replace
 
 from langrobot.errors import PlanningError, choices
 from langrobot.planning.building.builder import ProgramBuilder
+from langrobot.planning.building.repeat import expand_same
 from langrobot.planning.building.terms import SKILL_SUMMARY, not_understood, refuse
 from langrobot.planning.english.frames import (
     Clause,
@@ -454,7 +455,7 @@ def program_of(
     clauses: list[Clause], state: WorldState, text: str, history: MoveHistory | None = None
 ) -> TaskProgram:
     """Stages 3 and 4: sorting refinements, then the program."""
-    clauses = refine(clauses)
+    clauses = refine(expand_same(clauses))
     builder = ProgramBuilder(state=state, text=text, sorting=_has_sort(clauses), history=history)
     for c in clauses:
         if isinstance(c, MoveClause) and c.put_only and c.verb not in PUT_VERBS:

@@ -180,6 +180,8 @@ class ConstraintRules(BuilderState):
                     f"{'/'.join(sorted(k.value for k in kept))} cubes, is not supported: "
                     "name the cubes to keep by colour, zone or plate"
                 )
+            if c.on_table:
+                self._check_on_table(c.cubes.text, kept)
             protection = Protection(c.cubes.text, colors=kept)
         else:
             assert c.place is not None
@@ -196,6 +198,15 @@ class ConstraintRules(BuilderState):
         self.steps[:] = [self.protect(step) for step in self.steps]
         if protection.place is not None:
             self.goals.append(CountGoal(protection.place, self._count_at(protection.place)))
+
+    def _check_on_table(self, text: str, kept: frozenset[Color]) -> None:
+        """ "leave the blue cubes on the table": every such cube is on the table now."""
+        for cube_id, cube in self.state.cubes.items():
+            where = self.state.location_of(cube_id)
+            if cube.color in kept and not isinstance(where, Zone):
+                raise refuse(
+                    f"'leave {text} on the table': {cube_id} is on the {where}, not on the table"
+                )
 
     def _count_at(self, place: Plate | Zone) -> int:
         return sum(

@@ -28,6 +28,7 @@ from langrobot.planning.english.frames import (
     SortClause,
     Transfer,
 )
+from langrobot.planning.english.modifier_actions import attach_fronted
 from langrobot.planning.english.note_actions import listed
 from langrobot.planning.english.phrases import (
     PICK_VERBS,
@@ -143,7 +144,8 @@ def clause(
     """The clause rule's clauses after the recaps of the opening words. A fronted
     exception limits the one clause after it; a fronted place goes to the one move
     clause's items that lack one; "from the bottom up" orders one stack, or cubes onto
-    one plate, bottom first; "immediately" marks the moves."""
+    one plate, bottom first; "immediately" marks the moves; a fronted modifier ("starting
+    with the blue ones, ...") follows the one clause it constrains, as if written after it."""
     out = [c for lead in leads if isinstance(lead, list) for c in lead]
     if unless is not None and not except_in(core, *unless):
         return None
@@ -172,7 +174,10 @@ def clause(
         for c in core:
             if isinstance(c, MoveClause):
                 c.immediately = True
-    return out + core
+    after = attach_fronted(leads, core)
+    if after is None:
+        return None
+    return out + core + after
 
 
 @dataclass(frozen=True)

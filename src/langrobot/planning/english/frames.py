@@ -328,6 +328,8 @@ class NoteClause:
     """For ``KEEP``: the place whose cubes stay."""
     text: str = ""
     """The note's words, for messages."""
+    on_table: bool = False
+    """For ``KEEP`` of cubes: written "leave them on the table", so they must be there."""
 
 
 class PickWord(StrEnum):
@@ -470,6 +472,14 @@ class GoalClause:
     """An order the user states for it ("one at a time", "top cube first")."""
 
 
+@dataclass
+class SameClause:
+    """ "Do the same for the blue cubes": the clause before it again, for these cubes
+    (``building.repeat.expand_same`` spells it out before the program is built)."""
+
+    cubes: Cubes
+
+
 Clause = (
     GoalClause
     | CompositeClause
@@ -481,5 +491,6 @@ Clause = (
     | OrderClause
     | PatternClause
     | DescribeClause
+    | SameClause
 )
 """One clause of an instruction."""

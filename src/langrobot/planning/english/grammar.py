@@ -19,6 +19,8 @@ from langrobot.planning.english.clause_actions import PHRASES as CLAUSE_PHRASES
 from langrobot.planning.english.cube_actions import ACTIONS as CUBE_ACTIONS
 from langrobot.planning.english.frame_actions import ACTIONS as FRAME_ACTIONS
 from langrobot.planning.english.goal_actions import ACTIONS as GOAL_ACTIONS
+from langrobot.planning.english.modifier_actions import ACTIONS as MODIFIER_ACTIONS
+from langrobot.planning.english.modifier_actions import PHRASES as MODIFIER_PHRASES
 from langrobot.planning.english.note_actions import ACTIONS as NOTE_ACTIONS
 from langrobot.planning.english.phrase_actions import ACTIONS as PHRASE_ACTIONS
 from langrobot.planning.english.phrase_actions import PHRASES as PHRASE_TESTS
@@ -41,6 +43,7 @@ FILES: tuple[str, ...] = (
     "phrases.grammar",
     "build.grammar",
     "goals.grammar",
+    "modifiers.grammar",
 )
 """The grammar files, in the order they are read."""
 
@@ -56,6 +59,7 @@ ACTION_TABLES: tuple[Mapping[str, Callable[..., Any]], ...] = (
     BUILD_ACTIONS,
     POSITION_ACTIONS,
     GOAL_ACTIONS,
+    MODIFIER_ACTIONS,
 )
 """The action tables of the files."""
 
@@ -64,6 +68,7 @@ PHRASES: dict[str, Callable[..., Any]] = {
     **CLAUSE_PHRASES,
     **SORT_PHRASES,
     **PHRASE_TESTS,
+    **MODIFIER_PHRASES,
 }
 """The tests written in Python that the grammar files call as ``$name`` (they consume nothing)."""
 

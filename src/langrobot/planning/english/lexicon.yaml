@@ -7,6 +7,14 @@
 contractions:
   "i'd": i would
   "i'm": i am
+  "what's": what is
+  "that's": that is
+  "it's": it is
+  "isn't": is not
+  "aren't": are not
+  "wasn't": was not
+  "doesn't": does not
+  "let's": let us
 
 # British spellings, applied word by word before lookup.
 spellings:
@@ -33,6 +41,16 @@ synonyms:
   piles: stacks
   block: cube
   blocks: cubes
+  # "unpack the storage area": every cube of it comes off, as "unload"
+  unpack: unload
+  unpacks: unloads
+  unpacked: unloaded
+  unpacking: unloading
+  # "flip the storage stack": the stack reversed
+  flip: reverse
+  flips: reverses
+  flipped: reversed
+  flipping: reversing
 
 # Cardinals (digits are numbers too). 'one' is also a noun ('the green one'): the grammar decides.
 numbers:
@@ -141,6 +159,7 @@ verbs:
   construct: [constructs, constructed, constructing]
   unstack: [unstacks, unstacked, unstacking]
   unload: [unloads, unloaded, unloading]
+  unpack: [unpacks, unpacked, unpacking]
   remove: [removes, removed, removing]
   return: [returns, returned, returning]
   swap: [swaps, swapped, swapping]
@@ -149,6 +168,7 @@ verbs:
   collect: [collects, collected, collecting]
   exchange: [exchanges, exchanged, exchanging]
   reverse: [reverses, reversed, reversing, inverse, invert]
+  flip: [flips, flipped, flipping]
   stage: [stages, staged, staging]
   use: [uses, used, using]
   clear: [clears, cleared, clearing]
@@ -247,7 +267,7 @@ just_moved: [moved, placed, put, stacked]
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
+  whole, entire, upside, tops, instead, let, us, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
   colored, different, mismatched, mismatching, a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,
@@ -266,7 +286,7 @@ words: [
 # The only words the parser may skip: they carry nothing the cell acts on.
 fillers: [
   would, kindly, robot, could, again, also, simply, can, just, please, will, you, shall, now,
-  hey, thanks, thank, must, should
+  hey, thanks, thank, must, should, actually
 ]
 
 # Colour words of no cube in the cell ('yellow' before plate/plane names the storage area).
@@ -288,7 +308,7 @@ color_categories:
 # Actions (and manners) the cell has no skill for; naming one is a refusal.
 unsupported_actions: [
   accelerate, align, aligns, bounce, break, breaks, carefully, clean, close, count, crush,
-  cut, dance, drill, fast, faster, flip, flips, fly, gently, glue, grasp, grip, heat, hide, hides,
+  cut, dance, drill, fast, faster, fly, gently, glue, grasp, grip, heat, hide, hides,
   hit, hurry, jump, kick, launch, melt, mix, mixing, open, paint, painting, paints, push, pushes,
   pushing, quickly, roll, rolls, rotate, rotates, rotating, scan, screw, shake, shakes, shuffle,
   slide, slides, slow, slower, slowly, smash, speed, spin, spins, squeeze,
@@ -356,10 +376,13 @@ expressions:
     - i need you to
     - i want to
     - i need to
+    - let us
   # courtesy that asks for nothing: skipped like the fillers
   courtesy:
     - for me
     - thank you
+    - if you do not mind
+    - if you don't mind
   # cubes or a place that stay as they are ("leave the blue cubes untouched")
   left_alone:
     - untouched
