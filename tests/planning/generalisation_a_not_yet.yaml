@@ -4,7 +4,6 @@
 # outcome, to be fixed first.
 GA09: 'refused: the word "i''d" is not in the planner''s vocabulary'
 GA14: 'refused: could not understand the instruction from ''doing the right zone first .'' on (no rule of the offline grammar accounts for these words; it got as far as'
-GA15: 'refused: the word "that''s" is not in the planner''s vocabulary; did you mean ''thanks'' or ''that''?'
 GA16: 'refused: could not understand the instruction from ''to the storage area except the'' on (no rule of the offline grammar accounts for these words)'
 GA31: 'refused: could not understand the instruction from ''in the top zone .'' on (no rule of the offline grammar accounts for these words)'
 GA35: 'refused: keeping ''one green cube'' where it is, and not the other green cubes, is not supported: name the cubes to keep by colour, zone or plate'
