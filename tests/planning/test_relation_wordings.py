@@ -62,6 +62,12 @@ def _plan(text: str, scene: SceneSpec = DEFAULT_SCENE):
             "Move the red cubes to storage and nothing else.",
             DEFAULT_SCENE,
         ),
+        # "together" on one place
+        (
+            "Put the blue cubes together on the storage area.",
+            "Put the blue cubes on the storage area.",
+            DEFAULT_SCENE,
+        ),
         # relative clauses with "not": the cubes named, less those
         (
             "Put every cube that is not blue in storage.",
@@ -162,6 +168,8 @@ def test_a_concept_reads_as_the_wording_it_means(text, known, scene):
             "come from",
         ),
         ("Do the same for the blue cubes.", DEFAULT_SCENE, "do the same"),
+        # which plate "together on a plate" means is not said
+        ("Put the green cubes together on a plate.", DEFAULT_SCENE, "together"),
         # "flip" turns a stack over, not a cube
         ("Flip the red cube.", DEFAULT_SCENE, "flip"),
     ],

@@ -267,7 +267,7 @@ just_moved: [moved, placed, put, stacked]
 
 # Function words and adverbs the grammar gives a meaning to or uses as markers.
 words: [
-  whole, entire, upside, tops, instead, let, us, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
+  whole, entire, upside, tops, instead, let, us, together, whatever, if, me, mind, i, like, want, need, gripper, above, sitting, standing, beside,
   colored, different, mismatched, mismatching, a, after, afterward, afterwards, again, all, alone, always, an, and, another, any, anything,
   apart, as, at, away, back, before, below, beneath, both, bottom, built, but, by, complete,
   consecutive, consecutively, correct, correctly, corresponding, destination, destinations,

@@ -113,6 +113,17 @@ def landing_on(m: Match, color: Color, where: Place) -> tuple[Place, Color] | No
     return where, color
 
 
+def together_on(m: Match, dest: tuple[Place, Color | None]) -> tuple[str, int, Any] | None:
+    """ "together on the storage area": the destination, when it is one plate or zone (all
+    the cubes go there anyway); "together on a plate" names no one place and is not read."""
+    where, _ = dest
+    if not (where.kind == PlaceKind.PLATE and where.plate is not None) and not (
+        where.kind == PlaceKind.ZONE and where.zone is not None
+    ):
+        return None
+    return ("dest", m.start, dest)
+
+
 def kept_on_table(m: Match, cubes: Cubes) -> NoteClause | None:
     """ "leave the blue cubes on the table": cubes named by colour stay where they are, on
     the table (the builder checks that they are there)."""
@@ -148,6 +159,7 @@ ACTIONS = by_name(
     fronted_only,
     landing_on,
     kept_on_table,
+    together_on,
     relative_not_at,
     do_same,
     next_one_down,
