@@ -246,3 +246,44 @@ def test_the_one_you_moved_before_is_the_cube_of_the_latest_move():
     assert not got.refused, got.plan["warning"]  # before: "the one" had no antecedent
     assert got.plan == want.plan
     assert moves_of(got) == [("green-2", "red plane", "blue plane")]
+
+
+# after "build a stack of red and green on the blue plate" (job a)
+BUILT = [
+    {"cube": "red-1", "color": "red", "from": "center", "to": "blue plane", "job": "a"},
+    {"cube": "green-1", "color": "green", "from": "center", "to": "blue plane", "job": "a"},
+]
+BUILT_SCENE = {
+    "cubes": {"blue plane": ["red", "green"], "center": ["red", "blue"], "right": ["green", "blue"]}
+}
+
+
+@pytest.mark.parametrize(
+    ("text", "known"),
+    [
+        (
+            "Now move that stack to the red plate.",
+            "Move the whole stack from the blue plate to the red plate.",
+        ),
+        (
+            "Move the stack you built to the storage area upside down.",
+            "Move the whole stack from the blue plate to the storage area upside down.",
+        ),
+    ],
+)
+def test_that_stack_is_the_stack_the_last_instruction_built(text, known):
+    # issue 21: "that stack" with no stack built before it in the instruction
+    planner = RulesPlanner(scene_from_dict(BUILT_SCENE))
+    want = planner.plan(known, None, BUILT)
+    got = planner.plan(text, None, BUILT)
+    assert not want.refused, want.plan["warning"]
+    assert not got.refused, got.plan["warning"]  # before: refused at "that stack"
+    assert got.plan == want.plan
+
+
+def test_that_stack_needs_a_history_that_built_one_whole_stack():
+    planner = RulesPlanner(scene_from_dict(BUILT_SCENE))
+    assert "history is empty" in planner.plan("Move that stack to the red plate.").plan["warning"]
+    # the latest instruction moved one cube only: the blue plate's stack is more than that
+    one = planner.plan("Move that stack to the red plate.", None, BUILT[1:]).plan["warning"]
+    assert "not one whole stack" in one

@@ -133,6 +133,12 @@ def _plan(text: str, scene: SceneSpec = DEFAULT_SCENE):
         ),
         # operations
         ("Flip the storage stack.", "Reverse the storage stack.", STORAGE_STACK),
+        ("Turn the storage stack upside down.", "Reverse the storage stack.", STORAGE_STACK),
+        (
+            "Put the stack on the storage area upside down.",
+            "Reverse the storage stack.",
+            STORAGE_STACK,
+        ),
         (
             "Move the top cube of the storage stack to the red plate, then the next one down "
             "to the green plate.",
@@ -171,7 +177,9 @@ def test_a_concept_reads_as_the_wording_it_means(text, known, scene):
         # which plate "together on a plate" means is not said
         ("Put the green cubes together on a plate.", DEFAULT_SCENE, "together"),
         # "flip" turns a stack over, not a cube
-        ("Flip the red cube.", DEFAULT_SCENE, "flip"),
+        ("Flip the red cube.", DEFAULT_SCENE, "the red cube"),
+        ("Turn the red cube.", DEFAULT_SCENE, "not something this cell can do"),
+        ("Turn the blue cube upside down.", DEFAULT_SCENE, "not something this cell can do"),
     ],
 )
 def test_a_concept_that_does_not_fit_is_refused_saying_why(text, scene, said):

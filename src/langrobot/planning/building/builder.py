@@ -228,6 +228,10 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
         if c.kind == Composite.SWAP_CUBES:
             self.swap_cubes(*c.cubes)
             return
+        if c.built_before:
+            c = CompositeClause(c.kind, (self._stack_built_before(), *c.plates))
+            if c.plates[0] == c.plates[1]:
+                raise refuse(f"that stack is on the {c.plates[0].value} already")
         if not c.plates:  # "reverse it": the stack built before
             built = next((b.built for b in reversed(self.bindings) if b.built is not None), None)
             if built is None:
@@ -278,6 +282,25 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
         else:
             self._add(UnstackStep((first,), height, plate_target[c.plates[1]]), None)
         self.last_dest = None
+
+    def _stack_built_before(self) -> Plate:
+        """ "that stack" with no stack built before it here: the plate whose whole stack is
+        the cubes the latest instruction moved (the move history), or refused."""
+        if any(b.built is not None for b in self.bindings):
+            raise refuse("moving a stack built earlier in the same instruction is not supported")
+        moved = self.history.labels.get("last_instruction", ()) if self.history else ()
+        if not moved:
+            raise refuse(
+                "'that stack' refers to a stack built before, but the move history is empty"
+            )
+        where = {self.state.location_of(cube) for cube in moved}
+        plate = next(iter(where)) if len(where) == 1 else None
+        if not isinstance(plate, Plate) or set(self.state.stack(plate)) != set(moved):
+            raise refuse(
+                "'that stack': the cubes the last instruction moved are not one whole stack "
+                "on a plate now"
+            )
+        return plate
 
     def place_held(self, c: HeldClause) -> None:
         """The cube on the suction cup goes down first (``place_held``, the program's first step)."""

@@ -440,6 +440,9 @@ class CompositeClause:
     """The plates it works on, as written (two for a swap or a move, one for a reverse)."""
     cubes: tuple[Cubes, ...] = ()
     """For ``SWAP_CUBES``: the two cubes, each with the place it is at."""
+    built_before: bool = False
+    """ "Move that stack to P" with no stack built before it in the instruction: the stack
+    the latest instruction built (from the move history) comes first, before ``plates``."""
 
 
 class GoalKind(StrEnum):

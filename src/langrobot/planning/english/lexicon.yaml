@@ -169,6 +169,7 @@ verbs:
   exchange: [exchanges, exchanged, exchanging]
   reverse: [reverses, reversed, reversing, inverse, invert]
   flip: [flips, flipped, flipping]
+  turn: [turns, turned, turning]
   stage: [stages, staged, staging]
   use: [uses, used, using]
   clear: [clears, cleared, clearing]
@@ -312,7 +313,7 @@ unsupported_actions: [
   hit, hurry, jump, kick, launch, melt, mix, mixing, open, paint, painting, paints, push, pushes,
   pushing, quickly, roll, rolls, rotate, rotates, rotating, scan, screw, shake, shakes, shuffle,
   slide, slides, slow, slower, slowly, smash, speed, spin, spins, squeeze,
-  throw, throws, tilt, toss, tosses, turn, turns, wash, wave, weld, welding, welds
+  throw, throws, tilt, toss, tosses, wash, wave, weld, welding, welds
 ]
 
 # Objects the cell does not have; naming one is a refusal.

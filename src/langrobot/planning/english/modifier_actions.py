@@ -16,6 +16,8 @@ from typing import Any
 from langrobot.planning.english.cube_actions import exception_place
 from langrobot.planning.english.frames import (
     Clause,
+    Composite,
+    CompositeClause,
     Cubes,
     MoveClause,
     NoteClause,
@@ -25,7 +27,7 @@ from langrobot.planning.english.frames import (
     SameClause,
     SortClause,
 )
-from langrobot.planning.english.phrases import PhraseParser
+from langrobot.planning.english.phrases import GrammarError, PhraseParser
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.world.locations import Color, Plate
 
@@ -124,6 +126,21 @@ def together_on(m: Match, dest: tuple[Place, Color | None]) -> tuple[str, int, A
     return ("dest", m.start, dest)
 
 
+def move_built_stack(m: Match, target: Plate, kind: Composite) -> CompositeClause:
+    """ "move that stack to the red plate": the stack the latest instruction built, whole
+    (the builder finds it in the move history)."""
+    return CompositeClause(kind, (target,), built_before=True)
+
+
+def cannot_turn(m: Match, cubes: Cubes) -> None:
+    """ "turn the blue cube upside down": refused, saying what the cell can reverse."""
+    raise GrammarError(
+        f"turning {cubes.text!r} over is not something this cell can do: it only picks cubes "
+        "up and places them; it can reverse a stack ('turn the storage stack upside down')",
+        m.parser.t[m.start],
+    )
+
+
 def kept_on_table(m: Match, cubes: Cubes) -> NoteClause | None:
     """ "leave the blue cubes on the table": cubes named by colour stay where they are, on
     the table (the builder checks that they are there)."""
@@ -159,6 +176,8 @@ ACTIONS = by_name(
     fronted_only,
     landing_on,
     kept_on_table,
+    move_built_stack,
+    cannot_turn,
     together_on,
     relative_not_at,
     do_same,
