@@ -123,6 +123,8 @@ def test_a_fronted_part_orders_the_colours_of_the_move():
         "Starting with the green ones, move the blue cubes to the storage area.",
         # a stack's order is its colours: nothing to attach to
         "The blue ones first, build a stack of red, green and blue on the red plate.",
+        # "the blue ones" share no verb: the clause after names other cubes
+        "First the blue ones, then sort the red cubes.",
         # a note moves nothing to order
         "Starting with the blue ones, stop.",
     ],
