@@ -378,6 +378,7 @@ understood:
 - Move the blue cube from the center to storage, and then put it on the green plate.
 - Put one cube of each colour on the storage area.
 - Make a stack of three on the red plane with the blues at the bottom and a red on top.
+- Put the green cube that's on the right onto the blue plate.
 - Sort the cubes.
 - Take the red cube off the top of the red plane and put it on the table.
 - Put the blue cube from the left zone on top of the red plane's stack.
@@ -403,9 +404,11 @@ understood:
 - Put the cube from the top zone on the green plate, on top of the red one.
 - Clear the blue plate and put its cubes in storage.
 - Swap the red cube in the left zone with the green cube in the top zone.
+- Put every cube that is not on a plate into the storage area.
 - Put each cube on its own plate, one after another.
 - Put the blue cube on the green one.
 - Move everything from the bottom zone to the centre.
 - Put the red cube in storage, then the green cube on it, then the blue cube on the green cube.
 - Take the top two cubes off the storage stack and put them on the green plate.
+- Sort the cubes that are not in storage.
 - Put the red cube from the center on top of the storage stack.
