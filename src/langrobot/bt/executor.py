@@ -40,12 +40,12 @@ from langrobot.bt.record import (
     RunStatus,
     final_difference,
     moves_since,
-    node_statuses,
     placed_message,
     scene_of_final,
     tree_text,
 )
 from langrobot.bt.run import Emitter, RunStart, Ticked, parse_given_plan
+from langrobot.bt.ticking import TickSnapshots, tick_until_stop
 from langrobot.cell.interface import Cell, CellTruth, GroundTruth
 from langrobot.errors import LangrobotError, PlanError
 from langrobot.plans.registry import Registry, load_registry
@@ -353,14 +353,14 @@ class SimExecutor:
     ) -> Ticked:
         """Tick ``root`` until it ends, a stop is asked or the simulated time runs out."""
         ticked = Ticked()
-        snapshots = _TickSnapshots(root, bb, hooks)
+        snapshots = TickSnapshots(root, bb, hooks)
         pacer = Pacer(hooks.pace) if hooks.paces else None
         while True:
             if hooks.should_stop():
                 ticked.stopped = True
                 snapshots.before_stop(ticked.ticks)
                 return ticked
-            ticked.stopped_before = _tick_until_stop(root, hooks)
+            ticked.stopped_before = tick_until_stop(root, hooks)
             ticked.ticks += 1
             if ticked.stopped_before is not None:
                 ticked.stopped = True
@@ -538,66 +538,6 @@ class SimExecutor:
             _write_json(self.scene_map_path, self.scene_map())
         if self.history_path is not None:
             _write_json(self.history_path, self.history)
-
-
-class _TickSnapshots:
-    """Calls ``hooks.on_tick`` after each tick, with the nodes' statuses and the blackboard
-    only when the hooks want them (``hooks.wants_snapshot``; they cost more than a tick's
-    logic) or the tick must not be missed: it changed a node's status, ended the run, or
-    is the last before a stop."""
-
-    def __init__(
-        self, root: py_trees.behaviour.Behaviour, bb: RunBlackboard, hooks: ExecutionHooks
-    ):
-        self.root = root
-        self.bb = bb
-        self.hooks = hooks
-        self.statuses: tuple[Status, ...] = ()
-        self.stale = False
-        """Whether the last ``on_tick`` went without a snapshot."""
-
-    def after_tick(self, tick: int, *, forced: bool) -> None:
-        statuses = tuple(n.status for n in self.root.iterate())
-        changed = statuses != self.statuses
-        self.statuses = statuses
-        try:
-            if forced or changed or self.hooks.wants_snapshot():
-                self._send(tick)
-            else:
-                self.stale = True
-                self.hooks.on_tick({"tick": tick})
-        except Exception:
-            log.exception("on_tick hook failed")
-
-    def before_stop(self, tick: int) -> None:
-        if self.stale and self.hooks.watches_ticks:
-            try:
-                self._send(tick)
-            except Exception:
-                log.exception("on_tick hook failed")
-
-    def _send(self, tick: int) -> None:
-        self.stale = False
-        info = {"tick": tick, "nodes": node_statuses(self.root)}
-        self.hooks.on_tick({**info, "blackboard": self.bb.snapshot()})
-
-
-def _tick_until_stop(root: py_trees.behaviour.Behaviour, hooks: ExecutionHooks) -> int | None:
-    """One tick of ``root``, polling ``hooks.should_stop()`` after every step that ends in
-    SUCCESS within the tick (a Sequence runs on to the next step in the same tick, so a
-    plan of steps that take no time would otherwise finish within one tick, never asking).
-
-    Returns the 1-based index of the step that was not started because a stop was
-    asked, or None when the tick ran to its end."""
-    children = list(getattr(root, "children", []))
-    ticking = root.tick()
-    for node in ticking:
-        if node in children and node.status == Status.SUCCESS:
-            index = children.index(node)
-            if index + 1 < len(children) and hooks.should_stop():
-                ticking.close()  # the remaining steps are not started
-                return index + 2
-    return None
 
 
 def _write_json(path: Path, data: Any) -> None:
