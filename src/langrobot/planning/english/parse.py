@@ -10,7 +10,7 @@ by some rule: if parsing stops before the end, :class:`GrammarError` names the
 word where it got stuck.
 
 The rules are grammar files (``planning/english/*.grammar``, read as one by
-:mod:`langrobot.planning.english.grammar`; the notation in :mod:`langrobot.planning.peg.engine`): ``instruction`` and the
+:mod:`langrobot.planning.english.grammar`; the notation in :mod:`langrobot.planning.peg.notation`): ``instruction`` and the
 clause rules start in ``clauses.grammar``. This module is the parser they run on and
 the entry points.
 """

@@ -2,7 +2,7 @@
 the run of an alternative's items with a yielding repetition (``x*~``) among them, a
 second reading from a mark (``@m x``), guards, the calls of actions and of phrases written
 in Python (neither may move the cursor), and the word-class items (see
-:mod:`langrobot.planning.peg.engine` for the notation)."""
+:mod:`langrobot.planning.peg.notation` for the notation)."""
 
 from __future__ import annotations
 
