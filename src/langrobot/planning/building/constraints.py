@@ -36,9 +36,11 @@ from langrobot.planning.program import (
     CubeSet,
     GroupStep,
     MoveSet,
+    MoveStep,
     OrderConstraint,
     Pick,
     Position,
+    SortStep,
     Source,
     StackStep,
     StartsWithConstraint,
@@ -113,10 +115,10 @@ class ConstraintRules(BuilderState):
         prev = self.steps[-1]
         named: set[Color] = set()
         for s in prev.steps if isinstance(prev, GroupStep) else (prev,):
-            cubes = getattr(s, "cubes", None)
-            if cubes is None or not cubes.colors:
+            # only a sort and a move select their cubes by a cube set
+            if not isinstance(s, SortStep | MoveStep) or not s.cubes.colors:
                 return set(Color)
-            named.update(cubes.colors)
+            named.update(s.cubes.colors)
         return named
 
     def starting_with(self, c: SortClause) -> None:

@@ -25,7 +25,7 @@ from langrobot.planning.compiling.goal_solver import (
 )
 from langrobot.planning.compiling.result import CompileResult, build_plan
 from langrobot.planning.compiling.steps import Transfer
-from langrobot.planning.program.goals import Goal, GoalOrder, KeepGoal
+from langrobot.planning.program.goals import Goal, GoalOrder, KeepGoal, PlaceCondition
 from langrobot.plans.registry import Registry, load_registry
 from langrobot.plans.validator import validate_plan
 from langrobot.world.effects import SearchZone, SkillFailure, pick, place, select_target
@@ -193,7 +193,8 @@ def _top_first(
     condition names, and the rest is a shortest plan from there; of every place that top
     cube may go to first, the one with the fewest moves in all. (transfers, the end state,
     the solver's answer for the rest, the note of what the order costs), or why not."""
-    plate = getattr(goal.conditions[0], "at", None)
+    first = goal.conditions[0]
+    plate = first.at if isinstance(first, PlaceCondition) else None
     if not isinstance(plate, Plate) or not world.stack(plate):
         what = plate.value if plate is not None else "the goal"
         return f"'top cube first': {what} has no stack whose top could go first"

@@ -28,6 +28,7 @@ from langrobot.planning.program.goals import (
     KeepGoal,
     OnlyColorsGoal,
     Others,
+    PlaceCondition,
     SortedGoal,
     StackGoal,
     is_cube_id,
@@ -371,7 +372,7 @@ def _spec_for(goal: Goal, loc: Location) -> PlaceSpec | None:
     only: list[tuple[frozenset[str], bool]] = []
     counts: list[tuple[str | None, int]] = []
     for c in goal.conditions:
-        if getattr(c, "at", None) != loc:
+        if not isinstance(c, PlaceCondition) or c.at != loc:
             continue
         if isinstance(c, StackGoal):
             exact = c.cubes
@@ -442,7 +443,7 @@ def build_model(goal: Goal, world: WorldState) -> GoalModel:
         if isinstance(c, KeepGoal):
             keep_places.update(c.places)
             kept.update(c.cubes)
-    named: set[Location] = {c.at for c in goal.conditions if hasattr(c, "at")}
+    named: set[Location] = {c.at for c in goal.conditions if isinstance(c, PlaceCondition)}
     for c in goal.conditions:
         if isinstance(c, SortedGoal):
             named.update(PLATES if c.mismatched else ())

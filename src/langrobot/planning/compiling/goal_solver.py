@@ -33,6 +33,7 @@ from langrobot.planning.program.goals import (
     Goal,
     KeepGoal,
     OnlyColorsGoal,
+    PlaceCondition,
     SortedGoal,
     StackGoal,
     is_cube_id,
@@ -103,14 +104,15 @@ def unreachable(goal: Goal, world: WorldState) -> str | None:
     """Why the goal cannot be reached, when counting shows it; else None."""
     have = Counter(cube.color for cube in world.cubes.values())
     for c in goal.conditions:
-        for cid in getattr(c, "cubes", ()):
+        named = c.cubes if isinstance(c, StackGoal | ContentsGoal | SortedGoal | KeepGoal) else ()
+        for cid in named:
             if is_cube_id(cid) and cid not in world.cubes:
                 known = ", ".join(sorted(world.cubes)) or "none"
                 return f"{c.describe()}: the cell has no cube {cid} (its cubes: {known})"
     per_place: dict[object, tuple[Counter[Color], int]] = {}
     where_id: dict[str, object] = {}
     for c in goal.conditions:
-        if not hasattr(c, "at"):
+        if not isinstance(c, PlaceCondition):
             continue
         colors, total, ids = _demand(c)
         capacity = MAX_STACK_HEIGHT if isinstance(c.at, Plate) else MAX_CUBES_PER_ZONE
@@ -127,9 +129,11 @@ def unreachable(goal: Goal, world: WorldState) -> str | None:
         need.update(colors)
     for color, n in need.items():
         if n > have[color]:
+            places = "; ".join(
+                c.describe() for c in goal.conditions if isinstance(c, PlaceCondition)
+            )
             return (
-                f"the goal needs {n} {color.value} cube(s) in all "
-                f"({'; '.join(c.describe() for c in goal.conditions if hasattr(c, 'at'))}), "
+                f"the goal needs {n} {color.value} cube(s) in all ({places}), "
                 f"but the cell has {have[color]}"
             )
     total = sum(t for _, t in per_place.values())

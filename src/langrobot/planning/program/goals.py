@@ -164,6 +164,9 @@ class KeepGoal:
 GoalCondition = StackGoal | ContentsGoal | OnlyColorsGoal | ColorCountGoal | SortedGoal | KeepGoal
 """One condition of a goal."""
 
+PlaceCondition = StackGoal | ContentsGoal | OnlyColorsGoal | ColorCountGoal
+"""A condition on what one place (its ``at``) holds at the end."""
+
 GOAL_KINDS: dict[str, type] = {
     "stack": StackGoal,
     "contents": ContentsGoal,
