@@ -9,7 +9,7 @@ import os
 import signal
 import threading
 from types import ModuleType
-from typing import Any
+from typing import Any, Protocol, runtime_checkable
 
 log = logging.getLogger(__name__)
 
@@ -28,15 +28,24 @@ def add_pipeline_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
+@runtime_checkable
+class ResolvesScene(Protocol):
+    """A ``--pipeline`` module's optional hook: the scene the command line's ``--scene`` /
+    ``--seed`` name (without it: :func:`langrobot.pipeline.resolve_scene`)."""
+
+    def resolve_scene(self, path: str | None, seed: int | None) -> Any: ...
+
+
 def pipeline_module(args: argparse.Namespace) -> ModuleType:
     return importlib.import_module(getattr(args, "pipeline", None) or DEFAULT_PIPELINE)
 
 
 def scene_of(args: argparse.Namespace, module: ModuleType) -> Any:
-    resolve = getattr(module, "resolve_scene", None)
-    if resolve is None:
-        from langrobot.pipeline import resolve_scene as resolve
-    return resolve(getattr(args, "scene", None), getattr(args, "seed", None))
+    if isinstance(module, ResolvesScene):
+        return module.resolve_scene(getattr(args, "scene", None), getattr(args, "seed", None))
+    from langrobot.pipeline import resolve_scene
+
+    return resolve_scene(getattr(args, "scene", None), getattr(args, "seed", None))
 
 
 def serve_until_signal(service: Any) -> None:
