@@ -3,7 +3,7 @@
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
 C050: 'refused: could not understand the instruction from ''in the center .'' on (no rule of the offline grammar accounts for these words)'
-C070: 'refused: a 3-cube stack cannot have the 2 colours green, blue'
+C070: 'refused: a 3-cube stack cannot have the 2 colours green and blue'
 C083: 'refused: could not understand the instruction from ''build a tower on the green'' on (no rule of the offline grammar accounts for these words; it got as far as '''
 C121: 'refused: keeping ''one red cube'' where it is, and not the other red cubes, is not supported: name the cubes to keep by colour, zone or plate'
 C125: 'refused: could not understand the instruction from ''keep one in the center .'' on (no rule of the offline grammar accounts for these words)'

@@ -131,7 +131,7 @@ def test_a_stack_needing_a_colour_that_is_not_exposed_is_refused_step_by_step():
     program = {"steps": [{"op": "stack", "at": "red plane", "order": ["red", "green"]}]}
     result = _compile_procedural(TaskProgram.from_dict(program), state)
     assert not result.ok
-    assert "1 green cube(s) from surface" in result.reason and "only 0" in result.reason
+    assert "1 green cube(s) from the free surface" in result.reason and "only 0" in result.reason
     # compile_program then plans it as its goal (docs/goals.md): the covering red goes aside
     planned = compile_json(program, state)
     assert planned.ok, planned.reason
@@ -443,7 +443,8 @@ def test_a_program_the_world_cannot_do_is_refused_with_the_worlds_reason_despite
     result = compile_json(data)
     assert not result.ok
     assert (
-        result.reason.startswith("step 2 (stack on storage area)") and "red cube" in result.reason
+        result.reason.startswith("step 2 (stack on the storage area)")
+        and "red cube" in result.reason
     )
     assert result.nodes < 100
 

@@ -59,6 +59,7 @@ from langrobot.planning.program import (
     UnstackStep,
 )
 from langrobot.planning.program.history import MoveHistory
+from langrobot.planning.program.phrasing import at_places_in_words, in_words
 from langrobot.world.locations import Color, Plate, Zone, plate_for
 from langrobot.world.state import WorldState
 
@@ -350,8 +351,8 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
             )
         self.check_counts(cubes, colors, sources)
         if sources and not self.steps and ref is None and self.at_source(colors, sources) == 0:
-            where = "/".join(s.value for s in sources)
-            raise refuse(f"{cubes.text!r}: there is no such cube at {where}")
+            where = at_places_in_words(sources)
+            raise refuse(f"{cubes.text!r}: there is no such cube {where}")
         label = self._label()
         binding = Binding(label, cubes.count, None, text=cubes.text, dest=Place(PlaceKind.MATCHING))
         cs = CubeSet(colors=colors, sources=sources, ref=ref, unmoved=cubes.remaining)
@@ -397,7 +398,7 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
             if spec.size is not None and spec.size != len(spec.colors):
                 raise refuse(
                     f"a {spec.size}-cube stack cannot have the {len(spec.colors)} colours "
-                    f"{', '.join(col.value for col in spec.colors)}"
+                    f"{in_words(col.value for col in spec.colors)}"
                 )
             for col in dict.fromkeys(spec.colors):  # in the order written (a set is not)
                 need = sum(1 for x in specs for y in x.colors if y == col)

@@ -47,6 +47,7 @@ from langrobot.planning.program import (
     Target,
     UnstackStep,
 )
+from langrobot.planning.program.phrasing import at_places_in_words, in_words, place_in_words
 from langrobot.world.locations import COLOR_PLATES, Color, Plate
 
 
@@ -240,9 +241,10 @@ class MoveRules(BuilderState):
         if untouched and sources:
             here = self.at_source(colors, sources)
             if cubes.count > here:
-                where = "/".join(s.value for s in sources)
+                where = in_words((place_in_words(s) for s in sources), "or")
                 if here == 0:
-                    raise refuse(f"{cubes.text!r}: there is no {what}cube at {where}")
+                    places = at_places_in_words(sources)
+                    raise refuse(f"{cubes.text!r}: there is no {what}cube {places}")
                 raise refuse(
                     f"{cubes.text!r} asks for {cubes.count} {what}cube(s) from {where}, "
                     f"but there {'is' if here == 1 else 'are'} only {here} there"

@@ -30,6 +30,7 @@ from langrobot.planning.program import (
     Target,
     UnstackStep,
 )
+from langrobot.planning.program.phrasing import cubes_in_words, in_words, place_in_words
 from langrobot.world.effects import describe_exposed
 from langrobot.world.locations import COLOR_PLATES, Plate, plate_for
 from langrobot.world.scene import MAX_STACK_HEIGHT
@@ -46,7 +47,8 @@ def begin(unit: Unit, world: WorldState, ctx: Context) -> Run:
     if isinstance(step, ReturnStep):
         if not ctx.labels.get(step.ref):
             raise StepRefusal(
-                f"{unit.where}: {step.ref!r} names no cube (the step that bound it moved none)"
+                f"{unit.where}: there is nothing to return (the earlier step it refers to "
+                "moved no cube)"
             )
         step = as_move(step)
     if isinstance(step, MoveStep):
@@ -92,7 +94,7 @@ def begin_move(unit: Unit, step: MoveStep, world: WorldState, ctx: Context) -> R
         if named:  # the reference's cubes are all there already: nothing to do
             return Run(unit, pending=())
     if not eligible or len(eligible) < wanted:
-        what = step.cubes.describe()
+        what = cubes_in_words(step.cubes)
         have = ", ".join(f"{c} at {world.location_of(c).value}" for c in eligible) or "none"
         raise StepRefusal(
             f"{where}: needs {'at least one' if step.count == 'all' else wanted} {what}"
@@ -148,9 +150,10 @@ def begin_stack(unit: Unit, step: StackStep, world: WorldState) -> Run:
             and any(s.covers(loc) for s in step.sources)
         ]
         if len(have) < need:
-            src = "/".join(s.value for s in step.sources)
+            src = in_words((place_in_words(s) for s in step.sources), "or")
+            order = in_words((c.value for c in step.order), "then")
             raise StepRefusal(
-                f"{where}: the order {[c.value for c in step.order]} needs {need} {color.value} "
+                f"{where}: stacking {order} needs {need} {color.value} "
                 f"cube(s) from {src}, but only {len(have)} are there "
                 f"(exposed {color.value} cubes: {describe_exposed(world, color)})"
             )

@@ -25,6 +25,7 @@ from langrobot.planning.program import (
     Target,
     UnstackStep,
 )
+from langrobot.planning.program.phrasing import cubes_in_words, in_words, place_in_words
 from langrobot.world.effects import (
     SEARCH_ORDER,
     SearchZone,
@@ -89,9 +90,9 @@ class Unit:
         s = self.step
         extra = ""
         if isinstance(s, StackStep):
-            extra = f" on {s.at.value}"
+            extra = f" on {place_in_words(s.at)}"
         elif isinstance(s, (MoveStep, ReturnStep, UnstackStep)):
-            extra = f" to {s.to.value}"
+            extra = f" to {place_in_words(s.to)}"
         return f"step {self.name} ({s.op}{extra})"
 
 
@@ -182,12 +183,12 @@ def target_loc_for(to: Target, cube: str, world: WorldState, ctx: Context, where
             raise StepRefusal(
                 f"{where}: {cube} was moved more than once by the step before (set aside "
                 "and put back), so 'back where it was' does not say where it goes; name the "
-                "destination (a plate, 'matching' or 'random')"
+                "destination (a plate, its own colour's plate, or a free spot)"
             )
         if origin is None:
             raise StepRefusal(
                 f"{where}: {cube} has not been moved by this program, so it has no origin to "
-                "return to; name the destination (a plate, 'matching' or 'random')"
+                "return to; name the destination (a plate, its own colour's plate, or a free spot)"
             )
         return origin.value  # a plate, or a zone (a free spot in that zone)
     return to.value
@@ -319,7 +320,7 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
                 if c not in run.moved and is_eligible(move, c, world, ctx, where)
             ]
             if not cands:
-                what = move.cubes.describe()
+                what = cubes_in_words(move.cubes)
                 covered = [
                     _covered_note(world, c)
                     for c in sorted(world.cubes)
@@ -344,7 +345,7 @@ def options(run: Run, world: WorldState, ctx: Context) -> list[Option]:
             and any(s.covers(loc) for s in step.sources)
         ]
         if not cands:
-            src = "/".join(s.value for s in step.sources)
+            src = in_words((place_in_words(s) for s in step.sources), "or")
             raise StepRefusal(
                 f"{where}: level {len(run.moved) + 1} needs a {color.value} cube from {src}, "
                 f"but none is exposed there (exposed {color.value} cubes: "
