@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import StrEnum
-from typing import Any, Protocol
+from typing import Any, Protocol, runtime_checkable
 
 JSON = dict[str, Any]
 """A JSON object as it crosses a layer: the one alias every layer imports from here."""
@@ -251,6 +251,21 @@ class InstructionPlanner(Protocol):
         the ground truth of earlier runs), so that "put it back" can refer to an
         earlier instruction. ``None`` means no history is known.
         """
+        ...
+
+
+@runtime_checkable
+class ProgramPlanner(InstructionPlanner, Protocol):
+    """A planner that also plans a task program directly (a reading chosen from one of its
+    questions), compiled and validated like the program of an instruction."""
+
+    def plan_program(
+        self,
+        program: JSON,
+        scene_map: JSON | None = None,
+        history: list[JSON] | None = None,
+    ) -> PlanResult:
+        """Plan ``program`` on ``scene_map``; never raises."""
         ...
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 from langrobot.bus.messages import result_from_json, result_to_json
 from langrobot.planning.rules import RulesPlanner
 from langrobot.plans.validator import validate_plan
-from langrobot.runtime import QuestionKind
+from langrobot.runtime import InstructionPlanner, ProgramPlanner, QuestionKind
 from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 
@@ -112,3 +112,13 @@ def test_the_question_crosses_the_bus_and_a_plain_plan_has_none():
     assert back.plan == result.plan  # the refusal plan is unchanged: {"warning": ...}
     assert set(back.plan) == {"warning"}
     assert RulesPlanner().plan("sort all cubes by colour").question is None
+
+
+def test_the_offline_planner_plans_programs_and_a_bare_planner_does_not() -> None:
+    class OnlyInstructions:
+        def plan(self, instruction, scene_map, history=None):  # pragma: no cover - never called
+            raise AssertionError
+
+    bare: InstructionPlanner = OnlyInstructions()
+    assert isinstance(RulesPlanner(None), ProgramPlanner)
+    assert not isinstance(bare, ProgramPlanner)

@@ -7,8 +7,8 @@ import os
 import re
 import time
 import uuid
-from enum import StrEnum
-from typing import Any
+from enum import Enum, StrEnum
+from typing import Any, Protocol, runtime_checkable
 
 from langrobot.plans.limits import InputLimitError, JsonLimits, loads_json
 from langrobot.plans.refusal import refusal_plan
@@ -85,13 +85,28 @@ def dumps(value: Any) -> str:
     return json.dumps(value, separators=(",", ":"), default=_default)
 
 
+@runtime_checkable
+class _HasToDict(Protocol):
+    def to_dict(self) -> Any: ...
+
+
+@runtime_checkable
+class _HasToJson(Protocol):
+    def to_json(self) -> Any: ...
+
+
 def _default(value: Any) -> Any:
+    """What :func:`dumps` writes for a value JSON has no type for: a set or tuple as a
+    list, an enum as its value, an object by its ``to_dict()`` (or ``to_json()``), and
+    anything else as its ``str``."""
     if isinstance(value, set | frozenset | tuple):
         return list(value)
-    for attr in ("to_dict", "to_json", "value"):
-        v = getattr(value, attr, None)
-        if v is not None:
-            return v() if callable(v) else v
+    if isinstance(value, Enum):
+        return value.value
+    if isinstance(value, _HasToDict):
+        return value.to_dict()
+    if isinstance(value, _HasToJson):
+        return value.to_json()
     return str(value)
 
 

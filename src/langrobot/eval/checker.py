@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from enum import Enum
 from typing import Any
 
 from langrobot.errors import LangrobotError
@@ -121,7 +122,7 @@ def _describe(moves: Sequence[Move], i: int) -> str:
 
 
 def _list(colors: Sequence[Any]) -> str:
-    return "[" + ", ".join(str(getattr(c, "value", c)) for c in colors) + "]"
+    return "[" + ", ".join(str(c.value if isinstance(c, Enum) else c) for c in colors) + "]"
 
 
 def _contents(final: Mapping[str, Any], loc: Location) -> list[str] | None:

@@ -10,7 +10,7 @@ offline planner's), or a typed instruction like any instruction. Only that plan 
 from __future__ import annotations
 
 from langrobot.planning.words.lexicon import normalize
-from langrobot.runtime import JSON, InstructionPlanner, PlanResult, Question
+from langrobot.runtime import JSON, InstructionPlanner, PlanResult, ProgramPlanner, Question
 from langrobot.world.scene import SceneSpec
 
 
@@ -57,12 +57,13 @@ def plan_choice(
     if choice.instruction is not None:
         result = planner.plan(choice.instruction, scene_map, history)
     else:
-        plan_program = getattr(planner, "plan_program", None)
-        if plan_program is None:
+        if isinstance(planner, ProgramPlanner):
+            by_program: ProgramPlanner = planner
+        else:
             from langrobot.planning.rules import RulesPlanner
 
-            plan_program = RulesPlanner(scene).plan_program
-        result = plan_program(choice.program or {}, scene_map, history)
+            by_program = RulesPlanner(scene)
+        result = by_program.plan_program(choice.program or {}, scene_map, history)
     result.planning["asked"] = {"question": question.to_dict(), "answer": n}
     return result
 
