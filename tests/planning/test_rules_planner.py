@@ -202,9 +202,11 @@ def test_an_empty_source_is_refused_with_the_place():
         "Move one red cube and one green cube to storage area first. Then move them to matching planes in reverse order. Finally, sort the remaining cubes by color.",
     ],
 )
-def test_planning_is_fast(text):
+def test_long_instructions_plan_and_record_their_planning_time(text):
+    # how fast is measured by benchmarks/planning_benchmark.py (docs/offline-planner.md), not here
     result = planned(text)
-    assert result.planning["seconds"] < 0.25
+    assert not result.refused
+    assert result.planning["seconds"] > 0 and result.planning["cpu_seconds"] >= 0
 
 
 # --- word order and verbless parts ---------------------------------------------------------
