@@ -13,21 +13,13 @@ import io
 import os
 import re
 import shutil
-import signal
-import socket
-import subprocess
-import sys
-import time
-import uuid
 from collections.abc import Iterator
-from dataclasses import dataclass
 from pathlib import Path
 
 import httpx
 import pytest
 from PIL import Image
-
-from langrobot.bus.connection import EmbeddedServer
+from web_support import Served, serving
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
@@ -58,21 +50,6 @@ pytestmark = pytest.mark.skipif(
 )
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-@dataclass(frozen=True)
-class Served:
-    """A running ``langrobot serve``: its base URL and the environment that reaches its
-    Redis and prefix (for other ``langrobot`` commands on the same cell)."""
-
-    url: str
-    env: dict[str, str]
-
-
 @pytest.fixture(scope="module")
 def dashboard(served: Served) -> str:
     """The base URL of the module's ``langrobot serve``."""
@@ -83,59 +60,9 @@ def dashboard(served: Served) -> str:
 def served(tmp_path_factory) -> Iterator[Served]:
     """``langrobot serve`` in a subprocess (its own embedded Redis and prefix)."""
     tmp = tmp_path_factory.mktemp("serve")
-    redis_dir = tmp / "redis"
-    port = _free_port()
-    env = dict(os.environ)
-    env.pop("LANGROBOT_REDIS_URL", None)
-    env.update(
-        LANGROBOT_REDIS_DIR=str(redis_dir),
-        LANGROBOT_REDIS_PREFIX=f"lrbrowser:{uuid.uuid4().hex[:8]}:",
-        MUJOCO_GL=env.get("MUJOCO_GL", "egl"),
-    )
-    log = (tmp / "serve.log").open("w")
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "langrobot",
-            "serve",
-            "--port",
-            str(port),
-            "--frame-hz",
-            "8",
-            "--record-dir",
-            str(tmp / "recordings"),
-            "--record-format",
-            "gif",
-        ],
-        env=env,
-        stdout=log,
-        stderr=subprocess.STDOUT,
-    )
-    url = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(f"{url}/api/info", timeout=1).status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            if proc.poll() is not None or time.monotonic() > deadline:
-                raise AssertionError((tmp / "serve.log").read_text())
-            time.sleep(0.2)
-        yield Served(url, env)
-    finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(30)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        log.close()
-        server = EmbeddedServer(str(redis_dir))
-        if server.is_running():
-            server.shutdown()
+    args = ["--frame-hz", "8", "--record-dir", str(tmp / "recordings"), "--record-format", "gif"]
+    with serving(tmp, "lrbrowser", *args) as served:
+        yield served
 
 
 @pytest.fixture(scope="module")

@@ -11,17 +11,11 @@ from __future__ import annotations
 
 import os
 import shutil
-import signal
-import subprocess
-import sys
-import time
-import uuid
 from pathlib import Path
 
 import httpx
 import pytest
-
-from langrobot.bus.connection import EmbeddedServer
+from web_support import serving
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run"]
@@ -42,49 +36,8 @@ pytestmark = pytest.mark.skipif(
 
 @pytest.fixture(scope="module")
 def dashboard(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("serve")
-    redis_dir = tmp / "redis"
-    with __import__("socket").socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    env = dict(os.environ)
-    env.pop("LANGROBOT_REDIS_URL", None)
-    env.update(
-        LANGROBOT_REDIS_DIR=str(redis_dir),
-        LANGROBOT_REDIS_PREFIX=f"lrwatch:{uuid.uuid4().hex[:8]}:",
-        MUJOCO_GL=env.get("MUJOCO_GL", "egl"),
-    )
-    log = (tmp / "serve.log").open("w")
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "langrobot", "serve", "--port", str(port)],
-        env=env,
-        stdout=log,
-        stderr=subprocess.STDOUT,
-    )
-    url = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(f"{url}/api/info", timeout=1).status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            if proc.poll() is not None or time.monotonic() > deadline:
-                raise AssertionError((tmp / "serve.log").read_text())
-            time.sleep(0.2)
-        yield url
-    finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(30)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        log.close()
-        server = EmbeddedServer(str(redis_dir))
-        if server.is_running():
-            server.shutdown()
+    with serving(tmp_path_factory.mktemp("serve"), "lrwatch") as served:
+        yield served.url
 
 
 @pytest.fixture

@@ -5,22 +5,18 @@ from __future__ import annotations
 
 import os
 import signal
-import socket
 import subprocess
 import sys
-import time
 
-import httpx
 import pytest
+from web_support import free_port, wait_until_serving
 
 from langrobot.bus.connection import EmbeddedServer
 
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
 def test_a_signal_stops_serve_and_its_embedded_redis(tmp_path, sig):
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+    port = free_port()
     env = dict(os.environ)
     env.pop("LANGROBOT_REDIS_URL", None)
     env["LANGROBOT_REDIS_DIR"] = str(tmp_path / "redis")
@@ -33,15 +29,7 @@ def test_a_signal_stops_serve_and_its_embedded_redis(tmp_path, sig):
     )
     server = EmbeddedServer(str(tmp_path / "redis"))
     try:
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                if httpx.get(f"http://127.0.0.1:{port}/api/info", timeout=1).status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            assert proc.poll() is None and time.monotonic() < deadline
-            time.sleep(0.2)
+        wait_until_serving(f"http://127.0.0.1:{port}", proc)
         assert server.is_running()
         proc.send_signal(sig)
         out, _ = proc.communicate(timeout=30)
