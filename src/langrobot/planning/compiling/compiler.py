@@ -433,14 +433,7 @@ def _compile(
         return CompileResult.refused(
             state, "internal error: compiler and validator disagree", started, nodes
         )
-    return CompileResult(
-        ok=True,
-        plan=plan,
-        predicted=verdict.predicted,
-        transfers=transfers,
-        seconds=time.perf_counter() - started,
-        nodes=nodes,
-    )
+    return CompileResult.accepted(plan, verdict.predicted, transfers, started, nodes)
 
 
 def compile_json(

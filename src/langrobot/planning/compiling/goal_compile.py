@@ -333,14 +333,6 @@ def compile_goals(
         return GoalResult.refused(
             state, "internal error: the validator and the solver disagree", started
         )
-    return GoalResult(
-        ok=True,
-        plan=plan,
-        predicted=verdict.predicted,
-        transfers=transfers,
-        seconds=time.perf_counter() - started,
-        nodes=nodes,
-        status=status,
-        bound=bound,
-        notes=notes,
+    return GoalResult.accepted(
+        plan, verdict.predicted, transfers, started, nodes, notes, status=status, bound=bound
     )

@@ -161,12 +161,4 @@ def compile_mixed(
     missed = _count_goals_missed(program, verdict.predicted)
     if missed is not None:
         return CompileResult.refused(state, f"goal not met: {missed}", started, nodes)
-    return CompileResult(
-        ok=True,
-        plan=plan,
-        predicted=verdict.predicted,
-        transfers=transfers,
-        seconds=time.perf_counter() - started,
-        nodes=nodes,
-        notes=notes,
-    )
+    return CompileResult.accepted(plan, verdict.predicted, transfers, started, nodes, notes)

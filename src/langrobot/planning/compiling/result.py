@@ -49,6 +49,31 @@ class CompileResult:
             nodes=nodes,
         )
 
+    @classmethod
+    def accepted(
+        cls,
+        plan: dict[str, Any],
+        predicted: WorldState,
+        transfers: list[Transfer],
+        started: float,
+        nodes: int = 0,
+        notes: list[str] | None = None,
+        **more: Any,
+    ) -> Self:
+        """A validated plan with the validator's prediction, the time since ``started``
+        (a ``perf_counter`` reading), the nodes tried, the notes, and ``more`` fields of
+        a subclass."""
+        return cls(
+            ok=True,
+            plan=plan,
+            predicted=predicted,
+            transfers=transfers,
+            seconds=time.perf_counter() - started,
+            nodes=nodes,
+            notes=list(notes or []),
+            **more,
+        )
+
     def raise_if_refused(self) -> None:
         """Raise :class:`PlanningError` with the reason when the program was refused."""
         if not self.ok:
