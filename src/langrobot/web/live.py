@@ -21,9 +21,30 @@ if TYPE_CHECKING:
 
 VIEWS = ("overhead", "perspective")
 """The camera views the page shows (``langrobot.cell.views.View``)."""
+
 EVENTS_PAGE = 200
 """Most events one ``/api/live`` answer carries."""
 _ENTRY = re.compile(r"^\d{1,20}-\d{1,20}$")
+
+
+def check_view(view: str) -> None:
+    """Raise a 404 naming the views when ``view`` is not one of them."""
+    if view not in VIEWS:
+        raise ApiError(404, f"unknown view {view[:40]!r}; the views are: {', '.join(VIEWS)}")
+
+
+def frame_response(meta: JSON, jpeg: bytes) -> Response:
+    """A camera frame as a JPEG response that is never cached, with its sequence number
+    and simulated time in headers."""
+    return Response(
+        jpeg,
+        media_type="image/jpeg",
+        headers={
+            "Cache-Control": "no-store",
+            "X-Frame-Seq": str(meta.get("seq")),
+            "X-Sim-Time": str(meta.get("sim_time")),
+        },
+    )
 
 
 def live(dash: Dashboard, after: str | None, watch: bool) -> JSON:
@@ -95,19 +116,10 @@ def add_routes(app: FastAPI, dash: Dashboard) -> None:
 
     @app.get("/api/camera/{view}")
     def camera(view: str) -> Response:
-        if view not in VIEWS:
-            raise ApiError(404, f"unknown view {view[:40]!r}; the views are: {', '.join(VIEWS)}")
+        check_view(view)
         watch_camera(conn)
         frame = camera_frame(conn, view)
         if frame is None:
             raise ApiError(404, f"no {view} frame yet (is an executor running for this cell?)")
         meta, jpeg = frame
-        return Response(
-            jpeg,
-            media_type="image/jpeg",
-            headers={
-                "Cache-Control": "no-store",
-                "X-Frame-Seq": str(meta.get("seq")),
-                "X-Sim-Time": str(meta.get("sim_time")),
-            },
-        )
+        return frame_response(meta, jpeg)

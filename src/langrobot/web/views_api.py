@@ -25,7 +25,7 @@ from langrobot.bus.frames import camera_frame, watch_camera
 from langrobot.runtime import JSON, Pace
 from langrobot.web.board import board_summary, running_step
 from langrobot.web.inputs import ApiError, parse_body, read_body
-from langrobot.web.live import VIEWS
+from langrobot.web.live import check_view, frame_response
 from langrobot.web.records import record as run_record
 from langrobot.web.replay import replay_of, start_scene, state_after
 
@@ -147,8 +147,7 @@ def add_view_routes(app: FastAPI, dash: Dashboard) -> None:
     def frame(view: str, after: int = 0) -> Response:
         """The latest frame of ``view`` if it is newer than ``after`` (its ``seq``), else
         204: a page polling fast downloads each image once and never an older one."""
-        if view not in VIEWS:
-            raise ApiError(404, f"unknown view {view[:40]!r}; the views are: {', '.join(VIEWS)}")
+        check_view(view)
         watch_camera(conn)
         if _seq(conn.client.hget(conn.keys.camera_info, view)) <= after:  # nothing newer
             return Response(status_code=204, headers={"Cache-Control": "no-store"})
@@ -156,15 +155,7 @@ def add_view_routes(app: FastAPI, dash: Dashboard) -> None:
         if found is None or int(found[0].get("seq") or 0) <= after:
             return Response(status_code=204, headers={"Cache-Control": "no-store"})
         meta, jpeg = found
-        return Response(
-            jpeg,
-            media_type="image/jpeg",
-            headers={
-                "Cache-Control": "no-store",
-                "X-Frame-Seq": str(meta.get("seq")),
-                "X-Sim-Time": str(meta.get("sim_time")),
-            },
-        )
+        return frame_response(meta, jpeg)
 
     @app.get("/api/records/{job_id}/replay")
     def replay(job_id: str) -> JSON:
