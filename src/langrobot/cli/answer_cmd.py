@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.cli.common import ExitCode, Output, add_parser
+from langrobot.cli.common import ExitCode, Output, add_parser, add_wait_arguments
 from langrobot.cli.submit_cmd import show_outcome
 from langrobot.errors import BusError
 
@@ -27,14 +27,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("job", help="the job id `langrobot submit` printed")
     p.add_argument("reply", help="a choice's number, or an instruction typed instead")
     p.add_argument("--json", action="store_true", help="print the run record as JSON")
-    p.add_argument(
-        "--timeout",
-        type=float,
-        default=600.0,
-        metavar="S",
-        help="give up waiting for the record after S seconds (default 600)",
+    add_wait_arguments(
+        p, 600.0, "give up waiting for the record after S seconds", "answer and return"
     )
-    p.add_argument("--no-wait", action="store_true", help="answer and return")
     add_arguments(p)
     p.set_defaults(handler=run)
 

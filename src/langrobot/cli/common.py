@@ -87,6 +87,21 @@ def add_parser(
     return p
 
 
+def add_wait_arguments(
+    p: argparse.ArgumentParser, default_s: float, timeout_help: str, no_wait_help: str
+) -> None:
+    """``--timeout S`` (waiting at most ``default_s`` unless told) and ``--no-wait``, for
+    the commands that hand a job to the cell and wait for what comes back."""
+    p.add_argument(
+        "--timeout",
+        type=float,
+        default=default_s,
+        metavar="S",
+        help=f"{timeout_help} (default {default_s:g})",
+    )
+    p.add_argument("--no-wait", action="store_true", help=no_wait_help)
+
+
 def add_common_arguments(p: argparse.ArgumentParser) -> None:
     """``-v``/``--verbose`` on a subcommand (counted together with the one before it)."""
     p.add_argument(

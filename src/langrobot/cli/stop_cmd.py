@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from langrobot.bus.connection import add_arguments, from_args
-from langrobot.cli.common import ExitCode, Output, add_parser
+from langrobot.cli.common import ExitCode, Output, add_parser, add_wait_arguments
 from langrobot.errors import BusError
 
 
@@ -18,14 +18,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--json", action="store_true", help="print the stopped plan's run record as JSON"
     )
-    p.add_argument(
-        "--timeout",
-        type=float,
-        default=60.0,
-        metavar="S",
-        help="wait at most S seconds (default 60)",
-    )
-    p.add_argument("--no-wait", action="store_true", help="do not wait for the executor to stop")
+    add_wait_arguments(p, 60.0, "wait at most S seconds", "do not wait for the executor to stop")
     add_arguments(p)
     p.set_defaults(handler=run)
 

@@ -14,7 +14,14 @@ from pathlib import Path
 
 from langrobot.bus.connection import Connection, add_arguments, from_args
 from langrobot.cli.answering import answered_lines, question_lines, terminal_prompt
-from langrobot.cli.common import ExitCode, Output, add_parser, exit_code, format_event
+from langrobot.cli.common import (
+    ExitCode,
+    Output,
+    add_parser,
+    add_wait_arguments,
+    exit_code,
+    format_event,
+)
 from langrobot.cli.planner_args import add_planner_arguments
 from langrobot.errors import BusError, LangrobotError
 from langrobot.files import FileTooLargeError, read_limited
@@ -44,14 +51,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="queue this plan JSON for the executor instead of an instruction ('-' = stdin)",
     )
     p.add_argument("--json", action="store_true", help="print the run record as JSON")
-    p.add_argument(
-        "--timeout",
-        type=float,
-        default=600.0,
-        metavar="S",
-        help="give up waiting after S seconds (default 600; the job stays queued)",
+    add_wait_arguments(
+        p,
+        600.0,
+        "give up waiting after S seconds; the job stays queued",
+        "print the job id and return",
     )
-    p.add_argument("--no-wait", action="store_true", help="print the job id and return")
     p.add_argument(
         "--follow", action="store_true", help="print the execution events to stderr as they happen"
     )
