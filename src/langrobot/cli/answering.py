@@ -85,20 +85,7 @@ class AnsweringPlanner:
         n = self.choose if self.choose is not None else (self.prompt and self.prompt(question))
         if not n:  # no answer, or 0: none of these (the refusal stands)
             return result
-        return answer(self.planner, self.scene, question, n, scene_map, history)
-
-
-def answer(
-    planner: InstructionPlanner,
-    scene: SceneSpec | None,
-    question: Question,
-    n: int,
-    scene_map: JSON | None,
-    history: list[JSON] | None = None,
-) -> PlanResult:
-    """Choice ``n`` (1-based) of ``question``, re-planned through the validator
-    (:func:`langrobot.planning.choosing.plan_choice`)."""
-    return plan_choice(planner, scene, question, n, scene_map, history)
+        return plan_choice(self.planner, self.scene, question, n, scene_map, history)
 
 
 def question_lines(

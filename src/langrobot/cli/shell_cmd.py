@@ -351,7 +351,8 @@ class Session(cmd.Cmd):
 
     def _answer(self, n: int) -> None:
         """Choice ``n`` of the pending question: re-planned and validated, then run."""
-        from langrobot.cli.answering import answer, answered_lines
+        from langrobot.cli.answering import answered_lines
+        from langrobot.planning.choosing import plan_choice
 
         assert self.pending is not None
         instruction, question = self.pending
@@ -359,7 +360,7 @@ class Session(cmd.Cmd):
         if n == 0:  # none of these
             print("none of these: the refusal stands; nothing moved")
             return
-        result = answer(
+        result = plan_choice(
             self.planner,
             self.scene,
             question,
