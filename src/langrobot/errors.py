@@ -44,6 +44,13 @@ class NotUnderstoodError(PlanningError):
     vocabulary, no grammar rule fits). Any other :class:`PlanningError` from the parser
     means the words were understood and the task was refused for what it asks."""
 
+    def __init__(self, reason: str, stuck_at: int | None = None) -> None:
+        super().__init__(reason)
+        self.stuck_at = stuck_at
+        """The index of the instruction's word (as ``planning.words.lexicon.tokenize``
+        counts them) where the planner stopped understanding: the unknown word, or where
+        the grammar got stuck; None when no one word is the place."""
+
 
 class LLMError(PlanningError):
     """The LLM planner is misconfigured or its server cannot be used (the message never

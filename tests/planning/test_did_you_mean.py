@@ -8,15 +8,9 @@ import yaml
 from langrobot.eval.suite import load_suite
 from langrobot.planning.asking import MAX_SUGGESTIONS, ask_did_you_mean
 from langrobot.planning.rules import RulesPlanner
-from langrobot.planning.words.closest import (
-    UNDERSTOOD_FILE,
-    closest,
-    pool,
-    slots,
-    substituted,
-    template,
-)
+from langrobot.planning.words.closest import UNDERSTOOD_FILE, closest, pool
 from langrobot.planning.words.lexicon import normalize
+from langrobot.planning.words.likeness import slots, substituted, template
 from langrobot.plans.validator import validate_plan
 from langrobot.runtime import QuestionKind, RefusalKind
 from langrobot.world.scene import DEFAULT_SCENE

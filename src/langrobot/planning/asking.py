@@ -14,16 +14,20 @@ See docs/asking.md.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
 
 from langrobot.planning.building.terms import OpenError, OpenSlot
-from langrobot.planning.words.closest import closest
-from langrobot.runtime import JSON, Choice, PlanResult, Question, QuestionKind
+from langrobot.planning.words.closest import closest, repairs
+from langrobot.planning.words.lexicon import normalize
+from langrobot.runtime import JSON, Choice, PlanResult, Question, QuestionKind, RefusalKind
 from langrobot.world.locations import Plate, Zone
 from langrobot.world.state import WorldState
 
 Planner = Callable[[str], PlanResult]
 """Plans one wording on the same scene and history (without asking in turn)."""
+StuckAt = Callable[[str], int | None]
+"""Where the planner stops understanding a wording (the index of the word), or None."""
 
 MAX_CHOICES = 9
 """At most this many choices are offered (the scene's zones and plates fit)."""
@@ -113,15 +117,55 @@ def ask_open(
 
 MAX_SUGGESTIONS = 3
 """At most this many "did you mean?" choices are offered (and "none of these")."""
-MAX_TRIED = 8
-"""At most this many close wordings are planned to find them (each costs a plan)."""
+MAX_TRIED = 12
+"""At most this many wordings are planned to find them (each costs a plan)."""
+MAX_REPAIRED = 3
+"""At most this many tried wordings that are still not understood get a second try."""
+REPAIRS_EACH = 2
+"""How many mended wordings each second try adds (tried next, within :data:`MAX_TRIED`)."""
 
 
-def ask_did_you_mean(instruction: str, plan: Planner) -> Question | None:
+def _tries(
+    instruction: str, plan: Planner, stuck_at: int | None, where_stuck: StuckAt | None
+) -> Iterator[tuple[str, str, PlanResult]]:
+    """The close wordings, planned one by one, at most :data:`MAX_TRIED` of them. A
+    wording the planner still does not understand (one of the first
+    :data:`MAX_REPAIRED`, when ``where_stuck`` says where it stops) is mended again at
+    that word (``words.closest.repairs``), and those wordings are tried next."""
+    queue = deque(closest(instruction, MAX_TRIED, stuck_at))
+    seen = {normalize(instruction)}
+    planned = repaired = 0
+    while queue and planned < MAX_TRIED:
+        wording = queue.popleft()
+        if normalize(wording) in seen:
+            continue
+        seen.add(normalize(wording))
+        result = plan(wording)
+        planned += 1
+        yield wording, wording, result
+        if (
+            where_stuck is not None
+            and repaired < MAX_REPAIRED
+            and result.refusal_kind is RefusalKind.NOT_UNDERSTOOD
+        ):
+            at = where_stuck(wording)
+            if at is not None:
+                repaired += 1
+                queue.extendleft(reversed(repairs(instruction, wording, at, REPAIRS_EACH)))
+
+
+def ask_did_you_mean(
+    instruction: str,
+    plan: Planner,
+    stuck_at: int | None = None,
+    where_stuck: StuckAt | None = None,
+) -> Question | None:
     """The understood wordings closest to ``instruction`` (which was not understood) that
-    plan and validate on the scene, as a question; None when none does."""
-    wordings = closest(instruction, MAX_TRIED)
-    choices = _planned(((w, w, plan(w)) for w in wordings), MAX_SUGGESTIONS)
+    plan and validate on the scene, as a question; None when none does. ``stuck_at``: the
+    index of the word where the planner stopped understanding, when it knows one;
+    ``where_stuck`` says it for a wording tried (a second try mends that word)."""
+    tries = _tries(instruction, plan, stuck_at, where_stuck)
+    choices = _planned(tries, MAX_SUGGESTIONS)
     if not choices:
         return None
     text = "the instruction was not understood; did you mean one of these?"

@@ -33,6 +33,11 @@ from langrobot.world.state import WorldState
 log = logging.getLogger(__name__)
 
 
+def _stuck_at(exc: Exception | None) -> int | None:
+    """Where a not-understood refusal says the planner stopped understanding."""
+    return exc.stuck_at if isinstance(exc, NotUnderstoodError) else None
+
+
 class RulesPlanner:
     """Deterministic planner over the cell's vocabulary (see docs/offline-planner.md)."""
 
@@ -128,7 +133,13 @@ class RulesPlanner:
                 if isinstance(exc, OpenError):
                     refused.ask(ask_open(instruction, exc, state, plan_wording))
                 elif kind is RefusalKind.NOT_UNDERSTOOD:
-                    refused.ask(ask_did_you_mean(instruction, plan_wording))
+                    stuck = _stuck_at(exc)
+
+                    def where_stuck(wording: str) -> int | None:
+                        got = understand(wording, state, past if history is not None else None)
+                        return _stuck_at(got.refusal)
+
+                    refused.ask(ask_did_you_mean(instruction, plan_wording, stuck, where_stuck))
             return refused
         program = understood.program
         program_json = program.to_dict()

@@ -79,7 +79,8 @@ def screen(tokens: list[Token]) -> None:
             hint = suggestion(tok.text)
             raise not_understood(
                 f"the word {tok.text!r} is not in the planner's vocabulary"
-                + (f"; {hint}" if hint else "")
+                + (f"; {hint}" if hint else ""),
+                stuck_at=tok.index,
             )
 
 
@@ -247,7 +248,8 @@ def readings_of_tokens(tokens: list[Token]) -> list[tuple[str, list[Clause]]]:
             hint += f"; a close wording it understands: {close!r}"
         raise not_understood(
             f"could not understand the instruction from {near!r} on "
-            f"(no rule of the offline grammar accounts for these words{hint})"
+            f"(no rule of the offline grammar accounts for these words{hint})",
+            stuck_at=at.index,
         ) from None
 
 

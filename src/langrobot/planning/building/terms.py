@@ -65,10 +65,11 @@ class OpenError(PlanningError):
         """The colours the phrase names."""
 
 
-def not_understood(reason: str) -> NotUnderstoodError:
+def not_understood(reason: str, stuck_at: int | None = None) -> NotUnderstoodError:
     """The error for words the offline planner cannot account for (``--planner auto``
-    then asks the LLM)."""
-    return NotUnderstoodError(reason)
+    then asks the LLM); ``stuck_at``: the index of the word where it stopped
+    understanding, when one word is the place."""
+    return NotUnderstoodError(reason, stuck_at)
 
 
 # --- stage 4: building ----------------------------------------------------------------------
