@@ -60,11 +60,18 @@ def fragments() -> Fragments:
     return fragments_of(wording for wording, _ in pool())
 
 
-def _ranked(instruction: str, texts: list[str]) -> list[tuple[float, str]]:
+def _ranked(
+    instruction: str, texts: list[str], shapes: list[str] | None = None
+) -> list[tuple[float, str]]:
     """(likeness, text) for each text alike to ``instruction`` at least
-    :data:`MIN_SCORE`, the most alike first (stable)."""
+    :data:`MIN_SCORE`, the most alike first (stable); ``shapes``: the texts' templates,
+    when known."""
     mine, said = template(instruction), meaning(instruction)
-    scored = [(likeness(instruction, mine, t, template(t), said), t) for t in texts]
+    shapes = shapes if shapes is not None else [template(t) for t in texts]
+    scored = [
+        (likeness(instruction, mine, t, shape, said), t)
+        for t, shape in zip(texts, shapes, strict=True)
+    ]
     return sorted((c for c in scored if c[0] >= MIN_SCORE), key=lambda c: -c[0])
 
 
@@ -83,7 +90,9 @@ def closest(instruction: str, limit: int, stuck_at: int | None = None) -> list[s
     first), so that no kind crowds out the others; those taken come back most alike
     first. A mended wording with a word outside the vocabulary is left out, and so is
     any wording alike less than :data:`MIN_SCORE`."""
-    whole = _ranked(instruction, [substituted(w, instruction) for w, _ in pool()])
+    # each compared by its own template (with the values in, it is nearly always the same)
+    filled = [substituted(w, instruction) for w, _ in pool()]
+    whole = _ranked(instruction, filled, [shape for _, shape in pool()])
     shorter = _ranked(instruction, [t for t in shortened(instruction) if readable(t)])
     mends = around_stuck(instruction, stuck_at, fragments()) if stuck_at is not None else []
     mended = _ranked(instruction, [t for t in mends if readable(t)])

@@ -56,7 +56,8 @@ class Slot:
     text: str
 
 
-def slots(text: str) -> list[Slot]:
+@lru_cache(maxsize=8192)
+def slots(text: str) -> tuple[Slot, ...]:
     """The places, colours and counts of ``text``, left to right."""
     found: list[Slot] = []
     taken: list[tuple[int, int]] = []
@@ -66,7 +67,7 @@ def slots(text: str) -> list[Slot]:
                 continue
             taken.append((m.start(), m.end()))
             found.append(Slot(kind, m.start(), m.end(), m.group(0)))
-    return sorted(found, key=lambda s: s.start)
+    return tuple(sorted(found, key=lambda s: s.start))
 
 
 @lru_cache(maxsize=8192)
@@ -124,19 +125,6 @@ def score(a: str, b: str) -> float:
 LEMMA_KINDS = frozenset({Kind.VERB, Kind.NOUN, Kind.COLOR})
 """Kinds of word compared as their lemma ("sorted" -> "sort", "blocks" -> "cube")."""
 
-
-@lru_cache(maxsize=8192)
-def words(text: str) -> str:
-    """``text`` normalised, fillers and punctuation dropped (slot values kept), verbs,
-    nouns and colours as their lemmas."""
-    out: list[str] = []
-    for tok in map(as_synonym, tokenize(text)):
-        if tok.text in FILLER or not re.fullmatch(r"[a-z0-9']+", tok.text):
-            continue
-        out.append(str(tok.value) if tok.kind in LEMMA_KINDS else tok.text)
-    return " ".join(out)
-
-
 STRUCTURE = frozenset(
     {"a", "an", "the", "to", "of", "on", "onto", "in", "into", "from", "at", "by", "with"}
     | {"and", "then", "it", "its", "them", "their", "they", "that", "this", "these", "those"}
@@ -153,14 +141,28 @@ the words of order and exception ("first", "except", "top")."""
 
 
 @lru_cache(maxsize=8192)
+def _read(text: str) -> tuple[str, frozenset[str]]:
+    """:func:`words` and :func:`meaning` of ``text``, from one reading of its tokens."""
+    said: list[str] = []
+    task: set[str] = set()
+    for tok in map(as_synonym, tokenize(text)):
+        if tok.text not in FILLER and re.fullmatch(r"[a-z0-9']+", tok.text):
+            said.append(str(tok.value) if tok.kind in LEMMA_KINDS else tok.text)
+        if tok.kind in MEANING_KINDS and tok.text not in STRUCTURE:
+            task.add(f"{tok.kind.value}:{tok.value}")
+    return " ".join(said), frozenset(task)
+
+
+def words(text: str) -> str:
+    """``text`` normalised, fillers and punctuation dropped (slot values kept), verbs,
+    nouns and colours as their lemmas ("sorted" -> "sort", "blocks" -> "cube")."""
+    return _read(text)[0]
+
+
 def meaning(text: str) -> frozenset[str]:
     """The words of ``text`` the lexicon reads as part of the task, as their meanings
     (synonyms as the word they stand for: "block" -> "cube", "tower" -> "stack")."""
-    out = set()
-    for tok in map(as_synonym, tokenize(text)):
-        if tok.kind in MEANING_KINDS and tok.text not in STRUCTURE:
-            out.add(f"{tok.kind.value}:{tok.value}")
-    return frozenset(out)
+    return _read(text)[1]
 
 
 UNREADABLE = frozenset({Kind.UNKNOWN, Kind.UNKNOWN_OBJECT, Kind.UNSUPPORTED_VERB})

@@ -21,6 +21,8 @@ Fragments = tuple[tuple[str, str], ...]
 
 FRAGMENTS_PER_PART = 2
 """How many understood parts replace the words not understood (the most alike)."""
+SHORTLIST = 60
+"""How many understood parts, the most alike in template, are compared by task words."""
 
 CLAUSE_BREAK = re.compile(r"\s*(?:[,;:.]|\b(?:and|but|then)\b)\s*", re.IGNORECASE)
 """Where an instruction can be cut into parts (punctuation and the joining words)."""
@@ -104,11 +106,13 @@ def _trimmed(words: list[str]) -> list[str]:
 
 
 def _mends(span: str, parts: Fragments, limit: int) -> list[str]:
-    """The ``limit`` parts of ``parts`` most like ``span``, with its places, colours and
-    counts in their slots, each once."""
+    """The ``limit`` parts of ``parts`` most like ``span`` (by template, then among the
+    :data:`SHORTLIST` closest by template and task words), with the span's places,
+    colours and counts in their slots, each once."""
     shape, said = template(span), meaning(span)
+    shaped = sorted(parts, key=lambda p: -score(shape, p[1]))[:SHORTLIST]
     scored = []
-    for fragment, fragment_shape in parts:
+    for fragment, fragment_shape in shaped:
         filled = substituted(fragment, span)
         scored.append((score(shape, fragment_shape) + overlap(said, meaning(filled)), filled))
     scored.sort(key=lambda c: -c[0])
@@ -123,12 +127,17 @@ def _mends(span: str, parts: Fragments, limit: int) -> list[str]:
 
 def around_stuck(instruction: str, stuck_at: int, parts: Fragments) -> list[str]:
     """Wordings made of what the planner understood of ``instruction`` before the word
-    where it stopped (``stuck_at``, as :func:`tokenize` counts words): the instruction
-    without the word it stopped at, that prefix alone,
-    with the rest of the sentence after the part it stopped in, and with the words from
-    where it stopped (or from the start of that part) to the end of the part replaced by
-    the understood ``parts`` most like them (:data:`FRAGMENTS_PER_PART` each). In the
-    instruction's words as the planner reads them (lower case, American spelling)."""
+    where it stopped (``stuck_at``, as :func:`tokenize` counts words):
+
+    - the instruction without that word;
+    - the words before it, or before the part it stands in, alone and followed by the
+      parts after that part;
+    - the words from it (or from the start of its part) to the end of its part replaced
+      by the understood ``parts`` most like them (:data:`FRAGMENTS_PER_PART` each, with
+      the replaced words' places, colours and counts in their slots).
+
+    In the instruction's words as the planner reads them (lower case, American spelling;
+    the first letter upper case)."""
     words = [t.text for t in tokenize(instruction)]
     if not 0 <= stuck_at < len(words):
         return []
@@ -142,12 +151,13 @@ def around_stuck(instruction: str, stuck_at: int, parts: Fragments) -> list[str]
     out: list[str] = []
     if words[stuck_at] not in BREAKS and len(words) > 3:
         out.append(_said(words[:stuck_at] + words[stuck_at + 1 :]))
-    prefix = _trimmed(words[:stuck_at])
-    if len(prefix) >= 3:
-        out.append(_said([*prefix, "."]))
-        tail = _trimmed(rest) if rest and rest[0] in BREAKS else []
-        if len(tail) > 1:
-            out.append(_said([*prefix, *rest]))
+    for cut in dict.fromkeys((stuck_at, start)):  # the words before it, or before its part
+        prefix = _trimmed(words[:cut])
+        if len(prefix) >= 3:
+            out.append(_said([*prefix, "."]))
+            tail = _trimmed(rest) if rest and rest[0] in BREAKS else []
+            if len(tail) > 1:
+                out.append(_said([*prefix, *rest]))
     for s in dict.fromkeys((stuck_at, start)):
         span = " ".join(w for w in words[s:end] if w not in BREAKS)
         if len(span.split()) < 1:
