@@ -13,8 +13,8 @@ See docs/asking.md.
 
 from __future__ import annotations
 
+import heapq
 import re
-from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 
 from langrobot.planning.building.terms import OpenError, OpenSlot
@@ -122,21 +122,26 @@ MAX_TRIED = 12
 MAX_REPAIRED = 3
 """At most this many tried wordings that are still not understood get a second try."""
 REPAIRS_EACH = 2
-"""How many mended wordings each second try adds (tried next, within :data:`MAX_TRIED`)."""
+"""How many mended wordings each second try adds (within :data:`MAX_TRIED`)."""
 
 
 def _tries(
     instruction: str, plan: Planner, stuck_at: int | None, where_stuck: StuckAt | None
 ) -> Iterator[tuple[str, str, PlanResult]]:
-    """The close wordings, planned one by one, at most :data:`MAX_TRIED` of them. A
-    wording the planner still does not understand (one of the first
-    :data:`MAX_REPAIRED`, when ``where_stuck`` says where it stops) is mended again at
-    that word (``words.closest.repairs``), and those wordings are tried next."""
-    queue = deque(closest(instruction, MAX_TRIED, stuck_at))
+    """The close wordings, planned one by one, the most alike to ``instruction`` first,
+    at most :data:`MAX_TRIED` of them. A wording the planner still does not understand
+    (one of the first :data:`MAX_REPAIRED`, when ``where_stuck`` says where it stops) is
+    mended again at that word (``words.closest.repairs``); those wordings join the ones
+    to try, by how alike they are."""
+    heap = [
+        (-c.alike, n, c.wording) for n, c in enumerate(closest(instruction, MAX_TRIED, stuck_at))
+    ]
+    heapq.heapify(heap)
+    added = len(heap)
     seen = {normalize(instruction)}
     planned = repaired = 0
-    while queue and planned < MAX_TRIED:
-        wording = queue.popleft()
+    while heap and planned < MAX_TRIED:
+        _, _, wording = heapq.heappop(heap)
         if normalize(wording) in seen:
             continue
         seen.add(normalize(wording))
@@ -151,7 +156,9 @@ def _tries(
             at = where_stuck(wording)
             if at is not None:
                 repaired += 1
-                queue.extendleft(reversed(repairs(instruction, wording, at, REPAIRS_EACH)))
+                for c in repairs(instruction, wording, at, REPAIRS_EACH):
+                    heapq.heappush(heap, (-c.alike, added, c.wording))
+                    added += 1
 
 
 def ask_did_you_mean(

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from functools import cache
 from pathlib import Path
+from typing import NamedTuple
 
 import yaml
 
@@ -75,7 +76,14 @@ def _ranked(
     return sorted((c for c in scored if c[0] >= MIN_SCORE), key=lambda c: -c[0])
 
 
-def closest(instruction: str, limit: int, stuck_at: int | None = None) -> list[str]:
+class Candidate(NamedTuple):
+    """A wording to try for an instruction, and how alike the two are (0-100)."""
+
+    alike: float
+    wording: str
+
+
+def closest(instruction: str, limit: int, stuck_at: int | None = None) -> list[Candidate]:
     """Up to ``limit`` wordings for ``instruction``, most alike first.
 
     Three kinds of candidate, each ranked by ``likeness.likeness``:
@@ -97,7 +105,7 @@ def closest(instruction: str, limit: int, stuck_at: int | None = None) -> list[s
     mends = around_stuck(instruction, stuck_at, fragments()) if stuck_at is not None else []
     mended = _ranked(instruction, [t for t in mends if readable(t)])
     queues = sorted((q for q in (whole, shorter, mended) if q), key=lambda q: -q[0][0])
-    taken: list[tuple[float, str]] = []
+    taken: list[Candidate] = []
     seen = {normalize(instruction)}
     turn = 0
     while len(taken) < limit and any(queues):
@@ -106,11 +114,11 @@ def closest(instruction: str, limit: int, stuck_at: int | None = None) -> list[s
         alike, wording = queue.pop(0)
         if normalize(wording) not in seen:
             seen.add(normalize(wording))
-            taken.append((alike, wording))
-    return [wording for _, wording in sorted(taken, key=lambda c: -c[0])]
+            taken.append(Candidate(alike, wording))
+    return sorted(taken, key=lambda c: -c.alike)
 
 
-def repairs(instruction: str, wording: str, stuck_at: int, limit: int) -> list[str]:
+def repairs(instruction: str, wording: str, stuck_at: int, limit: int) -> list[Candidate]:
     """Up to ``limit`` wordings made from ``wording`` (a candidate for ``instruction``
     that the planner stopped understanding at the word ``stuck_at``) by
     ``mending.around_stuck``, the most like ``instruction`` first: a second try at the
@@ -120,4 +128,4 @@ def repairs(instruction: str, wording: str, stuck_at: int, limit: int) -> list[s
         for t in around_stuck(wording, stuck_at, fragments())
         if readable(t) and normalize(t) != normalize(wording)
     ]
-    return [t for _, t in _ranked(instruction, mends)[:limit]]
+    return [Candidate(*c) for c in _ranked(instruction, mends)[:limit]]

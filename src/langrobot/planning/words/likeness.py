@@ -145,11 +145,14 @@ def _read(text: str) -> tuple[str, frozenset[str]]:
     """:func:`words` and :func:`meaning` of ``text``, from one reading of its tokens."""
     said: list[str] = []
     task: set[str] = set()
+    seen: dict[str, int] = {}
     for tok in map(as_synonym, tokenize(text)):
         if tok.text not in FILLER and re.fullmatch(r"[a-z0-9']+", tok.text):
             said.append(str(tok.value) if tok.kind in LEMMA_KINDS else tok.text)
         if tok.kind in MEANING_KINDS and tok.text not in STRUCTURE:
-            task.add(f"{tok.kind.value}:{tok.value}")
+            word = f"{tok.kind.value}:{tok.value}"
+            seen[word] = seen.get(word, 0) + 1
+            task.add(f"{word}#{seen[word]}")
     return " ".join(said), frozenset(task)
 
 
@@ -161,7 +164,9 @@ def words(text: str) -> str:
 
 def meaning(text: str) -> frozenset[str]:
     """The words of ``text`` the lexicon reads as part of the task, as their meanings
-    (synonyms as the word they stand for: "block" -> "cube", "tower" -> "stack")."""
+    (synonyms as the word they stand for: "block" -> "cube", "tower" -> "stack"), each
+    with how many times it was said so far ("color:blue#2": the second "blue"), so that
+    a wording saying a colour once is less alike to an instruction saying it twice."""
     return _read(text)[1]
 
 
@@ -178,7 +183,8 @@ def readable(text: str) -> bool:
 
 
 def overlap(a: frozenset[str], b: frozenset[str]) -> float:
-    """How many of the task words two texts share (0-100, the Dice coefficient)."""
+    """How many of the task words two texts share (0-100, the Dice coefficient; a word
+    said twice in both counts twice)."""
     if not a or not b:
         return 0.0
     return 200 * len(a & b) / (len(a) + len(b))
