@@ -85,6 +85,13 @@ class SimParams:
     """Distance at which the adhesion actuator starts pulling (geom margin = gap, m)."""
     proximity_range: float = 1.0
     """Range of the proximity sensor (m); beyond it the reading is None."""
+    sleep: bool = True
+    """MuJoCo's sleeping islands: a cube (or a group of touching cubes) whose speeds stay
+    below ``sleep_tolerance`` for 10 physics steps is frozen and skipped by the collision
+    detection and the solver until something awake touches it, a weld connects it to the
+    cup, or its pose is set (docs/execution.md, issue 24). The arm never sleeps."""
+    sleep_tolerance: float = 1e-3
+    """Speed below which a cube may fall asleep (m/s; MuJoCo's default)."""
 
 
 DEFAULT_PARAMS = SimParams()
@@ -151,7 +158,7 @@ def _arm_xml(arm: ArmGeometry, p: SimParams) -> str:
     return f"""
     <body name="base" pos="0 0 0">
       <geom class="vis" type="cylinder" size="0.35 0.1" pos="0 0 0.1" rgba="{dark}"/>
-      <body name="link1" pos="0 0 0" gravcomp="1">
+      <body name="link1" pos="0 0 0" gravcomp="1"{' sleep="never"' if p.sleep else ""}>
         <inertial pos="0.1 0 0.3" mass="200" diaginertia="10 10 10"/>
         {j("j1", "0 0 1", lim[0])}
         <geom class="vis" type="cylinder" size="0.28 0.16" pos="0.05 0 0.36" rgba="{white}"/>
@@ -247,8 +254,9 @@ def build_mjcf(
     cam_z = p.camera_height
     return f"""<mujoco model="langrobot_cell">
   <compiler angle="degree" autolimits="true"/>
-  <option timestep="{p.timestep:g}" integrator="implicitfast" cone="pyramidal" gravity="0 0 -9.81">
-    <flag warmstart="enable"/>
+  <option timestep="{p.timestep:g}" integrator="implicitfast" cone="pyramidal" gravity="0 0 -9.81"
+          sleep_tolerance="{p.sleep_tolerance:g}">
+    <flag warmstart="enable" sleep="{"enable" if p.sleep else "disable"}"/>
   </option>
   <visual>
     <global offwidth="{off}" offheight="{off}"/>
