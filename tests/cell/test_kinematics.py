@@ -13,6 +13,7 @@ from langrobot.cell.trajectory import (
     JointMove,
     LineMove,
     joint_move_lower_bound,
+    line_move,
     trapezoid_min_time,
 )
 from langrobot.errors import CellError
@@ -138,6 +139,26 @@ def test_a_vertical_move_gives_the_full_ik_of_each_height_to_the_bit() -> None:
         m = LineMove(x, y, 0.86, 0.44, 0.3, C.v_max, C.a_max, C.j_max)
         for t in np.linspace(0, m.duration, 17):
             assert m.at(t).tobytes() == solve_ik(x, y, m.z_at(t), 0.3).tobytes()
+
+
+def test_a_vertical_move_planned_once_is_a_new_ones_equal_to_the_bit() -> None:
+    from langrobot.cell.trajectory import DEFAULT_CARTESIAN as C
+
+    for x, y in _grid_points()[::4]:
+        args = (x, y, 0.86, 0.47, 0.3, C.v_guarded, C.a_guarded, 1e3)
+        again = line_move(*args)
+        assert line_move(*args) is again
+        new = LineMove(*args)
+        assert again.duration == new.duration
+        for t in np.arange(0.0, new.duration + 0.008, 0.008):
+            assert again.at(t).tobytes() == new.at(t).tobytes()
+    # the arguments are told apart by their bits, and an unreachable move raises each time
+    assert line_move(1.2, 0.0, 0.86, 0.47, 0.0, 1.0, 5.0, 60.0) is not line_move(
+        1.2, -0.0, 0.86, 0.47, 0.0, 1.0, 5.0, 60.0
+    )
+    for _ in range(2):
+        with pytest.raises(CellError):
+            line_move(9.0, 0.0, 0.86, 0.47, 0.0, 1.0, 5.0, 60.0)
 
 
 def test_one_tool_column_serves_every_height() -> None:

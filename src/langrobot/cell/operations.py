@@ -41,7 +41,13 @@ from langrobot.cell.interface import (  # noqa: F401  (the reasons are re-export
     OpStatus,
 )
 from langrobot.cell.kinematics import home_q, solve_ik
-from langrobot.cell.trajectory import DEFAULT_CARTESIAN, CartesianLimits, JointMove, LineMove
+from langrobot.cell.trajectory import (
+    DEFAULT_CARTESIAN,
+    CartesianLimits,
+    JointMove,
+    LineMove,
+    line_move,
+)
 from langrobot.errors import CellError
 
 if TYPE_CHECKING:
@@ -179,8 +185,8 @@ class CellOperation(Operation):
         x, y, z0 = self._tool_xyz()
         c = self.cart
         if guarded:
-            return LineMove(x, y, z0, z1, self.yaw, c.v_guarded, c.a_guarded, 1e3, self.cell.arm)
-        return LineMove(x, y, z0, z1, self.yaw, c.v_max, c.a_max, c.j_max, self.cell.arm)
+            return line_move(x, y, z0, z1, self.yaw, c.v_guarded, c.a_guarded, 1e3, self.cell.arm)
+        return line_move(x, y, z0, z1, self.yaw, c.v_max, c.a_max, c.j_max, self.cell.arm)
 
     def _to_travel_height(self) -> Ticks:
         """Vertical retreat to travel height when the tool is below it."""
