@@ -50,6 +50,7 @@ import mujoco
 import redis.client
 
 import langrobot.bt.executor as bt_executor
+import langrobot.bt.ticking as bt_ticking
 import langrobot.skills.perceive as skills_perceive
 from langrobot.bt.blackboard import RunBlackboard
 from langrobot.bt.executor import SimExecutor
@@ -155,8 +156,8 @@ def install(split: Split, root: tuple[Any, str]) -> None:
     for name in ("_fill_ground_truth", "_hold_to_prediction"):
         split.patch(SimExecutor, name, "ground truth")
     split.patch(bt_executor, "validate_plan", "validation")
-    split.patch(bt_executor, "_tick_until_stop", "BT ticking")
-    split.patch(bt_executor, "node_statuses", "tick snapshots")
+    split.patch(bt_executor, "tick_until_stop", "BT ticking")
+    split.patch(bt_ticking, "node_statuses", "tick snapshots")
     split.patch(RunBlackboard, "snapshot", "tick snapshots")
     split.patch(redis.client.Redis, "execute_command", "Redis publishing")
     split.patch(redis.client.Pipeline, "execute", "Redis publishing")
