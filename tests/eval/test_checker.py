@@ -91,6 +91,37 @@ def test_moves_exact_and_range():
     assert failures({"moves": {"min": 7}}, rec) == ["expected at least 7 moves, got 6"]
 
 
+def test_a_landing_the_rebuild_put_right_at_once_is_one_move():
+    # the release missed: blue-2 came to rest loose beside the plate, and the rebuild
+    # recovery put it on the blue plane by the very next move (T55 at 10 mm of noise)
+    landed = [
+        *SORT_MOVES[:5],
+        ("blue-2", "right", "loose"),
+        ("blue-2", "loose", "blue plane"),
+    ]
+    rec = sorted_record(landed)
+    assert failures({"moves": 6}, rec) == []
+    last = {"order": [{"last": [{"cube": "blue-2", "from": "right", "to": "blue plane"}]}]}
+    assert failures(last, rec) == []
+
+
+def test_a_loose_cube_moved_again_only_later_counts_as_it_is():
+    moves = [
+        ("blue-2", "right", "loose"),
+        *SORT_MOVES[:5],
+        ("blue-2", "loose", "blue plane"),
+    ]
+    rec = sorted_record(moves)
+    assert failures({"moves": 6}, rec) == ["expected exactly 6 moves, got 7"]
+    left_loose = record(
+        {**SORTED, "blue plane": ["blue"]}, [*SORT_MOVES[:5], ("blue-2", "right", "loose")]
+    )
+    assert failures({"moves": 6}, left_loose) == []  # the final state is what fails it
+    assert failures({"final": SORTED}, left_loose) == [
+        "final blue plane (bottom -> top): expected [blue, blue], got [blue]"
+    ]
+
+
 # --- order constraints ---------------------------------------------------------------
 
 

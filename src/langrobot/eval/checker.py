@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
+from langrobot.cell.interface import LOOSE
 from langrobot.errors import LangrobotError
 from langrobot.eval.expect import (
     Before,
@@ -356,6 +357,30 @@ def _warning(record: Mapping[str, Any]) -> str | None:
     return None
 
 
+def intended_moves(moves: Sequence[Move]) -> list[Move]:
+    """``moves`` with each recovered landing joined into the move it belonged to.
+
+    A cube that came to rest loose (off its place: the release missed, the cube slid)
+    and was then put where the move meant it to go, by the very next move (the rebuild
+    recovery), is one transfer from where it started to where it ended: counts and
+    orders are about the task's moves, not the recovery's. A loose cube that is left
+    loose, or moved again only after other moves, is not joined (its moves count as
+    they are, and the final state says where it is)."""
+    out: list[Move] = []
+    for move in moves:
+        last = out[-1] if out else None
+        if (
+            last is not None
+            and last.get("to") == LOOSE
+            and move.get("from") == LOOSE
+            and move.get("cube") == last.get("cube")
+        ):
+            out[-1] = {**last, "to": move.get("to")}
+        else:
+            out.append(move)
+    return out
+
+
 def check(expect: Expectation | Mapping[str, Any], record: Mapping[str, Any]) -> CheckResult:
     """Judge ``record`` (a run record or a predicted one) against ``expect``."""
     if not isinstance(expect, Expectation):
@@ -379,6 +404,7 @@ def check(expect: Expectation | Mapping[str, Any], record: Mapping[str, Any]) ->
         return CheckResult(not out, out)
     if warning is not None:
         return CheckResult(False, [f"the instruction was refused: {warning!r}"])
+    moves = intended_moves(moves)
     failures = _check_final(expect, record) + _check_count(expect, moves)
     for constraint in expect.order:
         failures += _ORDER_CHECKS[type(constraint)](constraint, moves)
@@ -388,6 +414,7 @@ def check(expect: Expectation | Mapping[str, Any], record: Mapping[str, Any]) ->
 __all__ = [
     "CheckResult",
     "check",
+    "intended_moves",
     "min_adjacent_repeats",
     "predicted_record",
     "record_from_plan_result",
