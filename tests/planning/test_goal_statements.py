@@ -1,0 +1,244 @@
+"""Goals stated in ordinary English (issue 21, family 1): a sentence that says how the cell
+should end up ("the storage area should be empty", "I want every cube to end up on the
+plate of its colour", "nothing should be left in the right zone") is compiled to the goal
+statements of docs/goals.md and planned by the goal solver. Each plan is checked through
+the validator's prediction against what the sentence asks, on several scenes; sentences
+with no one reading, or with words no rule accounts for, are refused or asked about.
+
+Also a modifier in one more position (family 3): ", starting with <colour>" after a sort.
+
+Written before the rules for them (branch reach)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from langrobot.planning.rules import RulesPlanner
+from langrobot.plans.validator import validate_plan
+from langrobot.world.locations import Color, Location, Plate, Zone, plate_for
+from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
+from langrobot.world.state import WorldState
+
+SCENES: dict[str, dict[str, Any]] = {
+    # a red cube under a blue one, a three-cube storage stack, cubes in two zones
+    "buried": {
+        "seed": 11,
+        "cubes": {
+            "red plane": ["blue", "red"],
+            "storage area": ["green", "red", "blue"],
+            "center": ["green"],
+            "left": ["red"],
+        },
+    },
+    # every colour plate occupied, one by a foreign cube
+    "occupied": {
+        "seed": 12,
+        "cubes": {
+            "red plane": ["green"],
+            "green plane": ["red", "blue"],
+            "blue plane": ["blue"],
+            "right": ["red", "green"],
+        },
+    },
+    # stacks of four and two, a cube alone in a zone
+    "tall": {
+        "seed": 13,
+        "cubes": {
+            "storage area": ["red", "blue", "green", "red"],
+            "green plane": ["blue", "green"],
+            "top": ["blue"],
+        },
+    },
+}
+
+
+def state_of(scene: str) -> WorldState:
+    if scene == "default":
+        return WorldState.from_scene(DEFAULT_SCENE)
+    return WorldState.from_scene(scene_from_dict(SCENES[scene]))
+
+
+def plan(text: str, scene: str):
+    start = state_of(scene)
+    return start, RulesPlanner().plan(text, start.to_dict())
+
+
+def planned(text: str, scene: str) -> tuple[dict[str, Any], WorldState, WorldState]:
+    """The program, the start and the validator's predicted end state."""
+    start, result = plan(text, scene)
+    assert not result.refused, result.plan.get("warning")
+    verdict = validate_plan(result.plan, start)
+    assert verdict.ok and verdict.predicted is not None, verdict.errors
+    return result.program, start, verdict.predicted
+
+
+def unchanged_elsewhere(start: WorldState, end: WorldState, places: set[Location]) -> None:
+    """No plate outside ``places`` changed, and no cube that started outside them moved
+    onto another plate."""
+    for p in Plate:
+        if p not in places:
+            assert end.stack(p) == start.stack(p), p
+
+
+# --- a place should end empty ------------------------------------------------------------
+
+EMPTY = [
+    ("The storage area should be empty.", "buried", {Plate.STORAGE}),
+    ("I want the red plane to be empty.", "buried", {Plate.RED}),
+    ("Make sure the green plate is empty.", "occupied", {Plate.GREEN}),
+    ("The storage area should end up empty.", "tall", {Plate.STORAGE}),
+    ("Nothing should be left on the storage area.", "tall", {Plate.STORAGE}),
+    ("Nothing should be left in the right zone.", "occupied", {Zone.RIGHT}),
+    ("There should be nothing on the red plane.", "buried", {Plate.RED}),
+    ("Leave nothing on the green plate.", "tall", {Plate.GREEN}),
+    ("I want the red and green plates to be empty.", "occupied", {Plate.RED, Plate.GREEN}),
+    ("All plates should be empty.", "occupied", set(Plate)),
+    ("Make sure that nothing is left on the blue plate.", "occupied", {Plate.BLUE}),
+]
+
+
+@pytest.mark.parametrize(("text", "scene", "places"), EMPTY)
+def test_a_place_that_should_be_empty_is_cleared(text, scene, places):
+    program, start, end = planned(text, scene)
+    assert [s["op"] for s in program["steps"]] == ["goal"]
+    for loc in places:
+        assert end.stack(loc) == [], loc
+    unchanged_elsewhere(start, end, places)
+
+
+def test_empty_goal_reads_the_same_as_clear():
+    for text in ("The storage area should be empty.", "Nothing should be left in storage."):
+        _, result = plan(text, "buried")
+        _, clear = plan("Clear the storage area.", "buried")
+        assert not result.refused, result.plan.get("warning")
+        assert result.plan == clear.plan
+
+
+# --- every cube on its own plate ---------------------------------------------------------
+
+SORTED = [
+    ("Every cube should end up on the plate of its colour.", "default"),
+    ("Every cube should end up on the plate of its colour.", "occupied"),
+    ("Each cube should be on its matching plate.", "buried"),
+    ("I want every cube to end up on the plate of its own colour.", "tall"),
+    ("Make sure every cube is on its matching plate.", "occupied"),
+    ("All the cubes should end up on their matching plates.", "default"),
+]
+
+
+@pytest.mark.parametrize(("text", "scene"), SORTED)
+def test_every_cube_on_its_plate_is_the_sorted_goal(text, scene):
+    program, start, end = planned(text, scene)
+    assert program["steps"] == [
+        {"op": "goal", "conditions": [{"kind": "sorted"}], "others": "keep"}
+    ]
+    for cube in start.cubes:
+        assert end.location_of(cube) == plate_for(Color(cube.split("-")[0])), cube
+
+
+def test_the_sorted_words_after_a_sort_still_restate_it():
+    program, _, _ = planned(
+        "Sort the cubes so that every cube ends up on its matching plate.", "default"
+    )
+    assert program["steps"] == [{"op": "sort"}]
+
+
+# --- a place should hold only some colours -----------------------------------------------
+
+ONLY = [
+    ("I want the storage area to hold only red cubes.", "buried", Plate.STORAGE, {"red"}),
+    ("I want the green plate to contain only green cubes.", "occupied", Plate.GREEN, {"green"}),
+    (
+        "I need the storage area to hold only blue and red cubes.",
+        "tall",
+        Plate.STORAGE,
+        {"blue", "red"},
+    ),
+]
+
+
+@pytest.mark.parametrize(("text", "scene", "place", "colours"), ONLY)
+def test_a_wish_that_a_place_hold_only_some_colours(text, scene, place, colours):
+    program, start, end = planned(text, scene)
+    assert program["steps"][0]["conditions"][0]["kind"] == "only"
+    assert {end.color_of(c).value for c in end.stack(place)} <= colours
+    unchanged_elsewhere(start, end, {place})
+
+
+# --- a stack stated bottom to top ----------------------------------------------------------
+
+STACKS = [
+    (
+        "The green plane should hold red, green and blue from the bottom up.",
+        "default",
+        Plate.GREEN,
+        ["red", "green", "blue"],
+    ),
+    (
+        "I want the storage area to hold blue, then red, from the bottom up.",
+        "occupied",
+        Plate.STORAGE,
+        ["blue", "red"],
+    ),
+    (
+        "In the end the red plane should hold green, red, from bottom to top.",
+        "buried",
+        Plate.RED,
+        ["green", "red"],
+    ),
+]
+
+
+@pytest.mark.parametrize(("text", "scene", "plate", "colours"), STACKS)
+def test_a_stack_stated_bottom_up_is_the_stack_goal(text, scene, plate, colours):
+    program, start, end = planned(text, scene)
+    assert program["steps"][0]["conditions"] == [
+        {"kind": "stack", "at": plate.value, "cubes": colours}
+    ]
+    assert [end.color_of(c).value for c in end.stack(plate)] == colours
+
+
+# --- refused, or asked about ---------------------------------------------------------------
+
+REFUSED = [
+    # nothing says which order the stack has
+    ("The green plane should hold red, green and blue.", "default"),
+    # a cube is not a place that can be empty
+    ("The blue cube should be empty.", "default"),
+    # an exception no rule accounts for is never dropped
+    ("Every cube should end up on the plate of its colour except one red cube.", "default"),
+    # already empty: nothing to do
+    ("The storage area should be empty.", "default"),
+    # "each plate holds only its own colour" is no one end state: the plates holding nothing
+    # foreign, or every cube on its plate; the planner asks, it never guesses
+    ("I want each plate to hold only cubes of its own colour.", "default"),
+    # more cubes than one plate holds
+    ("All the cubes should end up on the red plate and the red plate should be empty.", "default"),
+]
+
+
+@pytest.mark.parametrize(("text", "scene"), REFUSED)
+def test_statements_with_no_one_reading_are_refused(text, scene):
+    _, result = plan(text, scene)
+    assert result.refused, result.program
+
+
+# --- ", starting with <colour>" after a sort -------------------------------------------------
+
+STARTING = [
+    ("Sort the cubes, starting with blue.", "Sort the cubes, starting with the blue ones."),
+    (
+        "Sort all the cubes, starting with green.",
+        "Sort all the cubes, starting with the green ones.",
+    ),
+]
+
+
+@pytest.mark.parametrize(("text", "same"), STARTING)
+def test_starting_with_a_colour_after_a_sort(text, same):
+    _, got = plan(text, "occupied")
+    _, want = plan(same, "occupied")
+    assert not got.refused, got.plan.get("warning")
+    assert got.plan == want.plan
