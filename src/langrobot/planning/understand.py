@@ -135,7 +135,8 @@ def _sorting_part(c: Clause) -> bool:
             return False
         return True
     return isinstance(c, OrderClause | PatternClause) or (
-        isinstance(c, NoteClause) and c.kind in (NoteKind.GOAL_PER_PLATE, NoteKind.RESTATE)
+        isinstance(c, NoteClause)
+        and c.kind in (NoteKind.GOAL_PER_PLATE, NoteKind.RESTATE, NoteKind.SORTED)
     )
 
 

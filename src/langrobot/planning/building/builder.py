@@ -105,6 +105,8 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
     """A step written with "last" (its index and words): nothing may follow it."""
     history: MoveHistory | None = None
     """The cell's move history: what "it" and "them" mean when no earlier clause moved a cube."""
+    sorted_said: bool = False
+    """Set by "every cube should end up on its own plate": with no step, it is the goal."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -457,6 +459,8 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
                 f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
                 "but not where to put it"
             )
+        if not self.steps and self.sorted_said:
+            self.sorted_stated()
         if not self.steps:
             raise refuse("the instruction does not ask to move any cube")
         used = {s.cubes.ref for s in _walk(self.steps) if isinstance(s, SortStep | MoveStep)}

@@ -156,6 +156,8 @@ class ConstraintRules(BuilderState):
             self.keep(c)
         elif c.kind == NoteKind.NOTHING:
             self.forbid_all(c)
+        elif c.kind == NoteKind.SORTED:
+            self.sorted_said = True
         elif c.kind == NoteKind.GOAL_PER_PLATE:
             assert c.count is not None
             for plate in COLOR_PLATES:

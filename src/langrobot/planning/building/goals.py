@@ -1,4 +1,5 @@
-"""Program building for clauses that state an end state: clear, swap, hold only, restore.
+"""Program building for clauses that state an end state: clear, swap, hold only, restore,
+a stack stated bottom to top, every cube on its own plate.
 
 A mixin of :class:`~langrobot.planning.building.builder.ProgramBuilder`. Each clause
 becomes one ``goal`` step (docs/goals.md), and the goal solver orders its moves:
@@ -8,6 +9,9 @@ becomes one ``goal`` step (docs/goals.md), and the goal solver orders its moves:
 - "swap the stacks on P and Q": P ends with Q's stack and Q with P's (by colour, a plate's
   stack in its order, a zone's cubes in any order);
 - "make P hold only red cubes": every cube left on P is red;
+- "the green plane should hold red, green and blue from the bottom up": exactly that stack;
+- "every cube should end up on the plate of its colour" (alone, not after a sort): every
+  cube on its own colour's plate;
 - "restore the starting layout", "put everything back where it was": every place holds
   what it held before the oldest move of the cell's history (the start of the cell
   session), by colour.
@@ -29,6 +33,7 @@ from langrobot.planning.program.goals import (
     GoalCondition,
     GoalOrder,
     OnlyColorsGoal,
+    SortedGoal,
     StackGoal,
 )
 from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone
@@ -53,6 +58,8 @@ class GoalRules(BuilderState):
             conditions = self._swapped(*c.places)
         elif c.kind == GoalKind.CLEAR:
             conditions = [ContentsGoal(p, ()) for p in c.places]
+        elif c.kind == GoalKind.STACK:
+            conditions = [self._stacked(c)]
         else:
             conditions = self._restored()
         self._add(GoalStep(tuple(conditions), order=c.order), None)
@@ -94,6 +101,29 @@ class GoalRules(BuilderState):
                 "them changes nothing"
             )
         return [_holds(first, b), _holds(second, a)]
+
+    def _stacked(self, c: GoalClause) -> GoalCondition:
+        """One plate holds exactly this stack, bottom first."""
+        if len(c.places) != 1:
+            raise refuse("a stack stated bottom to top stands on one plate; name one plate")
+        where = c.places[0]
+        if not isinstance(where, Plate):
+            raise refuse(
+                f"the {where.value} zone has cubes side by side, not a stack with a bottom "
+                "and a top"
+            )
+        return StackGoal(where, tuple(col.value for col in c.colors))
+
+    def sorted_stated(self) -> None:
+        """ "Every cube should end up on the plate of its colour" with no step to restate:
+        the goal that every cube lies on its own colour's plate."""
+        if self.protections or self.constraints or self.goals:
+            raise refuse(
+                "'every cube on the plate of its colour' together with other conditions is "
+                "not supported as a goal yet; say 'sort the cubes' with them"
+            )
+        self._add(GoalStep((SortedGoal(),)), None)
+        self.last_dest = None
 
     def _colors_at(self, loc: Plate | Zone) -> tuple[str, ...]:
         return tuple(self.state.color_of(c).value for c in self.state.stack(loc))

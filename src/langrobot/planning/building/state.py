@@ -36,3 +36,4 @@ class BuilderState:
     sort_ids: int
     protections: list[Protection]
     forbidden: str | None
+    sorted_said: bool

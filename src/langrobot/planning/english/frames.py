@@ -307,6 +307,9 @@ class NoteKind(StrEnum):
     """"finishing with two cubes on each matching color plane": checked on the result."""
     RESTATE = "restate"
     """"while keeping final counts correct": says what sorting does anyway."""
+    SORTED = "sorted"
+    """"every cube should end up on the plate of its colour": after a sort, it says what the
+    sort does anyway; alone, it is the goal that every cube lies on its own plate."""
     KEEP = "keep"
     """"do not touch the storage stack", "the blue ones stay put": those cubes must not move."""
     NOTHING = "nothing"
@@ -459,6 +462,9 @@ class GoalKind(StrEnum):
     RESTORE = "restore"
     """"restore the starting layout", "put everything back where it was": the layout before
     the oldest move of the cell's history (the start of the cell session)."""
+    STACK = "stack"
+    """"the green plane should hold red, green and blue from the bottom up": the plate holds
+    exactly this stack (``colors``, bottom first)."""
 
 
 @dataclass
@@ -470,7 +476,7 @@ class GoalClause:
     places: tuple[Plate | Zone, ...] = ()
     """The places it is about (two for a swap, one for ``ONLY``, none for ``RESTORE``)."""
     colors: tuple[Color, ...] = ()
-    """For ``ONLY``: the colours allowed there."""
+    """For ``ONLY``: the colours allowed there; for ``STACK``: the stack, bottom first."""
     order: GoalOrder | None = None
     """An order the user states for it ("one at a time", "top cube first")."""
 

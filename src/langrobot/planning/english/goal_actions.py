@@ -12,7 +12,7 @@ from dataclasses import replace
 from langrobot.planning.english.frames import GoalClause, GoalKind, Place, PlaceKind
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.planning.program.goals import GoalOrder
-from langrobot.world.locations import Color, Plate, Zone
+from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
 
 __all__ = ["ACTIONS"]
 
@@ -61,5 +61,51 @@ def restore_goal(m: Match) -> GoalClause:
     return GoalClause(GoalKind.RESTORE)
 
 
-ACTIONS = by_name(goal_place, swap_goal, only_goal, restore_goal, with_order, clear_goal)
+# --- end states stated ------------------------------------------------------------------
+
+
+def all_plates(m: Match, color: str | None) -> tuple[Plate, ...]:
+    """ "all plates": the four plates; "all the colour plates": the three of a colour."""
+    return COLOR_PLATES if color else tuple(Plate)
+
+
+def empty_state(m: Match) -> GoalClause:
+    """ "... should be empty": the places end with nothing on them."""
+    return GoalClause(GoalKind.CLEAR)
+
+
+def only_state(m: Match, colors: tuple[Color, ...]) -> GoalClause:
+    """ "... should hold only red cubes"."""
+    return GoalClause(GoalKind.ONLY, colors=tuple(dict.fromkeys(colors)))
+
+
+def stack_state(m: Match, colors: tuple[Color, ...]) -> GoalClause:
+    """ "... should hold red, green and blue from the bottom up": exactly this stack."""
+    return GoalClause(GoalKind.STACK, colors=colors)
+
+
+def stated(m: Match, where: tuple[Plate | Zone, ...], state: GoalClause) -> GoalClause:
+    """The end state stated, of the places named."""
+    return replace(state, places=where)
+
+
+def emptied(m: Match, where: tuple[Plate | Zone, ...]) -> GoalClause:
+    """ "nothing should be left on P": P ends empty."""
+    return GoalClause(GoalKind.CLEAR, where)
+
+
+ACTIONS = by_name(
+    goal_place,
+    swap_goal,
+    only_goal,
+    restore_goal,
+    with_order,
+    clear_goal,
+    all_plates,
+    empty_state,
+    only_state,
+    stack_state,
+    stated,
+    emptied,
+)
 """The actions by the name the grammar uses."""

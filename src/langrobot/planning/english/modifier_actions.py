@@ -70,6 +70,11 @@ def fronted_start(m: Match, cubes: Cubes) -> FrontedParts | None:
     return FrontedParts((part,), m.text)
 
 
+def fronted_start_colors(m: Match, colors: tuple[Color, ...]) -> FrontedParts | None:
+    """ "starting with blue," before the clause: the cubes of these colours first."""
+    return fronted_start(m, Cubes(" and ".join(c.value for c in colors), colors=colors))
+
+
 def fronted_part(m: Match, named: tuple[Cubes, bool], word: str) -> FrontedParts | None:
     """ "the blue ones first," / "greens last:" before the clause: the verbless part
     ", the blue ones first" after it."""
@@ -172,6 +177,7 @@ def next_one_down(m: Match) -> Cubes:
 
 ACTIONS = by_name(
     fronted_start,
+    fronted_start_colors,
     fronted_part,
     fronted_only,
     landing_on,

@@ -180,6 +180,11 @@ def start_with(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
     return clause
 
 
+def start_with_colors(m: Match, colors: tuple[Color, ...], mods: list[Mod]) -> SortClause | None:
+    """ "(sort the cubes,) starting with blue": the cubes of these colours come first."""
+    return start_with(m, part_colors(m, colors)[0], mods)
+
+
 def first_one(m: Match, cubes: Cubes, mods: list[Mod]) -> SortClause | None:
     """ "(sort the cubes:) the first one should be a green cube": one cube sorted before the
     others, as "starting with a green cube"; only right after the colon of a sort."""
@@ -316,6 +321,10 @@ def elliptic(
     mark, first_word, next_word = tail
     if mark == "included":
         return NoteClause(NoteKind.RESTATE)
+    if mark == "order" and first_word is not None and cubes.anaphoric and cubes.count == 1:
+        # ", the one from the centre first": one cube of the clause before comes first, as
+        # ", starting with the one from the centre"
+        return SortClause(cubes, first=True, starting=True)
     part_cubes = cubes.with_(count=None, anaphoric=False, exact=False)
     if mark == "last":
         return SortClause(part_cubes, last=True, elliptic=True)
@@ -354,6 +363,7 @@ ACTIONS = by_name(
     part_order,
     elliptic,
     start_with,
+    start_with_colors,
 )
 """The sort-frame actions by the name the grammar uses."""
 
