@@ -242,3 +242,80 @@ def test_starting_with_a_colour_after_a_sort(text, same):
     _, want = plan(same, "occupied")
     assert not got.refused, got.plan.get("warning")
     assert got.plan == want.plan
+
+
+# --- second batch (written before their rules, except "the one ... first", which was
+# --- probed first): more modifier positions and relations of set B's families ----------------
+
+SPARSE = {"seed": 22, "cubes": {"bottom": ["red", "green"], "center": ["blue"]}}
+
+
+def test_starting_with_a_colour_before_a_sort():
+    _, got = plan("Starting with blue, sort the cubes.", "default")
+    _, want = plan("Sort the cubes, starting with the blue ones.", "default")
+    assert not got.refused, got.plan.get("warning")
+    assert got.plan == want.plan
+
+
+def test_starting_with_a_colour_after_a_move_orders_it():
+    _, got = plan("Put all the cubes in storage, starting with green.", "default")
+    assert not got.refused, got.plan.get("warning")
+    moved = [m["cube"] for m in got.validation["predicted_moves"]]
+    assert [c.split("-")[0] for c in moved[:2]] == ["green", "green"]
+    assert len(moved) == 6
+
+
+@pytest.mark.parametrize(
+    ("text", "same"),
+    [
+        (
+            "Move the blue cubes to the storage area, the one in the right zone first.",
+            "Move the blue cubes to the storage area, starting with the one in the right zone.",
+        ),
+        (
+            "Move the green cubes onto the blue plate, the one on the right first.",
+            "Move the green cubes onto the blue plate, starting with the one on the right.",
+        ),
+    ],
+)
+def test_the_one_from_a_place_first_is_starting_with_it(text, same):
+    _, got = plan(text, "default")
+    _, want = plan(same, "default")
+    assert not got.refused, got.plan.get("warning")
+    assert got.plan == want.plan
+
+
+def test_the_one_first_that_the_clause_does_not_move_is_refused():
+    # the left zone holds no blue cube: the order names no cube of the move
+    _, got = plan(
+        "Move the blue cubes to the storage area, the one in the left zone first.", "default"
+    )
+    assert got.refused
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Move the red cube to the top zone and leave the others alone.",
+        "Move the red cube to the top zone, leave the others where they are.",
+    ],
+)
+def test_leave_the_others_alone_moves_nothing_else(text):
+    start = WorldState.from_scene(scene_from_dict(SPARSE))
+    result = RulesPlanner().plan(text, start.to_dict())
+    assert not result.refused, result.plan.get("warning")
+    moves = result.validation["predicted_moves"]
+    assert [(m["cube"], m["to"]) for m in moves] == [("red-1", "top")]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Sort every cube onto the plate matching its colour.",
+        "Put each cube on the plate matching its colour.",
+    ],
+)
+def test_the_plate_matching_its_colour_is_its_own_plate(text):
+    program, start, end = planned(text, "occupied")
+    for cube in start.cubes:
+        assert end.location_of(cube) == plate_for(Color(cube.split("-")[0])), cube
