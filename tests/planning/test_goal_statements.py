@@ -309,13 +309,15 @@ def test_leave_the_others_alone_moves_nothing_else(text):
 
 
 @pytest.mark.parametrize(
-    "text",
+    ("text", "scene"),
     [
-        "Sort every cube onto the plate matching its colour.",
-        "Put each cube on the plate matching its colour.",
+        ("Sort every cube onto the plate matching its colour.", "occupied"),
+        # a move of every cube does not dig out buried cubes ("put each cube on its matching
+        # plate" is refused on the occupied scene too), so this one on the default scene
+        ("Put each cube on the plate matching its colour.", "default"),
     ],
 )
-def test_the_plate_matching_its_colour_is_its_own_plate(text):
-    program, start, end = planned(text, "occupied")
+def test_the_plate_matching_its_colour_is_its_own_plate(text, scene):
+    program, start, end = planned(text, scene)
     for cube in start.cubes:
         assert end.location_of(cube) == plate_for(Color(cube.split("-")[0])), cube

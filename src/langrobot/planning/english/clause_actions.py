@@ -294,11 +294,14 @@ def move_items(
     joined by "and" or "then" ("... and then the one from the right") it goes where the
     item before it goes."""
     clause = MoveClause(verb, [])
-    items, conjoined = [first], [False]
+    # copies: the items are filled in below, and a yielding repetition that gives the last
+    # item back calls this again with the same items (a source taken from the item given
+    # back must not stay on the first one)
+    items, conjoined = [copy.deepcopy(first)], [False]
     for joined, then, item in more:
         if then:
             clause.order = OrderWord.IN_THAT_ORDER
-        items.append(item)
+        items.append(copy.deepcopy(item))
         conjoined.append(joined)
     if each is not None:
         for it in items:
