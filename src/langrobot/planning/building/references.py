@@ -28,7 +28,7 @@ from langrobot.planning.program import (
     Source,
     Target,
 )
-from langrobot.world.locations import Color, plate_for
+from langrobot.world.locations import Color, Plate, plate_for
 
 
 class ReferenceRules(BuilderState):
@@ -175,7 +175,34 @@ class ReferenceRules(BuilderState):
                     return target_of(Place(PlaceKind.PLATE, plate=plate_for(color)))
                 return target_of(Place(PlaceKind.ON_CUBE, color=color))
             break
+        if place.color is None and not any(b.selection is None for b in self.bindings):
+            return target_of(self._on_history_top())
         raise refuse("cannot tell where 'on top of it' is: the clause before has no single place")
+
+    def _on_history_top(self) -> Place:
+        """ "on top of it / them" with no earlier clause: the plate on which the cubes of the
+        latest instruction stand, the latest moved on top (the same plate for "it", the
+        latest move's cube, and "them", the latest instruction's cubes)."""
+        if self.history is None or self.history.empty:
+            raise refuse(
+                "cannot tell where 'on top of it' is: no earlier clause and no earlier "
+                "instruction moved a cube"
+            )
+        self.history.check_against(self.state, HistoryLabel.LAST_INSTRUCTION.value)
+        cubes = self.history.labels.get(HistoryLabel.LAST_INSTRUCTION.value, ())
+        last = self.history.labels.get(HistoryLabel.LAST_MOVE.value, ())
+        places = {self.state.location_of(c) for c in cubes}
+        where = places.pop() if len(places) == 1 else None
+        if not isinstance(where, Plate):
+            raise refuse(
+                "cannot tell where 'on top of it' is: the cubes the latest instruction moved "
+                "are not on one plate"
+            )
+        if self.state.stack(where)[-1:] != list(last):
+            raise refuse(
+                f"'on top of it': the cube moved last is no longer on top of the {where.value}"
+            )
+        return Place(PlaceKind.PLATE, plate=where)
 
     @staticmethod
     def _built_where_said(place: Place, b: Binding) -> None:
