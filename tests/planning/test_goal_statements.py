@@ -321,3 +321,57 @@ def test_the_plate_matching_its_colour_is_its_own_plate(text, scene):
     program, start, end = planned(text, scene)
     for cube in start.cubes:
         assert end.location_of(cube) == plate_for(Color(cube.split("-")[0])), cube
+
+
+# --- third batch, written before its rules: "X at the bottom / on top" after a move onto one
+# --- plate orders that move (the bottom cubes go first, the top ones last) -------------------
+
+
+def _colours_moved(text: str, scene: str) -> list[str]:
+    _, result = plan(text, scene)
+    assert not result.refused, result.plan.get("warning")
+    return [m["cube"].split("-")[0] for m in result.validation["predicted_moves"]]
+
+
+@pytest.mark.parametrize(
+    ("text", "scene", "first"),
+    [
+        ("Put all the cubes in storage, the green ones at the bottom.", "default", "green"),
+        ("Put all the cubes in storage with the green ones at the bottom.", "default", "green"),
+        ("Move every cube to the storage area, greens at the bottom.", "default", "green"),
+        ("Stack all the cubes on the storage area with the reds at the bottom.", "default", "red"),
+    ],
+)
+def test_the_ones_at_the_bottom_go_first(text, scene, first):
+    colours = _colours_moved(text, scene)
+    n = colours.count(first)
+    assert n >= 1 and colours[:n] == [first] * n, colours
+
+
+@pytest.mark.parametrize(
+    ("text", "scene", "last"),
+    [
+        ("Put all the cubes in storage, the blue ones on top.", "default", "blue"),
+        ("Move every cube to the storage area with the reds on top.", "default", "red"),
+    ],
+)
+def test_the_ones_on_top_go_last(text, scene, last):
+    colours = _colours_moved(text, scene)
+    n = colours.count(last)
+    assert n >= 1 and colours[-n:] == [last] * n, colours
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a zone has no bottom: its cubes stand side by side
+        "Put all the cubes in the left zone, the green ones at the bottom.",
+        # every cube on its own plate: no plate holds two colours
+        "Sort the cubes, the green ones at the bottom.",
+        # the move has no green cube
+        "Put the red cubes in storage, the green ones at the bottom.",
+    ],
+)
+def test_at_the_bottom_that_cannot_order_a_stack_is_refused(text):
+    _, result = plan(text, "default")
+    assert result.refused, result.program
