@@ -117,7 +117,7 @@ def _whole_sort(c: Clause) -> bool:
 def _sorting_part(c: Clause) -> bool:
     """A clause that only says how a sorting goes (cubes to their own plates, or an order)."""
     if isinstance(c, SortClause):
-        return not c.recap and c.cubes.ref is None
+        return not c.recap and c.cubes.ref is None and not c.stack_end
     if isinstance(c, MoveClause):
         if c.pick_only or c.put_only or c.recap:
             return False

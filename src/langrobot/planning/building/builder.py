@@ -107,6 +107,9 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
     """The cell's move history: what "it" and "them" mean when no earlier clause moved a cube."""
     sorted_said: bool = False
     """Set by "every cube should end up on its own plate": with no step, it is the goal."""
+    topped: tuple[int, Target, str] | None = None
+    """A move ordered by "X on top" (its index, its plate, the words): no later step may put
+    a cube on that plate."""
 
     # --- bookkeeping ---------------------------------------------------------------
 
@@ -459,6 +462,15 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
                 f"the instruction says to pick up {self.pending.items[0].cubes.text!r} "
                 "but not where to put it"
             )
+        if self.topped is not None:
+            index, plate, words = self.topped
+            for later in self.steps[index + 1 :]:
+                subs = later.steps if isinstance(later, GroupStep) else (later,)
+                if any(getattr(s, "to", None) in (plate, Target.MATCHING) for s in subs):
+                    raise refuse(
+                        f"{words!r}, but a later step puts cubes on the {plate.value} too; "
+                        "say which cubes end on top"
+                    )
         if not self.steps and self.sorted_said:
             self.sorted_stated()
         if not self.steps:

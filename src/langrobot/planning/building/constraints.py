@@ -45,8 +45,12 @@ from langrobot.planning.program import (
     StackStep,
     StartsWithConstraint,
     Step,
+    Target,
 )
 from langrobot.world.locations import COLOR_PLATES, Color, Plate, Zone
+
+_PLATE_TARGETS = (Target.RED_PLANE, Target.GREEN_PLANE, Target.BLUE_PLANE, Target.STORAGE)
+"""The targets that are one plate's stack."""
 
 _WIDE: dict[Source, tuple[Source, ...]] = {
     Source.SURFACE: (Source.LEFT, Source.RIGHT, Source.TOP, Source.BOTTOM, Source.CENTER),
@@ -90,6 +94,8 @@ class ConstraintRules(BuilderState):
         a sort step."""
         if not self.steps:
             raise refuse(f"{c.cubes.text!r} has no verb and nothing before it to qualify")
+        if c.stack_end:
+            self._check_one_stack(c)
         named = self._colors_of_last_step()
         part = set(c.cubes.colors) or set(Color)
         marked = c.first or c.last
@@ -109,6 +115,30 @@ class ConstraintRules(BuilderState):
         groups = (these, others) if c.first or not c.last else (others, these)
         self.constraints.append(OrderConstraint(groups))
         return False
+
+    def _check_one_stack(self, c: SortClause) -> None:
+        """ "X at the bottom / on top": the step before it must put all its cubes on one
+        plate. For "at the bottom" that plate is empty and the step is the first, so that the
+        cubes moved first are the stack's bottom; for "on top", no later step may put a cube
+        on that plate (``finish`` checks)."""
+        prev = self.steps[-1]
+        subs = prev.steps if isinstance(prev, GroupStep) else (prev,)
+        targets = {s.to for s in subs if isinstance(s, MoveStep)}
+        plate = next(iter(targets)) if len(targets) == 1 else None
+        if len(subs) != sum(isinstance(s, MoveStep) for s in subs) or plate not in _PLATE_TARGETS:
+            raise refuse(
+                f"{c.cubes.text!r}: the step before it does not put its cubes on one plate, so "
+                "they make no stack with a bottom and a top"
+            )
+        assert plate is not None
+        where = Plate(plate.value)
+        if c.first and (len(self.steps) != 1 or self.state.stack(where)):
+            raise refuse(
+                f"{c.cubes.text!r}: the {where.value} may hold cubes before the move, so the "
+                "cubes moved first need not be at the bottom of its stack"
+            )
+        if c.last:
+            self.topped = (len(self.steps) - 1, plate, c.cubes.text)
 
     def _colors_of_last_step(self) -> set[Color]:
         """The colours the last step moves (every colour when one of its parts names none)."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 from langrobot.planning.building.protect import Protection
 from langrobot.planning.building.terms import Binding
 from langrobot.planning.english.frames import Cubes, MoveClause, Place
-from langrobot.planning.program import Constraint, CountGoal, Step
+from langrobot.planning.program import Constraint, CountGoal, Step, Target
 from langrobot.planning.program.history import MoveHistory
 from langrobot.world.state import WorldState
 
@@ -37,3 +37,4 @@ class BuilderState:
     protections: list[Protection]
     forbidden: str | None
     sorted_said: bool
+    topped: tuple[int, Target, str] | None

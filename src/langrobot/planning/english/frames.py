@@ -264,6 +264,9 @@ class SortClause:
     """Written as "starting / beginning with X" after another clause: orders the cubes of
     the step before it and never moves a cube of its own (before a whole sort it is the
     part sorted first)."""
+    stack_end: bool = False
+    """Written as "X at the bottom" (``first``) or "X on top" (``last``) after a move onto
+    one plate: orders that move's cubes, and only where they build one stack."""
 
 
 @dataclass

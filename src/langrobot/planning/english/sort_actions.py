@@ -297,6 +297,15 @@ def part_place(m: Match, where: Place) -> tuple[Cubes, bool] | None:
     return Cubes(where.describe(), source=where), True
 
 
+def at_stack_end(m: Match, colors: tuple[Color, ...], end: str) -> SortClause:
+    """ "the green ones at the bottom" / "the reds on top" after a move onto one plate: those
+    cubes are placed first (the bottom) or last (the top)."""
+    cubes = Cubes(m.text, colors=colors)
+    return SortClause(
+        cubes, first=end == "bottom", last=end == "top", elliptic=True, stack_end=True
+    )
+
+
 def part_mark(m: Match, mark: str) -> tuple[str, str | None, str | None]:
     """ "included" / "too" / "as well" (``included``) or "last" (``last``)."""
     return mark, None, None
@@ -364,6 +373,7 @@ ACTIONS = by_name(
     elliptic,
     start_with,
     start_with_colors,
+    at_stack_end,
 )
 """The sort-frame actions by the name the grammar uses."""
 
