@@ -378,3 +378,21 @@ def test_at_the_bottom_that_cannot_order_a_stack_is_refused(text):
     _, result = plan(text, "default")
     assert result.refused, result.program
 
+
+# --- a wrong plan found on the way (main moved one red cube): "the red and blue cubes" is
+# --- every red and every blue cube, not "the red (cube)" and "blue cubes" ---------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "colours"),
+    [
+        ("Put the red and blue cubes on the storage area.", {"red", "blue"}),
+        ("Move the red and green cubes to the storage area.", {"red", "green"}),
+        ("Put the red, green and blue cubes on the storage area.", {"red", "green", "blue"}),
+    ],
+)
+def test_a_colour_list_before_a_plural_noun_is_every_cube_of_those_colours(text, colours):
+    program, start, end = planned(text, "default")
+    for cube in start.cubes:
+        if cube.split("-")[0] in colours:
+            assert end.location_of(cube) == Plate.STORAGE, cube
