@@ -3,9 +3,7 @@
 # rewrites the list). WRONG marks a wrong execution (a plan the checker rejects): the worst
 # outcome, to be fixed first.
 GB01: 'refused: could not understand the instruction from ''be so mind as to put'' on (no rule of the offline grammar accounts for these words) (read ''kind'' as ''mind'')'
-GB02: 'refused: could not understand the instruction from ''matching its color , reds last'' on (no rule of the offline grammar accounts for these words)'
 GB03: 'refused: the word ''different'' is not in the planner''s vocabulary'
-GB04: 'refused: cannot tell what ''the one'' should do'
 GB05: 'refused: could not understand the instruction from ''build a tower of all six'' on (no rule of the offline grammar accounts for these words; it got as far as ''al'
 GB09: 'refused: could not understand the instruction from ''leave one blue cube on the'' on (no rule of the offline grammar accounts for these words)'
 GB10: 'refused: could not understand the instruction from ''another green cube on the blue'' on (no rule of the offline grammar accounts for these words)'
@@ -16,5 +14,4 @@ GB15: 'refused: could not understand the instruction from ''of its color .'' on 
 GB20: 'refused: the instruction does not say where ''the blue cubes in the right zone'' should go'
 GB24: 'refused: could not understand the instruction from ''leave the plates as they are'' on (no rule of the offline grammar accounts for these words; it got as far as'
 GB25: 'refused: the instruction does not say where ''red'' should go'
-GB30: 'refused: could not understand the instruction from ''leave the others alone .'' on (no rule of the offline grammar accounts for these words; it got as far as ''al'
 GB32: 'refused: the word "colour''s" is not in the planner''s vocabulary; did you mean ''colours'' or ''colors'' or ''colour''?'

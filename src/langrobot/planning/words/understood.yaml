@@ -396,6 +396,8 @@ understood:
 - 'Build two stacks of two: greens on the red plate and blues on the blue plate.'
 - Put the only red cube in storage, then the blues on top of it.
 - Move a green block to the red plane and put the red block on the green plane.
+- Sort every cube onto the plate matching its colour, reds last.
+- Move the green cubes onto the blue plate, the one from the centre first.
 - Take every cube off the table and put it on a plate of its own colour.
 - Place the reds on the storage area and then put one blue cube on top of them.
 - Please empty the centre, putting everything on the blue plate.
@@ -409,6 +411,7 @@ understood:
 - Put the blue cube on the green one.
 - Move everything from the bottom zone to the centre.
 - Put the red cube in storage, then the green cube on it, then the blue cube on the green cube.
+- Move the red cube to the top zone and leave the others alone.
 - Take the top two cubes off the storage stack and put them on the green plate.
 - Sort the cubes that are not in storage.
 - Put the red cube from the center on top of the storage stack.
