@@ -396,3 +396,44 @@ def test_a_colour_list_before_a_plural_noun_is_every_cube_of_those_colours(text,
     for cube in start.cubes:
         if cube.split("-")[0] in colours:
             assert end.location_of(cube) == Plate.STORAGE, cube
+
+
+# --- fourth batch, written before its rules: where cubes of a colour should end up ------------
+# (one blue cube on the sparse scene; two of each colour on the default scene)
+
+SPARSE_THREE = {"seed": 24, "cubes": {"bottom": ["red", "green"], "center": ["blue"]}}
+ONE_OF_EACH = {"seed": 25, "cubes": {"green plane": ["red", "blue"], "center": ["green"]}}
+
+
+@pytest.mark.parametrize(
+    ("text", "scene", "colour", "plate"),
+    [
+        ("Make sure the red cube is on the blue plate.", SPARSE_THREE, "red", Plate.BLUE),
+        ("The blue cube should be on the storage area.", SPARSE_THREE, "blue", Plate.STORAGE),
+        ("I want the red cube to end up on the storage area.", ONE_OF_EACH, "red", Plate.STORAGE),
+        ("In the end the green cube should be on the red plate.", ONE_OF_EACH, "green", Plate.RED),
+    ],
+)
+def test_the_one_cube_of_a_colour_should_end_on_a_plate(text, scene, colour, plate):
+    start = WorldState.from_scene(scene_from_dict(scene))
+    result = RulesPlanner().plan(text, start.to_dict())
+    assert not result.refused, result.plan.get("warning")
+    verdict = validate_plan(result.plan, start)
+    assert verdict.ok and verdict.predicted is not None
+    cube = next(c for c in start.cubes if c.startswith(colour))
+    assert verdict.predicted.location_of(cube) == plate
+    assert result.program["steps"][0]["op"] == "goal"
+
+
+def test_the_red_cubes_should_all_end_on_the_plate():
+    program, start, end = planned("Make sure the red cubes are on the storage area.", "default")
+    for cube in start.cubes:
+        if cube.startswith("red"):
+            assert end.location_of(cube) == Plate.STORAGE, cube
+    assert program["steps"][0]["op"] == "goal"
+
+
+def test_the_red_cube_of_two_is_not_guessed():
+    # the default scene has two red cubes: "the red cube" singles out none
+    _, result = plan("Make sure the red cube is on the blue plate.", "default")
+    assert result.refused
