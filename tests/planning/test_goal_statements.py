@@ -437,3 +437,27 @@ def test_the_red_cube_of_two_is_not_guessed():
     # the default scene has two red cubes: "the red cube" singles out none
     _, result = plan("Make sure the red cube is on the blue plate.", "default")
     assert result.refused
+
+
+# statements in a row describe one end state (written with the rule, after the fourth batch
+# showed two such statements planned as stages)
+
+
+def test_statements_in_a_row_are_one_goal_step():
+    program, start, end = planned(
+        "The storage area should be empty and the green cubes should be on the green plate.",
+        "buried",
+    )
+    assert [s["op"] for s in program["steps"]] == ["goal"]
+    assert end.stack(Plate.STORAGE) == []
+    # every green cube there (the words allow other cubes on the green plate too)
+    greens = [c for c in start.cubes if c.startswith("green")]
+    assert all(end.location_of(c) == Plate.GREEN for c in greens), greens
+
+
+def test_contradicting_statements_are_refused_not_staged():
+    _, result = plan(
+        "The green cubes should be on the storage area and the storage area should be empty.",
+        "default",
+    )
+    assert result.refused, result.program

@@ -107,6 +107,9 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
     """The cell's move history: what "it" and "them" mean when no earlier clause moved a cube."""
     sorted_said: bool = False
     """Set by "every cube should end up on its own plate": with no step, it is the goal."""
+    stated_step: bool = False
+    """True when the latest step is the goal of an end state said as a statement ("the
+    storage area should be empty"): a statement after it adds its conditions to that step."""
     topped: tuple[int, Target, str] | None = None
     """A move ordered by "X on top" (its index, its plate, the words): no later step may put
     a cube on that plate."""
@@ -132,6 +135,7 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
             step = replace(step, bind=binding.label)
             self.bindings.append(binding)
         self.steps.append(step)
+        self.stated_step = False
 
     def color_total(self, colors: tuple[Color, ...]) -> int:
         return sum(1 for c in self.state.cubes.values() if not colors or c.color in colors)

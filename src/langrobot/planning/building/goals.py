@@ -10,6 +10,8 @@ becomes one ``goal`` step (docs/goals.md), and the goal solver orders its moves:
   stack in its order, a zone's cubes in any order);
 - "make P hold only red cubes": every cube left on P is red;
 - "the green plane should hold red, green and blue from the bottom up": exactly that stack;
+- "make sure the red cube is on the blue plate": every cube of that colour there (as many
+  as the cell has; "the red cube" must be its one red cube);
 - "every cube should end up on the plate of its colour" (alone, not after a sort): every
   cube on its own colour's plate;
 - "restore the starting layout", "put everything back where it was": every place holds
@@ -23,12 +25,14 @@ use either.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 from langrobot.planning.building.state import BuilderState
 from langrobot.planning.building.terms import refuse
 from langrobot.planning.english.frames import GoalClause, GoalKind, MoveClause, PlaceKind
 from langrobot.planning.program import GoalStep
 from langrobot.planning.program.goals import (
+    ColorCountGoal,
     ContentsGoal,
     GoalCondition,
     GoalOrder,
@@ -60,9 +64,20 @@ class GoalRules(BuilderState):
             conditions = [ContentsGoal(p, ()) for p in c.places]
         elif c.kind == GoalKind.STACK:
             conditions = [self._stacked(c)]
+        elif c.kind == GoalKind.PLACED:
+            conditions = self._colours_placed(c)
         else:
             conditions = self._restored()
-        self._add(GoalStep(tuple(conditions), order=c.order), None)
+        last = self.steps[-1] if self.steps else None
+        if c.stated and self.stated_step and isinstance(last, GoalStep) and c.order is None:
+            # "the storage area should be empty and the red cubes should be on the red
+            # plate": statements in a row describe one end state, so one goal step holds
+            # them all (and a contradiction between them is refused, not planned in stages)
+            merged = replace(last, conditions=(*last.conditions, *conditions))
+            self.steps[-1] = self.protect(merged)
+        else:
+            self._add(GoalStep(tuple(conditions), order=c.order), None)
+        self.stated_step = c.stated
         self.last_dest = None
 
     def cleared(self, c: MoveClause) -> bool:
@@ -113,6 +128,22 @@ class GoalRules(BuilderState):
                 "and a top"
             )
         return StackGoal(where, tuple(col.value for col in c.colors))
+
+    def _colours_placed(self, c: GoalClause) -> list[GoalCondition]:
+        """Every cube of each colour at the place: as many of that colour there as the cell
+        has. "The red cube" must be the cell's one red cube."""
+        out: list[GoalCondition] = []
+        for col in c.colors:
+            total = self.color_total((col,))
+            if total == 0:
+                raise refuse(f"there is no {col.value} cube in the cell")
+            if not c.every and total != 1:
+                raise refuse(
+                    f"'the {col.value} cube' is ambiguous: the scene has {total} such cubes; "
+                    f"say which one (by zone or stack), or say 'the {col.value} cubes'"
+                )
+            out.append(ColorCountGoal(c.places[0], total, col))
+        return out
 
     def sorted_stated(self) -> None:
         """ "Every cube should end up on the plate of its colour" with no step to restate:

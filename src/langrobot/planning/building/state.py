@@ -37,4 +37,5 @@ class BuilderState:
     protections: list[Protection]
     forbidden: str | None
     sorted_said: bool
+    stated_step: bool
     topped: tuple[int, Target, str] | None

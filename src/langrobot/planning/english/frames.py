@@ -468,6 +468,10 @@ class GoalKind(StrEnum):
     STACK = "stack"
     """"the green plane should hold red, green and blue from the bottom up": the plate holds
     exactly this stack (``colors``, bottom first)."""
+    PLACED = "placed"
+    """"make sure the red cube is on the blue plate", "the red cubes should end up in
+    storage": every cube of ``colors`` at the one place (``every`` False: "the red cube",
+    the one cube of its colour)."""
 
 
 @dataclass
@@ -482,6 +486,11 @@ class GoalClause:
     """For ``ONLY``: the colours allowed there; for ``STACK``: the stack, bottom first."""
     order: GoalOrder | None = None
     """An order the user states for it ("one at a time", "top cube first")."""
+    every: bool = True
+    """For ``PLACED``: written in the plural ("the red cubes"); False: "the red cube"."""
+    stated: bool = False
+    """Said as how the cell should end up ("the storage area should be empty"), not as an
+    operation: statements one after the other describe one end state together."""
 
 
 @dataclass

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from langrobot.planning.english.cube_actions import _plural
 from langrobot.planning.english.frames import GoalClause, GoalKind, Place, PlaceKind
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.planning.program.goals import GoalOrder
@@ -86,15 +87,34 @@ def stack_state(m: Match, colors: tuple[Color, ...]) -> GoalClause:
 
 def stated(m: Match, where: tuple[Plate | Zone, ...], state: GoalClause) -> GoalClause:
     """The end state stated, of the places named."""
-    return replace(state, places=where)
+    return replace(state, places=where, stated=True)
 
 
 def emptied(m: Match, where: tuple[Plate | Zone, ...]) -> GoalClause:
     """ "nothing should be left on P": P ends empty."""
-    return GoalClause(GoalKind.CLEAR, where)
+    return GoalClause(GoalKind.CLEAR, where, stated=True)
+
+
+def goal_cubes(m: Match, colors: tuple[Color, ...], noun: str) -> tuple[tuple[Color, ...], bool]:
+    """ "the red cube" / "the red and blue cubes": the colours, and whether the noun is
+    plural (every cube of them) or singular (the one cube of its colour)."""
+    return tuple(dict.fromkeys(colors)), _plural(noun)
+
+
+def cubes_placed(
+    m: Match, cubes: tuple[tuple[Color, ...], bool], where: tuple[Plate | Zone, ...]
+) -> GoalClause | None:
+    """ "the red cube should be on the blue plate": every cube of these colours ends there
+    (one place only)."""
+    colors, plural = cubes
+    if len(where) != 1 or (not plural and len(colors) != 1):
+        return None
+    return GoalClause(GoalKind.PLACED, where, colors, every=plural, stated=True)
 
 
 ACTIONS = by_name(
+    goal_cubes,
+    cubes_placed,
     goal_place,
     swap_goal,
     only_goal,
