@@ -461,3 +461,31 @@ def test_contradicting_statements_are_refused_not_staged():
         "default",
     )
     assert result.refused, result.program
+
+
+# "each plate should hold only cubes of its own colour" has two end states; the planner asks
+# (written with the readings group)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "I want each plate to hold only cubes of its own colour.",
+        "Each plate should hold only cubes of its own colour.",
+        "Make sure that every plate holds only cubes of its own colour.",
+    ],
+)
+def test_each_plate_only_its_own_colour_is_asked_about(text):
+    _, result = plan(text, "default")
+    assert result.refused
+    question = result.planning["question"]
+    assert question["kind"] == "which_reading"
+    kinds = [c["program"]["steps"][0]["conditions"][0]["kind"] for c in question["choices"]]
+    assert kinds == ["only", "sorted"]
+
+
+def test_each_plate_only_its_own_colour_after_a_sort_restates_it():
+    program, _, _ = planned(
+        "Sort the cubes so that every plate holds only cubes of its own colour.", "default"
+    )
+    assert program["steps"] == [{"op": "sort"}]

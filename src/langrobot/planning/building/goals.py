@@ -40,7 +40,7 @@ from langrobot.planning.program.goals import (
     SortedGoal,
     StackGoal,
 )
-from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone
+from langrobot.world.locations import ALL_LOCATIONS, Color, Location, Plate, Zone
 from langrobot.world.state import WorldState
 
 
@@ -66,6 +66,10 @@ class GoalRules(BuilderState):
             conditions = [self._stacked(c)]
         elif c.kind == GoalKind.PLACED:
             conditions = self._colours_placed(c)
+        elif c.kind == GoalKind.ONLY_OWN:
+            conditions = [OnlyColorsGoal(p, (_colour_of(p),)) for p in c.places]
+        elif c.kind == GoalKind.SORTED:
+            conditions = [SortedGoal()]
         else:
             conditions = self._restored()
         last = self.steps[-1] if self.steps else None
@@ -169,6 +173,11 @@ class GoalRules(BuilderState):
                 "they were at the start"
             )
         return [_holds(loc, colors) for loc, colors in start.items()]  # type: ignore[arg-type]
+
+
+def _colour_of(plate: Plate | Zone) -> Color:
+    """The colour of a colour plate."""
+    return Color(plate.value.split()[0])
 
 
 def _same(loc: Plate | Zone, now: Sequence[str], then: Sequence[str]) -> bool:

@@ -468,6 +468,12 @@ class GoalKind(StrEnum):
     STACK = "stack"
     """"the green plane should hold red, green and blue from the bottom up": the plate holds
     exactly this stack (``colors``, bottom first)."""
+    ONLY_OWN = "only_own"
+    """"each plate should hold only cubes of its own colour" (one reading): no colour plate
+    holds a cube of another colour."""
+    SORTED = "sorted"
+    """The same words (the other reading), or "every cube on its own plate": every cube on
+    the plate of its colour."""
     PLACED = "placed"
     """"make sure the red cube is on the blue plate", "the red cubes should end up in
     storage": every cube of ``colors`` at the one place (``every`` False: "the red cube",

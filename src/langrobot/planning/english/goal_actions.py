@@ -95,6 +95,28 @@ def emptied(m: Match, where: tuple[Plate | Zone, ...]) -> GoalClause:
     return GoalClause(GoalKind.CLEAR, where, stated=True)
 
 
+def _after_so_that(m: Match) -> bool:
+    """Whether the words follow "so that": then they say what the clause before does (a
+    note of notes.grammar), not a goal of their own."""
+    before = [t.text for t in m.parser.t[max(m.start - 2, 0) : m.start]]
+    return before == ["so", "that"]
+
+
+def own_colour_only(m: Match) -> GoalClause | None:
+    """ "each plate should hold only cubes of its own colour", read as: no colour plate holds
+    a cube of another colour (cubes elsewhere stay)."""
+    if _after_so_that(m):
+        return None
+    return GoalClause(GoalKind.ONLY_OWN, COLOR_PLATES, stated=True)
+
+
+def own_colour_sorted(m: Match) -> GoalClause | None:
+    """The same words, read as: every cube ends on the plate of its colour."""
+    if _after_so_that(m):
+        return None
+    return GoalClause(GoalKind.SORTED, stated=True)
+
+
 def goal_cubes(m: Match, colors: tuple[Color, ...], noun: str) -> tuple[tuple[Color, ...], bool]:
     """ "the red cube" / "the red and blue cubes": the colours, and whether the noun is
     plural (every cube of them) or singular (the one cube of its colour)."""
@@ -113,6 +135,8 @@ def cubes_placed(
 
 
 ACTIONS = by_name(
+    own_colour_only,
+    own_colour_sorted,
     goal_cubes,
     cubes_placed,
     goal_place,
