@@ -43,6 +43,7 @@ from langrobot.planning.program import (
     Constraint,
     CountGoal,
     CubeSet,
+    GoalStep,
     GroupStep,
     MoveSet,
     MoveStep,
@@ -50,6 +51,7 @@ from langrobot.planning.program import (
     PlaceHeldStep,
     RefOrder,
     ReturnStep,
+    SimpleStep,
     SortStep,
     Source,
     StackStep,
@@ -470,7 +472,7 @@ class ProgramBuilder(MoveRules, ExpansionRules, ReferenceRules, ConstraintRules,
             index, plate, words = self.topped
             for later in self.steps[index + 1 :]:
                 subs = later.steps if isinstance(later, GroupStep) else (later,)
-                if any(getattr(s, "to", None) in (plate, Target.MATCHING) for s in subs):
+                if any(_puts_on(s, plate) for s in subs):
                     raise refuse(
                         f"{words!r}, but a later step puts cubes on the {plate.value} too; "
                         "say which cubes end on top"
@@ -507,3 +509,15 @@ def _unbind(step: Step, used: set[str | None]) -> Step:
     if step.bind is not None and step.bind not in used:
         step = replace(step, bind=None)
     return step
+
+
+def _puts_on(step: SimpleStep | PlaceHeldStep | GoalStep, plate: Target) -> bool:
+    """Whether a step may put a cube on ``plate`` (a plate's target): a step whose
+    destination is that plate or each cube's own plate, a stack there, or a goal."""
+    if isinstance(step, SortStep):
+        return True
+    if isinstance(step, MoveStep | UnstackStep | ReturnStep | PlaceHeldStep):
+        return step.to in (plate, Target.MATCHING, Target.ORIGIN)
+    if isinstance(step, StackStep):
+        return step.at.value == plate.value
+    return isinstance(step, GoalStep)
