@@ -132,3 +132,27 @@ def test_the_first_cube_you_moved_is_not_guessed():
     # the first of the latest instruction, or of the whole history: refused
     got = moves("Move the first cube you moved to the blue plate.", SCENE, HISTORY)
     assert isinstance(got, str), got
+
+
+# written with the rule: after a clause of the same instruction, "the cube you just moved"
+# may be that clause's cube or the latest move before the instruction (main took the latter)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Move the red cube from the center to the blue plate, then move the cube you just "
+        "moved to the green plate.",
+        "Move the red cube from the center to the blue plate, then move the last cube you "
+        "moved to the green plate.",
+    ],
+)
+def test_the_cube_just_moved_after_a_clause_is_not_guessed(text):
+    got = moves(text, SCENE, HISTORY)
+    assert isinstance(got, str) and "earlier clause" in got, got
+
+
+def test_the_cube_just_moved_alone_is_the_latest_move():
+    assert moves("Move the cube you just moved to the blue plate.", SCENE, HISTORY) == [
+        ("green-2", "blue plane")
+    ]

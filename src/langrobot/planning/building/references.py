@@ -38,6 +38,12 @@ class ReferenceRules(BuilderState):
     def resolve(self, cubes: Cubes) -> Binding:
         ref = cubes.ref
         assert ref is not None
+        if ref.past and ref.recent and any(b.selection is None for b in self.bindings):
+            raise refuse(
+                f"{cubes.text!r}: the cubes an earlier clause of this instruction moved, or "
+                "the latest move before this instruction? Say 'it' for the first, or give "
+                "the latest move its own instruction"
+            )
         if ref.past:
             past = self.history_binding(cubes)
             if past is None:

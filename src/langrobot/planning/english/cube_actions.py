@@ -32,6 +32,13 @@ def ref_history(m: Match, head: str) -> Cubes:
     return Cubes(m.text, ref=Ref(kind, past=True))
 
 
+def ref_recent(m: Match, head: str) -> Cubes:
+    """ "the cube you just moved", "the last cube you moved": as :func:`ref_history`, said
+    as the latest (an earlier clause of the instruction would be a second antecedent)."""
+    kind = RefKind.THEM if _plural(head) else RefKind.IT
+    return Cubes(m.text, ref=Ref(kind, past=True, recent=True))
+
+
 def ref_it(m: Match) -> Cubes:
     """ "it": the cube of the latest clause."""
     return Cubes(m.text, ref=Ref(RefKind.IT))
@@ -479,6 +486,7 @@ def post_in(m: Match, where: Place, goes_on: bool | None) -> Place | None:
 
 ACTIONS = by_name(
     ref_history,
+    ref_recent,
     ref_it,
     ref_both,
     ref_them,

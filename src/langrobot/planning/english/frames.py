@@ -117,6 +117,10 @@ class Ref:
     past: bool = False
     """Points at the cell's move history, not at an earlier clause ("the cubes you moved
     last time", "undo that"): ``IT`` is the latest move, ``THEM`` the latest instruction."""
+    recent: bool = False
+    """With ``past``, said as the latest ("the cube you just moved", "the last cube you
+    moved"): after an earlier clause of the same instruction, that clause's cubes may be
+    meant as well, so the builder refuses rather than guess."""
 
 
 @dataclass(frozen=True)
