@@ -1,0 +1,166 @@
+"""A place phrase that could belong to two cube phrases: "sort the cubes except the green
+cube in the right zone" says where the cubes to sort are (the right zone's, less green) or
+where the excepted cube is (every cube but the green one of the right zone). The planner
+does not guess: both readings are built, and where they lead to different moves it asks
+which is meant; where they lead to the same moves it plans; where the task program cannot
+say one of them, the question offers the other alone and names the one it cannot plan."""
+
+from __future__ import annotations
+
+import pytest
+
+from langrobot.planning.rules import RulesPlanner
+from langrobot.runtime import QuestionKind
+from langrobot.world.scene import DEFAULT_SCENE, SceneSpec, scene_from_dict
+
+# the default scene: red-1, red-2, green-1, blue-1 in the center; blue-2, green-2 right
+ONE_GREEN_RIGHT = scene_from_dict(
+    # one green cube, in the right zone: "the green cube in the right zone" is every green
+    {"seed": 1, "cubes": {"center": ["red", "blue"], "right": ["green", "blue"], "left": ["red"]}}
+)
+ALL_RIGHT = scene_from_dict(
+    # every cube in the right zone: both readings sort the same cubes
+    {"seed": 1, "cubes": {"right": ["red", "green", "blue"]}}
+)
+
+SORT_EXCEPT = "Sort the cubes except the green cube in the right zone"
+
+
+def _moves(result) -> list[tuple[str, str, str]]:
+    assert not result.refused, result.plan["warning"]
+    return sorted((m["cube"], m["from"], m["to"]) for m in result.validation["predicted_moves"])
+
+
+def _cubes_moved(result) -> list[str]:
+    return [cube for cube, _, _ in _moves(result)]
+
+
+def _choices_moves(scene: SceneSpec, result) -> list[list[str]]:
+    """Every choice's program planned again: it compiles and validates; the cubes moved."""
+    question = result.question
+    assert question is not None and question.kind == QuestionKind.WHICH_READING
+    moved = []
+    for choice in question.choices:
+        assert choice.program is not None
+        planned = RulesPlanner(scene).plan_program(choice.program)
+        assert planned.validation is not None and planned.validation["ok"]
+        moved.append(_cubes_moved(planned))
+    return moved
+
+
+# --- both readings can be planned, with different moves: a question with both ------------
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        SORT_EXCEPT,
+        "Sort the cubes except the green one in the right zone",
+        "Sort all cubes except green in the right zone",
+    ],
+)
+def test_place_after_an_exception_is_asked_about(text):
+    result = RulesPlanner(ONE_GREEN_RIGHT).plan(text)
+    assert result.refused
+    assert "more than one way" in result.plan["warning"]
+    moved = _choices_moves(ONE_GREEN_RIGHT, result)
+    # the right zone's cubes less green; every cube less the (one) green
+    assert sorted(moved) == [["blue-1", "blue-2", "red-1", "red-2"], ["blue-2"]]
+
+
+def test_a_move_with_a_place_after_its_exception_is_asked_about():
+    result = RulesPlanner(ONE_GREEN_RIGHT).plan(
+        "Move the cubes except the green cube in the right zone to the storage area"
+    )
+    assert result.refused
+    moved = _choices_moves(ONE_GREEN_RIGHT, result)
+    assert sorted(moved) == [["blue-1", "blue-2", "red-1", "red-2"], ["blue-2"]]
+
+
+# --- the same moves either way: planned silently ---------------------------------------------
+
+
+def test_readings_with_the_same_moves_are_planned():
+    result = RulesPlanner(ALL_RIGHT).plan(SORT_EXCEPT)
+    assert _cubes_moved(result) == ["blue-1", "red-1"]
+    assert result.question is None
+
+
+# --- one reading the task program cannot say: a one-choice question naming it ----------------
+
+
+def test_a_reading_the_program_cannot_say_is_named_and_the_other_offered():
+    # the default scene: green-1 in the center, green-2 in the right zone; "every cube but
+    # green-2" is no one set of colours and places, so the program cannot say it
+    result = RulesPlanner(DEFAULT_SCENE).plan(SORT_EXCEPT)
+    assert result.refused
+    warning = result.plan["warning"]
+    assert "more than one way" in warning
+    assert "'except the green cube in the right zone'" in warning
+    assert "cannot be said in a task program" in warning
+    assert _choices_moves(DEFAULT_SCENE, result) == [["blue-2"]]
+
+
+def test_the_exception_that_cannot_be_said_is_asked_on_a_move_too():
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Move all the cubes except the blue one in the center to the storage area"
+    )
+    assert result.refused
+    assert "cannot be said in a task program" in result.plan["warning"]
+    assert _choices_moves(DEFAULT_SCENE, result) == [["green-1", "red-1", "red-2"]]
+
+
+# --- one reading only: planned as before -----------------------------------------------------
+
+
+@pytest.mark.parametrize("scene", [DEFAULT_SCENE, ONE_GREEN_RIGHT, ALL_RIGHT])
+@pytest.mark.parametrize(
+    "text",
+    [
+        # the place is the exception's own, no other phrase to take it
+        "Sort the cubes except the ones in the right zone",
+        # no place after the exception
+        "Sort the cubes except the green cube",
+        "Sort all the cubes except the blue ones",
+        # the place before the exception: only the cubes' own
+        "Sort the cubes in the right zone",
+        "Move all the cubes except the blue ones to the storage area",
+    ],
+)
+def test_unambiguous_wordings_still_plan(scene, text):
+    result = RulesPlanner(scene).plan(text)
+    assert result.question is None or result.question.kind != QuestionKind.WHICH_READING
+    if result.refused:
+        assert "more than one way" not in result.plan["warning"]
+
+
+def test_unambiguous_wordings_plan_what_they_did():
+    assert _cubes_moved(
+        RulesPlanner(DEFAULT_SCENE).plan("Sort the cubes except the ones in the right zone")
+    ) == ["blue-1", "green-1", "red-1", "red-2"]
+    assert _cubes_moved(
+        RulesPlanner(ONE_GREEN_RIGHT).plan("Sort the cubes except the green cube")
+    ) == ["blue-1", "blue-2", "red-1", "red-2"]
+
+
+# --- a place after the last cube phrase of a list ----------------------------------------
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="not done: 'in the center' after the last item of a list is read as that item's "
+    "own ('from the center' written once at the end is asked about: understand._readings)",
+)
+def test_a_place_after_the_last_item_of_a_list_is_asked_about():
+    result = RulesPlanner(ONE_GREEN_RIGHT).plan(
+        "Move the red cubes and the blue cube in the center to the storage area"
+    )
+    assert result.refused and result.question is not None
+
+
+def test_a_place_after_the_last_item_of_a_list_with_the_same_moves_plans():
+    # every red cube is in the center: both readings move the same cubes
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Move the red cubes and the blue cube in the center to the storage area"
+    )
+    assert _cubes_moved(result) == ["blue-1", "red-1", "red-2"]
