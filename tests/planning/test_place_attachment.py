@@ -110,6 +110,43 @@ def test_the_exception_that_cannot_be_said_is_asked_on_a_move_too():
     assert _choices_moves(DEFAULT_SCENE, result) == [["green-1", "red-1", "red-2"]]
 
 
+def test_a_relative_exception_with_a_place_after_it_is_asked_about():
+    result = RulesPlanner(ONE_GREEN_RIGHT).plan(
+        "Sort every cube that is not green in the right zone"
+    )
+    assert result.refused
+    moved = _choices_moves(ONE_GREEN_RIGHT, result)
+    assert sorted(moved) == [["blue-1", "blue-2", "red-1", "red-2"], ["blue-2"]]
+
+
+def test_a_reading_the_scene_rules_out_leaves_the_other():
+    # the right zone holds a blue and a green cube: "the cubes in the right zone less the
+    # green and blue ones" are none, so only the exception of the right zone's cubes is meant
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Sort the cubes except the green and blue cubes in the right zone"
+    )
+    assert _cubes_moved(result) == ["blue-1", "green-1", "red-1", "red-2"]
+
+
+def test_no_reading_that_can_be_planned_is_refused_naming_the_one_not_said():
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Sort the red and green cubes except the green one in the right zone"
+    )
+    assert result.refused
+    warning = result.plan["warning"]
+    assert "more than one way, and none can be planned" in warning
+    assert "cannot be said in a task program" in warning
+
+
+def test_a_place_the_put_takes_as_its_destination_is_not_asked_about():
+    # "in the right zone" is where the cubes go; read as the exception's place, the put
+    # would say nowhere for them, which is no reading
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Put the cubes except the green one in the right zone"
+    )
+    assert _cubes_moved(result) == ["blue-1", "red-1", "red-2"]
+
+
 # --- one reading only: planned as before -----------------------------------------------------
 
 

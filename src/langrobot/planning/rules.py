@@ -16,7 +16,7 @@ from typing import Any
 
 from langrobot.errors import LangrobotError, NotUnderstoodError, PlanningError
 from langrobot.planning.asking import ask_did_you_mean, ask_open, reading_choice
-from langrobot.planning.building.terms import OpenError
+from langrobot.planning.building.terms import InexpressibleError, OpenError
 from langrobot.planning.compiling.compiler import CompileResult, compile_program
 from langrobot.planning.english.grammar import english_grammar
 from langrobot.planning.program import TaskProgram
@@ -201,27 +201,32 @@ class RulesPlanner:
         reason comes the question whose choices are the readings that validate."""
         if not understood.alternatives or understood.program is None:
             return None
-        outcomes = [(understood.reading, compiled)]
-        programs = [understood.program]
+        # (description, compiled or None, why it cannot be done, its program)
+        outcomes: list[tuple[str, CompileResult | None, str, TaskProgram | None]] = [
+            (understood.reading, compiled, compiled.reason or "", understood.program)
+        ]
         for alt in understood.alternatives:
-            if alt.program is not None:  # a reading the builder refuses is no reading
-                outcomes.append(
-                    (alt.description, compile_program(alt.program, state, self.registry))
-                )
-                programs.append(alt.program)
-        plans = {json.dumps(c.plan, sort_keys=True) for _, c in outcomes if c.ok}
-        if len(outcomes) == 1 or (len(plans) <= 1 and all(c.ok for _, c in outcomes)):
+            if alt.program is not None:
+                got = compile_program(alt.program, state, self.registry)
+                outcomes.append((alt.description, got, got.reason or "", alt.program))
+            elif isinstance(alt.refusal, InexpressibleError):
+                # a reading the program cannot say is still a reading: named, not dropped
+                outcomes.append((alt.description, None, str(alt.refusal), None))
+            # any other reading the builder refuses is no reading (the scene rules it out)
+        done = [c for _, c, _, _ in outcomes if c is not None and c.ok]
+        plans = {json.dumps(c.plan, sort_keys=True) for c in done}
+        if len(outcomes) == 1 or (len(plans) <= 1 and len(done) == len(outcomes)):
             return None
-        if not any(c.ok for _, c in outcomes):
+        if not done:
             return None  # no reading can be planned: the first reading's own reason stands
         said = []
-        for k, (description, c) in enumerate(outcomes, start=1):
-            if c.ok:
+        for k, (description, c, why, _) in enumerate(outcomes, start=1):
+            if c is not None and c.ok:
                 what = ", ".join(
                     f"{t.cube} {t.source.value} -> {t.destination.value}" for t in c.transfers
                 )
             else:
-                what = f"cannot be done ({c.reason})"
+                what = f"cannot be done ({why})"
             said.append(f"({k}) {description}: {what}")
         reason = (
             "the instruction can be read in more than one way, with different results: "
@@ -229,18 +234,20 @@ class RulesPlanner:
             + "; say which"
             + (
                 " (for example, give each item its own 'from ...')"
-                if any("'from " in d for d, _ in outcomes)
+                if any("'from " in d for d, _, _, _ in outcomes)
                 else ""
             )
         )
         choices = []
-        for (description, c), program in zip(outcomes, programs, strict=True):
-            if c.ok:
+        for description, c, _, program in outcomes:
+            if c is not None and c.ok and program is not None:
                 verdict = validate_plan(c.plan, state, self.registry).to_dict()
                 choice = reading_choice(description, program.to_dict(), verdict)
                 if choice is not None:
                     choices.append(choice)
         text = "which reading is meant? they lead to different moves"
+        if any(c is None for _, c, _, _ in outcomes):
+            text += "; a reading the task program cannot say (see the refusal) is not offered"
         return reason, Question(QuestionKind.WHICH_READING, text, tuple(choices))
 
     def plan_program(

@@ -23,10 +23,17 @@ import copy
 import json
 from dataclasses import dataclass, replace
 
-from langrobot.errors import PlanningError, choices
+from langrobot.errors import NotUnderstoodError, PlanningError, choices
 from langrobot.planning.building.builder import ProgramBuilder
+from langrobot.planning.building.exceptions import say_exceptions
 from langrobot.planning.building.repeat import expand_same
-from langrobot.planning.building.terms import SKILL_SUMMARY, not_understood, refuse
+from langrobot.planning.building.terms import (
+    SKILL_SUMMARY,
+    InexpressibleError,
+    OpenError,
+    not_understood,
+    refuse,
+)
 from langrobot.planning.english.frames import (
     Clause,
     Cubes,
@@ -427,19 +434,44 @@ def _understand_tokens(
         readings = _readings(readings_of_tokens(tokens))
     except PlanningError as exc:
         return Understood(None, tuple(corrections), _noted(exc, corrections), words_failed=True)
-    try:
-        first, clauses = readings[0]
-        program = program_of(copy.deepcopy(clauses), state, text, history)
-    except PlanningError as exc:
-        return Understood(None, tuple(corrections), _noted(exc, corrections))
-    others: list[Reading] = []
-    for description, clauses in readings[1:]:
+    built: list[tuple[str, TaskProgram | None, PlanningError | None]] = []
+    for k, (description, clauses) in enumerate(readings):
         try:
-            other = program_of(copy.deepcopy(clauses), state, text, history)
+            built.append(
+                (description, program_of(copy.deepcopy(clauses), state, text, history), None)
+            )
         except PlanningError as exc:
+            if k == 0 and (isinstance(exc, OpenError | NotUnderstoodError) or len(readings) == 1):
+                # what the first reading leaves open is asked about (asking.py), not
+                # answered by another reading
+                return Understood(None, tuple(corrections), _noted(exc, corrections))
+            built.append((description, None, exc))
+    # the first reading that builds is the program; one the scene rules out is no reading
+    # (a landing on a cube that is not there), but one the task program cannot say is
+    # kept, for the planner to name
+    primary = next((k for k, (_, program, _) in enumerate(built) if program is not None), None)
+    if primary is None:
+        unsaid = next(
+            ((d, exc) for d, _, exc in built if isinstance(exc, InexpressibleError)), None
+        )
+        if unsaid is None:
+            assert built[0][2] is not None
+            return Understood(None, tuple(corrections), _noted(built[0][2], corrections))
+        description, exc = unsaid
+        refusal = InexpressibleError(
+            f"the instruction can be read in more than one way, and none can be planned: "
+            f"{description}: {exc}"
+        )
+        return Understood(None, tuple(corrections), _noted(refusal, corrections))
+    first, program, _ = built[primary]
+    assert program is not None
+    others: list[Reading] = []
+    for k, (description, other, exc) in enumerate(built):
+        if k == primary or (other is None and not isinstance(exc, InexpressibleError)):
+            continue  # the scene rules this reading out
+        if other is None:
             others.append(Reading(description, None, exc))
-            continue
-        if other != program:
+        elif other != program:
             others.append(Reading(description, other))
     return Understood(program, tuple(corrections), alternatives=tuple(others), reading=first)
 
@@ -459,12 +491,16 @@ def program_of(
 ) -> TaskProgram:
     """Stages 3 and 4: sorting refinements, then the program."""
     clauses = refine(expand_same(clauses))
+    unsaid = say_exceptions(clauses, state)
     builder = ProgramBuilder(state=state, text=text, sorting=_has_sort(clauses), history=history)
     for c in clauses:
         if isinstance(c, MoveClause) and c.put_only and c.verb not in PUT_VERBS:
             c.put_only = False
         builder.clause(c)
-    return builder.finish()
+    program = builder.finish()
+    if unsaid:
+        raise InexpressibleError(unsaid[0])
+    return program
 
 
 def parse_instruction(

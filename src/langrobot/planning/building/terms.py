@@ -65,6 +65,12 @@ class OpenError(PlanningError):
         """The colours the phrase names."""
 
 
+class InexpressibleError(PlanningError):
+    """A reading of the words the task program cannot say (a cube set is one set of
+    colours and places): not a reading the scene rules out, so the planner does not drop
+    it silently when it weighs readings (``RulesPlanner._ambiguity``), it names it."""
+
+
 def not_understood(reason: str, stuck_at: int | None = None) -> NotUnderstoodError:
     """The error for words the offline planner cannot account for (``--planner auto``
     then asks the LLM); ``stuck_at``: the index of the word where it stopped

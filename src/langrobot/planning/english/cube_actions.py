@@ -12,7 +12,15 @@ from __future__ import annotations
 
 from typing import Any
 
-from langrobot.planning.english.frames import Cubes, Located, Place, PlaceKind, Ref, RefKind
+from langrobot.planning.english.frames import (
+    Cubes,
+    ExceptedAt,
+    Located,
+    Place,
+    PlaceKind,
+    Ref,
+    RefKind,
+)
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.planning.words.lexicon import NOUNS
 from langrobot.world.locations import Color, Plate, Zone
@@ -315,7 +323,15 @@ def sel_front(
     """A cube phrase up to its adjectives (None: the adjectives spoil it)."""
     adjectives = adjectives or []
     st = _lead(lead, of)
-    st.update(colors=[], exclude=[], top=False, numbered=False, anaphoric=False, head=None)
+    st.update(
+        colors=[],
+        exclude=[],
+        exclude_at=None,
+        top=False,
+        numbered=False,
+        anaphoric=False,
+        head=None,
+    )
     st["adjectives"] = bool(adjectives)
     return st if _adjectives(st, adjectives) else None
 
@@ -357,7 +373,7 @@ def sel_excepted(
     st: dict,
     on_top: bool | None,
     per_color: bool | None,
-    exception: tuple[tuple[Color, ...], Place | None] | None,
+    exception: tuple[tuple[Color, ...], Place | None] | ExceptedAt | None,
 ) -> dict | None:
     """ "(the one) on top (to ...)", "(one cube) of each color", "per color", "except the
     blue ones" after the head."""
@@ -370,6 +386,15 @@ def sel_excepted(
     singular = head is not None and not _plural(head)
     if st["count"] is None and singular and not st["exact"] and not st["quantified"]:
         st["count"] = 1
+    if isinstance(exception, ExceptedAt):
+        # "except the green cube in the right zone": those colours, there only
+        if st["source"] is not None or st["exclude_at"] is not None:
+            return None
+        # the colours named stay whole here (the builder takes out those excluded where it
+        # can say so)
+        st["exclude_at"] = exception
+        st["exclude"].extend(exception.colors)
+        exception = None
     if exception is not None:
         excluded, elsewhere = exception
         st["exclude"].extend(excluded)
@@ -415,6 +440,7 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
         count=st["count"],
         colors=tuple(dict.fromkeys(st["colors"])),
         exclude=tuple(st["exclude"]),
+        exclude_at=st["exclude_at"],
         per_color=st["per_color"],
         source=source,
         top=st["top"],
@@ -430,6 +456,16 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
 def exception_colors(m: Match, colors: tuple[Color, ...]) -> tuple[tuple[Color, ...], None]:
     """ "except the blue cubes": the colours excluded."""
     return colors, None
+
+
+def exception_colors_at(m: Match, colors: tuple[Color, ...], where: Place) -> ExceptedAt | None:
+    """ "except the green cube in the right zone" read as the green cubes there only: a zone
+    or a plate."""
+    if where.kind == PlaceKind.ZONE and where.zone is not None:
+        return ExceptedAt(colors, where)
+    if where.kind == PlaceKind.PLATE and where.plate is not None:
+        return ExceptedAt(colors, where)
+    return None
 
 
 def exception_place(m: Match, where: Place) -> tuple[tuple[Color, ...], Place] | None:
@@ -527,6 +563,7 @@ ACTIONS = by_name(
     selection,
     exception_colors,
     exception_place,
+    exception_colors_at,
     place_under,
     place_beside,
     post_relative,

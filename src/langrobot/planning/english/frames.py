@@ -141,6 +141,15 @@ class Located:
 
 
 @dataclass(frozen=True)
+class ExceptedAt:
+    """An exception that says where its cubes are: "except the green cube in the right
+    zone" (the cubes of ``colors`` at ``where`` only)."""
+
+    colors: tuple[Color, ...]
+    where: Place
+
+
+@dataclass(frozen=True)
 class Cubes:
     """A phrase naming cubes: how many, which colours, from where, or a reference."""
 
@@ -152,6 +161,12 @@ class Cubes:
     """Colours it is limited to (empty: any)."""
     exclude: tuple[Color, ...] = ()
     """Colours it excludes ("non-red cubes")."""
+    exclude_at: ExceptedAt | None = None
+    """An exception that says where its cubes are: "the cubes except the green cube in the
+    right zone" read as every cube but the green ones there (its colours are in
+    ``exclude`` too, so that the phrase reads as limited; ``colors`` keeps them). The
+    builder says it in the task program's terms on the scene, or refuses
+    (``building/exceptions.py``)."""
     per_color: bool = False
     """``count`` cubes of each colour in ``colors`` (or of every colour): "one cube of each color"."""
     source: Place | None = None
