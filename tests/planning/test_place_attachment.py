@@ -86,28 +86,69 @@ def test_readings_with_the_same_moves_are_planned():
     assert result.question is None
 
 
+# --- the excepted cubes are not one set of colours and places: said in two steps ---------
+
+
+def test_an_exception_of_one_cube_of_a_colour_is_sorted_in_two_steps():
+    # the default scene: green-1 in the center, green-2 in the right zone; "every cube but
+    # green-2" is the non-green cubes, then the green cubes outside the right zone
+    result = RulesPlanner(DEFAULT_SCENE).plan(SORT_EXCEPT)
+    assert result.refused
+    assert "'except the green cube in the right zone'" in result.plan["warning"]
+    moved = _choices_moves(DEFAULT_SCENE, result)
+    assert sorted(moved) == [["blue-1", "blue-2", "green-1", "red-1", "red-2"], ["blue-2"]]
+
+
+def test_an_exception_of_one_cube_of_a_colour_is_moved_in_two_items():
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Move all the cubes except the blue one in the center to the storage area"
+    )
+    assert result.refused
+    moved = _choices_moves(DEFAULT_SCENE, result)
+    assert sorted(moved) == [
+        ["blue-2", "green-1", "green-2", "red-1", "red-2"],
+        ["green-1", "red-1", "red-2"],
+    ]
+
+
 # --- one reading the task program cannot say: a one-choice question naming it ----------------
 
 
 def test_a_reading_the_program_cannot_say_is_named_and_the_other_offered():
-    # the default scene: green-1 in the center, green-2 in the right zone; "every cube but
-    # green-2" is no one set of colours and places, so the program cannot say it
-    result = RulesPlanner(DEFAULT_SCENE).plan(SORT_EXCEPT)
+    # "the blue ones first" orders the one sort: made two, it has no one sort to order, and
+    # the exception of green-2 alone is no one set of colours and places
+    result = RulesPlanner(DEFAULT_SCENE).plan(SORT_EXCEPT + ", the blue ones first")
     assert result.refused
     warning = result.plan["warning"]
     assert "more than one way" in warning
     assert "'except the green cube in the right zone'" in warning
     assert "cannot be said in a task program" in warning
+    assert "cannot say (see the refusal) is not offered" in result.question.text
     assert _choices_moves(DEFAULT_SCENE, result) == [["blue-2"]]
 
 
-def test_the_exception_that_cannot_be_said_is_asked_on_a_move_too():
-    result = RulesPlanner(DEFAULT_SCENE).plan(
-        "Move all the cubes except the blue one in the center to the storage area"
+# --- an exception after its clause or before it: the place is its own -----------------------
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Move every cube to the storage area except the green cube in the right zone.",
+        "Except for the green cube in the right zone, move every cube to the storage area.",
+    ],
+)
+def test_a_place_after_a_trailing_or_fronted_exception_is_the_exceptions(text):
+    result = RulesPlanner(DEFAULT_SCENE).plan(text)
+    assert _cubes_moved(result) == ["blue-1", "blue-2", "green-1", "red-1", "red-2"]
+    assert {to for _, _, to in _moves(result)} == {"storage area"}
+
+
+def test_a_trailing_exception_the_scene_does_not_have_is_refused():
+    result = RulesPlanner(ALL_RIGHT).plan(
+        "Move every cube to the storage area except the green cube in the center."
     )
     assert result.refused
-    assert "cannot be said in a task program" in result.plan["warning"]
-    assert _choices_moves(DEFAULT_SCENE, result) == [["green-1", "red-1", "red-2"]]
+    assert "there is no green cube in the center zone" in result.plan["warning"]
 
 
 def test_a_relative_exception_with_a_place_after_it_is_asked_about():
@@ -128,9 +169,20 @@ def test_a_reading_the_scene_rules_out_leaves_the_other():
     assert _cubes_moved(result) == ["blue-1", "green-1", "red-1", "red-2"]
 
 
-def test_no_reading_that_can_be_planned_is_refused_naming_the_one_not_said():
+def test_the_reading_left_is_said_in_two_steps():
+    # the right zone's red and green cubes less green: none; so the red and green cubes
+    # less green-2: the red ones, then green-1
     result = RulesPlanner(DEFAULT_SCENE).plan(
         "Sort the red and green cubes except the green one in the right zone"
+    )
+    assert _cubes_moved(result) == ["green-1", "red-1", "red-2"]
+
+
+def test_no_reading_that_can_be_planned_is_refused_naming_the_one_not_said():
+    # "two cubes" of the right zone less green: one is there; two cubes but green-2: a
+    # count cannot be made two steps
+    result = RulesPlanner(DEFAULT_SCENE).plan(
+        "Move two cubes except the green one in the right zone to the storage area"
     )
     assert result.refused
     warning = result.plan["warning"]
@@ -183,16 +235,21 @@ def test_unambiguous_wordings_plan_what_they_did():
 # --- a place after the last cube phrase of a list ----------------------------------------
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="not done: 'in the center' after the last item of a list is read as that item's "
-    "own ('from the center' written once at the end is asked about: understand._readings)",
-)
 def test_a_place_after_the_last_item_of_a_list_is_asked_about():
     result = RulesPlanner(ONE_GREEN_RIGHT).plan(
         "Move the red cubes and the blue cube in the center to the storage area"
     )
-    assert result.refused and result.question is not None
+    assert result.refused and "more than one way" in result.plan["warning"]
+    moved = _choices_moves(ONE_GREEN_RIGHT, result)
+    # red-2 is in the left zone: only the center's red cube, or both red cubes
+    assert sorted(moved) == [["blue-1", "red-1"], ["blue-1", "red-1", "red-2"]]
+
+
+def test_a_list_whose_earlier_item_has_its_own_place_is_not_asked_about():
+    result = RulesPlanner(ONE_GREEN_RIGHT).plan(
+        "Move the red cube in the left zone and the blue cube in the center to the storage area"
+    )
+    assert _cubes_moved(result) == ["blue-1", "red-2"]
 
 
 def test_a_place_after_the_last_item_of_a_list_with_the_same_moves_plans():

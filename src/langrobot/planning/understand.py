@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 
 from langrobot.errors import NotUnderstoodError, PlanningError, choices
 from langrobot.planning.building.builder import ProgramBuilder
-from langrobot.planning.building.exceptions import say_exceptions
+from langrobot.planning.building.exceptions import has_place_exceptions, say_exceptions
 from langrobot.planning.building.repeat import expand_same
 from langrobot.planning.building.terms import (
     SKILL_SUMMARY,
@@ -339,24 +339,61 @@ def _shared_sources(clauses: list[Clause]) -> list[Transfer]:
     ]
 
 
+def _places_at_list_end(clauses: list[Clause]) -> list[tuple[Transfer, list[Transfer]]]:
+    """The lists whose last item's cube phrase ends with where its cubes are ("the red cubes
+    and the blue cube in the center"), with the items just before it that say no place of
+    their own and go where it goes: the place may be theirs too."""
+    found = []
+    for c in clauses:
+        if not isinstance(c, MoveClause) or len(c.items) < 2:
+            continue
+        last = c.items[-1]
+        if not (last.cubes.place_last and last.cubes.source is not None) or last.source:
+            continue
+        before: list[Transfer] = []
+        for it in reversed(c.items[:-1]):
+            if it.source or it.cubes.source or it.cubes.ref or it.dest != last.dest:
+                break
+            before.append(it)
+        if before:
+            found.append((last, before[::-1]))
+    return found
+
+
 def _readings(
     grammar_readings: list[tuple[str, list[Clause]]],
 ) -> list[tuple[str, list[Clause]]]:
-    """The grammar's readings, and those of a list whose source is written once at its end
-    ("one green cube and one blue cube from the center"): every item takes it, or only the
-    last one does."""
+    """The grammar's readings, and those of a list whose place is written once at its end:
+    a source ("one green cube and one blue cube from the center": every item takes it, or
+    only the last one does), or the last cube phrase's own place ("the red cubes and the
+    blue cube in the center": only the last item's, or the items' before it too)."""
     description, clauses = grammar_readings[0]
     shared = _shared_sources(clauses)
-    if not shared:
+    if shared:
+        where = shared[0].source.describe() if shared[0].source else ""
+        names = ", ".join(repr(it.cubes.text) for it in shared)
+        own = copy.deepcopy(clauses)
+        for it in _shared_sources(own):
+            it.source, it.shared_source = None, False
+        return [
+            (f"'from {where}' also applies to {names}", clauses),
+            (f"'from {where}' applies only to the item it follows, not to {names}", own),
+            *grammar_readings[1:],
+        ]
+    at_end = _places_at_list_end(clauses)
+    if not at_end:
         return grammar_readings
-    where = shared[0].source.describe() if shared[0].source else ""
-    names = ", ".join(repr(it.cubes.text) for it in shared)
-    own = copy.deepcopy(clauses)
-    for it in _shared_sources(own):
-        it.source, it.shared_source = None, False
+    last, before = at_end[0]
+    assert last.cubes.source is not None
+    where = last.cubes.source.describe()
+    names = ", ".join(repr(it.cubes.text) for it in before)
+    also = copy.deepcopy(clauses)
+    for last_copy, before_copy in _places_at_list_end(also):
+        for it in before_copy:
+            it.cubes = it.cubes.with_(source=last_copy.cubes.source)
     return [
-        (f"'from {where}' also applies to {names}", clauses),
-        (f"'from {where}' applies only to the item it follows, not to {names}", own),
+        (f"the {where} is where only {last.cubes.text!r} is, not {names}", clauses),
+        (f"the {where} is where {names} are too", also),
         *grammar_readings[1:],
     ]
 
@@ -491,16 +528,35 @@ def program_of(
 ) -> TaskProgram:
     """Stages 3 and 4: sorting refinements, then the program."""
     clauses = refine(expand_same(clauses))
-    unsaid = say_exceptions(clauses, state)
+    if not has_place_exceptions(clauses):
+        return _built(clauses, state, text, history)
+    # "except the green cube in the right zone" read as the green cubes there only: said in
+    # the program's terms on the scene (a sort or an item made two where it must be); where
+    # the instruction does not build so, it is tried once more with nothing made two, and
+    # a reading that builds only with a phrase the program cannot say is refused as such
+    again = copy.deepcopy(clauses)
+    said = say_exceptions(clauses, state)
+    try:
+        program = _built(clauses, state, text, history)
+    except PlanningError:
+        if not said.split:
+            raise
+        said = say_exceptions(again, state, split=False)
+        program = _built(again, state, text, history)
+    if said.unsaid:
+        raise InexpressibleError(said.unsaid[0])
+    return program
+
+
+def _built(
+    clauses: list[Clause], state: WorldState, text: str, history: MoveHistory | None
+) -> TaskProgram:
     builder = ProgramBuilder(state=state, text=text, sorting=_has_sort(clauses), history=history)
     for c in clauses:
         if isinstance(c, MoveClause) and c.put_only and c.verb not in PUT_VERBS:
             c.put_only = False
         builder.clause(c)
-    program = builder.finish()
-    if unsaid:
-        raise InexpressibleError(unsaid[0])
-    return program
+    return builder.finish()
 
 
 def parse_instruction(

@@ -19,6 +19,7 @@ from langrobot.planning.english.frames import (
     BuildClause,
     Clause,
     Cubes,
+    ExceptedAt,
     MoveClause,
     OrderWord,
     Place,
@@ -103,10 +104,13 @@ def no_rule_fits(m: Match) -> None:
 # --- clause ------------------------------------------------------------------------------
 
 
-def except_in(core: list[Clause], excluded: tuple[Color, ...], elsewhere: Place | None) -> bool:
+def except_in(
+    core: list[Clause], unless: tuple[tuple[Color, ...], Place | None] | ExceptedAt
+) -> bool:
     """A fronted exception applied to the one clause after it: a sort, or a move of one
     selection of every cube ("everything", "all cubes"); False when there is no such
-    clause (or the selection names colours, a place or a count of its own)."""
+    clause (or the selection names colours, a place or a count of its own). "Except for
+    the green cube in the right zone": said on the scene by the builder."""
     if len(core) != 1:
         return False
     clause = core[0]
@@ -121,7 +125,11 @@ def except_in(core: list[Clause], excluded: tuple[Color, ...], elsewhere: Place 
         return False
     if cubes.ref or cubes.count is not None or cubes.colors or cubes.exclude or cubes.source:
         return False
-    cubes = cubes.with_(exclude=excluded, source=elsewhere)
+    if isinstance(unless, ExceptedAt):
+        cubes = cubes.with_(exclude=unless.colors, exclude_at=unless)
+    else:
+        excluded, elsewhere = unless
+        cubes = cubes.with_(exclude=excluded, source=elsewhere)
     if isinstance(clause, SortClause):
         clause.cubes = cubes
     else:
@@ -147,7 +155,7 @@ def clause(
     one plate, bottom first; "immediately" marks the moves; a fronted modifier ("starting
     with the blue ones, ...") follows the one clause it constrains, as if written after it."""
     out = [c for lead in leads if isinstance(lead, list) for c in lead]
-    if unless is not None and not except_in(core, *unless):
+    if unless is not None and not except_in(core, unless):
         return None
     if fronted is not None:
         role, where = fronted
@@ -366,13 +374,19 @@ def _take_trail_part(clause: MoveClause, kind: str, got: Any, previous: str | No
         return True
     if kind == "too":
         return any(it.dest is not None and it.dest.kind == PlaceKind.REF for it in clause.items)
-    excluded, elsewhere = got
     if len(clause.items) != 1:
         return False
     item = clause.items[0]
     if item.cubes.ref is not None or item.cubes.count is not None:
         return False
     cubes = item.cubes
+    if isinstance(got, ExceptedAt):
+        # "except the blue cube in the center": said on the scene by the builder
+        if cubes.exclude_at is not None or cubes.source is not None or item.source is not None:
+            return False
+        item.cubes = cubes.with_(exclude=cubes.exclude + got.colors, exclude_at=got)
+        return True
+    excluded, elsewhere = got
     if elsewhere is not None:
         if item.source is not None or cubes.source is not None:
             return False

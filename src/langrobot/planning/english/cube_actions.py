@@ -412,7 +412,7 @@ def sel_excepted(
 def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None:
     """The cube phrase from its parts: quantity, adjectives, head and post-modifiers."""
     source, remaining, unsorted = st["source"], st["remaining"], False
-    located = None
+    located, place_last = None, False
     if state is not None:
         what, value = state
         if what == "unsorted":
@@ -433,7 +433,7 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
                 # red cube in the bottom zone": transfer_actions.placed_transfer)
                 before = " ".join(tok.text for tok in m.parser.t[m.start : post])
                 located = Located(before, reading[0], reading[1], m.parser.i)
-            source = where
+            source, place_last = where, True
     exact = st["exact"] and not (st["anaphoric"] or st["top"])
     return Cubes(
         m.text,
@@ -450,6 +450,7 @@ def selection(m: Match, st: dict, state: tuple[str, Any] | None) -> Cubes | None
         anaphoric=st["anaphoric"],
         unsorted=unsorted,
         located=located,
+        place_last=place_last,
     )
 
 
@@ -462,9 +463,9 @@ def exception_colors_at(m: Match, colors: tuple[Color, ...], where: Place) -> Ex
     """ "except the green cube in the right zone" read as the green cubes there only: a zone
     or a plate."""
     if where.kind == PlaceKind.ZONE and where.zone is not None:
-        return ExceptedAt(colors, where)
+        return ExceptedAt(m.text, colors, where)
     if where.kind == PlaceKind.PLATE and where.plate is not None:
-        return ExceptedAt(colors, where)
+        return ExceptedAt(m.text, colors, where)
     return None
 
 

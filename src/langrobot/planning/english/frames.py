@@ -145,6 +145,8 @@ class ExceptedAt:
     """An exception that says where its cubes are: "except the green cube in the right
     zone" (the cubes of ``colors`` at ``where`` only)."""
 
+    text: str
+    """The exception's words, for messages."""
     colors: tuple[Color, ...]
     where: Place
 
@@ -189,6 +191,10 @@ class Cubes:
     split: tuple[tuple[int, Place | None], ...] = ()
     """A parenthesis splitting the phrase by source: "two green cubes (one from center and one
     from right)" -> ((1, center), (1, right))."""
+    place_last: bool = field(default=False, compare=False, repr=False)
+    """``source`` is written at the phrase's end ("the blue cube in the center"): after the
+    last item of a list it may be where the items before it are too
+    (``understand._readings``). How the words were written, not what they mean."""
     located: Located | None = field(default=None, compare=False, repr=False)
     """The phrase's place read again as where its cubes go (how a parse read the words,
     not what they mean: it takes no part in comparing phrases)."""

@@ -16,6 +16,7 @@ from typing import Any
 from langrobot.planning.english.frames import (
     Clause,
     Cubes,
+    ExceptedAt,
     MoveClause,
     NoteClause,
     NoteKind,
@@ -98,9 +99,14 @@ def _apply_mods(clause: SortClause, mods: list[Mod]) -> int | None:
                 return start
             clause.cubes = cubes.with_(source=value)
         elif kind == "exception":
-            excluded, elsewhere = value
             if cubes.exclude or cubes.source:
                 return start
+            if isinstance(value, ExceptedAt):
+                # "except the green cube in the right zone": said on the scene by the
+                # builder (building/exceptions.py)
+                clause.cubes = cubes.with_(exclude=value.colors, exclude_at=value)
+                continue
+            excluded, elsewhere = value
             colors = tuple(c for c in cubes.colors if c not in excluded)
             if cubes.colors and not colors:
                 return start  # "sort the red cubes except the red ones": nothing is left

@@ -258,8 +258,10 @@ understood:
 - Sort all cubes, but leave the blue ones alone.
 - Sort all cubes except the ones on the storage area.
 - Move everything to the red plane except the cubes in storage.
+- Sort the cubes, except for the green cube in the right zone.
 - Put every cube on the storage area apart from the red ones.
 - Sort all but the blue cubes.
+- Move every cube to the storage area except the blue cube in the center.
 - Sort everything, leaving the left zone alone.
 - Sort the cubes but do not touch the reds.
 - Except for the blue cubes, put everything on the storage plate.
