@@ -27,14 +27,15 @@ from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 
 SCENES: dict[str, dict[str, Any]] = {
-    # every colour plate occupied, one by a foreign cube; the storage area empty
+    # one cube on each colour plate, none of its own colour, none covered; storage empty
     "occupied": {
         "seed": 12,
         "cubes": {
             "red plane": ["green"],
-            "green plane": ["red", "blue"],
-            "blue plane": ["blue"],
+            "green plane": ["blue"],
+            "blue plane": ["red"],
             "right": ["red", "green"],
+            "left": ["blue"],
         },
     },
     # three of one colour, one of another, none of the third
