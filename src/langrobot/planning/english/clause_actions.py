@@ -311,6 +311,9 @@ def move_items(
             clause.order = OrderWord.IN_THAT_ORDER
         items.append(copy.deepcopy(item))
         conjoined.append(joined)
+    _share_head_forward(items)
+    if _orders_the_items_before(items):
+        return None
     if each is not None:
         for it in items:
             if it.dest is None:
@@ -324,6 +327,61 @@ def move_items(
         last.dest = items[-2].dest
     clause.items = items
     return clause
+
+
+def _every_cube_of(cubes: Cubes) -> bool:
+    """A selection of every cube of its colours ("the red cubes", "the blues", "all the
+    cubes"), no more said about them."""
+    return (
+        cubes.ref is None
+        and cubes.count is None
+        and cubes.source is None
+        and not (cubes.top or cubes.per_color or cubes.remaining or cubes.anaphoric)
+        and not cubes.unsorted
+        and not cubes.split
+    )
+
+
+def _bare_color(cubes: Cubes) -> Color | None:
+    """The colour of a bare colour used as a noun ("the blue", "blue"; not "the blues")."""
+    ref = cubes.ref
+    if ref is None or ref.kind != RefKind.COLOR or cubes.text.endswith("s"):
+        return None
+    return ref.color
+
+
+def _share_head_forward(items: list[Transfer]) -> None:
+    """ "the red cubes, then the blue (to the blue plate)": a bare colour of a new colour
+    after an item that names every cube of its colours shares that item's plural noun, so it
+    is every cube of its colour too (read alone, "the blue" is one blue cube)."""
+    for before, it in zip(items, items[1:], strict=False):
+        color = _bare_color(it.cubes)
+        if color is None or it.source is not None or not before.cubes.colors:
+            continue
+        if _every_cube_of(before.cubes) and color not in before.cubes.colors:
+            it.cubes = Cubes(it.cubes.text, colors=(color,), definite=True)
+
+
+def _orders_the_items_before(items: list[Transfer]) -> bool:
+    """ "(put all the cubes in storage), the blue ones on top": a last item "on top" whose
+    cubes the items before it move already orders them (frames.grammar, ``at_stack_end``);
+    it is not one more item."""
+    if len(items) < 2:
+        return False
+    last = items[-1]
+    if last.dest is None or last.dest.kind != PlaceKind.LAST or last.source is not None:
+        return False
+    ref = last.cubes.ref
+    bare = ref is not None and ref.kind == RefKind.COLOR and ref.color is not None
+    named: tuple[Color, ...] = (ref.color,) if bare and ref is not None and ref.color else ()
+    colors = last.cubes.colors or named
+    if not colors or (ref is not None and not named):
+        return False
+    moved: set[Color] = set()
+    for it in items[:-1]:
+        if _every_cube_of(it.cubes):
+            moved.update(it.cubes.colors or (c for c in Color if c not in it.cubes.exclude))
+    return all(c in moved for c in colors)
 
 
 TrailPart = tuple[str, Any]
