@@ -489,3 +489,80 @@ def test_each_plate_only_its_own_colour_after_a_sort_restates_it():
         "Sort the cubes so that every plate holds only cubes of its own colour.", "default"
     )
     assert program["steps"] == [{"op": "sort"}]
+
+
+# --- fifth batch (branch reach2), written before its rules: "the end result should be (that)
+# --- ...", "in the end, P should ..." ---------------------------------------------------------
+
+END_RESULT = [
+    ("The end result should be that the storage area is empty.", "buried", Plate.STORAGE),
+    ("The final result should be: the red plane is empty.", "buried", Plate.RED),
+    ("The end result is that nothing is left on the storage area.", "tall", Plate.STORAGE),
+    ("The result should be: the green plate is empty.", "occupied", Plate.GREEN),
+]
+
+
+@pytest.mark.parametrize(("text", "scene", "place"), END_RESULT)
+def test_the_end_result_should_be_an_empty_place(text, scene, place):
+    program, start, end = planned(text, scene)
+    assert [s["op"] for s in program["steps"]] == ["goal"]
+    assert end.stack(place) == []
+    unchanged_elsewhere(start, end, {place})
+
+
+def test_the_end_result_should_be_every_cube_on_its_plate():
+    program, start, end = planned(
+        "The end result should be that every cube is on its matching plate.", "occupied"
+    )
+    assert program["steps"] == [
+        {"op": "goal", "conditions": [{"kind": "sorted"}], "others": "keep"}
+    ]
+    for cube in start.cubes:
+        assert end.location_of(cube) == plate_for(Color(cube.split("-")[0])), cube
+
+
+def test_the_end_result_should_be_the_cubes_of_a_colour_on_a_plate():
+    program, start, end = planned(
+        "The end result should be that the red cubes are on the storage area.", "default"
+    )
+    assert program["steps"][0]["op"] == "goal"
+    for cube in start.cubes:
+        if cube.startswith("red"):
+            assert end.location_of(cube) == Plate.STORAGE, cube
+
+
+@pytest.mark.parametrize(
+    ("text", "scene"),
+    [
+        ("In the end, the red plane should hold only red cubes.", "occupied"),
+        ("At the end, the green plate should hold only green cubes.", "occupied"),
+    ],
+)
+def test_in_the_end_a_plate_should_hold_only_its_colour(text, scene):
+    program, start, end = planned(text, scene)
+    assert program["steps"][0]["op"] == "goal"
+    plate = Plate.RED if "red plane" in text else Plate.GREEN
+    colour = "red" if plate == Plate.RED else "green"
+    assert all(c.startswith(colour) for c in end.stack(plate)), end.stack(plate)
+
+
+def test_in_the_end_nothing_left_in_a_zone():
+    program, start, end = planned(
+        "At the end, nothing should be left in the right zone.", "occupied"
+    )
+    assert end.stack(Zone.RIGHT) == []
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # no end state is said
+        "The end result should be the storage area.",
+        "The end result should be that the storage area is red.",
+        # the result of what? a description of the scene, not a goal
+        "The storage area is empty.",
+    ],
+)
+def test_an_end_result_that_says_no_state_is_refused(text):
+    _, result = plan(text, "buried")
+    assert result.refused, result.program
