@@ -566,3 +566,30 @@ def test_in_the_end_nothing_left_in_a_zone():
 def test_an_end_result_that_says_no_state_is_refused(text):
     _, result = plan(text, "buried")
     assert result.refused, result.program
+
+
+# --- a goal next to a protective note (found on the way: an internal error on main) ---------
+
+
+def test_a_goal_keeps_what_a_note_protects():
+    program, start, end = planned(
+        "The storage area should be empty. Do not touch the left zone.", "buried"
+    )
+    assert end.stack(Plate.STORAGE) == []
+    assert end.stack(Zone.LEFT) == start.stack(Zone.LEFT)
+    program, start, end = planned(
+        "Leave the green cubes where they are; the red plane should be empty.", "buried"
+    )
+    assert end.stack(Plate.RED) == []
+    for cube in start.cubes:
+        if cube.startswith("green"):
+            assert end.location_of(cube) == start.location_of(cube), cube
+
+
+def test_a_goal_that_needs_a_protected_cube_is_refused():
+    # the blue cube on top of the storage stack must move for the storage area to be empty
+    _, result = plan(
+        "Leave the blue cubes where they are; the storage area should be empty.", "buried"
+    )
+    assert result.refused, result.program
+    assert "internal error" not in result.plan["warning"]
