@@ -281,7 +281,8 @@ words: [
   rest, reverse, reversed, row, same, second, secondly, side, so, staged, still, sure, temporary,
   than, that, the, their, them, then, there, these, they, third, thirdly, this, those, to, too,
   top, unavoidable, unchanged, under, underneath, unless, unstacked, until, untouched, up, what,
-  when, whenever, where, which, while, with, without, wrong, yet, original, initial, way, contents
+  when, whenever, where, which, while, with, without, wrong, yet, original, initial, way, contents,
+  result, outcome
 ]
 
 # The only words the parser may skip: they carry nothing the cell acts on.
