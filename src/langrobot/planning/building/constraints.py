@@ -34,7 +34,9 @@ from langrobot.planning.program import (
     ContiguousConstraint,
     CountGoal,
     CubeSet,
+    GoalStep,
     GroupStep,
+    KeepGoal,
     MoveSet,
     MoveStep,
     OrderConstraint,
@@ -230,8 +232,17 @@ class ConstraintRules(BuilderState):
                 raise refuse(f"the instruction keeps {place.describe()!r}, which is not one place")
         self.protections.append(protection)
         self.steps[:] = [self.protect(step) for step in self.steps]
-        if protection.place is not None:
+        if protection.place is not None and not self._has_goal_step():
             self.goals.append(CountGoal(protection.place, self._count_at(protection.place)))
+
+    def _has_goal_step(self) -> bool:
+        return any(isinstance(step, GoalStep) for step in self.steps)
+
+    def drop_kept_counts(self) -> None:
+        """A goal step keeps a protected place with a ``keep`` condition: the count goal a
+        protection added for it (which goal steps do not combine with) is dropped."""
+        kept = {p.place for p in self.protections if p.place is not None}
+        self.goals[:] = [g for g in self.goals if not (isinstance(g, CountGoal) and g.at in kept)]
 
     def _check_on_table(self, text: str, kept: frozenset[Color]) -> None:
         """ "leave the blue cubes on the table": every such cube is on the table now."""
@@ -248,10 +259,22 @@ class ConstraintRules(BuilderState):
         )
 
     def protect(self, step: Step) -> Step:
-        """``step`` narrowed by every protection so far (raises when it would break one)."""
+        """``step`` narrowed by every protection so far (raises when it would break one).
+        A goal step keeps what is protected as a ``keep`` condition (docs/goals.md): the
+        solver never moves those cubes, nor takes from or puts on that place."""
         for p in self.protections:
-            step = p.narrow(step)
+            step = self._keep_in_goal(step, p) if isinstance(step, GoalStep) else p.narrow(step)
         return step
+
+    def _keep_in_goal(self, step: GoalStep, p: Protection) -> GoalStep:
+        cubes = tuple(
+            cube_id for cube_id, cube in self.state.cubes.items() if cube.color in p.colors
+        )
+        places = (p.place,) if p.place is not None else ()
+        keep = KeepGoal(cubes=cubes, places=places)
+        if keep in step.conditions or not (cubes or places):
+            return step
+        return replace(step, conditions=(*step.conditions, keep))
 
     def forbid_all(self, c: NoteClause) -> None:
         """ "do not move any cube": with any step that moves a cube, a contradiction."""

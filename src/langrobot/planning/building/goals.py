@@ -81,6 +81,7 @@ class GoalRules(BuilderState):
             self.steps[-1] = self.protect(merged)
         else:
             self._add(GoalStep(tuple(conditions), order=c.order), None)
+        self.drop_kept_counts()
         self.stated_step = c.stated
         self.last_dest = None
 
