@@ -235,3 +235,48 @@ def test_a_program_that_only_looks_like_a_composite_is_not_one() -> None:
     )
     (goal,) = composite_goal(moved, state) or []
     assert goal.describe().startswith("green plane holds exactly green, red, blue")
+
+
+# "put each cube on its matching plate" is a move of every cube to its own plate: the same
+# end state as a sort. Where the step-by-step compiler refuses it (a cube under a cube of
+# another colour), the goal solver plans it (branch reach2, written before the rule).
+
+BURIED = {
+    "seed": 11,
+    "cubes": {
+        "red plane": ["blue", "red"],
+        "storage area": ["green", "red", "blue"],
+        "center": ["green"],
+        "left": ["red"],
+    },
+}
+
+
+@pytest.mark.parametrize(
+    ("text", "colours"),
+    [
+        ("Put each cube on its matching plate.", {"red", "green", "blue"}),
+        ("Put every cube on the plate of its colour.", {"red", "green", "blue"}),
+        ("Move the red cubes to their matching plates.", {"red"}),
+        ("Move the blue and green cubes to their own plates.", {"blue", "green"}),
+    ],
+)
+def test_a_move_to_matching_plates_is_planned_as_its_goal(text, colours):
+    start = WorldState.from_scene(scene_from_dict(BURIED))
+    result = RulesPlanner().plan(text, start.to_dict())
+    assert not result.refused, result.plan.get("warning")
+    verdict = validate_plan(result.plan, start)
+    assert verdict.ok and verdict.predicted is not None
+    for cube in start.cubes:
+        colour = cube.split("-")[0]
+        if colour in colours:
+            assert verdict.predicted.location_of(cube).value == f"{colour} plane", cube
+
+
+def test_a_counted_move_to_matching_is_not_a_goal():
+    # "one red cube": which one is the step's choice, no end state of every red cube
+    start = WorldState.from_scene(scene_from_dict(BURIED))
+    result = RulesPlanner().plan("Move one red cube to its matching plate.", start.to_dict())
+    if not result.refused:
+        moved = result.validation["predicted_moves"]
+        assert len(moved) == 1, moved
