@@ -38,7 +38,7 @@ def goals_of(program: TaskProgram, state: WorldState) -> list[Goal] | None:
     ``sort`` (by colour) is "every selected cube on its own plate"; ``stack`` (not on top of
     what is there) is "the plate holds exactly this stack"; a ``move`` of all the cubes of
     some colours to a plate is "the plate holds every cube of those colours" (``count``
-    per colour). Anything else (references, sources, constraints, several steps): None.
+    per colour), and to their matching plates the sorted goal. Anything else (references, sources, constraints, several steps): None.
     """
     if program.constraints or program.goals or len(program.steps) != 1:
         return None
@@ -56,8 +56,14 @@ def goals_of(program: TaskProgram, state: WorldState) -> list[Goal] | None:
 
 
 def _moved_all(step: MoveStep, state: WorldState) -> list[Goal] | None:
-    """ "Put all the red cubes on the red plate": every cube of those colours ends there."""
+    """ "Put all the red cubes on the red plate": every cube of those colours ends there.
+    "Put each cube on its matching plate", "move the red cubes to their own plates": every
+    cube of those colours (of every colour, when none is named) on its own plate, the
+    sorted goal."""
     cubes = step.cubes
+    if step.to == Target.MATCHING and step.count == "all":
+        plain = not (cubes.sources or cubes.ref is not None or cubes.unmoved)
+        return [Goal((SortedGoal(colors=cubes.colors),))] if plain and step.bind is None else None
     plates = {p.value: p for p in Plate}
     if step.count != "all" or not cubes.colors or step.to.value not in plates:
         return None
