@@ -282,7 +282,7 @@ words: [
   than, that, the, their, them, then, there, these, they, third, thirdly, this, those, to, too,
   top, unavoidable, unchanged, under, underneath, unless, unstacked, until, untouched, up, what,
   when, whenever, where, which, while, with, without, wrong, yet, original, initial, way, contents,
-  result, outcome
+  result, outcome, completely, entirely
 ]
 
 # The only words the parser may skip: they carry nothing the cell acts on.
