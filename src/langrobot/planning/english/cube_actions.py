@@ -122,6 +122,12 @@ def det_a(m: Match) -> str:
     return "a"
 
 
+def det_another(m: Match) -> str:
+    """ "another": one more, a cube no earlier step moved (refused with no step before it:
+    other than which?)."""
+    return "another"
+
+
 def quantity(m: Match, what: str, count: int | None = None) -> tuple[str, int | None]:
     """ "at least two" (``least``), "all (three)" (``all``), "both", "two" (``number``),
     "(the) third (one)" (``ordinal``)."""
@@ -249,6 +255,8 @@ def _lead(lead: dict, of: str | None) -> dict:
             st["count"], st["exact"] = 1, True
     elif det == "a":
         st["count"] = 1
+    elif det == "another":
+        st["count"], st["remaining"] = 1, True
     if quant is not None:
         what, n = quant
         if what == "least":
@@ -351,7 +359,7 @@ def sel_core(
     st["head"] = head
     if kernel is not None and kernel[0] == "one":
         # "the green one", "the right-zone one", "the one in the left zone"
-        if not (st["adjectives"] or st["definite"]):
+        if not (st["adjectives"] or st["definite"] or st["remaining"]):
             return None
         st["anaphoric"] = True
         st["count"] = st["count"] if st["count"] is not None else 1
@@ -535,6 +543,7 @@ ACTIONS = by_name(
     det_possessive,
     det_the,
     det_a,
+    det_another,
     quantity,
     of_each,
     of_the,
