@@ -120,3 +120,56 @@ def test_another_beyond_the_cubes_there_is_refused():
         "default",
     )
     assert result.refused, result.program
+
+
+# --- the possessive "the storage stack's top cube" ------------------------------------------
+
+SCENES["tall"] = {
+    "seed": 13,
+    "cubes": {
+        "storage area": ["red", "blue", "green", "red"],
+        "green plane": ["blue", "green"],
+        "top": ["blue"],
+    },
+}
+
+
+@pytest.mark.parametrize(
+    ("text", "plain", "scene"),
+    [
+        (
+            "Move the storage stack's top cube to the green plate.",
+            "Move the top cube of the storage stack to the green plate.",
+            "buried",
+        ),
+        (
+            "Move the red plate's top cube to the green plate.",
+            "Move the top cube of the red plate to the green plate.",
+            "buried",
+        ),
+        (
+            "Put the green stack's top cube on the red plate.",
+            "Put the top cube of the green stack on the red plate.",
+            "tall",
+        ),
+        (
+            "Move the storage area's top cube to the blue plate.",
+            "Move the top cube of the storage area to the blue plate.",
+            "tall",
+        ),
+    ],
+)
+def test_a_stack_s_top_cube_is_the_top_cube_of_the_stack(text, plain, scene):
+    start, result = plan(text, scene)
+    assert not result.refused, result.plan.get("warning")
+    verdict = validate_plan(result.plan, start)
+    assert verdict.ok
+    _, same = plan(plain, scene)
+    assert not same.refused
+    assert result.program["steps"] == same.program["steps"]
+    assert len(result.validation["predicted_moves"]) == 1
+
+
+def test_the_top_cube_of_an_empty_stack_is_refused():
+    _, result = plan("Move the red stack's top cube to the storage area.", "default")
+    assert result.refused, result.program
