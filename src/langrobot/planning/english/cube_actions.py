@@ -23,7 +23,7 @@ from langrobot.planning.english.frames import (
 )
 from langrobot.planning.peg.engine import Match, by_name
 from langrobot.planning.words.lexicon import NOUNS
-from langrobot.world.locations import Color, Plate, Zone
+from langrobot.world.locations import Color, Plate, Zone, plate_for
 
 __all__ = ["ACTIONS"]
 
@@ -181,6 +181,11 @@ def adj_zone(m: Match, zone: Zone) -> tuple[str, Any]:
     return ("zone", zone)
 
 
+def adj_plate(m: Match, color: Color) -> tuple[str, Any]:
+    """ "(the) red plate('s top cube)": the cubes on that plate."""
+    return ("plate", color)
+
+
 def adj_zone_named(m: Match, word: str) -> tuple[str, Any]:
     """ "top (zone)", "bottom": where the cubes lie."""
     return ("zone", Zone(word))
@@ -299,6 +304,8 @@ def _adjectives(st: dict, adjectives: list[tuple[str, Any]]) -> bool:
             st["source"] = Place(PlaceKind.ZONE, zone=value)
         elif what == "storage":
             st["source"] = Place(PlaceKind.PLATE, plate=Plate.STORAGE)
+        elif what == "plate":
+            st["source"] = Place(PlaceKind.PLATE, plate=plate_for(value))
         elif what == "surface":
             st["source"] = Place(PlaceKind.SURFACE)
     return True
@@ -544,6 +551,7 @@ ACTIONS = by_name(
     det_the,
     det_a,
     det_another,
+    adj_plate,
     quantity,
     of_each,
     of_the,

@@ -238,8 +238,9 @@ def normalize(text: str) -> str:
     low = text.lower().replace("\u2019", "'").replace("\u2013", " ").replace("\u2014", " ")
     low = re.sub(r"\b(left|right)[- ]hand(ed)?\b", r"\1", low)
     low = re.sub(r"[-_/]", " ", low)
-    # "the red plate's stack" is "the red plate stack" (a place's possessive names its stack)
-    low = re.sub(r"\b(plate|plane|area)'s\b", r"\1", low)
+    # "the red plate's stack" is "the red plate stack" (a place's possessive names its
+    # stack); "the storage stack's top cube": "the storage stack top cube"
+    low = re.sub(r"\b(plate|plane|area|stack)'s\b", r"\1", low)
     words = [
         BRITISH_SPELLINGS.get(w, CONTRACTIONS.get(w, w))
         for w in re.findall(r"[a-z]+(?:'[a-z]+)?|[^a-z\s]+", low)
