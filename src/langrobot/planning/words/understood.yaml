@@ -403,6 +403,7 @@ understood:
 - Take every cube off the table and put it on a plate of its own colour.
 - Place the reds on the storage area and then put one blue cube on top of them.
 - Please empty the centre, putting everything on the blue plate.
+- Put a green cube on the red plate and another green cube on the blue plate.
 - Take the red cube off the green plate and put it on the red plate.
 - Move the blue cube on top of the blue plate to the storage area.
 - Put the cube from the top zone on the green plate, on top of the red one.
