@@ -6,7 +6,6 @@ GB01: 'refused: could not understand the instruction from ''be so mind as to put
 GB03: 'refused: the word ''different'' is not in the planner''s vocabulary'
 GB05: 'refused: could not understand the instruction from ''build a tower of all six'' on (no rule of the offline grammar accounts for these words; it got as far as ''al'
 GB09: 'refused: could not understand the instruction from ''leave one blue cube on the'' on (no rule of the offline grammar accounts for these words)'
-GB10: 'refused: could not understand the instruction from ''another green cube on the blue'' on (no rule of the offline grammar accounts for these words)'
 GB11: 'refused: the word "stack''s" is not in the planner''s vocabulary; did you mean ''stacks''?'
 GB13: 'refused: could not understand the instruction from ''bottom .'' on (no rule of the offline grammar accounts for these words) (read ''very'' as ''every'')'
 GB14: 'refused: could not understand the instruction from ''build one stack per color on'' on (no rule of the offline grammar accounts for these words; it got as far as'
