@@ -156,3 +156,48 @@ def test_the_cube_just_moved_alone_is_the_latest_move():
     assert moves("Move the cube you just moved to the blue plate.", SCENE, HISTORY) == [
         ("green-2", "blue plane")
     ]
+
+
+# --- fifth round (branch reach2), written before the rule: "the first cube you moved" where
+# --- the history holds one instruction (its first move); with several, it is refused ---------
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("Move the first cube you moved to the blue plate.", [("red-1", "blue plane")]),
+        ("Put the one you moved first on the green plate.", [("red-1", "green plane")]),
+        ("Put the cube you moved first on the green plate.", [("red-1", "green plane")]),
+    ],
+)
+def test_the_first_cube_you_moved_in_a_history_of_one_instruction(text, want):
+    assert moves(text, SPLIT, SPLIT_HISTORY) == want
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Put the one you moved first on the green plate.",
+        "Move the cube you moved first to the blue plate.",
+    ],
+)
+def test_the_one_moved_first_over_several_instructions_is_refused(text):
+    # the first of the latest instruction (green-2) or of the whole history (red-1)?
+    got = moves(text, SCENE, HISTORY)
+    assert isinstance(got, str), got
+
+
+def test_the_first_cube_you_moved_after_a_clause_is_refused():
+    # that clause's cube, or the history's first move?
+    got = moves(
+        "Move the green cube from the right to the storage area, then move the first cube "
+        "you moved to the blue plate.",
+        SPLIT,
+        SPLIT_HISTORY,
+    )
+    assert isinstance(got, str), got
+
+
+def test_the_first_cube_you_moved_with_no_history_is_refused():
+    got = moves("Move the first cube you moved to the blue plate.", SPLIT, [])
+    assert isinstance(got, str), got
