@@ -44,9 +44,17 @@ def moves_of(result) -> list[tuple[str, str, str]]:
 
 def test_read_history_binds_the_last_move_and_the_last_instruction():
     past = read_history(HISTORY)
-    assert past.labels == {"last_move": ("green-2",), "last_instruction": ("green-2",)}
+    assert past.labels == {
+        "last_move": ("green-2",),
+        "last_instruction": ("green-2",),
+        "first_move": ("green-2",),
+    }
     past = read_history(HISTORY[:2])
-    assert past.labels == {"last_move": ("blue-1",), "last_instruction": ("red-1", "blue-1")}
+    assert past.labels == {
+        "last_move": ("blue-1",),
+        "last_instruction": ("red-1", "blue-1"),
+        "first_move": ("red-1",),
+    }
     assert past.origins == {"red-1": Zone.CENTER, "blue-1": Zone.CENTER}
     assert read_history(None).empty and read_history([]).empty
 

@@ -44,6 +44,11 @@ class ReferenceRules(BuilderState):
                 "the latest move before this instruction? Say 'it' for the first, or give "
                 "the latest move its own instruction"
             )
+        if ref.past and ref.first and any(b.selection is None for b in self.bindings):
+            raise refuse(
+                f"{cubes.text!r}: the first cube this instruction moved, or the first move of "
+                "the latest instruction before it? Say which cube"
+            )
         if ref.past:
             past = self.history_binding(cubes)
             if past is None:
@@ -112,7 +117,15 @@ class ReferenceRules(BuilderState):
         ref = cubes.ref
         if self.history is None or self.history.empty or ref is None:
             return None
-        if ref.kind == RefKind.IT and ref.color is None:
+        if ref.first:
+            if self.history.instructions > 1:
+                raise refuse(
+                    f"{cubes.text!r}: the first cube of the latest instruction, or the first "
+                    "the cell's move history holds (it holds several instructions)? Say "
+                    "which cube"
+                )
+            label = HistoryLabel.FIRST_MOVE
+        elif ref.kind == RefKind.IT and ref.color is None:
             label = HistoryLabel.LAST_MOVE
         elif ref.kind == RefKind.THEM and ref.color is None:
             label = HistoryLabel.LAST_INSTRUCTION

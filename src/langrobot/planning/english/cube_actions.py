@@ -47,6 +47,14 @@ def ref_recent(m: Match, head: str) -> Cubes:
     return Cubes(m.text, ref=Ref(kind, past=True, recent=True))
 
 
+def ref_first(m: Match, head: str) -> Cubes | None:
+    """ "the first cube you moved", "the one you moved first": the first move of the latest
+    instruction (one cube: "the first cubes you moved" is not read)."""
+    if _plural(head):
+        return None
+    return Cubes(m.text, ref=Ref(RefKind.IT, past=True, first=True))
+
+
 def ref_it(m: Match) -> Cubes:
     """ "it": the cube of the latest clause."""
     return Cubes(m.text, ref=Ref(RefKind.IT))
@@ -551,6 +559,7 @@ ACTIONS = by_name(
     det_the,
     det_a,
     det_another,
+    ref_first,
     adj_plate,
     quantity,
     of_each,

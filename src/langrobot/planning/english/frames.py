@@ -121,6 +121,9 @@ class Ref:
     """With ``past``, said as the latest ("the cube you just moved", "the last cube you
     moved"): after an earlier clause of the same instruction, that clause's cubes may be
     meant as well, so the builder refuses rather than guess."""
+    first: bool = False
+    """With ``past`` and ``IT``, said as the first ("the one you moved first"): the first
+    move of the latest instruction, read only where the history holds one instruction."""
 
 
 @dataclass(frozen=True)

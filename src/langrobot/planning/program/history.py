@@ -65,7 +65,8 @@ class MoveHistory:
 
     moves: tuple[HistoryMove, ...] = ()
     labels: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
-    """``last_move`` and ``last_instruction`` -> cube ids (empty when no history)."""
+    """``last_move``, ``last_instruction`` and ``first_move`` -> cube ids (empty when no
+    history)."""
     origins: Mapping[str, Location] = field(default_factory=dict)
     """Cube id -> where it was before the latest instruction that moved it."""
     set_aside: frozenset[str] = frozenset()
@@ -76,6 +77,11 @@ class MoveHistory:
     @property
     def empty(self) -> bool:
         return not self.moves
+
+    @property
+    def instructions(self) -> int:
+        """How many instructions (jobs) the history holds moves of."""
+        return len({m.job for m in self.moves})
 
     def colors_of(self, label: HistoryLabel) -> tuple[Color, ...]:
         color = {m.cube: m.color for m in self.moves}
@@ -177,6 +183,7 @@ def read_history(history: Sequence[Any] | None) -> MoveHistory:
     labels = {
         HistoryLabel.LAST_MOVE.value: (moves[-1].cube,),
         HistoryLabel.LAST_INSTRUCTION.value: tuple(instruction),
+        HistoryLabel.FIRST_MOVE.value: (job_moves[0].cube,),
     }
     set_aside = frozenset(cube for cube, n in times.items() if n > 1)
     return MoveHistory(moves, labels, origins, set_aside)

@@ -29,6 +29,7 @@ _SPECIAL_PLACES = {
 _HISTORY = {
     HistoryLabel.LAST_MOVE.value: "the cube of the cell's latest move",
     HistoryLabel.LAST_INSTRUCTION.value: "of those the previous instruction moved",
+    HistoryLabel.FIRST_MOVE.value: "the first cube the previous instruction moved",
 }
 
 

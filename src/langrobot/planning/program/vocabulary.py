@@ -114,6 +114,8 @@ class HistoryLabel(StrEnum):
     LAST_INSTRUCTION = "last_instruction"
     """Every cube the latest earlier instruction moved, in the order it first moved them
     ("undo that", "the cubes you moved last time")."""
+    FIRST_MOVE = "first_move"
+    """The first cube the latest earlier instruction moved ("the one you moved first")."""
 
 
 class RefOrder(StrEnum):
