@@ -249,3 +249,17 @@ def test_on_top_of_other_cubes_stays_an_item():
 def test_on_top_that_cannot_order_a_stack_is_refused(text):
     _, result = plan(text, "default")
     assert result.refused, result.program
+
+
+# written with the fix: the shared noun was first read after no colour at all, so "move then
+# green block ..." had an empty first item, and a typo of "the" ("theg") was asked about
+# (the/then) where main read it (the typo benchmark showed 20 more questions)
+
+
+def test_a_shared_noun_needs_the_colour_it_goes_with():
+    _, result = plan("Move then green block from the right zone to the red plate.", "default")
+    assert result.refused, result.program
+    _, typed = plan("Move theg green block from the right zone to the red plate.", "default")
+    _, clean = plan("Move the green block from the right zone to the red plate.", "default")
+    assert not typed.refused, typed.plan.get("warning")
+    assert typed.program["steps"] == clean.program["steps"]

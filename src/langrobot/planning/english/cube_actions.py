@@ -209,6 +209,12 @@ def kernel_head(m: Match, noun: str) -> tuple[str, Any]:
     return ("head", noun)
 
 
+def kernel_shared(m: Match, noun: str) -> tuple[str, Any]:
+    """ "(the red), then the blue cubes": the head noun of the list's last member, read
+    ahead (it consumes no word; the phrase must have named its colour)."""
+    return ("shared", noun)
+
+
 def kernel_one(m: Match) -> tuple[str, Any]:
     """ "(the green) one"."""
     return ("one", None)
@@ -367,6 +373,11 @@ def sel_core(
     of_follows: bool | None,
 ) -> dict | None:
     """A cube phrase up to its head: what it says so far (None: no cube phrase)."""
+    if kernel is not None and kernel[0] == "shared":
+        # a noun shared from a later member: only after the colour it goes with
+        if not st["colors"]:
+            return None
+        kernel = ("head", kernel[1])
     plural_color = kernel is not None and kernel[0] == "colors"
     if plural_color:
         st["colors"].extend(kernel[1])  # type: ignore[index]
@@ -582,6 +593,7 @@ ACTIONS = by_name(
     adj_zone_named,
     kernel_colors,
     kernel_head,
+    kernel_shared,
     kernel_one,
     state_unsorted,
     state_on_surface,
