@@ -263,3 +263,15 @@ def test_a_shared_noun_needs_the_colour_it_goes_with():
     _, clean = plan("Move the green block from the right zone to the red plate.", "default")
     assert not typed.refused, typed.plan.get("warning")
     assert typed.program["steps"] == clean.program["steps"]
+
+
+# written with the rule's last change: a colour without "the" after a plural phrase is a
+# colour used as a noun (one cube, main's reading: "then blue on top"); "the blue" shares the
+# plural noun
+
+
+def test_a_colour_without_the_after_a_plural_phrase_stays_one_cube():
+    _, _, moved, _ = planned("Put the red cubes on the storage area, then blue on top.", "default")
+    assert moved == ["red", "red", "blue"], moved
+    _, _, moved, _ = planned("Put the red cubes in storage and the blue on top.", "default")
+    assert moved == ["red", "red", "blue", "blue"], moved

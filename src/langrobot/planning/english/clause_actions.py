@@ -351,12 +351,16 @@ def _bare_color(cubes: Cubes) -> Color | None:
 
 
 def _share_head_forward(items: list[Transfer]) -> None:
-    """ "the red cubes, then the blue (to the blue plate)": a bare colour of a new colour
-    after an item that names every cube of its colours shares that item's plural noun, so it
-    is every cube of its colour too (read alone, "the blue" is one blue cube)."""
+    """ "the red cubes, then the blue (to the blue plate)": a bare colour of a new colour,
+    written with "the", after an item that names every cube of its colours shares that
+    item's plural noun, so it is every cube of its colour too (read alone, "the blue" is one
+    blue cube). Without "the" ("the red cubes on P, then blue on top") it stays one cube, the
+    reading of a colour used as a noun ("return blue to blue plane")."""
     for before, it in zip(items, items[1:], strict=False):
         color = _bare_color(it.cubes)
-        if color is None or it.source is not None or not before.cubes.colors:
+        if color is None or not it.cubes.definite or it.source is not None:
+            continue
+        if not before.cubes.colors:
             continue
         if _every_cube_of(before.cubes) and color not in before.cubes.colors:
             it.cubes = Cubes(it.cubes.text, colors=(color,), definite=True)

@@ -91,10 +91,12 @@ def ref_that(
     )
 
 
-def ref_color(m: Match, color: Color) -> Cubes:
-    """ "(return) blue (to blue plane)": a bare colour used as a noun (its word as written)."""
+def ref_color(m: Match, color: Color, the: str | None) -> Cubes:
+    """ "(return) blue (to blue plane)": a bare colour used as a noun (its word as written);
+    ``definite`` when written with "the" ("the blue", which after "the red cubes" shares
+    their noun: clause_actions._share_head_forward)."""
     word = m.parser.t[m.parser.i - 1].text
-    return Cubes(word, ref=Ref(RefKind.COLOR, color=color))
+    return Cubes(word, ref=Ref(RefKind.COLOR, color=color), definite=the is not None)
 
 
 def sel_everything(m: Match, other: str | None) -> Cubes:
