@@ -8,6 +8,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
+from planning_support import BURIED, OCCUPIED, TALL
 
 from langrobot.planning.compiling.compiler import compile_json
 from langrobot.planning.rules import RulesPlanner
@@ -16,37 +17,7 @@ from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone
 from langrobot.world.scene import scene_from_dict
 from langrobot.world.state import WorldState
 
-SCENES: dict[str, dict[str, Any]] = {
-    # a red cube under a blue one, a three-cube storage stack, cubes in two zones
-    "buried": {
-        "seed": 11,
-        "cubes": {
-            "red plane": ["blue", "red"],
-            "storage area": ["green", "red", "blue"],
-            "center": ["green"],
-            "left": ["red"],
-        },
-    },
-    # every colour plate occupied, one by a foreign cube
-    "occupied": {
-        "seed": 12,
-        "cubes": {
-            "red plane": ["green"],
-            "green plane": ["red", "blue"],
-            "blue plane": ["blue"],
-            "right": ["red", "green"],
-        },
-    },
-    # stacks of four and two, a cube alone in a zone
-    "tall": {
-        "seed": 13,
-        "cubes": {
-            "storage area": ["red", "blue", "green", "red"],
-            "green plane": ["blue", "green"],
-            "top": ["blue"],
-        },
-    },
-}
+SCENES: dict[str, dict[str, Any]] = {"buried": BURIED, "occupied": OCCUPIED, "tall": TALL}
 
 
 def state_of(scene: dict[str, Any]) -> WorldState:

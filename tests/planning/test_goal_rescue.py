@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
+from planning_support import BURIED
 
 from langrobot.planning.compiling.compiler import _compile_procedural, compile_program
 from langrobot.planning.program import TaskProgram
@@ -240,16 +241,6 @@ def test_a_program_that_only_looks_like_a_composite_is_not_one() -> None:
 # "put each cube on its matching plate" is a move of every cube to its own plate: the same
 # end state as a sort. Where the step-by-step compiler refuses it (a cube under a cube of
 # another colour), the goal solver plans it (branch reach2, written before the rule).
-
-BURIED = {
-    "seed": 11,
-    "cubes": {
-        "red plane": ["blue", "red"],
-        "storage area": ["green", "red", "blue"],
-        "center": ["green"],
-        "left": ["red"],
-    },
-}
 
 
 @pytest.mark.parametrize(

@@ -13,65 +13,31 @@ from __future__ import annotations
 
 from typing import Any
 
+import planning_support as support
 import pytest
+from planning_support import BURIED, OCCUPIED, TALL, plan_on, predicted_end
 
 from langrobot.planning.rules import RulesPlanner
 from langrobot.plans.validator import validate_plan
 from langrobot.world.locations import Color, Location, Plate, Zone, plate_for
-from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
+from langrobot.world.scene import scene_from_dict
 from langrobot.world.state import WorldState
 
-SCENES: dict[str, dict[str, Any]] = {
-    # a red cube under a blue one, a three-cube storage stack, cubes in two zones
-    "buried": {
-        "seed": 11,
-        "cubes": {
-            "red plane": ["blue", "red"],
-            "storage area": ["green", "red", "blue"],
-            "center": ["green"],
-            "left": ["red"],
-        },
-    },
-    # every colour plate occupied, one by a foreign cube
-    "occupied": {
-        "seed": 12,
-        "cubes": {
-            "red plane": ["green"],
-            "green plane": ["red", "blue"],
-            "blue plane": ["blue"],
-            "right": ["red", "green"],
-        },
-    },
-    # stacks of four and two, a cube alone in a zone
-    "tall": {
-        "seed": 13,
-        "cubes": {
-            "storage area": ["red", "blue", "green", "red"],
-            "green plane": ["blue", "green"],
-            "top": ["blue"],
-        },
-    },
-}
+SCENES: dict[str, dict[str, Any]] = {"buried": BURIED, "occupied": OCCUPIED, "tall": TALL}
 
 
 def state_of(scene: str) -> WorldState:
-    if scene == "default":
-        return WorldState.from_scene(DEFAULT_SCENE)
-    return WorldState.from_scene(scene_from_dict(SCENES[scene]))
+    return support.state_of(scene, SCENES)
 
 
 def plan(text: str, scene: str):
-    start = state_of(scene)
-    return start, RulesPlanner().plan(text, start.to_dict())
+    return plan_on(text, scene, SCENES)
 
 
 def planned(text: str, scene: str) -> tuple[dict[str, Any], WorldState, WorldState]:
     """The program, the start and the validator's predicted end state."""
     start, result = plan(text, scene)
-    assert not result.refused, result.plan.get("warning")
-    verdict = validate_plan(result.plan, start)
-    assert verdict.ok and verdict.predicted is not None, verdict.errors
-    return result.program, start, verdict.predicted
+    return result.program, start, predicted_end(result, start)
 
 
 def unchanged_elsewhere(start: WorldState, end: WorldState, places: set[Location]) -> None:

@@ -6,24 +6,16 @@ from __future__ import annotations
 
 from typing import Any
 
+import planning_support as support
 import pytest
+from planning_support import BURIED, plan_on
 
-from langrobot.planning.rules import RulesPlanner
 from langrobot.plans.validator import validate_plan
 from langrobot.world.locations import Plate, Zone
-from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 
 SCENES: dict[str, dict[str, Any]] = {
-    "buried": {
-        "seed": 11,
-        "cubes": {
-            "red plane": ["blue", "red"],
-            "storage area": ["green", "red", "blue"],
-            "center": ["green"],
-            "left": ["red"],
-        },
-    },
+    "buried": BURIED,
     "spread": {
         "seed": 41,
         "cubes": {"center": ["red", "blue"], "right": ["red", "green"], "left": ["red"]},
@@ -32,14 +24,11 @@ SCENES: dict[str, dict[str, Any]] = {
 
 
 def state_of(scene: str) -> WorldState:
-    if scene == "default":
-        return WorldState.from_scene(DEFAULT_SCENE)
-    return WorldState.from_scene(scene_from_dict(SCENES[scene]))
+    return support.state_of(scene, SCENES)
 
 
 def plan(text: str, scene: str):
-    start = state_of(scene)
-    return start, RulesPlanner().plan(text, start.to_dict())
+    return plan_on(text, scene, SCENES)
 
 
 # --- "completely" ---------------------------------------------------------------------------

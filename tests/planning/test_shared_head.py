@@ -18,12 +18,11 @@ from __future__ import annotations
 
 from typing import Any
 
+import planning_support as support
 import pytest
+from planning_support import plan_on, predicted_end
 
-from langrobot.planning.rules import RulesPlanner
-from langrobot.plans.validator import validate_plan
 from langrobot.world.locations import Plate
-from langrobot.world.scene import DEFAULT_SCENE, scene_from_dict
 from langrobot.world.state import WorldState
 
 SCENES: dict[str, dict[str, Any]] = {
@@ -53,23 +52,17 @@ SCENES: dict[str, dict[str, Any]] = {
 
 
 def state_of(scene: str) -> WorldState:
-    if scene == "default":
-        return WorldState.from_scene(DEFAULT_SCENE)
-    return WorldState.from_scene(scene_from_dict(SCENES[scene]))
+    return support.state_of(scene, SCENES)
 
 
 def plan(text: str, scene: str):
-    start = state_of(scene)
-    return start, RulesPlanner().plan(text, start.to_dict())
+    return plan_on(text, scene, SCENES)
 
 
 def planned(text: str, scene: str) -> tuple[dict[str, Any], WorldState, list[str], WorldState]:
     """The program, the start, the colours of the cubes moved (in order) and the end."""
     start, result = plan(text, scene)
-    assert not result.refused, result.plan.get("warning")
-    verdict = validate_plan(result.plan, start)
-    assert verdict.ok and verdict.predicted is not None, verdict.errors
-    end = verdict.predicted
+    end = predicted_end(result, start)
     moved = [m["cube"] for m in result.validation["predicted_moves"]]
     for cube in start.cubes:
         if start.location_of(cube) != end.location_of(cube):
