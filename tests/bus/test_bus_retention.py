@@ -56,8 +56,14 @@ def test_a_grown_append_only_file_is_rewritten_when_the_server_starts(own_embedd
         for i in range(3000):
             pipe.set(f"junk:{i}", value)
         pipe.execute()
+    # with appendfsync everysec Redis may hold the appended writes back while a slow
+    # fsync runs (a loaded machine), so the file reaches its size a little later
+    wait_until(
+        lambda: _aof_size(first.client) > 2 * AOF_REWRITE_MIN_BYTES,
+        timeout=30,
+        what="the appended writes to reach the file",
+    )
     grown = _aof_size(first.client)
-    assert grown > 2 * AOF_REWRITE_MIN_BYTES
     first.embedded.shutdown()
     first.close()
     second = Connection(cfg).open()  # starts the server again: it rewrites the file
