@@ -12,8 +12,8 @@ from langrobot.cell.sim import MujocoCell
 from langrobot.cell.trajectory import (
     JointMove,
     LineMove,
+    LineMoves,
     joint_move_lower_bound,
-    line_move,
     trapezoid_min_time,
 )
 from langrobot.errors import CellError
@@ -144,6 +144,7 @@ def test_a_vertical_move_gives_the_full_ik_of_each_height_to_the_bit() -> None:
 def test_a_vertical_move_planned_once_is_a_new_ones_equal_to_the_bit() -> None:
     from langrobot.cell.trajectory import DEFAULT_CARTESIAN as C
 
+    line_move = LineMoves().get
     for x, y in _grid_points()[::4]:
         args = (x, y, 0.86, 0.47, 0.3, C.v_guarded, C.a_guarded, 1e3)
         again = line_move(*args)

@@ -46,7 +46,6 @@ from langrobot.cell.trajectory import (
     CartesianLimits,
     JointMove,
     LineMove,
-    line_move,
 )
 from langrobot.errors import CellError
 
@@ -185,8 +184,10 @@ class CellOperation(Operation):
         x, y, z0 = self._tool_xyz()
         c = self.cart
         if guarded:
-            return line_move(x, y, z0, z1, self.yaw, c.v_guarded, c.a_guarded, 1e3, self.cell.arm)
-        return line_move(x, y, z0, z1, self.yaw, c.v_max, c.a_max, c.j_max, self.cell.arm)
+            moves = self.cell.line_moves
+            return moves.get(x, y, z0, z1, self.yaw, c.v_guarded, c.a_guarded, 1e3, self.cell.arm)
+        moves = self.cell.line_moves
+        return moves.get(x, y, z0, z1, self.yaw, c.v_max, c.a_max, c.j_max, self.cell.arm)
 
     def _to_travel_height(self) -> Ticks:
         """Vertical retreat to travel height when the tool is below it."""

@@ -53,6 +53,7 @@ from langrobot.cell.mjcf import (  # noqa: E402
     cube_start_poses,
 )
 from langrobot.cell.support import OFF_TABLE, support_truth  # noqa: E402
+from langrobot.cell.trajectory import LineMoves  # noqa: E402
 from langrobot.errors import CellError  # noqa: E402
 from langrobot.world.layout import DEFAULT_LAYOUT, CellLayout  # noqa: E402
 from langrobot.world.locations import ALL_LOCATIONS, Location, Plate, Zone  # noqa: E402
@@ -123,6 +124,8 @@ class MujocoCell(Cell):
         self.params = params
         self.motion = motion
         self.arm = arm
+        self.line_moves = LineMoves()
+        """The vertical moves this cell has planned (``trajectory.LineMoves``)."""
         self.render_size = render_size
         if viewer and not os.environ.get("DISPLAY") and os.environ.get("MUJOCO_GL") == "egl":
             raise CellError(

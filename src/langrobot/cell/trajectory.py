@@ -160,34 +160,39 @@ class LineMove:
         return np.array(self._column.joints(self.z_at(t)))
 
 
-_LINE_MOVES: dict[tuple[bytes, ArmGeometry], LineMove] = {}
-_LINE_MOVES_MAX = 4096
+class LineMoves:
+    """Vertical moves planned once for the same arguments, for one cell: the cell asks for
+    the same vertical moves again and again (the same approach above the same place, in
+    one run and the next), and a move is never changed once planned. At most ``limit``
+    are kept; past it the store starts again."""
 
+    def __init__(self, limit: int = 4096) -> None:
+        self._moves: dict[tuple[bytes, ArmGeometry], LineMove] = {}
+        self._limit = limit
 
-def line_move(
-    x: float,
-    y: float,
-    z0: float,
-    z1: float,
-    yaw: float,
-    v_max: float,
-    a_max: float,
-    j_max: float,
-    arm: ArmGeometry = DEFAULT_ARM,
-) -> LineMove:
-    """``LineMove(...)``, planned once for the same arguments: the cell asks for the same
-    vertical moves again and again (the same approach above the same place, in one run
-    and the next), and a move is never changed once planned. The arguments are compared
-    by their bits (0.0 and -0.0 are different moves), so the move returned is equal to
-    the bit to a new one; an unreachable move raises each time, as ``LineMove`` does."""
-    key = (struct.pack("8d", x, y, z0, z1, yaw, v_max, a_max, j_max), arm)
-    move = _LINE_MOVES.get(key)
-    if move is None:
-        move = LineMove(x, y, z0, z1, yaw, v_max, a_max, j_max, arm)
-        if len(_LINE_MOVES) >= _LINE_MOVES_MAX:
-            _LINE_MOVES.clear()
-        _LINE_MOVES[key] = move
-    return move
+    def get(
+        self,
+        x: float,
+        y: float,
+        z0: float,
+        z1: float,
+        yaw: float,
+        v_max: float,
+        a_max: float,
+        j_max: float,
+        arm: ArmGeometry = DEFAULT_ARM,
+    ) -> LineMove:
+        """``LineMove(...)``, planned once. The arguments are compared by their bits (0.0
+        and -0.0 are different moves), so the move returned is equal to the bit to a new
+        one; an unreachable move raises each time, as ``LineMove`` does."""
+        key = (struct.pack("8d", x, y, z0, z1, yaw, v_max, a_max, j_max), arm)
+        move = self._moves.get(key)
+        if move is None:
+            move = LineMove(x, y, z0, z1, yaw, v_max, a_max, j_max, arm)
+            if len(self._moves) >= self._limit:
+                self._moves.clear()
+            self._moves[key] = move
+        return move
 
 
 def trapezoid_min_time(distance: float, v_max: float, a_max: float) -> float:
