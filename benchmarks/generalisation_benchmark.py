@@ -50,7 +50,8 @@ def judge(task: SuiteTask) -> tuple[str, str]:
     return "wrong", "; ".join(verdict.failures)
 
 
-def _commit() -> str:
+def checkout_commit() -> str:
+    """The short hash of the checkout's HEAD (``unknown`` outside a git checkout)."""
     try:
         out = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"],
@@ -87,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.verbose:
         print("\n".join(lines) + "\n")
     print(
-        f"Suite `{suite.name}` at commit {_commit()}: {total} tasks "
+        f"Suite `{suite.name}` at commit {checkout_commit()}: {total} tasks "
         f"({total - expect_refusal} expect a plan, {expect_refusal} a refusal)\n"
     )
     print("| outcome | tasks | share |")

@@ -16,10 +16,11 @@ choices. The suite is only measured: no rule and no wording is taken from it.
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
 import time
-from pathlib import Path
+
+# a sibling script (the benchmarks run from their folder): the commit the figures are of
+from generalisation_benchmark import checkout_commit
 
 from langrobot.eval.checker import check, record_from_plan_result
 from langrobot.eval.suite import SuiteTask, load_suite
@@ -47,20 +48,6 @@ def measure(task: SuiteTask) -> tuple[str, str, list[tuple[str, bool]]] | None:
         assert task.expect is not None
         judged.append((choice.label, check(task.expect, record).ok))
     return kind, question.kind.value, judged
-
-
-def _commit() -> str:
-    try:
-        out = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"],
-            capture_output=True,
-            text=True,
-            check=True,
-            cwd=Path(__file__).parent,
-        )
-        return out.stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def _share(hit: int, n: int) -> str:
@@ -101,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
         return sum(any(ok for _, ok in r[3]) for r in group)
 
     print(
-        f"Suite `{suite.name}` at commit {_commit()}: {planned} tasks expect a plan, "
+        f"Suite `{suite.name}` at commit {checkout_commit()}: {planned} tasks expect a plan, "
         f"{len(rows)} are refused ({len(not_understood)} not understood); "
         f"{seconds:.1f} s\n"
     )
